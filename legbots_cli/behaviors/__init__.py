@@ -1,0 +1,1 @@
+"""Reactive behaviours as pure functions of sensor readings (no pybullet)."""

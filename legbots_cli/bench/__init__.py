@@ -1,0 +1,1 @@
+"""Benchmarks behind `legbots bench`; they write their figures to tables."""

@@ -1,0 +1,1 @@
+"""Command modules of the legbots CLI: thin wrappers that parse, call and print."""

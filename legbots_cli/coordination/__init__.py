@@ -1,0 +1,1 @@
+"""Behaviour coordinators: subsumption, motor schema and hybrid nodes (pure)."""

@@ -1,0 +1,1 @@
+"""Expansion of experiments into units and the executors that run them."""

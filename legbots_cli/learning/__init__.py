@@ -1,0 +1,1 @@
+"""Tabular reinforcement learning and action-selection policies (pure numpy)."""

@@ -1,0 +1,1 @@
+"""Report building: tables, curves, heatmaps, trajectories and paper values."""

@@ -1,0 +1,1 @@
+"""Run directories: Parquet schemas, atomic writes, manifests and readers."""

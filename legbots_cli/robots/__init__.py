@@ -1,0 +1,1 @@
+"""Robot models: geometry, controllers and (for the hexapod) kinematics."""

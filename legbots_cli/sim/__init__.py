@@ -1,0 +1,1 @@
+"""Physics worlds, arenas and sensors: the only package besides robots that imports pybullet."""
