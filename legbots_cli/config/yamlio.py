@@ -1,0 +1,88 @@
+"""Safe YAML loading that remembers the line of every key, so errors can name file:line and field."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from legbots_cli.config.errors import ConfigError
+
+M = TypeVar("M", bound=BaseModel)
+
+
+class Located:
+    """A loaded YAML document plus the 1-based line of each key path (tuple of keys / indices)."""
+
+    def __init__(self, path: Path, data: Any, lines: dict[tuple, int]):
+        self.path = path
+        self.data = data
+        self.lines = lines
+
+    def line_of(self, loc: tuple) -> int | None:
+        """Line of the deepest known prefix of `loc` (a pydantic error location or key path)."""
+        loc = tuple(loc)
+        while loc:
+            if loc in self.lines:
+                return self.lines[loc]
+            loc = loc[:-1]
+        return self.lines.get((), 1)
+
+
+def _walk(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> None:
+    lines.setdefault(path, node.start_mark.line + 1)
+    if isinstance(node, yaml.MappingNode):
+        for k, v in node.value:
+            key = k.value
+            lines[path + (key,)] = k.start_mark.line + 1
+            _walk(v, path + (key,), lines)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, v in enumerate(node.value):
+            lines[path + (i,)] = v.start_mark.line + 1
+            _walk(v, path + (i,), lines)
+
+
+def load_yaml(path: str | Path) -> Located:
+    """Load a YAML file safely; a missing file or a syntax error raises ConfigError with its line."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError("no such file", file=str(path))
+    text = path.read_text(encoding="utf-8")
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark
+        line = mark.line + 1 if mark else None
+        raise ConfigError(f"malformed YAML: {e.problem or e}", file=str(path), line=line) from None
+    except yaml.YAMLError as e:
+        raise ConfigError(f"malformed YAML: {e}", file=str(path)) from None
+    lines: dict[tuple, int] = {}
+    if node is not None:
+        _walk(node, (), lines)
+    return Located(path, data if data is not None else {}, lines)
+
+
+def raise_validation(err: ValidationError, doc: Located, prefix: tuple = ()) -> None:
+    """Turn the first pydantic error into a ConfigError naming file:line and the dotted field."""
+    first = err.errors()[0]
+    loc = prefix + tuple(first["loc"])
+    field = ".".join(str(x) for x in loc) or None
+    msg = first["msg"]
+    if first["type"] == "extra_forbidden":
+        msg = "unknown field"
+    elif "input" in first and first["type"] not in ("missing",):
+        msg = f"{msg} (got {first['input']!r})"
+    raise ConfigError(msg, file=str(doc.path), line=doc.line_of(loc), field=field) from None
+
+
+def load_model(path: str | Path, model: type[M], context: dict | None = None) -> M:
+    """Load a YAML file and validate it against a pydantic model; errors become ConfigError."""
+    doc = load_yaml(path)
+    try:
+        return model.model_validate(doc.data, context=context)
+    except ValidationError as e:
+        raise_validation(e, doc)
+        raise  # unreachable
