@@ -73,7 +73,7 @@ class RunData:
                 f"commit {str(m.get('git_commit') or 'unknown')[:10]}, {m.get('n_units')} units)")
 
 
-# task name -> reporter module exposing `build(runs: list[RunData], out: Path) -> Section`
+# task name -> reporter module exposing `build(run: RunData, out: Path) -> Section`
 REPORTERS: dict[str, str] = {
     "reach_target": "legbots_cli.report.coordination",
     "q_avoid": "legbots_cli.report.qlearning",
