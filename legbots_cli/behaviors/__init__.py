@@ -1,1 +1,10 @@
 """Reactive behaviours as pure functions of sensor readings (no pybullet)."""
+
+from legbots_cli.behaviors.avoid import AvoidSettings, avoid
+from legbots_cli.behaviors.readings import Readings
+from legbots_cli.behaviors.seek import SeekSettings, seek
+from legbots_cli.behaviors.stop import StopSettings, stop
+from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander, wander_update
+
+__all__ = ["AvoidSettings", "Readings", "SeekSettings", "StopSettings", "WanderSettings", "WanderState",
+           "avoid", "seek", "stop", "wander", "wander_update"]

@@ -64,7 +64,7 @@ class RunData:
 
     def blob_path(self, unit_id: str, name: str) -> Path:
         """Path of a unit's binary artefact (e.g. a Q-table .npy)."""
-        return self.path / "blobs" / unit_id / name
+        return self.path / "units" / unit_id / name
 
     def provenance(self) -> str:
         """One line naming the run: experiment/run-id, root seed, commit."""

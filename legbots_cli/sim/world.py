@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
+import os
+import sys
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -10,6 +14,20 @@ import pybullet_data
 from pybullet_utils import bullet_client
 
 GRAVITY_M_S2: float = 9.81  # standard gravity, m/s^2
+
+
+@contextlib.contextmanager
+def _quiet_stdout() -> Iterator[None]:
+    """Send file descriptor 1 to stderr for the duration (C-level prints included)."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 @dataclass(frozen=True)
@@ -26,7 +44,8 @@ class World:
 
     def __init__(self, settings: WorldSettings | None = None) -> None:
         self.settings = settings or WorldSettings()
-        self.client = bullet_client.BulletClient(connection_mode=pybullet.DIRECT)
+        with _quiet_stdout():  # the C library prints "argv[0]=" on stdout, which is for results
+            self.client = bullet_client.BulletClient(connection_mode=pybullet.DIRECT)
         self.reset()
 
     def reset(self) -> None:

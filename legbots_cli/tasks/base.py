@@ -57,7 +57,7 @@ class Task(Protocol):
     def run(self, unit: Unit, ctx: UnitContext) -> UnitOutput: ...
 
 
-TASKS: Mapping[str, str] = {
+TASKS: dict[str, str] = {
     "reach_target": "legbots_cli.tasks.reach_target",
     "q_avoid": "legbots_cli.tasks.q_navigation",
     "q_search": "legbots_cli.tasks.q_navigation",
@@ -65,6 +65,19 @@ TASKS: Mapping[str, str] = {
     "hexapod_walk": "legbots_cli.tasks.hexapod_walk",
     "gait_learning": "legbots_cli.tasks.gait_learning",
 }
+
+
+def _plugin_tasks() -> None:
+    """Add tasks named in LEGBOTS_TASKS ("name=module,name2=module2"): the hook for your own tasks."""
+    import os
+
+    for item in filter(None, os.environ.get("LEGBOTS_TASKS", "").split(",")):
+        name, _, module = item.partition("=")
+        if name.strip() and module.strip():
+            TASKS[name.strip()] = module.strip()
+
+
+_plugin_tasks()
 
 
 def load_task(name: str) -> Task:

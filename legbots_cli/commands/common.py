@@ -1,0 +1,41 @@
+"""Shared glue of the commands: error handling that maps exceptions to exit codes."""
+
+from __future__ import annotations
+
+import functools
+import traceback
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+import typer
+
+from legbots_cli import console
+from legbots_cli.config.errors import ConfigError
+
+F = TypeVar("F", bound=Callable[..., Any])
+DEBUG = {"on": False}
+
+
+def guarded(fn: F) -> F:
+    """Run a command; ConfigError -> one line + exit 2, Ctrl-C -> exit 130, anything else -> exit 3."""
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return fn(*args, **kwargs)
+        except typer.Exit:
+            raise
+        except ConfigError as e:
+            console.error(str(e))
+            raise typer.Exit(console.EXIT_BAD_INPUT) from None
+        except KeyboardInterrupt as e:
+            where = f"; resume with: legbots run --resume {e}" if str(e) else ""
+            console.error(f"interrupted{where}")
+            raise typer.Exit(console.EXIT_INTERRUPTED) from None
+        except Exception as e:  # pragma: no cover - last resort
+            if DEBUG["on"]:
+                traceback.print_exc()
+            console.error(f"{type(e).__name__}: {e} (rerun with --debug for the traceback)")
+            raise typer.Exit(console.EXIT_RUN_FAILED) from None
+
+    return wrapper  # type: ignore[return-value]

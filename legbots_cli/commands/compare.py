@@ -1,0 +1,43 @@
+"""`legbots compare A B`: are two result sets the same within tolerance? Exit 1 if not."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+from rich.table import Table
+
+from legbots_cli import console
+from legbots_cli.commands.common import guarded
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.results.compare import Tolerance, compare_runs
+
+
+@guarded
+def compare(
+    a: Path = typer.Argument(..., help="Run directory A."),
+    b: Path = typer.Argument(..., help="Run directory B (the reference, e.g. a golden set)."),
+    rtol: float = typer.Option(0.0, "--rtol", min=0.0, help="Relative tolerance on medians."),
+    atol: float = typer.Option(0.0, "--atol", min=0.0, help="Absolute tolerance on medians."),
+    tables: list[str] = typer.Option([], "--table", help="Tables to compare (default: all but steps)."),
+    show: str = typer.Option("fail", "--show", help="Rows to print: all or fail."),
+) -> None:
+    """Per metric: both medians, the difference, a rank-test p-value, and a verdict."""
+    for p in (a, b):
+        if not (p / "manifest.json").is_file():
+            raise ConfigError("not a run directory (no manifest.json)", file=str(p))
+    df = compare_runs(a, b, Tolerance(rtol=rtol, atol=atol), tables or None)
+    failed = df[~df["ok"]] if len(df) else df
+    shown = df if show == "all" else failed
+    if len(shown):
+        t = Table(title=f"compare {a} vs {b} (rtol={rtol}, atol={atol})")
+        for c in ["table", "condition", "metric", "n_a", "n_b", "median_a", "median_b", "diff", "p_value", "ok"]:
+            t.add_column(c)
+        for r in shown.itertuples(index=False):
+            t.add_row(r.table, r.condition, r.metric, str(r.n_a), str(r.n_b), f"{r.median_a:.6g}",
+                      f"{r.median_b:.6g}", f"{r.diff:.3g}", f"{r.p_value:.3g}", "pass" if r.ok else "FAIL")
+        console.out.print(t)
+    n_fail = int((~df["ok"]).sum()) if len(df) else 0
+    console.out.print(f"{len(df) - n_fail} passed, {n_fail} failed" if len(df) else "nothing to compare")
+    if n_fail or not len(df):
+        raise typer.Exit(console.EXIT_DIFFERENT)

@@ -1,0 +1,41 @@
+"""`legbots list`: the experiments, arenas and robots this checkout knows."""
+
+from __future__ import annotations
+
+import typer
+import yaml
+from rich.table import Table
+
+from legbots_cli import console
+from legbots_cli.commands.common import guarded
+from legbots_cli.config.paths import data_dir
+
+
+def _first_line(path) -> str:
+    try:
+        d = yaml.safe_load(path.read_text()) or {}
+        return str(d.get("title") or d.get("description") or "").splitlines()[0] if isinstance(d, dict) else ""
+    except (yaml.YAMLError, IndexError, OSError):
+        return ""
+
+
+@guarded
+def list_(what: str = typer.Argument("all", help="experiments, arenas, robots or all.")) -> None:
+    """List experiments, arenas and robots."""
+    kinds = ["experiments", "arenas", "robots"] if what == "all" else [what]
+    for kind in kinds:
+        if kind not in ("experiments", "arenas", "robots"):
+            from legbots_cli.config.errors import ConfigError
+
+            raise ConfigError(f"unknown kind {kind!r}; use experiments, arenas, robots or all", field="WHAT")
+        table = Table(title=kind, show_header=True)
+        table.add_column("name")
+        table.add_column("description")
+        folder = data_dir(kind)
+        if kind == "robots":
+            for d in sorted(p for p in folder.iterdir() if p.is_dir()) if folder.is_dir() else []:
+                table.add_row(d.name, ", ".join(sorted(x.name for x in d.iterdir() if x.is_file())))
+        else:
+            for f in sorted(folder.glob("*.yaml")) if folder.is_dir() else []:
+                table.add_row(f.stem, _first_line(f))
+        console.out.print(table)

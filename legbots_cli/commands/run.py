@@ -1,0 +1,94 @@
+"""`legbots run`: simulate an experiment and write its run directory (last stdout line: the run directory)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import typer
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+from legbots_cli import console
+from legbots_cli.commands.common import guarded
+from legbots_cli.execution import runner
+
+
+class RichProgress(runner.Progress):
+    """A progress bar over episodes (ETA) with a unit counter, on stderr."""
+
+    def __init__(self, label: str, enabled: bool = True) -> None:
+        self.label = label
+        self.enabled = enabled
+        self.bar: Progress | None = None
+
+    def start(self, total_units: int, total_episodes: int, done_units: int, done_episodes: int) -> None:
+        self.total_units, self.done_units = total_units, done_units
+        if not self.enabled:
+            return
+        self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                            TextColumn("episodes"), TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(),
+                            console=console.err, transient=False)
+        self.bar.start()
+        self.task = self.bar.add_task(self._desc(), total=max(total_episodes, 1), completed=done_episodes)
+
+    def _desc(self) -> str:
+        return f"{self.label} units {self.done_units}/{self.total_units}"
+
+    def episodes(self, n: int) -> None:
+        if self.bar:
+            self.bar.advance(self.task, n)
+
+    def unit_done(self, record: dict[str, Any]) -> None:
+        self.done_units += 1
+        if record["status"] != "complete":
+            console.error(f"unit {record['unit_id']} failed: {record.get('error')}")
+        if self.bar:
+            self.bar.update(self.task, description=self._desc())
+
+    def stop(self) -> None:
+        if self.bar:
+            self.bar.stop()
+
+
+def do_run(experiment: str, out: Path, profile: str, seed: int | None, replicates: int | None, sets: list[str],
+           workers: int, executor: str, ray_address: str | None, resume: Path | None, quiet: bool) -> Path:
+    """Run one experiment and print its run directory; exit 3 if a unit failed."""
+    label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
+    outcome = runner.run_experiment(experiment, out, profile=profile, overrides=sets, seed=seed,  # type: ignore[arg-type]
+                                    replicates=replicates, workers=workers, executor=executor,  # type: ignore[arg-type]
+                                    ray_address=ray_address, resume=resume,
+                                    progress=RichProgress(label, enabled=not quiet))
+    if outcome.status != "complete":
+        console.error(f"{len(outcome.failed)} of {outcome.n_units} units failed; see {outcome.path}/manifest.json; "
+                      f"rerun them with: legbots run --resume {outcome.path}")
+        console.out.print(str(outcome.path))
+        raise typer.Exit(console.EXIT_RUN_FAILED)
+    console.note(f"{outcome.n_units} units ({outcome.n_run} run now) -> {outcome.path}")
+    console.out.print(str(outcome.path))
+    return outcome.path
+
+
+@guarded
+def run(
+    experiment: str = typer.Argument("", help="Experiment YAML (or its name under experiments/)."),
+    out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories."),
+    seed: int | None = typer.Option(None, "--seed", help="Root seed (overrides the file's)."),
+    replicates: int | None = typer.Option(None, "--replicates", min=1, help="Replicates per condition."),
+    sets: list[str] = typer.Option([], "--set", help="Override a knob: key=value (YAML value; a list forms a grid)."),
+    workers: int = typer.Option(1, "--workers", min=1, help="Worker processes."),
+    profile: str = typer.Option("paper", "--profile", help="paper or quick."),
+    executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
+    ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
+    resume: Path | None = typer.Option(None, "--resume", help="Run only the missing units of this run directory."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+) -> None:
+    """Simulate an experiment; write Parquet results under runs/<experiment>/<run-id>/."""
+    from legbots_cli.config.errors import ConfigError
+
+    if profile not in ("paper", "quick"):
+        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
+    if executor not in ("auto", "process", "pool", "ray"):
+        raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
+    if not experiment and resume is None:
+        raise ConfigError("give an experiment file or --resume RUN_DIR", field="EXPERIMENT")
+    do_run(experiment, out, profile, seed, replicates, sets, workers, executor, ray_address, resume, quiet)

@@ -1,0 +1,117 @@
+"""Pydantic model of an arena file (walls, box and cylinder obstacles, a candle, named homes) and its resolver."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.yamlio import load_model
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+ARENA_DIR = REPO_ROOT / "arenas"
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Box(_Strict):
+    """A static box obstacle standing on the floor."""
+
+    name: str
+    x_m: float  # centre x, m
+    y_m: float  # centre y, m
+    size_x_m: float = Field(gt=0.0, le=10.0)
+    size_y_m: float = Field(gt=0.0, le=10.0)
+    height_m: float = Field(gt=0.0, le=3.0)
+    yaw_rad: float = Field(default=0.0, ge=-math.pi, le=math.pi)
+
+
+class Cylinder(_Strict):
+    """A static upright cylinder obstacle standing on the floor."""
+
+    name: str
+    x_m: float
+    y_m: float
+    radius_m: float = Field(gt=0.0, le=5.0)
+    height_m: float = Field(gt=0.0, le=3.0)
+
+
+class Candle(_Strict):
+    """The target: a candle body with a point light source (its flame) above it."""
+
+    x_m: float
+    y_m: float
+    radius_m: float = Field(default=0.02, gt=0.0, le=0.5)  # candle body radius, m
+    height_m: float = Field(default=0.12, gt=0.0, le=1.0)  # candle body height, m
+    flame_above_m: float = Field(default=0.02, ge=0.0, le=0.5)  # flame centre above the body's top, m
+    light_at_1m: float = Field(default=60.0, ge=0.0, le=1024.0)  # light-sensor counts on axis at 1 m (raw 0-1024)
+
+
+class Home(_Strict):
+    """A named start pose of the robot."""
+
+    x_m: float
+    y_m: float
+    heading_rad: float = Field(ge=-2 * math.pi, le=2 * math.pi)  # 0 = facing +x, counter-clockwise positive
+
+
+class Arena(_Strict):
+    """A rectangular walled arena [0, size_x_m] x [0, size_y_m] with obstacles, one candle and home poses."""
+
+    name: str
+    description: str = ""
+    size_x_m: float = Field(gt=0.2, le=20.0)
+    size_y_m: float = Field(gt=0.2, le=20.0)
+    wall_height_m: float = Field(default=0.3, gt=0.0, le=3.0)
+    wall_thickness_m: float = Field(default=0.02, gt=0.0, le=1.0)
+    ambient_light: float = Field(default=200.0, ge=0.0, le=1024.0)  # light-sensor counts with no candle
+    boxes: list[Box] = Field(default_factory=list)
+    cylinders: list[Cylinder] = Field(default_factory=list)
+    candle: Candle
+    homes: dict[str, Home] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _inside(self) -> "Arena":
+        def check(what: str, x: float, y: float) -> None:
+            if not (0.0 < x < self.size_x_m and 0.0 < y < self.size_y_m):
+                raise ValueError(f"{what} at ({x}, {y}) lies outside the arena "
+                                 f"[0, {self.size_x_m}] x [0, {self.size_y_m}]")
+        check("candle", self.candle.x_m, self.candle.y_m)
+        for name, h in self.homes.items():
+            check(f"home {name!r}", h.x_m, h.y_m)
+        for b in self.boxes:
+            check(f"box {b.name!r}", b.x_m, b.y_m)
+        for c in self.cylinders:
+            check(f"cylinder {c.name!r}", c.x_m, c.y_m)
+        names = [b.name for b in self.boxes] + [c.name for c in self.cylinders]
+        if len(set(names)) != len(names):
+            raise ValueError("obstacle names must be unique")
+        return self
+
+
+def known_arenas(directory: Path = ARENA_DIR) -> list[str]:
+    """Names of the arena files shipped in `arenas/` (sorted)."""
+    return sorted(p.stem for p in directory.glob("*.yaml"))
+
+
+def arena_path(name_or_path: str | Path) -> Path:
+    """Resolve `complete` to arenas/complete.yaml, or accept a path to a YAML file; unknown names raise ConfigError."""
+    s = str(name_or_path)
+    p = Path(s)
+    if s.endswith((".yaml", ".yml")) or "/" in s or "\\" in s:
+        if not p.is_file():
+            raise ConfigError("no such arena file", file=s)
+        return p
+    candidate = ARENA_DIR / f"{s}.yaml"
+    if candidate.is_file():
+        return candidate
+    raise ConfigError(f"unknown arena {s!r}; known arenas: {', '.join(known_arenas()) or '(none)'}", field="arena")
+
+
+def load_arena(name_or_path: str | Path) -> Arena:
+    """Load and validate an arena by name (a file in arenas/) or by path; errors are ConfigError with file:line."""
+    return load_model(arena_path(name_or_path), Arena)

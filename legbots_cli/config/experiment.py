@@ -1,0 +1,225 @@
+"""The experiment file: pydantic model, `--set` overrides, grid expansion into validated task parameters."""
+
+from __future__ import annotations
+
+import copy
+import itertools
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.paths import data_dir
+from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
+from legbots_cli.tasks.base import TASKS, TaskParams, load_task
+
+Profile = Literal["paper", "quick"]
+
+
+class QuickProfile(BaseModel):
+    """What the quick profile shortens: fewer replicates and/or cheaper parameters."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    replicates: int | None = Field(default=None, ge=1, le=10_000)
+    params: dict[str, Any] = Field(default_factory=dict)
+    grid: dict[str, list[Any]] = Field(default_factory=dict)
+
+
+class ExperimentFile(BaseModel):
+    """The top level of an experiment YAML."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    name: str = Field(pattern=r"^[A-Za-z0-9_\-]+$")
+    title: str = ""
+    source: str = ""  # seed file, table/figure the experiment reproduces
+    description: str = ""
+    task: str
+    seed: int = Field(default=0, ge=0, le=2**63 - 1)
+    replicates: int = Field(default=1, ge=1, le=10_000)
+    grid: dict[str, list[Any]] = Field(default_factory=dict)
+    params: dict[str, Any] = Field(default_factory=dict)
+    quick: QuickProfile = Field(default_factory=QuickProfile)
+    paper: dict[str, Any] = Field(default_factory=dict)  # free-form paper values with provenance
+
+    @field_validator("task")
+    @classmethod
+    def _known_task(cls, v: str) -> str:
+        if v not in TASKS:
+            raise ValueError(f"unknown task {v!r}; known: {', '.join(sorted(TASKS))}")
+        return v
+
+    @field_validator("grid")
+    @classmethod
+    def _nonempty_lists(cls, v: dict[str, list[Any]]) -> dict[str, list[Any]]:
+        for k, vals in v.items():
+            if len(vals) == 0:
+                raise ValueError(f"grid knob {k!r} has no values")
+        return v
+
+
+class Experiment(BaseModel):
+    """A fully resolved experiment: the file after profile and overrides, with each condition validated."""
+
+    model_config = ConfigDict(frozen=True, arbitrary_types_allowed=True)
+    name: str
+    title: str
+    source: str
+    task: str
+    seed: int
+    replicates: int
+    profile: Profile
+    grid: dict[str, list[Any]]
+    params: dict[str, Any]
+    path: str
+    conditions: list[dict[str, Any]]  # one dict of grid values per condition, grid order
+    condition_params: list[TaskParams]  # validated task parameters per condition
+
+    def resolved_dict(self) -> dict[str, Any]:
+        """The resolved experiment as plain data (written to config.yaml and the manifest)."""
+        return {
+            "name": self.name, "title": self.title, "source": self.source, "task": self.task,
+            "seed": self.seed, "replicates": self.replicates, "profile": self.profile,
+            "grid": self.grid, "params": self.params, "file": self.path,
+            "resolved_params": [p.model_dump(mode="json") for p in self.condition_params],
+        }
+
+
+def resolve_experiment_path(name_or_path: str | Path) -> Path:
+    """`table1_coordination` -> experiments/table1_coordination.yaml; a path is taken as is."""
+    p = Path(name_or_path)
+    if p.suffix in (".yaml", ".yml") or p.exists():
+        return p
+    cand = data_dir("experiments") / f"{name_or_path}.yaml"
+    if cand.is_file():
+        return cand
+    known = sorted(x.stem for x in data_dir("experiments").glob("*.yaml"))
+    raise ConfigError(f"unknown experiment {str(name_or_path)!r}; known: {', '.join(known)}")
+
+
+def parse_set(item: str) -> tuple[str, Any]:
+    """Parse one `--set key=value` (value in YAML syntax: 0.5, true, [a, b])."""
+    if "=" not in item:
+        raise ConfigError(f"--set {item!r}: expected key=value")
+    key, raw = item.split("=", 1)
+    key = key.strip()
+    if not key:
+        raise ConfigError(f"--set {item!r}: empty key")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else ""
+    except yaml.YAMLError:
+        value = raw
+    return key, value
+
+
+TOP_LEVEL_SETTABLE = ("seed", "replicates", "title")
+
+
+def _apply_overrides(data: dict[str, Any], overrides: list[tuple[str, Any]]) -> None:
+    """Apply `--set` overrides: top-level keys, `params.x`/`grid.x`, or a bare task parameter name."""
+    for key, value in overrides:
+        parts = key.split(".")
+        if parts[0] in TOP_LEVEL_SETTABLE and len(parts) == 1:
+            data[parts[0]] = value
+            continue
+        if parts[0] in ("params", "grid"):
+            parts = parts[1:]
+        if not parts:
+            raise ConfigError(f"--set {key}: no parameter named")
+        name = parts[0]
+        grid = data.setdefault("grid", {}) or {}
+        params = data.setdefault("params", {}) or {}
+        if len(parts) == 1 and isinstance(value, list) and (name in grid or key.startswith("grid.")):
+            grid[name] = value
+            params.pop(name, None)
+            continue
+        grid.pop(name, None)
+        target = params
+        for p in parts[:-1]:
+            target = target.setdefault(p, {})
+        target[parts[-1]] = value
+
+
+def load_experiment(
+    path: str | Path,
+    profile: Profile = "paper",
+    overrides: list[str] | None = None,
+    seed: int | None = None,
+    replicates: int | None = None,
+    check_name: bool = True,
+) -> Experiment:
+    """Load, validate and resolve an experiment file; any problem raises ConfigError naming file:line: field."""
+    path = resolve_experiment_path(path)
+    doc = load_yaml(path)
+    if not isinstance(doc.data, dict):
+        raise ConfigError("an experiment file must be a mapping", file=str(path), line=1)
+    try:
+        ef = ExperimentFile.model_validate(doc.data)
+    except ValidationError as e:
+        raise_validation(e, doc)
+        raise
+    if check_name and ef.name != path.stem:
+        raise ConfigError(f"name {ef.name!r} must equal the file name {path.stem!r}", file=str(path),
+                          line=doc.line_of(("name",)), field="name")
+    data = copy.deepcopy(ef.model_dump())
+    if profile == "quick":
+        if ef.quick.replicates is not None:
+            data["replicates"] = ef.quick.replicates
+        data["params"].update(copy.deepcopy(ef.quick.params))
+        for k, v in ef.quick.grid.items():
+            data["grid"][k] = copy.deepcopy(v)
+    parsed = [parse_set(s) for s in (overrides or [])]
+    _apply_overrides(data, parsed)
+    if seed is not None:
+        data["seed"] = seed
+    if replicates is not None:
+        data["replicates"] = replicates
+    try:
+        ef2 = ExperimentFile.model_validate({k: data[k] for k in ExperimentFile.model_fields if k in data})
+    except ValidationError as e:
+        first = e.errors()[0]
+        raise ConfigError(first["msg"], file=str(path), field=".".join(str(x) for x in first["loc"])) from None
+    task = load_task(ef2.task)
+    keys = list(ef2.grid)
+    conditions = [dict(zip(keys, combo)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
+    set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
+    condition_params: list[TaskParams] = []
+    for cond in conditions:
+        merged = {**copy.deepcopy(ef2.params), **cond}
+        try:
+            condition_params.append(task.Params.model_validate(merged, context={"experiment_file": str(path)}))
+        except ValidationError as e:
+            _raise_param_error(e, doc, path, cond, set_keys, profile)
+    return Experiment(
+        name=ef2.name, title=ef2.title, source=ef2.source, task=ef2.task, seed=ef2.seed,
+        replicates=ef2.replicates, profile=profile, grid=ef2.grid, params=ef2.params, path=str(path),
+        conditions=conditions, condition_params=condition_params,
+    )
+
+
+def _raise_param_error(e: ValidationError, doc: Located, path: Path, cond: dict[str, Any],
+                       set_keys: set[str], profile: Profile) -> None:
+    """Locate a task-parameter error in the file (grid, quick.params or params) and raise it."""
+    first = e.errors()[0]
+    loc = tuple(first["loc"])
+    name = loc[0] if loc else None
+    field_path = ".".join(str(x) for x in loc)
+    msg = "unknown parameter" if first["type"] == "extra_forbidden" else first["msg"]
+    if first["type"] not in ("extra_forbidden", "missing") and "input" in first:
+        msg = f"{msg} (got {first['input']!r})"
+    if name in set_keys:
+        raise ConfigError(msg, field=f"--set {field_path}")
+    if name in cond:
+        section: tuple = ("grid", name)
+        vals = (doc.data.get("grid") or {}).get(name) or []
+        if cond[name] in vals:
+            section = ("grid", name, vals.index(cond[name]))
+        if profile == "quick" and name in ((doc.data.get("quick") or {}).get("grid") or {}):
+            section = ("quick", "grid", name)
+    elif profile == "quick" and name in ((doc.data.get("quick") or {}).get("params") or {}):
+        section = ("quick", "params") + loc
+    else:
+        section = ("params",) + loc
+    line = doc.line_of(section)
+    raise ConfigError(msg, file=str(path), line=line, field=".".join(str(x) for x in section))

@@ -1,0 +1,151 @@
+"""Run an experiment: create or resume its run directory, execute the missing units, merge and seal the results."""
+
+from __future__ import annotations
+
+import socket
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.experiment import Experiment, load_experiment
+from legbots_cli.config.paths import project_root
+from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
+from legbots_cli.execution.units import expand_units, unit_hash
+from legbots_cli.results.provenance import git_commit, host, package_versions
+from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
+from legbots_cli.tasks.base import Unit, load_task
+
+Executor = Literal["auto", "process", "pool", "ray"]
+
+
+@dataclass
+class RunOutcome:
+    """What a run ended with."""
+
+    path: Path
+    status: str  # complete / failed / interrupted
+    n_units: int
+    n_run: int
+    failed: list[dict[str, Any]]
+
+
+class Progress:
+    """Hooks the CLI passes in to show progress (no-ops by default)."""
+
+    def start(self, total_units: int, total_episodes: int, done_units: int, done_episodes: int) -> None: ...
+    def episodes(self, n: int) -> None: ...
+    def unit_done(self, record: dict[str, Any]) -> None: ...
+    def stop(self) -> None: ...
+
+
+def _manifest(exp: Experiment, run_id: str, units: list[Unit], out: Path, invocation: dict[str, Any]) -> dict:
+    return {
+        "experiment": exp.name, "run_id": run_id, "status": "running", "task": exp.task,
+        "profile": exp.profile, "root_seed": exp.seed, "replicates": exp.replicates,
+        "n_units": len(units), "invocation": invocation,
+        "config": exp.resolved_dict(),
+        "units": [{"unit_id": u.unit_id, "index": u.index, "replicate": u.replicate, "seed": u.seed,
+                   "condition": dict(u.condition), "status": "pending"} for u in units],
+        "versions": package_versions(), **git_commit(project_root()), "host": {**host(), "fqdn": socket.getfqdn()},
+        "started_utc": utc_now(), "ended_utc": None, "tables": [],
+    }
+
+
+def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "quick"] = "paper",
+                   overrides: list[str] | None = None, seed: int | None = None, replicates: int | None = None,
+                   workers: int = 1, executor: Executor = "auto", ray_address: str | None = None,
+                   resume: Path | None = None, progress: Progress | None = None) -> RunOutcome:
+    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists."""
+    progress = progress or Progress()
+    if resume is not None:
+        exp, rd = _reopen(resume, workers)
+    else:
+        exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
+        check_writable(out)
+        rd = None
+    units = expand_units(exp)
+    task = load_task(exp.task)
+    if rd is None:
+        config_hash = unit_hash({"units": [u.unit_id for u in units]})
+        run_path = out / exp.name / new_run_id(config_hash)
+        invocation = {"file": str(path), "profile": profile, "overrides": list(overrides or []),
+                      "seed": seed, "replicates": replicates}
+        rd = RunDir.create(run_path, _manifest(exp, run_path.name, units, out, invocation), exp.resolved_dict(),
+                           Path(exp.path).read_text(encoding="utf-8"))
+    manifest = rd.read_manifest()
+    known = [u["unit_id"] for u in manifest["units"]]
+    if known != [u.unit_id for u in units]:
+        raise ConfigError("the run's units no longer match its experiment (code or file changed); "
+                          "start a new run", file=str(rd.path / "manifest.json"))
+    rd.clean_temp()
+    todo = [u for u in units if not rd.is_done(u.unit_id)]
+    eps = {u.unit_id: task.episodes(u.params) for u in units}
+    progress.start(len(units), sum(eps.values()), len(units) - len(todo),
+                   sum(eps[u.unit_id] for u in units if rd.is_done(u.unit_id)))
+    manifest["status"] = "running"
+    manifest.setdefault("resumed_utc", [])
+    if resume is not None:
+        manifest["resumed_utc"].append(utc_now())
+    rd.write_manifest(manifest)
+    by_id = {u["unit_id"]: u for u in manifest["units"]}
+    for u in units:
+        if rd.is_done(u.unit_id):
+            by_id[u.unit_id]["status"] = "complete"
+    cache_dir = str(out / "cache") if resume is None else str(rd.path.parents[1] / "cache")
+    failed: list[dict[str, Any]] = []
+    n_run = 0
+    status = "complete"
+    try:
+        stream = _stream(exp.task, todo, str(rd.path), cache_dir, progress, workers, executor, ray_address, eps)
+        for rec in stream:
+            n_run += 1
+            entry = by_id[rec["unit_id"]]
+            entry["status"] = rec["status"]
+            entry["wall_s"] = rec.get("wall_s")
+            if rec["status"] != "complete":
+                entry["error"] = rec.get("error")
+                failed.append(rec)
+            progress.unit_done(rec)
+            rd.write_manifest(manifest)
+    except KeyboardInterrupt:
+        status = "interrupted"
+    finally:
+        progress.stop()
+    if status != "interrupted" and failed:
+        status = "failed"
+    if status == "complete":
+        manifest["tables"] = rd.merge_tables([u.unit_id for u in units])
+    manifest["status"] = status
+    manifest["ended_utc"] = utc_now()
+    rd.write_manifest(manifest)
+    if status == "interrupted":
+        raise KeyboardInterrupt(str(rd.path))
+    return RunOutcome(path=rd.path, status=status, n_units=len(units), n_run=n_run, failed=failed)
+
+
+def _stream(task: str, todo: list[Unit], run_path: str, cache_dir: str, progress: Progress, workers: int,
+            executor: Executor, ray_address: str | None, eps: dict[str, int]):
+    if executor == "ray":
+        for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
+            progress.episodes(eps[rec["unit_id"]])
+            yield rec
+    elif executor == "process" or (executor == "auto" and (workers <= 1 or len(todo) <= 1)):
+        yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes)
+    else:
+        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, max(1, workers))
+
+
+def _reopen(run_dir: Path, workers: int) -> tuple[Experiment, RunDir]:
+    """Re-resolve a run's experiment from its own saved copy and invocation, for --resume."""
+    rd = RunDir(run_dir)
+    if not (run_dir / "manifest.json").is_file():
+        raise ConfigError("not a run directory (no manifest.json)", file=str(run_dir), field="--resume")
+    m = rd.read_manifest()
+    inv = m.get("invocation", {})
+    saved = run_dir / "experiment.yaml"
+    exp = load_experiment(saved if saved.is_file() else inv["file"], profile=inv.get("profile", "paper"),
+                          overrides=inv.get("overrides"), seed=inv.get("seed"), replicates=inv.get("replicates"),
+                          check_name=not saved.is_file())
+    return exp, rd

@@ -1,0 +1,50 @@
+"""What runs inside a worker: build the unit's generator, run its task, write its folder atomically."""
+
+from __future__ import annotations
+
+import time
+import traceback
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from legbots_cli.results.rundir import RunDir
+from legbots_cli.tasks.base import Unit, UnitContext, load_task
+
+
+def execute_unit(task_name: str, unit: Unit, run_path: str, cache_dir: str | None,
+                 progress: Callable[[int], None] | None = None) -> dict[str, Any]:
+    """Run one unit and write its results; returns its status record (never raises for task errors)."""
+    t0 = time.perf_counter()
+    try:
+        task = load_task(task_name)
+        ctx = UnitContext(rng=np.random.default_rng(unit.seed), progress=progress or (lambda n: None),
+                          cache_dir=cache_dir)
+        out = task.run(unit, ctx)
+        meta = {"unit_id": unit.unit_id, "index": unit.index, "status": "complete",
+                "rows": {k: int(len(v)) for k, v in out.tables.items()}}
+        RunDir(Path(run_path)).write_unit(unit, out, {**meta, "replicate": unit.replicate, "seed": unit.seed,
+                                                      "condition": dict(unit.condition)})
+        meta["wall_s"] = round(time.perf_counter() - t0, 3)
+        return meta
+    except Exception as e:  # a failed unit is recorded, the run goes on
+        return {"unit_id": unit.unit_id, "index": unit.index, "status": "failed",
+                "error": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc(limit=8),
+                "wall_s": round(time.perf_counter() - t0, 3)}
+
+
+class _QueueProgress:
+    """Picklable progress hook that forwards episode counts to the parent through a queue."""
+
+    def __init__(self, queue: Any) -> None:
+        self.queue = queue
+
+    def __call__(self, n: int) -> None:
+        self.queue.put(n)
+
+
+def execute_unit_pooled(task_name: str, unit: Unit, run_path: str, cache_dir: str | None,
+                        queue: Any) -> dict[str, Any]:
+    """Entry point for process-pool workers: progress goes through a manager queue."""
+    return execute_unit(task_name, unit, run_path, cache_dir, _QueueProgress(queue) if queue is not None else None)

@@ -1,0 +1,41 @@
+"""Provenance of a run: package versions, git commit, host."""
+
+from __future__ import annotations
+
+import platform
+import subprocess
+from importlib import metadata
+from pathlib import Path
+
+PACKAGES = ("legbots", "numpy", "pandas", "pyarrow", "pybullet", "scikit-fuzzy", "scipy", "pydantic",
+            "pyyaml", "matplotlib", "typer", "rich")
+
+
+def package_versions() -> dict[str, str]:
+    """Installed versions of the packages a result depends on (plus Python)."""
+    out = {"python": platform.python_version()}
+    for name in PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+def git_commit(root: Path) -> dict[str, object]:
+    """The checkout's HEAD commit and whether the work tree had uncommitted changes."""
+    try:
+        sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
+                             timeout=10).stdout.strip() or None
+        dirty = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                                    capture_output=True, text=True, timeout=10).stdout.strip())
+    except (OSError, subprocess.SubprocessError):
+        sha, dirty = None, None
+    return {"git_commit": sha, "git_dirty": dirty}
+
+
+def host() -> dict[str, object]:
+    """The machine a run ran on."""
+    import os
+
+    return {"hostname": platform.node(), "platform": platform.platform(), "cpus": os.cpu_count()}

@@ -1,0 +1,134 @@
+"""A run directory: runs/<experiment>/<run-id>/ with manifest.json, config.yaml, per-unit folders and merged tables."""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import os
+import shutil
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, write_text
+from legbots_cli.tasks.base import Unit, UnitOutput
+
+UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means the unit is complete
+
+
+def utc_now() -> str:
+    return dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def new_run_id(config_hash: str) -> str:
+    """Sortable run id: UTC time plus a short config hash."""
+    return dt.datetime.now(dt.timezone.utc).strftime("%Y%m%d-%H%M%S") + f"-{config_hash[:6]}"
+
+
+def check_writable(out: Path) -> None:
+    """Fail early (ConfigError, exit 2) if the output folder cannot be created or written."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / f".probe-{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as e:
+        raise ConfigError(f"output folder is not writable: {e.strerror}", file=str(out), field="--out") from None
+
+
+class RunDir:
+    """Writer side of a run directory; the main process owns the manifest."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.units_dir = path / "units"
+
+    @classmethod
+    def create(cls, path: Path, manifest: dict[str, Any], resolved: dict[str, Any], source_text: str) -> "RunDir":
+        path.mkdir(parents=True, exist_ok=False)
+        rd = cls(path)
+        rd.units_dir.mkdir()
+        write_text(path / "config.yaml", yaml.safe_dump(resolved, sort_keys=False))
+        write_text(path / "experiment.yaml", source_text)
+        rd.write_manifest(manifest)
+        return rd
+
+    def read_manifest(self) -> dict[str, Any]:
+        return json.loads((self.path / "manifest.json").read_text())
+
+    def write_manifest(self, manifest: dict[str, Any]) -> None:
+        write_json(self.path / "manifest.json", manifest)
+
+    def unit_dir(self, unit_id: str) -> Path:
+        return self.units_dir / unit_id
+
+    def is_done(self, unit_id: str) -> bool:
+        return (self.unit_dir(unit_id) / UNIT_DONE).is_file()
+
+    def write_unit(self, unit: Unit, out: UnitOutput, meta: dict[str, Any]) -> None:
+        """Write a unit's tables and blobs into a temp folder, then rename it into place."""
+        final = self.unit_dir(unit.unit_id)
+        tmp = self.units_dir / f".tmp-{unit.unit_id}-{os.getpid()}"
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        tmp.mkdir()
+        for name, df in sorted(out.tables.items()):
+            df = df.copy()
+            if "unit_index" not in df.columns:
+                df.insert(0, "unit_index", unit.index)
+            if "unit_id" not in df.columns:
+                df.insert(1, "unit_id", unit.unit_id)
+            write_parquet(tmp / f"{name}.parquet", df)
+        for name, data in sorted(out.blobs.items()):
+            write_bytes(tmp / name, data)
+        write_json(tmp / UNIT_DONE, meta)
+        if final.exists():  # a stale incomplete folder from a killed run
+            shutil.rmtree(final)
+        os.replace(tmp, final)
+
+    def clean_temp(self) -> None:
+        """Remove the temp folders that killed workers left behind."""
+        for p in self.units_dir.glob(".tmp-*"):
+            shutil.rmtree(p, ignore_errors=True)
+
+    def merge_tables(self, unit_ids_in_order: list[str]) -> list[str]:
+        """Concatenate every unit's tables, in unit order, into run-level Parquet files."""
+        names: set[str] = set()
+        for uid in unit_ids_in_order:
+            names.update(p.stem for p in self.unit_dir(uid).glob("*.parquet"))
+        for name in sorted(names):
+            frames = [pd.read_parquet(self.unit_dir(uid) / f"{name}.parquet")
+                      for uid in unit_ids_in_order if (self.unit_dir(uid) / f"{name}.parquet").is_file()]
+            frames = [f for f in frames if len(f)]
+            df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+            write_parquet(self.path / f"{name}.parquet", df)
+        return sorted(names)
+
+
+def find_runs(root: Path, experiment: str | None = None, complete_only: bool = True) -> list[Path]:
+    """Run directories under `root` (runs/), oldest first."""
+    if not root.is_dir():
+        return []
+    exps = [root / experiment] if experiment else sorted(p for p in root.iterdir() if p.is_dir())
+    out = []
+    for e in exps:
+        for r in sorted(e.glob("*/manifest.json")):
+            if complete_only:
+                try:
+                    if json.loads(r.read_text()).get("status") != "complete":
+                        continue
+                except (OSError, json.JSONDecodeError):
+                    continue
+            out.append(r.parent)
+    return out
+
+
+def latest_runs(root: Path) -> list[Path]:
+    """The newest complete run of each experiment under `root`."""
+    by_exp: dict[str, Path] = {}
+    for r in find_runs(root):
+        by_exp[r.parent.name] = r  # find_runs is sorted oldest first
+    return [by_exp[k] for k in sorted(by_exp)]
