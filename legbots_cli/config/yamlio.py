@@ -55,8 +55,11 @@ def load_yaml(path: str | Path) -> Located:
         data = yaml.safe_load(text)
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
+        if e.context_mark is not None and "stream end" in str(e.problem):  # unclosed: point at the opening
+            mark = e.context_mark
         line = mark.line + 1 if mark else None
-        raise ConfigError(f"malformed YAML: {e.problem or e}", file=str(path), line=line) from None
+        what = f"{e.problem}" + (f" ({e.context})" if e.context else "")
+        raise ConfigError(f"malformed YAML: {what}", file=str(path), line=line) from None
     except yaml.YAMLError as e:
         raise ConfigError(f"malformed YAML: {e}", file=str(path)) from None
     lines: dict[tuple, int] = {}

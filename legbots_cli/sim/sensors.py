@@ -1,0 +1,124 @@
+"""NXT ultrasonic and light sensors: one batched ray cast per control step gives all four readings.
+
+Ultrasonic (NXT 9846): a horizontal fan of rays over the sensor's ~30 deg cone; the nearest echo in cm,
+rounded to 1 cm, 0-255, 255 = no echo; additive Gaussian noise (cm) on echoes.
+Light (NXT 9844, floodlight off): ambient + I1 * g(theta) / d^2 in raw counts (0-1024 scale, like NXT's raw
+reading), where I1 is the candle's on-axis count at 1 m, d the distance to the flame, g = max(0, cos theta)^k a
+directional gain about the sensor axis, and the candle term is dropped when a ray to the flame is blocked.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from legbots_cli.behaviors.readings import Readings
+from legbots_cli.robots.nxt import LIGHT_LEFT, LIGHT_RIGHT, US_LEFT, US_RIGHT, Mount, Pose2D
+from legbots_cli.sim.arena import BuiltArena
+from legbots_cli.sim.world import World
+
+US_MAX_CM: float = 255.0  # NXT ultrasonic full scale; also the "no echo" value, cm
+LIGHT_MAX: float = 1023.0  # NXT raw light reading full scale (10-bit ADC)
+MIN_LIGHT_DISTANCE_M: float = 0.03  # the inverse-square law is capped closer than this (sensor aperture), m
+
+
+@dataclass(frozen=True)
+class UltrasonicModel:
+    """Cone, ray count and noise of the ultrasonic sensor model."""
+
+    cone_rad: float = math.radians(30.0)  # full cone width, rad
+    n_rays: int = 7  # rays spread evenly over the cone
+    noise_cm: float = 1.0  # Gaussian noise standard deviation on an echo, cm
+
+
+@dataclass(frozen=True)
+class LightModel:
+    """Directional gain and noise of the light sensor model."""
+
+    cos_power: float = 1.0  # exponent k of the cosine gain
+    noise: float = 2.0  # Gaussian noise standard deviation, raw counts
+
+
+def _ray_offsets(m: UltrasonicModel) -> np.ndarray:
+    if m.n_rays == 1:
+        return np.zeros(1)
+    return np.linspace(-m.cone_rad / 2, m.cone_rad / 2, m.n_rays)
+
+
+def _mount_world(pose: Pose2D, mount: Mount) -> tuple[np.ndarray, float]:
+    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
+    x = pose.x_m + c * mount.x_m - s * mount.y_m
+    y = pose.y_m + s * mount.x_m + c * mount.y_m
+    return np.array([x, y, mount.z_m]), pose.yaw_rad + mount.yaw_rad
+
+
+def light_level(sensor_xyz: np.ndarray, axis_yaw: float, flame_xyz: np.ndarray, light_at_1m: float,
+                ambient: float, cos_power: float, visible: bool) -> float:
+    """Noise-free light reading: ambient + I1 * max(0, cos theta)^k / d^2, clipped to full scale."""
+    d_vec = flame_xyz - sensor_xyz
+    d = float(np.linalg.norm(d_vec))
+    level = ambient
+    if visible and d > 0.0:
+        axis = np.array([math.cos(axis_yaw), math.sin(axis_yaw), 0.0])
+        cos_t = float(np.dot(axis, d_vec) / d)
+        if cos_t > 0.0:
+            level += light_at_1m * cos_t**cos_power / max(d, MIN_LIGHT_DISTANCE_M) ** 2
+    return min(level, LIGHT_MAX)
+
+
+class SensorSuite:
+    """The robot's two ultrasonic and two light sensors, read with a single rayTestBatch per call."""
+
+    def __init__(self, world: World, robot_body: int, arena: BuiltArena,
+                 us: UltrasonicModel | None = None, light: LightModel | None = None) -> None:
+        self.world = world
+        self.robot_body = robot_body
+        self.arena = arena
+        self.us = us or UltrasonicModel()
+        self.light = light or LightModel()
+        self.flame = np.array(arena.flame_xyz)
+        self._offsets = _ray_offsets(self.us)
+        self._range_m = US_MAX_CM / 100.0
+
+    def read(self, pose: Pose2D, rng: np.random.Generator) -> Readings:
+        """All four readings at `pose`; noise is drawn from `rng` (always 2 + 2 draws, hit or miss)."""
+        starts: list[list[float]] = []
+        ends: list[list[float]] = []
+        us_mounts = (US_LEFT, US_RIGHT)
+        light_mounts = (LIGHT_LEFT, LIGHT_RIGHT)
+        for mount in us_mounts:
+            origin, yaw = _mount_world(pose, mount)
+            for off in self._offsets:
+                a = yaw + off
+                starts.append(origin.tolist())
+                ends.append([origin[0] + self._range_m * math.cos(a), origin[1] + self._range_m * math.sin(a),
+                             origin[2]])
+        light_origins = []
+        for mount in light_mounts:
+            origin, yaw = _mount_world(pose, mount)
+            light_origins.append((origin, yaw))
+            starts.append(origin.tolist())
+            ends.append(self.flame.tolist())
+        hits = self.world.p.rayTestBatch(starts, ends)
+
+        n = len(self._offsets)
+        us_noise = rng.normal(0.0, 1.0, 2) * self.us.noise_cm
+        light_noise = rng.normal(0.0, 1.0, 2) * self.light.noise
+        us_cm = []
+        for i in range(2):
+            fractions = [h[2] for h in hits[i * n:(i + 1) * n] if h[0] >= 0]
+            if not fractions:
+                us_cm.append(US_MAX_CM)
+                continue
+            cm = min(fractions) * US_MAX_CM + us_noise[i]
+            us_cm.append(float(min(US_MAX_CM, max(0.0, round(cm)))))
+        lights = []
+        for i, (origin, yaw) in enumerate(light_origins):
+            hit = hits[2 * n + i]
+            visible = hit[0] < 0 or hit[0] == self.arena.candle
+            level = light_level(origin, yaw, self.flame, self.arena.light_at_1m, self.arena.ambient_light,
+                                self.light.cos_power, visible) + light_noise[i]
+            lights.append(float(min(LIGHT_MAX, max(0.0, round(level)))))
+        return Readings(us_left_cm=us_cm[0], us_right_cm=us_cm[1], light_left=lights[0], light_right=lights[1])
