@@ -18,6 +18,7 @@ import numpy as np
 from legbots_cli.fuzzy.spec import FisSpec
 
 _EPS = np.finfo(float).eps
+CHUNK: int = 2048  # rows per defuzzification chunk
 
 
 class VectorisedFis:
@@ -38,6 +39,22 @@ class VectorisedFis:
             if np.any(np.diff(mf[: p + 1]) < 0) or np.any(np.diff(mf[q:]) > 0) or np.any(mf[p:q + 1] != mf[p]):
                 raise ValueError(f"output term {t!r} is not convex; the vectorised evaluator needs convex terms")
             self.peaks.append((p, q))
+        # contiguous support [lo, hi) of each output term on the universe
+        self.support = []
+        for mf in self.mfs:
+            nz = np.flatnonzero(mf > 0)
+            self.support.append((int(nz[0]), int(nz[-1]) + 1) if nz.size else (0, 0))
+        self.mf_table = np.stack(self.mfs)  # (K, M)
+        self.dmf_table = np.diff(self.mf_table, axis=1)  # (K, M-1)
+        self.dx = np.diff(self.x)
+        # centroid sums over the plain universe are linear in the heights: coefficient vectors
+        w = np.diff(self.x)
+        self.c_area = np.zeros(len(self.x))
+        self.c_area[:-1] += 0.5 * w
+        self.c_area[1:] += 0.5 * w
+        self.c_moment = np.zeros(len(self.x))
+        self.c_moment[:-1] += w * w / 6.0 + 0.5 * self.x[:-1] * w  # coefficient of y1
+        self.c_moment[1:] += w * w / 3.0 + 0.5 * self.x[:-1] * w  # coefficient of y2
         # rules grouped by consequent term index
         self.rules = [(tuple(r.when), self.out_terms.index(r.then)) for r in spec.rules]
 
@@ -84,31 +101,56 @@ class VectorisedFis:
         cut = self.cuts(inputs)  # (K, *n)
         shape = cut.shape[1:]
         cut = cut.reshape(len(self.out_terms), -1)
-        n = cut.shape[1]
         if np.any(np.isnan(cut)):
             raise ValueError("an output term got no rule activation")
-        extra = [self._crossings(k, cut[k]) for k in range(len(self.out_terms))]
-        grid = np.concatenate([np.broadcast_to(self.x, (n, len(self.x)))] + extra, axis=1)
-        grid.sort(axis=1)
-        agg = np.zeros_like(grid)
-        for k, mf in enumerate(self.mfs):
-            np.maximum(agg, np.minimum(cut[k][:, None], np.interp(grid, self.x, mf)), out=agg)
-        return self._centroid(grid, agg).reshape(shape)
+        out = np.empty(cut.shape[1])
+        for lo in range(0, cut.shape[1], CHUNK):  # chunks keep the (rows x grid) arrays in cache
+            out[lo:lo + CHUNK] = self._defuzz(cut[:, lo:lo + CHUNK])
+        return out.reshape(shape)
+
+    def _defuzz(self, cut: np.ndarray) -> np.ndarray:
+        """Centroid of the clipped-and-aggregated output for (K, n) cut levels.
+
+        The centroid sums of a polyline are linear in its heights, so the sums over the plain universe are
+        two dot products; each refinement point then replaces its universe segment by sub-segments."""
+        x, m = self.x, len(self.x)
+        n = cut.shape[1]
+        # aggregated membership on the universe points: max_k min(cut_k, mf_k), only over each term's support
+        agg = np.zeros((n, m))
+        for k, (lo, hi) in enumerate(self.support):
+            np.maximum(agg[:, lo:hi], np.minimum(cut[k][:, None], self.mfs[k][None, lo:hi]), out=agg[:, lo:hi])
+        moment = agg @ self.c_moment
+        area = agg @ self.c_area
+        # refinement points (cut crossings), sorted, with their universe segment and aggregated height
+        ex = np.sort(np.concatenate([self._crossings(k, cut[k]) for k in range(len(self.mfs))], axis=1), axis=1)
+        seg = np.clip(np.searchsorted(x, ex, side="right") - 1, 0, m - 2)
+        # heights of every term at the refinement points by linear interpolation within their segment
+        t = (ex - x[seg]) / self.dx[seg]
+        mf_at = self.mf_table[:, seg] + t[None] * self.dmf_table[:, seg]  # (K, n, E)
+        ey = np.minimum(cut[:, :, None], mf_at).max(axis=0)
+        rows = np.arange(n)[:, None]
+        xl, yl = x[seg], agg[rows, seg]  # segment's left universe point
+        xr, yr = x[seg + 1], agg[rows, seg + 1]  # and right one
+        same_prev = np.zeros(ex.shape, dtype=bool)
+        same_prev[:, 1:] = seg[:, 1:] == seg[:, :-1]
+        last = np.ones(ex.shape, dtype=bool)
+        last[:, :-1] = ~same_prev[:, 1:]
+        px = np.where(same_prev, np.roll(ex, 1, axis=1), xl)
+        py = np.where(same_prev, np.roll(ey, 1, axis=1), yl)
+        dm, da = self._segment(px, py, ex, ey)  # previous point -> refinement point
+        tm, ta = self._segment(ex, ey, xr, yr)  # last refinement point of a segment -> its right end
+        om, oa = self._segment(xl, yl, xr, yr)  # the universe segment they replace
+        moment += dm.sum(axis=1) + np.where(last, tm - om, 0.0).sum(axis=1)
+        area += da.sum(axis=1) + np.where(last, ta - oa, 0.0).sum(axis=1)
+        return moment / np.fmax(area, _EPS)
 
     @staticmethod
-    def _centroid(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """Row-wise exact centroid of piecewise-linear y(x), segment cases as in skfuzzy.defuzzify.centroid."""
-        x1, x2, y1, y2 = x[:, :-1], x[:, 1:], y[:, :-1], y[:, 1:]
+    def _segment(x1: np.ndarray, y1: np.ndarray, x2: np.ndarray, y2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(moment * area, area) of the linear piece (x1, y1)-(x2, y2), as in skfuzzy.defuzzify.centroid.
+
+        moment * area = w^2 (2 y2 + y1) / 6 + x1 w (y1 + y2) / 2 and area = w (y1 + y2) / 2 combine
+        scikit-fuzzy's rectangle / triangle / trapezoid cases in one formula (zero-width or zero-height pieces
+        add nothing, as scikit-fuzzy skips them)."""
         w = x2 - x1
-        skip = ((y1 == 0.0) & (y2 == 0.0)) | (w == 0.0)
-        rect = y1 == y2
-        tri2 = (y1 == 0.0) & (y2 != 0.0)
-        tri1 = (y2 == 0.0) & (y1 != 0.0)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            gen_m = (2.0 / 3.0 * w * (y2 + 0.5 * y1)) / (y1 + y2) + x1
-        moment = np.where(rect, 0.5 * (x1 + x2),
-                          np.where(tri2, 2.0 / 3.0 * w + x1, np.where(tri1, 1.0 / 3.0 * w + x1, gen_m)))
-        area = np.where(rect, w * y1, 0.5 * w * (y1 + y2))
-        moment = np.where(skip, 0.0, moment)
-        area = np.where(skip, 0.0, area)
-        return (moment * area).sum(axis=1) / np.fmax(area.sum(axis=1), _EPS)
+        area = 0.5 * w * (y1 + y2)
+        return w * w * (2.0 * y2 + y1) / 6.0 + x1 * area, area
