@@ -8,10 +8,8 @@ from pathlib import Path
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import load_model
-
-REPO_ROOT = Path(__file__).resolve().parents[2]
-ARENA_DIR = REPO_ROOT / "arenas"
 
 
 class _Strict(BaseModel):
@@ -93,9 +91,9 @@ class Arena(_Strict):
         return self
 
 
-def known_arenas(directory: Path = ARENA_DIR) -> list[str]:
+def known_arenas(directory: Path | None = None) -> list[str]:
     """Names of the arena files shipped in `arenas/` (sorted)."""
-    return sorted(p.stem for p in directory.glob("*.yaml"))
+    return sorted(p.stem for p in (directory or data_dir("arenas")).glob("*.yaml"))
 
 
 def arena_path(name_or_path: str | Path) -> Path:
@@ -106,7 +104,7 @@ def arena_path(name_or_path: str | Path) -> Path:
         if not p.is_file():
             raise ConfigError("no such arena file", file=s)
         return p
-    candidate = ARENA_DIR / f"{s}.yaml"
+    candidate = data_dir("arenas") / f"{s}.yaml"
     if candidate.is_file():
         return candidate
     raise ConfigError(f"unknown arena {s!r}; known arenas: {', '.join(known_arenas()) or '(none)'}", field="arena")

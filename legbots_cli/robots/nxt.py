@@ -6,9 +6,13 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from legbots_cli.config.paths import data_dir
 from legbots_cli.sim.world import World
 
-URDF_PATH = Path(__file__).resolve().parents[2] / "robots" / "nxt" / "nxt.urdf"
+
+def urdf_path() -> Path:
+    """robots/nxt/nxt.urdf of the project."""
+    return data_dir("robots") / "nxt" / "nxt.urdf"
 
 # --- geometry (must match robots/nxt/nxt.urdf) ---------------------------------------------------------------
 WHEEL_RADIUS_M: float = 0.028  # LEGO 56 mm tyre
@@ -61,7 +65,7 @@ class NxtRobot:
         p = world.p
         z = WHEEL_RADIUS_M + 0.001  # drop from 1 mm onto the floor
         quat = p.getQuaternionFromEuler((0.0, 0.0, start.yaw_rad))
-        self.body = p.loadURDF(str(URDF_PATH), (start.x_m, start.y_m, z), quat,
+        self.body = p.loadURDF(str(urdf_path()), (start.x_m, start.y_m, z), quat,
                                flags=p.URDF_USE_INERTIA_FROM_FILE)
         names = {p.getJointInfo(self.body, j)[1].decode(): j for j in range(p.getNumJoints(self.body))}
         self.left_joint = names["left_wheel_joint"]
