@@ -1,7 +1,7 @@
 # Target-versus-obstacle arena of Wicaksono et al. (2011), sec. 4.3 / Fig. 13: candle and obstacle both near the robot.
 # The figure is not in the text: a RECONSTRUCTED layout. The robot starts facing +y; a small box stands about
-# 0.25 m ahead on its front-right (in the right ultrasonic cone) and the candle about 0.75 m away further to
-# the right, just clear of the box's line of sight, so seeking the light steers towards the obstacle.
+# 0.25-0.3 m ahead on its front-right (in the right ultrasonic cone) and the candle about 0.75 m away further
+# to the right, just clear of the box's line of sight: turning away from the box means turning away from the light.
 name: target_vs_obstacle
 description: "Reconstructed Fig. 13 scene: obstacle front-right near the robot, candle beyond it to the right"
 size_x_m: 1.5

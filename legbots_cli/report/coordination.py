@@ -187,7 +187,7 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         f"Timing: physics step {g('dt_s', 1 / 240):.5f} s, control period {g('control_period_s', 0.05)} s, "
         f"timeout {g('timeout_s', 120.0)} s, start-pose jitter {g('pose_jitter_xy_m', 0.01)} m / "
         f"{g('pose_jitter_yaw_rad', 0.035)} rad (std).",
-        f"Smoothness: mean |yaw rate| over control steps; a sharp turn is an onset of |yaw rate| > "
+        f"Smoothness: mean absolute yaw rate over control steps; a sharp turn is an onset of a yaw rate above "
         f"{g('sharp_turn_rad_s', 2.0)} rad/s. Clearance is capped at 0.5 m. Collisions are contact onsets with "
         "walls or obstacles (the candle excluded).",
     ]
@@ -219,6 +219,7 @@ def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: 
                 "mean abs turn rate (rad/s)": _fmt_ci(median_interval(g["mean_abs_turn_rate_rad_s"].to_numpy()), 2),
                 "sharp turns": _fmt_ci(median_interval(g["sharp_turns"].to_numpy()), 0),
                 "path (m)": _fmt_ci(median_interval(g["path_length_m"].to_numpy()), 2),
+                "candle lost (s)": _fmt_ci(median_interval(g["target_lost_s"].to_numpy()), 1),
                 "collisions (mean)": f"{g['collisions'].mean():.1f}",
                 "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"].to_numpy()), 3),
             })
@@ -289,6 +290,8 @@ def _target_vs_obstacle(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | N
         st = {"success": g["success"].astype(bool).mean(), "n": len(g),
               "time": median_interval(_times(g)),
               "seen": median_interval(g["target_seen_frac"].to_numpy()),
+              "lost": median_interval(g["target_lost_s"].to_numpy()),
+              "n_lost": int((g["target_lost_s"] > 0).sum()),
               "speed": median_interval(g["mean_speed_m_s"].to_numpy()),
               "coll": g["collisions"].mean(),
               "clear": median_interval(g["min_clearance_m"].to_numpy())}
@@ -296,23 +299,28 @@ def _target_vs_obstacle(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | N
         rows.append({"coordinator": LABELS[c], "success": f"{int(g['success'].sum())}/{len(g)}",
                      "time to target (s)": _fmt_ci(st["time"]),
                      "candle in sight (fraction of steps)": _fmt_ci(st["seen"], 2),
+                     "candle lost after first sight (s)": _fmt_ci(st["lost"], 2),
+                     "episodes that lost it": f"{st['n_lost']}/{len(g)}",
                      "mean speed (m/s)": _fmt_ci(st["speed"], 3),
                      "collisions (mean)": f"{st['coll']:.1f}", "min clearance (m)": _fmt_ci(st["clear"], 3)})
     md = ["## Target versus obstacle (Fig. 13)\n",
-          f"Arena `{arena.name}`; {len(eps)} episodes; timeout {eps['duration_s'].max():.0f} s. "
+          f"Arena `{arena.name}`; {len(eps)} episodes; timeout {_timeout(run)} s. "
           "'Candle in sight' is the fraction of control steps in which a light sensor read above the "
-          "search-target threshold. Medians with 95 % bootstrap intervals.\n",
+          "search-target threshold; 'candle lost' is the time, after the first sighting, with no light sensor "
+          "above it. Medians with 95 % bootstrap intervals.\n",
           pd.DataFrame(rows).to_markdown(index=False) + "\n"]
     findings: list[Finding] = []
     if len(coords) == 2:
         sa, ms = stats["subsumption"], stats["motor_schema"]
-        p_seen = less_p(eps.loc[eps["coordinator"] == "subsumption", "target_seen_frac"].to_numpy(),
-                        eps.loc[eps["coordinator"] == "motor_schema", "target_seen_frac"].to_numpy())
-        held = bool(_verdict(p_seen) and sa["success"] <= ms["success"])
+        p_lost = less_p(eps.loc[eps["coordinator"] == "motor_schema", "target_lost_s"].to_numpy(),
+                        eps.loc[eps["coordinator"] == "subsumption", "target_lost_s"].to_numpy())
+        held = bool(_verdict(p_lost) and sa["success"] <= ms["success"])
         findings.append(Finding(fnd["tvo_subsumption_leaves_target"]["claim"],
                                 fnd["tvo_subsumption_leaves_target"]["source"], held,
-                                f"candle in sight: subsumption {_fmt_ci(sa['seen'], 2)}, motor schema "
-                                f"{_fmt_ci(ms['seen'], 2)} (one-sided Mann-Whitney p = {p_seen:.3f}); success: subsumption {sa['success']:.0%}, motor schema "
+                                f"candle lost after first sight: subsumption {_fmt_ci(sa['lost'], 2)} s "
+                                f"({sa['n_lost']}/{sa['n']} episodes), motor schema {_fmt_ci(ms['lost'], 2)} s "
+                                f"({ms['n_lost']}/{ms['n']} episodes), one-sided Mann-Whitney p = {p_lost:.3f} "
+                                f"(held if p < {ALPHA} and subsumption succeeds no more often); success: subsumption {sa['success']:.0%}, motor schema "
                                 f"{ms['success']:.0%}; collisions (mean): subsumption {sa['coll']:.1f}, motor "
                                 f"schema {ms['coll']:.1f}"))
         p_v = less_p(eps.loc[eps["coordinator"] == "motor_schema", "mean_speed_m_s"].to_numpy(),
@@ -328,6 +336,12 @@ def _target_vs_obstacle(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | N
                   f"Bold: replicate {rep} of each coordinator; faint: the other replicates.\n\n"
                   "![target versus obstacle](target_vs_obstacle.png)\n")
     return "\n".join(md), findings
+
+
+def _timeout(run: RunData) -> str:
+    resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
+    t = resolved[0].get("timeout_s")
+    return "n/a" if t is None else f"{float(t):g}"
 
 
 def build(run: RunData, out: Path) -> Section:

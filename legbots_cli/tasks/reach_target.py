@@ -133,6 +133,8 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         sharp_turns = 0
         sharp = False
         seen = 0
+        lost_steps = 0  # control steps without the candle in sight after it was first seen
+        ever_seen = False
         success = False
         t_hit = float("nan")
         pose = robot.pose()
@@ -143,7 +145,10 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             wstate = wander_update(wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max,
                                                              params.wander_period_s), rng)
             d = _decide(params, readings, wstate)
-            seen += int(max(readings.light_left, readings.light_right) > params.light_near)
+            in_sight = max(readings.light_left, readings.light_right) > params.light_near
+            seen += int(in_sight)
+            ever_seen = ever_seen or in_sight
+            lost_steps += int(ever_seen and not in_sight)
             touching = {int(c[2]) for c in world.p.getContactPoints(bodyA=robot.body) if int(c[2]) in solids}
             collisions += len(touching - in_contact)
             in_contact = touching
@@ -193,6 +198,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         "mean_speed_m_s": path / duration if duration > 0 else 0.0,
         "final_distance_m": final_dist,
         "target_seen_frac": seen / (k + 1),
+        "target_lost_s": lost_steps * period,
         "start_x_m": start.x_m, "start_y_m": start.y_m, "start_yaw_rad": start.yaw_rad,
     })
     ctx.progress(1)
