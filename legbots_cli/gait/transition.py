@@ -1,0 +1,98 @@
+"""The thesis's Sim(Theta1, Theta2) in PyBullet: settle the hexapod in state s, drive it to action a, measure the move.
+
+Thesis 003 §5.5 / Algorithm 1 line 8. For a pair (s, a):
+1. the robot stands on flat ground in s's joint configuration (Table 5.1 angles from the hexapod engineer's
+   `leg_state_angles`), settled under gravity; each start state is settled once and kept with saveState, so
+   every move from s starts from the identical physical state (restoreState);
+2. the servo targets jump to a's configuration; the servos' own speed and torque limits (robot geometry file)
+   shape the motion; the world runs for the time the slowest joint needs at servo speed plus a settle margin;
+3. out come the trunk's dx, dy (in s's start heading), dz and the roll/pitch/yaw change (relative rotation), and
+   s' = the leg states actually reached (each leg classified to the nearest of its three joint configurations;
+   a faulty leg does not follow its target, so s' differs from a there).
+The robot is the hexapod engineer's (legbots_cli.robots.hexapod); `_RobotAdapter` is the thin layer over it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from legbots_cli.gait.cache import Transition
+from legbots_cli.gait.states import N_LEGS, decode, encode
+from legbots_cli.sim.world import World, WorldSettings
+
+
+@dataclass(frozen=True)
+class SimSettings:
+    """Physics settings of the transition simulator (part of the cache key)."""
+
+    dt_s: float = 1.0 / 120.0  # physics step; 120 Hz keeps the 8 mm feet in contact (checked by tests)
+    solver_iterations: int = 30
+    settle_s: float = 1.0  # settling time of a start state, s
+    margin_s: float = 0.15  # extra time after the slowest joint reaches its target, s
+
+
+def _rel_rpy(p, q0: tuple, q1: tuple) -> np.ndarray:
+    """Roll, pitch, yaw of the rotation from orientation q0 to q1 (expressed in q0's frame), rad."""
+    inv = p.invertTransform([0, 0, 0], q0)[1]
+    rel = p.multiplyTransforms([0, 0, 0], inv, [0, 0, 0], q1)[1]
+    return np.asarray(p.getEulerFromQuaternion(rel))
+
+
+def classify_legs(q: np.ndarray, state_angles: np.ndarray) -> tuple[int, ...]:
+    """Nearest leg state (in joint space) of each leg; q (6, 3), state_angles (6 legs, 3 states, 3 joints)."""
+    d = np.linalg.norm(state_angles - q[:, None, :], axis=2)  # (6, 3)
+    return tuple(int(i) for i in d.argmin(axis=1))
+
+
+class TransitionSimulator:
+    """Sim(s, a) for one geometry, settings and fault set; owns one PyBullet world for its lifetime."""
+
+    def __init__(self, settings: SimSettings = SimSettings(), faults: tuple[int, ...] = (),
+                 geometry_path: str | None = None) -> None:
+        from legbots_cli.gait.robot_adapter import RobotAdapter
+
+        self.settings = settings
+        self.faults = tuple(sorted(faults))
+        self.world = World(WorldSettings(dt_s=settings.dt_s, solver_iterations=settings.solver_iterations))
+        self.robot = RobotAdapter(self.world, faults=self.faults, geometry_path=geometry_path)
+        self.state_angles = self.robot.state_angles  # (6, 3 states, 3 joints)
+        self._settled: dict[int, tuple[int, tuple, tuple]] = {}  # s -> (bullet state id, pos, quat)
+
+    def close(self) -> None:
+        self.world.close()
+
+    def _start(self, s: int) -> tuple[tuple, tuple]:
+        """Restore (settling once) the robot standing in state s; returns its trunk pose."""
+        if s not in self._settled:
+            self.robot.place(self.state_angles[np.arange(N_LEGS), list(decode(s))])
+            self.world.step(int(round(self.settings.settle_s / self.settings.dt_s)))
+            pos, quat = self.robot.trunk_pose()
+            self._settled[s] = (self.world.p.saveState(), pos, quat)
+        sid, pos, quat = self._settled[s]
+        self.world.p.restoreState(stateId=sid)
+        return pos, quat
+
+    def move_steps(self, s: int, a: int) -> int:
+        """Physics steps of a move: the slowest joint's travel at servo speed plus the margin."""
+        q0 = self.state_angles[np.arange(N_LEGS), list(decode(s))]
+        q1 = self.state_angles[np.arange(N_LEGS), list(decode(a))]
+        t = float(np.abs(q1 - q0).max()) / self.robot.servo_speed_rad_s + self.settings.margin_s
+        return int(np.ceil(t / self.settings.dt_s))
+
+    def __call__(self, s: int, a: int) -> Transition:
+        p = self.world.p
+        pos0, quat0 = self._start(s)
+        target = self.state_angles[np.arange(N_LEGS), list(decode(a))]
+        self.robot.set_joint_targets(target)
+        self.world.step(self.move_steps(s, a))
+        pos1, quat1 = self.robot.trunk_pose()
+        yaw0 = p.getEulerFromQuaternion(quat0)[2]
+        d = np.subtract(pos1, pos0)
+        c, sn = np.cos(yaw0), np.sin(yaw0)
+        dx, dy = c * d[0] + sn * d[1], -sn * d[0] + c * d[1]  # in the start heading
+        rpy = _rel_rpy(p, quat0, quat1)
+        s_next = encode(classify_legs(self.robot.joint_angles(), self.state_angles))
+        return Transition(float(dx), float(dy), float(d[2]), float(rpy[0]), float(rpy[1]), float(rpy[2]),
+                          int(s_next), bool(self.robot.fallen()))
