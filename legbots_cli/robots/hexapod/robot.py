@@ -1,0 +1,200 @@
+"""The hexapod controller in a World: load, stand and settle, servo joint targets, read pose/contacts, inject faults.
+
+Joint angles everywhere in this API use the thesis convention of Table 5.1 (array (6 legs, 3 joints), leg 1 first):
+theta1 = coxa azimuth in the trunk frame, theta2 = femur depression, theta3 = knee bend (see kinematics.py).
+Servos are PyBullet POSITION_CONTROL motors limited like the GWS 03T of thesis §2.1 (force = 0.785 N*m stall torque,
+maxVelocity = 60 deg / 0.27 s). The trunk pose is that of the frame {O'} (centre of the P_i plane), not the COM.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from legbots_cli.robots.hexapod.geometry import N_LEGS, Geometry, load_geometry
+from legbots_cli.robots.hexapod.urdf import URDF_PATH
+from legbots_cli.sim.world import World
+
+FAULT_MODES: tuple[str, ...] = ("ok", "locked", "limp")
+LOCK_TORQUE_N_M: float = 10.0  # a seized gearbox: holds far beyond the 0.785 N*m the servo can drive (assumption)
+PLACE_CLEARANCE_M: float = 0.0005  # gap left under the lowest point when placing the robot on the ground
+
+
+def wrap(a: np.ndarray) -> np.ndarray:
+    """Angles wrapped to [-pi, pi)."""
+    return (np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def add_ground(world: World, friction: float = 1.0) -> int:
+    """Load the flat ground plane (pybullet_data plane.urdf) and return its body id."""
+    pid = world.p.loadURDF("plane.urdf")
+    world.p.changeDynamics(pid, -1, lateralFriction=friction)
+    return pid
+
+
+class Hexapod:
+    """One SiWaReL hexapod body in a World, driven by 18 position servos."""
+
+    def __init__(self, world: World, geometry: Geometry | None = None, urdf_path: Path = URDF_PATH,
+                 base_xyz: tuple[float, float, float] = (0.0, 0.0, 0.3), base_yaw_rad: float = 0.0) -> None:
+        self.world = world
+        self.p = world.p
+        self.geom = geometry or load_geometry()
+        p = self.p
+        self.body = p.loadURDF(str(urdf_path), basePosition=base_xyz,
+                               baseOrientation=p.getQuaternionFromEuler((0.0, 0.0, base_yaw_rad)),
+                               flags=p.URDF_USE_INERTIA_FROM_FILE)
+        names = {p.getJointInfo(self.body, j)[1].decode(): j for j in range(p.getNumJoints(self.body))}
+        self.joint_ids = np.array([[names[f"{k}_{i + 1}"] for k in ("coxa", "femur", "tibia")]
+                                   for i in range(N_LEGS)], dtype=int)
+        self.foot_links = np.array([names[f"foot_{i + 1}"] for i in range(N_LEGS)], dtype=int)
+        self._foot_index = {int(f): i for i, f in enumerate(self.foot_links)}
+        self.mount = self.geom.mount_angles_rad
+        self._base_inertial = np.array(p.getDynamicsInfo(self.body, -1)[3])  # COM offset in the trunk frame
+        self._masses = np.array([p.getDynamicsInfo(self.body, j)[0] for j in range(-1, p.getNumJoints(self.body))])
+        self.faults: dict[int, str] = {i + 1: "ok" for i in range(N_LEGS)}
+        self._locked_q: dict[int, np.ndarray] = {}
+        self._target = self.joint_angles()
+        self.set_joint_targets(self._target)
+
+    # ---- angle conventions -------------------------------------------------------------------------------------
+    def to_urdf(self, q: np.ndarray) -> np.ndarray:
+        """Thesis angles (6, 3) -> URDF joint positions (6, 3) (coxa relative to the mount angle)."""
+        u = np.array(q, dtype=float).reshape(N_LEGS, 3).copy()
+        u[:, 0] = wrap(u[:, 0] - self.mount)
+        return u
+
+    def from_urdf(self, u: np.ndarray) -> np.ndarray:
+        """URDF joint positions (6, 3) -> thesis angles (6, 3)."""
+        q = np.array(u, dtype=float).reshape(N_LEGS, 3).copy()
+        q[:, 0] = wrap(q[:, 0] + self.mount)
+        return q
+
+    # ---- commands ----------------------------------------------------------------------------------------------
+    def set_joint_targets(self, q: np.ndarray) -> None:
+        """Servo set-points, thesis angles (6, 3); faulty legs ignore them (locked hold, limp stay free)."""
+        q = np.asarray(q, dtype=float)
+        if q.shape != (N_LEGS, 3):
+            raise ValueError(f"joint targets must have shape (6, 3), got {q.shape}")
+        self._target = q.copy()
+        u = self.to_urdf(q)
+        p, sv = self.p, self.geom.servo
+        for i in range(N_LEGS):
+            mode = self.faults[i + 1]
+            if mode == "limp":
+                continue
+            for j in range(3):
+                jid = int(self.joint_ids[i, j])
+                if mode == "locked":
+                    p.setJointMotorControl2(self.body, jid, p.POSITION_CONTROL,
+                                            targetPosition=float(self._locked_q[i + 1][j]), force=LOCK_TORQUE_N_M,
+                                            positionGain=sv.position_gain, velocityGain=sv.velocity_gain)
+                else:
+                    p.setJointMotorControl2(self.body, jid, p.POSITION_CONTROL, targetPosition=float(u[i, j]),
+                                            force=sv.torque_n_m, maxVelocity=sv.speed_rad_s,
+                                            positionGain=sv.position_gain, velocityGain=sv.velocity_gain)
+
+    def set_fault(self, leg: int, mode: str) -> None:
+        """Leg `leg` (1..6): 'locked' = seized at its current angles, 'limp' = zero motor force, 'ok' = healthy."""
+        if leg not in self.faults:
+            raise ValueError(f"leg must be 1..6, got {leg}")
+        if mode not in FAULT_MODES:
+            raise ValueError(f"fault mode must be one of {FAULT_MODES}, got {mode!r}")
+        self.faults[leg] = mode
+        jids = [int(j) for j in self.joint_ids[leg - 1]]
+        if mode == "locked":
+            self._locked_q[leg] = np.array([s[0] for s in self.p.getJointStates(self.body, jids)])
+        elif mode == "limp":
+            for jid in jids:  # zero force disables PyBullet's motor; only URDF damping remains
+                self.p.setJointMotorControl2(self.body, jid, self.p.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0)
+        self.set_joint_targets(self._target)
+
+    # ---- state readout -----------------------------------------------------------------------------------------
+    def joint_angles(self) -> np.ndarray:
+        """Measured joint angles, thesis convention, rad, (6, 3)."""
+        st = self.p.getJointStates(self.body, [int(j) for j in self.joint_ids.ravel()])
+        return self.from_urdf(np.array([s[0] for s in st]))
+
+    def joint_velocities(self) -> np.ndarray:
+        """Measured joint rates, rad/s, (6, 3)."""
+        st = self.p.getJointStates(self.body, [int(j) for j in self.joint_ids.ravel()])
+        return np.array([s[1] for s in st]).reshape(N_LEGS, 3)
+
+    def trunk_pose(self) -> np.ndarray:
+        """(x, y, z, roll, pitch, yaw) of the trunk frame {O'} in the ground frame, m and rad."""
+        pos, orn = self.p.getBasePositionAndOrientation(self.body)
+        r = np.array(self.p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        origin = np.array(pos) - r @ self._base_inertial
+        return np.concatenate([origin, self.p.getEulerFromQuaternion(orn)])
+
+    def trunk_velocity(self) -> np.ndarray:
+        """Linear (m/s) and angular (rad/s) velocity of the trunk's COM in the ground frame, (6,)."""
+        v, w = self.p.getBaseVelocity(self.body)
+        return np.array(v + w)
+
+    def foot_positions(self) -> np.ndarray:
+        """Foot-sphere centres (the kinematic leg tips) in the ground frame, m, (6, 3)."""
+        st = self.p.getLinkStates(self.body, [int(f) for f in self.foot_links])
+        return np.array([s[4] for s in st])
+
+    def foot_contacts(self) -> np.ndarray:
+        """Whether each foot touches another body (the ground), (6,) bool."""
+        out = np.zeros(N_LEGS, dtype=bool)
+        for c in self.p.getContactPoints(bodyA=self.body):
+            i = self._foot_index.get(c[3])
+            if i is not None and c[2] != self.body:
+                out[i] = True
+        return out
+
+    def foot_contact_points(self) -> np.ndarray:
+        """Contact point on the ground of each foot (NaN where not in contact), m, (6, 3)."""
+        out = np.full((N_LEGS, 3), np.nan)
+        for c in self.p.getContactPoints(bodyA=self.body):
+            i = self._foot_index.get(c[3])
+            if i is not None and c[2] != self.body:
+                out[i] = c[6]
+        return out
+
+    def trunk_contact(self) -> bool:
+        """Whether the trunk (belly) touches another body."""
+        return any(c[3] == -1 and c[2] != self.body for c in self.p.getContactPoints(bodyA=self.body))
+
+    def com(self) -> np.ndarray:
+        """Whole-robot centre of mass in the ground frame, m, (3,)."""
+        p = self.p
+        base = np.array(p.getBasePositionAndOrientation(self.body)[0])
+        links = np.array([s[0] for s in p.getLinkStates(self.body, list(range(p.getNumJoints(self.body))))])
+        pts = np.vstack([base, links])
+        return (self._masses[:, None] * pts).sum(axis=0) / self._masses.sum()
+
+    # ---- placing -----------------------------------------------------------------------------------------------
+    def place(self, q: np.ndarray, xy: tuple[float, float] = (0.0, 0.0), yaw_rad: float = 0.0) -> None:
+        """Set-up only (never while walking): put the robot level at (x, y, yaw) in configuration q (thesis angles),
+        with its lowest point just above the ground, at rest, servos holding q."""
+        p = self.p
+        u = self.to_urdf(q)
+        for i in range(N_LEGS):
+            for j in range(3):
+                p.resetJointState(self.body, int(self.joint_ids[i, j]), float(u[i, j]), 0.0)
+        orn = p.getQuaternionFromEuler((0.0, 0.0, yaw_rad))
+        r = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        z0 = 0.5  # m, well above the ground while measuring the robot's lowest point
+        com = np.array([xy[0], xy[1], z0]) + r @ self._base_inertial
+        p.resetBasePositionAndOrientation(self.body, com.tolist(), orn)
+        low = min(p.getAABB(self.body, j)[0][2] for j in range(-1, p.getNumJoints(self.body)))
+        com[2] -= low - PLACE_CLEARANCE_M
+        p.resetBasePositionAndOrientation(self.body, com.tolist(), orn)
+        p.resetBaseVelocity(self.body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        self.set_joint_targets(np.asarray(q, dtype=float))
+
+    def settle(self, duration_s: float) -> None:
+        """Step the world for duration_s with the current set-points held."""
+        self.world.step(int(round(duration_s / self.world.settings.dt_s)))
+
+    def stand(self, q: np.ndarray, xy: tuple[float, float] = (0.0, 0.0), yaw_rad: float = 0.0,
+              settle_s: float = 0.5) -> np.ndarray:
+        """Place the robot in configuration q on the ground and let it settle; returns the trunk pose."""
+        self.place(q, xy, yaw_rad)
+        self.settle(settle_s)
+        return self.trunk_pose()
