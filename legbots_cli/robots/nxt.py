@@ -75,6 +75,9 @@ class NxtRobot:
             p.changeDynamics(self.body, j, lateralFriction=WHEEL_FRICTION)
         p.changeDynamics(self.body, self.caster_link, lateralFriction=CASTER_FRICTION,
                          rollingFriction=0.0, spinningFriction=0.0)
+        # pybullet reports the base's inertial frame; keep its inverse offset to read the axle-midpoint frame
+        info = p.getDynamicsInfo(self.body, -1)
+        self._com_to_link = p.invertTransform(info[3], info[4])
         self.set_wheels(0.0, 0.0)
 
     def set_wheels(self, left: float, right: float) -> None:
@@ -87,9 +90,10 @@ class NxtRobot:
             forces=[CONTINUOUS_TORQUE_NM, CONTINUOUS_TORQUE_NM])
 
     def pose(self) -> Pose2D:
-        """Ground-truth planar pose (no odometry)."""
+        """Ground-truth planar pose of the axle midpoint (the URDF base frame; no odometry)."""
         p = self.world.p
-        pos, quat = p.getBasePositionAndOrientation(self.body)
+        com_pos, com_quat = p.getBasePositionAndOrientation(self.body)
+        pos, quat = p.multiplyTransforms(com_pos, com_quat, *self._com_to_link)
         yaw = p.getEulerFromQuaternion(quat)[2]
         return Pose2D(float(pos[0]), float(pos[1]), float(yaw))
 
