@@ -1,0 +1,61 @@
+"""Reach-target task: tables and columns, determinism given the seed, success near the candle, param checks."""
+
+import math
+
+import numpy as np
+import pytest
+from pydantic import ValidationError
+
+from legbots_cli.config.arena import load_arena
+from legbots_cli.tasks import reach_target as rt
+from legbots_cli.tasks.base import Unit, UnitContext
+
+EPISODE_COLUMNS = {"experiment", "unit_id", "replicate", "seed", "home", "coordinator", "success",
+                   "time_to_target_s", "path_length_m", "collisions", "min_clearance_m",
+                   "mean_abs_turn_rate_rad_s", "mean_speed_m_s", "final_distance_m"}
+STEP_COLUMNS = {"unit_id", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "us_right_cm", "light_left",
+                "light_right", "behavior", "wheel_left_cmd", "wheel_right_cmd", "w_avoid", "w_seek"}
+
+
+def _run(seed: int, **kw):
+    p = rt.Params(**kw)
+    u = Unit("t", f"u{seed}", 0, 0, seed, {"coordinator": p.coordinator}, p)
+    return rt.run(u, UnitContext(rng=np.random.default_rng(seed)))
+
+
+@pytest.mark.parametrize("coordinator", ["subsumption", "motor_schema"])
+def test_near_candle_episode_succeeds_with_complete_tables(coordinator: str) -> None:
+    out = _run(3, arena="target_vs_obstacle", coordinator=coordinator, timeout_s=15.0)
+    ep, steps = out.tables["episodes"], out.tables["steps"]
+    assert EPISODE_COLUMNS <= set(ep.columns) and STEP_COLUMNS <= set(steps.columns)
+    e = ep.iloc[0]
+    assert bool(e["success"]) and 0 < e["time_to_target_s"] <= 15.0
+    candle = load_arena("target_vs_obstacle").candle
+    assert e["final_distance_m"] == pytest.approx(math.hypot(steps["x_m"].iloc[-1] - candle.x_m,
+                                                             steps["y_m"].iloc[-1] - candle.y_m), abs=0.02)
+    assert e["final_distance_m"] < 0.45  # "very near" the candle
+    assert steps["behavior"].iloc[-1] == "stop"
+    assert e["path_length_m"] > 0.2 and steps["t_s"].is_monotonic_increasing
+
+
+def test_same_seed_same_tables_and_other_seed_differs() -> None:
+    a = _run(5, arena="simple", home="home_left", timeout_s=4.0)
+    b = _run(5, arena="simple", home="home_left", timeout_s=4.0)
+    c = _run(6, arena="simple", home="home_left", timeout_s=4.0)
+    for name in ("episodes", "steps"):
+        assert a.tables[name].equals(b.tables[name])
+    assert not a.tables["steps"][["x_m", "y_m"]].equals(c.tables["steps"][["x_m", "y_m"]])
+
+
+def test_timeout_gives_nan_time_and_no_success() -> None:
+    e = _run(1, arena="complete", home="home2", timeout_s=1.0).tables["episodes"].iloc[0]
+    assert not e["success"] and math.isnan(e["time_to_target_s"]) and e["duration_s"] == pytest.approx(1.0)
+
+
+def test_params_reject_unknown_home_and_inconsistent_thresholds() -> None:
+    with pytest.raises(ValidationError, match="unknown home"):
+        rt.Params(arena="complete", home="home9")
+    with pytest.raises(ValidationError):
+        rt.Params(us_near_cm=10.0, us_very_near_cm=20.0)
+    with pytest.raises(ValidationError):
+        rt.Params(not_a_knob=1)
