@@ -78,6 +78,7 @@ def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: n
     snaps = {0: learner.q.astype(np.float32)}
     explored = {0: learner.visits > 0}
     s = st.s0
+    reported = 0
     for i in range(n):
         a = _select(st, learner, s, rng, mask[s])
         if next_table[s, a] < 0:
@@ -94,7 +95,8 @@ def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: n
             snaps[done] = learner.q.astype(np.float32)
             explored[done] = learner.visits > 0
         if done % 1000 == 0 or done == n:
-            on_progress(done)
+            on_progress(done - reported)  # iterations finished since the last call
+            reported = done
     log = pd.DataFrame({"iteration": np.arange(1, n + 1), "s": cols["s"], "a": cols["a"], "reward": rew,
                         "s_next": cols["s_next"], "td_change": td, "explored_fraction": expl})
     return LoopResult(learner, log, snaps, explored, r_table)

@@ -1,0 +1,141 @@
+"""Task `gait_learning`: thesis 003 ch. 5 -- Q-learning of the hexapod's leg sequencing over 729 x 729 (Alg. 1).
+
+One unit = one learning run (selection policy x reward x faults) of `iterations` updates of eq. (5.12) from
+s0 = 000000 over the feasible set of §5.2, with transitions Sim(s, a) from PyBullet memoised in the shared
+Parquet cache; then the greedy policy (eq. 5.13) and the tripod baseline are walked in one continuous run each.
+Tables: `learning` (per iteration, thinned by `log_every`), `gait_rollout` (per walked step), `episodes`
+(one summary row per walked gait). Blobs: `q_<iter>.npy` (float32 Q snapshots), `explored_<iter>.npy`
+(bool mask of updated pairs) at the snapshot iterations <= iterations, and `rewards.npy` (memoised R).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+from typing import Literal
+
+import numpy as np
+import pandas as pd
+from pydantic import Field, field_validator
+
+from legbots_cli.fuzzy.rewards import RewardScales
+from legbots_cli.gait.cache import TransitionCache, cache_key
+from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
+from legbots_cli.gait.rollout import summarise, tripod_policy, walk
+from legbots_cli.gait.transition import SimSettings, TransitionSimulator
+from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
+
+Selection = Literal["random", "egreedy", "egreedy_0.1", "egreedy_0.2", "egreedy_0.5", "softmax", "ucb"]
+
+
+class Params(TaskParams):
+    """Knobs of a gait-learning unit; values the thesis does not give are marked in the experiment YAML."""
+
+    iterations: int = Field(150_000, ge=1)
+    selection: Selection = "random"  # egreedy_<eps> is shorthand for selection egreedy with that epsilon
+    epsilon: float = Field(0.1, ge=0.0, le=1.0)
+    softmax_beta: float = Field(5.0, gt=0.0)  # eq. 5.8 greediness beta (1 / temperature)
+    ucb_reward_bound: float = Field(1.0, gt=0.0)  # R of eq. 5.9: fuzzy rewards lie in [-1, 1]
+    reward: Literal["functional", "fuzzy6", "fuzzy_lambda"] = "fuzzy_lambda"  # Algorithm 1 line 9: Lambda FIS
+    alpha: float = Field(0.5, gt=0.0, le=1.0)
+    gamma: float = Field(0.8, ge=0.0, lt=1.0)  # the thesis's lambda < 1
+    faults: list[int] = Field(default_factory=list)  # disabled (limp) legs, 1..6
+    reward_scales: RewardScales = RewardScales()
+    dt_s: float = Field(1.0 / 120.0, gt=0.0, le=0.02)
+    solver_iterations: int = Field(30, ge=1)
+    settle_s: float = Field(1.0, gt=0.0)
+    margin_s: float = Field(0.15, ge=0.0)
+    rollout_steps: int = Field(60, ge=1)
+    log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
+
+    @field_validator("faults")
+    @classmethod
+    def _legs(cls, v: list[int]) -> list[int]:
+        if any(not 1 <= x <= 6 for x in v) or len(set(v)) != len(v):
+            raise ValueError("faults are distinct leg numbers 1..6")
+        return sorted(v)
+
+
+def episodes(params: Params) -> int:
+    """Progress is counted in learning iterations."""
+    return params.iterations
+
+
+def _selection(params: Params) -> tuple[str, float]:
+    if params.selection.startswith("egreedy_"):
+        return "egreedy", float(params.selection.split("_", 1)[1])
+    return params.selection, params.epsilon
+
+
+def sim_settings(params: Params) -> SimSettings:
+    return SimSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations, settle_s=params.settle_s,
+                       margin_s=params.margin_s)
+
+
+def transition_key(params: Params) -> str:
+    """Hash of everything Sim(s, a) depends on besides (s, a): geometry, URDF, sim settings, faults."""
+    from legbots_cli.robots.hexapod.geometry import load_geometry
+    from legbots_cli.robots.hexapod.urdf import URDF_PATH
+
+    urdf = hashlib.sha256(URDF_PATH.read_bytes()).hexdigest()
+    return cache_key(geometry=load_geometry().model_dump(), urdf=urdf, settings=sim_settings(params),
+                     faults=list(params.faults))
+
+
+def _npy(a: np.ndarray) -> bytes:
+    buf = io.BytesIO()
+    np.save(buf, a, allow_pickle=False)
+    return buf.getvalue()
+
+
+def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
+    params: Params = unit.params  # type: ignore[assignment]
+    kind, eps = _selection(params)
+    settings = sim_settings(params)
+    cache = TransitionCache(ctx.cache_dir, transition_key(params))
+    simulator: TransitionSimulator | None = None
+
+    def sim(s: int, a: int):
+        nonlocal simulator
+        if simulator is None:
+            simulator = TransitionSimulator(settings, tuple(params.faults))
+        return cache.get(s, a, simulator)
+
+    loop = LoopSettings(iterations=params.iterations, selection=kind, reward=params.reward, alpha=params.alpha,
+                        gamma=params.gamma, epsilon=eps, softmax_beta=params.softmax_beta,
+                        ucb_reward_bound=params.ucb_reward_bound, scales=params.reward_scales)
+    try:
+        res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
+    finally:
+        cache.flush()
+        if simulator is not None:
+            simulator.close()
+
+    ids = {"unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
+    knobs = {"selection": params.selection, "reward_kind": params.reward,
+             "faults": ",".join(map(str, params.faults))}  # condition keys in the form the report reads
+    cond = {k: (str(v) if isinstance(v, (list, tuple)) else v) for k, v in unit.condition.items()
+            if k not in knobs and k != "reward"}
+    ids = {**ids, **cond, **knobs}
+    log = res.log
+    if params.log_every > 1:
+        keep = (log["iteration"] % params.log_every == 0) | (log["iteration"] == params.iterations)
+        log = log[keep].reset_index(drop=True)
+    learning = log.assign(**ids)
+
+    policy = greedy_policy(res.learner.q, ctx.rng)
+    walks = []
+    summaries = []
+    for gait, pi in (("learned", lambda s: int(policy[s])), ("tripod", tripod_policy())):
+        steps = walk(pi, params.rollout_steps, settings, tuple(params.faults))
+        walks.append(steps.assign(gait=gait))
+        summaries.append({"gait": gait, **summarise(steps)})
+    rollout = pd.concat(walks, ignore_index=True).assign(**ids)
+    eps_df = pd.DataFrame(summaries).assign(
+        **ids, iterations=params.iterations,
+        explored_fraction=res.learner.explored_fraction(), pairs_simulated=int(np.isfinite(res.rewards).sum()))
+
+    blobs = {f"q_{it}.npy": _npy(q) for it, q in res.snapshots.items()}
+    blobs.update({f"explored_{it}.npy": _npy(m) for it, m in res.explored.items()})
+    blobs["rewards.npy"] = _npy(res.rewards.astype(np.float32))
+    return UnitOutput(tables={"learning": learning, "gait_rollout": rollout, "episodes": eps_df}, blobs=blobs)
