@@ -19,6 +19,10 @@ from legbots_cli.sim.world import World
 FAULT_MODES: tuple[str, ...] = ("ok", "locked", "limp")
 LOCK_TORQUE_N_M: float = 10.0  # a seized gearbox: holds far beyond the 0.785 N*m the servo can drive (assumption)
 PLACE_CLEARANCE_M: float = 0.0005  # gap left under the lowest point when placing the robot on the ground
+# A foot counts as on the ground when its gap is at most 1 mm (a foot switch's travel; assumption). PyBullet's
+# reported contact manifold drops points of lightly loaded feet for a step or two even while they penetrate, so
+# contact is judged geometrically (getClosestPoints) instead.
+CONTACT_TOL_M: float = 0.001
 
 
 def wrap(a: np.ndarray) -> np.ndarray:
@@ -138,27 +142,35 @@ class Hexapod:
         st = self.p.getLinkStates(self.body, [int(f) for f in self.foot_links])
         return np.array([s[4] for s in st])
 
-    def foot_contacts(self) -> np.ndarray:
-        """Whether each foot touches another body (the ground), (6,) bool."""
-        out = np.zeros(N_LEGS, dtype=bool)
-        for c in self.p.getContactPoints(bodyA=self.body):
-            i = self._foot_index.get(c[3])
-            if i is not None and c[2] != self.body:
-                out[i] = True
-        return out
+    def _others(self) -> list[int]:
+        p = self.p
+        return [p.getBodyUniqueId(k) for k in range(p.getNumBodies()) if p.getBodyUniqueId(k) != self.body]
+
+    def _nearest(self, link: int) -> tuple[float, tuple[float, float, float] | None]:
+        """Smallest distance (m) from a link to another body within CONTACT_TOL_M, and the point on that body."""
+        best, where = float("inf"), None
+        for other in self._others():
+            for c in self.p.getClosestPoints(self.body, other, CONTACT_TOL_M, linkIndexA=link):
+                if c[8] < best:
+                    best, where = c[8], c[6]
+        return best, where
 
     def foot_contact_points(self) -> np.ndarray:
-        """Contact point on the ground of each foot (NaN where not in contact), m, (6, 3)."""
+        """Ground point under each foot touching the ground (NaN where not), m, (6, 3)."""
         out = np.full((N_LEGS, 3), np.nan)
-        for c in self.p.getContactPoints(bodyA=self.body):
-            i = self._foot_index.get(c[3])
-            if i is not None and c[2] != self.body:
-                out[i] = c[6]
+        for i, f in enumerate(self.foot_links):
+            d, where = self._nearest(int(f))
+            if where is not None and d <= CONTACT_TOL_M:
+                out[i] = where
         return out
 
+    def foot_contacts(self) -> np.ndarray:
+        """Whether each foot touches another body (the ground), (6,) bool: gap <= CONTACT_TOL_M."""
+        return np.isfinite(self.foot_contact_points()[:, 0])
+
     def trunk_contact(self) -> bool:
-        """Whether the trunk (belly) touches another body."""
-        return any(c[3] == -1 and c[2] != self.body for c in self.p.getContactPoints(bodyA=self.body))
+        """Whether the trunk (belly) touches another body (gap <= CONTACT_TOL_M)."""
+        return self._nearest(-1)[0] <= CONTACT_TOL_M
 
     def com(self) -> np.ndarray:
         """Whole-robot centre of mass in the ground frame, m, (3,)."""

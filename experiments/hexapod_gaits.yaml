@@ -1,0 +1,26 @@
+name: hexapod_gaits
+title: "Hexapod walking - tripod vs wave gait (Figs. 3.7-3.9), speed vs eq. (1.1), one disabled leg"
+source: "003_0efb416e21d204ad.txt, section 1.3.2 eq. (1.1), section 3.3 (eqs. 3.21-3.23, Figs. 3.7-3.11), Table 5.1"
+description: >
+  The SiWaReL hexapod (geometry fitted to Table 5.1) walks open-loop joint arrays from the IK, as the thesis's
+  prototype did, in PyBullet under GWS 03T servo limits: tripod and wave gaits over two step lengths and two
+  cycle times, healthy and with leg 2 limp or locked; replicates differ by a small initial-pose jitter.
+task: hexapod_walk
+seed: 2013
+replicates: 5
+grid:
+  gait: [tripod, wave]
+  step_length_m: [0.04, 0.08]     # 0.08 = Table 5.1's front-to-back stroke; 0.04 half of it
+  period_s: [2.0, 4.0]            # ASSUMPTION: thesis gives no cycle time; wave at 2 s exceeds the servo speed
+  faults: [none, leg2_limp, leg2_locked]   # ASSUMPTION: thesis does not say which leg failed; leg 2 is a middle leg
+params:
+  n_cycles: 3
+  swing_height_m: 0.03            # ASSUMPTION: h of eq. (3.23); half the 6 cm lift of Table 5.1's lifted state
+  jitter_xy_m: 0.005
+  jitter_yaw_rad: 0.035
+  jitter_q_rad: 0.01
+quick:
+  replicates: 2
+  grid:
+    step_length_m: [0.08]
+    faults: [none, leg2_limp]
