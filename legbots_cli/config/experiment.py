@@ -159,7 +159,7 @@ def load_experiment(
     except ValidationError as e:
         raise_validation(e, doc)
         raise
-    if check_name and ef.name != path.stem:
+    if check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
         raise ConfigError(f"name {ef.name!r} must equal the file name {path.stem!r}", file=str(path),
                           line=doc.line_of(("name",)), field="name")
     data = copy.deepcopy(ef.model_dump())

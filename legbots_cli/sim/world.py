@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import os
 import sys
 from collections.abc import Iterator
@@ -16,6 +17,9 @@ from pybullet_utils import bullet_client
 GRAVITY_M_S2: float = 9.81  # standard gravity, m/s^2
 
 
+_LIBC = ctypes.CDLL(None)
+
+
 @contextlib.contextmanager
 def _quiet_stdout() -> Iterator[None]:
     """Send file descriptor 1 to stderr for the duration (C-level prints included)."""
@@ -26,6 +30,7 @@ def _quiet_stdout() -> Iterator[None]:
         yield
     finally:
         sys.stdout.flush()
+        _LIBC.fflush(None)  # C stdio buffers what it prints when stdout is a pipe; flush it to stderr now
         os.dup2(saved, 1)
         os.close(saved)
 
