@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -75,7 +76,8 @@ def run(
     seed: int | None = typer.Option(None, "--seed", help="Root seed (overrides the file's)."),
     replicates: int | None = typer.Option(None, "--replicates", min=1, help="Replicates per condition."),
     sets: list[str] = typer.Option([], "--set", help="Override a knob: key=value (YAML value; a list forms a grid)."),
-    workers: int = typer.Option(1, "--workers", min=1, help="Worker processes."),
+    workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1,
+                                help="Worker processes (default: one per core; 1 runs in-process)."),
     profile: str = typer.Option("paper", "--profile", help="paper or quick."),
     executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
