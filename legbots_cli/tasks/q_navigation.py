@@ -1,0 +1,281 @@
+"""Q-learning navigation task (Wicaksono et al. 2011, secs. 2.3, 3.1, 4.4-4.7, Fig. 7): an NXT robot runs a sequence
+of trials under subsumption with learned obstacle avoidance and/or learned search target; one unit = one robot.
+
+The Q-tables carry over from trial to trial within a unit (the robot keeps its memory; a person puts it back at
+its home pose between trials).  Trial end: `goal: line` - the obstacle task is finished when the robot's axle
+midpoint has advanced `goal_distance_m` along the home heading (a goal line past the obstacle) or the stop
+behaviour fires at the candle beyond it; `goal: candle` - finished when stop fires.  Otherwise the trial ends
+unfinished at `timeout_s`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import numpy as np
+import pandas as pd
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
+                                   WanderState, avoid, seek, stop, wander, wander_update)
+from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign
+from legbots_cli.config.arena import Arena, load_arena
+from legbots_cli.coordination.subsumption import subsumption
+from legbots_cli.learning.policies import POLICIES
+from legbots_cli.robots.nxt import Pose2D
+from legbots_cli.sim.sensors import LightModel, UltrasonicModel
+from legbots_cli.sim.world import World, WorldSettings
+from legbots_cli.tasks import reach_target
+from legbots_cli.tasks.base import Unit, UnitContext, UnitOutput
+from legbots_cli.tasks.q_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
+
+LEARNED_LAYER: dict[str, str] = {"avoid": "avoid", "search": "seek"}  # learn mode -> subsumption layer it replaces
+
+
+class ActionSpec(BaseModel):
+    """One discrete action of a learned behaviour (fractions of the top wheel speed, 0.50 m/s)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    name: str = Field(min_length=1, max_length=40)
+    v: float = Field(ge=-1.0, le=1.0)  # forward command
+    omega: float = Field(ge=-1.0, le=1.0)  # turn command, > 0 turns left
+
+
+# Assumed action sets (the paper lists none): the fewest motor vectors that can both hit and clear an obstacle /
+# both lose and face the candle.  No reverse for avoidance: the sec. 3.1 reward pays +2 for any step that is not
+# very near, so a reverse action is learned as "retreat forever" and the robot never passes (tried; see report).
+DEFAULT_AVOID_ACTIONS: tuple[ActionSpec, ...] = (
+    ActionSpec(name="forward", v=0.4, omega=0.0),
+    ActionSpec(name="turn_left", v=0.15, omega=0.3),
+    ActionSpec(name="turn_right", v=0.15, omega=-0.3),
+)
+DEFAULT_SEARCH_ACTIONS: tuple[ActionSpec, ...] = (
+    ActionSpec(name="forward", v=0.4, omega=0.0),
+    ActionSpec(name="forward_left", v=0.3, omega=0.15),
+    ActionSpec(name="forward_right", v=0.3, omega=-0.15),
+    ActionSpec(name="spin_left", v=0.0, omega=0.25),
+    ActionSpec(name="spin_right", v=0.0, omega=-0.25),
+)
+
+
+class Params(reach_target.Params):
+    """Reach-target knobs (sensors, motors, fixed behaviours) plus the learning set-up; see the experiment YAMLs."""
+
+    arena: str = "simple"
+    home: str = "home_centre"
+    coordinator: Literal["subsumption"] = "subsumption"  # Fig. 7: Q-learning inside the subsumption architecture
+    learn: Literal["none", "avoid", "search", "both"] = "avoid"  # which layers learn (none = Table 1 robot)
+    n_trials: int = Field(default=10, ge=1, le=1000)  # trials per robot (unit); Q carries over between them
+    goal: Literal["line", "candle"] = "line"  # what finishes a trial (see the module docstring)
+    goal_distance_m: float = Field(default=0.75, gt=0.0, le=20.0)  # goal line, along the home heading, m
+    timeout_s: float = Field(default=20.0, gt=0.0, le=3600.0)  # a trial ends unfinished after this, s
+    control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
+    log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
+    us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
+    us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
+    light_very_near: float = Field(default=330.0, ge=0.0, le=1024.0)  # search reward "very near", raw counts
+    alpha: float = Field(default=0.7, gt=0.0, le=1.0)  # learning rate (sec. 4.4)
+    gamma: float = Field(default=0.7, ge=0.0, lt=1.0)  # discount factor (sec. 4.4)
+    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial Q entries ("arbitrarily", sec. 2.2)
+    policy: str = "greedy"  # action selection (sec. 4.4: greedy); one of learning.policies.POLICIES
+    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # for policy egreedy
+    softmax_beta: float = Field(default=1.0, gt=0.0, le=100.0)  # for policy softmax (1 / temperature)
+    avoid_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_AVOID_ACTIONS, min_length=1, max_length=16)
+    search_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_SEARCH_ACTIONS, min_length=1, max_length=16)
+
+    @model_validator(mode="after")
+    def _learning_consistent(self) -> "Params":
+        if self.policy not in POLICIES:
+            raise ValueError(f"unknown policy {self.policy!r}; one of {', '.join(POLICIES)}")
+        if not self.light_near < self.light_very_near < self.light_stop:
+            raise ValueError("need light_near < light_very_near < light_stop")
+        for key in ("avoid_actions", "search_actions"):
+            names = [a.name for a in getattr(self, key)]
+            if len(set(names)) != len(names):
+                raise ValueError(f"{key}: action names must be unique")
+        return self
+
+
+def episodes(params: Params) -> int:
+    """One progress tick per trial."""
+    return params.n_trials
+
+
+def learned_layers(params: Params) -> tuple[str, ...]:
+    """Subsumption layers that learn, in priority order: ('avoid',), ('seek',), both or none."""
+    modes = {"none": (), "avoid": ("avoid",), "search": ("search",), "both": ("avoid", "search")}[params.learn]
+    return tuple(LEARNED_LAYER[m] for m in modes)
+
+
+def make_learners(params: Params) -> dict[str, QBehavior]:
+    """Fresh learned behaviours keyed by the layer they replace (one Q-table each, all entries q_init)."""
+    out: dict[str, QBehavior] = {}
+    for layer in learned_layers(params):
+        specs = params.avoid_actions if layer == "avoid" else params.search_actions
+        out[layer] = QBehavior.create(layer, [QAction(a.name, a.v, a.omega) for a in specs], params.alpha,
+                                      params.gamma, params.q_init, params.policy, params.epsilon,
+                                      params.softmax_beta)
+    return out
+
+
+class _Designs:
+    """State/reward designs and fixed-behaviour settings derived from the parameters."""
+
+    def __init__(self, p: Params) -> None:
+        self.avoid = AvoidDesign(p.us_near_cm, p.us_very_near_cm)
+        self.search = SearchDesign(p.light_near, p.light_very_near)
+        self.avoid_fixed = AvoidSettings(p.us_near_cm, p.us_very_near_cm, p.avoid_speed, p.avoid_turn)
+        self.stop = StopSettings(p.light_stop)
+        self.seek_fixed = SeekSettings(p.light_near, p.cruise_speed, p.seek_turn_gain)
+        self.wander = WanderSettings(p.cruise_speed, p.wander_turn_max, p.wander_period_s)
+
+    def of(self, layer: str) -> AvoidDesign | SearchDesign:
+        return self.avoid if layer == "avoid" else self.search
+
+
+class _Tally:
+    """Per-unit learning counters that run across trials: iterations and accumulated reward per layer."""
+
+    def __init__(self, layers: tuple[str, ...]) -> None:
+        self.iterations = {k: 0 for k in layers}
+        self.cumulative = {k: 0.0 for k in layers}
+
+
+def _unit_keys(unit: Unit) -> dict:
+    keys = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
+    for k, v in unit.condition.items():
+        keys[str(k)] = v
+    return keys
+
+
+def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learners: dict[str, QBehavior],
+           tally: _Tally, rng: np.random.Generator) -> tuple[dict, list[dict], list[dict]]:
+    """Run one trial from the (jittered) home pose; returns its episode row, step rows and learning rows."""
+    dz = _Designs(p)
+    home = arena.homes[p.home]
+    goal_ref = Pose2D(home.x_m, home.y_m, home.heading_rad)
+    start = jittered_start(home, p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
+    scene: Scene = open_scene(world, arena, start,
+                              UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm),
+                              LightModel(p.light_cos_power, p.light_noise))
+    contacts = ContactCounter(scene.built.solid)
+    n_sub = max(1, round(p.control_period_s / p.dt_s))
+    period = n_sub * p.dt_s
+    log_every = max(1, round(p.log_period_s / period))
+    max_steps = int(math.ceil(p.timeout_s / period))
+    t0 = world.t_s
+    keys = _unit_keys(unit)
+    wstate = WanderState()
+    steps: list[dict] = []
+    learning: list[dict] = []
+    trial_iter = {k: 0 for k in learners}
+    trial_reward = {k: 0.0 for k in learners}
+    collided_since = {k: False for k in learners}  # a collision onset during the pending transition
+    success, how, t_finish, path = False, "timeout", float("nan"), 0.0
+    pose = scene.robot.pose()
+    k = 0
+    for k in range(max_steps + 1):
+        t = world.t_s - t0
+        r: Readings = scene.sensors.read(pose, rng)
+        wstate = wander_update(wstate, t, dz.wander, rng)
+        stop_resp = stop(r, dz.stop)
+        # close the previous step's transitions (sec. 2.2: take a, observe r, s'; update Q)
+        states = {layer: dz.of(layer).state(r) for layer in learners}
+        for layer, qb in learners.items():
+            tr = qb.observe(states[layer], dz.of(layer).reward(r), terminal=stop_resp.active)
+            if tr is None:
+                continue
+            tally.iterations[layer] += 1
+            tally.cumulative[layer] += tr.reward
+            trial_iter[layer] += 1
+            trial_reward[layer] += tr.reward
+            learning.append({**keys, "alpha": p.alpha, "trial": trial, "iteration": tally.iterations[layer],
+                             "trial_iteration": trial_iter[layer], "time_s": round(t, 9), "behaviour": layer,
+                             "state": tr.state, "action": tr.action, "action_name": qb.actions[tr.action].name,
+                             "next_state": tr.next_state, "reward": tr.reward,
+                             "cumulative_reward": tally.cumulative[layer], "collision": collided_since[layer],
+                             "q_delta": tr.delta})
+            collided_since[layer] = False
+        proposals = {layer: qb.propose(states[layer], rng) for layer, qb in learners.items()}
+        avoid_resp = proposals["avoid"][1] if "avoid" in learners else avoid(r, dz.avoid_fixed)
+        seek_resp = proposals["seek"][1] if "seek" in learners else seek(r, dz.seek_fixed)
+        d = subsumption(avoid_resp, stop_resp, seek_resp, wander(wstate, dz.wander))
+        if d.behavior in learners:
+            learners[d.behavior].commit(states[d.behavior], proposals[d.behavior][0])
+        progressed = heading_progress_m(goal_ref, pose) >= p.goal_distance_m
+        if d.stop:
+            success, how, t_finish = True, "candle", t
+        elif p.goal == "line" and progressed:
+            success, how, t_finish = True, "goal_line", t
+        done = success or k == max_steps
+        if k % log_every == 0 or done:
+            act = proposals[d.behavior][0] if d.behavior in learners else -1
+            steps.append({"unit_id": unit.unit_id, "trial": trial, "t_s": round(t, 9), "x_m": pose.x_m,
+                          "y_m": pose.y_m, "yaw_rad": pose.yaw_rad, "us_left_cm": r.us_left_cm,
+                          "us_right_cm": r.us_right_cm, "light_left": r.light_left, "light_right": r.light_right,
+                          "behavior": d.behavior, "action": act, "state_avoid": dz.avoid.state(r),
+                          "state_search": dz.search.state(r), "wheel_left_cmd": d.left, "wheel_right_cmd": d.right})
+        if done:
+            break
+        scene.robot.set_wheels(d.left, d.right)
+        world.step(n_sub)
+        if contacts.update(world, scene.robot.body):
+            for layer in learners:
+                collided_since[layer] = collided_since[layer] or learners[layer].pending is not None
+        new = scene.robot.pose()
+        path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
+        pose = new
+    scene.robot.set_wheels(0.0, 0.0)
+    for qb in learners.values():  # a transition whose outcome was never observed teaches nothing
+        qb.drop()
+    episode = {**keys, "learn": p.learn, "alpha": p.alpha, "gamma": p.gamma, "policy": p.policy,
+               "arena": arena.name, "home": p.home, "trial": trial, "success": success, "finish": how,
+               "time_s": t_finish, "duration_s": world.t_s - t0, "collisions": contacts.onsets,
+               "total_reward": float(sum(trial_reward.values())),
+               "reward_avoid": trial_reward.get("avoid", float("nan")),
+               "reward_seek": trial_reward.get("seek", float("nan")),
+               "iterations": int(sum(trial_iter.values())), "control_steps": k + 1, "path_length_m": path,
+               "final_x_m": pose.x_m, "final_y_m": pose.y_m,
+               "final_distance_m": math.hypot(pose.x_m - arena.candle.x_m, pose.y_m - arena.candle.y_m),
+               "start_x_m": start.x_m, "start_y_m": start.y_m, "start_yaw_rad": start.yaw_rad}
+    return episode, steps, learning
+
+
+def _npy(a: np.ndarray) -> bytes:
+    import io
+
+    buf = io.BytesIO()
+    np.save(buf, a, allow_pickle=False)
+    return buf.getvalue()
+
+
+def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
+    """Run `n_trials` trials of one robot; Q-tables persist across them. Tables: episodes, learning, steps."""
+    p: Params = unit.params  # type: ignore[assignment]
+    arena = load_arena(p.arena)
+    learners = make_learners(p)
+    tally = _Tally(tuple(learners))
+    eps, steps, learning = [], [], []
+    world = World(WorldSettings(dt_s=p.dt_s))
+    try:
+        for trial in range(1, p.n_trials + 1):
+            e, s, lr = _trial(unit, trial, p, arena, world, learners, tally, ctx.rng)
+            eps.append(e)
+            steps.extend(s)
+            learning.extend(lr)
+            ctx.progress(1)
+    finally:
+        world.close()
+    blobs = {f"q_final_{layer}.npy": _npy(qb.learner.q) for layer, qb in learners.items()}
+    if learners:
+        blobs["q_final.npy"] = _npy(next(iter(learners.values())).learner.q)
+    tables = {"episodes": pd.DataFrame(eps), "steps": pd.DataFrame(steps)}
+    if learners:
+        tables["learning"] = pd.DataFrame(learning) if learning else pd.DataFrame(columns=_LEARNING_COLUMNS)
+    return UnitOutput(tables=tables, blobs=blobs)
+
+
+_LEARNING_COLUMNS = ["experiment", "unit_id", "replicate", "seed", "alpha", "trial", "iteration", "trial_iteration",
+                     "time_s", "behaviour", "state", "action", "action_name", "next_state", "reward",
+                     "cumulative_reward", "collision", "q_delta"]

@@ -1,0 +1,65 @@
+"""Episode plumbing shared by the NXT tasks: jittered start pose, arena + robot + sensors in a world, contacts."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from legbots_cli.config.arena import Arena, Home
+from legbots_cli.robots.nxt import NxtRobot, Pose2D
+from legbots_cli.sim.arena import BuiltArena, build_arena
+from legbots_cli.sim.sensors import LightModel, SensorSuite, UltrasonicModel
+from legbots_cli.sim.world import World
+
+SETTLE_S: float = 0.05  # wheels held still this long after placing the robot, before the clock starts, s
+
+
+def jittered_start(home: Home, xy_std_m: float, yaw_std_rad: float, rng: np.random.Generator) -> Pose2D:
+    """The home pose plus Gaussian jitter (3 draws from rng: x, y, then yaw), as a person placing the robot."""
+    jx, jy = rng.normal(0.0, xy_std_m, 2)
+    jyaw = rng.normal(0.0, yaw_std_rad)
+    return Pose2D(home.x_m + float(jx), home.y_m + float(jy), home.heading_rad + float(jyaw))
+
+
+@dataclass
+class Scene:
+    """A world holding the arena, an NXT robot at its start pose and the robot's sensors."""
+
+    world: World
+    built: BuiltArena
+    robot: NxtRobot
+    sensors: SensorSuite
+
+
+def open_scene(world: World, arena: Arena, start: Pose2D, us: UltrasonicModel, light: LightModel) -> Scene:
+    """Empty `world`, build `arena`, place the robot at `start` with wheels still, and let it settle on the floor."""
+    world.reset()
+    built = build_arena(world, arena)
+    robot = NxtRobot(world, start)
+    sensors = SensorSuite(world, robot.body, built, us, light)
+    world.step(max(1, round(SETTLE_S / world.settings.dt_s)))
+    return Scene(world, built, robot, sensors)
+
+
+@dataclass
+class ContactCounter:
+    """Counts collision onsets: a wall or obstacle newly touching the robot since the previous check."""
+
+    solids: tuple[int, ...]
+    touching: frozenset[int] = field(default_factory=frozenset)
+    onsets: int = 0
+
+    def update(self, world: World, body: int) -> int:
+        """Check contacts now; returns how many solids started touching the robot (and adds them to onsets)."""
+        now = frozenset(int(c[2]) for c in world.p.getContactPoints(bodyA=body) if int(c[2]) in self.solids)
+        new = len(now - self.touching)
+        self.touching = now
+        self.onsets += new
+        return new
+
+
+def heading_progress_m(start: Pose2D, pose: Pose2D) -> float:
+    """Distance travelled from `start` along the start heading (the goal-line coordinate), m."""
+    return (pose.x_m - start.x_m) * math.cos(start.yaw_rad) + (pose.y_m - start.y_m) * math.sin(start.yaw_rad)
