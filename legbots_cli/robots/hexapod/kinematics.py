@@ -104,12 +104,12 @@ def ik_lengths(p: np.ndarray, lengths: np.ndarray, check: bool = True) -> np.nda
             idx = np.argwhere(bad)[0]
             leg = int(idx[-1]) + 1  # legs are the last axis of `bad`, i.e. p.shape[-2]
             di, hi = float(d[tuple(idx)]), float(horiz[tuple(idx)])
-            if di > l1 + l2:
+            if hi < l0:
+                why = f"horizontal reach {hi:.4f} m is inside the coxa length l0 = {l0:.4f} m"
+            elif di > l1 + l2:
                 why = f"distance {di:.4f} m from the femur axis exceeds l1 + l2 = {l1 + l2:.4f} m"
             elif di < abs(l2 - l1):
                 why = f"distance {di:.4f} m from the femur axis is below |l2 - l1| = {abs(l2 - l1):.4f} m"
-            elif hi < l0:
-                why = f"horizontal reach {hi:.4f} m is inside the coxa length l0 = {l0:.4f} m"
             else:
                 why = "not a finite point"
             raise UnreachableError(leg, p[tuple(idx)], why)
