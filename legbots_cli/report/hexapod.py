@@ -63,7 +63,9 @@ def table51_section() -> tuple[str, Finding, list[str]]:
     md = ["## Table 5.1: leg-state joint angles from the thesis's IK with one fitted geometry\n",
           "The thesis's IK (eqs. 3.14-3.20) was fitted (scipy least squares, "
           f"{res.n_starts} seeded starts) to all 54 entries; angles fix only ratios, so the stance height sets the "
-          f"scale. Fit: max abs residual {res.max_abs_residual_rad:.1e} rad, rms {res.rms_residual_rad:.1e} rad. "
+          f"scale. Fit: max abs residual {res.max_abs_residual_rad:.1e} rad, rms {res.rms_residual_rad:.1e} rad; "
+          f"{res.n_converged} of the {res.n_starts} starts reach < 1e-4 rad and all of them agree within "
+          f"{res.converged_spread_m * 1000:.3f} mm (no second geometry was found). "
           "The robot uses the fit rounded to 0.1 mm:\n", _md_table(dims),
           f"\nWith the robot's geometry, max abs residual over the 54 entries is **{worst:.1e} rad** "
           "(the table prints 4 decimals, i.e. +-5e-5 rad). States: lifted = thesis 'state 1', front = 'state 2', "

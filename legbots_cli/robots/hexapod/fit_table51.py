@@ -64,6 +64,11 @@ class FitResult:
     max_abs_residual_rad: float
     rms_residual_rad: float
     n_starts: int
+    n_converged: int  # starts that reached max |residual| < CONVERGED_RAD
+    converged_spread_m: float  # largest deviation of any converged start's dimensions from the best, m
+
+
+CONVERGED_RAD: float = 1e-4  # a start "reproduces" Table 5.1 at its 4-decimal rounding
 
 
 def _residual_vector(x: np.ndarray, mount: np.ndarray, h: float, table: np.ndarray) -> np.ndarray:
@@ -81,17 +86,18 @@ def fit(base: Geometry | None = None, n_starts: int = 30, seed: int = 51) -> Fit
     rng = np.random.default_rng(seed)
     lo = np.array([0.0, 0.05, 0.05, 0.01, 0.0, 0.0, -3.0]) * h
     hi = np.array([3.0, 3.0, 3.0, 3.0, 3.0, 5.0, 3.0]) * h
-    best = None
+    sols = []
     for _ in range(n_starts):
         x0 = rng.uniform(lo, hi)
-        sol = least_squares(_residual_vector, x0, bounds=(lo, hi), args=(base.mount_angles_rad, h, table), xtol=1e-14, ftol=1e-14)
-        if best is None or sol.cost < best.cost:
-            best = sol
-    assert best is not None
+        sols.append(least_squares(_residual_vector, x0, bounds=(lo, hi), args=(base.mount_angles_rad, h, table),
+                                  xtol=1e-14, ftol=1e-14))
+    best = min(sols, key=lambda s: s.cost)
+    good = [s.x for s in sols if np.max(np.abs(s.fun)) < CONVERGED_RAD]
+    spread = float(np.max(np.abs(np.array(good) - best.x))) if good else float("nan")
     r = best.fun
     return FitResult(values=dict(zip(FIT_NAMES, (float(v) for v in best.x))), stance_height_m=h,
                      max_abs_residual_rad=float(np.max(np.abs(r))), rms_residual_rad=float(np.sqrt(np.mean(r**2))),
-                     n_starts=n_starts)
+                     n_starts=n_starts, n_converged=len(good), converged_spread_m=spread)
 
 
 def main() -> None:
@@ -99,7 +105,8 @@ def main() -> None:
     geom = load_geometry()
     res = fit(geom)
     print(f"fit from {res.n_starts} starts, stance height fixed at {res.stance_height_m:.4f} m (scale assumption)")
-    print(f"max |residual| {res.max_abs_residual_rad:.2e} rad, rms {res.rms_residual_rad:.2e} rad")
+    print(f"max |residual| {res.max_abs_residual_rad:.2e} rad, rms {res.rms_residual_rad:.2e} rad; "
+          f"{res.n_converged} starts reproduce the table, all within {res.converged_spread_m:.1e} m of the best")
     committed = {**geom.legs.model_dump(), **geom.stance.model_dump()}
     for k, v in res.values.items():
         print(f"  {k:16s} fitted {v:.6f} m   committed {committed[k]:.4f} m")

@@ -26,6 +26,7 @@ def test_fit_recovers_the_committed_geometry():
     g = load_geometry()
     res = fit(g, n_starts=12)
     assert res.max_abs_residual_rad < 1e-4
+    assert res.n_converged >= 1 and res.converged_spread_m < 1e-6  # every converged start finds the same one
     committed = {**g.legs.model_dump(), **g.stance.model_dump()}
     for k, v in res.values.items():
         assert abs(v - committed[k]) < 2e-4, k  # the committed values are the fit rounded to 0.1 mm
