@@ -96,7 +96,8 @@ def ik_lengths(p: np.ndarray, lengths: np.ndarray, check: bool = True) -> np.nda
     t1 = np.arctan2(y, x)  # (3.14)
     c1, s1 = np.cos(t1), np.sin(t1)
     d = np.sqrt((x - l0 * c1) ** 2 + (y - l0 * s1) ** 2 + z**2)  # (3.15)
-    cos_b = (d**2 + l1**2 - l2**2) / (2.0 * l1 * d)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cos_b = (d**2 + l1**2 - l2**2) / (2.0 * l1 * d)
     if check:
         horiz = np.hypot(x, y)
         bad = (d > l1 + l2) | (d < abs(l2 - l1)) | (horiz < l0) | ~np.isfinite(cos_b)
