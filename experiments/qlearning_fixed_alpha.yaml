@@ -1,0 +1,30 @@
+name: qlearning_fixed_alpha
+title: "Q-learning obstacle avoidance, alpha = 0.7, gamma = 0.7, greedy (Figs. 14-17)"
+source: "001_35fba935060f4212.txt, section 4.4, Figs. 14-17 (states and rewards: section 3.1; reward signs: 002_8da5b2c7d04f2746.txt, section 3.1)"
+description: >
+  One robot per replicate learns obstacle avoidance online inside the subsumption architecture (Fig. 7:
+  learned avoid > stop > search target > wander) in the simple arena, over a sequence of trials from the same
+  home; its Q-table carries over from trial to trial. A trial is finished when the robot has passed the
+  obstacle: its axle crosses a goal line 0.75 m ahead of home (0.19 m past the obstacle's far face) or the stop
+  behaviour fires at the candle behind it; otherwise it ends unfinished at the timeout.
+task: q_avoid
+seed: 2044
+replicates: 10              # ten robots (the paper shows two, Figs. 14-15)
+params:
+  learn: avoid
+  arena: simple
+  home: home_centre         # faces the obstacle head-on, 0.44 m before its near face
+  alpha: 0.7                # section 4.4
+  gamma: 0.7                # section 4.4
+  policy: greedy            # section 4.4 ("greedy method"), random tie-break
+  q_init: 0.0               # "initialize Q arbitrarily": zeros, the NXC array default
+  n_trials: 10              # paper silent; enough for the first-vs-last comparison
+  goal: line
+  goal_distance_m: 0.75     # goal line 0.75 m ahead of home = 0.19 m past the obstacle's far face
+  timeout_s: 20             # paper's slowest obstacle run is 15 s (Table 2)
+  control_period_s: 0.1     # NXC loop: the two ultrasonic sensors pinged in turn (~40 ms each) + learning
+  us_near_cm: 30            # state "near" and avoid releaser: 2.5 robot lengths of warning at 0.2 m/s
+  us_very_near_cm: 15       # reward "very near": the front of the robot about 10 cm from the obstacle
+quick:
+  replicates: 3
+  params: {n_trials: 5}

@@ -1,0 +1,30 @@
+name: qlearning_navigation
+title: "Q-learning obstacle avoidance inside subsumption on the complete arena, against the fixed robot (Fig. 22)"
+source: "001_35fba935060f4212.txt, section 4.7, Fig. 22 (baseline: section 4.1, Table 1 subsumption robot)"
+description: >
+  The full autonomous-navigation task of Table 1 (complete arena, reach the candle) with the obstacle-avoidance
+  layer learned online (learn: avoid) or fixed (learn: none, the non-learning subsumption robot of Table 1 with
+  the same releasers); search target, stop and wander are the fixed behaviours in both. One robot per replicate
+  runs a sequence of trials from the same home; a trial succeeds when the stop behaviour fires at the candle.
+task: q_navigation
+seed: 2047
+replicates: 5
+grid:
+  learn: [none, avoid]
+  home: [home1, home2, home3]
+params:
+  arena: complete
+  alpha: 0.7                # the section 4.4 learner
+  gamma: 0.7
+  policy: greedy
+  q_init: 0.0
+  n_trials: 5               # paper silent: "after some learning time"
+  goal: candle
+  timeout_s: 120            # as Table 1's experiment (2.5x the paper's slowest 47 s)
+  control_period_s: 0.1     # NXC loop period (two ultrasonic pings in turn)
+  us_near_cm: 30            # avoid releaser and state "near", both robots
+  us_very_near_cm: 15       # reward "very near"; the fixed avoid reverses below it
+quick:
+  replicates: 2
+  grid: {home: [home1]}
+  params: {n_trials: 3, timeout_s: 90}

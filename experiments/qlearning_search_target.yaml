@@ -1,0 +1,32 @@
+name: qlearning_search_target
+title: "Q-learning search target from two homes either side of the candle (Figs. 20-21)"
+source: "001_35fba935060f4212.txt, section 4.6, Figs. 20-21 (states and rewards: section 3.1; reward signs: 002_8da5b2c7d04f2746.txt, section 3.1)"
+description: >
+  Search target is the learned behaviour (it replaces the fixed one in its subsumption layer; avoid, stop and
+  wander stay fixed). One robot per replicate and home runs a sequence of trials in the simple arena; its
+  Q-table carries over. A trial is finished when the stop behaviour fires (a light sensor reads the candle very
+  near); Fig. 21's measure is the number of iterations (control steps) to get there.
+task: q_search
+seed: 2046
+replicates: 10
+grid:
+  home: [home_left, home_right]   # section 4.6: "left and right side of target"
+params:
+  learn: search
+  arena: simple
+  alpha: 0.7                # section 4.6 "fixed learning rate": the section 4.4 value
+  gamma: 0.7
+  policy: greedy
+  q_init: 0.0
+  n_trials: 10              # paper silent
+  goal: candle
+  timeout_s: 30             # twice the slowest obstacle-avoidance time of Table 2
+  control_period_s: 0.1     # NXC loop period (two ultrasonic pings in turn)
+  us_near_cm: 30            # fixed avoid releaser (same as the obstacle-avoidance experiments)
+  us_very_near_cm: 15
+  light_near: 230           # state "near": 30 counts over the 200 ambient, ~1.4 m from the flame on axis
+  light_very_near: 330      # reward "very near": ~0.7 m on axis; both sensors above it only when facing the candle
+  light_stop: 700           # stop = success, about 0.35 m from the flame (as in Table 1)
+quick:
+  replicates: 3
+  params: {n_trials: 5}

@@ -1,0 +1,32 @@
+name: table2_learning_rate
+title: "Table 2 - obstacle avoidance learning with alpha in {0.25, 0.5, 0.75, 1} (Figs. 18-19)"
+source: "001_35fba935060f4212.txt, section 4.5, Table 2, Figs. 18-19 (states and rewards: section 3.1; reward signs: 002_8da5b2c7d04f2746.txt)"
+description: >
+  One robot per replicate learns obstacle avoidance online inside the subsumption architecture (Fig. 7:
+  learned avoid > stop > search target > wander) in the simple arena, over a sequence of trials from the same
+  home; its Q-table carries over from trial to trial. A trial is finished when the robot has passed the
+  obstacle: its axle crosses a goal line 0.75 m ahead of home (0.19 m past the obstacle's far face) or the stop
+  behaviour fires at the candle behind it; otherwise it ends unfinished at the timeout. Table 2: time to
+  finish in the first trial (before learning) and in the last trial (after learning).
+task: q_avoid
+seed: 2045
+replicates: 10              # ten robots per learning rate (the paper: one each)
+grid:
+  alpha: [0.25, 0.5, 0.75, 1.0]   # section 4.5
+params:
+  learn: avoid
+  arena: simple
+  home: home_centre         # faces the obstacle head-on, 0.44 m before its near face
+  gamma: 0.7                # section 4.4
+  policy: greedy            # section 4.4 ("greedy method"), random tie-break
+  q_init: 0.0               # "initialize Q arbitrarily": zeros, the NXC array default
+  n_trials: 10              # paper silent; enough for the first-vs-last comparison
+  goal: line
+  goal_distance_m: 0.75     # goal line 0.75 m ahead of home = 0.19 m past the obstacle's far face
+  timeout_s: 20             # paper's slowest obstacle run is 15 s (Table 2)
+  control_period_s: 0.1     # NXC loop: the two ultrasonic sensors pinged in turn (~40 ms each) + learning
+  us_near_cm: 30            # state "near" and avoid releaser: 2.5 robot lengths of warning at 0.2 m/s
+  us_very_near_cm: 15       # reward "very near": the front of the robot about 10 cm from the obstacle
+quick:
+  replicates: 3
+  params: {n_trials: 5}
