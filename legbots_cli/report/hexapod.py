@@ -19,6 +19,7 @@ from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
 from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
 from legbots_cli.robots.hexapod.fit_table51 import fit, residual_table  # noqa: E402
 from legbots_cli.robots.hexapod.geometry import load_geometry  # noqa: E402
+from legbots_cli.robots.hexapod.kinematics import leg_fk, leg_to_world  # noqa: E402
 
 PAPER_PATH: Path = Path(__file__).resolve().parent / "paper" / "hexapod.yaml"
 SEED: str = "003_0efb416e21d204ad.txt"
@@ -152,6 +153,44 @@ def gait_diagram(steps: pd.DataFrame, ep: pd.Series, path: Path) -> None:
     plt.close(fig)
 
 
+def footprint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path, n_snapshots: int = 6) -> None:
+    """Figs. 3.8/3.9 (right) analogue: top view of one cycle, feet from the measured joints (FK), support polygons
+    of the feet on the ground at evenly spaced instants."""
+    geom = load_geometry()
+    T = float(ep.period_s)
+    s = steps[(steps.unit_id == ep.unit_id) & (steps.t_s >= T - 1e-9) & (steps.t_s <= 2 * T + 1e-9)]
+    q = np.stack([np.stack([s[f"q{leg + 1}{j + 1}_rad"].to_numpy() for j in range(3)], axis=-1)
+                  for leg in range(6)], axis=1)  # (N, 6, 3)
+    pose = s[["x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"]].to_numpy()
+    tips = leg_to_world(leg_fk(q, geom), pose, geom)
+    contact = np.stack([s[f"contact_{leg + 1}"].to_numpy(dtype=bool) for leg in range(6)], axis=1)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    colors = plt.cm.viridis(np.linspace(0, 0.9, n_snapshots))
+    for c, k in zip(colors, np.linspace(0, len(s) - 1, n_snapshots).round().astype(int)):
+        on = contact[k]
+        pts = tips[k, on, :2]
+        if len(pts) >= 3:
+            ang = np.arctan2(pts[:, 1] - pts[:, 1].mean(), pts[:, 0] - pts[:, 0].mean())
+            poly = pts[np.argsort(ang)]
+            ax.fill(poly[:, 0], poly[:, 1], color=c, alpha=0.15)
+            ax.plot(np.r_[poly[:, 0], poly[0, 0]], np.r_[poly[:, 1], poly[0, 1]], color=c, lw=1)
+        ax.plot(tips[k, on, 0], tips[k, on, 1], "^", color=c, ms=6)
+        ax.plot(tips[k, ~on, 0], tips[k, ~on, 1], "o", mfc="none", color=c, ms=5)
+        ax.plot(s.com_x_m.iloc[k], s.com_y_m.iloc[k], "x", color=c, ms=7)
+    ax.plot(s.x_m, s.y_m, "k-", lw=1, label="trunk path")
+    for leg in range(6):
+        ax.plot(tips[:, leg, 0], tips[:, leg, 1], "-", color="0.6", lw=0.6)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(f"{ep.gait}: one cycle from above; ▲ foot on the ground, ○ swinging, × COM, shaded = support "
+                 "polygon", fontsize=8)
+    ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 # ---- measured speeds -----------------------------------------------------------------------------------------------
 def speed_table(eps: pd.DataFrame) -> pd.DataFrame:
     """Per condition: median [95 % CI] of the measures, beside the speed of eq. (1.1)."""
@@ -273,10 +312,13 @@ def build(run: RunData, out: Path) -> Section:
                 ep = _representative(eps, gait)
                 if ep is None:
                     continue
-                jp, gp = f"joints_{gait}.png", f"gait_diagram_{gait}.png"
+                jp, gp, fp = f"joints_{gait}.png", f"gait_diagram_{gait}.png", f"footprints_{gait}.png"
                 joint_figure(steps, ep, out / jp)
                 gait_diagram(steps, ep, out / gp)
-                md.append(f"### {gait.capitalize()} gait (cf. Fig. {fig_no})\n\n![{gait} joints]({jp})\n\n"
+                footprint_figure(steps, ep, out / fp)
+                md.append(f"### {gait.capitalize()} gait (cf. Fig. {fig_no})\n\n"
+                          f"Unit `{ep.unit_id}` (Ls = {ep.step_length_m:.2f} m, T = {ep.period_s:g} s, replicate "
+                          f"{ep.replicate}), second cycle.\n\n![{gait} joints]({jp})\n\n![{gait} footprints]({fp})\n\n"
                           f"![{gait} gait diagram]({gp})\n")
         md.append("### Measured speed, drift, tilt and stability (median [95 % interval] over replicates)\n\n"
                   "V printed = Ls/(Tβ) is the trunk speed the IK plan commands (Ls = stroke of a foot relative "

@@ -19,7 +19,8 @@ def test_report_from_a_tiny_run(tmp_path: Path) -> None:
     md = sec.markdown
     assert "theta62" in md and "0.5236" in md and "residual" in md
     assert "0.33" in md and "1.67" in md and "1.33" in md  # eq. (1.1): text numbers vs printed formula
-    for png in ("joints_tripod.png", "joints_wave.png", "gait_diagram_tripod.png", "gait_diagram_wave.png"):
+    for png in ("joints_tripod.png", "joints_wave.png", "gait_diagram_tripod.png", "gait_diagram_wave.png",
+                "footprints_tripod.png", "footprints_wave.png"):
         assert (out / png).is_file() and f"]({png})" in md
     assert str(tmp_path) not in md
     verdicts = {f.claim.split(":")[0][:30]: f.held for f in sec.findings}
