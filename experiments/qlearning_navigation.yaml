@@ -22,8 +22,9 @@ params:
   goal: candle
   timeout_s: 120            # as Table 1's experiment (2.5x the paper's slowest 47 s)
   control_period_s: 0.1     # NXC loop period (two ultrasonic pings in turn)
-  us_near_cm: 30            # avoid releaser and state "near", both robots
-  us_very_near_cm: 15       # reward "very near"; the fixed avoid reverses below it
+  us_near_cm: 25            # the Table 1 robot's avoid releaser, also the learner's state "near"; at 30 cm
+                            # the candle (an ultrasonic target) releases avoid before stop fires
+  us_very_near_cm: 10       # Table 1 robot: reward "very near"; the fixed avoid reverses below it
 quick:
   replicates: 2
   grid: {home: [home1]}

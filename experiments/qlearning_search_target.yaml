@@ -22,8 +22,9 @@ params:
   goal: candle
   timeout_s: 30             # twice the slowest obstacle-avoidance time of Table 2
   control_period_s: 0.1     # NXC loop period (two ultrasonic pings in turn)
-  us_near_cm: 30            # fixed avoid releaser (same as the obstacle-avoidance experiments)
-  us_very_near_cm: 15
+  us_near_cm: 25            # fixed avoid releaser of the Table 1 robot; at 30 cm the candle itself (an
+                            # ultrasonic target) releases avoid before stop fires, and avoid subsumes stop
+  us_very_near_cm: 10       # Table 1 robot (fixed avoid reverses below it)
   light_near: 230           # state "near": 30 counts over the 200 ambient, ~1.4 m from the flame on axis
   light_very_near: 330      # reward "very near": ~0.7 m on axis; both sensors above it only when facing the candle
   light_stop: 700           # stop = success, about 0.35 m from the flame (as in Table 1)

@@ -72,6 +72,15 @@ def _one_sided_less(a: np.ndarray, b: np.ndarray) -> float:
         return math.nan
 
 
+def _spearman(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """Spearman rho and two-sided p; NaN when either input is constant (no ranking to correlate)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    if x.size < 3 or np.all(x == x[0]) or np.all(y == y[0]):
+        return math.nan, math.nan
+    res = spearmanr(x, y)
+    return float(res.statistic), float(res.pvalue)
+
+
 def _save(fig: plt.Figure, path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110, metadata=PNG_META)
@@ -289,17 +298,17 @@ def _table2(eps: pd.DataFrame, learning: pd.DataFrame, paper: dict) -> tuple[str
                                           f"p = {learned[a][0]:.3f}" for a in learned)
                                 + f" (held if alpha 0.25 does not learn, p >= {P_LEVEL}, while 0.5, 0.75 and 1 do)"))
     b1 = eps[eps["trial"] == 1]
-    rho, p_rho = spearmanr(b1["alpha"].astype(float), _ranked(b1))
+    rho, p_rho = _spearman(b1["alpha"].astype(float).to_numpy(), _ranked(b1))
     findings.append(Finding(fnd["higher_alpha_faster"]["claim"], fnd["higher_alpha_faster"]["source"],
-                            bool(np.isfinite(p_rho) and rho < 0 and p_rho / 2 < P_LEVEL),
+                            bool(rho < 0 and p_rho / 2 < P_LEVEL) if np.isfinite(p_rho) else None,
                             f"trial-1 time (unfinished ranked last) vs alpha: Spearman rho = {rho:.2f}, one-sided "
                             f"p = {p_rho / 2:.3f} over {len(b1)} robots; medians "
                             + ", ".join(f"{a}: {_fmt_time(med_before[a])}" for a in med_before)))
     ua = np.array(units)
     if len(ua) > 2:
-        rho2, p2 = spearmanr(ua[:, 0], ua[:, 1])
+        rho2, p2 = _spearman(ua[:, 0], ua[:, 1])
         findings.append(Finding(fnd["higher_alpha_more_reward"]["claim"], fnd["higher_alpha_more_reward"]["source"],
-                                bool(np.isfinite(p2) and rho2 > 0 and p2 / 2 < P_LEVEL),
+                                bool(rho2 > 0 and p2 / 2 < P_LEVEL) if np.isfinite(p2) else None,
                                 f"total reward per robot vs alpha: Spearman rho = {rho2:.2f}, one-sided p = "
                                 f"{p2 / 2:.3f} over {len(ua)} robots"))
     return "\n".join(md), findings

@@ -201,7 +201,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
                              "state": tr.state, "action": tr.action, "action_name": qb.actions[tr.action].name,
                              "next_state": tr.next_state, "reward": tr.reward,
                              "cumulative_reward": tally.cumulative[layer], "collision": collided_since[layer],
-                             "q_delta": tr.delta})
+                             "terminal": bool(stop_resp.active), "q_delta": tr.delta})
             collided_since[layer] = False
         proposals = {layer: qb.propose(states[layer], rng) for layer, qb in learners.items()}
         avoid_resp = proposals["avoid"][1] if "avoid" in learners else avoid(r, dz.avoid_fixed)
@@ -290,4 +290,4 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
 
 _LEARNING_COLUMNS = ["experiment", "unit_id", "replicate", "seed", "alpha", "trial", "iteration", "trial_iteration",
                      "time_s", "behaviour", "state", "action", "action_name", "next_state", "reward",
-                     "cumulative_reward", "collision", "q_delta"]
+                     "cumulative_reward", "collision", "terminal", "q_delta"]

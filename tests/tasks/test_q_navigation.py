@@ -1,0 +1,96 @@
+"""q_navigation task: tables and columns, Q carried over between trials, determinism given the seed, param checks."""
+
+import io
+
+import numpy as np
+import pytest
+from pydantic import ValidationError
+
+from legbots_cli.tasks import q_navigation as qn
+from legbots_cli.tasks.base import Unit, UnitContext
+
+LEARNING_COLUMNS = {"unit_id", "replicate", "alpha", "trial", "iteration", "state", "action", "reward",
+                    "cumulative_reward", "collision", "behaviour"}
+EPISODE_COLUMNS = {"unit_id", "replicate", "seed", "alpha", "trial", "time_s", "success", "collisions",
+                   "total_reward", "iterations", "control_steps", "finish"}
+STEP_COLUMNS = {"unit_id", "trial", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "behavior", "action"}
+
+
+def _run(seed: int, **kw):
+    p = qn.Params(**kw)
+    u = Unit("t", f"u{seed}", 0, 2, seed, {"alpha": p.alpha}, p)
+    return qn.run(u, UnitContext(rng=np.random.default_rng(seed)))
+
+
+@pytest.fixture(scope="module")
+def short_run():
+    return _run(3, n_trials=3, timeout_s=6.0, alpha=0.7)
+
+
+def test_tables_have_the_columns_and_one_episode_per_trial(short_run) -> None:
+    ep, lr, st = (short_run.tables[k] for k in ("episodes", "learning", "steps"))
+    assert EPISODE_COLUMNS <= set(ep.columns) and LEARNING_COLUMNS <= set(lr.columns) and STEP_COLUMNS <= set(st.columns)
+    assert list(ep["trial"]) == [1, 2, 3] and (ep["replicate"] == 2).all() and (ep["alpha"] == 0.7).all()
+    assert len(lr) > 0 and set(lr["behaviour"]) == {"avoid"}
+    assert set(lr["state"]) <= {1, 2, 3} and set(lr["reward"]) <= {2.0, -1.0, -2.0}
+    assert (ep["duration_s"] <= 6.0 + 1e-9).all()
+    assert set(ep["finish"]) <= {"candle", "goal_line", "timeout", "stalled"}
+
+
+def test_q_carries_over_between_trials_and_final_table_is_the_blob(short_run) -> None:
+    lr = short_run.tables["learning"]
+    # the iteration counter and the accumulated reward run on across trials (one robot, one memory)
+    assert lr["iteration"].tolist() == list(range(1, len(lr) + 1))
+    assert np.allclose(lr["cumulative_reward"], lr["reward"].cumsum())
+    assert lr["trial"].is_monotonic_increasing and lr["trial"].nunique() >= 2
+    # replaying the logged transitions through a fresh Q-table reproduces the stored final table
+    p = qn.Params(n_trials=3, timeout_s=6.0, alpha=0.7)
+    stored = np.load(io.BytesIO(short_run.blobs["q_final.npy"]))
+    assert np.allclose(stored, _replay(lr, p, reset_each_trial=False))
+    # ... and a robot that forgot its table at each trial would end with a different one
+    assert not np.allclose(stored, _replay(lr, p, reset_each_trial=True))
+
+
+def _replay(lr, p, reset_each_trial: bool) -> np.ndarray:
+    q = np.zeros((4, len(p.avoid_actions)))
+    trial = None
+    for r in lr.itertuples():
+        if reset_each_trial and r.trial != trial:
+            q[:] = 0.0
+        trial = r.trial
+        target = r.reward + (0.0 if r.terminal else p.gamma * q[r.next_state].max())
+        q[r.state, r.action] += p.alpha * (target - q[r.state, r.action])
+    return q
+
+
+def test_same_seed_same_tables_other_seed_differs() -> None:
+    a = _run(8, n_trials=2, timeout_s=3.0)
+    b = _run(8, n_trials=2, timeout_s=3.0)
+    c = _run(9, n_trials=2, timeout_s=3.0)
+    for name in ("episodes", "learning", "steps"):
+        assert a.tables[name].equals(b.tables[name])
+    assert a.blobs["q_final.npy"] == b.blobs["q_final.npy"]
+    assert not a.tables["steps"][["x_m", "y_m"]].equals(c.tables["steps"][["x_m", "y_m"]])
+
+
+def test_baseline_has_no_learning_and_search_learns_the_seek_layer() -> None:
+    base = _run(4, learn="none", n_trials=1, timeout_s=2.0)
+    assert "learning" not in base.tables and not base.blobs
+    s = _run(4, learn="search", arena="simple", home="home_left", goal="candle", n_trials=1, timeout_s=4.0)
+    lr = s.tables["learning"]
+    assert set(lr["behaviour"]) <= {"seek"} and set(lr["reward"]) <= {4.0, -1.0, -2.0}
+    assert "q_final_seek.npy" in s.blobs and np.load(io.BytesIO(s.blobs["q_final.npy"])).shape == (4, 5)
+
+
+def test_params_are_checked() -> None:
+    with pytest.raises(ValidationError):
+        qn.Params(alpha=0.0)
+    with pytest.raises(ValidationError):
+        qn.Params(policy="psychic")
+    with pytest.raises(ValidationError):
+        qn.Params(light_very_near=800.0)  # above the stop threshold
+    with pytest.raises(ValidationError):
+        qn.Params(avoid_actions=[{"name": "a", "v": 0.1, "omega": 0.0}, {"name": "a", "v": 0.2, "omega": 0.0}])
+    with pytest.raises(ValidationError):
+        qn.Params(coordinator="motor_schema")
+    assert qn.episodes(qn.Params(n_trials=7)) == 7
