@@ -124,13 +124,13 @@ class VectorisedFis:
         # refinement points (cut crossings), sorted, with their universe segment and aggregated height
         ex = np.sort(np.concatenate([self._crossings(k, cut[k]) for k in range(len(self.mfs))], axis=1), axis=1)
         seg = np.clip(np.searchsorted(x, ex, side="right") - 1, 0, m - 2)
-        # heights of every term at the refinement points by linear interpolation within their segment
+        # heights of every term at the refinement points (linear within their segment) and at the segment ends
+        lo_mf, hi_mf = self.mf_table[:, seg], self.mf_table[:, seg + 1]  # (K, n, E)
+        c = cut[:, :, None]
         t = (ex - x[seg]) / self.dx[seg]
-        mf_at = self.mf_table[:, seg] + t[None] * self.dmf_table[:, seg]  # (K, n, E)
-        ey = np.minimum(cut[:, :, None], mf_at).max(axis=0)
-        rows = np.arange(n)[:, None]
-        xl, yl = x[seg], agg[rows, seg]  # segment's left universe point
-        xr, yr = x[seg + 1], agg[rows, seg + 1]  # and right one
+        ey = np.minimum(c, lo_mf + t[None] * (hi_mf - lo_mf)).max(axis=0)
+        xl, yl = x[seg], np.minimum(c, lo_mf).max(axis=0)  # segment's left universe point (= agg there)
+        xr, yr = x[seg + 1], np.minimum(c, hi_mf).max(axis=0)  # and its right one
         same_prev = np.zeros(ex.shape, dtype=bool)
         same_prev[:, 1:] = seg[:, 1:] == seg[:, :-1]
         last = np.ones(ex.shape, dtype=bool)

@@ -59,6 +59,7 @@ class TransitionSimulator:
         self.robot = RobotAdapter(self.world, faults=self.faults, geometry_path=geometry_path)
         self.state_angles = self.robot.state_angles  # (6, 3 states, 3 joints)
         self._settled: dict[int, tuple[int, tuple, tuple]] = {}  # s -> (bullet state id, pos, quat)
+        self._clean = self.world.p.saveState()  # the freshly loaded world: every settling starts from it
 
     def close(self) -> None:
         self.world.close()
@@ -66,6 +67,7 @@ class TransitionSimulator:
     def _start(self, s: int) -> tuple[tuple, tuple]:
         """Restore (settling once) the robot standing in state s; returns its trunk pose."""
         if s not in self._settled:
+            self.world.p.restoreState(stateId=self._clean)  # settling does not depend on earlier moves
             self.robot.place(self.state_angles[np.arange(N_LEGS), list(decode(s))])
             self.world.step(int(round(self.settings.settle_s / self.settings.dt_s)))
             pos, quat = self.robot.trunk_pose()

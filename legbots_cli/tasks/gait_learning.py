@@ -20,6 +20,7 @@ from pydantic import Field, field_validator
 
 from legbots_cli.fuzzy.rewards import RewardScales
 from legbots_cli.gait.cache import TransitionCache, cache_key
+from legbots_cli.gait.feasible import feasible_actions
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
@@ -47,6 +48,9 @@ class Params(TaskParams):
     margin_s: float = Field(0.15, ge=0.0)
     rollout_steps: int = Field(60, ge=1)
     log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
+    # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
+    # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
+    precompute: Literal["auto", "all", "lazy"] = "auto"
 
     @field_validator("faults")
     @classmethod
@@ -95,16 +99,21 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     cache = TransitionCache(ctx.cache_dir, transition_key(params))
     simulator: TransitionSimulator | None = None
 
-    def sim(s: int, a: int):
+    def simulate(s: int, a: int):
         nonlocal simulator
         if simulator is None:
             simulator = TransitionSimulator(settings, tuple(params.faults))
-        return cache.get(s, a, simulator)
+        return simulator(s, a)
+
+    def sim(s: int, a: int):
+        return cache.get(s, a, simulate)
 
     loop = LoopSettings(iterations=params.iterations, selection=kind, reward=params.reward, alpha=params.alpha,
                         gamma=params.gamma, epsilon=eps, softmax_beta=params.softmax_beta,
                         ucb_reward_bound=params.ucb_reward_bound, scales=params.reward_scales)
     try:
+        if params.precompute == "all" or (params.precompute == "auto" and params.iterations >= 20_000):
+            cache.fill_all(feasible_actions, simulate)
         res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
     finally:
         cache.flush()

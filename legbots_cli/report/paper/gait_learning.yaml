@@ -1,0 +1,32 @@
+# Paper values of thesis 003 chapter 5 (SiWaReL hexapod gait learning), each with its source.
+seed_file: 003_0efb416e21d204ad.txt
+feasible_pairs:
+  value: 45927
+  of: 531441            # 729^2
+  percent: 8.64
+  source: "section 5.2, text after eq. (5.5) ('only %8.64 (45927 out of 729^2)'), Fig. 5.3"
+table_5_2:              # Speed performance comparison of different rewarding systems
+  source: "section 5.3, Table 5.2"
+  note: "the Lambda row prints 0.072 s per 1000 evaluations (0.072 ms each) but 0.72 ms per single evaluation; both are kept"
+  functional: {s_per_1000: 0.043, ms_single: 0.043}
+  fuzzy6: {s_per_1000: 1.834, ms_single: 1.834}
+  fuzzy_lambda: {s_per_1000: 0.072, ms_single: 0.72}
+sim_time_per_pair_s:
+  value: 2.5
+  source: "section 5.6 ('Each simulation of every state action takes about 2.5 seconds'), MATLAB Simulink"
+claims:
+  epsilon_wider:
+    text: "bigger epsilon (less greediness) explores a wider state-action space"
+    source: "section 5.6.2, Figs. 5.15-5.16"
+  random_fills_q:
+    text: "random action selection updates Q progressively (Figs. 5.12-5.14: 10, 100, 1000, 10000 iterations)"
+    source: "section 5.6.1, Figs. 5.12-5.14"
+  learned_walks_x:
+    text: "the hexapod learned to walk: the optimal policy moves the robot in the desired direction (+x)"
+    source: "section 5.6.3, Fig. 5.17"
+  fault_tolerant:
+    text: "with a malfunctioning leg the robot can still learn to walk with the healthy legs"
+    source: "sections 5.5 and 5.7"
+  lambda_faster:
+    text: "the Lambda FIS evaluates in less than half the time of the 6-input FIS"
+    source: "section 5.3, Table 5.2"

@@ -1,0 +1,33 @@
+"""The gait-learning reporter builds heatmaps, the trend, the gait table and findings from a tiny real run."""
+
+from pathlib import Path
+
+import pandas as pd
+
+from legbots_cli.execution.runner import run_experiment
+from legbots_cli.report import gait_learning as R
+from legbots_cli.report.base import RunData
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_report_from_tiny_run(tmp_path: Path) -> None:
+    outcome = run_experiment(ROOT / "experiments" / "hexapod_gait_learning.yaml", tmp_path / "runs",
+                             overrides=["iterations=120", "rollout_steps=4", "selection=[random,egreedy_0.1]"])
+    run_dir = next((tmp_path / "runs" / "hexapod_gait_learning").iterdir())
+    bench = tmp_path / "reports" / "bench"
+    bench.mkdir(parents=True)
+    pd.DataFrame([{"reward": "fuzzy6", "implementation": "skfuzzy_ControlSystemSimulation", "ms_per_eval": 2.0},
+                  {"reward": "fuzzy_lambda", "implementation": "skfuzzy_ControlSystemSimulation",
+                   "ms_per_eval": 0.8}]).to_csv(bench / "rewards.csv", index=False)
+    out = tmp_path / "reports" / "hexapod_gait_learning"
+    sec = R.build(RunData(run_dir), out)
+    assert "45927" in sec.markdown
+    assert (out / "q_random_snapshots.png").is_file() and (out / "q_egreedy_0.1.png").is_file()
+    assert (out / "q_filling_trend.png").is_file()
+    assert "Table 5.2" in sec.markdown and "learned" in sec.markdown
+    claims = {f.claim: f.held for f in sec.findings}
+    assert claims["feasible set has 45927 pairs (8.64 %)"] is True
+    assert claims[R.paper_values()["claims"]["lambda_faster"]["text"]] is True
+    assert str(tmp_path) not in sec.markdown
+    assert sec.assumptions

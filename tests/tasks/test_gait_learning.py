@@ -1,0 +1,64 @@
+"""A short seeded gait-learning unit in PyBullet: deterministic tables, snapshots as blobs, cache reuse."""
+
+import io
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from legbots_cli.tasks import gait_learning as G
+from legbots_cli.tasks.base import Unit, UnitContext
+
+
+def _unit(params: G.Params, seed: int = 5) -> Unit:
+    return Unit(experiment="t", unit_id="u1", index=0, replicate=0, seed=seed,
+                condition={"selection": params.selection}, params=params)
+
+
+@pytest.fixture(scope="module")
+def outputs(tmp_path_factory):
+    cache = tmp_path_factory.mktemp("cache")
+    p = G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)
+    a = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(cache)))
+    b = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(cache)))
+    return a, b, cache
+
+
+def test_short_run_is_deterministic(outputs) -> None:
+    a, b, _ = outputs
+    for name in ("learning", "gait_rollout", "episodes"):
+        assert a.tables[name].equals(b.tables[name]), name
+    assert a.blobs.keys() == b.blobs.keys()
+    assert all(a.blobs[k] == b.blobs[k] for k in a.blobs)
+
+
+def test_tables_and_blobs(outputs) -> None:
+    a, _, _ = outputs
+    learn = a.tables["learning"]
+    assert len(learn) == 300 and learn["iteration"].iloc[-1] == 300
+    for col in ("iteration", "s", "a", "reward", "s_next", "td_change", "explored_fraction", "unit_id",
+                "replicate", "seed", "selection"):
+        assert col in learn.columns
+    assert set(a.tables["episodes"]["gait"]) == {"learned", "tripod"}
+    assert {"q_0.npy", "q_10.npy", "q_100.npy", "q_300.npy", "explored_300.npy"} <= set(a.blobs)
+    q = np.load(io.BytesIO(a.blobs["q_300.npy"]))
+    assert q.shape == (729, 729) and q.dtype == np.float32
+
+
+def test_second_run_simulates_nothing(outputs) -> None:
+    a, _, cache = outputs
+    parts = list(Path(cache, "gait_transitions").glob("*/*.parquet"))
+    rows = pd.concat([pd.read_parquet(f) for f in parts])
+    assert len(parts) == 1  # the second, identical run wrote no new part
+    assert not rows.duplicated(["s", "a"]).any()
+    assert len(rows) == a.tables["episodes"]["pairs_simulated"].iloc[0]
+
+
+def test_params_validation() -> None:
+    with pytest.raises(ValueError):
+        G.Params(faults=[7])
+    with pytest.raises(ValueError):
+        G.Params(selection="greedy")
+    assert G._selection(G.Params(selection="egreedy_0.5")) == ("egreedy", 0.5)
+    assert G.episodes(G.Params(iterations=42)) == 42
