@@ -5,8 +5,8 @@ The Q-tables carry over from trial to trial within a unit (the robot keeps its m
 its home pose between trials).  Trial end: `goal: line` - the obstacle task is finished when the robot's axle
 midpoint has advanced `goal_distance_m` along the home heading (a goal line past the obstacle) or the stop
 behaviour fires at the candle beyond it; `goal: candle` - finished when stop fires.  Otherwise the trial ends
-unfinished at `timeout_s`, or earlier when it is stuck (the axle moved less than `stall_m` over the last
-`stall_s`: the experimenter lifts a robot that keeps pushing against an obstacle).
+unfinished at `timeout_s`, or earlier when it is stuck against a wall or obstacle (in contact for the last
+`stall_s` while its axle moved less than `stall_m`: the experimenter lifts a robot that keeps pushing).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ from legbots_cli.tasks import reach_target
 from legbots_cli.tasks.base import Unit, UnitContext, UnitOutput
 from legbots_cli.tasks.q_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
 
-STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (e.g. spinning in place), rad
+STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
 LEARNED_LAYER: dict[str, str] = {"avoid": "avoid", "search": "seek"}  # learn mode -> subsumption layer it replaces
 
 
@@ -72,7 +72,7 @@ class Params(reach_target.Params):
     goal: Literal["line", "candle"] = "line"  # what finishes a trial (see the module docstring)
     goal_distance_m: float = Field(default=0.75, gt=0.0, le=20.0)  # goal line, along the home heading, m
     timeout_s: float = Field(default=20.0, gt=0.0, le=3600.0)  # a trial ends unfinished after this, s
-    stall_s: float = Field(default=4.0, ge=0.0, le=3600.0)  # ... or when the robot is stuck this long (0: never), s
+    stall_s: float = Field(default=4.0, ge=0.0, le=3600.0)  # ... or when pushing against a solid this long (0: never), s
     stall_m: float = Field(default=0.02, ge=0.0, le=1.0)  # "stuck": the axle moved less than this over stall_s, m
     control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
     log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
@@ -170,6 +170,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
     max_steps = int(math.ceil(p.timeout_s / period))
     stall_steps = int(math.ceil(p.stall_s / period)) if p.stall_s > 0 else 0
     trace: list[Pose2D] = []  # axle poses per control step (for the stall check)
+    touch_run = 0  # consecutive control steps in contact with a wall or obstacle
     t0 = world.t_s
     keys = _unit_keys(unit)
     wstate = WanderState()
@@ -215,7 +216,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
         elif p.goal == "line" and progressed:
             success, how, t_finish = True, "goal_line", t
         trace.append(pose)
-        if not success and stall_steps and k >= stall_steps:
+        if not success and stall_steps and touch_run >= stall_steps:
             old = trace[k - stall_steps]
             turned = abs(math.remainder(pose.yaw_rad - old.yaw_rad, math.tau))
             if math.hypot(pose.x_m - old.x_m, pose.y_m - old.y_m) < p.stall_m and turned < STALL_YAW_RAD:
@@ -235,6 +236,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
         if contacts.update(world, scene.robot.body):
             for layer in learners:
                 collided_since[layer] = collided_since[layer] or learners[layer].pending is not None
+        touch_run = touch_run + 1 if contacts.touching else 0
         new = scene.robot.pose()
         path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
         pose = new
