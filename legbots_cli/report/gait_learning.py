@@ -22,6 +22,7 @@ PNG_META = {"Software": None}  # no version string in the PNGs, so they diff cle
 SNAPSHOTS = (0, 10, 100, 1000, 10000, 150000)
 EPS_SELECTIONS = ("egreedy_0.1", "egreedy_0.2", "egreedy_0.5")
 BENCH_NAMES = ("bench/rewards.csv",)  # looked up beside the report folder (reports/bench/rewards.csv)
+WALK_MIN_M: float = 0.2  # "walks in +x": at least 0.2 m (about one body length, 18 cm plate) over the walk
 
 ASSUMPTIONS = [
     "Feasible set (thesis 5.2, rule derived from the text): each leg keeps its state or advances one step of the "
@@ -62,18 +63,33 @@ def _load(run: RunData, unit_id: str, name: str) -> np.ndarray | None:
     return np.load(p) if p.is_file() else None
 
 
+def _q_panel(ax: plt.Axes, q: np.ndarray, title: str) -> None:
+    """729 x 729 Q matrix: every updated (non-zero) entry drawn as a dot coloured by its value, so that the
+    few entries of the early snapshots stay visible at print size."""
+    s_idx, a_idx = np.nonzero(q)
+    vals = q[s_idx, a_idx]
+    lim = float(np.abs(vals).max()) if vals.size else 1.0
+    ax.scatter(a_idx, s_idx, c=vals, cmap="RdBu_r", vmin=-lim, vmax=lim, s=2 if vals.size < 2000 else 0.3,
+               marker="s", linewidths=0, rasterized=True)
+    ax.set_xlim(0, 729)
+    ax.set_ylim(729, 0)
+    ax.set_title(f"{title}\n{vals.size} non-zero, |Q| <= {lim:.2f}", fontsize=8)
+    ax.set_xlabel("action a")
+    ax.set_ylabel("state s")
+
+
 def _heatmaps(run: RunData, unit_id: str, title: str, out: Path, name: str, iterations: list[int]) -> str | None:
     qs = [(it, _load(run, unit_id, f"q_{it}.npy")) for it in iterations]
     qs = [(it, q) for it, q in qs if q is not None]
     if not qs:
         return None
-    fig, axes = plt.subplots(1, len(qs), figsize=(3.2 * len(qs), 3.4), squeeze=False)
-    lim = max(float(np.abs(q).max()) for _, q in qs) or 1.0
-    for ax, (it, q) in zip(axes[0], qs):
-        ax.imshow(q, cmap="RdBu_r", vmin=-lim, vmax=lim, interpolation="nearest", aspect="auto")
-        ax.set_title(f"{it} iterations", fontsize=9)
-        ax.set_xlabel("action a")
-        ax.set_ylabel("state s")
+    ncol = min(3, len(qs))
+    nrow = int(np.ceil(len(qs) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.6 * nrow), squeeze=False)
+    for ax in axes.ravel()[len(qs):]:
+        ax.axis("off")
+    for ax, (it, q) in zip(axes.ravel(), qs):
+        _q_panel(ax, q, f"{it} iterations")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return _save(fig, out, name)
@@ -83,15 +99,15 @@ def _final_with_mask(run: RunData, unit_id: str, it: int, label: str, out: Path,
     q, m = _load(run, unit_id, f"q_{it}.npy"), _load(run, unit_id, f"explored_{it}.npy")
     if q is None or m is None:
         return None
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(7, 3.4))
-    lim = float(np.abs(q).max()) or 1.0
-    a1.imshow(q, cmap="RdBu_r", vmin=-lim, vmax=lim, interpolation="nearest", aspect="auto")
-    a1.set_title(f"Q after {it} iterations", fontsize=9)
-    a2.imshow(m, cmap="Greys", interpolation="nearest", aspect="auto")
-    a2.set_title(f"explored pairs ({m.sum()} of {feasible_count()} feasible)", fontsize=9)
-    for ax in (a1, a2):
-        ax.set_xlabel("action a")
-        ax.set_ylabel("state s")
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(7.4, 3.8))
+    _q_panel(a1, q, f"Q after {it} iterations")
+    s_idx, a_idx = np.nonzero(m)
+    a2.scatter(a_idx, s_idx, c="k", s=0.3, marker="s", linewidths=0, rasterized=True)
+    a2.set_xlim(0, 729)
+    a2.set_ylim(729, 0)
+    a2.set_title(f"explored pairs\n{int(m.sum())} of {feasible_count()} feasible", fontsize=8)
+    a2.set_xlabel("action a")
+    a2.set_ylabel("state s")
     fig.suptitle(label, fontsize=10)
     fig.tight_layout()
     return _save(fig, out, name)
@@ -106,7 +122,7 @@ def _trend(learning: pd.DataFrame, out: Path) -> str:
     ax.set_xlabel("learning iteration")
     ax.set_ylabel("explored feasible pairs (%)")
     ax.set_title("Q filling trend (Fig. 5.15)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     return _save(fig, out, "q_filling_trend.png")
 
@@ -188,7 +204,9 @@ def build(run: RunData, out: Path) -> Section:
         md += ["### The learned gait walked on the dynamic model (Fig. 5.17) beside the tripod gait", ""]
         metrics = ["distance_x_m", "drift_y_m", "heading_change_rad", "max_tilt_rad", "speed_x_m_s"]
         rows = []
-        for (sel, flt, gait), g in eps.groupby(["selection", "faults", "gait"], sort=True):
+        tri = eps[eps["gait"] == "tripod"].drop_duplicates(["faults", "replicate"]).assign(selection="(any)")
+        table = pd.concat([eps[eps["gait"] == "learned"], tri], ignore_index=True)
+        for (sel, flt, gait), g in table.groupby(["selection", "faults", "gait"], sort=True):
             r = {"selection": sel, "faults": flt or "none", "gait": gait, "n": len(g)}
             for m in metrics:
                 r[m] = fmt_ci(*median_ci(g[m]), digits=3)
@@ -200,14 +218,14 @@ def build(run: RunData, out: Path) -> Section:
         healthy = eps[(eps["gait"] == "learned") & (eps["faults"] == "")]
         if len(healthy):
             d = healthy["distance_x_m"]
-            ok = (d > 0.05) & ~healthy["fell"].astype(bool)
+            ok = (d > WALK_MIN_M) & ~healthy["fell"].astype(bool)
             findings.append(Finding(paper["claims"]["learned_walks_x"]["text"],
                                     paper["claims"]["learned_walks_x"]["source"], bool(ok.mean() >= 0.5),
-                                    f"{int(ok.sum())} of {len(ok)} learned gaits walked > 5 cm in +x without a "
+                                    f"{int(ok.sum())} of {len(ok)} learned gaits walked > {WALK_MIN_M} m in +x without a "
                                     f"fall; distances {', '.join(f'{v:.3f}' for v in d)} m"))
         faulty = eps[(eps["gait"] == "learned") & (eps["faults"] != "")]
         if len(faulty):
-            ok = (faulty["distance_x_m"] > 0.05) & ~faulty["fell"].astype(bool)
+            ok = (faulty["distance_x_m"] > WALK_MIN_M) & ~faulty["fell"].astype(bool)
             findings.append(Finding(paper["claims"]["fault_tolerant"]["text"],
                                     paper["claims"]["fault_tolerant"]["source"], bool(ok.mean() >= 0.5),
                                     "; ".join(f"leg(s) {r.faults}: {r.distance_x_m:.3f} m, fell {bool(r.fell)}"
