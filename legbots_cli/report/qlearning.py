@@ -234,7 +234,15 @@ def _avoid_learning_findings(eps: pd.DataFrame, learning: pd.DataFrame, fnd: dic
     out.append(Finding(fnd["avoid_total_grows"]["claim"], fnd["avoid_total_grows"]["source"], bool(fin[1] > 0),
                        f"accumulated reward at the end of the run {fmt_ci(*fin, digits=1)} over {len(finals)} robots "
                        "(held if the lower end of the interval is above 0)"))
-    last = eps[(eps["trial"] == eps["trial"].max()) & eps["success"].astype(bool)]
+    n_last = int(eps["trial"].max())
+    late = eps[eps["trial"] > n_last - max(1, n_last // 3)]
+    c_first, c_late = _clean(eps[eps["trial"] == 1]), _clean(late)
+    _, p_l = fisher_exact([[c_late.sum(), (~c_late).sum()], [c_first.sum(), (~c_first).sum()]], alternative="greater")
+    out.append(Finding(fnd["learns_avoid"]["claim"], fnd["learns_avoid"]["source"], bool(p_l < P_LEVEL),
+                       f"trials finished without a collision: {c_first.mean():.0%} of {c_first.size} first trials, "
+                       f"{c_late.mean():.0%} of {c_late.size} trials in the last third (all robots pooled; one-sided "
+                       f"Fisher exact p = {p_l:.3f}, held if p < {P_LEVEL})"))
+    last = eps[(eps["trial"] == n_last) & eps["success"].astype(bool)]
     sides = np.sign(last["final_x_m"].to_numpy() - last["start_x_m"].to_numpy())
     n_left, n_right = int((sides < 0).sum()), int((sides > 0).sum())
     out.append(Finding(fnd["robots_differ"]["claim"], fnd["robots_differ"]["source"], bool(n_left and n_right),
@@ -285,12 +293,13 @@ def _table2(eps: pd.DataFrame, learning: pd.DataFrame, paper: dict) -> tuple[str
           pd.DataFrame(rows).to_markdown(index=False) + "\n"]
     findings: list[Finding] = []
     paper_alphas = [a for a in learned if float(a) in (0.5, 0.75, 1.0)]
-    after_ok = [med_after[a] <= med_before[a] for a in paper_alphas]
+    after_ok = [med_after[a] < BIG / 2 and med_after[a] <= med_before[a] for a in paper_alphas]
     findings.append(Finding(fnd["after_faster"]["claim"], fnd["after_faster"]["source"],
                             bool(paper_alphas) and all(after_ok),
                             "; ".join(f"alpha {a}: before {_fmt_time(med_before[a])} s, after "
                                       f"{_fmt_time(med_after[a])} s" for a in paper_alphas)
-                            + " (medians; held if after <= before for every paper alpha)"))
+                            + " (medians; held if, for every paper alpha, the median robot finishes after learning and is no "
+                              "slower than before)"))
     if 0.25 in learned:
         held = learned[0.25][0] >= P_LEVEL and all(learned[a][0] < P_LEVEL for a in paper_alphas)
         findings.append(Finding(fnd["alpha_025_fails"]["claim"], fnd["alpha_025_fails"]["source"], bool(held),
@@ -464,9 +473,10 @@ def _assumptions(run: RunData) -> list[str]:
         "Rewards from 002 sec. 3.1 (with the minus signs): avoid +2 / -1 / -2 for no / one / both sensors very near; "
         "search +4 / -1 / -2 for both / one / neither very near.",
         f"Action sets (the paper lists none): avoid = {acts('avoid_actions')}; search = {acts('search_actions')} "
-        "(fractions of the 0.50 m/s top wheel speed). A reverse action was left out of the avoid set: with the sec. "
-        "3.1 reward any step that is not very near earns +2, and in a trial run with it the robots learned to back "
-        "away and never passed the obstacle.",
+        "(fractions of the 0.50 m/s top wheel speed). The avoid set backs off only while turning: with the sec. 3.1 "
+        "reward any step that is not very near earns +2, and in trial runs a straight reverse was learned as an "
+        "endless retreat (the robot never passed the obstacle), while a set with no backing action left robots "
+        "dithering in front of an obstacle that sat in the blind gap between the two ultrasonic cones.",
         f"Learning: Watkins Q-learning, alpha "
         f"{run.config.get('grid', {}).get('alpha') or p.get('alpha')}, gamma {p.get('gamma')}, "
         f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per control "

@@ -45,12 +45,16 @@ class ActionSpec(BaseModel):
 
 
 # Assumed action sets (the paper lists none): the fewest motor vectors that can both hit and clear an obstacle /
-# both lose and face the candle.  No reverse for avoidance: the sec. 3.1 reward pays +2 for any step that is not
-# very near, so a reverse action is learned as "retreat forever" and the robot never passes (tried; see report).
+# both lose and face the candle.  Avoid backs off only while turning: the sec. 3.1 reward pays +2 for any step that
+# is not very near, so a straight reverse is learned as "retreat forever" (tried: the robot never passed), while a
+# set without any backing action cannot free a robot whose obstacle sits in the blind gap between the two
+# ultrasonic cones (tried: avoid and search target dither in front of it until the timeout).
 DEFAULT_AVOID_ACTIONS: tuple[ActionSpec, ...] = (
     ActionSpec(name="forward", v=0.4, omega=0.0),
     ActionSpec(name="turn_left", v=0.15, omega=0.3),
     ActionSpec(name="turn_right", v=0.15, omega=-0.3),
+    ActionSpec(name="back_left", v=-0.2, omega=0.3),
+    ActionSpec(name="back_right", v=-0.2, omega=-0.3),
 )
 DEFAULT_SEARCH_ACTIONS: tuple[ActionSpec, ...] = (
     ActionSpec(name="forward", v=0.4, omega=0.0),

@@ -26,6 +26,9 @@ findings:
   avoid_total_grows:
     claim: "The accumulated reward of obstacle-avoidance learning grows over time"
     source: "001_35fba935060f4212.txt, section 4.4, Fig. 17"
+  learns_avoid:
+    claim: "The Q-learning robot learns the obstacle task: before learning it bumps into the obstacle sometimes, after learning it passes without bumping"
+    source: "001_35fba935060f4212.txt, section 4.5 (Fig. 18) and conclusion, section 5"
   robots_differ:
     claim: "Different robots learn different avoidance directions (one goes right, the other left), both succeed"
     source: "001_35fba935060f4212.txt, section 4.4, Figs. 14-15"

@@ -73,6 +73,12 @@ resolved_params:
   - name: turn_right
     v: 0.15
     omega: -0.3
+  - name: back_left
+    v: -0.2
+    omega: 0.3
+  - name: back_right
+    v: -0.2
+    omega: -0.3
   search_actions:
   - name: forward
     v: 0.4
@@ -139,6 +145,12 @@ resolved_params:
     omega: 0.3
   - name: turn_right
     v: 0.15
+    omega: -0.3
+  - name: back_left
+    v: -0.2
+    omega: 0.3
+  - name: back_right
+    v: -0.2
     omega: -0.3
   search_actions:
   - name: forward
