@@ -29,14 +29,19 @@ def _inputs(rng: np.random.Generator, n: int, s: RewardScales) -> dict[str, np.n
             "tz": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n)}
 
 
-def _per_eval_s(fn, n: int) -> float:
-    t0 = time.perf_counter()
-    fn()
-    return (time.perf_counter() - t0) / n
+def _per_eval_s(fn, n: int, repeats: int = 3) -> float:
+    """Best of `repeats` timings of fn() (n evaluations each), per evaluation: the least disturbed by other load."""
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best / n
 
 
-def bench_rewards(n_single: int = 300, n_batch: int = 100_000, seed: int = 0) -> pd.DataFrame:
-    """One row per (reward, implementation): ms per evaluation, the thesis's two readings, speed-up vs scikit-fuzzy."""
+def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0) -> pd.DataFrame:
+    """One row per (reward, implementation): ms per evaluation (best of 3), the thesis's two readings, speed-up vs
+    scikit-fuzzy (one evaluation per compute(), as the thesis evaluated) for the batched vectorised evaluator."""
     rng = np.random.default_rng(seed)
     s = RewardScales()
     x1 = _inputs(rng, n_single, s)

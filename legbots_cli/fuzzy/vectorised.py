@@ -18,7 +18,7 @@ import numpy as np
 from legbots_cli.fuzzy.spec import FisSpec
 
 _EPS = np.finfo(float).eps
-CHUNK: int = 2048  # rows per defuzzification chunk
+CHUNK: int = 4096  # rows per defuzzification chunk
 
 
 class VectorisedFis:
@@ -45,7 +45,27 @@ class VectorisedFis:
             nz = np.flatnonzero(mf > 0)
             self.support.append((int(nz[0]), int(nz[-1]) + 1) if nz.size else (0, 0))
         self.mf_table = np.stack(self.mfs)  # (K, M)
-        self.dmf_table = np.diff(self.mf_table, axis=1)  # (K, M-1)
+        # per universe segment, the terms non-zero at either end (padded with a zero dummy term K)
+        k_n = len(self.mfs)
+        self.mf_ext = np.vstack([self.mf_table, np.zeros(len(self.x))])
+        nz = (self.mf_table[:, :-1] > 0) | (self.mf_table[:, 1:] > 0)  # (K, M-1)
+        width = max(1, int(nz.sum(axis=0).max()))
+        self.seg_terms = np.full((len(self.x) - 1, width), k_n, dtype=np.intp)
+        for i in range(len(self.x) - 1):
+            ks = np.flatnonzero(nz[:, i])
+            self.seg_terms[i, : ks.size] = ks
+        self.seg_terms_t = np.ascontiguousarray(self.seg_terms.T)  # (J, M-1)
+        # rising parts mf[:p+1] and reversed falling parts mf[q:][::-1] of all terms, each lifted by 2k so that
+        # one searchsorted finds every term's crossing (memberships lie in [0, 1])
+        self.lift = 2.0 * np.arange(k_n)[:, None]
+        rises = [mf[: p + 1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks))]
+        tails = [mf[q:][::-1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks))]
+        self.rise_all, self.tail_all = np.concatenate(rises), np.concatenate(tails)
+        self.rise_off = np.cumsum([0] + [len(r) for r in rises[:-1]])[:, None]
+        self.tail_off = np.cumsum([0] + [len(t) for t in tails[:-1]])[:, None]
+        self.tail_len = np.array([len(t) for t in tails])[:, None]
+        self.q_idx = np.array([q for _, q in self.peaks])[:, None]
+        self.row_off = (np.arange(k_n) * len(self.x))[:, None]  # flat index of term k's row in mf_table
         self.dx = np.diff(self.x)
         # centroid sums over the plain universe are linear in the heights: coefficient vectors
         w = np.diff(self.x)
@@ -97,6 +117,24 @@ class VectorisedFis:
         fall = np.where((q + cnt - 1 < m - 1) & (cnt > 0) & (c > 0.0), fall, x[-1])
         return np.stack([rise, fall], axis=-1)
 
+    def _all_crossings(self, cut: np.ndarray) -> np.ndarray:
+        """(n, 2K) refinement points of every term at once (same points as `_crossings` term by term)."""
+        x, m = self.x, len(self.x)
+        flat = self.mf_table.ravel()
+        c = cut
+        j = np.searchsorted(self.rise_all, c + self.lift, side="left") - self.rise_off  # (K, n)
+        i = np.clip(j - 1, 0, m - 2)
+        f0, f1 = flat[self.row_off + i], flat[self.row_off + i + 1]
+        rise = x[i] + (c - f0) * (x[i + 1] - x[i]) / np.where(f1 != f0, f1 - f0, 1.0)
+        rise = np.where((j > 0) & (c > 0.0), rise, x[0])
+        cnt = self.tail_len - (np.searchsorted(self.tail_all, c + self.lift, side="left") - self.tail_off)
+        last_ge = self.q_idx + cnt - 1
+        i2 = np.clip(last_ge, 0, m - 2)
+        g0, g1 = flat[self.row_off + i2], flat[self.row_off + i2 + 1]
+        fall = x[i2] + (c - g0) * (x[i2 + 1] - x[i2]) / np.where(g1 != g0, g1 - g0, 1.0)
+        fall = np.where((last_ge < m - 1) & (cnt > 0) & (c > 0.0), fall, x[-1])
+        return np.concatenate([rise, fall]).T
+
     def __call__(self, **inputs: np.ndarray) -> np.ndarray:
         cut = self.cuts(inputs)  # (K, *n)
         shape = cut.shape[1:]
@@ -116,21 +154,28 @@ class VectorisedFis:
         x, m = self.x, len(self.x)
         n = cut.shape[1]
         # aggregated membership on the universe points: max_k min(cut_k, mf_k), only over each term's support
-        agg = np.zeros((n, m))
+        agg = np.zeros((m, n))  # universe-major: each term's support is a contiguous block of rows
         for k, (lo, hi) in enumerate(self.support):
-            np.maximum(agg[:, lo:hi], np.minimum(cut[k][:, None], self.mfs[k][None, lo:hi]), out=agg[:, lo:hi])
-        moment = agg @ self.c_moment
-        area = agg @ self.c_area
+            np.maximum(agg[lo:hi], np.minimum(cut[k][None, :], self.mfs[k][lo:hi, None]), out=agg[lo:hi])
+        moment = self.c_moment @ agg
+        area = self.c_area @ agg
         # refinement points (cut crossings), sorted, with their universe segment and aggregated height
-        ex = np.sort(np.concatenate([self._crossings(k, cut[k]) for k in range(len(self.mfs))], axis=1), axis=1)
+        ex = np.sort(self._all_crossings(cut), axis=1)
         seg = np.clip(np.searchsorted(x, ex, side="right") - 1, 0, m - 2)
-        # heights of every term at the refinement points (linear within their segment) and at the segment ends
-        lo_mf, hi_mf = self.mf_table[:, seg], self.mf_table[:, seg + 1]  # (K, n, E)
-        c = cut[:, :, None]
+        # heights at the refinement points (linear within their segment) and at the segment ends, over only the
+        # terms non-zero on that segment (the others are 0 there and cannot raise the max)
+        terms = self.seg_terms_t[:, seg]  # (J, n, E)
+        cut_ext = np.concatenate([cut, np.zeros((1, n))])
+        c = cut_ext[terms, np.arange(n)[None, :, None]]
+        lo_mf = self.mf_ext[terms, seg[None]]
+        hi_mf = self.mf_ext[terms, seg[None] + 1]
         t = (ex - x[seg]) / self.dx[seg]
-        ey = np.minimum(c, lo_mf + t[None] * (hi_mf - lo_mf)).max(axis=0)
-        xl, yl = x[seg], np.minimum(c, lo_mf).max(axis=0)  # segment's left universe point (= agg there)
-        xr, yr = x[seg + 1], np.minimum(c, hi_mf).max(axis=0)  # and its right one
+        at = np.minimum(c, lo_mf + t[None] * (hi_mf - lo_mf))
+        lo_c, hi_c = np.minimum(c, lo_mf), np.minimum(c, hi_mf)
+        ey, yl, yr = at[0], lo_c[0], hi_c[0]
+        for j in range(1, terms.shape[0]):  # max over the few terms (a loop beats a reduce over a short axis)
+            ey, yl, yr = np.maximum(ey, at[j]), np.maximum(yl, lo_c[j]), np.maximum(yr, hi_c[j])
+        xl, xr = x[seg], x[seg + 1]  # the segment's universe ends (yl, yr = the aggregate there)
         same_prev = np.zeros(ex.shape, dtype=bool)
         same_prev[:, 1:] = seg[:, 1:] == seg[:, :-1]
         last = np.ones(ex.shape, dtype=bool)
