@@ -138,13 +138,17 @@ def reward_curves(learning: pd.DataFrame, group: str | None, out: Path, stem: st
     return names
 
 
-def per_trial_curve(eps: pd.DataFrame, group: str, column: str, out: Path, name: str, ylab: str, title: str) -> None:
+def per_trial_curve(eps: pd.DataFrame, group: str, column: str, out: Path, name: str, ylab: str, title: str,
+                    ceiling: float | None = None) -> None:
     """Median over robots of `column` per trial, one line per `group` value, with 95 % bands."""
     fig, ax = plt.subplots(figsize=(6.4, 3.8))
     for i, (key, g) in enumerate(eps.groupby(group, sort=True)):
         trials = np.sort(g["trial"].unique())
         per_unit = [u.sort_values("trial")[column].to_numpy(float) for _, u in g.groupby("unit_id", sort=True)]
         _band(ax, trials, per_unit, COLOURS[i % len(COLOURS)], f"{group} = {key}")
+    if ceiling is not None:
+        ax.axhline(ceiling, color="0.4", ls=":", lw=1.0, label="unfinished (timeout)")
+        ax.set_ylim(0.0, ceiling * 1.08)
     ax.set_xlabel("trial")
     ax.set_ylabel(ylab)
     ax.set_title(title, fontsize=10)
@@ -389,10 +393,13 @@ def _search_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, ste
     fnd, p = paper["findings"], _params(run)
     group = "home"
     md = [_trial_table(eps, group)]
-    per_trial_curve(eps.assign(iters=_ranked(eps, "control_steps")), group, "iters", out, "iterations.png",
-                    "iterations (control steps) to the candle", "Fig. 21 style: iterations to reach the target")
+    cap = math.ceil(float(p.get("timeout_s", 30.0)) / float(p.get("control_period_s", 0.1))) + 1
+    iters = np.where(eps["success"].astype(bool), eps["control_steps"].astype(float), float(cap))
+    per_trial_curve(eps.assign(iters=iters), group, "iters", out, "iterations.png",
+                    "iterations (control steps) to the candle", "Fig. 21 style: iterations to reach the target",
+                    ceiling=float(cap))
     md.append("## Iterations to reach the target (Fig. 21)\n\nMedian over robots with a 95 % bootstrap band; an "
-              "unfinished trial is off the scale (ranked last), so the band leaves the plot where it dominates.\n\n"
+              f"unfinished trial (timeout or stuck) is drawn at the timeout's {cap} iterations (dotted line).\n\n"
               "![iterations](iterations.png)\n")
     seek = learning[learning["behaviour"] == "seek"]
     names = reward_curves(seek, group, out, "search", "Search-target learning")
