@@ -495,8 +495,9 @@ def _assumptions(run: RunData) -> list[str]:
         + ("Finishing the obstacle task = the axle crosses a goal line "
            f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behaviour fires. "
            if p.get("goal") == "line" else "A trial succeeds when the stop behaviour fires at the candle. ")
-        + f"A trial ends unfinished at {p.get('timeout_s')} s, or when the robot is stuck (axle moved less than "
-        f"{p.get('stall_m')} m and turned less than 0.3 rad over {p.get('stall_s')} s: the experimenter lifts it).",
+        + f"A trial ends unfinished at {p.get('timeout_s')} s, or when the robot is stuck against a wall or obstacle "
+        f"(in contact for {p.get('stall_s')} s while its axle moved less than {p.get('stall_m')} m and it turned less "
+        "than 0.3 rad: the experimenter lifts it).",
         "Collisions are contact onsets with walls or obstacles, checked once per control step. The ultrasonic "
         "model returns no echo when the sensor face touches the obstacle (rays start inside it), so a robot "
         "pressed against a box reads 'far' - the kind of ultrasonic limitation the paper's Fig. 23 describes.",
