@@ -19,6 +19,7 @@ from legbots_cli.config.paths import project_root
 BENCHES: dict[str, tuple[str, str, dict]] = {
     "sim": ("legbots_cli.bench.sim", "bench_nxt", {}),
     "learning": ("legbots_cli.bench.learning", "bench_learning", {}),
+    "qlearning": ("legbots_cli.bench.qlearning", "bench_qlearning", {}),
     "hexapod": ("legbots_cli.bench.hexapod", "bench_hexapod", {}),
     "rewards": ("legbots_cli.bench.rewards", "bench_rewards", {}),
     "table1": ("legbots_cli.bench.experiments", "bench_experiment",
@@ -27,7 +28,7 @@ BENCHES: dict[str, tuple[str, str, dict]] = {
                {"name": "table2_learning_rate", "replicates": 10}),
     "gait": ("legbots_cli.bench.experiments", "bench_experiment", {"name": "hexapod_gait_learning"}),
 }
-QUICK = ("sim", "learning", "hexapod", "rewards")
+QUICK = ("sim", "learning", "qlearning", "hexapod", "rewards")
 
 
 def run_bench(name: str, out: Path) -> pd.DataFrame:
