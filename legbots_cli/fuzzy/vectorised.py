@@ -6,8 +6,11 @@ It reproduces scikit-fuzzy 0.5's steps exactly, but over a batch of N input vect
 3. refine the output universe with the points where each clipped term crosses its cut level (scikit-fuzzy's
    `_interp_universe_fast`; for the convex output terms used here, at most one rising and one falling crossing);
 4. aggregate max_k min(cut_k, mf_k) on the refined grid and take the exact piecewise-linear centroid
-   (scikit-fuzzy's `defuzz.centroid`: segment areas and moments).
+   (scikit-fuzzy's `defuzz.centroid`: segment areas and moments). The sums over the plain universe are two
+   dot products (they are linear in the heights); each refinement point then swaps its universe segment for
+   sub-segments, so no per-row grid is ever built.
 Duplicate grid points (which scikit-fuzzy removes with union1d) are zero-width segments here and add nothing.
+Agreement with scikit-fuzzy is to rounding (~1e-15), tested against ControlSystemSimulation.
 Output terms must be convex (rise, plateau, fall), which `VectorisedFis` checks.
 """
 
@@ -18,7 +21,7 @@ import numpy as np
 from legbots_cli.fuzzy.spec import FisSpec
 
 _EPS = np.finfo(float).eps
-CHUNK: int = 4096  # rows per defuzzification chunk
+CHUNK: int = 2048  # rows per defuzzification chunk
 
 
 class VectorisedFis:
@@ -65,7 +68,17 @@ class VectorisedFis:
         self.tail_off = np.cumsum([0] + [len(t) for t in tails[:-1]])[:, None]
         self.tail_len = np.array([len(t) for t in tails])[:, None]
         self.q_idx = np.array([q for _, q in self.peaks])[:, None]
-        self.row_off = (np.arange(k_n) * len(self.x))[:, None]  # flat index of term k's row in mf_table
+        self.row_off = (np.arange(k_n) * len(self.x))[:, None]
+        self._agg = np.empty((len(self.x), 0))
+        # where a term has no crossing, a universe point (harmless duplicate) at the edge of its support:
+        # L = last zero before the rise, R = first zero after the fall
+        lo_i = np.array([max(lo - 1, 0) for lo, _ in self.support])
+        hi_i = np.array([min(hi, len(self.x) - 1) for _, hi in self.support])
+        self.rise_dummy, self.fall_dummy = self.x[lo_i][:, None], self.x[hi_i][:, None]
+        # ordered terms: every rise of term k lies in [x[L_k], x[P_k]], every fall in [x[Q_k], x[R_k]]
+        pk, qk = np.array([p for p, _ in self.peaks]), np.array([q for _, q in self.peaks])
+        self.ordered = bool(np.all(pk[:-1] <= lo_i[1:]) and np.all(hi_i[:-1] <= qk[1:]))
+        self._arange_k = np.arange(k_n)[None, :]  # flat index of term k's row in mf_table
         self.dx = np.diff(self.x)
         # centroid sums over the plain universe are linear in the heights: coefficient vectors
         w = np.diff(self.x)
@@ -107,7 +120,7 @@ class VectorisedFis:
         j = np.searchsorted(mf[: p + 1], c, side="left")
         i = np.clip(j - 1, 0, m - 2)
         rise = x[i] + (c - mf[i]) * (x[i + 1] - x[i]) / np.where(mf[i + 1] != mf[i], mf[i + 1] - mf[i], 1.0)
-        rise = np.where((j > 0) & (c > 0.0), rise, x[0])
+        rise = np.where((j > 0) & (c > 0.0), rise, self.rise_dummy)
         # falling side: last i >= q with mf[i] >= c; the crossing segment is (i, i+1)
         tail = mf[q:][::-1]  # non-decreasing
         cnt = len(tail) - np.searchsorted(tail, c, side="left")  # how many of mf[q:] are >= c
@@ -126,14 +139,28 @@ class VectorisedFis:
         i = np.clip(j - 1, 0, m - 2)
         f0, f1 = flat[self.row_off + i], flat[self.row_off + i + 1]
         rise = x[i] + (c - f0) * (x[i + 1] - x[i]) / np.where(f1 != f0, f1 - f0, 1.0)
-        rise = np.where((j > 0) & (c > 0.0), rise, x[0])
+        rise = np.where((j > 0) & (c > 0.0), rise, self.rise_dummy)
         cnt = self.tail_len - (np.searchsorted(self.tail_all, c + self.lift, side="left") - self.tail_off)
         last_ge = self.q_idx + cnt - 1
         i2 = np.clip(last_ge, 0, m - 2)
         g0, g1 = flat[self.row_off + i2], flat[self.row_off + i2 + 1]
         fall = x[i2] + (c - g0) * (x[i2 + 1] - x[i2]) / np.where(g1 != g0, g1 - g0, 1.0)
-        fall = np.where((last_ge < m - 1) & (cnt > 0) & (c > 0.0), fall, x[-1])
-        return np.concatenate([rise, fall]).T
+        fall = np.where((last_ge < m - 1) & (cnt > 0) & (c > 0.0), fall, self.fall_dummy)
+        return rise.T, fall.T
+
+    def _refinement(self, cut: np.ndarray) -> np.ndarray:
+        """(n, 2K) sorted refinement points. When the terms are ordered along the universe (checked at build),
+        the rises and the falls are each already sorted, so a merge by counting replaces the sort."""
+        rise, fall = self._all_crossings(cut)
+        if not self.ordered:
+            return np.sort(np.concatenate([rise, fall], axis=1), axis=1)
+        k_n = rise.shape[1]
+        pos_r = self._arange_k + (fall[:, None, :] < rise[:, :, None]).sum(axis=2)
+        pos_f = self._arange_k + (rise[:, None, :] <= fall[:, :, None]).sum(axis=2)
+        ex = np.empty((rise.shape[0], 2 * k_n))
+        np.put_along_axis(ex, pos_r, rise, axis=1)
+        np.put_along_axis(ex, pos_f, fall, axis=1)
+        return ex
 
     def __call__(self, **inputs: np.ndarray) -> np.ndarray:
         cut = self.cuts(inputs)  # (K, *n)
@@ -154,13 +181,16 @@ class VectorisedFis:
         x, m = self.x, len(self.x)
         n = cut.shape[1]
         # aggregated membership on the universe points: max_k min(cut_k, mf_k), only over each term's support
-        agg = np.zeros((m, n))  # universe-major: each term's support is a contiguous block of rows
+        if self._agg.shape[1] < n:  # reused buffer: a fresh multi-MB array per chunk costs page faults
+            self._agg = np.empty((m, n))
+        agg = self._agg[:, :n]  # universe-major: each term's support is a contiguous block of rows
+        agg.fill(0.0)
         for k, (lo, hi) in enumerate(self.support):
             np.maximum(agg[lo:hi], np.minimum(cut[k][None, :], self.mfs[k][lo:hi, None]), out=agg[lo:hi])
         moment = self.c_moment @ agg
         area = self.c_area @ agg
         # refinement points (cut crossings), sorted, with their universe segment and aggregated height
-        ex = np.sort(self._all_crossings(cut), axis=1)
+        ex = self._refinement(cut)
         seg = np.clip(np.searchsorted(x, ex, side="right") - 1, 0, m - 2)
         # heights at the refinement points (linear within their segment) and at the segment ends, over only the
         # terms non-zero on that segment (the others are 0 there and cannot raise the max)

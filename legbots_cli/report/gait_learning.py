@@ -42,6 +42,9 @@ ASSUMPTIONS = [
     "dx, dy are measured in the start heading; tilts are the roll/pitch/yaw of the rotation from start to end "
     "of the move; s' classifies each leg's measured joints to the nearest of its three states.",
     "A faulty leg is limp (motors off, gearbox damping only); leg 2 in gait_learning_fault.yaml.",
+    "Runs of >= 20000 iterations simulate the whole feasible set once up front (shared between parallel units "
+    "through the transition cache); shorter runs simulate only the pairs they visit. Both give identical "
+    "transitions (Sim is a pure function of the pair; checked bit for bit).",
     "Tripod baseline: legs {1,3,5} and {2,4,6} cycling a third of a cycle apart in the same 3-state language, "
     "walked with the same move timing.",
 ]

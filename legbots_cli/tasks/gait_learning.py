@@ -51,6 +51,7 @@ class Params(TaskParams):
     # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
     # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
     precompute: Literal["auto", "all", "lazy"] = "auto"
+    fill_workers: int = Field(1, ge=1, le=8)  # processes filling the feasible set (helpers share chunks by lock)
 
     @field_validator("faults")
     @classmethod
@@ -86,6 +87,35 @@ def transition_key(params: Params) -> str:
                      faults=list(params.faults))
 
 
+def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[int, ...]) -> int:
+    """A helper process of the whole-feasible-set fill: takes chunks no one else has claimed."""
+    cache = TransitionCache(cache_dir, key)
+    sim = TransitionSimulator(settings, faults)
+    try:
+        cache.fill_all(feasible_actions, sim)
+    finally:
+        sim.close()
+    return cache.simulated
+
+
+def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulate) -> None:
+    """Simulate every feasible pair into the cache, with `fill_workers - 1` helper processes."""
+    helpers = []
+    if params.fill_workers > 1 and cache.folder is not None:
+        import multiprocessing as mp
+
+        ctx = mp.get_context("spawn")
+        pool = ctx.Pool(params.fill_workers - 1)
+        args = (str(cache.folder.parents[1]), cache.key, settings, tuple(params.faults))
+        helpers = [pool.apply_async(_fill_helper, args) for _ in range(params.fill_workers - 1)]
+        pool.close()
+    try:
+        cache.fill_all(feasible_actions, simulate)
+    finally:
+        for h in helpers:
+            h.get()
+
+
 def _npy(a: np.ndarray) -> bytes:
     buf = io.BytesIO()
     np.save(buf, a, allow_pickle=False)
@@ -113,7 +143,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
                         ucb_reward_bound=params.ucb_reward_bound, scales=params.reward_scales)
     try:
         if params.precompute == "all" or (params.precompute == "auto" and params.iterations >= 20_000):
-            cache.fill_all(feasible_actions, simulate)
+            _fill(cache, params, settings, simulate)
         res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
     finally:
         cache.flush()

@@ -55,3 +55,24 @@ def test_scalar_and_shape() -> None:
     out = fis(dx=np.zeros((2, 3)), lam=np.zeros((2, 3)))
     assert out.shape == (2, 3)
     assert np.allclose(out, out.flat[0])
+
+
+def test_matches_skfuzzy_when_terms_overlap_out_of_order() -> None:
+    """Wide, overlapping output terms (not ordered along the universe): the evaluator falls back to sorting."""
+    import skfuzzy as fuzz
+
+    u = np.linspace(0.0, 1.0, 21)
+    a = FuzzyVar("a", u, {"lo": fuzz.trimf(u, [0, 0, 1]), "hi": fuzz.trimf(u, [0, 1, 1])})
+    y = np.linspace(0.0, 10.0, 51)
+    o = FuzzyVar("o", y, {"wide": fuzz.trimf(y, [0, 5, 10]), "left": fuzz.trimf(y, [1, 2, 6]),
+                          "right": fuzz.trapmf(y, [3, 8, 9, 10])})
+    spec = FisSpec("overlap", (a,), o, (Rule((("a", "lo"),), "wide"), Rule((("a", "hi"),), "right"),
+                                        Rule((("a", "lo"),), "left")))
+    fis = VectorisedFis(spec)
+    assert not fis.ordered
+    assert VectorisedFis(lambda_spec()).ordered
+    rng = np.random.default_rng(8)
+    ins = _random_inputs(spec, rng, 80)
+    sim = skfuzzy_simulation(spec)
+    ref = np.array([skfuzzy_evaluate(sim, spec, {"a": ins["a"][i]}) for i in range(80)])
+    np.testing.assert_allclose(fis(**ins), ref, atol=1e-6, rtol=0)
