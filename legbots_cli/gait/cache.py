@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-CACHE_VERSION: int = 2  # bump when the meaning of a stored transition changes
+CACHE_VERSION: int = 3  # bump when the meaning of a stored transition changes
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ Thesis 003 §5.5 / Algorithm 1 line 8. For a pair (s, a):
 3. out come the trunk's dx, dy (in s's start heading), dz and the roll/pitch/yaw change (relative rotation), and
    s' = the leg states actually reached (each leg classified to the nearest of its three joint configurations;
    a faulty leg does not follow its target, so s' differs from a there).
-The robot is the hexapod engineer's (legbots_cli.robots.hexapod); `_RobotAdapter` is the thin layer over it.
+The robot is the hexapod engineer's `Hexapod` controller; `robot_adapter.RobotAdapter` is the thin layer over it.
 """
 
 from __future__ import annotations
@@ -42,7 +42,8 @@ def _rel_rpy(p, q0: tuple, q1: tuple) -> np.ndarray:
 
 def classify_legs(q: np.ndarray, state_angles: np.ndarray) -> tuple[int, ...]:
     """Nearest leg state (in joint space) of each leg; q (6, 3), state_angles (6 legs, 3 states, 3 joints)."""
-    d = np.linalg.norm(state_angles - q[:, None, :], axis=2)  # (6, 3)
+    diff = (state_angles - q[:, None, :] + np.pi) % (2.0 * np.pi) - np.pi  # wrapped, rad
+    d = np.linalg.norm(diff, axis=2)  # (6, 3)
     return tuple(int(i) for i in d.argmin(axis=1))
 
 
