@@ -22,17 +22,19 @@ _LIBC = ctypes.CDLL(None)
 
 @contextlib.contextmanager
 def _quiet_stdout() -> Iterator[None]:
-    """Send file descriptor 1 to stderr for the duration (C-level prints included)."""
+    """Send file descriptor 1 to /dev/null for the duration (C-level prints included)."""
     sys.stdout.flush()
     saved = os.dup(1)
+    devnull = os.open(os.devnull, os.O_WRONLY)
     try:
-        os.dup2(2, 1)
+        os.dup2(devnull, 1)
         yield
     finally:
         sys.stdout.flush()
-        _LIBC.fflush(None)  # C stdio buffers what it prints when stdout is a pipe; flush it to stderr now
+        _LIBC.fflush(None)  # C stdio buffers what it prints when stdout is a pipe; flush it away now
         os.dup2(saved, 1)
         os.close(saved)
+        os.close(devnull)
 
 
 @dataclass(frozen=True)
