@@ -29,7 +29,7 @@ from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks import reach_target
 from legbots_cli.tasks.base import Unit, UnitContext, UnitOutput
-from legbots_cli.tasks.q_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
+from legbots_cli.tasks.nxt_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
 
 STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
 LEARNED_LAYER: dict[str, str] = {"avoid": "avoid", "search": "seek"}  # learn mode -> subsumption layer it replaces

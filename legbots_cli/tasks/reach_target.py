@@ -6,7 +6,6 @@ from __future__ import annotations
 import math
 from typing import Literal
 
-import numpy as np
 import pandas as pd
 from pydantic import Field, model_validator
 
@@ -16,15 +15,13 @@ from legbots_cli.config.arena import load_arena
 from legbots_cli.coordination.motor_schema import motor_schema
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
-from legbots_cli.robots.nxt import NxtRobot, Pose2D
-from legbots_cli.sim.arena import build_arena
-from legbots_cli.sim.sensors import LightModel, SensorSuite, UltrasonicModel
+from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
+from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start, open_scene
 
 BEHAVIORS: tuple[str, ...] = ("avoid", "stop", "seek", "wander")
 CLEARANCE_CAP_M: float = 0.5  # clearances beyond this are not resolved (reported as this value), m
-SETTLE_S: float = 0.05  # wheels held still this long after placing the robot, before the episode clock starts, s
 
 
 class Params(TaskParams):
@@ -103,20 +100,15 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     rng = ctx.rng
     arena = load_arena(params.arena)
     home = arena.homes[params.home]
-    jx, jy = rng.normal(0.0, params.pose_jitter_xy_m, 2)
-    jyaw = rng.normal(0.0, params.pose_jitter_yaw_rad)
-    start = Pose2D(home.x_m + float(jx), home.y_m + float(jy), home.heading_rad + float(jyaw))
+    start = jittered_start(home, params.pose_jitter_xy_m, params.pose_jitter_yaw_rad, rng)
 
     world = World(WorldSettings(dt_s=params.dt_s))
     try:
-        built = build_arena(world, arena)
-        robot = NxtRobot(world, start)
-        sensors = SensorSuite(world, robot.body, built,
-                              UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm),
-                              LightModel(params.light_cos_power, params.light_noise))
-        solids = built.solid
-        n_settle = max(1, round(SETTLE_S / params.dt_s))
-        world.step(n_settle)
+        scene = open_scene(world, arena, start,
+                           UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm),
+                           LightModel(params.light_cos_power, params.light_noise))
+        robot, sensors, solids = scene.robot, scene.sensors, scene.built.solid
+        contacts = ContactCounter(tuple(solids))
         t0 = world.t_s
         n_sub = max(1, round(params.control_period_s / params.dt_s))
         period = n_sub * params.dt_s
@@ -125,8 +117,6 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
 
         wstate = WanderState()
         rows: list[dict] = []
-        in_contact: set[int] = set()
-        collisions = 0
         min_clear = CLEARANCE_CAP_M
         path = 0.0
         abs_turn_sum = 0.0
@@ -149,9 +139,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             seen += int(in_sight)
             ever_seen = ever_seen or in_sight
             lost_steps += int(ever_seen and not in_sight)
-            touching = {int(c[2]) for c in world.p.getContactPoints(bodyA=robot.body) if int(c[2]) in solids}
-            collisions += len(touching - in_contact)
-            in_contact = touching
+            contacts.update(world, robot.body)
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
             if k % log_every == 0 or d.stop or k == max_steps:
                 row = {"unit_id": unit.unit_id, "t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
@@ -192,7 +180,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     episode.update({
         "home": params.home, "coordinator": params.coordinator, "arena": arena.name,
         "success": success, "time_to_target_s": t_hit, "duration_s": duration,
-        "path_length_m": path, "collisions": collisions, "min_clearance_m": min_clear,
+        "path_length_m": path, "collisions": contacts.onsets, "min_clearance_m": min_clear,
         "mean_abs_turn_rate_rad_s": abs_turn_sum / n_moves,
         "sharp_turns": sharp_turns,
         "mean_speed_m_s": path / duration if duration > 0 else 0.0,
