@@ -96,7 +96,7 @@ def _times(g: pd.DataFrame) -> np.ndarray:
     return np.where(g["success"].astype(bool), g["time_to_target_s"].astype(float), np.inf)
 
 
-def _draw_arena(ax: plt.Axes, arena: Arena) -> None:
+def draw_arena(ax: plt.Axes, arena: Arena) -> None:
     ax.add_patch(Rectangle((0, 0), arena.size_x_m, arena.size_y_m, fill=False, lw=2.0, ec="black"))
     for b in arena.boxes:
         c, s = math.cos(b.yaw_rad), math.sin(b.yaw_rad)
@@ -130,7 +130,7 @@ def trajectory_figure(eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path
     homes = [h for h in arena.homes if h in set(eps["home"])]
     fig, axes = plt.subplots(1, len(coords), figsize=(5.2 * len(coords), 4.6), squeeze=False)
     for ax, coord in zip(axes[0], coords):
-        _draw_arena(ax, arena)
+        draw_arena(ax, arena)
         for i, home in enumerate(homes):
             colour = HOME_COLOURS[i % len(HOME_COLOURS)]
             sel = eps[(eps["coordinator"] == coord) & (eps["home"] == home)].sort_values("replicate")

@@ -20,7 +20,7 @@ from scipy.stats import fisher_exact, spearmanr, wilcoxon  # noqa: E402
 from legbots_cli.behaviors.q_behaviors import STATE_NAMES  # noqa: E402
 from legbots_cli.config.arena import load_arena  # noqa: E402
 from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.coordination import _draw_arena  # noqa: E402
+from legbots_cli.report.coordination import draw_arena  # noqa: E402
 from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
 
 PAPER_FILE = Path(__file__).resolve().parent / "paper" / "qlearning.yaml"
@@ -200,7 +200,7 @@ def trajectories(eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, aren
     fig, axes = plt.subplots(1, len(groups), figsize=(4.3 * len(groups), 4.2), squeeze=False)
     last = int(eps["trial"].max())
     for ax, (lab, g) in zip(axes[0], groups):
-        _draw_arena(ax, arena)
+        draw_arena(ax, arena)
         rep = int(g["replicate"].min())
         sel = g[g["replicate"] == rep]
         for _, e in sel[sel["trial"].isin([1, last])].sort_values("trial").iterrows():
