@@ -17,20 +17,28 @@ from legbots_cli.results.compare import Tolerance, compare_runs
 def compare(
     a: Path = typer.Argument(..., help="Run directory A."),
     b: Path = typer.Argument(..., help="Run directory B (the reference, e.g. a golden set)."),
-    rtol: float = typer.Option(0.0, "--rtol", min=0.0, help="Relative tolerance on medians."),
-    atol: float = typer.Option(0.0, "--atol", min=0.0, help="Absolute tolerance on medians."),
+    rtol: float | None = typer.Option(None, "--rtol", min=0.0, help="Relative tolerance on medians."),
+    atol: float | None = typer.Option(None, "--atol", min=0.0, help="Absolute tolerance on medians."),
+    alpha: float = typer.Option(0.05, "--alpha", min=0.0, max=1.0,
+                                help="Without tolerances: a metric fails when the rank test gives p < alpha."),
     tables: list[str] = typer.Option([], "--table", help="Tables to compare (default: all but steps)."),
     show: str = typer.Option("fail", "--show", help="Rows to print: all or fail."),
 ) -> None:
-    """Per metric: both medians, the difference, a rank-test p-value, and a verdict."""
+    """Per metric: both medians, the difference, a rank-test p-value, and a verdict.
+
+    With --rtol/--atol the verdict is the tolerance on medians (golden checks; same counts and missing values
+    required); without, it is statistical: a metric differs when Mann-Whitney's p < --alpha."""
     for p in (a, b):
         if not (p / "manifest.json").is_file():
             raise ConfigError("not a run directory (no manifest.json)", file=str(p))
-    df = compare_runs(a, b, Tolerance(rtol=rtol, atol=atol), tables or None)
+    statistical = rtol is None and atol is None
+    tol = Tolerance(rtol=rtol or 0.0, atol=atol or 0.0, statistical=statistical, alpha=alpha)
+    df = compare_runs(a, b, tol, tables or None)
     failed = df[~df["ok"]] if len(df) else df
     shown = df if show == "all" else failed
     if len(shown):
-        t = Table(title=f"compare {a} vs {b} (rtol={rtol}, atol={atol})")
+        rule = f"Mann-Whitney p >= {alpha}" if statistical else f"rtol={tol.rtol}, atol={tol.atol}"
+        t = Table(title=f"compare {a} vs {b} ({rule})")
         for c in ["table", "condition", "metric", "n_a", "n_b", "median_a", "median_b", "diff", "p_value", "ok"]:
             t.add_column(c)
         for r in shown.itertuples(index=False):

@@ -16,10 +16,13 @@ ID_COLUMNS = {"unit_index", "unit_id", "replicate", "seed", "episode", "trial", 
 
 @dataclass(frozen=True)
 class Tolerance:
-    """|median_a - median_b| <= atol + rtol * |median_b| passes."""
+    """Verdict rule. With tolerances: |median_a - median_b| <= atol + rtol * |median_b| passes.
+    Without (`statistical`): the two samples pass unless a two-sided Mann-Whitney test gives p < alpha."""
 
     rtol: float = 0.0
     atol: float = 0.0
+    statistical: bool = False
+    alpha: float = 0.05
 
 
 def _p_value(a: np.ndarray, b: np.ndarray) -> float:
@@ -62,9 +65,12 @@ def compare_runs(a: Path, b: Path, tol: Tolerance, tables: list[str] | None = No
                 ma = float(np.median(fa)) if fa.size else float("nan")
                 mb = float(np.median(fb)) if fb.size else float("nan")
                 both_nan = np.isnan(ma) and np.isnan(mb)
-                ok = (len(xa) == len(xb) and na_a.sum() == na_b.sum()
-                      and (both_nan or (abs(ma - mb) <= tol.atol + tol.rtol * abs(mb))))
+                p = _p_value(fa, fb)
+                if tol.statistical:
+                    ok = len(xa) > 0 and len(xb) > 0 and (both_nan or not p < tol.alpha)
+                else:
+                    ok = (len(xa) == len(xb) and na_a.sum() == na_b.sum()
+                          and (both_nan or (abs(ma - mb) <= tol.atol + tol.rtol * abs(mb))))
                 rows.append({"table": name, "condition": label, "metric": m, "n_a": len(xa), "n_b": len(xb),
-                             "median_a": ma, "median_b": mb, "diff": ma - mb, "p_value": _p_value(fa, fb),
-                             "ok": bool(ok)})
+                             "median_a": ma, "median_b": mb, "diff": ma - mb, "p_value": p, "ok": bool(ok)})
     return pd.DataFrame(rows)
