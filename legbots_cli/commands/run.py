@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import signal
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -51,10 +53,17 @@ class RichProgress(runner.Progress):
             self.bar.stop()
 
 
+def _terminate_as_interrupt(signum: int, frame: object) -> None:
+    """SIGTERM (a scheduler or `kill`) ends a run like Ctrl-C: finished units are kept, the run is resumable."""
+    raise KeyboardInterrupt
+
+
 def do_run(experiment: str, out: Path, profile: str, seed: int | None, replicates: int | None, sets: list[str],
            workers: int, executor: str, ray_address: str | None, resume: Path | None, quiet: bool) -> Path:
     """Run one experiment and print its run directory; exit 3 if a unit failed."""
     label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _terminate_as_interrupt)
     outcome = runner.run_experiment(experiment, out, profile=profile, overrides=sets, seed=seed,  # type: ignore[arg-type]
                                     replicates=replicates, workers=workers, executor=executor,  # type: ignore[arg-type]
                                     ray_address=ray_address, resume=resume,

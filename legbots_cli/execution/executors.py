@@ -37,12 +37,10 @@ def run_in_pool(task: str, units: list[Unit], run_path: str, cache_dir: str | No
                     for f in done:
                         yield f.result()
                 _drain(q, on_episodes)
-            except BaseException:
-                for f in pending:
-                    f.cancel()
-                pool.shutdown(wait=False, cancel_futures=True)
-                for p in list(getattr(pool, "_processes", {}).values()):
+            except BaseException:  # Ctrl-C / SIGTERM: stop the workers now; their units in flight are lost
+                for p in list((getattr(pool, "_processes", None) or {}).values()):
                     p.terminate()
+                pool.shutdown(wait=False, cancel_futures=True)
                 raise
 
 

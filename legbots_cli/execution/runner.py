@@ -111,6 +111,10 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
             rd.write_manifest(manifest)
     except KeyboardInterrupt:
         status = "interrupted"
+    except BaseException:
+        manifest["status"], manifest["ended_utc"] = "failed", utc_now()
+        rd.write_manifest(manifest)
+        raise
     finally:
         progress.stop()
     if status != "interrupted" and failed:
