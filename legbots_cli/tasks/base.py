@@ -47,6 +47,15 @@ class UnitOutput:
     blobs: dict[str, bytes] = field(default_factory=dict)  # small binary artefacts (e.g. .npy Q-tables)
 
 
+def npy_blob(array: np.ndarray) -> bytes:
+    """An array as the bytes of a .npy file (for UnitOutput.blobs; read back with numpy.load)."""
+    import io
+
+    buf = io.BytesIO()
+    np.save(buf, array, allow_pickle=False)
+    return buf.getvalue()
+
+
 class Task(Protocol):
     """A task module: `Params` (a TaskParams subclass), `episodes(params)` and `run(unit, ctx)`."""
 

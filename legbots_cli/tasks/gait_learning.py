@@ -11,7 +11,6 @@ Tables: `learning` (per iteration, thinned by `log_every`), `gait_rollout` (per 
 from __future__ import annotations
 
 import hashlib
-import io
 from typing import Literal
 
 import numpy as np
@@ -24,7 +23,7 @@ from legbots_cli.gait.feasible import feasible_actions
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
-from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
+from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput, npy_blob
 
 Selection = Literal["random", "egreedy", "egreedy_0.1", "egreedy_0.2", "egreedy_0.5", "softmax", "ucb"]
 
@@ -116,11 +115,6 @@ def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulat
             h.get()
 
 
-def _npy(a: np.ndarray) -> bytes:
-    buf = io.BytesIO()
-    np.save(buf, a, allow_pickle=False)
-    return buf.getvalue()
-
 
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     params: Params = unit.params  # type: ignore[assignment]
@@ -174,7 +168,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         **ids, iterations=params.iterations,
         explored_fraction=res.learner.explored_fraction(), pairs_simulated=int(np.isfinite(res.rewards).sum()))
 
-    blobs = {f"q_{it}.npy": _npy(q) for it, q in res.snapshots.items()}
-    blobs.update({f"explored_{it}.npy": _npy(m) for it, m in res.explored.items()})
-    blobs["rewards.npy"] = _npy(res.rewards.astype(np.float32))
+    blobs = {f"q_{it}.npy": npy_blob(q) for it, q in res.snapshots.items()}
+    blobs.update({f"explored_{it}.npy": npy_blob(m) for it, m in res.explored.items()})
+    blobs["rewards.npy"] = npy_blob(res.rewards.astype(np.float32))
     return UnitOutput(tables={"learning": learning, "gait_rollout": rollout, "episodes": eps_df}, blobs=blobs)

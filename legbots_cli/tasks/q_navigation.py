@@ -28,7 +28,7 @@ from legbots_cli.robots.nxt import Pose2D
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks import reach_target
-from legbots_cli.tasks.base import Unit, UnitContext, UnitOutput
+from legbots_cli.tasks.base import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.tasks.nxt_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
 
 STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
@@ -260,14 +260,6 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
     return episode, steps, learning
 
 
-def _npy(a: np.ndarray) -> bytes:
-    import io
-
-    buf = io.BytesIO()
-    np.save(buf, a, allow_pickle=False)
-    return buf.getvalue()
-
-
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     """Run `n_trials` trials of one robot; Q-tables persist across them. Tables: episodes, learning, steps."""
     p: Params = unit.params  # type: ignore[assignment]
@@ -285,9 +277,9 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             ctx.progress(1)
     finally:
         world.close()
-    blobs = {f"q_final_{layer}.npy": _npy(qb.learner.q) for layer, qb in learners.items()}
+    blobs = {f"q_final_{layer}.npy": npy_blob(qb.learner.q) for layer, qb in learners.items()}
     if learners:
-        blobs["q_final.npy"] = _npy(next(iter(learners.values())).learner.q)
+        blobs["q_final.npy"] = npy_blob(next(iter(learners.values())).learner.q)
     tables = {"episodes": pd.DataFrame(eps), "steps": pd.DataFrame(steps)}
     if learners:
         tables["learning"] = pd.DataFrame(learning) if learning else pd.DataFrame(columns=_LEARNING_COLUMNS)
