@@ -205,7 +205,7 @@ def _raise_param_error(e: ValidationError, doc: Located, path: Path, cond: dict[
     loc = tuple(first["loc"])
     name = loc[0] if loc else None
     field_path = ".".join(str(x) for x in loc)
-    msg = "unknown parameter" if first["type"] == "extra_forbidden" else first["msg"]
+    msg = "unknown parameter" if first["type"] == "extra_forbidden" else first["msg"].removeprefix("Value error, ")
     if first["type"] not in ("extra_forbidden", "missing") and "input" in first:
         msg = f"{msg} (got {first['input']!r})"
     if name in set_keys:

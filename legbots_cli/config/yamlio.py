@@ -73,7 +73,7 @@ def raise_validation(err: ValidationError, doc: Located, prefix: tuple = ()) -> 
     first = err.errors()[0]
     loc = prefix + tuple(first["loc"])
     field = ".".join(str(x) for x in loc) or None
-    msg = first["msg"]
+    msg = first["msg"].removeprefix("Value error, ")
     if first["type"] == "extra_forbidden":
         msg = "unknown field"
     elif "input" in first and first["type"] not in ("missing",):

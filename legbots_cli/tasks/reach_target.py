@@ -7,11 +7,12 @@ import math
 from typing import Literal
 
 import pandas as pd
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
                                    WanderState, avoid, seek, stop, wander, wander_update)
 from legbots_cli.config.arena import load_arena
+from legbots_cli.config.errors import ConfigError
 from legbots_cli.coordination.motor_schema import motor_schema
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
@@ -64,10 +65,28 @@ class Params(TaskParams):
             raise ValueError("light_stop must be above light_near")
         if self.control_period_s < self.dt_s:
             raise ValueError("control_period_s must be at least dt_s")
-        arena = load_arena(self.arena)
-        if self.home not in arena.homes:
-            raise ValueError(f"unknown home {self.home!r} in arena {arena.name!r}; known: {', '.join(arena.homes)}")
         return self
+
+    @field_validator("arena")
+    @classmethod
+    def _known_arena(cls, v: str) -> str:
+        try:
+            load_arena(v)  # a broken arena file raises ConfigError naming that file's line
+        except ConfigError as e:
+            if e.file is None or e.message == "no such arena file":  # unknown name: point at this field
+                raise ValueError(e.message) from None
+            raise
+        return v
+
+    @field_validator("home")
+    @classmethod
+    def _known_home(cls, v: str, info: ValidationInfo) -> str:
+        name = info.data.get("arena")
+        if name is not None:
+            arena = load_arena(name)
+            if v not in arena.homes:
+                raise ValueError(f"unknown home {v!r} in arena {arena.name!r}; known: {', '.join(arena.homes)}")
+        return v
 
 
 def episodes(params: Params) -> int:

@@ -20,3 +20,20 @@ def test_experiment_validates(path: Path) -> None:
 
 def test_there_are_experiments() -> None:
     assert len(FILES) >= 3
+
+
+def test_unknown_arena_and_home_name_the_experiment_line(tmp_path: Path) -> None:
+    from legbots_cli.config.errors import ConfigError
+
+    src = data_dir("experiments") / "table1_coordination.yaml"
+    text = src.read_text()
+    bad = tmp_path / "table1_coordination.yaml"
+    bad.write_text(text.replace("arena: complete", "arena: nowhere"))
+    with pytest.raises(ConfigError) as e:
+        load_experiment(bad)
+    assert e.value.field == "params.arena" and "unknown arena 'nowhere'" in str(e.value)
+    assert e.value.line == 1 + text.splitlines().index("  arena: complete")
+    bad.write_text(text.replace("home: [home1, home2, home3]", "home: [home1, home2, home7]"))
+    with pytest.raises(ConfigError) as e:
+        load_experiment(bad)
+    assert e.value.field == "grid.home.2" and "unknown home 'home7'" in str(e.value)
