@@ -11,6 +11,7 @@ Tables: `learning` (per iteration, thinned by `log_every`), `gait_rollout` (per 
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Callable
 from typing import Literal
 
 import numpy as np
@@ -19,7 +20,7 @@ from pydantic import Field, field_validator
 
 from legbots_cli.fuzzy.rewards import RewardScales
 from legbots_cli.gait.cache import TransitionCache, cache_key
-from legbots_cli.gait.feasible import feasible_actions
+from legbots_cli.gait.feasible import feasible_actions, feasible_count
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
@@ -60,9 +61,14 @@ class Params(TaskParams):
         return sorted(v)
 
 
+def _precomputes(params: Params) -> bool:
+    """Whether the unit fills the whole feasible set before learning."""
+    return params.precompute == "all" or (params.precompute == "auto" and params.iterations >= 20_000)
+
+
 def episodes(params: Params) -> int:
-    """Progress is counted in learning iterations."""
-    return params.iterations
+    """Progress is counted in learning iterations, plus the feasible pairs of an up-front fill."""
+    return params.iterations + (feasible_count() if _precomputes(params) else 0)
 
 
 def _selection(params: Params) -> tuple[str, float]:
@@ -97,7 +103,8 @@ def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[
     return cache.simulated
 
 
-def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulate) -> None:
+def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulate,
+          progress: Callable[[int], None]) -> None:
     """Simulate every feasible pair into the cache, with `fill_workers - 1` helper processes."""
     helpers = []
     if params.fill_workers > 1 and cache.folder is not None:
@@ -108,11 +115,19 @@ def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulat
         args = (str(cache.folder.parents[1]), cache.key, settings, tuple(params.faults))
         helpers = [pool.apply_async(_fill_helper, args) for _ in range(params.fill_workers - 1)]
         pool.close()
+    reported = 0
+
+    def on_pairs(n: int) -> None:
+        nonlocal reported
+        reported += n
+        progress(n)
+
     try:
-        cache.fill_all(feasible_actions, simulate)
+        cache.fill_all(feasible_actions, simulate, on_pairs=on_pairs)
     finally:
         for h in helpers:
             h.get()
+    progress(feasible_count() - reported)  # chunks other processes simulated
 
 
 
@@ -136,8 +151,8 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
                         gamma=params.gamma, epsilon=eps, softmax_beta=params.softmax_beta,
                         ucb_reward_bound=params.ucb_reward_bound, scales=params.reward_scales)
     try:
-        if params.precompute == "all" or (params.precompute == "auto" and params.iterations >= 20_000):
-            _fill(cache, params, settings, simulate)
+        if _precomputes(params):
+            _fill(cache, params, settings, simulate, ctx.progress)
         res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
     finally:
         cache.flush()
