@@ -18,13 +18,12 @@ from scipy.stats import mannwhitneyu  # noqa: E402
 
 from legbots_cli.config.arena import Arena, load_arena  # noqa: E402
 from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
+from legbots_cli.report.stats import median_ci as median_interval  # noqa: E402
 
 PAPER_FILE = Path(__file__).resolve().parent / "paper" / "coordination.yaml"
 COORDINATORS = ("subsumption", "motor_schema")
 LABELS = {"subsumption": "Subsumption", "motor_schema": "Motor schema"}
 HOME_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown")
-BOOTSTRAP_SEED = 20111  # fixed so that a rebuilt report is byte-identical
-N_BOOTSTRAP = 2000
 PNG_META = {"Software": None}  # no version string in the PNGs, so they diff cleanly
 ALPHA: float = 0.05  # a directional claim holds when its one-sided Mann-Whitney p-value is below this
 
@@ -32,25 +31,6 @@ ALPHA: float = 0.05  # a directional claim holds when its one-sided Mann-Whitney
 def paper_values() -> dict[str, Any]:
     """The paper's values with provenance (legbots_cli/report/paper/coordination.yaml)."""
     return yaml.safe_load(PAPER_FILE.read_text(encoding="utf-8"))
-
-
-def median_interval(values: np.ndarray, level: float = 0.95) -> tuple[float, float, float]:
-    """Median and percentile-bootstrap interval of the median; +inf (not reached) is kept as a value."""
-    x = np.asarray(values, dtype=float)
-    x = x[~np.isnan(x)]
-    if x.size == 0:
-        return (math.nan,) * 3
-    med = float(np.median(x))
-    if x.size == 1:
-        return med, med, med
-    rng = np.random.default_rng(BOOTSTRAP_SEED)
-    boots = np.sort(rng.choice(x, size=(N_BOOTSTRAP, x.size), replace=True), axis=1)
-    n = x.size
-    lo_i, hi_i = (n - 1) // 2, n // 2
-    with np.errstate(invalid="ignore"):
-        meds = np.where(boots[:, lo_i] == boots[:, hi_i], boots[:, lo_i], (boots[:, lo_i] + boots[:, hi_i]) / 2)
-    lo, hi = np.quantile(meds, [(1 - level) / 2, 1 - (1 - level) / 2], method="inverted_cdf")
-    return med, float(lo), float(hi)
 
 
 def less_p(a: np.ndarray, b: np.ndarray) -> float:

@@ -10,7 +10,10 @@ N_BOOTSTRAP = 2000
 
 
 def median_ci(values: np.ndarray | pd.Series, level: float = 0.95) -> tuple[float, float, float]:
-    """Median and a percentile-bootstrap interval of the median (NaNs dropped; NaN if empty)."""
+    """Median and a percentile-bootstrap interval of the median (NaNs dropped; NaN if empty).
+
+    +inf is kept as a value (e.g. "not reached"): bootstrap medians of two equal middle values are taken as is
+    and the quantiles use the inverted-CDF rule, so an infinite bound never turns into NaN."""
     x = np.asarray(pd.Series(values, dtype="float64").dropna())
     if x.size == 0:
         return (float("nan"),) * 3
@@ -18,8 +21,11 @@ def median_ci(values: np.ndarray | pd.Series, level: float = 0.95) -> tuple[floa
     if x.size == 1:
         return med, med, med
     rng = np.random.default_rng(BOOTSTRAP_SEED)
-    boots = np.median(rng.choice(x, size=(N_BOOTSTRAP, x.size), replace=True), axis=1)
-    lo, hi = np.quantile(boots, [(1 - level) / 2, 1 - (1 - level) / 2])
+    boots = np.sort(rng.choice(x, size=(N_BOOTSTRAP, x.size), replace=True), axis=1)
+    lo_i, hi_i = (x.size - 1) // 2, x.size // 2
+    with np.errstate(invalid="ignore"):
+        meds = np.where(boots[:, lo_i] == boots[:, hi_i], boots[:, lo_i], (boots[:, lo_i] + boots[:, hi_i]) / 2)
+    lo, hi = np.quantile(meds, [(1 - level) / 2, 1 - (1 - level) / 2], method="inverted_cdf")
     return med, float(lo), float(hi)
 
 
