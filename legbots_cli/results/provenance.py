@@ -23,11 +23,12 @@ def package_versions() -> dict[str, str]:
 
 
 def git_commit(root: Path) -> dict[str, object]:
-    """The checkout's HEAD commit and whether the work tree had uncommitted changes."""
+    """The checkout's HEAD commit and whether tracked files (reports/ aside: outputs, not inputs) were changed."""
     try:
         sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
                              timeout=10).stdout.strip() or None
-        dirty = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+        dirty = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+                                     ":(exclude)reports"], cwd=root,
                                     capture_output=True, text=True, timeout=10).stdout.strip())
     except (OSError, subprocess.SubprocessError):
         sha, dirty = None, None
