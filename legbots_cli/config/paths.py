@@ -7,11 +7,14 @@ from pathlib import Path
 
 
 def project_root() -> Path:
-    """The folder holding experiments/, arenas/ and robots/ (LEGBOTS_HOME, else the checkout)."""
+    """The folder holding experiments/, arenas/ and robots/ (LEGBOTS_HOME, else the checkout, else the cwd)."""
     env = os.environ.get("LEGBOTS_HOME")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2]
+    checkout = Path(__file__).resolve().parents[2]
+    if (checkout / "experiments").is_dir():  # an editable install or a source checkout
+        return checkout
+    return Path.cwd()  # a non-editable install: run from the checkout (or set LEGBOTS_HOME)
 
 
 def data_dir(name: str) -> Path:
