@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import socket
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -40,7 +39,7 @@ class Progress:
     def stop(self) -> None: ...
 
 
-def _manifest(exp: Experiment, run_id: str, units: list[Unit], out: Path, invocation: dict[str, Any]) -> dict:
+def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[str, Any]) -> dict:
     return {
         "experiment": exp.name, "run_id": run_id, "status": "running", "task": exp.task,
         "profile": exp.profile, "root_seed": exp.seed, "replicates": exp.replicates,
@@ -72,7 +71,7 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
         run_path = out / exp.name / new_run_id(config_hash)
         invocation = {"file": str(path), "profile": profile, "overrides": list(overrides or []),
                       "seed": seed, "replicates": replicates}
-        rd = RunDir.create(run_path, _manifest(exp, run_path.name, units, out, invocation), exp.resolved_dict(),
+        rd = RunDir.create(run_path, _manifest(exp, run_path.name, units, invocation), exp.resolved_dict(),
                            Path(exp.path).read_text(encoding="utf-8"))
     manifest = rd.read_manifest()
     known = [u["unit_id"] for u in manifest["units"]]

@@ -48,6 +48,13 @@ def less_p(a: np.ndarray, b: np.ndarray) -> float:
     return float(mannwhitneyu(a, b, alternative="less").pvalue)
 
 
+def _motor_schema_less(eps: pd.DataFrame, col: str, coords: list[str]) -> tuple[dict, float]:
+    """Per coordinator median [95 % CI] of `col`, and the one-sided p that motor schema's values are smaller."""
+    by = {c: eps.loc[eps["coordinator"] == c, col].to_numpy() for c in ("motor_schema", "subsumption")}
+    ci = {c: median_interval(eps.loc[eps["coordinator"] == c, col].to_numpy()) for c in coords}
+    return ci, less_p(by["motor_schema"], by["subsumption"])
+
+
 def _verdict(p: float) -> bool:
     return bool(np.isfinite(p) and p < ALPHA)
 
@@ -230,19 +237,15 @@ def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: 
             findings.append(Finding(fnd["home2_slowest"]["claim"], fnd["home2_slowest"]["source"],
                                     all(v == "home2" for v in slowest.values()),
                                     "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items())))
-        sp = {c: median_interval(eps.loc[eps["coordinator"] == c, "mean_speed_m_s"].to_numpy()) for c in coords}
-        p_sp = less_p(eps.loc[eps["coordinator"] == "motor_schema", "mean_speed_m_s"].to_numpy(),
-                      eps.loc[eps["coordinator"] == "subsumption", "mean_speed_m_s"].to_numpy())
+        sp, p_sp = _motor_schema_less(eps, "mean_speed_m_s", coords)
         findings.append(Finding(fnd["subsumption_moves_faster"]["claim"], fnd["subsumption_moves_faster"]["source"],
                                 _verdict(p_sp),
                                 "mean speed over all episodes, median [95 % CI]: "
                                 + "; ".join(f"{LABELS[c]} {_fmt_ci(sp[c], 3)} m/s" for c in coords)
                                 + f"; one-sided Mann-Whitney p = {p_sp:.3f}"))
-        tr = {c: median_interval(eps.loc[eps["coordinator"] == c, "mean_abs_turn_rate_rad_s"].to_numpy()) for c in coords}
+        tr, p_tr = _motor_schema_less(eps, "mean_abs_turn_rate_rad_s", coords)
         per_m = {c: eps.loc[eps["coordinator"] == c, "sharp_turns"].sum()
                  / max(eps.loc[eps["coordinator"] == c, "path_length_m"].sum(), 1e-9) for c in coords}
-        p_tr = less_p(eps.loc[eps["coordinator"] == "motor_schema", "mean_abs_turn_rate_rad_s"].to_numpy(),
-                      eps.loc[eps["coordinator"] == "subsumption", "mean_abs_turn_rate_rad_s"].to_numpy())
         findings.append(Finding(fnd["subsumption_sharper"]["claim"], fnd["subsumption_sharper"]["source"],
                                 _verdict(p_tr),
                                 "mean absolute turn rate, median [95 % CI]: "
