@@ -1,39 +1,68 @@
-"""Replicate statistics for reports: median with a 95 % percentile-bootstrap interval, deterministic."""
+"""Replicate statistics for reports: median with a distribution-free 95 % interval from order statistics."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
+from scipy.stats import binom
 
-BOOTSTRAP_SEED = 20111  # fixed so reports diff cleanly
-N_BOOTSTRAP = 2000
+CI_TEXT = ("95 % distribution-free interval of the median (order statistics, binomial coverage >= 95 %; "
+           "none below 6 values)")
+MIN_N_FOR_INTERVAL: int = 6  # 1 - 2 * 0.5**n >= 0.95 needs n >= 6 (the widest interval is [min, max])
 
 
 def median_ci(values: np.ndarray | pd.Series, level: float = 0.95) -> tuple[float, float, float]:
-    """Median and a percentile-bootstrap interval of the median (NaNs dropped; NaN if empty).
+    """Median and a distribution-free interval [x_(k), x_(n-k+1)] with coverage >= `level` (NaNs dropped).
 
-    +inf is kept as a value (e.g. "not reached"): bootstrap medians of two equal middle values are taken as is
-    and the quantiles use the inverted-CDF rule, so an infinite bound never turns into NaN."""
-    x = np.asarray(pd.Series(values, dtype="float64").dropna())
-    if x.size == 0:
-        return (float("nan"),) * 3
-    med = float(np.median(x))
-    if x.size == 1:
-        return med, med, med
-    rng = np.random.default_rng(BOOTSTRAP_SEED)
-    boots = np.sort(rng.choice(x, size=(N_BOOTSTRAP, x.size), replace=True), axis=1)
-    lo_i, hi_i = (x.size - 1) // 2, x.size // 2
-    with np.errstate(invalid="ignore"):
-        meds = np.where(boots[:, lo_i] == boots[:, hi_i], boots[:, lo_i], (boots[:, lo_i] + boots[:, hi_i]) / 2)
-    lo, hi = np.quantile(meds, [(1 - level) / 2, 1 - (1 - level) / 2], method="inverted_cdf")
-    return med, float(lo), float(hi)
+    The bounds are NaN when n is too small for any interval to reach the level (n < 6 at 95 %); +inf values
+    (e.g. "not reached") are kept and order like any value. Deterministic (no resampling)."""
+    x = np.sort(np.asarray(pd.Series(values, dtype="float64").dropna()))
+    n = x.size
+    if n == 0:
+        return (math.nan,) * 3
+    med = float(np.median(x)) if np.isfinite(x).all() else float(x[(n - 1) // 2] if n % 2 else
+                                                                   _mid(x[n // 2 - 1], x[n // 2]))
+    k = interval_rank(n, level)
+    if k == 0:
+        return med, math.nan, math.nan
+    return med, float(x[k - 1]), float(x[n - k])
 
 
-def fmt_ci(med: float, lo: float, hi: float, digits: int = 2) -> str:
-    """'12.3 [10.1, 14.0]', or 'n/a' when there is no value."""
-    if not np.isfinite(med):
+def _mid(a: float, b: float) -> float:
+    return a if a == b else (a + b) / 2
+
+
+def interval_rank(n: int, level: float = 0.95) -> int:
+    """Largest k with P(x_(k) <= median <= x_(n-k+1)) >= level for n continuous values (0: no such k)."""
+    best = 0
+    for k in range(1, n // 2 + 1):
+        coverage = 1.0 - 2.0 * float(binom.cdf(k - 1, n, 0.5))
+        if coverage >= level:
+            best = k
+        else:
+            break
+    return best
+
+
+def fmt_value(v: float, digits: int = 2, inf_text: str = "not reached") -> str:
+    """One value: 'n/a' for NaN, `inf_text` for +inf."""
+    if math.isnan(v):
         return "n/a"
-    return f"{med:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
+    if math.isinf(v):
+        return inf_text
+    return f"{v:.{digits}f}"
+
+
+def fmt_ci(med: float, lo: float, hi: float, digits: int = 2, inf_text: str = "not reached") -> str:
+    """'12.3 [10.1, 14.0]'; '12.3 (n too small for an interval)' without bounds; 'n/a' without a value."""
+    if math.isnan(med):
+        return "n/a"
+    m = fmt_value(med, digits, inf_text)
+    if math.isnan(lo) or math.isnan(hi):
+        return f"{m} (n too small for an interval)"
+    return f"{m} [{fmt_value(lo, digits, inf_text)}, {fmt_value(hi, digits, inf_text)}]"
 
 
 def summarise(df: pd.DataFrame, keys: list[str], metrics: list[str], digits: int = 2) -> pd.DataFrame:

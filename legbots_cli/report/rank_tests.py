@@ -1,0 +1,121 @@
+"""One-sided rank tests for report findings, each with the smallest p-value it can reach at its sample sizes.
+
+A test whose smallest achievable p is not below the level cannot show the claim at this n, whatever the data:
+with 3 vs 3 values one-sided Mann-Whitney and Fisher cannot go below 1/C(6, 3) = 0.05, and Wilcoxon on 3 pairs
+not below 1/2^3 = 0.125.  Every function returns a `TestResult` carrying both numbers."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import fisher_exact, mannwhitneyu, spearmanr, wilcoxon
+
+
+@dataclass(frozen=True)
+class TestResult:
+    """A one-sided test: its p-value, the smallest p any data could give at these sample sizes, and its name."""
+
+    p: float
+    p_min: float
+    name: str
+    n: str  # the sample sizes, as printed
+
+    def text(self) -> str:
+        return f"{self.name} p = {_p(self.p)} (n = {self.n}; smallest achievable p {_p(self.p_min)})"
+
+
+def _p(v: float) -> str:
+    if not np.isfinite(v):
+        return "n/a"
+    return f"{v:.3f}" if v >= 0.001 else f"{v:.1e}"
+
+
+def min_p_mann_whitney(n1: int, n2: int) -> float:
+    """Smallest one-sided exact Mann-Whitney p for n1 vs n2 values: 1 / C(n1 + n2, n1) (complete separation)."""
+    if n1 < 1 or n2 < 1:
+        return math.nan
+    return 1.0 / math.comb(n1 + n2, n1)
+
+
+def min_p_fisher(n1: int, n2: int) -> float:
+    """Smallest one-sided Fisher exact p for a 2 x 2 table with row totals n1, n2: 1 / C(n1 + n2, n1)."""
+    return min_p_mann_whitney(n1, n2)
+
+
+def min_p_wilcoxon(n: int) -> float:
+    """Smallest one-sided exact Wilcoxon signed-rank p on n non-zero differences: 1 / 2^n."""
+    return math.nan if n < 1 else 0.5 ** n
+
+
+def min_p_spearman(x: np.ndarray) -> float:
+    """Smallest one-sided permutation p of Spearman's rho against a fixed x (ties in x): prod(t!) / n!."""
+    x = np.asarray(x, float)
+    if x.size < 3:
+        return math.nan
+    _, counts = np.unique(x, return_counts=True)
+    return float(math.prod(math.factorial(int(c)) for c in counts) / math.factorial(x.size))
+
+
+def _finite_ranks(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """+inf ("not reached") replaced by a value above every finite one, so it ranks last among ties of itself."""
+    both = np.concatenate([a, b])
+    fin = both[np.isfinite(both)]
+    big = (float(fin.max()) if fin.size else 0.0) + 1.0
+    return np.where(np.isinf(a), big, a), np.where(np.isinf(b), big, b)
+
+
+def less(a: np.ndarray, b: np.ndarray) -> TestResult:
+    """One-sided Mann-Whitney U test of 'a tends to be smaller than b' (+inf allowed, NaNs dropped)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    a, b = a[~np.isnan(a)], b[~np.isnan(b)]
+    p_min = min_p_mann_whitney(a.size, b.size)
+    n = f"{a.size} vs {b.size}"
+    if a.size == 0 or b.size == 0:
+        return TestResult(math.nan, p_min, "one-sided Mann-Whitney", n)
+    if np.all(np.concatenate([a, b]) == a[0]):
+        return TestResult(1.0, p_min, "one-sided Mann-Whitney", n)
+    ra, rb = _finite_ranks(a, b)
+    return TestResult(float(mannwhitneyu(ra, rb, alternative="less").pvalue), p_min, "one-sided Mann-Whitney", n)
+
+
+def paired_less(a: np.ndarray, b: np.ndarray) -> TestResult:
+    """Paired one-sided Wilcoxon signed-rank test of 'a < b' (zero differences dropped, +inf allowed)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    ra, rb = _finite_ranks(a, b)
+    d = ra - rb
+    d = d[np.isfinite(d)]
+    nz = int(np.count_nonzero(d))
+    p_min = min_p_wilcoxon(nz) if nz else math.nan
+    name, n = "paired one-sided Wilcoxon", f"{nz} non-zero pairs of {d.size}"
+    if d.size == 0:
+        return TestResult(math.nan, p_min, name, n)
+    if nz == 0:
+        return TestResult(1.0, min_p_wilcoxon(d.size), name, n)
+    return TestResult(float(wilcoxon(d[d != 0], alternative="less").pvalue), p_min, name, n)
+
+
+def more_often(hits_a: np.ndarray, hits_b: np.ndarray) -> TestResult:
+    """One-sided Fisher exact test of 'a succeeds more often than b' (boolean arrays)."""
+    a, b = np.asarray(hits_a, bool), np.asarray(hits_b, bool)
+    p_min = min_p_fisher(a.size, b.size)
+    n = f"{a.size} vs {b.size}"
+    if a.size == 0 or b.size == 0:
+        return TestResult(math.nan, p_min, "one-sided Fisher exact", n)
+    _, p = fisher_exact([[int(a.sum()), int((~a).sum())], [int(b.sum()), int((~b).sum())]], alternative="greater")
+    return TestResult(float(p), p_min, "one-sided Fisher exact", n)
+
+
+def trend(x: np.ndarray, y: np.ndarray, direction: int) -> tuple[float, TestResult]:
+    """Spearman rho of y on x and the one-sided p for its sign being `direction` (+1 or -1)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ry = _finite_ranks(y, np.array([]))[0]
+    p_min = min_p_spearman(x)
+    name, n = "one-sided Spearman", f"{x.size}"
+    if x.size < 3 or np.all(x == x[0]) or np.all(ry == ry[0]):
+        return math.nan, TestResult(math.nan, p_min, name, n)
+    rho = float(spearmanr(x, ry).statistic)
+    p2 = float(spearmanr(x, ry).pvalue)
+    p = p2 / 2 if np.sign(rho) == direction else 1 - p2 / 2
+    return rho, TestResult(p, p_min, name, n)
