@@ -14,6 +14,7 @@ from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.provenance import git_commit, host, package_versions
+from legbots_cli.results.rundir import utc_now
 from legbots_cli.config.paths import project_root
 
 BENCHES: dict[str, tuple[str, str, dict]] = {
@@ -40,6 +41,8 @@ def run_bench(name: str, out: Path) -> pd.DataFrame:
     h, g = host(), git_commit(project_root())
     df["cpus"] = h["cpus"]
     df["commit"] = str(g["git_commit"] or "")[:10]
+    df["dirty"] = bool(g.get("git_dirty"))
+    df["date_utc"] = utc_now()
     df["pybullet"] = package_versions().get("pybullet")
     write_text(out / f"{name}.csv", df.to_csv(index=False))
     return df
@@ -59,7 +62,7 @@ def bench(
         console.note(f"bench {n} ...")
         df = run_bench(n, out)
         t = Table(title=f"bench {n} -> {out / (n + '.csv')}")
-        cols = [c for c in df.columns if c not in ("benchmark", "cpus", "commit", "pybullet")]
+        cols = [c for c in df.columns if c not in ("benchmark", "cpus", "commit", "dirty", "date_utc", "pybullet")]
         for c in cols:
             t.add_column(c)
         for r in df[cols].itertuples(index=False):

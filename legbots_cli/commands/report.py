@@ -10,12 +10,17 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.report.base import RunData
-from legbots_cli.report.builder import build_one, write_index
+from legbots_cli.report.builder import PAPER_PROFILE, build_one, default_out, update_readme, write_index
 from legbots_cli.results.rundir import check_writable, latest_runs
 
 
-def do_report(run_dirs: list[Path], runs_root: Path, out: Path) -> list[Path]:
-    """Build one report per run (default: the latest complete run of each experiment) and the index."""
+def do_report(run_dirs: list[Path], runs_root: Path, out: Path | None, reports_root: Path = Path("reports"),
+              readme: Path | None = None) -> list[Path]:
+    """Build one report per run (default: the latest complete run of each experiment) and the index.
+
+    With `out` None, paper-profile runs go to `reports_root` and every other profile to `reports_root`/quick, so
+    a quick run never overwrites the committed paper reports; when paper reports are written into `reports_root`,
+    the README's marked results block (`readme`, default README.md beside `reports_root`) is regenerated."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -30,21 +35,31 @@ def do_report(run_dirs: list[Path], runs_root: Path, out: Path) -> list[Path]:
         if RunData(rd).manifest.get("status") != "complete":
             raise ConfigError(f"run is {RunData(rd).manifest.get('status')}, not complete; finish it with "
                               f"legbots run --resume {rd}", file=str(rd))
-    check_writable(out)
+    runs = [RunData(rd) for rd in run_dirs]
+    targets = {r.path: (out if out is not None else default_out(r.manifest.get("profile"), reports_root))
+               for r in runs}
+    for t in set(targets.values()):
+        check_writable(t)
     written = []
-    for rd in run_dirs:
-        path = build_one(RunData(rd), out)
+    for r in runs:
+        path = build_one(r, targets[r.path])
         console.note(f"report {path}")
         written.append(path)
-    index = write_index(out)
-    console.out.print(str(index))
+    for t in sorted(set(targets.values())):
+        console.out.print(str(write_index(t)))
+    paper_root = out if out is not None else reports_root
+    if any(r.manifest.get("profile") == PAPER_PROFILE and targets[r.path] == paper_root for r in runs):
+        readme = readme or paper_root.resolve().parent / "README.md"
+        if update_readme(readme, paper_root):
+            console.note(f"results block of {readme} regenerated from {paper_root}")
     return written
 
 
 @guarded
 def report(
     run_dirs: list[Path] = typer.Argument(None, help="Run directories (default: latest run of each experiment)."),
-    out: Path = typer.Option(Path("reports"), "--out", help="Report folder."),
+    out: Path = typer.Option(None, "--out", help="Report folder (default: reports/ for paper-profile runs, "
+                                                 "reports/quick/ for the others)."),
     runs: Path = typer.Option(Path("runs"), "--runs", help="Where to look for the latest runs."),
 ) -> None:
     """Rebuild tables and figures from Parquet results."""

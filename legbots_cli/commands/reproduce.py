@@ -21,11 +21,13 @@ def reproduce(
     profile: str = typer.Option("quick", "--profile", help="quick (minutes) or paper (the papers' sizes)."),
     workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes."),
     out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories."),
-    reports: Path = typer.Option(Path("reports"), "--reports", help="Report folder."),
+    reports: Path = typer.Option(None, "--reports", help="Report folder (default: reports/ for the paper profile, "
+                                                         "reports/quick/ for the quick one)."),
     only: list[str] = typer.Option([], "--only", help="Run only these experiments (names)."),
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
 ) -> None:
-    """Reproduce the papers' results: every experiment, then `legbots report`."""
+    """Reproduce the papers' results: every experiment, then `legbots report` (paper profile: reports/ and the
+    README's results block; quick profile: reports/quick/, the committed reports untouched)."""
     if profile not in ("paper", "quick"):
         raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
     files = sorted(data_dir("experiments").glob("*.yaml"))
@@ -36,6 +38,9 @@ def reproduce(
             raise ConfigError(f"unknown experiment(s): {', '.join(sorted(missing))}", field="--only")
     for f in files:  # validate all first: a bad file stops everything before any run starts
         load_experiment(f, profile=profile)  # type: ignore[arg-type]
+    from legbots_cli.report.builder import default_out
+
+    reports = reports if reports is not None else default_out(profile)
     runs = []
     for f in files:
         console.note(f"== {f.stem} ({profile} profile)")
@@ -47,4 +52,4 @@ def reproduce(
             run_bench("rewards", reports / "bench")
         except ModuleNotFoundError as e:
             console.note(f"reward benchmark unavailable: {e}")
-    do_report(runs, out, reports)
+    do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"))

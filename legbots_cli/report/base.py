@@ -18,7 +18,7 @@ class Finding:
 
     claim: str
     source: str  # seed file, table/figure, page
-    held: bool | None  # None: not testable with this run
+    held: bool | None  # None: not testable at this n (no data of this size could pass the test)
     evidence: str  # the numbers behind the verdict
 
 
@@ -30,6 +30,7 @@ class Section:
     markdown: str
     assumptions: list[str] = field(default_factory=list)
     findings: list[Finding] = field(default_factory=list)
+    summary: str = ""  # short Markdown for the README's results block (figures relative to the report folder)
 
 
 @dataclass

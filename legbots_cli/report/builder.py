@@ -1,8 +1,10 @@
-"""Build reports/<experiment>/index.md from run directories, and the reports/README.md index."""
+"""Build reports/<experiment>/index.md from run directories, the reports/README.md index and the README's results."""
 
 from __future__ import annotations
 
 import importlib
+import json
+import re
 import shutil
 from pathlib import Path
 
@@ -10,17 +12,44 @@ import pandas as pd
 
 from legbots_cli.report.base import REPORTERS, RunData, Section
 from legbots_cli.report.generic import build as generic_build
+from legbots_cli.report.paper import references_md
+from legbots_cli.report.tables import md_table
+from legbots_cli.report.verdicts import ALPHA, label
 from legbots_cli.results.atomic import write_text
+
+PAPER_PROFILE = "paper"
+QUICK_DIR = "quick"  # reports of any other profile go to reports/quick/, never over the committed paper reports
+README_BEGIN, README_END = "<!-- results:begin -->", "<!-- results:end -->"
+README_ORDER = ("table1_coordination", "target_vs_obstacle", "qlearning_fixed_alpha", "table2_learning_rate",
+                "qlearning_search_target", "qlearning_navigation", "hexapod_gaits", "hexapod_gait_learning",
+                "gait_learning_fault")
+
+
+def default_out(profile: str | None, reports_root: Path = Path("reports")) -> Path:
+    """Where a run of this profile is reported: reports/ for the paper profile, reports/quick/ otherwise."""
+    return reports_root if profile == PAPER_PROFILE else reports_root / QUICK_DIR
 
 
 def _findings_md(section: Section) -> str:
     if not section.findings:
         return ""
-    rows = ["| paper finding | source | reproduced? | evidence |", "|---|---|---|---|"]
+    rows = ["| paper finding | source | verdict | evidence |", "|---|---|---|---|"]
     for f in section.findings:
-        verdict = {True: "**held**", False: "**not reproduced**", None: "not testable here"}[f.held]
-        rows.append(f"| {f.claim} | {f.source} | {verdict} | {f.evidence} |")
-    return "## Paper findings\n\n" + "\n".join(rows) + "\n"
+        verdict = label(f.held)
+        rows.append(f"| {f.claim} | {f.source} | **{verdict}** | {f.evidence} |")
+    return ("## Paper findings\n\n"
+            f"Verdicts: **held** (the test's one-sided p < {ALPHA}, or the stated criterion met), **not reproduced**, "
+            "or **not testable at this n** (the smallest p the test can reach with this many replicates is not below "
+            f"{ALPHA}, or there are too few values for an interval), whatever the data.\n\n" + "\n".join(rows) + "\n")
+
+
+def _banner(run: RunData) -> str:
+    m = run.manifest
+    if m.get("profile") == PAPER_PROFILE:
+        return ""
+    return (f"> **{m.get('profile')} profile** ({m.get('replicates')} replicate(s) per condition, shortened runs): "
+            "a smoke check of the pipeline, not the reproduction. Many verdicts below are *not testable at this n* "
+            "by construction; the committed `reports/` folder holds the paper profile.\n")
 
 
 def _provenance_md(run: RunData) -> str:
@@ -30,9 +59,21 @@ def _provenance_md(run: RunData) -> str:
     dirty = " (uncommitted changes)" if m.get("git_dirty") else ""
     return (f"- run: `runs/{m['experiment']}/{m['run_id']}` ({m['n_units']} units, profile `{m.get('profile')}`)\n"
             f"- root seed: {m['root_seed']}; replicates per condition: {m.get('replicates')}\n"
-            f"- commit: `{str(m.get('git_commit') or 'unknown')[:12]}`{dirty}\n"
+            f"- commit: `{str(m.get('git_commit') or 'unknown')[:12]}`{dirty}; run started {m.get('started_utc')}\n"
             f"- versions: {versions}\n"
             f"- resolved configuration: `config.yaml` in the run directory\n")
+
+
+def _builder(run: RunData):
+    task = run.config["task"]
+    mod_name = REPORTERS.get(task)
+    if mod_name:
+        try:
+            return importlib.import_module(mod_name).build
+        except ModuleNotFoundError as e:
+            if e.name != mod_name:
+                raise
+    return generic_build
 
 
 def build_one(run: RunData, out_root: Path) -> Path:
@@ -44,24 +85,24 @@ def build_one(run: RunData, out_root: Path) -> Path:
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)
     try:
-        task = run.config["task"]
-        mod_name = REPORTERS.get(task)
-        builder = generic_build
-        if mod_name:
-            try:
-                builder = importlib.import_module(mod_name).build
-            except ModuleNotFoundError as e:
-                if e.name != mod_name:
-                    raise
-        section = builder(run, tmp)
+        section = _builder(run)(run, tmp)
         title = run.config.get("title") or exp
-        parts = [f"# {title}\n", f"Source: {run.config.get('source') or 'n/a'}\n",
-                 "## Provenance\n", _provenance_md(run), section.markdown.rstrip() + "\n", _findings_md(section)]
+        source = run.config.get("source") or "n/a"
+        findings_md = _findings_md(section)
+        parts = [f"# {title}\n", _banner(run), f"Source: {source}\n",
+                 "## Provenance\n", _provenance_md(run), section.markdown.rstrip() + "\n", findings_md]
         if section.assumptions:
             parts.append("## Assumptions (values the paper does not give)\n\n"
                          + "\n".join(f"- {a}" for a in section.assumptions) + "\n")
+        parts.append(references_md(source, section.markdown, findings_md, "\n".join(section.assumptions)))
         write_text(tmp / "index.md", "\n".join(p for p in parts if p))
         write_text(tmp / "SUMMARY.txt", section.title + "\n")
+        meta = {"experiment": exp, "run_id": run.run_id, "profile": run.manifest.get("profile"),
+                "title": section.title, "replicates": run.manifest.get("replicates"),
+                "verdicts": [{"claim": f.claim, "verdict": label(f.held)} for f in section.findings]}
+        write_text(tmp / "report.json", json.dumps(meta, indent=2) + "\n")
+        if section.summary:
+            write_text(tmp / "summary.md", section.summary.rstrip() + "\n")
         if final.exists():
             shutil.rmtree(final)
         tmp.rename(final)
@@ -71,10 +112,24 @@ def build_one(run: RunData, out_root: Path) -> Path:
     return final / "index.md"
 
 
+def _profiles(out_root: Path) -> set[str]:
+    out = set()
+    for f in out_root.glob("*/report.json"):
+        out.add(str(json.loads(f.read_text()).get("profile")))
+    return out
+
+
 def write_index(out_root: Path) -> Path:
-    """reports/README.md: one line per experiment report and per benchmark table."""
-    lines = ["# legbots reports\n", "Built by `legbots report` from run directories under `runs/`; every figure "
-             "names its run (experiment/run-id, root seed, commit) in its report.\n", "## Experiments\n"]
+    """reports/README.md: which profile it holds, one line per experiment report and per benchmark table."""
+    profiles = _profiles(out_root)
+    if profiles == {PAPER_PROFILE}:
+        head = ("**This folder is the paper profile** (`legbots reproduce --profile paper`): the papers' sizes. "
+                "The README's results section is generated from these reports.\n")
+    else:
+        head = (f"**Profile: {', '.join(sorted(profiles)) or 'none'}** - not the paper profile; a quick check of the "
+                "pipeline. The committed paper-profile reports are in `reports/`.\n")
+    lines = ["# legbots reports\n", head, "Built by `legbots report` from run directories under `runs/`; every "
+             "figure names its run (experiment/run-id, root seed, commit) in its report.\n", "## Experiments\n"]
     for d in sorted(p for p in out_root.iterdir() if p.is_dir() and (p / "index.md").is_file()):
         summary = (d / "SUMMARY.txt").read_text().strip() if (d / "SUMMARY.txt").is_file() else ""
         lines.append(f"- [{d.name}]({d.name}/index.md) — {summary}")
@@ -83,7 +138,42 @@ def write_index(out_root: Path) -> Path:
         lines.append("\n## Benchmarks (`legbots bench`)\n")
         for f in sorted(bench.glob("*.csv")):
             df = pd.read_csv(f)
-            lines.append(f"### {f.stem}\n\n" + df.to_markdown(index=False) + "\n")
+            lines.append(f"### {f.stem}\n\n" + md_table(df))
     path = out_root / "README.md"
     write_text(path, "\n".join(lines) + "\n")
     return path
+
+
+_IMG = re.compile(r"(!\[[^\]]*\]\()([^)/:]+\.png)\)")
+
+
+def readme_results(reports_root: Path) -> str:
+    """The README's results block: every paper-profile report's summary.md, figures re-pointed into reports/."""
+    rel = reports_root.name
+    parts = [f"_Generated by `legbots report` from `{rel}/*/summary.md` (paper profile); do not edit by hand._\n"]
+    names = [n for n in README_ORDER if (reports_root / n / "summary.md").is_file()]
+    names += sorted(p.parent.name for p in reports_root.glob("*/summary.md") if p.parent.name not in names)
+    for n in names:
+        meta = json.loads((reports_root / n / "report.json").read_text())
+        if meta.get("profile") != PAPER_PROFILE:
+            continue
+        text = (reports_root / n / "summary.md").read_text().rstrip()
+        text = _IMG.sub(lambda m: f"{m.group(1)}{rel}/{n}/{m.group(2)})", text)
+        parts.append(f"{text}\n\n(Full report: [{rel}/{n}/index.md]({rel}/{n}/index.md), run `{meta['run_id']}`.)\n")
+    if len(parts) == 1:
+        parts.append("_No paper-profile reports yet: run `legbots reproduce --profile paper`._\n")
+    return "\n".join(parts)
+
+
+def update_readme(readme: Path, reports_root: Path) -> bool:
+    """Replace the README's marked results block with `readme_results`; False if the README has no markers."""
+    if not readme.is_file():
+        return False
+    text = readme.read_text(encoding="utf-8")
+    i, j = text.find(README_BEGIN), text.find(README_END)
+    if i < 0 or j < i:
+        return False
+    new = text[:i + len(README_BEGIN)] + "\n" + readme_results(reports_root) + text[j:]
+    if new != text:
+        write_text(readme, new)
+    return True
