@@ -17,4 +17,4 @@ params:
   rollout_steps: 60
   fill_workers: 2           # the faulty leg's transitions are new: two processes fill them (the healthy unit hits the cache)
 quick:
-  params: {iterations: 3000, rollout_steps: 30}
+  params: {iterations: 3000, rollout_steps: 30, control_walks: 5}

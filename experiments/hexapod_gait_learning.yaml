@@ -16,7 +16,7 @@ params:
   alpha: 0.5               # ASSUMPTION: thesis gives no learning rate; 0.5 weighs new and old evenly
   gamma: 0.8               # ASSUMPTION: thesis requires lambda < 1 only; 0.8 looks ~5 moves ahead
   softmax_beta: 5.0        # ASSUMPTION: eq. 5.8 beta; Q values lie within about +-1/(1-gamma) = +-5
-  ucb_reward_bound: 1.0    # eq. 5.9 R: the fuzzy reward lies in [-1, 1]
+  # ucb_reward_bound unset: eq. 5.9 R = 2, the width of the fuzzy reward range [-1, 1] (gait/learning_loop.ucb_R)
   rollout_steps: 60        # 60 actions = 20 tripod cycles walked without resets
 quick:
-  params: {iterations: 3000, rollout_steps: 30}
+  params: {iterations: 3000, rollout_steps: 30, control_walks: 5}

@@ -35,7 +35,7 @@ class LoopSettings:
     gamma: float
     epsilon: float = 0.1
     softmax_beta: float = 5.0
-    ucb_reward_bound: float = 1.0
+    ucb_reward_bound: float | None = None  # R of eq. (5.9); None: the width of the reward's range (see ucb_R)
     scales: RewardScales = RewardScales()
     s0: int = 0
 
@@ -49,7 +49,24 @@ class LoopResult:
     rewards: np.ndarray  # (729, 729) memoised reward, NaN where never computed
 
 
-def _select(st: LoopSettings, learner: QLearner, s: int, rng: np.random.Generator, mask_row: np.ndarray) -> int:
+FUZZY_REWARD_RANGE: tuple[float, float] = (-1.0, 1.0)  # output universe of both fuzzy rewards (very_bad..very_good)
+
+
+def ucb_R(st: LoopSettings, seen_min: float, seen_max: float) -> float:
+    """R of eq. (5.9) matched to the reward's range: the width of the range the reward can take, as UCB1's
+    sqrt(2 ln t / n) assumes rewards in [0, 1] - 2.0 for the fuzzy rewards (outputs in [-1, 1]); the functional
+    reward (5.6) is unbounded, so its R is the width of the rewards seen so far (1.0 before two differ). A
+    configured `ucb_reward_bound` overrides both."""
+    if st.ucb_reward_bound is not None:
+        return float(st.ucb_reward_bound)
+    if st.reward in ("fuzzy6", "fuzzy_lambda"):
+        return FUZZY_REWARD_RANGE[1] - FUZZY_REWARD_RANGE[0]
+    width = seen_max - seen_min
+    return float(width) if np.isfinite(width) and width > 0 else 1.0
+
+
+def _select(st: LoopSettings, learner: QLearner, s: int, rng: np.random.Generator, mask_row: np.ndarray,
+            t: int, r_sum: np.ndarray, r_range: tuple[float, float]) -> int:
     q = learner.q[s]
     if st.selection == "random":
         return policies.random_action(q, rng, mask_row)
@@ -57,9 +74,10 @@ def _select(st: LoopSettings, learner: QLearner, s: int, rng: np.random.Generato
         return policies.epsilon_greedy(q, rng, st.epsilon, mask_row)
     if st.selection == "softmax":
         return policies.softmax(q, rng, st.softmax_beta, mask_row)
-    if st.selection == "ucb":
+    if st.selection == "ucb":  # eq. (5.9): mean reward of each pair, t = iterations so far (global), R as ucb_R
         counts = learner.visits[s]
-        return policies.ucb(q, rng, counts, int(counts.sum()) + 1, st.ucb_reward_bound, mask_row)
+        mean_r = np.divide(r_sum[s], counts, out=np.zeros(counts.shape), where=counts > 0)
+        return policies.ucb(mean_r, rng, counts, t, ucb_R(st, *r_range), mask_row)
     raise ValueError(f"unknown selection {st.selection!r}")
 
 
@@ -71,7 +89,9 @@ def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: n
     r_table = np.full((N_STATES, N_ACTIONS), np.nan)
     next_table = np.full((N_STATES, N_ACTIONS), -1, dtype=np.int64)
     n = st.iterations
-    cols = {k: np.empty(n, dtype=np.int64) for k in ("s", "a", "s_next")}
+    cols = {k: np.empty(n, dtype=np.int64) for k in ("state", "action", "next_state")}
+    r_sum = np.zeros((N_STATES, N_ACTIONS)) if st.selection == "ucb" else np.zeros((1, 1))
+    r_lo, r_hi = np.inf, -np.inf
     rew = np.empty(n)
     td = np.empty(n)
     expl = np.empty(n)
@@ -80,14 +100,17 @@ def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: n
     s = st.s0
     reported = 0
     for i in range(n):
-        a = _select(st, learner, s, rng, mask[s])
+        a = _select(st, learner, s, rng, mask[s], i + 1, r_sum, (r_lo, r_hi))
         if next_table[s, a] < 0:
             t = sim(s, a)
             r_table[s, a] = float(reward(st.reward, t.dx_m, t.dy_m, t.dz_m, t.tx_rad, t.ty_rad, t.tz_rad, st.scales))
             next_table[s, a] = t.s_next
         r, s_next = r_table[s, a], int(next_table[s, a])
+        if st.selection == "ucb":
+            r_sum[s, a] += r
+            r_lo, r_hi = min(r_lo, r), max(r_hi, r)
         td[i] = learner.update(s, a, r, s_next)
-        cols["s"][i], cols["a"][i], cols["s_next"][i], rew[i] = s, a, s_next, r
+        cols["state"][i], cols["action"][i], cols["next_state"][i], rew[i] = s, a, s_next, r
         expl[i] = learner.explored_fraction()
         s = s_next
         done = i + 1
@@ -97,8 +120,8 @@ def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: n
         if done % 1000 == 0 or done == n:
             on_progress(done - reported)  # iterations finished since the last call
             reported = done
-    log = pd.DataFrame({"iteration": np.arange(1, n + 1), "s": cols["s"], "a": cols["a"], "reward": rew,
-                        "s_next": cols["s_next"], "td_change": td, "explored_fraction": expl})
+    log = pd.DataFrame({"iteration": np.arange(1, n + 1), "state": cols["state"], "action": cols["action"],
+                        "reward": rew, "next_state": cols["next_state"], "td_change": td, "explored_fraction": expl})
     return LoopResult(learner, log, snaps, explored, r_table)
 
 

@@ -54,7 +54,7 @@ def walk(policy: Callable[[int], int], steps: int, settings: SimSettings, faults
             pos, quat = robot.trunk_pose()
             roll, pitch, yaw = p.getEulerFromQuaternion(quat)
             s_next = encode(classify_legs(robot.joint_angles(), sim.state_angles))
-            rows.append({"step": k + 1, "time_s": sim.world.t_s, "s": s, "a": a, "s_next": s_next,
+            rows.append({"step": k + 1, "time_s": sim.world.t_s, "state": s, "action": a, "next_state": s_next,
                          "x_m": pos[0] - pos0[0], "y_m": pos[1] - pos0[1], "z_m": pos[2],
                          "roll_rad": roll, "pitch_rad": pitch, "yaw_rad": yaw, "fallen": robot.fallen(),
                          "feet_down": int(robot.foot_contacts().sum())})
@@ -70,6 +70,17 @@ def summarise(steps: pd.DataFrame) -> dict[str, float]:
     tilt = np.sqrt(steps["roll_rad"] ** 2 + steps["pitch_rad"] ** 2)
     return {"distance_x_m": float(last["x_m"]), "drift_y_m": float(last["y_m"]),
             "heading_change_rad": float(last["yaw_rad"]), "max_tilt_rad": float(tilt.max()),
-            "fell": bool(steps["fallen"].any()), "duration_s": float(last["time_s"]),
+            "fallen": bool(steps["fallen"].any()), "duration_s": float(last["time_s"]),
             "speed_x_m_s": float(last["x_m"] / last["time_s"]) if last["time_s"] > 0 else 0.0,
-            "distinct_states": int(steps["s"].nunique())}
+            "distinct_states": int(steps["state"].nunique())}
+
+
+def random_feasible_policy(rng: np.random.Generator) -> Callable[[int], int]:
+    """A control policy: for every state one feasible action drawn uniformly (fixed for the walk), so it is
+    walked exactly like a learned greedy policy; every feasible action moves legs along the positive cycle."""
+    from legbots_cli.gait.feasible import feasible_mask
+    from legbots_cli.gait.states import N_STATES
+
+    mask = feasible_mask()
+    table = np.array([int(np.flatnonzero(mask[s])[rng.integers(int(mask[s].sum()))]) for s in range(N_STATES)])
+    return lambda s: int(table[s])

@@ -6,7 +6,8 @@ boolean `mask` of allowed actions (None: all allowed). Ties are broken uniformly
 - greedy:          a = argmax_a Q(a)                                     (eq. 5.13 at decision time)
 - epsilon-greedy:  uniform random allowed action with probability eps, else greedy (§5.4)
 - softmax:         pi(a) = exp(beta Q(a)) / sum_b exp(beta Q(b))         (eq. 5.8; beta = 1 / temperature)
-- UCB:             U(a) = r(a) + R sqrt(2 ln t / n(a)), untried actions (n = 0) first  (eq. 5.9)
+- UCB:             U(a) = r(a) + R sqrt(2 ln t / n(a)), untried actions (n = 0) first  (eq. 5.9); r(a) is the
+                   mean reward of the pair, n(a) its tries, t the iterations so far (the caller passes them)
 - random:          uniform over the allowed actions
 """
 
@@ -71,7 +72,8 @@ def softmax(values: np.ndarray, rng: np.random.Generator, beta: float,
 
 
 def ucb_scores(values: np.ndarray, counts: np.ndarray, t: int, reward_bound: float) -> np.ndarray:
-    """U(a) = r(a) + R sqrt(2 ln t / n(a)) of eq. (5.9); +inf for untried actions (n(a) = 0)."""
+    """U(a) = r(a) + R sqrt(2 ln t / n(a)) of eq. (5.9); `values` are the mean rewards r(a) of the pairs, `t` the
+    global iteration count; +inf for untried actions (n(a) = 0)."""
     counts = np.asarray(counts, dtype=np.float64)
     bonus = np.full(counts.shape, np.inf)
     tried = counts > 0

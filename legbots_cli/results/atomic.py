@@ -35,12 +35,17 @@ def write_json(path: Path, obj: Any) -> None:
 
 
 def write_parquet(path: Path, df: pd.DataFrame) -> None:
-    """Write a frame to Parquet atomically (a killed writer leaves only a hidden temp file)."""
+    """Write a frame to Parquet atomically (a killed writer leaves only a hidden temp file); the schema metadata
+    carries each column's data-dictionary entry (results/schema.py)."""
+    from legbots_cli.results.schema import parquet_metadata
+
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:
         table = pa.Table.from_pandas(df.reset_index(drop=True), preserve_index=False)
+        table = table.replace_schema_metadata({**(table.schema.metadata or {}),
+                                               **parquet_metadata([str(c) for c in df.columns])})
         pq.write_table(table, tmp)
         os.replace(tmp, path)
     except BaseException:

@@ -11,7 +11,7 @@ from scipy.stats import mannwhitneyu
 
 from legbots_cli.report.base import RunData
 
-ID_COLUMNS = {"unit_index", "unit_id", "replicate", "seed", "episode", "trial", "iteration", "t_s"}
+ID_COLUMNS = {"unit_index", "unit_id", "replicate", "seed", "episode", "trial", "iteration", "time_s", "step", "walk"}
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 import yaml
 
@@ -81,6 +82,10 @@ class RunDir:
                 df.insert(0, "unit_index", unit.index)
             if "unit_id" not in df.columns:
                 df.insert(1, "unit_id", unit.unit_id)
+            if "experiment" not in df.columns:
+                df.insert(0, "experiment", unit.experiment)
+            if "seed" in df.columns:  # full 64 bits: a mix of int64 and uint64 frames would merge as float64
+                df["seed"] = np.full(len(df), unit.seed, dtype=np.uint64)
             write_parquet(tmp / f"{name}.parquet", df)
         for name, data in sorted(out.blobs.items()):
             write_bytes(tmp / name, data)

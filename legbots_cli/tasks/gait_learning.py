@@ -4,7 +4,7 @@ One unit = one learning run (selection policy x reward x faults) of `iterations`
 s0 = 000000 over the feasible set of §5.2, with transitions Sim(s, a) from PyBullet memoised in the shared
 Parquet cache; then the greedy policy (eq. 5.13) and the tripod baseline are walked in one continuous run each.
 Tables: `learning` (per iteration, thinned by `log_every`), `gait_rollout` (per walked step), `episodes`
-(one summary row per walked gait). Blobs: `q_<iter>.npy` (float32 Q snapshots), `explored_<iter>.npy`
+(one summary row per walked gait: learned, tripod, and `control_walks` random feasible policies as the control). Blobs: `q_<iter>.npy` (float32 Q snapshots), `explored_<iter>.npy`
 (bool mask of updated pairs) at the snapshot iterations <= iterations, and `rewards.npy` (memoised R).
 """
 
@@ -22,7 +22,7 @@ from legbots_cli.fuzzy.rewards import RewardScales
 from legbots_cli.gait.cache import TransitionCache, cache_key
 from legbots_cli.gait.feasible import feasible_actions, feasible_count
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
-from legbots_cli.gait.rollout import summarise, tripod_policy, walk
+from legbots_cli.gait.rollout import random_feasible_policy, summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
 from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput, npy_blob
 
@@ -36,7 +36,8 @@ class Params(TaskParams):
     selection: Selection = "random"  # egreedy_<eps> is shorthand for selection egreedy with that epsilon
     epsilon: float = Field(0.1, ge=0.0, le=1.0)
     softmax_beta: float = Field(5.0, gt=0.0)  # eq. 5.8 greediness beta (1 / temperature)
-    ucb_reward_bound: float = Field(1.0, gt=0.0)  # R of eq. 5.9: fuzzy rewards lie in [-1, 1]
+    # R of eq. 5.9; None: matched to the reward's range (2 for the fuzzy rewards in [-1, 1]; gait/learning_loop.ucb_R)
+    ucb_reward_bound: float | None = Field(None, gt=0.0)
     reward: Literal["functional", "fuzzy6", "fuzzy_lambda"] = "fuzzy_lambda"  # Algorithm 1 line 9: Lambda FIS
     alpha: float = Field(0.5, gt=0.0, le=1.0)
     gamma: float = Field(0.8, ge=0.0, lt=1.0)  # the thesis's lambda < 1
@@ -47,6 +48,7 @@ class Params(TaskParams):
     settle_s: float = Field(1.0, gt=0.0)
     margin_s: float = Field(0.15, ge=0.0)
     rollout_steps: int = Field(60, ge=1)
+    control_walks: int = Field(20, ge=0)  # uniformly random feasible policies walked as the control of the learned gait
     log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
     # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
     # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
@@ -59,6 +61,11 @@ class Params(TaskParams):
         if any(not 1 <= x <= 6 for x in v) or len(set(v)) != len(v):
             raise ValueError("faults are distinct leg numbers 1..6")
         return sorted(v)
+
+
+def fault_name(faults: list[int] | tuple[int, ...]) -> str:
+    """The `fault` column value: 'none', or 'leg2_limp' (several: 'leg2_limp+leg5_limp', as hexapod_walk)."""
+    return "+".join(f"leg{leg}_limp" for leg in sorted(faults)) or "none"
 
 
 def _precomputes(params: Params) -> bool:
@@ -159,11 +166,10 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         if simulator is not None:
             simulator.close()
 
-    ids = {"unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
-    knobs = {"selection": params.selection, "reward_kind": params.reward,
-             "faults": ",".join(map(str, params.faults))}  # condition keys in the form the report reads
+    ids = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
+    knobs = {"selection": params.selection, "reward_kind": params.reward, "fault": fault_name(params.faults)}
     cond = {k: (str(v) if isinstance(v, (list, tuple)) else v) for k, v in unit.condition.items()
-            if k not in knobs and k != "reward"}
+            if k not in knobs and k not in ("reward", "faults")}
     ids = {**ids, **cond, **knobs}
     log = res.log
     if params.log_every > 1:
@@ -174,10 +180,13 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     policy = greedy_policy(res.learner.q, ctx.rng)
     walks = []
     summaries = []
-    for gait, pi in (("learned", lambda s: int(policy[s])), ("tripod", tripod_policy())):
+    gaits: list[tuple[str, int, Callable[[int], int]]] = [("learned", 0, lambda s: int(policy[s])),
+                                                          ("tripod", 0, tripod_policy())]
+    gaits += [("random", k + 1, random_feasible_policy(ctx.rng)) for k in range(params.control_walks)]
+    for gait, walk_no, pi in gaits:
         steps = walk(pi, params.rollout_steps, settings, tuple(params.faults))
-        walks.append(steps.assign(gait=gait))
-        summaries.append({"gait": gait, **summarise(steps)})
+        walks.append(steps.assign(gait=gait, walk=walk_no))
+        summaries.append({"gait": gait, "walk": walk_no, **summarise(steps)})
     rollout = pd.concat(walks, ignore_index=True).assign(**ids)
     eps_df = pd.DataFrame(summaries).assign(
         **ids, iterations=params.iterations,

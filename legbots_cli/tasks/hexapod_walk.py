@@ -77,7 +77,8 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     beta = GAITS[params.gait].duty_factor
     base = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
     for key, value in unit.condition.items():
-        base[str(key)] = value if np.isscalar(value) else str(value)
+        if key != "faults":  # reported as `fault` (the shared column vocabulary)
+            base[str(key)] = value if np.isscalar(value) else str(value)
     s = rec.summary
     episode = dict(base)
     episode.update({
@@ -86,7 +87,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         "forward_speed_m_s": s["forward_speed_m_s"], "forward_m": s["forward_m"],
         "lateral_drift_m": s["lateral_drift_m"], "yaw_change_rad": s["yaw_change_rad"],
         "max_tilt_rad": s["max_tilt_rad"], "mean_tilt_rad": s["mean_tilt_rad"], "mean_height_m": s["mean_height_m"],
-        "support_fraction": s["support_fraction"], "fell": s["fell"], "duration_s": s["duration_s"],
+        "support_fraction": s["support_fraction"], "fallen": s["fell"], "duration_s": s["duration_s"],
         "predicted_speed_printed_m_s": predicted_speed(params.step_length_m, params.period_s, beta, "printed"),
         "predicted_speed_text_m_s": predicted_speed(params.step_length_m, params.period_s, beta, "text"),
         "planned_max_joint_speed_rad_s": s["planned_max_joint_speed_rad_s"],
@@ -94,7 +95,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     })
     every = max(1, int(round(params.log_period_s / float(rec.t_s[1] - rec.t_s[0])))) if rec.t_s.size > 1 else 1
     idx = np.arange(0, rec.t_s.size, every)
-    steps = {"unit_id": np.full(idx.size, unit.unit_id), "t_s": np.round(rec.t_s[idx], 9),
+    steps = {"unit_id": np.full(idx.size, unit.unit_id), "time_s": np.round(rec.t_s[idx], 9),
              "phase": np.round(np.mod(rec.t_s[idx] / params.period_s, 1.0), 9)}
     for k, name in enumerate(("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad")):
         steps[name] = rec.trunk_pose[idx, k]

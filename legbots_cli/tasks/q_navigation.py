@@ -202,7 +202,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
             trial_iter[layer] += 1
             trial_reward[layer] += tr.reward
             learning.append({**keys, "alpha": p.alpha, "trial": trial, "iteration": tally.iterations[layer],
-                             "trial_iteration": trial_iter[layer], "time_s": round(t, 9), "behaviour": layer,
+                             "trial_iteration": trial_iter[layer], "time_s": round(t, 9), "behavior": layer,
                              "state": tr.state, "action": tr.action, "action_name": qb.actions[tr.action].name,
                              "next_state": tr.next_state, "reward": tr.reward,
                              "cumulative_reward": tally.cumulative[layer], "collision": collided_since[layer],
@@ -228,7 +228,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
         done = success or how == "stalled" or k == max_steps
         if k % log_every == 0 or done:
             act = proposals[d.behavior][0] if d.behavior in learners else -1
-            steps.append({"unit_id": unit.unit_id, "trial": trial, "t_s": round(t, 9), "x_m": pose.x_m,
+            steps.append({"unit_id": unit.unit_id, "trial": trial, "time_s": round(t, 9), "x_m": pose.x_m,
                           "y_m": pose.y_m, "yaw_rad": pose.yaw_rad, "us_left_cm": r.us_left_cm,
                           "us_right_cm": r.us_right_cm, "light_left": r.light_left, "light_right": r.light_right,
                           "behavior": d.behavior, "action": act, "state_avoid": dz.avoid.state(r),
@@ -287,5 +287,5 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
 
 
 _LEARNING_COLUMNS = ["experiment", "unit_id", "replicate", "seed", "alpha", "trial", "iteration", "trial_iteration",
-                     "time_s", "behaviour", "state", "action", "action_name", "next_state", "reward",
+                     "time_s", "behavior", "state", "action", "action_name", "next_state", "reward",
                      "cumulative_reward", "collision", "terminal", "q_delta"]

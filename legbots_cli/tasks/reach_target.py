@@ -161,7 +161,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             contacts.update(world, robot.body)
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
             if k % log_every == 0 or d.stop or k == max_steps:
-                row = {"unit_id": unit.unit_id, "t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
+                row = {"unit_id": unit.unit_id, "time_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
                        "yaw_rad": pose.yaw_rad, "us_left_cm": readings.us_left_cm,
                        "us_right_cm": readings.us_right_cm, "light_left": readings.light_left,
                        "light_right": readings.light_right, "behavior": d.behavior,

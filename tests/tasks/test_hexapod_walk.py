@@ -29,13 +29,13 @@ def test_run_returns_tidy_tables_and_is_deterministic():
     eps, steps = out.tables["episodes"], out.tables["steps"]
     assert len(eps) == 1
     for col in ("unit_id", "replicate", "seed", "gait", "faults", "fault", "step_length_m", "period_s",
-                "forward_speed_m_s", "lateral_drift_m", "max_tilt_rad", "support_fraction", "fell",
+                "forward_speed_m_s", "lateral_drift_m", "max_tilt_rad", "support_fraction", "fallen",
                 "predicted_speed_printed_m_s", "predicted_speed_text_m_s"):
         assert col in eps.columns, col
     assert eps.predicted_speed_printed_m_s.iloc[0] == pytest.approx(0.08 / (0.5 * 1.5))
     assert eps.forward_speed_m_s.iloc[0] > 0.0
-    assert {"t_s", "x_m", "yaw_rad", "q11_rad", "q63_target_rad", "contact_6", "supported"} <= set(steps.columns)
-    assert steps.t_s.diff().dropna().round(6).eq(0.05).all()
+    assert {"time_s", "x_m", "yaw_rad", "q11_rad", "q63_target_rad", "contact_6", "supported"} <= set(steps.columns)
+    assert steps.time_s.diff().dropna().round(6).eq(0.05).all()
     again = hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11)))
     assert eps.equals(again.tables["episodes"]) and steps.equals(again.tables["steps"])
     other = hw.run(_unit(p, 12), UnitContext(rng=np.random.default_rng(12)))

@@ -10,10 +10,10 @@ from legbots_cli.tasks import q_navigation as qn
 from legbots_cli.tasks.base import Unit, UnitContext
 
 LEARNING_COLUMNS = {"unit_id", "replicate", "alpha", "trial", "iteration", "state", "action", "reward",
-                    "cumulative_reward", "collision", "behaviour"}
+                    "cumulative_reward", "collision", "behavior"}
 EPISODE_COLUMNS = {"unit_id", "replicate", "seed", "alpha", "trial", "time_s", "success", "collisions",
                    "total_reward", "iterations", "control_steps", "finish"}
-STEP_COLUMNS = {"unit_id", "trial", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "behavior", "action"}
+STEP_COLUMNS = {"unit_id", "trial", "time_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "behavior", "action"}
 
 
 def _run(seed: int, **kw):
@@ -31,7 +31,7 @@ def test_tables_have_the_columns_and_one_episode_per_trial(short_run) -> None:
     ep, lr, st = (short_run.tables[k] for k in ("episodes", "learning", "steps"))
     assert EPISODE_COLUMNS <= set(ep.columns) and LEARNING_COLUMNS <= set(lr.columns) and STEP_COLUMNS <= set(st.columns)
     assert list(ep["trial"]) == [1, 2, 3] and (ep["replicate"] == 2).all() and (ep["alpha"] == 0.7).all()
-    assert len(lr) > 0 and set(lr["behaviour"]) == {"avoid"}
+    assert len(lr) > 0 and set(lr["behavior"]) == {"avoid"}
     assert set(lr["state"]) <= {1, 2, 3} and set(lr["reward"]) <= {2.0, -1.0, -2.0}
     assert (ep["duration_s"] <= 6.0 + 1e-9).all()
     assert set(ep["finish"]) <= {"candle", "goal_line", "timeout", "stalled"}
@@ -78,7 +78,7 @@ def test_baseline_has_no_learning_and_search_learns_the_seek_layer() -> None:
     assert "learning" not in base.tables and not base.blobs
     s = _run(4, learn="search", arena="simple", home="home_left", goal="candle", n_trials=1, timeout_s=4.0)
     lr = s.tables["learning"]
-    assert set(lr["behaviour"]) <= {"seek"} and set(lr["reward"]) <= {4.0, -1.0, -2.0}
+    assert set(lr["behavior"]) <= {"seek"} and set(lr["reward"]) <= {4.0, -1.0, -2.0}
     assert "q_final_seek.npy" in s.blobs and np.load(io.BytesIO(s.blobs["q_final.npy"])).shape == (4, 5)
 
 

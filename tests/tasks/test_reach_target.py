@@ -13,7 +13,7 @@ from legbots_cli.tasks.base import Unit, UnitContext
 EPISODE_COLUMNS = {"experiment", "unit_id", "replicate", "seed", "home", "coordinator", "success",
                    "time_to_target_s", "path_length_m", "collisions", "min_clearance_m",
                    "mean_abs_turn_rate_rad_s", "mean_speed_m_s", "final_distance_m"}
-STEP_COLUMNS = {"unit_id", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "us_right_cm", "light_left",
+STEP_COLUMNS = {"unit_id", "time_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "us_right_cm", "light_left",
                 "light_right", "behavior", "wheel_left_cmd", "wheel_right_cmd", "w_avoid", "w_seek"}
 
 
@@ -35,7 +35,7 @@ def test_near_candle_episode_succeeds_with_complete_tables(coordinator: str) -> 
                                                              steps["y_m"].iloc[-1] - candle.y_m), abs=0.02)
     assert e["final_distance_m"] < 0.45  # "very near" the candle
     assert steps["behavior"].iloc[-1] == "stop"
-    assert e["path_length_m"] > 0.2 and steps["t_s"].is_monotonic_increasing
+    assert e["path_length_m"] > 0.2 and steps["time_s"].is_monotonic_increasing
 
 
 def test_same_seed_same_tables_and_other_seed_differs() -> None:
