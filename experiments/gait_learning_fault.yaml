@@ -5,7 +5,7 @@ description: >
   The same learning with no fault and with one disabled (limp) leg; does the learned greedy gait still walk in +x?
 task: gait_learning
 seed: 2014
-replicates: 1
+replicates: 3              # 3 healthy and 3 faulty learning runs, each walked beside random feasible controls
 grid:
   faults: [[], [2]]        # leg 2: a middle leg (the thesis does not say which leg failed)
 params:
@@ -17,4 +17,5 @@ params:
   rollout_steps: 60
   fill_workers: 2           # the faulty leg's transitions are new: two processes fill them (the healthy unit hits the cache)
 quick:
+  replicates: 1
   params: {iterations: 3000, rollout_steps: 30, control_walks: 5}

@@ -7,7 +7,7 @@ description: >
   selection settings; then the greedy policy and the tripod gait walk on the dynamic model.
 task: gait_learning
 seed: 2013
-replicates: 1              # the thesis shows one learning run per setting
+replicates: 3              # the thesis shows one learning run per setting; 3 make the epsilon ordering testable (Spearman over 9 runs)
 grid:
   selection: [random, egreedy_0.1, egreedy_0.2, egreedy_0.5, softmax, ucb]
 params:
@@ -19,4 +19,5 @@ params:
   # ucb_reward_bound unset: eq. 5.9 R = 2, the width of the fuzzy reward range [-1, 1] (gait/learning_loop.ucb_R)
   rollout_steps: 60        # 60 actions = 20 tripod cycles walked without resets
 quick:
+  replicates: 1
   params: {iterations: 3000, rollout_steps: 30, control_walks: 5}

@@ -64,6 +64,18 @@ def _provenance_md(run: RunData) -> str:
             f"- resolved configuration: `config.yaml` in the run directory\n")
 
 
+def summary_md(run: RunData, section: Section) -> str:
+    """The report's entry in the README: title, the reporter's key table/figure, and every finding's verdict."""
+    m = run.manifest
+    parts = [f"### {section.title}\n", f"Profile `{m.get('profile')}`, {m.get('replicates')} replicate(s) per "
+             f"condition, run `{m['experiment']}/{m['run_id']}`.\n"]
+    if section.summary:
+        parts.append(section.summary.rstrip() + "\n")
+    if section.findings:
+        parts.append("\n".join(f"- {f.claim}: **{label(f.held)}**" for f in section.findings) + "\n")
+    return "\n".join(parts)
+
+
 def _builder(run: RunData):
     task = run.config["task"]
     mod_name = REPORTERS.get(task)
@@ -101,8 +113,7 @@ def build_one(run: RunData, out_root: Path) -> Path:
                 "title": section.title, "replicates": run.manifest.get("replicates"),
                 "verdicts": [{"claim": f.claim, "verdict": label(f.held)} for f in section.findings]}
         write_text(tmp / "report.json", json.dumps(meta, indent=2) + "\n")
-        if section.summary:
-            write_text(tmp / "summary.md", section.summary.rstrip() + "\n")
+        write_text(tmp / "summary.md", summary_md(run, section))
         if final.exists():
             shutil.rmtree(final)
         tmp.rename(final)

@@ -9,54 +9,33 @@ from typing import Any
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import yaml  # noqa: E402
-from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
-from scipy.stats import mannwhitneyu  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from legbots_cli.config.arena import Arena, load_arena  # noqa: E402
-from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.stats import median_ci as median_interval  # noqa: E402
+from legbots_cli.config.arena import Arena, load_arena
+from legbots_cli.report import rank_tests as rt
+from legbots_cli.report.base import Finding, RunData, Section
+from legbots_cli.report.figures import draw_arena, save_png, stop_radius_m
+from legbots_cli.report.paper import paper_values as _paper_values
+from legbots_cli.report.stats import CI_TEXT
+from legbots_cli.report.stats import median_ci as median_interval
+from legbots_cli.report.tables import md_table
+from legbots_cli.report.verdicts import ALPHA, all_of, by_test
 
-PAPER_FILE = Path(__file__).resolve().parent / "paper" / "coordination.yaml"
 COORDINATORS = ("subsumption", "motor_schema")
 LABELS = {"subsumption": "Subsumption", "motor_schema": "Motor schema"}
 HOME_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown")
-PNG_META = {"Software": None}  # no version string in the PNGs, so they diff cleanly
-ALPHA: float = 0.05  # a directional claim holds when its one-sided Mann-Whitney p-value is below this
 
 
 def paper_values() -> dict[str, Any]:
     """The paper's values with provenance (legbots_cli/report/paper/coordination.yaml)."""
-    return yaml.safe_load(PAPER_FILE.read_text(encoding="utf-8"))
+    return _paper_values("coordination")
 
 
 def less_p(a: np.ndarray, b: np.ndarray) -> float:
     """One-sided Mann-Whitney U p-value for 'a tends to be smaller than b' (+inf allowed; NaN if too few)."""
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    a, b = a[~np.isnan(a)], b[~np.isnan(b)]
-    if a.size == 0 or b.size == 0:
-        return math.nan
-    both = np.concatenate([a, b])
-    if np.all(both == both[0]):
-        return 1.0
-    big = np.nanmax(np.where(np.isinf(both), np.nan, both)) if np.isfinite(both).any() else 0.0
-    a = np.where(np.isinf(a), big + 1.0, a)  # ranks only: "not reached" is slower than any reached time
-    b = np.where(np.isinf(b), big + 1.0, b)
-    return float(mannwhitneyu(a, b, alternative="less").pvalue)
-
-
-def _motor_schema_less(eps: pd.DataFrame, col: str, coords: list[str]) -> tuple[dict, float]:
-    """Per coordinator median [95 % CI] of `col`, and the one-sided p that motor schema's values are smaller."""
-    by = {c: eps.loc[eps["coordinator"] == c, col].to_numpy() for c in ("motor_schema", "subsumption")}
-    ci = {c: median_interval(eps.loc[eps["coordinator"] == c, col].to_numpy()) for c in coords}
-    return ci, less_p(by["motor_schema"], by["subsumption"])
-
-
-def _verdict(p: float) -> bool:
-    return bool(np.isfinite(p) and p < ALPHA)
+    return rt.less(a, b).p
 
 
 def _fmt(v: float, digits: int = 1) -> str:
@@ -83,58 +62,99 @@ def _times(g: pd.DataFrame) -> np.ndarray:
     return np.where(g["success"].astype(bool), g["time_to_target_s"].astype(float), np.inf)
 
 
-def draw_arena(ax: plt.Axes, arena: Arena) -> None:
-    ax.add_patch(Rectangle((0, 0), arena.size_x_m, arena.size_y_m, fill=False, lw=2.0, ec="black"))
-    for b in arena.boxes:
-        c, s = math.cos(b.yaw_rad), math.sin(b.yaw_rad)
-        hx, hy = b.size_x_m / 2, b.size_y_m / 2
-        corners = [(b.x_m + c * dx - s * dy, b.y_m + s * dx + c * dy)
-                   for dx, dy in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
-        ax.add_patch(Polygon(corners, closed=True, fc="0.55", ec="0.3"))
-    for cyl in arena.cylinders:
-        ax.add_patch(Circle((cyl.x_m, cyl.y_m), cyl.radius_m, fc="0.55", ec="0.3"))
-    k = arena.candle
-    ax.add_patch(Circle((k.x_m, k.y_m), max(k.radius_m, 0.03), fc="gold", ec="darkorange", lw=1.5, zorder=5))
-    ax.annotate("candle", (k.x_m, k.y_m), xytext=(4, 6), textcoords="offset points", fontsize=8)
-    for name, h in arena.homes.items():
-        ax.plot([h.x_m], [h.y_m], marker="s", ms=7, mfc="white", mec="black", zorder=6)
-        ax.annotate(name, (h.x_m, h.y_m), xytext=(5, -11), textcoords="offset points", fontsize=8)
-    ax.set_xlim(-0.05, arena.size_x_m + 0.05)
-    ax.set_ylim(-0.05, arena.size_y_m + 0.05)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-
-
 def _shown_replicate(eps: pd.DataFrame) -> int:
     return int(eps["replicate"].min())
 
 
-def trajectory_figure(eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path: Path, title: str) -> int:
+def trajectory_figure(eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path: Path, title: str,
+                      stop_radius: float, source: str) -> int:
     """Top view per coordinator: all replicates faint, the lowest replicate bold; returns that replicate."""
     rep = _shown_replicate(eps)
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     homes = [h for h in arena.homes if h in set(eps["home"])]
     fig, axes = plt.subplots(1, len(coords), figsize=(5.2 * len(coords), 4.6), squeeze=False)
     for ax, coord in zip(axes[0], coords):
-        draw_arena(ax, arena)
+        draw_arena(ax, arena, stop_radius=stop_radius, homes=homes)
         for i, home in enumerate(homes):
             colour = HOME_COLOURS[i % len(HOME_COLOURS)]
             sel = eps[(eps["coordinator"] == coord) & (eps["home"] == home)].sort_values("replicate")
+            n_ok = int(sel["success"].astype(bool).sum())
             for _, e in sel.iterrows():
-                s = steps[steps["unit_id"] == e["unit_id"]].sort_values("t_s")
+                s = steps[steps["unit_id"] == e["unit_id"]].sort_values("time_s")
                 bold = int(e["replicate"]) == rep
-                ax.plot(s["x_m"], s["y_m"], color=colour, lw=1.8 if bold else 0.6, alpha=1.0 if bold else 0.25,
-                        label=(f"{home}" + ("" if e["success"] else " (timeout)")) if bold else None)
+                ax.plot(s["x_m"], s["y_m"], color=colour, lw=1.8 if bold else 0.6, alpha=1.0 if bold else 0.3,
+                        label=(f"{home}: {n_ok}/{len(sel)} reached" + ("" if e["success"] else "; bold timed out"))
+                        if bold else None)
                 if bold and len(s):
                     ax.plot([s["x_m"].iloc[-1]], [s["y_m"].iloc[-1]], marker="x", color=colour, ms=8, mew=2)
         ax.set_title(f"{LABELS[coord]} (bold: replicate {rep})")
-        ax.legend(loc="lower center", fontsize=8, ncol=max(1, len(homes)), framealpha=0.8)
+        ax.legend(loc="lower center", fontsize=7, ncol=max(1, len(homes)), framealpha=0.8)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110, metadata=PNG_META)
-    plt.close(fig)
+    save_png(fig, path, source=source)
     return rep
+
+
+def _stop_radius(run: RunData, arena: Arena) -> float:
+    resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
+    return stop_radius_m(arena, float(resolved[0].get("light_stop", 700.0)))
+
+
+# --- findings: pure functions of the episodes table ---------------------------------------------------------------
+
+def _by(eps: pd.DataFrame, col: str, coord: str, home: str | None = None) -> np.ndarray:
+    g = eps[eps["coordinator"] == coord]
+    if home is not None:
+        g = g[g["home"] == home]
+    return _times(g) if col == "time" else g[col].to_numpy(float)
+
+
+def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], paper_arena: bool) -> Finding:
+    """Table 1: motor schema reaches the candle sooner than subsumption from every home (MWU per home)."""
+    parts, verdicts = [], []
+    for h in homes:
+        ms, sa = _by(eps, "time", "motor_schema", h), _by(eps, "time", "subsumption", h)
+        t = rt.less(ms, sa)
+        verdicts.append(by_test(t))
+        parts.append(f"{h}: motor schema {_secs(median_interval(ms)[0])} vs subsumption "
+                     f"{_secs(median_interval(sa)[0])} ({t.text()})")
+    return Finding(fnd["motor_schema_faster"]["claim"], fnd["motor_schema_faster"]["source"],
+                   all_of(verdicts) if paper_arena else None,
+                   "median time to target, held only if motor schema is faster at every home: " + "; ".join(parts)
+                   + ("" if paper_arena else " (not the paper's arena)"))
+
+
+def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Finding:
+    """Table 1: home 2 is the slowest start for both coordinators (medians)."""
+    coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
+    med = {(h, c): median_interval(_by(eps, "time", c, h))[0] for h in homes for c in coords}
+    slowest = {c: max(homes, key=lambda h: med[(h, c)]) for c in coords}
+    return Finding(fnd["home2_slowest"]["claim"], fnd["home2_slowest"]["source"],
+                   all(v == "home2" for v in slowest.values()),
+                   "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items()))
+
+
+def finding_lower(eps: pd.DataFrame, fnd: dict, key: str, col: str, what: str, unit: str, digits: int) -> Finding:
+    """A claim that motor schema's `col` is lower than subsumption's (one-sided Mann-Whitney over all episodes)."""
+    ms, sa = _by(eps, col, "motor_schema"), _by(eps, col, "subsumption")
+    t = rt.less(ms, sa)
+    return Finding(fnd[key]["claim"], fnd[key]["source"], by_test(t, bool(np.median(ms) < np.median(sa))),
+                   f"{what}, median [95 % interval]: motor schema {_fmt_ci(median_interval(ms), digits)} {unit}, "
+                   f"subsumption {_fmt_ci(median_interval(sa), digits)} {unit}; {t.text()}")
+
+
+def finding_leaves_target(eps: pd.DataFrame, fnd: dict) -> Finding:
+    """Fig. 13: subsumption loses the candle longer than motor schema and succeeds no more often."""
+    ms, sa = _by(eps, "target_lost_s", "motor_schema"), _by(eps, "target_lost_s", "subsumption")
+    s_ms = float(eps.loc[eps["coordinator"] == "motor_schema", "success"].astype(bool).mean())
+    s_sa = float(eps.loc[eps["coordinator"] == "subsumption", "success"].astype(bool).mean())
+    t = rt.less(ms, sa)
+    k = "tvo_subsumption_leaves_target"
+    return Finding(fnd[k]["claim"], fnd[k]["source"], by_test(t, s_sa <= s_ms),
+                   f"candle lost after first sight: subsumption {_fmt_ci(median_interval(sa), 2)} s "
+                   f"({int((sa > 0).sum())}/{sa.size} episodes), motor schema {_fmt_ci(median_interval(ms), 2)} s "
+                   f"({int((ms > 0).sum())}/{ms.size} episodes), {t.text()} (held if p < {ALPHA} and subsumption "
+                   f"succeeds no more often); success: subsumption {s_sa:.0%}, motor schema {s_ms:.0%}")
 
 
 def _assumptions(run: RunData, arena: Arena) -> list[str]:
@@ -181,27 +201,30 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
 
 
 def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena,
-            out: Path) -> tuple[str, list[Finding]]:
+            out: Path) -> tuple[str, list[Finding], str]:
     paper = paper_values()
     t1 = paper["table1"]
     fnd = paper["findings"]
     is_paper_arena = arena.name == "complete"
     homes = [h for h in arena.homes if h in set(eps["home"])]
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
-    rows, med = [], {}
+    rows, short = [], {}
     for home in homes:
         for coord in coords:
             g = eps[(eps["home"] == home) & (eps["coordinator"] == coord)]
             if g.empty:
                 continue
             t = median_interval(_times(g))
-            med[(home, coord)] = t[0]
             pv = t1["time_to_target_s"].get(home, {}).get(coord) if is_paper_arena else None
+            ok = f"{int(g['success'].sum())}/{len(g)}"
+            short.setdefault(home, {"home": home})
+            short[home][f"paper {LABELS[coord]} (s)"] = "n/a" if pv is None else f"{pv}"
+            short[home][f"ours {LABELS[coord]} (s)"] = f"{_fmt_ci(t)} ({ok} reached)"
             rows.append({
                 "home": home, "coordinator": LABELS[coord],
                 "paper time (s)": "n/a" if pv is None else f"{pv}",
-                "time to target (s), median [95 % CI]": _fmt_ci(t),
-                "success": f"{int(g['success'].sum())}/{len(g)}",
+                "time to target (s), median [95 % interval]": _fmt_ci(t),
+                "success": ok,
                 "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"].to_numpy()), 3),
                 "mean abs turn rate (rad/s)": _fmt_ci(median_interval(g["mean_abs_turn_rate_rad_s"].to_numpy()), 2),
                 "sharp turns": _fmt_ci(median_interval(g["sharp_turns"].to_numpy()), 0),
@@ -211,114 +234,70 @@ def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: 
                 "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"].to_numpy()), 3),
             })
     md = ["## Table 1 - time to reach the target\n",
-          f"Arena `{arena.name}`; {len(eps)} episodes. Time to target: median over replicates with a 95 % "
-          "percentile-bootstrap interval of the median; an episode that timed out counts as *not reached* "
-          "(+infinity), so a median of *not reached* means at least half the replicates failed. "
-          f"Paper values: {t1['source']} ({t1['note']}).\n",
-          pd.DataFrame(rows).to_markdown(index=False) + "\n"]
-
+          f"Arena `{arena.name}`; {len(eps)} episodes. Time to target: median over replicates with a {CI_TEXT}; "
+          "an episode that timed out counts as *not reached* (+infinity), so a median of *not reached* means at "
+          f"least half the replicates failed. Paper values: {t1['source']} ({t1['note']}).\n",
+          md_table(pd.DataFrame(rows))]
     findings: list[Finding] = []
     if len(coords) == 2:
-        per_home = []
-        for h in homes:
-            ms_t = _times(eps[(eps["home"] == h) & (eps["coordinator"] == "motor_schema")])
-            sa_t = _times(eps[(eps["home"] == h) & (eps["coordinator"] == "subsumption")])
-            per_home.append((h, med.get((h, "motor_schema"), math.nan), med.get((h, "subsumption"), math.nan),
-                             less_p(ms_t, sa_t)))
-        ok = all(_verdict(p) for *_, p in per_home)
-        ev = "; ".join(f"{h}: motor schema {_secs(m)} vs subsumption {_secs(s)} (p = {p:.3f})"
-                       for h, m, s, p in per_home)
-        findings.append(Finding(fnd["motor_schema_faster"]["claim"], fnd["motor_schema_faster"]["source"],
-                                ok if is_paper_arena else None,
-                                f"median time to target (held only if motor schema is faster at every home "
-                                f"with one-sided Mann-Whitney p < {ALPHA}): " + ev))
+        findings.append(finding_motor_schema_faster(eps, fnd, homes, is_paper_arena))
         if is_paper_arena and "home2" in homes:
-            slowest = {c: max(homes, key=lambda h: med.get((h, c), -math.inf)) for c in coords}
-            findings.append(Finding(fnd["home2_slowest"]["claim"], fnd["home2_slowest"]["source"],
-                                    all(v == "home2" for v in slowest.values()),
-                                    "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items())))
-        sp, p_sp = _motor_schema_less(eps, "mean_speed_m_s", coords)
-        findings.append(Finding(fnd["subsumption_moves_faster"]["claim"], fnd["subsumption_moves_faster"]["source"],
-                                _verdict(p_sp),
-                                "mean speed over all episodes, median [95 % CI]: "
-                                + "; ".join(f"{LABELS[c]} {_fmt_ci(sp[c], 3)} m/s" for c in coords)
-                                + f"; one-sided Mann-Whitney p = {p_sp:.3f}"))
-        tr, p_tr = _motor_schema_less(eps, "mean_abs_turn_rate_rad_s", coords)
+            findings.append(finding_home2_slowest(eps, fnd, homes))
+        findings.append(finding_lower(eps, fnd, "subsumption_moves_faster", "mean_speed_m_s",
+                                      "mean speed over all episodes", "m/s", 3))
+        f = finding_lower(eps, fnd, "subsumption_sharper", "mean_abs_turn_rate_rad_s",
+                          "mean absolute turn rate", "rad/s", 2)
         per_m = {c: eps.loc[eps["coordinator"] == c, "sharp_turns"].sum()
                  / max(eps.loc[eps["coordinator"] == c, "path_length_m"].sum(), 1e-9) for c in coords}
-        findings.append(Finding(fnd["subsumption_sharper"]["claim"], fnd["subsumption_sharper"]["source"],
-                                _verdict(p_tr),
-                                "mean absolute turn rate, median [95 % CI]: "
-                                + "; ".join(f"{LABELS[c]} {_fmt_ci(tr[c], 2)} rad/s" for c in coords)
-                                + f" (one-sided Mann-Whitney p = {p_tr:.3f}); sharp turns per metre: "
+        findings.append(Finding(f.claim, f.source, f.held, f.evidence + "; sharp turns per metre: "
                                 + "; ".join(f"{LABELS[c]} {per_m[c]:.1f}" for c in coords)))
+    summary = (f"**Table 1** ({run.manifest.get('replicates')} replicates): time to reach the candle, median "
+               f"[95 % interval] (s); paper values from {t1['source']}.\n\n" + md_table(pd.DataFrame(short.values())))
     if steps is not None and len(steps):
         rep = trajectory_figure(eps, steps, arena, out / "trajectories.png",
-                                "Trajectories (Figs. 11-12 style): squares = homes, x = end of the episode")
+                                "Trajectories (Figs. 11-12 style): squares = homes, x = end of the episode, "
+                                "dotted = stop radius", _stop_radius(run, arena), run.provenance())
         md.append("## Trajectories (Figs. 11 and 12)\n\n"
                   f"One path per home and coordinator in bold (replicate {rep} of each condition); the other "
-                  "replicates faint. A path ending away from the candle timed out.\n\n"
-                  "![trajectories](trajectories.png)\n")
-    return "\n".join(md), findings
+                  "replicates faint; the legend gives each home's reached count over all replicates. The dotted "
+                  "circle is the stop radius (the light reading reaches the stop threshold there). A path ending "
+                  "away from the candle timed out.\n\n![trajectories](trajectories.png)\n")
+        summary += "\n![Table 1 trajectories](trajectories.png)\n"
+    return "\n".join(md), findings, summary
 
 
 def _target_vs_obstacle(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena,
-                        out: Path) -> tuple[str, list[Finding]]:
+                        out: Path) -> tuple[str, list[Finding], str]:
     fnd = paper_values()["findings"]
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
-    stats: dict[str, dict[str, Any]] = {}
     rows = []
     for c in coords:
         g = eps[eps["coordinator"] == c]
-        st = {"success": g["success"].astype(bool).mean(), "n": len(g),
-              "time": median_interval(_times(g)),
-              "seen": median_interval(g["target_seen_frac"].to_numpy()),
-              "lost": median_interval(g["target_lost_s"].to_numpy()),
-              "n_lost": int((g["target_lost_s"] > 0).sum()),
-              "speed": median_interval(g["mean_speed_m_s"].to_numpy()),
-              "coll": g["collisions"].mean(),
-              "clear": median_interval(g["min_clearance_m"].to_numpy())}
-        stats[c] = st
         rows.append({"coordinator": LABELS[c], "success": f"{int(g['success'].sum())}/{len(g)}",
-                     "time to target (s)": _fmt_ci(st["time"]),
-                     "candle in sight (fraction of steps)": _fmt_ci(st["seen"], 2),
-                     "candle lost after first sight (s)": _fmt_ci(st["lost"], 2),
-                     "episodes that lost it": f"{st['n_lost']}/{len(g)}",
-                     "mean speed (m/s)": _fmt_ci(st["speed"], 3),
-                     "collisions (mean)": f"{st['coll']:.1f}", "min clearance (m)": _fmt_ci(st["clear"], 3)})
+                     "time to target (s)": _fmt_ci(median_interval(_times(g))),
+                     "candle in sight (fraction of steps)": _fmt_ci(median_interval(g["target_seen_frac"]), 2),
+                     "candle lost after first sight (s)": _fmt_ci(median_interval(g["target_lost_s"]), 2),
+                     "episodes that lost it": f"{int((g['target_lost_s'] > 0).sum())}/{len(g)}",
+                     "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"]), 3),
+                     "collisions (mean)": f"{g['collisions'].mean():.1f}",
+                     "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"]), 3)})
     md = ["## Target versus obstacle (Fig. 13)\n",
           f"Arena `{arena.name}`; {len(eps)} episodes; timeout {_timeout(run)} s. "
           "'Candle in sight' is the fraction of control steps in which a light sensor read above the "
           "search-target threshold; 'candle lost' is the time, after the first sighting, with no light sensor "
-          "above it. Medians with 95 % bootstrap intervals.\n",
-          pd.DataFrame(rows).to_markdown(index=False) + "\n"]
+          f"above it. Medians with a {CI_TEXT}.\n", md_table(pd.DataFrame(rows))]
     findings: list[Finding] = []
     if len(coords) == 2:
-        sa, ms = stats["subsumption"], stats["motor_schema"]
-        p_lost = less_p(eps.loc[eps["coordinator"] == "motor_schema", "target_lost_s"].to_numpy(),
-                        eps.loc[eps["coordinator"] == "subsumption", "target_lost_s"].to_numpy())
-        held = bool(_verdict(p_lost) and sa["success"] <= ms["success"])
-        findings.append(Finding(fnd["tvo_subsumption_leaves_target"]["claim"],
-                                fnd["tvo_subsumption_leaves_target"]["source"], held,
-                                f"candle lost after first sight: subsumption {_fmt_ci(sa['lost'], 2)} s "
-                                f"({sa['n_lost']}/{sa['n']} episodes), motor schema {_fmt_ci(ms['lost'], 2)} s "
-                                f"({ms['n_lost']}/{ms['n']} episodes), one-sided Mann-Whitney p = {p_lost:.3f} "
-                                f"(held if p < {ALPHA} and subsumption succeeds no more often); success: subsumption {sa['success']:.0%}, motor schema "
-                                f"{ms['success']:.0%}; collisions (mean): subsumption {sa['coll']:.1f}, motor "
-                                f"schema {ms['coll']:.1f}"))
-        p_v = less_p(eps.loc[eps["coordinator"] == "motor_schema", "mean_speed_m_s"].to_numpy(),
-                     eps.loc[eps["coordinator"] == "subsumption", "mean_speed_m_s"].to_numpy())
-        findings.append(Finding(fnd["tvo_motor_schema_slower"]["claim"], fnd["tvo_motor_schema_slower"]["source"],
-                                _verdict(p_v),
-                                f"mean speed: motor schema {_fmt_ci(ms['speed'], 3)} m/s, subsumption "
-                                f"{_fmt_ci(sa['speed'], 3)} m/s (one-sided Mann-Whitney p = {p_v:.3f})"))
+        findings.append(finding_leaves_target(eps, fnd))
+        findings.append(finding_lower(eps, fnd, "tvo_motor_schema_slower", "mean_speed_m_s", "mean speed", "m/s", 3))
     if steps is not None and len(steps):
         rep = trajectory_figure(eps, steps, arena, out / "target_vs_obstacle.png",
-                                "Target versus obstacle (Fig. 13 style): x = end of the episode")
+                                "Target versus obstacle (Fig. 13 style): x = end of the episode, dotted = stop radius",
+                                _stop_radius(run, arena), run.provenance())
         md.append("## Trajectories (Fig. 13)\n\n"
                   f"Bold: replicate {rep} of each coordinator; faint: the other replicates.\n\n"
                   "![target versus obstacle](target_vs_obstacle.png)\n")
-    return "\n".join(md), findings
+    return "\n".join(md), findings, ""
 
 
 def _timeout(run: RunData) -> str:
@@ -340,8 +319,9 @@ def build(run: RunData, out: Path) -> Section:
     eps = run.table("episodes")
     steps = run.table("steps") if run.has_table("steps") else None
     if arena.name == "target_vs_obstacle":
-        md, findings = _target_vs_obstacle(run, eps, steps, arena, out)
+        md, findings, summary = _target_vs_obstacle(run, eps, steps, arena, out)
     else:
-        md, findings = _table1(run, eps, steps, arena, out)
+        md, findings, summary = _table1(run, eps, steps, arena, out)
     md = f"Reproduced from {run.provenance()}.\n\n" + md
-    return Section(title=title, markdown=md, assumptions=_assumptions(run, arena), findings=findings)
+    return Section(title=title, markdown=md, assumptions=_assumptions(run, arena), findings=findings,
+                   summary=summary)

@@ -8,10 +8,10 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
+import matplotlib.pyplot as plt
+from matplotlib.patches import Circle, Polygon, Rectangle
 
-from legbots_cli.config.arena import Arena  # noqa: E402
+from legbots_cli.config.arena import Arena
 
 DPI: int = 110
 

@@ -1,0 +1,60 @@
+"""The values the Q-learning experiments assume where Wicaksono et al. (2011) are silent, as this run used them."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from legbots_cli.config.arena import load_arena
+from legbots_cli.report.base import RunData
+
+
+def params(run: RunData) -> dict[str, Any]:
+    """The first unit's resolved parameters (the grid knobs aside, the same for every unit)."""
+    resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
+    return dict(resolved[0])
+
+
+def assumptions(run: RunData) -> list[str]:
+    """One line per assumption, with this run's values."""
+    p = params(run)
+
+    def acts(key: str) -> str:
+        return ", ".join(f"{a['name']} (v {a['v']}, omega {a['omega']})" for a in p.get(key, []))
+
+    arena = load_arena(p.get("arena", "simple"))
+    return [
+        f"Arena `{arena.name}` is a reconstruction (the paper's figure is an image): {arena.description}.",
+        "States (sec. 3.1): near/far on the left and right sensor. Obstacle: ultrasonic range below "
+        f"{p.get('us_near_cm')} cm is near; below {p.get('us_very_near_cm')} cm is very near (reward). Candle: light "
+        f"reading above {p.get('light_near')} counts is near, above {p.get('light_very_near')} very near (reward); "
+        f"stop (success) at {p.get('light_stop')} counts. The paper gives no thresholds.",
+        "Rewards from 002 sec. 3.1 (with the minus signs): avoid +2 / -1 / -2 for no / one / both sensors very near; "
+        "search +4 / -1 / -2 for both / one / neither very near.",
+        f"Action sets (the paper lists none): avoid = {acts('avoid_actions')}; search = {acts('search_actions')} "
+        "(fractions of the 0.50 m/s top wheel speed). The avoid set backs off only while turning: with the sec. 3.1 "
+        "reward any step that is not very near earns +2, and in trial runs a straight reverse was learned as an "
+        "endless retreat (the robot never passed the obstacle), while a set with no backing action left robots "
+        "dithering in front of an obstacle that sat in the blind gap between the two ultrasonic cones.",
+        f"Learning: Watkins Q-learning, alpha "
+        f"{run.config.get('grid', {}).get('alpha') or p.get('alpha')}, gamma {p.get('gamma')}, "
+        f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per control "
+        f"step in which the learned behavior drove (period {p.get('control_period_s')} s, the NXC loop pinging both "
+        "ultrasonic sensors in turn); the learned behavior is released in states 1-3 and hands control to the "
+        "lower layers in state 0; a transition ending at the candle (stop) is terminal.",
+        f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
+        f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
+        + ("Finishing the obstacle task = the axle crosses a goal line "
+           f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behavior fires. "
+           if p.get("goal") == "line" else "A trial succeeds when the stop behavior fires at the candle. ")
+        + f"A trial ends unfinished at {p.get('timeout_s')} s, or when the robot is stuck against a wall or obstacle "
+        f"(in contact for {p.get('stall_s')} s while its axle moved less than {p.get('stall_m')} m and it turned less "
+        "than 0.3 rad: the experimenter lifts it).",
+        "Collisions are contact onsets with walls or obstacles, checked once per control step. The ultrasonic "
+        "model returns no echo when the sensor face touches the obstacle (rays start inside it), so a robot "
+        "pressed against a box reads 'far' - the kind of ultrasonic limitation the paper's Fig. 23 describes.",
+        f"Fixed behaviors (search target, stop, wander, and avoid for the baseline) as in the Table 1 robot: cruise "
+        f"{p.get('cruise_speed')}, avoid speed {p.get('avoid_speed')} / turn {p.get('avoid_turn')}, search turn gain "
+        f"{p.get('seek_turn_gain')}, wander turn +/-{p.get('wander_turn_max')} every {p.get('wander_period_s')} s.",
+    ]
+
+

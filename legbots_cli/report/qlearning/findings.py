@@ -1,0 +1,193 @@
+"""Verdicts on the Q-learning findings of Wicaksono et al. (2011), secs. 4.4-4.7: pure functions of the tables."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from legbots_cli.report import rank_tests as rt
+from legbots_cli.report.base import Finding
+from legbots_cli.report.stats import fmt_ci, median_ci
+from legbots_cli.report.verdicts import ALPHA, by_interval, by_test, testable
+
+BIN: int = 10  # Fig. 16 averages the reward over every ten iterations
+BIG: float = 1e9  # rank stand-in for "not finished" (slower than any finished time)
+
+
+def ranked(e: pd.DataFrame, col: str = "time_s") -> np.ndarray:
+    """A time-like column per row with unfinished trials as BIG (for rank statistics)."""
+    return np.where(e["success"].astype(bool), e[col].astype(float), BIG)
+
+
+def fmt_time(v: float) -> str:
+    """One time-like value, BIG shown as 'not finished'."""
+    return "n/a" if not np.isfinite(v) else ("not finished" if v >= BIG / 2 else f"{v:.1f}")
+
+
+def fmt_rank_ci(values: np.ndarray, digits: int = 1) -> str:
+    """Median [95 % interval] of values in which BIG means 'not finished'."""
+    med, lo, hi = median_ci(values)
+    if not np.isfinite(med):
+        return "n/a"
+    f = (lambda v: "not finished" if v >= BIG / 2 else f"{v:.{digits}f}")
+    if np.isnan(lo):
+        return f"{f(med)} (n too small for an interval)"
+    return f"{f(med)} [{f(lo)}, {f(hi)}]"
+
+
+def clean(e: pd.DataFrame) -> np.ndarray:
+    """Trial finished without a collision."""
+    return (e["success"].astype(bool) & (e["collisions"] == 0)).to_numpy()
+
+
+def late_trials(eps: pd.DataFrame) -> pd.DataFrame:
+    """The last third of the trials: 'after learning' for the verdicts."""
+    last = int(eps["trial"].max())
+    return eps[eps["trial"] > last - max(1, last // 3)]
+
+
+def units(df: pd.DataFrame) -> list[pd.DataFrame]:
+    """One frame per unit, in unit order, rows by iteration."""
+    order = "unit_index" if "unit_index" in df.columns else "unit_id"
+    return [g for _, g in df.sort_values([order, "iteration"]).groupby(order, sort=True)]
+
+
+def _f(fnd: dict[str, Any], key: str, held: bool | None, evidence: str) -> Finding:
+    return Finding(fnd[key]["claim"], fnd[key]["source"], held, evidence)
+
+
+def avoid_reward_improves(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Fig. 16: a robot's reward per ten iterations is higher at the end than at the start (paired Wilcoxon)."""
+    first, last = [], []
+    for u in units(learning[learning["behavior"] == "avoid"]):
+        r = u["reward"].to_numpy(float)
+        if r.size >= 2 * BIN:
+            first.append(r[:BIN].mean())
+            last.append(r[-BIN:].mean())
+    f0, f1 = median_ci(np.array(first)), median_ci(np.array(last))
+    t = rt.paired_less(np.array(first), np.array(last))
+    return _f(fnd, "avoid_reward_improves", by_test(t, bool(f1[0] > f0[0])),
+              f"mean reward of a robot's first {BIN} learning iterations {fmt_ci(*f0)}, of its last {BIN} "
+              f"{fmt_ci(*f1)} (median over {len(first)} robots); {t.text()}")
+
+
+def avoid_total_grows(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Fig. 17: the accumulated reward at the end of the run is above zero (interval of the median above 0)."""
+    finals = [u["cumulative_reward"].iloc[-1] for u in units(learning[learning["behavior"] == "avoid"])]
+    fin = median_ci(np.array(finals))
+    return _f(fnd, "avoid_total_grows", by_interval(fin[1], fin[2], above=0.0),
+              f"accumulated reward at the end of the run {fmt_ci(*fin, digits=1)} over {len(finals)} robots "
+              "(held if the interval of the median lies above 0)")
+
+
+def learns_avoid(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Sec. 4.5: clean finishes (no collision) are more frequent in the last third of the trials than in trial 1."""
+    c_first, c_late = clean(eps[eps["trial"] == 1]), clean(late_trials(eps))
+    t = rt.more_often(c_late, c_first)
+    return _f(fnd, "learns_avoid", by_test(t),
+              f"trials finished without a collision: {c_first.mean():.0%} of {c_first.size} first trials, "
+              f"{c_late.mean():.0%} of {c_late.size} trials in the last third (all robots pooled); {t.text()}")
+
+
+def robots_differ(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Figs. 14-15: among robots that finished their last trial, some passed left and some right."""
+    n_last = int(eps["trial"].max())
+    last = eps[(eps["trial"] == n_last) & eps["success"].astype(bool)]
+    sides = np.sign(last["final_x_m"].to_numpy() - last["start_x_m"].to_numpy())
+    n_left, n_right = int((sides < 0).sum()), int((sides > 0).sum())
+    held = None if len(last) < 2 else bool(n_left and n_right)
+    return _f(fnd, "robots_differ", held,
+              f"robots that finished their last trial: {n_left} passed the obstacle on the left, {n_right} on the "
+              f"right (of {int(eps['unit_id'].nunique())} robots; needs at least 2 finishers)")
+
+
+def table2_after_faster(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Table 2: for every paper alpha, the median robot finishes its last trial, no slower than its first."""
+    last = int(eps["trial"].max())
+    parts, ok = [], []
+    for alpha, g in eps.groupby("alpha", sort=True):
+        if float(alpha) not in (0.5, 0.75, 1.0):
+            continue
+        mb = median_ci(ranked(g[g["trial"] == 1]))[0]
+        ma = median_ci(ranked(g[g["trial"] == last]))[0]
+        ok.append(bool(ma < BIG / 2 and ma <= mb))
+        parts.append(f"alpha {alpha}: before {fmt_time(mb)} s, after {fmt_time(ma)} s")
+    return _f(fnd, "after_faster", all(ok) if ok else None,
+              "; ".join(parts) + " (medians; held if, for every paper alpha, the median robot finishes after "
+                                 "learning and is no slower than before)")
+
+
+def alpha_025_fails(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | None:
+    """Sec. 4.5: alpha 0.25 does not learn (Fisher p >= level) while 0.5, 0.75 and 1 do."""
+    tests = {}
+    for alpha, g in eps.groupby("alpha", sort=True):
+        tests[float(alpha)] = (rt.more_often(clean(late_trials(g)), clean(g[g["trial"] == 1])),
+                               clean(g[g["trial"] == 1]).mean(), clean(late_trials(g)).mean())
+    if 0.25 not in tests:
+        return None
+    others = [a for a in tests if a in (0.5, 0.75, 1.0)]
+    if not testable(*(tests[a][0] for a in [0.25, *others])):
+        held = None
+    else:
+        held = bool(tests[0.25][0].p >= ALPHA and all(tests[a][0].p < ALPHA for a in others))
+    return _f(fnd, "alpha_025_fails", held,
+              "; ".join(f"alpha {a}: clean finish {c0:.0%} -> {c1:.0%}, {t.text()}" for a, (t, c0, c1) in tests.items())
+              + f" (held if alpha 0.25 does not learn, p >= {ALPHA}, while 0.5, 0.75 and 1 do)")
+
+
+def higher_alpha_faster(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Table 2: trial-1 time falls with alpha (one-sided Spearman, unfinished ranked last)."""
+    b1 = eps[eps["trial"] == 1]
+    rho, t = rt.trend(b1["alpha"].astype(float).to_numpy(), ranked(b1), -1)
+    meds = ", ".join(f"{a}: {fmt_time(median_ci(ranked(g))[0])}" for a, g in b1.groupby("alpha", sort=True))
+    return _f(fnd, "higher_alpha_faster", by_test(t, bool(rho < 0)),
+              f"trial-1 time vs alpha: Spearman rho = {rho:.2f}, {t.text()}; medians {meds}")
+
+
+def higher_alpha_more_reward(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Fig. 19: total reward per robot rises with alpha (one-sided Spearman)."""
+    tot = learning.groupby("unit_id").agg(alpha=("alpha", "first"), total=("cumulative_reward", "last"))
+    rho, t = rt.trend(tot["alpha"].astype(float).to_numpy(), tot["total"].to_numpy(float), +1)
+    return _f(fnd, "higher_alpha_more_reward", by_test(t, bool(rho > 0)),
+              f"total reward per robot vs alpha: Spearman rho = {rho:.2f}, {t.text()}")
+
+
+def search_negative(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Sec. 4.6: most search-target rewards are negative (per-robot share; interval of the median above 1/2)."""
+    seek = learning[learning["behavior"] == "seek"]
+    share = seek.assign(neg=seek["reward"] < 0).groupby("unit_id")["neg"].mean().to_numpy(float)
+    m = median_ci(share)
+    return _f(fnd, "search_negative", by_interval(m[1], m[2], above=0.5),
+              f"share of a robot's search-target learning iterations rewarded negatively: {fmt_ci(*m)} (median over "
+              f"{share.size} robots, {len(seek)} iterations; held if the interval of the median lies above 0.5)")
+
+
+def search_faster_later(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
+    """Fig. 21: iterations to the candle fewer in the last trial than in trial 1 (paired Wilcoxon)."""
+    last = int(eps["trial"].max())
+    b = eps[eps["trial"] == 1].sort_values("unit_id")
+    a = eps[eps["trial"] == last].sort_values("unit_id")
+    t = rt.paired_less(ranked(a, "control_steps"), ranked(b, "control_steps"))
+    return _f(fnd, "search_faster_later", by_test(t),
+              f"iterations to the candle, trial 1 {fmt_rank_ci(ranked(b, 'control_steps'), 0)}, trial {last} "
+              f"{fmt_rank_ci(ranked(a, 'control_steps'), 0)} (median over {len(a)} robots, unfinished ranked last); "
+              f"{t.text()}")
+
+
+def navigation_succeeds(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | None:
+    """Sec. 4.7: learned robots succeed in their last trial (at least half) and collide no more than in trial 1."""
+    lr = eps[eps["learn"] != "none"]
+    if lr.empty:
+        return None
+    last = int(eps["trial"].max())
+    a, b = lr[lr["trial"] == last], lr[lr["trial"] == 1]
+    fx = eps[(eps["learn"] == "none") & (eps["trial"] == last)]
+    ok = bool(a["success"].mean() >= 0.5 and a["collisions"].mean() <= b["collisions"].mean())
+    fixed = (f"; fixed robots, last trial: success {fx['success'].mean():.0%}, collisions "
+             f"{fx['collisions'].mean():.1f}") if len(fx) else ""
+    return _f(fnd, "navigation_succeeds", ok,
+              f"learned robots, last trial: success {a['success'].mean():.0%}, collisions (mean) "
+              f"{a['collisions'].mean():.1f} vs {b['collisions'].mean():.1f} in trial 1{fixed} (held if at least "
+              "half the learned robots succeed and collide no more than in trial 1)")
