@@ -1,4 +1,5 @@
-"""Reporter of the gait-learning task: Q heatmaps (Figs. 5.12-5.16), filling trend (5.15), learned gait, Table 5.2."""
+"""Reporter of the gait-learning task (thesis 003 ch. 5): Q heatmaps (Figs. 5.12-5.16), filling trend (5.15), the
+learned gait beside the tripod gait and random feasible controls (Fig. 5.17), the fault experiment, Table 5.2."""
 
 from __future__ import annotations
 
@@ -11,54 +12,42 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import yaml  # noqa: E402
 
 from legbots_cli.gait.feasible import feasible_count  # noqa: E402
+from legbots_cli.report import rank_tests as rt  # noqa: E402
 from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
+from legbots_cli.report.figures import save_png  # noqa: E402
+from legbots_cli.report.paper import paper_values as _paper_values  # noqa: E402
+from legbots_cli.report.stats import CI_TEXT, fmt_ci, median_ci  # noqa: E402
+from legbots_cli.report.tables import md_table  # noqa: E402
+from legbots_cli.report.verdicts import by_test  # noqa: E402
 
-PAPER_FILE = Path(__file__).resolve().parent / "paper" / "gait_learning.yaml"
-PNG_META = {"Software": None}  # no version string in the PNGs, so they diff cleanly
+SEED = "003_0efb416e21d204ad.txt"
 SNAPSHOTS = (0, 10, 100, 1000, 10000, 150000)
 EPS_SELECTIONS = ("egreedy_0.1", "egreedy_0.2", "egreedy_0.5")
-BENCH_NAMES = ("bench/rewards.csv",)  # looked up beside the report folder (reports/bench/rewards.csv)
-WALK_MIN_M: float = 0.2  # "walks in +x": at least 0.2 m (about one body length, 18 cm plate) over the walk
-
-ASSUMPTIONS = [
-    "Feasible set (thesis 5.2, rule derived from the text): each leg keeps its state or advances one step of the "
-    "positive cycle lifted -> front -> back -> lifted, and at least one leg moves; gives 63 actions per state.",
-    "Fuzzy rewards (Figs. 5.4-5.8 missing): dx has backward/zero/forward terms (full 'forward' at 0.03 m); each "
-    "undesired input has small/large (full 'large' at 0.02 m or 0.15 rad); Lambda small/large (full at 0.15); "
-    "reward terms very_bad..very_good on [-1, 1]; 9 rules (6-input) and 5 rules (Lambda); Mamdani min/max, "
-    "centroid, 101-point universes (legbots_cli/fuzzy/rewards.py).",
-    "Functional reward (5.6): forward = dx, translation^2 = dy^2 + dz^2, tilt^2 = sum of the three tilt changes "
-    "squared, with 1e-3 added in quadrature so a motionless move is finite.",
-    "Update (5.12) bootstraps max_a' Q(s', a') over the feasible actions of s' only; Q starts at 0 (thesis).",
-    "alpha = 0.5, gamma (the thesis's lambda) = 0.8, softmax beta = 5, UCB R = 1 with n, t the visits of the "
-    "current state's actions: the thesis gives none of these values.",
-    "Sim(s, a): the robot is placed level in s's Table 5.1 configuration and settled 1 s (once per s, reused "
-    "with saveState/restoreState), then its servos are driven to a's configuration under their torque (0.785 "
-    "N m) and speed (3.88 rad/s) limits for the slowest joint's travel time plus 0.15 s; 120 Hz physics.",
-    "dx, dy are measured in the start heading; tilts are the roll/pitch/yaw of the rotation from start to end "
-    "of the move; s' classifies each leg's measured joints to the nearest of its three states.",
-    "A faulty leg is limp (motors off, gearbox damping only); leg 2 in gait_learning_fault.yaml.",
-    "Runs of >= 20000 iterations simulate the whole feasible set once up front (shared between parallel units "
-    "through the transition cache); shorter runs simulate only the pairs they visit. Both give identical "
-    "transitions (Sim is a pure function of the pair; checked bit for bit).",
-    "Tripod baseline: legs {1,3,5} and {2,4,6} cycling a third of a cycle apart in the same 3-state language, "
-    "walked with the same move timing.",
-]
+BENCH_NAME = "bench/rewards.csv"  # looked up beside the report folder (reports/bench/rewards.csv)
+MARKER_PT2: float = 2.0  # scatter marker area of the 729 x 729 panels, the same at every fill level
+# "walks in a straight line with little tilt" (thesis 003 sec. 5.1): the criteria of one walk
+WALK_MIN_M: float = 0.2  # at least 0.2 m (about one body length, 18 cm plate) in +x over the walk
+STRAIGHT_MAX: float = 0.25  # |lateral drift| / distance in +x at most 0.25 (the path within ~14 deg of +x)
+HEADING_MAX_RAD: float = 0.35  # |heading change| at most 0.35 rad (20 deg) over the walk
+TILT_MAX_RAD: float = 0.15  # peak trunk tilt at most 0.15 rad (8.6 deg; the tripod baseline peaks near 0.07)
+CRITERIA_TEXT = (f"a walk *walks straight* when it covers > {WALK_MIN_M} m in +x without a fall, with |drift| / "
+                 f"distance <= {STRAIGHT_MAX}, |heading change| <= {HEADING_MAX_RAD} rad and peak tilt <= "
+                 f"{TILT_MAX_RAD} rad")
 
 
 def paper_values() -> dict[str, Any]:
     """The thesis values with provenance (legbots_cli/report/paper/gait_learning.yaml)."""
-    return yaml.safe_load(PAPER_FILE.read_text(encoding="utf-8"))
+    return _paper_values("gait_learning")
 
 
-def _save(fig: plt.Figure, out: Path, name: str) -> str:
-    fig.savefig(out / name, dpi=90, metadata=PNG_META)
-    plt.close(fig)
-    return name
+def walks_straight(w: pd.DataFrame) -> pd.Series:
+    """Per walk: the straight-line, little-tilt criteria of thesis 003 sec. 5.1 (see CRITERIA_TEXT)."""
+    d = w["distance_x_m"].astype(float)
+    return ((d > WALK_MIN_M) & ~w["fallen"].astype(bool)
+            & (w["drift_y_m"].abs() <= STRAIGHT_MAX * d.clip(lower=1e-9))
+            & (w["heading_change_rad"].abs() <= HEADING_MAX_RAD) & (w["max_tilt_rad"] <= TILT_MAX_RAD))
 
 
 def _load(run: RunData, unit_id: str, name: str) -> np.ndarray | None:
@@ -66,196 +55,303 @@ def _load(run: RunData, unit_id: str, name: str) -> np.ndarray | None:
     return np.load(p) if p.is_file() else None
 
 
-def _q_panel(ax: plt.Axes, q: np.ndarray, title: str) -> None:
-    """729 x 729 Q matrix: every updated (non-zero) entry drawn as a dot coloured by its value, so that the
-    few entries of the early snapshots stay visible at print size."""
+def _q_panel(fig: plt.Figure, ax: plt.Axes, q: np.ndarray, title: str) -> None:
+    """729 x 729 Q matrix: every updated (non-zero) entry a constant-size square coloured by its value."""
     s_idx, a_idx = np.nonzero(q)
     vals = q[s_idx, a_idx]
     lim = float(np.abs(vals).max()) if vals.size else 1.0
-    ax.scatter(a_idx, s_idx, c=vals, cmap="RdBu_r", vmin=-lim, vmax=lim, s=2 if vals.size < 2000 else 0.3,
-               marker="s", linewidths=0, rasterized=True)
+    sc = ax.scatter(a_idx, s_idx, c=vals, cmap="RdBu_r", vmin=-lim, vmax=lim, s=MARKER_PT2, marker="s",
+                    linewidths=0, rasterized=True)
     ax.set_xlim(0, 729)
     ax.set_ylim(729, 0)
-    ax.set_title(f"{title}\n{vals.size} non-zero, |Q| <= {lim:.2f}", fontsize=8)
+    sub = f"{vals.size} non-zero entries, |Q| <= {lim:.2f}" if vals.size else "all entries 0 (no update yet)"
+    ax.set_title(f"{title}\n{sub}", fontsize=8)
     ax.set_xlabel("action a")
     ax.set_ylabel("state s")
+    if vals.size:
+        fig.colorbar(sc, ax=ax, shrink=0.8, label="Q(s, a)")
 
 
 def _heatmaps(run: RunData, unit_id: str, title: str, out: Path, name: str, iterations: list[int]) -> str | None:
+    """One panel per stored snapshot, in one row (no empty slots)."""
     qs = [(it, _load(run, unit_id, f"q_{it}.npy")) for it in iterations]
     qs = [(it, q) for it, q in qs if q is not None]
     if not qs:
         return None
-    ncol = min(3, len(qs))
-    nrow = int(np.ceil(len(qs) / ncol))
-    fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.6 * nrow), squeeze=False)
-    for ax in axes.ravel()[len(qs):]:
-        ax.axis("off")
-    for ax, (it, q) in zip(axes.ravel(), qs):
-        _q_panel(ax, q, f"{it} iterations")
+    fig, axes = plt.subplots(1, len(qs), figsize=(3.6 * len(qs), 3.7), squeeze=False)
+    for ax, (it, q) in zip(axes[0], qs):
+        _q_panel(fig, ax, q, f"{it} iterations")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    return _save(fig, out, name)
+    return save_png(fig, out / name, source=run.provenance(), dpi=90)
 
 
-def _final_with_mask(run: RunData, unit_id: str, it: int, label: str, out: Path, name: str) -> str | None:
-    q, m = _load(run, unit_id, f"q_{it}.npy"), _load(run, unit_id, f"explored_{it}.npy")
-    if q is None or m is None:
+def _final_with_mask(run: RunData, items: list[tuple[str, int, str]], title: str, out: Path,
+                     name: str) -> str | None:
+    """Per (unit, iterations, label) one row: the final Q and the explored pairs (the faulty run below the healthy)."""
+    loaded = [(lab, it, _load(run, uid, f"q_{it}.npy"), _load(run, uid, f"explored_{it}.npy"))
+              for uid, it, lab in items]
+    loaded = [x for x in loaded if x[2] is not None and x[3] is not None]
+    if not loaded:
         return None
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(7.4, 3.8))
-    _q_panel(a1, q, f"Q after {it} iterations")
-    s_idx, a_idx = np.nonzero(m)
-    a2.scatter(a_idx, s_idx, c="k", s=0.3, marker="s", linewidths=0, rasterized=True)
-    a2.set_xlim(0, 729)
-    a2.set_ylim(729, 0)
-    a2.set_title(f"explored pairs\n{int(m.sum())} of {feasible_count()} feasible", fontsize=8)
-    a2.set_xlabel("action a")
-    a2.set_ylabel("state s")
-    fig.suptitle(label, fontsize=10)
+    fig, axes = plt.subplots(len(loaded), 2, figsize=(9.0, 4.2 * len(loaded)), squeeze=False)
+    for (a1, a2), (lab, it, q, m) in zip(axes, loaded):
+        _q_panel(fig, a1, q, f"{lab}: Q after {it} iterations")
+        s_idx, a_idx = np.nonzero(m)
+        a2.scatter(a_idx, s_idx, c="k", s=MARKER_PT2, marker="s", linewidths=0, rasterized=True)
+        a2.set_xlim(0, 729)
+        a2.set_ylim(729, 0)
+        a2.set_title(f"{lab}: explored pairs\n{int(m.sum())} of {feasible_count()} feasible", fontsize=8)
+        a2.set_xlabel("action a")
+        a2.set_ylabel("state s")
+    fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    return _save(fig, out, name)
+    return save_png(fig, out / name, source=run.provenance(), dpi=90)
 
 
-def _trend(learning: pd.DataFrame, out: Path) -> str:
-    fig, ax = plt.subplots(figsize=(6, 3.6))
-    for sel, g in learning.groupby("selection", sort=True):
+def _trend(learning: pd.DataFrame, out: Path, source: str) -> str:
+    """Explored share per iteration: median over replicates, one line per selection and fault."""
+    fig, ax = plt.subplots(figsize=(6.4, 3.8))
+    for (sel, flt), g in learning.groupby(["selection", "fault"], sort=True):
         med = g.groupby("iteration")["explored_fraction"].median()
-        ax.plot(med.index, 100 * med.values, label=sel, lw=2 if sel in EPS_SELECTIONS else 1,
-                ls="-" if sel in EPS_SELECTIONS else "--")
+        lab = sel if learning["fault"].nunique() == 1 else f"{sel}, fault {flt}"
+        ax.plot(med.index, 100 * med.values, label=f"{lab} (n = {g['unit_id'].nunique()})",
+                lw=2 if sel in EPS_SELECTIONS else 1, ls="-" if flt == "none" else "--")
     ax.set_xlabel("learning iteration")
     ax.set_ylabel("explored feasible pairs (%)")
-    ax.set_title("Q filling trend (Fig. 5.15)")
-    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title("Q filling trend (Fig. 5.15): median over replicates")
+    ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
-    return _save(fig, out, "q_filling_trend.png")
+    return save_png(fig, out / "q_filling_trend.png", source=source)
 
 
-def _bench_table(run: RunData, out: Path) -> pd.DataFrame | None:
-    for cand in [out.parent / n for n in BENCH_NAMES] + [Path("reports") / n for n in BENCH_NAMES]:
+def _bench_table(out: Path) -> tuple[pd.DataFrame, Path] | None:
+    for cand in (out.parent / BENCH_NAME, Path("reports") / BENCH_NAME):
         if cand.is_file():
-            return pd.read_csv(cand)
+            return pd.read_csv(cand), cand
     return None
 
 
-def _md_table(df: pd.DataFrame) -> str:
-    cols = list(df.columns)
-    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for _, r in df.iterrows():
-        lines.append("| " + " | ".join(str(r[c]) for c in cols) + " |")
-    return "\n".join(lines)
+def _params(run: RunData) -> dict[str, Any]:
+    resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
+    return dict(resolved[0])
+
+
+def _assumptions(run: RunData) -> list[str]:
+    p = _params(run)
+    grid = run.config.get("grid", {}) or {}
+    ucb_r = p.get("ucb_reward_bound")
+    ucb_txt = (f"R = {ucb_r} (set in the experiment)" if ucb_r is not None else
+               "R = the width of the reward's range (2 for the fuzzy rewards, whose outputs lie in [-1, 1]; the "
+               "width of the rewards seen so far for the unbounded functional reward)")
+    return [
+        "Feasible set (thesis 5.2, rule derived from the text): each leg keeps its state or advances one step of the "
+        "positive cycle lifted -> front -> back -> lifted, and at least one leg moves; gives 63 actions per state.",
+        "Fuzzy rewards (Figs. 5.4-5.8 missing): dx has backward/zero/forward terms (full 'forward' at 0.03 m); each "
+        "undesired input has small/large (full 'large' at 0.02 m or 0.15 rad); Lambda small/large (full at 0.15); "
+        "reward terms very_bad..very_good on [-1, 1]; 9 rules (6-input) and 5 rules (Lambda); Mamdani min/max, "
+        "centroid, 101-point universes (legbots_cli/fuzzy/rewards.py).",
+        "Functional reward (5.6): forward = dx, translation^2 = dy^2 + dz^2, tilt^2 = sum of the three tilt changes "
+        "squared, with 1e-3 added in quadrature so a motionless move is finite.",
+        "Update (5.12) bootstraps max_a' Q(s', a') over the feasible actions of s' only; Q starts at 0 (thesis).",
+        f"This run's learning values (from its resolved configuration; the thesis gives none): alpha = "
+        f"{grid.get('alpha') or p.get('alpha')}, gamma (the thesis's lambda) = {grid.get('gamma') or p.get('gamma')}, "
+        f"reward {grid.get('reward') or p.get('reward')}, iterations {p.get('iterations')}, softmax beta = "
+        f"{p.get('softmax_beta')}, epsilon (plain egreedy) = {p.get('epsilon')}.",
+        f"UCB as eq. (5.9): U(s, a) = mean reward of the pair + R sqrt(2 ln t / n(s, a)), t the global iteration "
+        f"count, untried feasible actions first; {ucb_txt}.",
+        f"Sim(s, a): the robot is placed level in s's Table 5.1 configuration and settled {p.get('settle_s')} s (once "
+        "per s, reused with saveState/restoreState), then its servos are driven to a's configuration under their "
+        f"torque and speed limits for the slowest joint's travel time plus {p.get('margin_s')} s; physics step "
+        f"{p.get('dt_s')} s.",
+        "dx, dy are measured in the start heading; tilts are the roll/pitch/yaw of the rotation from start to end "
+        "of the move; s' classifies each leg's measured joints to the nearest of its three states.",
+        "A faulty leg is limp (motors off, gearbox damping only); `fault` leg2_limp in gait_learning_fault.yaml.",
+        "Runs of >= 20000 iterations simulate the whole feasible set once up front (shared between parallel units "
+        "through the transition cache); shorter runs simulate only the pairs they visit. Both give identical "
+        "transitions (Sim is a pure function of the pair; checked bit for bit).",
+        f"Walks: {p.get('rollout_steps')} actions from s0 in one continuous PyBullet run each: the greedy learned "
+        f"policy, the tripod gait (legs {{1,3,5}} and {{2,4,6}} a third of a cycle apart in the same 3-state "
+        f"language) and {p.get('control_walks')} random feasible policies per unit (for every state one feasible "
+        "action drawn uniformly from the unit's generator), the control: every feasible action pushes the body "
+        "forward, so distance alone shows nothing learned.",
+        "Walk criteria (thesis 5.1 asks for a straight line and little tilt, without numbers): " + CRITERIA_TEXT + ".",
+    ]
+
+
+# --- findings: pure functions of the episodes / learning tables ---------------------------------------------------
+
+def finding_feasible(paper: dict) -> Finding:
+    n_feas, fp = feasible_count(), paper["feasible_pairs"]
+    return Finding("feasible set has 45927 pairs (8.64 %)", fp["source"], n_feas == fp["value"],
+                   f"{n_feas} pairs from the rule")
+
+
+def finding_epsilon_wider(last: pd.DataFrame, paper: dict) -> Finding | None:
+    """Bigger epsilon explores more: one-sided Spearman of the final explored share on epsilon over the runs."""
+    g = last[last["selection"].isin(EPS_SELECTIONS) & (last["fault"] == "none")]
+    if g["selection"].nunique() < 2:
+        return None
+    eps = g["selection"].str.split("_").str[1].astype(float).to_numpy()
+    rho, t = rt.trend(eps, g["explored_fraction"].to_numpy(float), +1)
+    meds = " / ".join(f"{100 * float(v.median()):.1f} %" for _, v in g.groupby("selection", sort=True)["explored_fraction"])
+    c = paper["claims"]["epsilon_wider"]
+    return Finding(c["text"], c["source"], by_test(t, bool(rho > 0)),
+                   f"explored share of the feasible pairs at the end, median per epsilon "
+                   f"{' / '.join(sorted(g['selection'].unique()))}: {meds}; Spearman rho = {rho:.2f}, {t.text()}")
+
+
+def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Finding | None:
+    """The learned greedy gaits walk farther in +x than random feasible policies (one-sided Mann-Whitney over the
+    walks of the same fault condition) and at least half of them walk straight with little tilt."""
+    sel = (eps["fault"] == "none") if fault_is_none else (eps["fault"] != "none")
+    learned, control = eps[sel & (eps["gait"] == "learned")], eps[sel & (eps["gait"] == "random")]
+    if learned.empty:
+        return None
+    ok = walks_straight(learned)
+    t = rt.less(control["distance_x_m"].to_numpy(float), learned["distance_x_m"].to_numpy(float))
+    dl, dc = median_ci(learned["distance_x_m"]), median_ci(control["distance_x_m"])
+    if control.empty:
+        held = None
+    else:
+        held = by_test(t, bool(dl[0] > dc[0]))
+        held = held if held is None else bool(held and ok.mean() >= 0.5)
+    return Finding(claim["text"], claim["source"], held,
+                   f"distance in +x: learned {fmt_ci(*dl, digits=3)} m over {len(learned)} walks, random feasible "
+                   f"control {fmt_ci(*dc, digits=3)} m over {len(control)} walks ({t.text()}, learned farther); "
+                   f"{int(ok.sum())} of {len(ok)} learned walks walk straight (peak tilt "
+                   f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad; drift "
+                   f"{', '.join(f'{v:+.2f}' for v in learned['drift_y_m'])} m); held if the test passes and at "
+                   "least half walk straight")
+
+
+def finding_lambda_faster(bench: pd.DataFrame, paper: dict) -> Finding | None:
+    sk = bench[bench["implementation"] == "skfuzzy_ControlSystemSimulation"].set_index("reward")["ms_per_eval"]
+    if not {"fuzzy6", "fuzzy_lambda"} <= set(sk.index):
+        return None
+    c = paper["claims"]["lambda_faster"]
+    return Finding(c["text"], c["source"], bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"]),
+                   f"scikit-fuzzy: Lambda {sk['fuzzy_lambda']:.3f} ms vs 6-input {sk['fuzzy6']:.3f} ms per "
+                   "evaluation (held if less than half)")
+
+
+def walk_table(eps: pd.DataFrame) -> pd.DataFrame:
+    """Per selection, fault and gait: medians of the walk measures and how many walks walk straight."""
+    metrics = ["distance_x_m", "drift_y_m", "heading_change_rad", "max_tilt_rad", "speed_x_m_s"]
+    tri = eps[eps["gait"] != "learned"].assign(selection="(any)")
+    tri = tri.drop_duplicates(["fault", "gait", "replicate", "walk", "distance_x_m"])
+    table = pd.concat([eps[eps["gait"] == "learned"], tri], ignore_index=True)
+    rows = []
+    order = {"learned": 0, "tripod": 1, "random": 2}
+    for (flt, sel, gait), g in sorted(table.groupby(["fault", "selection", "gait"], sort=True),
+                                      key=lambda kv: (kv[0][0] != "none", kv[0][0], order.get(kv[0][2], 3), kv[0][1])):
+        r = {"fault": flt, "gait": gait if gait != "random" else "random feasible (control)", "selection": sel,
+             "walks": len(g)}
+        for m in metrics:
+            r[m] = fmt_ci(*median_ci(g[m]), digits=3)
+        r["falls"] = int(g["fallen"].astype(bool).sum())
+        r["walk straight"] = f"{int(walks_straight(g).sum())}/{len(g)}"
+        rows.append(r)
+    return pd.DataFrame(rows)
 
 
 def build(run: RunData, out: Path) -> Section:
     out.mkdir(parents=True, exist_ok=True)
     paper = paper_values()
-    md: list[str] = [run.provenance(), ""]
-    findings: list[Finding] = []
-
-    n_feas = feasible_count()
-    fp = paper["feasible_pairs"]
-    md += ["### Feasible state-action set (thesis 5.2)", "",
+    md: list[str] = [f"Reproduced from {run.provenance()}.", ""]
+    findings: list[Finding] = [finding_feasible(paper)]
+    summary: list[str] = []
+    n_feas, fp = feasible_count(), paper["feasible_pairs"]
+    md += ["## Feasible state-action set (thesis 5.2)", "",
            f"Derived from the positive-cycling rule: **{n_feas}** of 729² = {729 ** 2} pairs "
            f"({100 * n_feas / 729 ** 2:.2f} %); thesis: {fp['value']} ({fp['percent']} %).", ""]
-    findings.append(Finding("feasible set has 45927 pairs (8.64 %)", fp["source"], n_feas == fp["value"],
-                            f"{n_feas} pairs from the rule"))
 
     eps = run.table("episodes") if run.has_table("episodes") else pd.DataFrame()
     learning = run.table("learning") if run.has_table("learning") else pd.DataFrame()
-    units = eps.drop_duplicates("unit_id")[["unit_id", "selection", "faults", "iterations", "replicate"]] \
-        if len(eps) else pd.DataFrame()
+    units = (eps.drop_duplicates("unit_id")[["unit_id", "selection", "fault", "iterations", "replicate"]]
+             .sort_values(["fault", "selection", "replicate"]) if len(eps) else pd.DataFrame())
+    faults = list(dict.fromkeys(units["fault"])) if len(units) else []
 
-    # Figs. 5.12-5.14: random selection, snapshots
-    rnd = units[(units["selection"] == "random") & (units["faults"] == "")] if len(units) else units
+    rnd = units[(units["selection"] == "random") & (units["fault"] == "none")] if len(units) else units
     if len(rnd):
         u = rnd.iloc[0]
         its = [it for it in SNAPSHOTS if it <= int(u["iterations"])]
-        name = _heatmaps(run, u["unit_id"], "Q matrix, random action selection (Figs. 5.12-5.14)", out,
-                         "q_random_snapshots.png", its)
+        name = _heatmaps(run, u["unit_id"], f"Q matrix, random action selection (Figs. 5.12-5.14), unit "
+                         f"{u['unit_id'][:8]} (replicate {u['replicate']})", out, "q_random_snapshots.png", its)
         if name:
-            md += ["### Q matrix with random action selection (Figs. 5.12-5.14)", "", f"![]({name})", ""]
-    # Fig. 5.16: each epsilon, final Q and explored mask
-    for sel in EPS_SELECTIONS:
-        rows = units[(units["selection"] == sel) & (units["faults"] == "")] if len(units) else units
-        if len(rows):
-            u = rows.iloc[0]
-            name = _final_with_mask(run, u["unit_id"], int(u["iterations"]), f"{sel} (Fig. 5.16)", out,
-                                    f"q_{sel}.png")
-            if name:
-                md += [f"### Q after learning, {sel} (Fig. 5.16)", "", f"![]({name})", ""]
+            md += ["## Q matrix with random action selection (Figs. 5.12-5.14)", "",
+                   "Snapshots of one run (the lowest replicate). Not a finding: the number of updated pairs can only "
+                   "grow with the iterations, so 'random selection fills Q progressively' holds by construction.", "",
+                   f"![]({name})", ""]
+    sels = [*EPS_SELECTIONS, *sorted(set(units["selection"]) - set(EPS_SELECTIONS) - {"random"})] if len(units) else []
+    for sel in sels:
+        items = []
+        for flt in faults:
+            rows = units[(units["selection"] == sel) & (units["fault"] == flt)]
+            if len(rows):
+                u = rows.iloc[0]
+                items.append((u["unit_id"], int(u["iterations"]),
+                              f"fault {flt}, unit {u['unit_id'][:8]} (replicate {u['replicate']})"))
+        name = _final_with_mask(run, items, f"{sel} (Fig. 5.16)", out, f"q_{sel}.png") if items else None
+        if name:
+            md += [f"## Q after learning, {sel} (Fig. 5.16)", "",
+                   "One run per fault condition (the lowest replicate)"
+                   + ("; the faulty robot's run is below the healthy one's." if len(items) > 1 else "."), "",
+                   f"![]({name})", ""]
 
     if len(learning):
-        md += ["### Q filling trend (Fig. 5.15)", "", f"![]({_trend(learning, out)})", ""]
+        md += ["## Q filling trend (Fig. 5.15)", "", f"![]({_trend(learning, out, run.provenance())})", ""]
         last = learning.sort_values("iteration").groupby("unit_id").tail(1)
-        fill = {sel: median_ci(g["explored_fraction"] * 100) for sel, g in last.groupby("selection")}
-        md += ["| selection | explored feasible pairs at the end (%) median [95 % CI] |", "|---|---|"]
-        md += [f"| {k} | {fmt_ci(*v)} |" for k, v in sorted(fill.items())] + [""]
-        if all(s in fill for s in EPS_SELECTIONS):
-            vals = [fill[s][0] for s in EPS_SELECTIONS]
-            findings.append(Finding(paper["claims"]["epsilon_wider"]["text"], paper["claims"]["epsilon_wider"]["source"],
-                                    bool(vals[0] < vals[1] < vals[2]),
-                                    "explored % at the end, eps 0.1/0.2/0.5: " + " / ".join(f"{v:.2f}" for v in vals)))
-        if "random" in fill and len(rnd):
-            g = learning[learning["unit_id"] == rnd.iloc[0]["unit_id"]].set_index("iteration")["explored_fraction"]
-            pts = [it for it in (10, 100, 1000, 10000) if it in g.index]
-            vals = [float(g[it]) for it in pts]
-            findings.append(Finding(paper["claims"]["random_fills_q"]["text"],
-                                    paper["claims"]["random_fills_q"]["source"],
-                                    bool(len(vals) >= 2 and all(b > a for a, b in zip(vals, vals[1:]))),
-                                    ", ".join(f"{100 * v:.2f} % at {it}" for it, v in zip(pts, vals))))
+        rows = [{"selection": sel, "fault": flt, "runs": len(g),
+                 "explored feasible pairs at the end (%)": fmt_ci(*median_ci(g["explored_fraction"] * 100))}
+                for (sel, flt), g in last.groupby(["selection", "fault"], sort=True)]
+        md += [f"Median over runs with a {CI_TEXT}.", "", md_table(pd.DataFrame(rows))]
+        summary.append("Explored feasible pairs at the end of learning (%):\n\n" + md_table(pd.DataFrame(rows)))
+        f = finding_epsilon_wider(last, paper)
+        if f is not None:
+            findings.append(f)
 
     if len(eps):
-        md += ["### The learned gait walked on the dynamic model (Fig. 5.17) beside the tripod gait", ""]
-        metrics = ["distance_x_m", "drift_y_m", "heading_change_rad", "max_tilt_rad", "speed_x_m_s"]
-        rows = []
-        tri = eps[eps["gait"] == "tripod"].drop_duplicates(["faults", "replicate"]).assign(selection="(any)")
-        table = pd.concat([eps[eps["gait"] == "learned"], tri], ignore_index=True)
-        for (sel, flt, gait), g in table.groupby(["selection", "faults", "gait"], sort=True):
-            r = {"selection": sel, "faults": flt or "none", "gait": gait, "n": len(g)}
-            for m in metrics:
-                r[m] = fmt_ci(*median_ci(g[m]), digits=3)
-            r["falls"] = int(g["fell"].sum())
-            rows.append(r)
-        md += [_md_table(pd.DataFrame(rows)), "",
-               "Values: median [95 % bootstrap interval] over replicates; distance and drift after "
-               "the whole walk (no resets).", ""]
-        healthy = eps[(eps["gait"] == "learned") & (eps["faults"] == "")]
-        if len(healthy):
-            d = healthy["distance_x_m"]
-            ok = (d > WALK_MIN_M) & ~healthy["fell"].astype(bool)
-            findings.append(Finding(paper["claims"]["learned_walks_x"]["text"],
-                                    paper["claims"]["learned_walks_x"]["source"], bool(ok.mean() >= 0.5),
-                                    f"{int(ok.sum())} of {len(ok)} learned gaits walked > {WALK_MIN_M} m in +x without a "
-                                    f"fall; distances {', '.join(f'{v:.3f}' for v in d)} m"))
-        faulty = eps[(eps["gait"] == "learned") & (eps["faults"] != "")]
-        if len(faulty):
-            ok = (faulty["distance_x_m"] > WALK_MIN_M) & ~faulty["fell"].astype(bool)
-            findings.append(Finding(paper["claims"]["fault_tolerant"]["text"],
-                                    paper["claims"]["fault_tolerant"]["source"], bool(ok.mean() >= 0.5),
-                                    "; ".join(f"leg(s) {r.faults}: {r.distance_x_m:.3f} m, fell {bool(r.fell)}"
-                                              for r in faulty.itertuples())))
+        wt = walk_table(eps)
+        md += ["## The learned gait walked on the dynamic model (Fig. 5.17), beside the tripod gait and random "
+               "feasible controls", "",
+               "Each walk is one continuous PyBullet run from s0 (no resets); distance and drift after the whole walk. "
+               f"Medians over walks with a {CI_TEXT}. The control is a uniformly random feasible policy walked the "
+               f"same way. {CRITERIA_TEXT[0].upper() + CRITERIA_TEXT[1:]}."
+               + (" The faulty robot's rows (fault leg2_limp) are beside the healthy one's." if len(faults) > 1 else ""),
+               "", md_table(wt)]
+        summary.append("Learned gaits beside the tripod gait and random feasible controls (medians):\n\n"
+                       + md_table(wt[["fault", "gait", "selection", "walks", "distance_x_m", "max_tilt_rad",
+                                      "falls", "walk straight"]]))
+        for healthy in (True, False):
+            f = finding_walks(eps, healthy, paper["claims"]["learned_walks_x" if healthy else "fault_tolerant"])
+            if f is not None:
+                findings.append(f)
 
-    bench = _bench_table(run, out)
     t52 = paper["table_5_2"]
-    md += ["### Table 5.2 - time per reward evaluation", ""]
-    if bench is None:
+    md += ["## Table 5.2 - time per reward evaluation", ""]
+    found = _bench_table(out)
+    if found is None:
         md += ["No benchmark table found (run `legbots bench rewards`, which writes reports/bench/rewards.csv).", ""]
     else:
+        bench, path = found
+        commit = str(bench["commit"].iloc[0]) if "commit" in bench.columns else "not recorded"
+        date = str(bench["date_utc"].iloc[0]) if "date_utc" in bench.columns else "date not recorded"
+        dirty = " (uncommitted changes)" if "dirty" in bench.columns and bool(bench["dirty"].iloc[0]) else ""
         rows = []
         for r in bench.itertuples():
-            p = t52[r.reward]
+            pv = t52[r.reward]
             rows.append({"reward": r.reward, "implementation": r.implementation,
                          "ms per evaluation (here)": f"{r.ms_per_eval:.5f}",
-                         "thesis ms (per-1000 column)": p["s_per_1000"], "thesis ms (single column)": p["ms_single"],
+                         "thesis ms (per-1000 column)": pv["s_per_1000"], "thesis ms (single column)": pv["ms_single"],
                          "speed-up vs scikit-fuzzy": "" if pd.isna(getattr(r, "speedup_vs_skfuzzy", np.nan))
                          else f"{r.speedup_vs_skfuzzy:.0f}x"})
-        md += [_md_table(pd.DataFrame(rows)), ""]
-        sk = bench[bench["implementation"] == "skfuzzy_ControlSystemSimulation"].set_index("reward")["ms_per_eval"]
-        if {"fuzzy6", "fuzzy_lambda"} <= set(sk.index):
-            findings.append(Finding(paper["claims"]["lambda_faster"]["text"], paper["claims"]["lambda_faster"]["source"],
-                                    bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"]),
-                                    f"scikit-fuzzy: Lambda {sk['fuzzy_lambda']:.3f} ms vs 6-input {sk['fuzzy6']:.3f} ms"))
-    md += ["### Findings", "", "| claim | held | evidence |", "|---|---|---|"]
-    md += [f"| {f.claim} | {'held' if f.held else ('not held' if f.held is False else 'not testable')} | "
-           f"{f.evidence} |" for f in findings]
+        md += [f"From the benchmark run `legbots bench rewards` at commit `{commit}`{dirty}, {date} (file "
+               f"`{path.as_posix()}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
+               f"from this learning run. Thesis: {SEED}, {t52['source']} ({t52['note']}).", "",
+               md_table(pd.DataFrame(rows))]
+        f = finding_lambda_faster(bench, paper)
+        if f is not None:
+            findings.append(f)
     return Section(title=run.config.get("title", "Hexapod gait learning"), markdown="\n".join(md) + "\n",
-                   assumptions=list(ASSUMPTIONS), findings=findings)
+                   assumptions=_assumptions(run), findings=findings, summary="\n".join(summary))

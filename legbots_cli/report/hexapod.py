@@ -13,15 +13,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import yaml  # noqa: E402
 
+from legbots_cli.report import rank_tests as rt  # noqa: E402
 from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
+from legbots_cli.report.verdicts import all_of, by_test  # noqa: E402
+from legbots_cli.report.figures import save_png  # noqa: E402
+from legbots_cli.report.paper import paper_values as _paper_values  # noqa: E402
 from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
-from legbots_cli.robots.hexapod.fit_table51 import fit, residual_table  # noqa: E402
+from legbots_cli.report.tables import md_table  # noqa: E402
+from legbots_cli.robots.hexapod.fit_table51 import FIT_FILE, load_fit, residual_table  # noqa: E402
 from legbots_cli.robots.hexapod.geometry import load_geometry  # noqa: E402
 from legbots_cli.robots.hexapod.kinematics import leg_fk, leg_to_world  # noqa: E402
 
-PAPER_PATH: Path = Path(__file__).resolve().parent / "paper" / "hexapod.yaml"
 SEED: str = "003_0efb416e21d204ad.txt"
 TABLE51_TOL_RAD: float = 1e-3  # the issue's bar for "reproduced"
 SPEED_TOL: float = 0.15  # measured speed within 15 % of eq. (1.1) counts as agreeing
@@ -30,22 +33,17 @@ JOINT_NAMES: tuple[str, str, str] = ("coxa θi1", "femur θi2", "tibia θi3")
 
 def paper_values() -> dict[str, Any]:
     """The thesis values of this topic (report/paper/hexapod.yaml)."""
-    return yaml.safe_load(PAPER_PATH.read_text(encoding="utf-8"))
+    return _paper_values("hexapod")
 
 
-def _md_table(df: pd.DataFrame) -> str:
-    cols = [str(c) for c in df.columns]
-    out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for row in df.itertuples(index=False):
-        out.append("| " + " | ".join(str(v) for v in row) + " |")
-    return "\n".join(out) + "\n"
+_md_table = md_table
 
 
 # ---- Table 5.1 ----------------------------------------------------------------------------------------------------
 def table51_section() -> tuple[str, Finding, list[str]]:
     """Markdown of the fitted geometry and Table 5.1 beside the thesis, and its finding."""
     geom = load_geometry()
-    res = fit(geom)
+    res = load_fit()  # stored by `python -m legbots_cli.robots.hexapod.fit_table51 --write`; no fit here
     committed = {**geom.legs.model_dump(), **geom.stance.model_dump()}
     dims = pd.DataFrame([{"dimension": k, "fitted (m)": f"{v:.5f}", "robot geometry.yaml (m)": f"{committed[k]:.4f}"}
                          for k, v in res.values.items()]
@@ -62,7 +60,7 @@ def table51_section() -> tuple[str, Finding, list[str]]:
         wide.append(row)
     worst = float(df.residual_rad.abs().max())
     md = ["## Table 5.1: leg-state joint angles from the thesis's IK with one fitted geometry\n",
-          "The thesis's IK (eqs. 3.14-3.20) was fitted (scipy least squares, "
+          f"The thesis's IK (eqs. 3.14-3.20) was fitted (stored fit `{FIT_FILE.name}`; scipy least squares, "
           f"{res.n_starts} seeded starts) to all 54 entries; angles fix only ratios, so the stance height sets the "
           f"scale. Fit: max abs residual {res.max_abs_residual_rad:.1e} rad, rms {res.rms_residual_rad:.1e} rad; "
           f"{res.n_converged} of the {res.n_starts} starts reach < 1e-4 rad and all of them agree within "
@@ -110,47 +108,58 @@ def _representative(eps: pd.DataFrame, gait: str) -> pd.Series | None:
 
 
 def joint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path) -> None:
-    """Figs. 3.8/3.9 analogue: commanded (IK) and measured joint angles of the six legs over one gait cycle."""
+    """Figs. 3.8/3.9 analogue: per joint type, the IK targets of the six legs over one gait cycle (left) and the
+    tracking error measured - target (right), the servo lag the plot is about."""
     T = float(ep.period_s)
-    s = steps[(steps.unit_id == ep.unit_id) & (steps.t_s >= T - 1e-9) & (steps.t_s <= 2 * T + 1e-9)]
+    s = steps[(steps.unit_id == ep.unit_id) & (steps.time_s >= T - 1e-9) & (steps.time_s <= 2 * T + 1e-9)]
     if s.empty:
-        s = steps[(steps.unit_id == ep.unit_id) & (steps.t_s <= T + 1e-9)]
-    t = s.t_s.to_numpy() - float(s.t_s.iloc[0])
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+        s = steps[(steps.unit_id == ep.unit_id) & (steps.time_s <= T + 1e-9)]
+    t = s.time_s.to_numpy() - float(s.time_s.iloc[0])
+    fig, axes = plt.subplots(3, 2, figsize=(11, 7), sharex=True)
     colors = plt.cm.tab10(np.arange(6))
     for j in range(3):
-        ax = axes[j]
+        ax, ax_e = axes[j]
+        worst = 0.0
         for leg in range(6):
-            ax.plot(t, s[f"q{leg + 1}{j + 1}_target_rad"], color=colors[leg], lw=1.2, label=f"leg {leg + 1}")
-            ax.plot(t, s[f"q{leg + 1}{j + 1}_rad"], color=colors[leg], lw=0.8, ls="--")
+            target = s[f"q{leg + 1}{j + 1}_target_rad"].to_numpy()
+            meas = s[f"q{leg + 1}{j + 1}_rad"].to_numpy()
+            ax.plot(t, target, color=colors[leg], lw=1.2, label=f"leg {leg + 1}")
+            ax.plot(t, meas, color=colors[leg], lw=0.8, ls="--")
+            err = meas - target
+            worst = max(worst, float(np.abs(err).max()) if err.size else 0.0)
+            ax_e.plot(t, err, color=colors[leg], lw=1.0)
         ax.set_ylabel(f"{JOINT_NAMES[j]} (rad)")
+        ax_e.set_ylabel("measured - target (rad)")
+        ax_e.axhline(0.0, color="0.5", lw=0.6)
+        ax_e.set_title(f"{JOINT_NAMES[j]} tracking error, max |e| = {worst:.3f} rad", fontsize=8)
         ax.grid(alpha=0.3)
-    axes[0].legend(ncol=6, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 1.3))
-    axes[-1].set_xlabel("time in the cycle (s)")
-    fig.suptitle(f"{ep.gait} gait, Ls = {ep.step_length_m:.2f} m, T = {T:g} s: IK targets (solid), measured (dashed)",
-                 fontsize=9, y=0.995)
+        ax_e.grid(alpha=0.3)
+    axes[0][0].legend(ncol=6, fontsize=7, loc="upper center", bbox_to_anchor=(1.05, 1.35))
+    for ax in axes[-1]:
+        ax.set_xlabel("time in the cycle (s)")
+    fig.suptitle(f"{ep.gait} gait, Ls = {ep.step_length_m:.2f} m, T = {T:g} s: IK targets (solid), measured "
+                 "(dashed); right: tracking error", fontsize=9, y=0.995)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_png(fig, path, source=f"unit {ep.unit_id}")
 
 
 def gait_diagram(steps: pd.DataFrame, ep: pd.Series, path: Path) -> None:
-    """Gait diagram from simulated contacts (Fig. 1.4 style: black = foot off the ground)."""
+    """Gait diagram from simulated contacts (the field's convention: black = stance, foot on the ground)."""
     s = steps[steps.unit_id == ep.unit_id]
-    t = s.t_s.to_numpy()
+    t = s.time_s.to_numpy()
     dt = float(np.median(np.diff(t))) if t.size > 1 else 0.05
     fig, ax = plt.subplots(figsize=(8, 2.6))
     for leg in range(6):
-        off = ~s[f"contact_{leg + 1}"].to_numpy(dtype=bool)
-        ax.broken_barh([(float(tt), dt) for tt in t[off]], (5 - leg - 0.4, 0.8), color="black")
+        on = s[f"contact_{leg + 1}"].to_numpy(dtype=bool)
+        ax.broken_barh([(float(tt), dt) for tt in t[on]], (5 - leg - 0.4, 0.8), color="black")
     ax.set_yticks(range(6))
     ax.set_yticklabels([f"leg {6 - k}" for k in range(6)])
     ax.set_xlim(0, float(t[-1]) if t.size else 1)
     ax.set_xlabel("time (s)")
-    ax.set_title(f"{ep.gait}: simulated foot contacts (black = swing / off the ground), fault {ep.fault}", fontsize=9)
+    ax.set_title(f"{ep.gait}: simulated foot contacts (black = stance / on the ground, white = swing), fault "
+                 f"{ep.fault}", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_png(fig, path, source=f"unit {ep.unit_id}")
 
 
 def footprint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path, n_snapshots: int = 6) -> None:
@@ -158,7 +167,7 @@ def footprint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path, n_snapshots
     of the feet on the ground at evenly spaced instants."""
     geom = load_geometry()
     T = float(ep.period_s)
-    s = steps[(steps.unit_id == ep.unit_id) & (steps.t_s >= T - 1e-9) & (steps.t_s <= 2 * T + 1e-9)]
+    s = steps[(steps.unit_id == ep.unit_id) & (steps.time_s >= T - 1e-9) & (steps.time_s <= 2 * T + 1e-9)]
     q = np.stack([np.stack([s[f"q{leg + 1}{j + 1}_rad"].to_numpy() for j in range(3)], axis=-1)
                   for leg in range(6)], axis=1)  # (N, 6, 3)
     pose = s[["x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"]].to_numpy()
@@ -187,8 +196,7 @@ def footprint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path, n_snapshots
                  "polygon", fontsize=8)
     ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_png(fig, path, source=f"unit {ep.unit_id}")
 
 
 # ---- measured speeds -----------------------------------------------------------------------------------------------
@@ -207,7 +215,7 @@ def speed_table(eps: pd.DataFrame) -> pd.DataFrame:
             "lateral drift (m)": fmt_ci(*median_ci(g.lateral_drift_m), digits=3),
             "max tilt (rad)": fmt_ci(*median_ci(g.max_tilt_rad), digits=3),
             "COM in support": fmt_ci(*median_ci(g.support_fraction), digits=3),
-            "fell": int(g.fell.sum()),
+            "fell": int(g.fallen.sum()),
             "planned max joint rate (rad/s)": f"{g.planned_max_joint_speed_rad_s.iloc[0]:.2f}",
         })
     return pd.DataFrame(rows)
@@ -217,17 +225,19 @@ def gait_findings(eps: pd.DataFrame, servo_speed: float) -> list[Finding]:
     """Tripod faster than wave; static stability; speeds against eq. (1.1) in both forms."""
     out: list[Finding] = []
     ok = eps[eps.fault == "none"]
-    pairs, wins = [], 0
+    pairs, verdicts = [], []
     for (L, T), g in ok.groupby(["step_length_m", "period_s"], sort=True):
-        tv = g[g.gait == "tripod"].forward_speed_m_s
-        wv = g[g.gait == "wave"].forward_speed_m_s
+        tv = g[g.gait == "tripod"].forward_speed_m_s.to_numpy(float)
+        wv = g[g.gait == "wave"].forward_speed_m_s.to_numpy(float)
         if len(tv) and len(wv):
-            pairs.append(f"Ls {L:.2f}/T {T:g}: {np.median(tv):.3f} vs {np.median(wv):.3f} m/s")
-            wins += int(np.median(tv) > np.median(wv))
+            t = rt.less(wv, tv)
+            verdicts.append(by_test(t, bool(np.median(tv) > np.median(wv))))
+            pairs.append(f"Ls {L:.2f}/T {T:g}: {np.median(tv):.3f} vs {np.median(wv):.3f} m/s ({t.text()})")
     out.append(Finding(
         claim="Tripod (β = 1/2) is faster than the wave gait, which moves one leg at a time",
-        source=f"{SEED}, §1.3.3 and §3.3.1", held=(wins == len(pairs)) if pairs else None,
-        evidence=("tripod vs wave median speed, healthy: " + "; ".join(pairs)) if pairs else "no healthy pairs"))
+        source=f"{SEED}, §1.3.3 and §3.3.1", held=all_of(verdicts),
+        evidence=("tripod vs wave median speed, healthy, held if tripod is faster in every (Ls, T): "
+                  + "; ".join(pairs)) if pairs else "no healthy pairs"))
     if len(ok):
         lo = float(ok.support_fraction.min())
         med = float(ok.support_fraction.median())
@@ -257,7 +267,7 @@ def gait_findings(eps: pd.DataFrame, servo_speed: float) -> list[Finding]:
     bad = eps[eps.fault != "none"]
     if len(bad):
         parts = [f"{g}/{f}: {np.median(v.forward_speed_m_s):.3f} m/s, drift {np.median(v.lateral_drift_m):+.3f} m, "
-                 f"yaw {np.median(v.yaw_change_rad):+.2f} rad, fell {int(v.fell.sum())}/{len(v)}"
+                 f"yaw {np.median(v.yaw_change_rad):+.2f} rad, fell {int(v.fallen.sum())}/{len(v)}"
                  for (g, f), v in bad.groupby(["gait", "fault"], sort=True)]
         out.append(Finding(
             claim="(no gait-level claim) walking with a malfunctioning leg; the thesis treats it only in learning",
@@ -326,5 +336,11 @@ def build(run: RunData, out: Path) -> Section:
                   f"{load_geometry().servo.speed_rad_s:.2f} rad/s lag their plan.\n\n"
                   + _md_table(speed_table(eps)))
         findings += gait_findings(eps, load_geometry().servo.speed_rad_s)
+    summary = f"Table 5.1: {t51_finding.evidence}."
+    if len(eps):
+        st = speed_table(eps)
+        summary += ("\n\nMeasured walking speed beside eq. (1.1) (median [95 % interval] over replicates):\n\n"
+                    + md_table(st[["gait", "fault", "Ls (m)", "T (s)", "n", "V printed Ls/(Tβ) (m/s)", "measured V (m/s)",
+                                   "COM in support", "fell"]]))
     return Section(title="SiWaReL hexapod: Table 5.1, tripod and wave gaits, eq. (1.1)", markdown="\n".join(md),
-                   assumptions=t51_assume + _assumptions(run), findings=findings)
+                   assumptions=t51_assume + _assumptions(run), findings=findings, summary=summary)

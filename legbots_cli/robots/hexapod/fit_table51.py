@@ -2,7 +2,9 @@
 
 Unknowns (7 free ratios + 1 scale): coxa l0, femur l1, tibia l2, rest-foot reach r, step length s, lifted-foot reach
 and height; the stance height H fixes the scale (angles are scale-free). Least squares (scipy.optimize) from many
-seeded starts; run `python -m legbots_cli.robots.hexapod.fit_table51` to print the fit and the residual of each entry.
+seeded starts; run `python -m legbots_cli.robots.hexapod.fit_table51` to print the fit and the residual of each entry,
+`... --write` to store it in robots/hexapod/table51_fit.json (the file the report reads: no reporter runs the fit;
+a test checks the stored fit is current).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import pandas as pd
 import yaml
 from scipy.optimize import least_squares
 
+from legbots_cli.config.paths import data_dir
 from legbots_cli.robots.hexapod.geometry import Geometry, load_geometry
 from legbots_cli.robots.hexapod.kinematics import ik_lengths
 from legbots_cli.robots.hexapod.states import STATE_NAMES, leg_state_angles, state_vectors
@@ -100,10 +103,38 @@ def fit(base: Geometry | None = None, n_starts: int = 30, seed: int = 51) -> Fit
                      n_starts=n_starts, n_converged=len(good), converged_spread_m=spread)
 
 
+FIT_FILE: Path = data_dir("robots") / "hexapod" / "table51_fit.json"
+
+
+def fit_record(res: FitResult) -> dict:
+    """The fit as stored in FIT_FILE (numbers rounded so the file is stable across platforms)."""
+    return {"values_m": {k: round(v, 7) for k, v in res.values.items()},
+            "stance_height_m": round(res.stance_height_m, 7),
+            "max_abs_residual_rad": float(f"{res.max_abs_residual_rad:.2e}"),
+            "rms_residual_rad": float(f"{res.rms_residual_rad:.2e}"), "n_starts": res.n_starts,
+            "n_converged": res.n_converged, "converged_spread_m": float(f"{res.converged_spread_m:.2e}")}
+
+
+def load_fit(path: Path = FIT_FILE) -> FitResult:
+    """The stored fit (written by `python -m legbots_cli.robots.hexapod.fit_table51 --write`)."""
+    import json
+
+    d = json.loads(path.read_text(encoding="utf-8"))
+    return FitResult(values=dict(d["values_m"]), stance_height_m=d["stance_height_m"],
+                     max_abs_residual_rad=d["max_abs_residual_rad"], rms_residual_rad=d["rms_residual_rad"],
+                     n_starts=d["n_starts"], n_converged=d["n_converged"], converged_spread_m=d["converged_spread_m"])
+
+
 def main() -> None:
-    """Print the fitted dimensions, the committed geometry, and the per-entry residuals."""
+    """Print the fitted dimensions, the committed geometry, and the per-entry residuals (--write: store the fit)."""
+    import json
+    import sys
+
     geom = load_geometry()
     res = fit(geom)
+    if "--write" in sys.argv[1:]:
+        FIT_FILE.write_text(json.dumps(fit_record(res), indent=2) + "\n", encoding="utf-8")
+        print(f"wrote {FIT_FILE}")
     print(f"fit from {res.n_starts} starts, stance height fixed at {res.stance_height_m:.4f} m (scale assumption)")
     print(f"max |residual| {res.max_abs_residual_rad:.2e} rad, rms {res.rms_residual_rad:.2e} rad; "
           f"{res.n_converged} starts reproduce the table, all within {res.converged_spread_m:.1e} m of the best")
