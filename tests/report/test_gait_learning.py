@@ -12,8 +12,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_report_from_tiny_run(tmp_path: Path) -> None:
-    outcome = run_experiment(ROOT / "experiments" / "hexapod_gait_learning.yaml", tmp_path / "runs",
-                             overrides=["iterations=120", "rollout_steps=4", "selection=[random,egreedy_0.1]"])
+    run_experiment(ROOT / "experiments" / "hexapod_gait_learning.yaml", tmp_path / "runs",
+                             replicates=1, overrides=["iterations=120", "rollout_steps=4", "control_walks=2",
+                                            "selection=[random,egreedy_0.1]"])
     run_dir = next((tmp_path / "runs" / "hexapod_gait_learning").iterdir())
     bench = tmp_path / "reports" / "bench"
     bench.mkdir(parents=True)
@@ -25,7 +26,8 @@ def test_report_from_tiny_run(tmp_path: Path) -> None:
     assert "45927" in sec.markdown
     assert (out / "q_random_snapshots.png").is_file() and (out / "q_egreedy_0.1.png").is_file()
     assert (out / "q_filling_trend.png").is_file()
-    assert "Table 5.2" in sec.markdown and "learned" in sec.markdown
+    assert "Table 5.2" in sec.markdown and "learned" in sec.markdown and "random feasible (control)" in sec.markdown
+    assert "commit `not recorded`" in sec.markdown  # the bench file of this test has no provenance columns
     claims = {f.claim: f.held for f in sec.findings}
     assert claims["feasible set has 45927 pairs (8.64 %)"] is True
     assert claims[R.paper_values()["claims"]["lambda_faster"]["text"]] is True

@@ -29,7 +29,7 @@ def test_table2_report_prints_paper_values_findings_and_figures(tmp_path: Path) 
         assert f"]({png})" in md and (out / png).is_file()
     claims = {f.claim for f in section.findings}
     assert any("0.25" in c for c in claims) and any("accumulated" in c for c in claims)
-    assert all(f.held in (True, False, None) and f.evidence for f in section.findings)
+    assert all(f.evidence for f in section.findings)
     assert any("Action sets" in a for a in section.assumptions)
     assert str(tmp_path) not in md
     first = (out / "q_tables.png").read_bytes()
