@@ -15,13 +15,14 @@ params:
   reward: fuzzy_lambda
   rollout_steps: 12
   precompute: lazy
-file: /work/main/tests/golden/gait_small/experiment.yaml
+  control_walks: 2
+file: /work/wt/h11/tests/golden/gait_small/experiment.yaml
 resolved_params:
 - iterations: 200
   selection: random
   epsilon: 0.1
   softmax_beta: 5.0
-  ucb_reward_bound: 1.0
+  ucb_reward_bound: null
   reward: fuzzy_lambda
   alpha: 0.5
   gamma: 0.8
@@ -37,6 +38,7 @@ resolved_params:
   settle_s: 1.0
   margin_s: 0.15
   rollout_steps: 12
+  control_walks: 2
   log_every: 1
   precompute: lazy
   fill_workers: 1
@@ -44,7 +46,7 @@ resolved_params:
   selection: egreedy_0.2
   epsilon: 0.1
   softmax_beta: 5.0
-  ucb_reward_bound: 1.0
+  ucb_reward_bound: null
   reward: fuzzy_lambda
   alpha: 0.5
   gamma: 0.8
@@ -60,6 +62,7 @@ resolved_params:
   settle_s: 1.0
   margin_s: 0.15
   rollout_steps: 12
+  control_walks: 2
   log_every: 1
   precompute: lazy
   fill_workers: 1

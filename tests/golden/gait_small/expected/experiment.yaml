@@ -11,3 +11,4 @@ params:
   reward: fuzzy_lambda
   rollout_steps: 12
   precompute: lazy
+  control_walks: 2
