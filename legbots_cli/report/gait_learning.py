@@ -125,10 +125,12 @@ def _trend(learning: pd.DataFrame, out: Path, source: str) -> str:
     return save_png(fig, out / "q_filling_trend.png", source=source)
 
 
-def _bench_table(out: Path) -> tuple[pd.DataFrame, Path] | None:
-    for cand in (out.parent / BENCH_NAME, Path("reports") / BENCH_NAME):
+def _bench_table(out: Path) -> tuple[pd.DataFrame, str] | None:
+    """The reward benchmark beside the report folder (else reports/bench), and its path as printed."""
+    for cand, shown in ((out.parent / BENCH_NAME, f"{out.parent.name}/{BENCH_NAME}"),
+                        (Path("reports") / BENCH_NAME, f"reports/{BENCH_NAME}")):
         if cand.is_file():
-            return pd.read_csv(cand), cand
+            return pd.read_csv(cand), shown
     return None
 
 
@@ -347,7 +349,7 @@ def build(run: RunData, out: Path) -> Section:
                          "speed-up vs scikit-fuzzy": "" if pd.isna(getattr(r, "speedup_vs_skfuzzy", np.nan))
                          else f"{r.speedup_vs_skfuzzy:.0f}x"})
         md += [f"From the benchmark run `legbots bench rewards` at commit `{commit}`{dirty}, {date} (file "
-               f"`{path.as_posix()}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
+               f"`{path}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
                f"from this learning run. Thesis: {SEED}, {t52['source']} ({t52['note']}).", "",
                md_table(pd.DataFrame(rows))]
         f = finding_lambda_faster(bench, paper)

@@ -81,3 +81,22 @@ def test_readme_block_is_generated_from_paper_reports_only(tmp_path: Path) -> No
     assert update_readme(readme, reports)
     text = readme.read_text()
     assert "stale" not in text and "### Table 1" in text and text.startswith("intro") and text.endswith("rest\n")
+
+
+def test_readme_results_match_the_committed_reports() -> None:
+    """The README's numbers come from the committed (paper-profile) reports: its block is exactly what they give."""
+    root = Path(__file__).resolve().parents[2]
+    text = (root / "README.md").read_text(encoding="utf-8")
+    block = text[text.index(README_BEGIN) + len(README_BEGIN):text.index(README_END)]
+    assert block == "\n" + readme_results(root / "reports")
+
+
+def test_index_says_which_profile(tmp_path: Path) -> None:
+    from legbots_cli.report.builder import write_index
+
+    _report(tmp_path / "paper", "a", "paper", "x")
+    (tmp_path / "paper" / "a" / "index.md").write_text("# a")
+    assert "This folder is the paper profile" in write_index(tmp_path / "paper").read_text()
+    _report(tmp_path / "quick", "a", "quick", "x")
+    (tmp_path / "quick" / "a" / "index.md").write_text("# a")
+    assert "not the paper profile" in write_index(tmp_path / "quick").read_text()
