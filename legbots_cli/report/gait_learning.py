@@ -272,7 +272,7 @@ def build(run: RunData, out: Path) -> Section:
     learning = run.table("learning") if run.has_table("learning") else pd.DataFrame()
     units = (eps.drop_duplicates("unit_id")[["unit_id", "selection", "fault", "iterations", "replicate"]]
              .sort_values(["fault", "selection", "replicate"]) if len(eps) else pd.DataFrame())
-    faults = list(dict.fromkeys(units["fault"])) if len(units) else []
+    faults = sorted(set(units["fault"]), key=lambda f: (f != "none", f)) if len(units) else []
 
     rnd = units[(units["selection"] == "random") & (units["fault"] == "none")] if len(units) else units
     if len(rnd):
@@ -350,7 +350,7 @@ def build(run: RunData, out: Path) -> Section:
                          else f"{r.speedup_vs_skfuzzy:.0f}x"})
         md += [f"From the benchmark run `legbots bench rewards` at commit `{commit}`{dirty}, {date} (file "
                f"`{path}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
-               f"from this learning run. Thesis: {SEED}, {t52['source']} ({t52['note']}).", "",
+               f"from this learning run. Thesis: {t52['source']} ({t52['note']}).", "",
                md_table(pd.DataFrame(rows))]
         f = finding_lambda_faster(bench, paper)
         if f is not None:

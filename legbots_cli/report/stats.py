@@ -61,7 +61,7 @@ def fmt_ci(med: float, lo: float, hi: float, digits: int = 2, inf_text: str = "n
         return "n/a"
     m = fmt_value(med, digits, inf_text)
     if math.isnan(lo) or math.isnan(hi):
-        return f"{m} (n too small for an interval)"
+        return f"{m} (n < {MIN_N_FOR_INTERVAL}: no interval)"
     return f"{m} [{fmt_value(lo, digits, inf_text)}, {fmt_value(hi, digits, inf_text)}]"
 
 

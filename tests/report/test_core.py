@@ -47,8 +47,8 @@ def test_median_interval_needs_six_values() -> None:
     assert all(math.isnan(v) for v in median_ci(np.arange(5.0))[1:])
     assert median_ci(np.arange(6.0)) == (2.5, 0.0, 5.0)
     assert median_ci(np.arange(30.0))[1:] == (9.0, 20.0)
-    assert fmt_ci(*median_ci([1.0, 2.0, 3.0])) == "2.00 (n too small for an interval)"
-    assert fmt_ci(*median_ci([1.0])) == "1.00 (n too small for an interval)"
+    assert fmt_ci(*median_ci([1.0, 2.0, 3.0])) == "2.00 (n < 6: no interval)"
+    assert fmt_ci(*median_ci([1.0])) == "1.00 (n < 6: no interval)"
 
 
 def test_citations_name_authors_title_venue_year() -> None:

@@ -33,7 +33,7 @@ def fmt_rank_ci(values: np.ndarray, digits: int = 1) -> str:
         return "n/a"
     f = (lambda v: "not finished" if v >= BIG / 2 else f"{v:.{digits}f}")
     if np.isnan(lo):
-        return f"{f(med)} (n too small for an interval)"
+        return f"{f(med)} (n < 6: no interval)"
     return f"{f(med)} [{f(lo)}, {f(hi)}]"
 
 
