@@ -1,6 +1,7 @@
 """The gait learning loop (Algorithm 1) with a fake Sim: feasible actions only, eq. (5.12), snapshots, determinism."""
 
 import numpy as np
+import pytest
 
 from legbots_cli.gait.cache import Transition
 from legbots_cli.gait.feasible import feasible_mask
@@ -24,9 +25,9 @@ def test_only_feasible_actions_and_chain() -> None:
     res = _run("random")
     mask = feasible_mask()
     log = res.log
-    assert log["s"].iloc[0] == 0  # s0 = 000000
-    assert mask[log["s"], log["a"]].all()
-    assert (log["s"].iloc[1:].to_numpy() == log["s_next"].iloc[:-1].to_numpy()).all()
+    assert log["state"].iloc[0] == 0  # s0 = 000000
+    assert mask[log["state"], log["action"]].all()
+    assert (log["state"].iloc[1:].to_numpy() == log["next_state"].iloc[:-1].to_numpy()).all()
     assert log["explored_fraction"].is_monotonic_increasing
 
 
@@ -37,7 +38,7 @@ def test_snapshots_and_td_change() -> None:
     assert res.explored[1200].sum() == res.learner.n_explored
     q_from_td = np.zeros((729, 729))
     for r in res.log.itertuples():
-        q_from_td[r.s, r.a] += r.td_change
+        q_from_td[r.state, r.action] += r.td_change
     np.testing.assert_allclose(q_from_td, res.learner.q, atol=1e-12)
 
 
@@ -55,3 +56,23 @@ def test_greedy_policy_is_feasible_argmax() -> None:
     assert mask[np.arange(729), pi].all()
     q = np.where(mask, res.learner.q, -np.inf)
     assert np.allclose(q[np.arange(729), pi], q.max(axis=1))
+
+
+def test_ucb_R_matches_the_reward_range() -> None:
+    from legbots_cli.gait.learning_loop import LoopSettings, ucb_R
+
+    fuzzy = LoopSettings(iterations=1, selection="ucb", reward="fuzzy_lambda", alpha=0.5, gamma=0.8)
+    assert ucb_R(fuzzy, np.inf, -np.inf) == 2.0  # outputs in [-1, 1]
+    functional = LoopSettings(iterations=1, selection="ucb", reward="functional", alpha=0.5, gamma=0.8)
+    assert ucb_R(functional, -0.5, 3.5) == 4.0 and ucb_R(functional, np.inf, -np.inf) == 1.0
+    fixed = LoopSettings(iterations=1, selection="ucb", reward="functional", alpha=0.5, gamma=0.8, ucb_reward_bound=0.3)
+    assert ucb_R(fixed, -0.5, 3.5) == 0.3
+
+
+def test_ucb_scores_use_mean_reward_and_global_t() -> None:
+    from legbots_cli.learning.policies import ucb_scores
+
+    u = ucb_scores(np.array([0.5, 0.2, 0.0]), np.array([4, 1, 0]), t=100, reward_bound=2.0)
+    assert u[2] == np.inf
+    assert u[0] == pytest.approx(0.5 + 2.0 * np.sqrt(2 * np.log(100) / 4))
+    assert u[1] == pytest.approx(0.2 + 2.0 * np.sqrt(2 * np.log(100) / 1))

@@ -19,7 +19,7 @@ def _unit(params: G.Params, seed: int = 5) -> Unit:
 @pytest.fixture(scope="module")
 def outputs(tmp_path_factory):
     cache = tmp_path_factory.mktemp("cache")
-    p = G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)
+    p = G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6, control_walks=2)
     a = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(cache)))
     b = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(cache)))
     return a, b, cache
@@ -37,10 +37,16 @@ def test_tables_and_blobs(outputs) -> None:
     a, _, _ = outputs
     learn = a.tables["learning"]
     assert len(learn) == 300 and learn["iteration"].iloc[-1] == 300
-    for col in ("iteration", "s", "a", "reward", "s_next", "td_change", "explored_fraction", "unit_id",
-                "replicate", "seed", "selection"):
+    for col in ("experiment", "iteration", "state", "action", "reward", "next_state", "td_change",
+                "explored_fraction", "unit_id", "replicate", "seed", "selection", "fault"):
         assert col in learn.columns
-    assert set(a.tables["episodes"]["gait"]) == {"learned", "tripod"}
+    eps = a.tables["episodes"]
+    assert set(eps["gait"]) == {"learned", "tripod", "random"} and (eps["gait"] == "random").sum() == 2
+    assert set(eps["fault"]) == {"none"} and "fallen" in eps.columns
+    # the random controls are distinct feasible policies walked like the learned one
+    rollout = a.tables["gait_rollout"]
+    r1, r2 = (rollout[(rollout["gait"] == "random") & (rollout["walk"] == k)]["action"].tolist() for k in (1, 2))
+    assert r1 != r2
     assert {"q_0.npy", "q_10.npy", "q_100.npy", "q_300.npy", "explored_300.npy"} <= set(a.blobs)
     q = np.load(io.BytesIO(a.blobs["q_300.npy"]))
     assert q.shape == (729, 729) and q.dtype == np.float32
