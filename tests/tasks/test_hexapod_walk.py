@@ -28,7 +28,8 @@ def test_run_returns_tidy_tables_and_is_deterministic():
     out = hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11)))
     eps, steps = out.tables["episodes"], out.tables["steps"]
     assert len(eps) == 1
-    for col in ("unit_id", "replicate", "seed", "gait", "faults", "fault", "step_length_m", "period_s",
+    assert "faults" not in eps.columns  # the vocabulary has `fault` only
+    for col in ("unit_id", "replicate", "seed", "gait", "fault", "step_length_m", "period_s",
                 "forward_speed_m_s", "lateral_drift_m", "max_tilt_rad", "support_fraction", "fallen",
                 "predicted_speed_printed_m_s", "predicted_speed_text_m_s"):
         assert col in eps.columns, col
