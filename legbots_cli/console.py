@@ -5,11 +5,14 @@ from __future__ import annotations
 from rich.console import Console
 from rich.text import Text
 
-EXIT_OK = 0
-EXIT_DIFFERENT = 1  # a comparison found a difference
-EXIT_BAD_INPUT = 2  # usage, config, missing file
-EXIT_RUN_FAILED = 3
-EXIT_INTERRUPTED = 130
+from legbots_cli.contracts import ExitStatus
+
+# aliases of contracts.ExitStatus kept for older imports; new code uses ExitStatus
+EXIT_OK = ExitStatus.OK
+EXIT_DIFFERENT = ExitStatus.DIFFERENCE
+EXIT_BAD_INPUT = ExitStatus.BAD_INPUT
+EXIT_RUN_FAILED = ExitStatus.UNIT_FAILED
+EXIT_INTERRUPTED = ExitStatus.INTERRUPTED
 
 out = Console(soft_wrap=True, highlight=False)  # results
 err = Console(stderr=True, soft_wrap=True, highlight=False)  # messages, progress

@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from legbots_cli import __version__
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands import bench, common, compare, listing, report, reproduce, run, validate
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -20,7 +21,7 @@ def _root(
     common.DEBUG["on"] = debug
     if version:
         typer.echo(__version__)
-        raise typer.Exit(0)
+        raise typer.Exit(ExitStatus.OK)
 
 
 app.command("run")(run.run)

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.config.arena import load_arena
-from legbots_cli.robots.nxt import NxtRobot, Pose2D
+from legbots_cli.robots.nxt import NXT_MOUNTS, NxtRobot, Pose2D
 from legbots_cli.sim.arena import build_arena
 from legbots_cli.sim.sensors import SensorSuite
 from legbots_cli.sim.world import World, WorldSettings
@@ -28,7 +28,7 @@ def bench_nxt(seconds: float = 20.0) -> pd.DataFrame:
     with World(WorldSettings(dt_s=DT_S)) as world:
         built = build_arena(world, arena)
         robot = NxtRobot(world, Pose2D(home.x_m, home.y_m, home.heading_rad))
-        sensors = SensorSuite(world, robot.body, built)
+        sensors = SensorSuite(world, robot.body, built, mounts=NXT_MOUNTS)
         robot.set_wheels(0.3, 0.5)
         t0 = time.perf_counter()
         world.step(n_ctrl * n_sub)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 from pathlib import Path
 
 import pandas as pd
@@ -12,29 +11,15 @@ from rich.table import Table
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.paths import project_root
+from legbots_cli.registry import benches, load_object
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.provenance import git_commit, host, package_versions
-from legbots_cli.config.paths import project_root
-
-BENCHES: dict[str, tuple[str, str, dict]] = {
-    "sim": ("legbots_cli.bench.sim", "bench_nxt", {}),
-    "learning": ("legbots_cli.bench.learning", "bench_learning", {}),
-    "qlearning": ("legbots_cli.bench.qlearning", "bench_qlearning", {}),
-    "hexapod": ("legbots_cli.bench.hexapod", "bench_hexapod", {}),
-    "rewards": ("legbots_cli.bench.rewards", "bench_rewards", {}),
-    "table1": ("legbots_cli.bench.experiments", "bench_experiment",
-               {"name": "table1_coordination", "replicates": 10}),
-    "table2": ("legbots_cli.bench.experiments", "bench_experiment",
-               {"name": "table2_learning_rate", "replicates": 10}),
-    "gait": ("legbots_cli.bench.experiments", "bench_experiment", {"name": "hexapod_gait_learning"}),
-}
-QUICK = ("sim", "learning", "qlearning", "hexapod", "rewards")
-
 
 def run_bench(name: str, out: Path) -> pd.DataFrame:
     """Run one benchmark and write reports/bench/<name>.csv (with host and commit columns)."""
-    mod, fn, kwargs = BENCHES[name]
-    df = getattr(importlib.import_module(mod), fn)(**kwargs)
+    entry = benches()[name]
+    df = load_object(entry.target)(**entry.kwargs)
     df = df.copy()
     df.insert(0, "benchmark", name)
     h, g = host(), git_commit(project_root())
@@ -47,14 +32,15 @@ def run_bench(name: str, out: Path) -> pd.DataFrame:
 
 @guarded
 def bench(
-    names: list[str] = typer.Argument(None, help=f"Benchmarks: {', '.join(BENCHES)} (default: {', '.join(QUICK)})."),
+    names: list[str] = typer.Argument(None, help="Benchmark names (default: the quick set); `legbots list benchmarks`."),
     out: Path = typer.Option(Path("reports/bench"), "--out", help="Where the CSV tables go."),
 ) -> None:
     """Measure speed: physics steps/s, real-time factor, Q-updates/s, IK solves/s, reward evaluation times."""
-    chosen = list(names or QUICK)
+    known = benches()
+    chosen = list(names or [n for n, e in known.items() if e.quick])
     for n in chosen:
-        if n not in BENCHES:
-            raise ConfigError(f"unknown benchmark {n!r}; known: {', '.join(BENCHES)}", field="NAMES")
+        if n not in known:
+            raise ConfigError(f"unknown benchmark {n!r}; known: {', '.join(known)}", field="NAMES")
     for n in chosen:
         console.note(f"bench {n} ...")
         df = run_bench(n, out)

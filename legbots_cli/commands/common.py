@@ -10,6 +10,7 @@ from typing import Any, TypeVar
 import typer
 
 from legbots_cli import console
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.config.errors import ConfigError
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -27,15 +28,15 @@ def guarded(fn: F) -> F:
             raise
         except ConfigError as e:
             console.error(str(e))
-            raise typer.Exit(console.EXIT_BAD_INPUT) from None
+            raise typer.Exit(ExitStatus.BAD_INPUT) from None
         except KeyboardInterrupt as e:
             where = f"; resume with: legbots run --resume {e}" if str(e) else ""
             console.error(f"interrupted{where}")
-            raise typer.Exit(console.EXIT_INTERRUPTED) from None
+            raise typer.Exit(ExitStatus.INTERRUPTED) from None
         except Exception as e:  # pragma: no cover - last resort
             if DEBUG["on"]:
                 traceback.print_exc()
             console.error(f"{type(e).__name__}: {e} (rerun with --debug for the traceback)")
-            raise typer.Exit(console.EXIT_RUN_FAILED) from None
+            raise typer.Exit(ExitStatus.UNIT_FAILED) from None
 
     return wrapper  # type: ignore[return-value]

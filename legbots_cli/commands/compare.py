@@ -8,6 +8,7 @@ import typer
 from rich.table import Table
 
 from legbots_cli import console
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.results.compare import Tolerance, compare_runs
@@ -48,4 +49,4 @@ def compare(
     n_fail = int((~df["ok"]).sum()) if len(df) else 0
     console.out.print(f"{len(df) - n_fail} passed, {n_fail} failed" if len(df) else "nothing to compare")
     if n_fail or not len(df):
-        raise typer.Exit(console.EXIT_DIFFERENT)
+        raise typer.Exit(ExitStatus.DIFFERENCE)

@@ -1,4 +1,4 @@
-"""`legbots list`: the experiments, arenas and robots this checkout knows."""
+"""`legbots list`: the experiments, arenas, robots, tasks and benchmarks this checkout knows."""
 
 from __future__ import annotations
 
@@ -9,6 +9,9 @@ from rich.table import Table
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.paths import data_dir
+from legbots_cli.registry import benches, tasks
+
+KINDS = ("experiments", "arenas", "robots", "tasks", "benchmarks")
 
 
 def _first_line(path) -> str:
@@ -20,17 +23,27 @@ def _first_line(path) -> str:
 
 
 @guarded
-def list_(what: str = typer.Argument("all", help="experiments, arenas, robots or all.")) -> None:
-    """List experiments, arenas and robots."""
-    kinds = ["experiments", "arenas", "robots"] if what == "all" else [what]
+def list_(what: str = typer.Argument("all", help="experiments, arenas, robots, tasks, benchmarks or all.")) -> None:
+    """List experiments, arenas, robots, and the registry's tasks and benchmarks."""
+    kinds = list(KINDS) if what == "all" else [what]
     for kind in kinds:
-        if kind not in ("experiments", "arenas", "robots"):
+        if kind not in KINDS:
             from legbots_cli.config.errors import ConfigError
 
-            raise ConfigError(f"unknown kind {kind!r}; use experiments, arenas, robots or all", field="WHAT")
+            raise ConfigError(f"unknown kind {kind!r}; use {', '.join(KINDS)} or all", field="WHAT")
         table = Table(title=kind, show_header=True)
         table.add_column("name")
         table.add_column("description")
+        if kind == "tasks":
+            for name, t in sorted(tasks().items()):
+                table.add_row(name, f"{t.module} (report: {t.reporter or 'generic'})")
+            console.out.print(table)
+            continue
+        if kind == "benchmarks":
+            for name, b in benches().items():
+                table.add_row(name, b.target + (" (quick)" if b.quick else ""))
+            console.out.print(table)
+            continue
         folder = data_dir(kind)
         if kind == "robots":
             for d in sorted(p for p in folder.iterdir() if p.is_dir()) if folder.is_dir() else []:

@@ -9,7 +9,7 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.report.base import RunData
+from legbots_cli.results.run import RunData
 from legbots_cli.report.builder import build_one, write_index
 from legbots_cli.results.rundir import check_writable, latest_runs
 

@@ -12,6 +12,7 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from legbots_cli import console
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands.common import guarded
 from legbots_cli.execution import runner
 
@@ -72,7 +73,7 @@ def do_run(experiment: str, out: Path, profile: str, seed: int | None, replicate
         console.error(f"{len(outcome.failed)} of {outcome.n_units} units failed; see {outcome.path}/manifest.json; "
                       f"rerun them with: legbots run --resume {outcome.path}")
         console.out.print(str(outcome.path))
-        raise typer.Exit(console.EXIT_RUN_FAILED)
+        raise typer.Exit(ExitStatus.UNIT_FAILED)
     console.note(f"{outcome.n_units} units ({outcome.n_run} run now) -> {outcome.path}")
     console.out.print(str(outcome.path))
     return outcome.path

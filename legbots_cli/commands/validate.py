@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from legbots_cli import console
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
@@ -29,4 +30,4 @@ def validate(
         console.out.print(f"ok {f}: task {exp.task}, {len(exp.conditions)} conditions x {exp.replicates} "
                           f"replicates = {n} units")
     if bad:
-        raise typer.Exit(console.EXIT_BAD_INPUT)
+        raise typer.Exit(ExitStatus.BAD_INPUT)

@@ -13,7 +13,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
-from legbots_cli.tasks.base import TASKS, TaskParams, load_task
+from legbots_cli.contracts import TaskParams
+from legbots_cli.registry import load_params, tasks
 
 Profile = Literal["paper", "quick"]
 
@@ -46,8 +47,9 @@ class ExperimentFile(BaseModel):
     @field_validator("task")
     @classmethod
     def _known_task(cls, v: str) -> str:
-        if v not in TASKS:
-            raise ValueError(f"unknown task {v!r}; known: {', '.join(sorted(TASKS))}")
+        known = tasks()
+        if v not in known:
+            raise ValueError(f"unknown task {v!r}; known: {', '.join(sorted(known))}")
         return v
 
     @field_validator("grid")
@@ -180,7 +182,7 @@ def load_experiment(
     except ValidationError as e:
         first = e.errors()[0]
         raise ConfigError(first["msg"], file=str(path), field=".".join(str(x) for x in first["loc"])) from None
-    task = load_task(ef2.task)
+    params_model = load_params(ef2.task)  # the Params model alone: no physics imported
     keys = list(ef2.grid)
     conditions = [dict(zip(keys, combo)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
     set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
@@ -188,7 +190,7 @@ def load_experiment(
     for cond in conditions:
         merged = {**copy.deepcopy(ef2.params), **cond}
         try:
-            condition_params.append(task.Params.model_validate(merged, context={"experiment_file": str(path)}))
+            condition_params.append(params_model.model_validate(merged, context={"experiment_file": str(path)}))
         except ValidationError as e:
             _raise_param_error(e, doc, path, cond, set_keys, profile)
     return Experiment(

@@ -50,13 +50,13 @@ class RobotAdapter:
     def trunk_pose(self) -> tuple[tuple, tuple]:
         """Trunk-frame origin (m) and orientation quaternion (x, y, z, w)."""
         pose = self.robot.trunk_pose()
-        _, quat = self.world.p.getBasePositionAndOrientation(self.robot.body)
+        _, quat = self.world.base_pose(self.robot.body)
         return tuple(float(v) for v in pose[:3]), tuple(quat)
 
     def fallen(self) -> bool:
         """Trunk tipped beyond 60 degrees."""
         _, quat = self.trunk_pose()
-        return bool(self.world.p.getMatrixFromQuaternion(quat)[8] < FALL_UP_Z)
+        return bool(self.world.rotation_matrix(quat)[8] < FALL_UP_Z)
 
     def foot_contacts(self) -> np.ndarray:
         """Which feet touch the ground, (6,) bool (their geometric test)."""

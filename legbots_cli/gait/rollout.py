@@ -41,7 +41,7 @@ def walk(policy: Callable[[int], int], steps: int, settings: SimSettings, faults
     """Execute `policy` for `steps` actions from s0 in one world; one row per step (pose after the step)."""
     sim = TransitionSimulator(settings, faults)
     try:
-        robot, p = sim.robot, sim.world.p
+        robot = sim.robot
         robot.place(sim.state_angles[np.arange(N_LEGS), list(decode(s0))])
         sim.world.step(int(round(settings.settle_s / settings.dt_s)))
         pos0, _ = robot.trunk_pose()
@@ -52,7 +52,7 @@ def walk(policy: Callable[[int], int], steps: int, settings: SimSettings, faults
             robot.set_joint_targets(sim.state_angles[np.arange(N_LEGS), list(decode(a))])
             sim.world.step(sim.move_steps(s, a))
             pos, quat = robot.trunk_pose()
-            roll, pitch, yaw = p.getEulerFromQuaternion(quat)
+            roll, pitch, yaw = sim.world.euler_from_quaternion(quat)
             s_next = encode(classify_legs(robot.joint_angles(), sim.state_angles))
             rows.append({"step": k + 1, "time_s": sim.world.t_s, "s": s, "a": a, "s_next": s_next,
                          "x_m": pos[0] - pos0[0], "y_m": pos[1] - pos0[1], "z_m": pos[2],

@@ -33,11 +33,11 @@ class SimSettings:
     margin_s: float = 0.15  # extra time after the slowest joint reaches its target, s
 
 
-def _rel_rpy(p, q0: tuple, q1: tuple) -> np.ndarray:
+def _rel_rpy(world: World, q0: tuple, q1: tuple) -> np.ndarray:
     """Roll, pitch, yaw of the rotation from orientation q0 to q1 (expressed in q0's frame), rad."""
-    inv = p.invertTransform([0, 0, 0], q0)[1]
-    rel = p.multiplyTransforms([0, 0, 0], inv, [0, 0, 0], q1)[1]
-    return np.asarray(p.getEulerFromQuaternion(rel))
+    inv = world.invert_transform((0, 0, 0), q0)[1]
+    rel = world.multiply_transforms(((0, 0, 0), inv), ((0, 0, 0), q1))[1]
+    return np.asarray(world.euler_from_quaternion(rel))
 
 
 def classify_legs(q: np.ndarray, state_angles: np.ndarray) -> tuple[int, ...]:
@@ -60,7 +60,7 @@ class TransitionSimulator:
         self.robot = RobotAdapter(self.world, faults=self.faults, geometry_path=geometry_path)
         self.state_angles = self.robot.state_angles  # (6, 3 states, 3 joints)
         self._settled: dict[int, tuple[int, tuple, tuple]] = {}  # s -> (bullet state id, pos, quat)
-        self._clean = self.world.p.saveState()  # the freshly loaded world: every settling starts from it
+        self._clean = self.world.save_state()  # the freshly loaded world: every settling starts from it
 
     def close(self) -> None:
         self.world.close()
@@ -68,13 +68,13 @@ class TransitionSimulator:
     def _start(self, s: int) -> tuple[tuple, tuple]:
         """Restore (settling once) the robot standing in state s; returns its trunk pose."""
         if s not in self._settled:
-            self.world.p.restoreState(stateId=self._clean)  # settling does not depend on earlier moves
+            self.world.restore_state(self._clean)  # settling does not depend on earlier moves
             self.robot.place(self.state_angles[np.arange(N_LEGS), list(decode(s))])
             self.world.step(int(round(self.settings.settle_s / self.settings.dt_s)))
             pos, quat = self.robot.trunk_pose()
-            self._settled[s] = (self.world.p.saveState(), pos, quat)
+            self._settled[s] = (self.world.save_state(), pos, quat)
         sid, pos, quat = self._settled[s]
-        self.world.p.restoreState(stateId=sid)
+        self.world.restore_state(sid)
         return pos, quat
 
     def move_steps(self, s: int, a: int) -> int:
@@ -85,17 +85,16 @@ class TransitionSimulator:
         return int(np.ceil(t / self.settings.dt_s))
 
     def __call__(self, s: int, a: int) -> Transition:
-        p = self.world.p
         pos0, quat0 = self._start(s)
         target = self.state_angles[np.arange(N_LEGS), list(decode(a))]
         self.robot.set_joint_targets(target)
         self.world.step(self.move_steps(s, a))
         pos1, quat1 = self.robot.trunk_pose()
-        yaw0 = p.getEulerFromQuaternion(quat0)[2]
+        yaw0 = self.world.euler_from_quaternion(quat0)[2]
         d = np.subtract(pos1, pos0)
         c, sn = np.cos(yaw0), np.sin(yaw0)
         dx, dy = c * d[0] + sn * d[1], -sn * d[0] + c * d[1]  # in the start heading
-        rpy = _rel_rpy(p, quat0, quat1)
+        rpy = _rel_rpy(self.world, quat0, quat1)
         s_next = encode(classify_legs(self.robot.joint_angles(), self.state_angles))
         return Transition(float(dx), float(dy), float(d[2]), float(rpy[0]), float(rpy[1]), float(rpy[2]),
                           int(s_next), bool(self.robot.fallen()))

@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
-import importlib
 import shutil
 from pathlib import Path
 
 import pandas as pd
 
-from legbots_cli.report.base import REPORTERS, RunData, Section
+import importlib
+
+from legbots_cli.registry import reporter_module
+from legbots_cli.report.base import Section
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.results.atomic import write_text
+from legbots_cli.results.run import RunData
 
 
 def _findings_md(section: Section) -> str:
@@ -45,7 +48,7 @@ def build_one(run: RunData, out_root: Path) -> Path:
     tmp.mkdir(parents=True)
     try:
         task = run.config["task"]
-        mod_name = REPORTERS.get(task)
+        mod_name = reporter_module(task)
         builder = generic_build
         if mod_name:
             try:

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import mannwhitneyu
 
-from legbots_cli.report.base import RunData
+from legbots_cli.results.run import RunData
 
 ID_COLUMNS = {"unit_index", "unit_id", "replicate", "seed", "episode", "trial", "iteration", "t_s"}
 

@@ -33,26 +33,18 @@ class BuiltArena:
 
 def _static_box(world: World, half: tuple[float, float, float], pos: tuple[float, float, float],
                 yaw: float, rgba: tuple[float, float, float, float]) -> int:
-    p = world.p
-    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half)
-    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba)
-    return p.createMultiBody(0.0, col, vis, pos, p.getQuaternionFromEuler((0.0, 0.0, yaw)))
+    return world.static_box(half, pos, yaw, rgba)
 
 
 def _static_cylinder(world: World, radius: float, height: float, pos: tuple[float, float, float],
                      rgba: tuple[float, float, float, float]) -> int:
-    p = world.p
-    col = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=height)
-    vis = p.createVisualShape(p.GEOM_CYLINDER, radius=radius, length=height, rgbaColor=rgba)
-    return p.createMultiBody(0.0, col, vis, pos)
+    return world.static_cylinder(radius, height, pos, rgba)
 
 
 def build_arena(world: World, arena: Arena) -> BuiltArena:
     """Create every static body of `arena` in `world` (in file order, so body ids are deterministic)."""
-    p = world.p
-    floor_col = p.createCollisionShape(p.GEOM_PLANE)
-    floor = p.createMultiBody(0.0, floor_col, -1, (0.0, 0.0, 0.0))
-    p.changeDynamics(floor, -1, lateralFriction=FLOOR_FRICTION)
+    floor = world.static_plane()
+    world.set_friction(floor, -1, FLOOR_FRICTION)
 
     sx, sy, h, t = arena.size_x_m, arena.size_y_m, arena.wall_height_m, arena.wall_thickness_m
     walls = (

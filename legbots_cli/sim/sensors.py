@@ -1,4 +1,4 @@
-"""NXT ultrasonic and light sensors: one batched ray cast per control step gives all four readings.
+"""Ultrasonic and light sensors (NXT models) at mounts the robot gives: one batched ray cast per step reads all four.
 
 Ultrasonic (NXT 9846): a horizontal fan of rays over the sensor's ~30 deg cone; the nearest echo in cm,
 rounded to 1 cm, 0-255, 255 = no echo; additive Gaussian noise (cm) on echoes.
@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from legbots_cli.behaviors.readings import Readings
-from legbots_cli.robots.nxt import LIGHT_LEFT, LIGHT_RIGHT, US_LEFT, US_RIGHT, Mount, Pose2D
 from legbots_cli.sim.arena import BuiltArena
+from legbots_cli.sim.geometry import Mount, Pose2D, mount_in_world
 from legbots_cli.sim.world import World
 
 US_MAX_CM: float = 255.0  # NXT ultrasonic full scale; also the "no echo" value, cm
@@ -47,11 +47,16 @@ def _ray_offsets(m: UltrasonicModel) -> np.ndarray:
     return np.linspace(-m.cone_rad / 2, m.cone_rad / 2, m.n_rays)
 
 
-def _mount_world(pose: Pose2D, mount: Mount) -> tuple[np.ndarray, float]:
-    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
-    x = pose.x_m + c * mount.x_m - s * mount.y_m
-    y = pose.y_m + s * mount.x_m + c * mount.y_m
-    return np.array([x, y, mount.z_m]), pose.yaw_rad + mount.yaw_rad
+@dataclass(frozen=True)
+class SensorMounts:
+    """Where a robot carries the suite's sensors (each robot exports its own, e.g. robots.nxt.NXT_MOUNTS)."""
+
+    us_left: Mount
+    us_right: Mount
+    light_left: Mount
+    light_right: Mount
+
+
 
 
 def light_level(sensor_xyz: np.ndarray, axis_yaw: float, flame_xyz: np.ndarray, light_at_1m: float,
@@ -72,8 +77,10 @@ class SensorSuite:
     """The robot's two ultrasonic and two light sensors, read with a single rayTestBatch per call."""
 
     def __init__(self, world: World, robot_body: int, arena: BuiltArena,
-                 us: UltrasonicModel | None = None, light: LightModel | None = None) -> None:
+                 us: UltrasonicModel | None = None, light: LightModel | None = None, *,
+                 mounts: SensorMounts) -> None:
         self.world = world
+        self.mounts = mounts
         self.robot_body = robot_body
         self.arena = arena
         self.us = us or UltrasonicModel()
@@ -86,10 +93,10 @@ class SensorSuite:
         """All four readings at `pose`; noise is drawn from `rng` (always 2 + 2 draws, hit or miss)."""
         starts: list[list[float]] = []
         ends: list[list[float]] = []
-        us_mounts = (US_LEFT, US_RIGHT)
-        light_mounts = (LIGHT_LEFT, LIGHT_RIGHT)
+        us_mounts = (self.mounts.us_left, self.mounts.us_right)
+        light_mounts = (self.mounts.light_left, self.mounts.light_right)
         for mount in us_mounts:
-            origin, yaw = _mount_world(pose, mount)
+            origin, yaw = mount_in_world(pose, mount)
             for off in self._offsets:
                 a = yaw + off
                 starts.append(origin.tolist())
@@ -97,11 +104,11 @@ class SensorSuite:
                              origin[2]])
         light_origins = []
         for mount in light_mounts:
-            origin, yaw = _mount_world(pose, mount)
+            origin, yaw = mount_in_world(pose, mount)
             light_origins.append((origin, yaw))
             starts.append(origin.tolist())
             ends.append(self.flame.tolist())
-        hits = self.world.p.rayTestBatch(starts, ends)
+        hits = self.world.ray_batch(starts, ends)
 
         n = len(self._offsets)
         us_noise = rng.normal(0.0, 1.0, 2) * self.us.noise_cm

@@ -16,6 +16,11 @@ from pybullet_utils import bullet_client
 
 GRAVITY_M_S2: float = 9.81  # standard gravity, m/s^2
 
+Vec3 = tuple[float, ...]  # x, y, z
+Quat = tuple[float, ...]  # x, y, z, w
+Pose3 = tuple[Vec3, Quat]
+RGBA = tuple[float, float, float, float]
+
 
 _LIBC = ctypes.CDLL(None)
 
@@ -72,7 +77,8 @@ class World:
 
     @property
     def p(self) -> Any:
-        """The underlying BulletClient (pybullet API bound to this world)."""
+        """The underlying BulletClient, for the world's own use and debugging; code outside sim/world.py calls the
+        typed methods below instead (kept true by tests/test_architecture.py)."""
         return self.client
 
     def step(self, n: int = 1) -> None:
@@ -81,6 +87,171 @@ class World:
             self.client.stepSimulation()
         self.steps += n
         self.t_s = self.steps * self.settings.dt_s
+
+    # ---- bodies -------------------------------------------------------------------------------------------------
+    def load_urdf(self, path: str, position: Vec3 = (0.0, 0.0, 0.0), orientation: Quat = (0.0, 0.0, 0.0, 1.0), *,
+                  inertia_from_file: bool = False) -> int:
+        """Load a URDF (a path, or a pybullet_data name such as plane.urdf) at a pose; returns its body id."""
+        if inertia_from_file:
+            return int(self.client.loadURDF(path, position, orientation, flags=self.client.URDF_USE_INERTIA_FROM_FILE))
+        return int(self.client.loadURDF(path, position, orientation))
+
+    def static_box(self, half_extents: Vec3, position: Vec3, yaw_rad: float, rgba: RGBA) -> int:
+        """A fixed (mass 0) box with collision and visual shapes; returns its body id."""
+        p = self.client
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half_extents)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba)
+        return int(p.createMultiBody(0.0, col, vis, position, self.quaternion_from_yaw(yaw_rad)))
+
+    def static_cylinder(self, radius_m: float, height_m: float, position: Vec3, rgba: RGBA) -> int:
+        """A fixed (mass 0) upright cylinder; returns its body id."""
+        p = self.client
+        col = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius_m, height=height_m)
+        vis = p.createVisualShape(p.GEOM_CYLINDER, radius=radius_m, length=height_m, rgbaColor=rgba)
+        return int(p.createMultiBody(0.0, col, vis, position))
+
+    def static_plane(self) -> int:
+        """A fixed collision plane through the origin (no visual shape); returns its body id."""
+        p = self.client
+        return int(p.createMultiBody(0.0, p.createCollisionShape(p.GEOM_PLANE), -1, (0.0, 0.0, 0.0)))
+
+    def body_ids(self) -> list[int]:
+        """Every body in the world, in creation order."""
+        p = self.client
+        return [int(p.getBodyUniqueId(k)) for k in range(p.getNumBodies())]
+
+    def joint_indices(self, body: int) -> dict[str, int]:
+        """Joint name -> joint (= child link) index of a body."""
+        p = self.client
+        return {p.getJointInfo(body, j)[1].decode(): j for j in range(p.getNumJoints(body))}
+
+    def num_joints(self, body: int) -> int:
+        """Number of joints (= links besides the base) of a body."""
+        return int(self.client.getNumJoints(body))
+
+    def set_friction(self, body: int, link: int, lateral: float, rolling: float | None = None,
+                     spinning: float | None = None) -> None:
+        """Contact friction coefficients of one link (-1: the base)."""
+        kw: dict[str, float] = {"lateralFriction": lateral}
+        if rolling is not None:
+            kw["rollingFriction"] = rolling
+        if spinning is not None:
+            kw["spinningFriction"] = spinning
+        self.client.changeDynamics(body, link, **kw)
+
+    def mass(self, body: int, link: int) -> float:
+        """Mass of one link (-1: the base), kg."""
+        return float(self.client.getDynamicsInfo(body, link)[0])
+
+    def inertial_frame(self, body: int, link: int) -> Pose3:
+        """Pose of a link's inertial frame in its link frame (position, quaternion)."""
+        info = self.client.getDynamicsInfo(body, link)
+        return tuple(info[3]), tuple(info[4])
+
+    def aabb_min_z(self, body: int) -> float:
+        """Lowest point of a body's axis-aligned bounding boxes over all its links, m."""
+        p = self.client
+        return float(min(p.getAABB(body, j)[0][2] for j in range(-1, p.getNumJoints(body))))
+
+    # ---- state --------------------------------------------------------------------------------------------------
+    def base_pose(self, body: int) -> Pose3:
+        """Position (m) and orientation quaternion (x, y, z, w) of a body's base inertial frame."""
+        pos, quat = self.client.getBasePositionAndOrientation(body)
+        return tuple(pos), tuple(quat)
+
+    def base_velocity(self, body: int) -> tuple[Vec3, Vec3]:
+        """Linear (m/s) and angular (rad/s) velocity of a body's base, world frame."""
+        v, w = self.client.getBaseVelocity(body)
+        return tuple(v), tuple(w)
+
+    def link_states(self, body: int, links: list[int]) -> list[tuple[Any, ...]]:
+        """pybullet link states (index 0: COM position, 4: link-frame position, ...) of the given links."""
+        return list(self.client.getLinkStates(body, links))
+
+    def joint_states(self, body: int, joints: list[int]) -> tuple[list[float], list[float]]:
+        """Positions (rad) and velocities (rad/s) of the given joints."""
+        st = self.client.getJointStates(body, joints)
+        return [s[0] for s in st], [s[1] for s in st]
+
+    def reset_joint(self, body: int, joint: int, position: float, velocity: float = 0.0) -> None:
+        """Set-up only: put a joint at a position and velocity (no dynamics)."""
+        self.client.resetJointState(body, joint, position, velocity)
+
+    def reset_base(self, body: int, position: Vec3, orientation: Quat) -> None:
+        """Set-up only: put a body's base at a pose (no dynamics)."""
+        self.client.resetBasePositionAndOrientation(body, position, orientation)
+
+    def reset_base_velocity(self, body: int, linear: Vec3 = (0.0, 0.0, 0.0),
+                            angular: Vec3 = (0.0, 0.0, 0.0)) -> None:
+        """Set-up only: set a body's base velocity."""
+        self.client.resetBaseVelocity(body, list(linear), list(angular))
+
+    def save_state(self) -> int:
+        """Snapshot the whole world in memory; returns the state id for restore_state."""
+        return int(self.client.saveState())
+
+    def restore_state(self, state_id: int) -> None:
+        """Return the world to a snapshot taken by save_state."""
+        self.client.restoreState(stateId=state_id)
+
+    # ---- actuation ----------------------------------------------------------------------------------------------
+    def velocity_control(self, body: int, joints: list[int], velocities: list[float], forces: list[float]) -> None:
+        """Velocity motors on several joints: target velocities (rad/s) with torque limits (N*m)."""
+        self.client.setJointMotorControlArray(body, joints, self.client.VELOCITY_CONTROL,
+                                              targetVelocities=velocities, forces=forces)
+
+    def disable_motor(self, body: int, joint: int) -> None:
+        """Switch a joint's default motor off (zero-force velocity control): the joint goes limp."""
+        self.client.setJointMotorControl2(body, joint, self.client.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0)
+
+    def position_servo(self, body: int, joint: int, target_rad: float, force_n_m: float, position_gain: float,
+                       velocity_gain: float, max_velocity_rad_s: float | None = None) -> None:
+        """A joint's position servo: target (rad), torque limit (N*m), PD gains and an optional speed limit."""
+        kw: dict[str, float] = {"targetPosition": target_rad, "force": force_n_m, "positionGain": position_gain,
+                                "velocityGain": velocity_gain}
+        if max_velocity_rad_s is not None:
+            kw["maxVelocity"] = max_velocity_rad_s
+        self.client.setJointMotorControl2(body, joint, self.client.POSITION_CONTROL, **kw)
+
+    # ---- queries ------------------------------------------------------------------------------------------------
+    def ray_batch(self, starts: list[list[float]], ends: list[list[float]]) -> list[tuple[Any, ...]]:
+        """One batched ray cast: per ray (hit body id or -1, link, hit fraction, position, normal)."""
+        return list(self.client.rayTestBatch(starts, ends))
+
+    def contact_bodies(self, body: int) -> list[int]:
+        """Ids of the bodies in contact with `body` after the last step (one entry per contact point)."""
+        return [int(c[2]) for c in self.client.getContactPoints(bodyA=body)]
+
+    def closest_points(self, body_a: int, body_b: int, max_distance_m: float,
+                       link_a: int | None = None) -> list[tuple[float, Vec3]]:
+        """(distance m, point on body_b) of each closest-point pair within max_distance_m."""
+        p = self.client
+        pts = (p.getClosestPoints(body_a, body_b, max_distance_m) if link_a is None
+               else p.getClosestPoints(body_a, body_b, max_distance_m, linkIndexA=link_a))
+        return [(float(c[8]), tuple(c[6])) for c in pts]
+
+    # ---- transforms (pure functions of the client's math) ------------------------------------------------------
+    def quaternion_from_yaw(self, yaw_rad: float) -> Quat:
+        """The quaternion of a rotation by yaw_rad about +z."""
+        return tuple(self.client.getQuaternionFromEuler((0.0, 0.0, yaw_rad)))
+
+    def euler_from_quaternion(self, quat: Quat) -> Vec3:
+        """Roll, pitch, yaw (rad) of a quaternion."""
+        return tuple(self.client.getEulerFromQuaternion(quat))
+
+    def rotation_matrix(self, quat: Quat) -> tuple[float, ...]:
+        """The 3x3 rotation matrix of a quaternion, row-major, 9 values."""
+        return tuple(self.client.getMatrixFromQuaternion(quat))
+
+    def invert_transform(self, position: Vec3, orientation: Quat) -> Pose3:
+        """The inverse of a rigid transform."""
+        pos, quat = self.client.invertTransform(position, orientation)
+        return tuple(pos), tuple(quat)
+
+    def multiply_transforms(self, a: Pose3, b: Pose3) -> Pose3:
+        """The rigid transform a * b."""
+        pos, quat = self.client.multiplyTransforms(a[0], a[1], b[0], b[1])
+        return tuple(pos), tuple(quat)
 
     def close(self) -> None:
         """Disconnect the client."""

@@ -12,54 +12,17 @@ from __future__ import annotations
 
 import hashlib
 from collections.abc import Callable
-from typing import Literal
 
 import numpy as np
 import pandas as pd
-from pydantic import Field, field_validator
 
-from legbots_cli.fuzzy.rewards import RewardScales
 from legbots_cli.gait.cache import TransitionCache, cache_key
 from legbots_cli.gait.feasible import feasible_actions, feasible_count
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
-from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput, npy_blob
-
-Selection = Literal["random", "egreedy", "egreedy_0.1", "egreedy_0.2", "egreedy_0.5", "softmax", "ucb"]
-
-
-class Params(TaskParams):
-    """Knobs of a gait-learning unit; values the thesis does not give are marked in the experiment YAML."""
-
-    iterations: int = Field(150_000, ge=1)
-    selection: Selection = "random"  # egreedy_<eps> is shorthand for selection egreedy with that epsilon
-    epsilon: float = Field(0.1, ge=0.0, le=1.0)
-    softmax_beta: float = Field(5.0, gt=0.0)  # eq. 5.8 greediness beta (1 / temperature)
-    ucb_reward_bound: float = Field(1.0, gt=0.0)  # R of eq. 5.9: fuzzy rewards lie in [-1, 1]
-    reward: Literal["functional", "fuzzy6", "fuzzy_lambda"] = "fuzzy_lambda"  # Algorithm 1 line 9: Lambda FIS
-    alpha: float = Field(0.5, gt=0.0, le=1.0)
-    gamma: float = Field(0.8, ge=0.0, lt=1.0)  # the thesis's lambda < 1
-    faults: list[int] = Field(default_factory=list)  # disabled (limp) legs, 1..6
-    reward_scales: RewardScales = RewardScales()
-    dt_s: float = Field(1.0 / 120.0, gt=0.0, le=0.02)
-    solver_iterations: int = Field(30, ge=1)
-    settle_s: float = Field(1.0, gt=0.0)
-    margin_s: float = Field(0.15, ge=0.0)
-    rollout_steps: int = Field(60, ge=1)
-    log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
-    # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
-    # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
-    precompute: Literal["auto", "all", "lazy"] = "auto"
-    fill_workers: int = Field(1, ge=1, le=8)  # processes filling the feasible set (helpers share chunks by lock)
-
-    @field_validator("faults")
-    @classmethod
-    def _legs(cls, v: list[int]) -> list[int]:
-        if any(not 1 <= x <= 6 for x in v) or len(set(v)) != len(v):
-            raise ValueError("faults are distinct leg numbers 1..6")
-        return sorted(v)
-
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 
 def _precomputes(params: Params) -> bool:
     """Whether the unit fills the whole feasible set before learning."""

@@ -3,59 +3,15 @@ walking episode per unit, measured against the speed of eq. (1.1)."""
 
 from __future__ import annotations
 
-import re
-from typing import Literal
 
 import numpy as np
 import pandas as pd
-from pydantic import Field, field_validator
 
 from legbots_cli.robots.hexapod.gait import GAITS, predicted_speed
 from legbots_cli.robots.hexapod.walk import WalkSpec, walk
 from legbots_cli.sim.world import WorldSettings
-from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
-
-_FAULT = re.compile(r"^leg([1-6])_(locked|limp)$")
-
-
-def parse_faults(text: str) -> tuple[tuple[int, str], ...]:
-    """'none' -> (); 'leg2_limp' or 'leg2_limp+leg5_locked' -> ((2, 'limp'), (5, 'locked'))."""
-    if text.strip() in ("", "none"):
-        return ()
-    out = []
-    for part in text.split("+"):
-        m = _FAULT.match(part.strip())
-        if not m:
-            raise ValueError(f"fault {part!r} is not 'none' or leg<1-6>_<locked|limp>")
-        out.append((int(m.group(1)), m.group(2)))
-    legs = [leg for leg, _ in out]
-    if len(set(legs)) != len(legs):
-        raise ValueError(f"a leg is named twice in faults {text!r}")
-    return tuple(sorted(out))
-
-
-class Params(TaskParams):
-    """Knobs of one walking episode; defaults are plausible values where the thesis is silent (see the report)."""
-
-    gait: Literal["tripod", "wave"] = "tripod"
-    step_length_m: float = Field(default=0.08, gt=0.0, le=0.12)  # foot stroke relative to the trunk (Table 5.1: 0.08)
-    period_s: float = Field(default=2.0, gt=0.1, le=60.0)  # gait cycle time T, s
-    n_cycles: int = Field(default=3, ge=1, le=100)
-    swing_height_m: float = Field(default=0.03, ge=0.0, le=0.06)  # h of eq. (3.23); thesis silent
-    faults: str = "none"  # 'none' or e.g. 'leg2_limp', 'leg1_locked', 'leg2_limp+leg5_locked'
-    settle_s: float = Field(default=0.5, ge=0.0, le=10.0)  # standing time before walking, s
-    jitter_xy_m: float = Field(default=0.005, ge=0.0, le=0.1)  # uniform +- start position jitter, m
-    jitter_yaw_rad: float = Field(default=0.035, ge=0.0, le=0.5)  # uniform +- start heading jitter, rad
-    jitter_q_rad: float = Field(default=0.01, ge=0.0, le=0.1)  # uniform +- jitter of the standing joint angles, rad
-    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.01)  # physics time step, s
-    log_period_s: float = Field(default=0.05, gt=0.0, le=10.0)  # thinning of the steps table, s
-
-    @field_validator("faults")
-    @classmethod
-    def _faults(cls, v: str) -> str:
-        parse_faults(v)
-        return v
-
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput
+from legbots_cli.tasks.params.hexapod import HexapodWalkParams as Params, parse_faults
 
 def episodes(params: Params) -> int:
     """One episode per unit."""

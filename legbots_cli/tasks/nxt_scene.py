@@ -8,8 +8,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from legbots_cli.config.arena import Arena, Home
-from legbots_cli.robots.nxt import NxtRobot, Pose2D
+from legbots_cli.robots.nxt import NXT_MOUNTS, NxtRobot
 from legbots_cli.sim.arena import BuiltArena, build_arena
+from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.sensors import LightModel, SensorSuite, UltrasonicModel
 from legbots_cli.sim.world import World
 
@@ -38,7 +39,7 @@ def open_scene(world: World, arena: Arena, start: Pose2D, us: UltrasonicModel, l
     world.reset()
     built = build_arena(world, arena)
     robot = NxtRobot(world, start)
-    sensors = SensorSuite(world, robot.body, built, us, light)
+    sensors = SensorSuite(world, robot.body, built, us, light, mounts=NXT_MOUNTS)
     world.step(max(1, round(SETTLE_S / world.settings.dt_s)))
     return Scene(world, built, robot, sensors)
 
@@ -53,7 +54,7 @@ class ContactCounter:
 
     def update(self, world: World, body: int) -> int:
         """Check contacts now; returns how many solids started touching the robot (and adds them to onsets)."""
-        now = frozenset(int(c[2]) for c in world.p.getContactPoints(bodyA=body) if int(c[2]) in self.solids)
+        now = frozenset(b for b in world.contact_bodies(body) if b in self.solids)
         new = len(now - self.touching)
         self.touching = now
         self.onsets += new

@@ -12,97 +12,24 @@ unfinished at `timeout_s`, or earlier when it is stuck against a wall or obstacl
 from __future__ import annotations
 
 import math
-from typing import Literal
 
 import numpy as np
 import pandas as pd
-from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
                                    WanderState, avoid, seek, stop, wander, wander_update)
 from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.coordination.subsumption import subsumption
-from legbots_cli.learning.policies import POLICIES
-from legbots_cli.robots.nxt import Pose2D
+from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.tasks import reach_target
-from legbots_cli.tasks.base import Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.tasks.params.nxt import QNavigationParams as Params
 from legbots_cli.tasks.nxt_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
 
 STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
 LEARNED_LAYER: dict[str, str] = {"avoid": "avoid", "search": "seek"}  # learn mode -> subsumption layer it replaces
-
-
-class ActionSpec(BaseModel):
-    """One discrete action of a learned behaviour (fractions of the top wheel speed, 0.50 m/s)."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-    name: str = Field(min_length=1, max_length=40)
-    v: float = Field(ge=-1.0, le=1.0)  # forward command
-    omega: float = Field(ge=-1.0, le=1.0)  # turn command, > 0 turns left
-
-
-# Assumed action sets (the paper lists none): the fewest motor vectors that can both hit and clear an obstacle /
-# both lose and face the candle.  Avoid backs off only while turning: the sec. 3.1 reward pays +2 for any step that
-# is not very near, so a straight reverse is learned as "retreat forever" (tried: the robot never passed), while a
-# set without any backing action cannot free a robot whose obstacle sits in the blind gap between the two
-# ultrasonic cones (tried: avoid and search target dither in front of it until the timeout).
-DEFAULT_AVOID_ACTIONS: tuple[ActionSpec, ...] = (
-    ActionSpec(name="forward", v=0.4, omega=0.0),
-    ActionSpec(name="turn_left", v=0.15, omega=0.3),
-    ActionSpec(name="turn_right", v=0.15, omega=-0.3),
-    ActionSpec(name="back_left", v=-0.2, omega=0.3),
-    ActionSpec(name="back_right", v=-0.2, omega=-0.3),
-)
-DEFAULT_SEARCH_ACTIONS: tuple[ActionSpec, ...] = (
-    ActionSpec(name="forward", v=0.4, omega=0.0),
-    ActionSpec(name="forward_left", v=0.3, omega=0.15),
-    ActionSpec(name="forward_right", v=0.3, omega=-0.15),
-    ActionSpec(name="spin_left", v=0.0, omega=0.25),
-    ActionSpec(name="spin_right", v=0.0, omega=-0.25),
-)
-
-
-class Params(reach_target.Params):
-    """Reach-target knobs (sensors, motors, fixed behaviours) plus the learning set-up; see the experiment YAMLs."""
-
-    arena: str = "simple"
-    home: str = "home_centre"
-    coordinator: Literal["subsumption"] = "subsumption"  # Fig. 7: Q-learning inside the subsumption architecture
-    learn: Literal["none", "avoid", "search", "both"] = "avoid"  # which layers learn (none = Table 1 robot)
-    n_trials: int = Field(default=10, ge=1, le=1000)  # trials per robot (unit); Q carries over between them
-    goal: Literal["line", "candle"] = "line"  # what finishes a trial (see the module docstring)
-    goal_distance_m: float = Field(default=0.75, gt=0.0, le=20.0)  # goal line, along the home heading, m
-    timeout_s: float = Field(default=20.0, gt=0.0, le=3600.0)  # a trial ends unfinished after this, s
-    stall_s: float = Field(default=4.0, ge=0.0, le=3600.0)  # ... or when pushing against a solid this long (0: never), s
-    stall_m: float = Field(default=0.02, ge=0.0, le=1.0)  # "stuck": the axle moved less than this over stall_s, m
-    control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
-    log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
-    us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
-    us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
-    light_very_near: float = Field(default=330.0, ge=0.0, le=1024.0)  # search reward "very near", raw counts
-    alpha: float = Field(default=0.7, gt=0.0, le=1.0)  # learning rate (sec. 4.4)
-    gamma: float = Field(default=0.7, ge=0.0, lt=1.0)  # discount factor (sec. 4.4)
-    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial Q entries ("arbitrarily", sec. 2.2)
-    policy: str = "greedy"  # action selection (sec. 4.4: greedy); one of learning.policies.POLICIES
-    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # for policy egreedy
-    softmax_beta: float = Field(default=1.0, gt=0.0, le=100.0)  # for policy softmax (1 / temperature)
-    avoid_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_AVOID_ACTIONS, min_length=1, max_length=16)
-    search_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_SEARCH_ACTIONS, min_length=1, max_length=16)
-
-    @model_validator(mode="after")
-    def _learning_consistent(self) -> "Params":
-        if self.policy not in POLICIES:
-            raise ValueError(f"unknown policy {self.policy!r}; one of {', '.join(POLICIES)}")
-        if not self.light_near < self.light_very_near < self.light_stop:
-            raise ValueError("need light_near < light_very_near < light_stop")
-        for key in ("avoid_actions", "search_actions"):
-            names = [a.name for a in getattr(self, key)]
-            if len(set(names)) != len(names):
-                raise ValueError(f"{key}: action names must be unique")
-        return self
 
 
 def episodes(params: Params) -> int:

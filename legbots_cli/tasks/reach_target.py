@@ -4,89 +4,23 @@ the candle under subsumption or motor-schema coordination; one episode per unit.
 from __future__ import annotations
 
 import math
-from typing import Literal
 
 import pandas as pd
-from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
                                    WanderState, avoid, seek, stop, wander, wander_update)
 from legbots_cli.config.arena import load_arena
-from legbots_cli.config.errors import ConfigError
 from legbots_cli.coordination.motor_schema import motor_schema
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput
+from legbots_cli.tasks.params.nxt import ReachTargetParams as Params
 from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start, open_scene
 
 BEHAVIORS: tuple[str, ...] = ("avoid", "stop", "seek", "wander")
 CLEARANCE_CAP_M: float = 0.5  # clearances beyond this are not resolved (reported as this value), m
-
-
-class Params(TaskParams):
-    """Knobs of the reach-target task; defaults are plausible values where the paper is silent (see the report)."""
-
-    arena: str = "complete"  # arena name (arenas/<name>.yaml) or path
-    home: str = "home1"  # key of the arena's homes
-    coordinator: Literal["subsumption", "motor_schema"] = "subsumption"
-    timeout_s: float = Field(default=120.0, gt=0.0, le=3600.0)  # episode ends unsuccessfully after this, s
-    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.02)  # physics time step, s
-    control_period_s: float = Field(default=0.05, gt=0.0, le=1.0)  # sense-act cycle of the NXC loop, s
-    log_period_s: float = Field(default=0.1, gt=0.0, le=10.0)  # thinning of the steps table, s
-    pose_jitter_xy_m: float = Field(default=0.01, ge=0.0, le=0.5)  # std of the start position jitter, m
-    pose_jitter_yaw_rad: float = Field(default=0.035, ge=0.0, le=1.0)  # std of the start heading jitter, rad
-    us_noise_cm: float = Field(default=1.0, ge=0.0, le=50.0)  # ultrasonic noise std, cm
-    us_rays: int = Field(default=7, ge=1, le=64)  # rays per ultrasonic cone
-    us_cone_rad: float = Field(default=math.radians(30.0), gt=0.0, le=math.pi)  # ultrasonic cone width, rad
-    light_noise: float = Field(default=2.0, ge=0.0, le=100.0)  # light sensor noise std, raw counts
-    light_cos_power: float = Field(default=1.0, ge=0.0, le=10.0)  # exponent of the light sensor's cosine gain
-    cruise_speed: float = Field(default=0.5, ge=0.0, le=1.0)  # forward command of seek and wander
-    avoid_speed: float = Field(default=0.2, ge=0.0, le=1.0)  # forward (or reverse when very near) command of avoid
-    avoid_turn: float = Field(default=0.4, ge=0.0, le=1.0)  # turn command of avoid
-    seek_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # turn command of seek at full imbalance
-    wander_turn_max: float = Field(default=0.2, ge=0.0, le=1.0)  # wander's random turn bound
-    wander_period_s: float = Field(default=1.0, gt=0.0, le=60.0)  # wander redraws its turn this often, s
-    us_near_cm: float = Field(default=25.0, gt=0.0, le=255.0)  # avoid releaser: obstacle "near", cm
-    us_very_near_cm: float = Field(default=10.0, ge=0.0, le=255.0)  # avoid at full activation / reverses, cm
-    light_near: float = Field(default=230.0, ge=0.0, le=1024.0)  # seek releaser: candle "near", raw counts
-    light_stop: float = Field(default=700.0, ge=0.0, le=1024.0)  # stop releaser: candle "very near", raw counts
-    gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid
-    gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek
-    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor-schema gain of wander
-    sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
-
-    @model_validator(mode="after")
-    def _consistent(self) -> "Params":
-        if self.us_very_near_cm >= self.us_near_cm:
-            raise ValueError("us_very_near_cm must be below us_near_cm")
-        if self.light_stop <= self.light_near:
-            raise ValueError("light_stop must be above light_near")
-        if self.control_period_s < self.dt_s:
-            raise ValueError("control_period_s must be at least dt_s")
-        return self
-
-    @field_validator("arena")
-    @classmethod
-    def _known_arena(cls, v: str) -> str:
-        try:
-            load_arena(v)  # a broken arena file raises ConfigError naming that file's line
-        except ConfigError as e:
-            if e.file is None or e.message == "no such arena file":  # unknown name: point at this field
-                raise ValueError(e.message) from None
-            raise
-        return v
-
-    @field_validator("home")
-    @classmethod
-    def _known_home(cls, v: str, info: ValidationInfo) -> str:
-        name = info.data.get("arena")
-        if name is not None:
-            arena = load_arena(name)
-            if v not in arena.homes:
-                raise ValueError(f"unknown home {v!r} in arena {arena.name!r}; known: {', '.join(arena.homes)}")
-        return v
 
 
 def episodes(params: Params) -> int:
@@ -108,8 +42,8 @@ def _decide(params: Params, r: Readings, wstate: WanderState) -> Decision:
 def _clearance(world: World, robot: int, solids: tuple[int, ...]) -> float:
     best = CLEARANCE_CAP_M
     for body in solids:
-        for pt in world.p.getClosestPoints(robot, body, CLEARANCE_CAP_M):
-            best = min(best, float(pt[8]))
+        for distance_m, _ in world.closest_points(robot, body, CLEARANCE_CAP_M):
+            best = min(best, distance_m)
     return max(best, 0.0)
 
 

@@ -7,6 +7,7 @@ import pytest
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from tests.helpers import cli
+from legbots_cli.contracts import ExitStatus
 
 TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
 
@@ -57,15 +58,15 @@ def test_errors_name_file_line_field(tmp_path: Path, text: str, line: int, field
 def test_cli_validate_bad_file_exits_2_one_line(tmp_path: Path) -> None:
     p = write(tmp_path, "bad", "name: bad\ntask: toy\nparams:\n  n: -3\n")
     r = cli("validate", str(p))
-    assert r.code == 2
+    assert r.code == ExitStatus.BAD_INPUT
     lines = [ln for ln in r.err.splitlines() if ln.strip()]
     assert len(lines) == 1 and f"{p}:4: params.n:" in lines[0]
 
 
 def test_cli_run_bad_input_creates_no_run_dir(tmp_path: Path) -> None:
     out = tmp_path / "runs"
-    assert cli("run", str(TOY), "--out", str(out), "--set", "mu=50").code == 2
-    assert cli("run", str(tmp_path / "missing.yaml"), "--out", str(out)).code == 2
+    assert cli("run", str(TOY), "--out", str(out), "--set", "mu=50").code == ExitStatus.BAD_INPUT
+    assert cli("run", str(tmp_path / "missing.yaml"), "--out", str(out)).code == ExitStatus.BAD_INPUT
     assert not out.exists() or not any(out.rglob("manifest.json"))
 
 
@@ -73,4 +74,4 @@ def test_unwritable_output_folder_exits_2(tmp_path: Path) -> None:
     blocker = tmp_path / "file"
     blocker.write_text("not a folder")
     r = cli("run", str(TOY), "--out", str(blocker / "runs"), "-q")
-    assert r.code == 2 and "--out" in r.err
+    assert r.code == ExitStatus.BAD_INPUT and "--out" in r.err

@@ -11,6 +11,7 @@ from pathlib import Path
 import pandas as pd
 
 from legbots_cli.execution.runner import run_experiment
+from legbots_cli.contracts import ExitStatus
 
 ROOT = Path(__file__).resolve().parents[2]
 TOY = ROOT / "tests" / "fixtures" / "toy.yaml"
@@ -30,7 +31,7 @@ def test_sigterm_then_resume(tmp_path: Path) -> None:
         time.sleep(0.05)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    assert proc.returncode == ExitStatus.INTERRUPTED, err
     assert "--resume" in err
     run_dir = next(units.iterdir())
     m = json.loads((run_dir / "manifest.json").read_text())

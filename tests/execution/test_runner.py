@@ -8,13 +8,14 @@ import pandas as pd
 
 from legbots_cli.execution.runner import run_experiment
 from tests.helpers import cli
+from legbots_cli.contracts import ExitStatus
 
 TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
 
 
 def test_run_writes_manifest_config_and_tables(tmp_path: Path) -> None:
     r = cli("run", str(TOY), "--out", str(tmp_path), "-q")
-    assert r.code == 0, r.err
+    assert r.code == ExitStatus.OK, r.err
     run_dir = Path(r.out.strip().splitlines()[-1])
     m = json.loads((run_dir / "manifest.json").read_text())
     assert m["status"] == "complete" and m["root_seed"] == 7 and m["n_units"] == 6
@@ -34,14 +35,14 @@ def test_same_tables_with_one_or_two_workers(tmp_path: Path) -> None:
 
 def test_failed_unit_exit_3_then_resume_completes(tmp_path: Path, monkeypatch) -> None:
     r = cli("run", str(TOY), "--out", str(tmp_path), "-q", "--set", "fail_replicate=1")
-    assert r.code == 3
+    assert r.code == ExitStatus.UNIT_FAILED
     run_dir = Path(r.out.strip().splitlines()[-1])
     m = json.loads((run_dir / "manifest.json").read_text())
     assert m["status"] == "failed" and sum(u["status"] == "failed" for u in m["units"]) == 2
     assert not (run_dir / "episodes.parquet").exists()
     monkeypatch.setenv("TOY_NO_FAIL", "1")
     r2 = cli("run", "--resume", str(run_dir), "-q")
-    assert r2.code == 0, r2.err
+    assert r2.code == ExitStatus.OK, r2.err
     m2 = json.loads((run_dir / "manifest.json").read_text())
     assert m2["status"] == "complete" and len(m2["resumed_utc"]) == 1
 

@@ -6,7 +6,7 @@ import numpy as np
 
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report import coordination
-from legbots_cli.report.base import RunData
+from legbots_cli.results.run import RunData
 
 
 def test_median_interval_keeps_not_reached_and_p_value_direction() -> None:

@@ -6,7 +6,7 @@ import pandas as pd
 
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report import gait_learning as R
-from legbots_cli.report.base import RunData
+from legbots_cli.results.run import RunData
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -3,7 +3,7 @@
 from pathlib import Path
 
 from legbots_cli.execution.runner import run_experiment
-from legbots_cli.report.base import RunData
+from legbots_cli.results.run import RunData
 from legbots_cli.report.hexapod import build
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -6,7 +6,7 @@ import pytest
 
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report import qlearning
-from legbots_cli.report.base import RunData
+from legbots_cli.results.run import RunData
 
 
 def _tiny(name: str, tmp: Path, *extra: str) -> RunData:

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from legbots_cli.config.arena import load_arena
-from legbots_cli.robots.nxt import LIGHT_LEFT, US_LEFT, NxtRobot, Pose2D
+from legbots_cli.robots.nxt import LIGHT_LEFT, NXT_MOUNTS, US_LEFT, NxtRobot, Pose2D
 from legbots_cli.sim.arena import build_arena
 from legbots_cli.sim.sensors import LIGHT_MAX, LightModel, SensorSuite, UltrasonicModel, light_level
 from legbots_cli.sim.world import World
@@ -48,7 +48,8 @@ def scene(tmp_path: Path):
 
 def test_ultrasonic_reads_distance_to_wall_in_whole_cm(scene) -> None:
     w, built, robot = scene
-    quiet = SensorSuite(w, robot.body, built, UltrasonicModel(n_rays=7, noise_cm=0.0), LightModel(noise=0.0))
+    quiet = SensorSuite(w, robot.body, built, UltrasonicModel(n_rays=7, noise_cm=0.0), LightModel(noise=0.0),
+                        mounts=NXT_MOUNTS)
     rng = np.random.default_rng(0)
     # facing -y: the south wall's inner face is at y = 0, the left/right sensors look 20 deg off
     pose = Pose2D(1.0, 0.5, -math.pi / 2)
@@ -65,7 +66,7 @@ def test_ultrasonic_no_echo_reads_255() -> None:
     with World() as w:
         built = build_arena(w, arena)
         robot = NxtRobot(w, Pose2D(0.3, 0.3, 0.0))
-        suite = SensorSuite(w, robot.body, built, UltrasonicModel(noise_cm=0.0))
+        suite = SensorSuite(w, robot.body, built, UltrasonicModel(noise_cm=0.0), mounts=NXT_MOUNTS)
         # lift the pose reading above the walls: rays at 0.10 m from (x, y) far outside see nothing
         rd = suite.read(Pose2D(10.0, 10.0, 0.0), np.random.default_rng(0))
         assert rd.us_left_cm == 255.0 and rd.us_right_cm == 255.0
@@ -73,7 +74,7 @@ def test_ultrasonic_no_echo_reads_255() -> None:
 
 def test_light_is_occluded_by_an_obstacle(scene) -> None:
     w, built, robot = scene
-    suite = SensorSuite(w, robot.body, built, light=LightModel(noise=0.0))
+    suite = SensorSuite(w, robot.body, built, light=LightModel(noise=0.0), mounts=NXT_MOUNTS)
     rng = np.random.default_rng(0)
     behind_blocker = suite.read(Pose2D(1.0, 1.2, math.pi / 2), rng)  # the box stands between robot and candle
     clear = suite.read(Pose2D(1.6, 1.2, math.pi / 2 + 0.6), rng)  # off to the side, facing the candle
@@ -83,7 +84,7 @@ def test_light_is_occluded_by_an_obstacle(scene) -> None:
 
 def test_noise_comes_only_from_the_generator(scene) -> None:
     w, built, robot = scene
-    suite = SensorSuite(w, robot.body, built, UltrasonicModel(noise_cm=3.0), LightModel(noise=5.0))
+    suite = SensorSuite(w, robot.body, built, UltrasonicModel(noise_cm=3.0), LightModel(noise=5.0), mounts=NXT_MOUNTS)
     pose = Pose2D(1.0, 0.5, -math.pi / 2)
     a = suite.read(pose, np.random.default_rng(7))
     b = suite.read(pose, np.random.default_rng(7))

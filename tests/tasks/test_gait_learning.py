@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from legbots_cli.tasks import gait_learning as G
-from legbots_cli.tasks.base import Unit, UnitContext
+from legbots_cli.contracts import Unit, UnitContext
 
 
 def _unit(params: G.Params, seed: int = 5) -> Unit:

@@ -5,7 +5,8 @@ import pytest
 from pydantic import ValidationError
 
 from legbots_cli.tasks import hexapod_walk as hw
-from legbots_cli.tasks.base import Unit, UnitContext, load_task
+from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.registry import load_task
 
 
 def _unit(params: hw.Params, seed: int = 11) -> Unit:

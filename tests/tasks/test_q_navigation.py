@@ -7,7 +7,7 @@ import pytest
 from pydantic import ValidationError
 
 from legbots_cli.tasks import q_navigation as qn
-from legbots_cli.tasks.base import Unit, UnitContext
+from legbots_cli.contracts import Unit, UnitContext
 
 LEARNING_COLUMNS = {"unit_id", "replicate", "alpha", "trial", "iteration", "state", "action", "reward",
                     "cumulative_reward", "collision", "behaviour"}

@@ -8,7 +8,7 @@ from pydantic import ValidationError
 
 from legbots_cli.config.arena import load_arena
 from legbots_cli.tasks import reach_target as rt
-from legbots_cli.tasks.base import Unit, UnitContext
+from legbots_cli.contracts import Unit, UnitContext
 
 EPISODE_COLUMNS = {"experiment", "unit_id", "replicate", "seed", "home", "coordinator", "success",
                    "time_to_target_s", "path_length_m", "collisions", "min_clearance_m",

@@ -32,8 +32,8 @@ def wrap(a: np.ndarray) -> np.ndarray:
 
 def add_ground(world: World, friction: float = 1.0) -> int:
     """Load the flat ground plane (pybullet_data plane.urdf) and return its body id."""
-    pid = world.p.loadURDF("plane.urdf")
-    world.p.changeDynamics(pid, -1, lateralFriction=friction)
+    pid = world.load_urdf("plane.urdf")
+    world.set_friction(pid, -1, friction)
     return pid
 
 
@@ -43,20 +43,17 @@ class Hexapod:
     def __init__(self, world: World, geometry: Geometry | None = None, urdf_path: Path = URDF_PATH,
                  base_xyz: tuple[float, float, float] = (0.0, 0.0, 0.3), base_yaw_rad: float = 0.0) -> None:
         self.world = world
-        self.p = world.p
         self.geom = geometry or load_geometry()
-        p = self.p
-        self.body = p.loadURDF(str(urdf_path), basePosition=base_xyz,
-                               baseOrientation=p.getQuaternionFromEuler((0.0, 0.0, base_yaw_rad)),
-                               flags=p.URDF_USE_INERTIA_FROM_FILE)
-        names = {p.getJointInfo(self.body, j)[1].decode(): j for j in range(p.getNumJoints(self.body))}
+        w = world
+        self.body = w.load_urdf(str(urdf_path), base_xyz, w.quaternion_from_yaw(base_yaw_rad), inertia_from_file=True)
+        names = w.joint_indices(self.body)
         self.joint_ids = np.array([[names[f"{k}_{i + 1}"] for k in ("coxa", "femur", "tibia")]
                                    for i in range(N_LEGS)], dtype=int)
         self.foot_links = np.array([names[f"foot_{i + 1}"] for i in range(N_LEGS)], dtype=int)
         self._foot_index = {int(f): i for i, f in enumerate(self.foot_links)}
         self.mount = self.geom.mount_angles_rad
-        self._base_inertial = np.array(p.getDynamicsInfo(self.body, -1)[3])  # COM offset in the trunk frame
-        self._masses = np.array([p.getDynamicsInfo(self.body, j)[0] for j in range(-1, p.getNumJoints(self.body))])
+        self._base_inertial = np.array(w.inertial_frame(self.body, -1)[0])  # COM offset in the trunk frame
+        self._masses = np.array([w.mass(self.body, j) for j in range(-1, w.num_joints(self.body))])
         self.faults: dict[int, str] = {i + 1: "ok" for i in range(N_LEGS)}
         self._locked_q: dict[int, np.ndarray] = {}
         self._target = self.joint_angles()
@@ -83,7 +80,7 @@ class Hexapod:
             raise ValueError(f"joint targets must have shape (6, 3), got {q.shape}")
         self._target = q.copy()
         u = self.to_urdf(q)
-        p, sv = self.p, self.geom.servo
+        w, sv = self.world, self.geom.servo
         for i in range(N_LEGS):
             mode = self.faults[i + 1]
             if mode == "limp":
@@ -91,13 +88,11 @@ class Hexapod:
             for j in range(3):
                 jid = int(self.joint_ids[i, j])
                 if mode == "locked":
-                    p.setJointMotorControl2(self.body, jid, p.POSITION_CONTROL,
-                                            targetPosition=float(self._locked_q[i + 1][j]), force=LOCK_TORQUE_N_M,
-                                            positionGain=sv.position_gain, velocityGain=sv.velocity_gain)
+                    w.position_servo(self.body, jid, float(self._locked_q[i + 1][j]), LOCK_TORQUE_N_M,
+                                     sv.position_gain, sv.velocity_gain)
                 else:
-                    p.setJointMotorControl2(self.body, jid, p.POSITION_CONTROL, targetPosition=float(u[i, j]),
-                                            force=sv.torque_n_m, maxVelocity=sv.speed_rad_s,
-                                            positionGain=sv.position_gain, velocityGain=sv.velocity_gain)
+                    w.position_servo(self.body, jid, float(u[i, j]), sv.torque_n_m, sv.position_gain,
+                                     sv.velocity_gain, max_velocity_rad_s=sv.speed_rad_s)
 
     def set_fault(self, leg: int, mode: str) -> None:
         """Leg `leg` (1..6): 'locked' = seized at its current angles, 'limp' = zero motor force, 'ok' = healthy."""
@@ -108,51 +103,50 @@ class Hexapod:
         self.faults[leg] = mode
         jids = [int(j) for j in self.joint_ids[leg - 1]]
         if mode == "locked":
-            self._locked_q[leg] = np.array([s[0] for s in self.p.getJointStates(self.body, jids)])
+            self._locked_q[leg] = np.array(self.world.joint_states(self.body, jids)[0])
         elif mode == "limp":
             for jid in jids:  # zero force disables PyBullet's motor; only URDF damping remains
-                self.p.setJointMotorControl2(self.body, jid, self.p.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0)
+                self.world.disable_motor(self.body, jid)
         self.set_joint_targets(self._target)
 
     # ---- state readout -----------------------------------------------------------------------------------------
     def joint_angles(self) -> np.ndarray:
         """Measured joint angles, thesis convention, rad, (6, 3)."""
-        st = self.p.getJointStates(self.body, [int(j) for j in self.joint_ids.ravel()])
-        return self.from_urdf(np.array([s[0] for s in st]))
+        q, _ = self.world.joint_states(self.body, [int(j) for j in self.joint_ids.ravel()])
+        return self.from_urdf(np.array(q))
 
     def joint_velocities(self) -> np.ndarray:
         """Measured joint rates, rad/s, (6, 3)."""
-        st = self.p.getJointStates(self.body, [int(j) for j in self.joint_ids.ravel()])
-        return np.array([s[1] for s in st]).reshape(N_LEGS, 3)
+        _, dq = self.world.joint_states(self.body, [int(j) for j in self.joint_ids.ravel()])
+        return np.array(dq).reshape(N_LEGS, 3)
 
     def trunk_pose(self) -> np.ndarray:
         """(x, y, z, roll, pitch, yaw) of the trunk frame {O'} in the ground frame, m and rad."""
-        pos, orn = self.p.getBasePositionAndOrientation(self.body)
-        r = np.array(self.p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        pos, orn = self.world.base_pose(self.body)
+        r = np.array(self.world.rotation_matrix(orn)).reshape(3, 3)
         origin = np.array(pos) - r @ self._base_inertial
-        return np.concatenate([origin, self.p.getEulerFromQuaternion(orn)])
+        return np.concatenate([origin, self.world.euler_from_quaternion(orn)])
 
     def trunk_velocity(self) -> np.ndarray:
         """Linear (m/s) and angular (rad/s) velocity of the trunk's COM in the ground frame, (6,)."""
-        v, w = self.p.getBaseVelocity(self.body)
+        v, w = self.world.base_velocity(self.body)
         return np.array(v + w)
 
     def foot_positions(self) -> np.ndarray:
         """Foot-sphere centres (the kinematic leg tips) in the ground frame, m, (6, 3)."""
-        st = self.p.getLinkStates(self.body, [int(f) for f in self.foot_links])
+        st = self.world.link_states(self.body, [int(f) for f in self.foot_links])
         return np.array([s[4] for s in st])
 
     def _others(self) -> list[int]:
-        p = self.p
-        return [p.getBodyUniqueId(k) for k in range(p.getNumBodies()) if p.getBodyUniqueId(k) != self.body]
+        return [b for b in self.world.body_ids() if b != self.body]
 
     def _nearest(self, link: int) -> tuple[float, tuple[float, float, float] | None]:
         """Smallest distance (m) from a link to another body within CONTACT_TOL_M, and the point on that body."""
         best, where = float("inf"), None
         for other in self._others():
-            for c in self.p.getClosestPoints(self.body, other, CONTACT_TOL_M, linkIndexA=link):
-                if c[8] < best:
-                    best, where = c[8], c[6]
+            for d, point in self.world.closest_points(self.body, other, CONTACT_TOL_M, link_a=link):
+                if d < best:
+                    best, where = d, point
         return best, where
 
     def foot_contact_points(self) -> np.ndarray:
@@ -174,9 +168,9 @@ class Hexapod:
 
     def com(self) -> np.ndarray:
         """Whole-robot centre of mass in the ground frame, m, (3,)."""
-        p = self.p
-        base = np.array(p.getBasePositionAndOrientation(self.body)[0])
-        links = np.array([s[0] for s in p.getLinkStates(self.body, list(range(p.getNumJoints(self.body))))])
+        w = self.world
+        base = np.array(w.base_pose(self.body)[0])
+        links = np.array([s[0] for s in w.link_states(self.body, list(range(w.num_joints(self.body))))])
         pts = np.vstack([base, links])
         return (self._masses[:, None] * pts).sum(axis=0) / self._masses.sum()
 
@@ -184,20 +178,20 @@ class Hexapod:
     def place(self, q: np.ndarray, xy: tuple[float, float] = (0.0, 0.0), yaw_rad: float = 0.0) -> None:
         """Set-up only (never while walking): put the robot level at (x, y, yaw) in configuration q (thesis angles),
         with its lowest point just above the ground, at rest, servos holding q."""
-        p = self.p
+        w = self.world
         u = self.to_urdf(q)
         for i in range(N_LEGS):
             for j in range(3):
-                p.resetJointState(self.body, int(self.joint_ids[i, j]), float(u[i, j]), 0.0)
-        orn = p.getQuaternionFromEuler((0.0, 0.0, yaw_rad))
-        r = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+                w.reset_joint(self.body, int(self.joint_ids[i, j]), float(u[i, j]), 0.0)
+        orn = w.quaternion_from_yaw(yaw_rad)
+        r = np.array(w.rotation_matrix(orn)).reshape(3, 3)
         z0 = 0.5  # m, well above the ground while measuring the robot's lowest point
         com = np.array([xy[0], xy[1], z0]) + r @ self._base_inertial
-        p.resetBasePositionAndOrientation(self.body, com.tolist(), orn)
-        low = min(p.getAABB(self.body, j)[0][2] for j in range(-1, p.getNumJoints(self.body)))
+        w.reset_base(self.body, com.tolist(), orn)
+        low = w.aabb_min_z(self.body)
         com[2] -= low - PLACE_CLEARANCE_M
-        p.resetBasePositionAndOrientation(self.body, com.tolist(), orn)
-        p.resetBaseVelocity(self.body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        w.reset_base(self.body, com.tolist(), orn)
+        w.reset_base_velocity(self.body)
         self.set_joint_targets(np.asarray(q, dtype=float))
 
     def settle(self, duration_s: float) -> None:

@@ -1,0 +1,108 @@
+"""The lowest room: the task contract, the plugin records and the exit statuses (imports nothing of the project)."""
+
+from __future__ import annotations
+
+import enum
+import io
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+import pandas as pd
+from pydantic import BaseModel, ConfigDict
+
+
+class ExitStatus(enum.IntEnum):
+    """Process exit codes of every `legbots` command."""
+
+    OK = 0
+    DIFFERENCE = 1  # a comparison found a difference
+    BAD_INPUT = 2  # usage, config, missing file: one line `file:line: field: what`, nothing written
+    UNIT_FAILED = 3  # a unit (or the command) failed
+    INTERRUPTED = 130  # Ctrl-C / SIGTERM
+
+
+class TaskParams(BaseModel):
+    """Base of every task's parameter model: frozen, unknown keys rejected."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+@dataclass(frozen=True)
+class Unit:
+    """One simulation unit: a grid condition times one replicate, with its own seed."""
+
+    experiment: str
+    unit_id: str  # stable hash of the resolved spec
+    index: int  # position in the expanded grid x replicates (fixes the seed)
+    replicate: int
+    seed: int  # entropy for numpy.random.default_rng, spawned from the root seed
+    condition: Mapping[str, Any]  # the grid values of this unit, e.g. {"home": "home1"}
+    params: TaskParams  # resolved, validated task parameters (condition applied)
+
+
+def _no_progress(n: int) -> None:
+    """The default progress hook: ignore the count."""
+
+
+@dataclass
+class UnitContext:
+    """What the runner hands a task besides its unit: the generator and a progress hook."""
+
+    rng: np.random.Generator
+    progress: Callable[[int], None] = _no_progress  # call with episodes just finished
+    cache_dir: str | None = None  # shared, content-addressed cache folder (e.g. gait transitions)
+
+
+@dataclass
+class UnitOutput:
+    """Tidy tables produced by one unit, keyed by table name (episodes, steps, learning, ...).
+
+    A task writes its measurements only; the run writer (results/rundir.py) adds the unit's identity columns."""
+
+    tables: dict[str, pd.DataFrame] = field(default_factory=dict)
+    blobs: dict[str, bytes] = field(default_factory=dict)  # small binary artefacts (e.g. .npy Q-tables)
+
+
+def npy_blob(array: np.ndarray) -> bytes:
+    """An array as the bytes of a .npy file (for UnitOutput.blobs; read back with numpy.load)."""
+    buf = io.BytesIO()
+    np.save(buf, array, allow_pickle=False)
+    return buf.getvalue()
+
+
+class Task(Protocol):
+    """A task module: `Params` (a TaskParams subclass), `episodes(params)` and `run(unit, ctx)`."""
+
+    Params: type[TaskParams]
+
+    def episodes(self, params: Any) -> int: ...
+
+    def run(self, unit: Unit, ctx: UnitContext) -> UnitOutput: ...
+
+
+@dataclass(frozen=True)
+class TaskEntry:
+    """A registered task: its module, its Params model (importable without pybullet) and its reporter."""
+
+    module: str  # the task module: Params, episodes(params), run(unit, ctx)
+    params: str  # "module:Class" of its TaskParams model; imported to validate a file, needs no physics
+    reporter: str | None = None  # module exposing build(run: RunData, out: Path) -> Section
+
+
+@dataclass(frozen=True)
+class BenchEntry:
+    """A registered speed benchmark: "module:function" returning a DataFrame, its keyword arguments."""
+
+    target: str
+    kwargs: Mapping[str, Any] = field(default_factory=dict)
+    quick: bool = False  # part of the default `legbots bench` set
+
+
+@dataclass(frozen=True)
+class Plugin:
+    """What one `legbots.plugins` entry point names: tasks (with their reporters) and benchmarks."""
+
+    tasks: Mapping[str, TaskEntry] = field(default_factory=dict)
+    benches: Mapping[str, BenchEntry] = field(default_factory=dict)

@@ -1,0 +1,53 @@
+"""The run reader: a read-only view of one run directory (manifest, resolved config, tables, blobs)."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+
+
+@dataclass
+class RunData:
+    """Read-only view of one run directory (runs/<experiment>/<run-id>/)."""
+
+    path: Path
+
+    @cached_property
+    def manifest(self) -> dict[str, Any]:
+        return json.loads((self.path / "manifest.json").read_text())
+
+    @cached_property
+    def config(self) -> dict[str, Any]:
+        """The resolved experiment (as written to config.yaml)."""
+        return yaml.safe_load((self.path / "config.yaml").read_text())
+
+    @property
+    def experiment(self) -> str:
+        return str(self.manifest["experiment"])
+
+    @property
+    def run_id(self) -> str:
+        return str(self.manifest["run_id"])
+
+    def has_table(self, name: str) -> bool:
+        return (self.path / f"{name}.parquet").is_file()
+
+    def table(self, name: str) -> pd.DataFrame:
+        """A run-level table (episodes, steps, learning, ...), rows ordered by unit index."""
+        return pd.read_parquet(self.path / f"{name}.parquet")
+
+    def blob_path(self, unit_id: str, name: str) -> Path:
+        """Path of a unit's binary artefact (e.g. a Q-table .npy)."""
+        return self.path / "units" / unit_id / name
+
+    def provenance(self) -> str:
+        """One line naming the run: experiment/run-id, root seed, commit."""
+        m = self.manifest
+        return (f"run `{m['experiment']}/{m['run_id']}` (root seed {m['root_seed']}, "
+                f"commit {str(m.get('git_commit') or 'unknown')[:10]}, {m.get('n_units')} units)")
