@@ -14,7 +14,7 @@ from legbots_cli.robots.hexapod.robot import Hexapod, add_ground
 from legbots_cli.robots.hexapod.states import rest_leg_vectors
 from legbots_cli.sim.world import World, WorldSettings
 
-CONTROL_STEPS: int = 2  # physics steps per servo update, as in walk.py
+CONTROL_STEPS: int = 2  # physics steps per servo update, as in tasks/hexapod_episode.py
 
 
 def _physics_rate(n_steps: int) -> tuple[float, float]:

@@ -12,7 +12,7 @@ import pandas as pd
 from legbots_cli.behaviors.q_behaviors import QBehavior
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.tasks import q_navigation
-from legbots_cli.tasks.base import Unit, UnitContext
+from legbots_cli.contracts import Unit, UnitContext
 
 TIMED = ("observe", "propose", "commit")  # the learning work of a control step: update, action selection, record
 

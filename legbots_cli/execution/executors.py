@@ -10,7 +10,7 @@ from typing import Any
 
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.execution.worker import execute_unit, execute_unit_pooled
-from legbots_cli.tasks.base import Unit
+from legbots_cli.contracts import Unit
 
 OnEpisodes = Callable[[int], None]
 

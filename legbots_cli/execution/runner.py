@@ -14,7 +14,8 @@ from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
-from legbots_cli.tasks.base import Unit, load_task
+from legbots_cli.contracts import Unit
+from legbots_cli.registry import load_task
 
 Executor = Literal["auto", "process", "pool", "ray"]
 

@@ -8,7 +8,7 @@ import json
 import numpy as np
 
 from legbots_cli.config.experiment import Experiment
-from legbots_cli.tasks.base import Unit
+from legbots_cli.contracts import Unit
 
 
 def unit_seed(root_seed: int, index: int) -> int:

@@ -10,7 +10,8 @@ from typing import Any, Callable
 import numpy as np
 
 from legbots_cli.results.rundir import RunDir
-from legbots_cli.tasks.base import Unit, UnitContext, load_task
+from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.registry import load_task
 
 
 def execute_unit(task_name: str, unit: Unit, run_path: str, cache_dir: str | None,

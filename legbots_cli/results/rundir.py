@@ -14,7 +14,7 @@ import yaml
 
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, write_text
-from legbots_cli.tasks.base import Unit, UnitOutput
+from legbots_cli.contracts import Unit, UnitOutput
 
 UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means the unit is complete
 

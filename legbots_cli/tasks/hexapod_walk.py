@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.robots.hexapod.gait import GAITS, predicted_speed
-from legbots_cli.robots.hexapod.walk import WalkSpec, walk
+from legbots_cli.tasks.hexapod_episode import WalkSpec, walk
 from legbots_cli.sim.world import WorldSettings
 from legbots_cli.contracts import Unit, UnitContext, UnitOutput
 from legbots_cli.tasks.params.hexapod import HexapodWalkParams as Params, parse_faults

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from legbots_cli.robots.hexapod.walk import WalkSpec, walk
+from legbots_cli.tasks.hexapod_episode import WalkSpec, walk
 
 
 def test_tripod_walk_moves_forward_upright():

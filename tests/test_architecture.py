@@ -1,0 +1,123 @@
+"""The layer order of ARCHITECTURE.md, checked on the code: no import runs upward, no physics outside the World."""
+
+from __future__ import annotations
+
+import ast
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parents[1] / "legbots_cli"
+
+# Top to bottom. A module may import its own room and any room below it; rooms on one line are siblings and must
+# not import each other. "legbots_cli" is the package root (__init__.py: the version).
+LAYERS: list[tuple[str, ...]] = [
+    ("__main__",),
+    ("main",),
+    ("commands",),
+    ("bench",),
+    ("report",),
+    ("execution",),
+    ("tasks",),
+    ("gait",),
+    ("robots",),
+    ("sim",),
+    ("behaviors",),
+    ("coordination", "learning", "fuzzy"),
+    ("results",),
+    ("config",),
+    ("registry",),
+    ("plugins",),
+    ("console",),
+    ("contracts",),
+    ("legbots_cli",),
+]
+RANK = {room: i for i, rooms in enumerate(LAYERS) for room in rooms}
+
+
+def _room(module: str) -> str:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "legbots_cli"
+
+
+def imports() -> list[tuple[str, int, str, str]]:
+    """(file, line, importing room, imported module) of every legbots_cli import, function-level ones included."""
+    out = []
+    for f in sorted(PKG.rglob("*.py")):
+        rel = f.relative_to(PKG.parent).with_suffix("")
+        module = ".".join(rel.parts).removesuffix(".__init__")
+        src = _room(module)
+        for node in ast.walk(ast.parse(f.read_text(encoding="utf-8"))):
+            names: list[str] = []
+            if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                if node.module == "legbots_cli":
+                    names = [f"legbots_cli.{a.name}" for a in node.names]
+                elif node.module.startswith("legbots_cli."):
+                    names = [node.module]
+            elif isinstance(node, ast.Import):
+                names = [a.name for a in node.names if a.name.startswith("legbots_cli")]
+            for name in names:
+                if name == "legbots_cli.__version__":
+                    name = "legbots_cli"
+                out.append((str(f.relative_to(PKG.parent)), node.lineno, src, name))
+    return out
+
+
+def violations(edges: list[tuple[str, int, str, str]]) -> list[str]:
+    """Every import that runs upward or sideways between sibling rooms, as `file:line: room -> module`."""
+    bad = []
+    for file, line, src, target in edges:
+        dst = _room(target)
+        if dst == src:
+            continue
+        if src not in RANK or dst not in RANK:
+            bad.append(f"{file}:{line}: room {src if src not in RANK else dst!r} is not in LAYERS")
+        elif RANK[dst] <= RANK[src]:
+            bad.append(f"{file}:{line}: {src} -> {target} runs {'sideways' if RANK[dst] == RANK[src] else 'upward'}")
+    return bad
+
+
+def test_every_room_is_placed() -> None:
+    rooms = {p.name for p in PKG.iterdir() if p.is_dir() and (p / "__init__.py").is_file()}
+    rooms |= {p.stem for p in PKG.glob("*.py") if p.stem != "__init__"}
+    assert rooms - set(RANK) == set(), "add the new room to LAYERS (and ARCHITECTURE.md)"
+
+
+def test_no_upward_import() -> None:
+    assert violations(imports()) == []
+
+
+def test_the_check_catches_an_upward_import() -> None:
+    assert violations([("legbots_cli/sim/x.py", 3, "sim", "legbots_cli.robots.nxt")]) != []
+    assert violations([("legbots_cli/fuzzy/x.py", 3, "fuzzy", "legbots_cli.learning")]) != []
+    assert violations([("legbots_cli/robots/x.py", 3, "robots", "legbots_cli.sim.world")]) == []
+
+
+RAW_CLIENT = re.compile(r"\.p\.|\bworld\.p\b|\bself\.p\b|\.client\.")
+
+
+def test_pybullet_only_behind_the_world_wrapper() -> None:
+    """Bodies are loaded, stepped, saved and restored through sim/world.py's typed methods only."""
+    bad = []
+    for f in sorted(PKG.rglob("*.py")):
+        if f == PKG / "sim" / "world.py":
+            continue
+        text = f.read_text(encoding="utf-8")
+        for i, line in enumerate(text.splitlines(), 1):
+            code = line.split("#", 1)[0]
+            if RAW_CLIENT.search(code) or re.search(r"^\s*(import pybullet|from pybullet)", code):
+                bad.append(f"{f.relative_to(PKG.parent)}:{i}: {line.strip()}")
+    allowed = {"legbots_cli/sim/__init__.py"}  # imports pybullet once, quietly
+    assert [b for b in bad if b.split(":")[0] not in allowed] == []
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in (PKG.parent / "experiments").glob("*.yaml")))
+def test_config_validates_without_physics(name: str) -> None:
+    """Validating an experiment file imports the task's Params only: pybullet stays unloaded."""
+    code = ("import sys\nfrom legbots_cli.config.experiment import load_experiment\n"
+            f"load_experiment({name!r})\nprint('pybullet' in sys.modules)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "False", r.stderr
