@@ -73,7 +73,9 @@ def npy_blob(array: np.ndarray) -> bytes:
 
 
 class Task(Protocol):
-    """A task module: `Params` (a TaskParams subclass), `episodes(params)` and `run(unit, ctx)`."""
+    """A task module: `Params` (a TaskParams subclass), `episodes(params)` and `run(unit, ctx)`.
+
+    Optional: `CONDITION_COLUMNS: dict[str, str]`, the column name of a grid knob when it differs from the knob."""
 
     Params: type[TaskParams]
 

@@ -26,7 +26,8 @@ def execute_unit(task_name: str, unit: Unit, run_path: str, cache_dir: str | Non
         meta = {"unit_id": unit.unit_id, "index": unit.index, "status": "complete",
                 "rows": {k: int(len(v)) for k, v in out.tables.items()}}
         RunDir(Path(run_path)).write_unit(unit, out, {**meta, "replicate": unit.replicate, "seed": unit.seed,
-                                                      "condition": dict(unit.condition)})
+                                                      "condition": dict(unit.condition)},
+                                          renames=getattr(task, "CONDITION_COLUMNS", None))
         meta["wall_s"] = round(time.perf_counter() - t0, 3)
         return meta
     except Exception as e:  # a failed unit is recorded, the run goes on

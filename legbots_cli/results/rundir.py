@@ -7,8 +7,10 @@ import json
 import os
 import shutil
 from pathlib import Path
+from collections.abc import Mapping
 from typing import Any
 
+import numpy as np
 import pandas as pd
 import yaml
 
@@ -17,6 +19,32 @@ from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, w
 from legbots_cli.contracts import Unit, UnitOutput
 
 UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means the unit is complete
+
+
+def identity_columns(unit: Unit, renames: Mapping[str, str] | None = None) -> dict[str, Any]:
+    """The columns naming a unit, in table order: unit_index, unit_id, experiment, replicate, seed (uint64), then
+    its condition knobs (grid values; non-scalars as text), each under `renames.get(knob, knob)`."""
+    cols: dict[str, Any] = {"unit_index": unit.index, "unit_id": unit.unit_id, "experiment": unit.experiment,
+                            "replicate": unit.replicate, "seed": np.uint64(unit.seed)}
+    for key, value in unit.condition.items():
+        name = (renames or {}).get(str(key), str(key))
+        cols.setdefault(name, value if np.isscalar(value) else str(value))
+    return cols
+
+
+def with_identity(df: pd.DataFrame, ids: Mapping[str, Any]) -> pd.DataFrame:
+    """`df` with the identity columns in front; a column the task already wrote keeps the task's values."""
+    df = df.copy()
+    at = 0
+    for name, value in ids.items():
+        if name in df.columns:
+            continue
+        if isinstance(value, np.uint64):
+            df.insert(at, name, np.full(len(df), value, dtype=np.uint64))
+        else:
+            df.insert(at, name, [value] * len(df))
+        at += 1
+    return df
 
 
 def utc_now() -> str:
@@ -68,19 +96,18 @@ class RunDir:
     def is_done(self, unit_id: str) -> bool:
         return (self.unit_dir(unit_id) / UNIT_DONE).is_file()
 
-    def write_unit(self, unit: Unit, out: UnitOutput, meta: dict[str, Any]) -> None:
-        """Write a unit's tables and blobs into a temp folder, then rename it into place."""
+    def write_unit(self, unit: Unit, out: UnitOutput, meta: dict[str, Any],
+                   renames: Mapping[str, str] | None = None) -> None:
+        """Write a unit's tables (identity columns added here, once for every task) and blobs into a temp folder,
+        then rename it into place. `renames`: the task's CONDITION_COLUMNS (grid knob -> column name)."""
+        ids = identity_columns(unit, renames)
         final = self.unit_dir(unit.unit_id)
         tmp = self.units_dir / f".tmp-{unit.unit_id}-{os.getpid()}"
         if tmp.exists():
             shutil.rmtree(tmp)
         tmp.mkdir()
         for name, df in sorted(out.tables.items()):
-            df = df.copy()
-            if "unit_index" not in df.columns:
-                df.insert(0, "unit_index", unit.index)
-            if "unit_id" not in df.columns:
-                df.insert(1, "unit_id", unit.unit_id)
+            df = with_identity(df, ids)
             write_parquet(tmp / f"{name}.parquet", df)
         for name, data in sorted(out.blobs.items()):
             write_bytes(tmp / name, data)

@@ -24,6 +24,9 @@ from legbots_cli.gait.transition import SimSettings, TransitionSimulator
 from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 
+CONDITION_COLUMNS: dict[str, str] = {"reward": "reward_kind"}  # grid knob -> its column (`reward` is a number)
+
+
 def _precomputes(params: Params) -> bool:
     """Whether the unit fills the whole feasible set before learning."""
     return params.precompute == "all" or (params.precompute == "auto" and params.iterations >= 20_000)
@@ -122,12 +125,9 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         if simulator is not None:
             simulator.close()
 
-    ids = {"unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
-    knobs = {"selection": params.selection, "reward_kind": params.reward,
-             "faults": ",".join(map(str, params.faults))}  # condition keys in the form the report reads
-    cond = {k: (str(v) if isinstance(v, (list, tuple)) else v) for k, v in unit.condition.items()
-            if k not in knobs and k != "reward"}
-    ids = {**ids, **cond, **knobs}
+    # the knobs in the form the report reads (whether or not they are grid knobs); the run writer adds the
+    # unit's identity columns and its other grid knobs (CONDITION_COLUMNS names the renamed one)
+    ids = {"selection": params.selection, "reward_kind": params.reward, "faults": ",".join(map(str, params.faults))}
     log = res.log
     if params.log_every > 1:
         keep = (log["iteration"] % params.log_every == 0) | (log["iteration"] == params.iterations)

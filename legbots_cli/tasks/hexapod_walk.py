@@ -31,11 +31,8 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
                     q_jitter_rad=qj)
     rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s))
     beta = GAITS[params.gait].duty_factor
-    base = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
-    for key, value in unit.condition.items():
-        base[str(key)] = value if np.isscalar(value) else str(value)
     s = rec.summary
-    episode = dict(base)
+    episode: dict = {}  # the unit's identity columns are added by the run writer
     episode.update({
         "gait": params.gait, "step_length_m": params.step_length_m, "period_s": params.period_s,
         "n_cycles": params.n_cycles, "fault": params.faults, "duty_factor": beta,
@@ -50,7 +47,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     })
     every = max(1, int(round(params.log_period_s / float(rec.t_s[1] - rec.t_s[0])))) if rec.t_s.size > 1 else 1
     idx = np.arange(0, rec.t_s.size, every)
-    steps = {"unit_id": np.full(idx.size, unit.unit_id), "t_s": np.round(rec.t_s[idx], 9),
+    steps = {"t_s": np.round(rec.t_s[idx], 9),
              "phase": np.round(np.mod(rec.t_s[idx] / params.period_s, 1.0), 9)}
     for k, name in enumerate(("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad")):
         steps[name] = rec.trunk_pose[idx, k]

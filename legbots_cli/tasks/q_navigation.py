@@ -77,13 +77,6 @@ class _Tally:
         self.cumulative = {k: 0.0 for k in layers}
 
 
-def _unit_keys(unit: Unit) -> dict:
-    keys = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
-    for k, v in unit.condition.items():
-        keys[str(k)] = v
-    return keys
-
-
 def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learners: dict[str, QBehavior],
            tally: _Tally, rng: np.random.Generator) -> tuple[dict, list[dict], list[dict]]:
     """Run one trial from the (jittered) home pose; returns its episode row, step rows and learning rows."""
@@ -103,7 +96,6 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
     trace: list[Pose2D] = []  # axle poses per control step (for the stall check)
     touch_run = 0  # consecutive control steps in contact with a wall or obstacle
     t0 = world.t_s
-    keys = _unit_keys(unit)
     wstate = WanderState()
     steps: list[dict] = []
     learning: list[dict] = []
@@ -128,7 +120,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
             tally.cumulative[layer] += tr.reward
             trial_iter[layer] += 1
             trial_reward[layer] += tr.reward
-            learning.append({**keys, "alpha": p.alpha, "trial": trial, "iteration": tally.iterations[layer],
+            learning.append({"alpha": p.alpha, "trial": trial, "iteration": tally.iterations[layer],
                              "trial_iteration": trial_iter[layer], "time_s": round(t, 9), "behaviour": layer,
                              "state": tr.state, "action": tr.action, "action_name": qb.actions[tr.action].name,
                              "next_state": tr.next_state, "reward": tr.reward,
@@ -155,7 +147,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
         done = success or how == "stalled" or k == max_steps
         if k % log_every == 0 or done:
             act = proposals[d.behavior][0] if d.behavior in learners else -1
-            steps.append({"unit_id": unit.unit_id, "trial": trial, "t_s": round(t, 9), "x_m": pose.x_m,
+            steps.append({"trial": trial, "t_s": round(t, 9), "x_m": pose.x_m,
                           "y_m": pose.y_m, "yaw_rad": pose.yaw_rad, "us_left_cm": r.us_left_cm,
                           "us_right_cm": r.us_right_cm, "light_left": r.light_left, "light_right": r.light_right,
                           "behavior": d.behavior, "action": act, "state_avoid": dz.avoid.state(r),
@@ -174,7 +166,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
     scene.robot.set_wheels(0.0, 0.0)
     for qb in learners.values():  # a transition whose outcome was never observed teaches nothing
         qb.drop()
-    episode = {**keys, "learn": p.learn, "alpha": p.alpha, "gamma": p.gamma, "policy": p.policy,
+    episode = {"learn": p.learn, "alpha": p.alpha, "gamma": p.gamma, "policy": p.policy,
                "arena": arena.name, "home": p.home, "trial": trial, "success": success, "finish": how,
                "time_s": t_finish, "duration_s": world.t_s - t0, "collisions": contacts.onsets,
                "total_reward": float(sum(trial_reward.values())),
@@ -213,6 +205,6 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     return UnitOutput(tables=tables, blobs=blobs)
 
 
-_LEARNING_COLUMNS = ["experiment", "unit_id", "replicate", "seed", "alpha", "trial", "iteration", "trial_iteration",
+_LEARNING_COLUMNS = ["alpha", "trial", "iteration", "trial_iteration",
                      "time_s", "behaviour", "state", "action", "action_name", "next_state", "reward",
                      "cumulative_reward", "collision", "terminal", "q_delta"]

@@ -95,7 +95,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             contacts.update(world, robot.body)
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
             if k % log_every == 0 or d.stop or k == max_steps:
-                row = {"unit_id": unit.unit_id, "t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
+                row = {"t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
                        "yaw_rad": pose.yaw_rad, "us_left_cm": readings.us_left_cm,
                        "us_right_cm": readings.us_right_cm, "light_left": readings.light_left,
                        "light_right": readings.light_right, "behavior": d.behavior,
@@ -126,10 +126,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     finally:
         world.close()
 
-    episode = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate,
-               "seed": unit.seed}
-    for key, value in unit.condition.items():
-        episode[str(key)] = value
+    episode: dict = {}  # the unit's identity columns are added by the run writer
     episode.update({
         "home": params.home, "coordinator": params.coordinator, "arena": arena.name,
         "success": success, "time_to_target_s": t_hit, "duration_s": duration,

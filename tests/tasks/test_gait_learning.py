@@ -9,6 +9,7 @@ import pytest
 
 from legbots_cli.tasks import gait_learning as G
 from legbots_cli.contracts import Unit, UnitContext
+from tests.helpers import written
 
 
 def _unit(params: G.Params, seed: int = 5) -> Unit:
@@ -35,6 +36,7 @@ def test_short_run_is_deterministic(outputs) -> None:
 
 def test_tables_and_blobs(outputs) -> None:
     a, _, _ = outputs
+    a = written(_unit(G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)), a, G.CONDITION_COLUMNS)
     learn = a.tables["learning"]
     assert len(learn) == 300 and learn["iteration"].iloc[-1] == 300
     for col in ("iteration", "s", "a", "reward", "s_next", "td_change", "explored_fraction", "unit_id",

@@ -7,6 +7,7 @@ from pydantic import ValidationError
 from legbots_cli.tasks import hexapod_walk as hw
 from legbots_cli.contracts import Unit, UnitContext
 from legbots_cli.registry import load_task
+from tests.helpers import written
 
 
 def _unit(params: hw.Params, seed: int = 11) -> Unit:
@@ -26,7 +27,7 @@ def test_registered_and_params_validate():
 
 def test_run_returns_tidy_tables_and_is_deterministic():
     p = hw.Params(gait="tripod", period_s=1.5, n_cycles=1, settle_s=0.2, faults="leg2_limp")
-    out = hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11)))
+    out = written(_unit(p), hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11))))
     eps, steps = out.tables["episodes"], out.tables["steps"]
     assert len(eps) == 1
     for col in ("unit_id", "replicate", "seed", "gait", "faults", "fault", "step_length_m", "period_s",
@@ -37,7 +38,7 @@ def test_run_returns_tidy_tables_and_is_deterministic():
     assert eps.forward_speed_m_s.iloc[0] > 0.0
     assert {"t_s", "x_m", "yaw_rad", "q11_rad", "q63_target_rad", "contact_6", "supported"} <= set(steps.columns)
     assert steps.t_s.diff().dropna().round(6).eq(0.05).all()
-    again = hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11)))
+    again = written(_unit(p), hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11))))
     assert eps.equals(again.tables["episodes"]) and steps.equals(again.tables["steps"])
     other = hw.run(_unit(p, 12), UnitContext(rng=np.random.default_rng(12)))
     assert other.tables["episodes"].start_yaw_rad.iloc[0] != eps.start_yaw_rad.iloc[0]  # jitter from the seed

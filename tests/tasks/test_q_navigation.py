@@ -8,6 +8,7 @@ from pydantic import ValidationError
 
 from legbots_cli.tasks import q_navigation as qn
 from legbots_cli.contracts import Unit, UnitContext
+from tests.helpers import written
 
 LEARNING_COLUMNS = {"unit_id", "replicate", "alpha", "trial", "iteration", "state", "action", "reward",
                     "cumulative_reward", "collision", "behaviour"}
@@ -19,7 +20,7 @@ STEP_COLUMNS = {"unit_id", "trial", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm"
 def _run(seed: int, **kw):
     p = qn.Params(**kw)
     u = Unit("t", f"u{seed}", 0, 2, seed, {"alpha": p.alpha}, p)
-    return qn.run(u, UnitContext(rng=np.random.default_rng(seed)))
+    return written(u, qn.run(u, UnitContext(rng=np.random.default_rng(seed))))
 
 
 @pytest.fixture(scope="module")

@@ -9,6 +9,7 @@ from pydantic import ValidationError
 from legbots_cli.config.arena import load_arena
 from legbots_cli.tasks import reach_target as rt
 from legbots_cli.contracts import Unit, UnitContext
+from tests.helpers import written
 
 EPISODE_COLUMNS = {"experiment", "unit_id", "replicate", "seed", "home", "coordinator", "success",
                    "time_to_target_s", "path_length_m", "collisions", "min_clearance_m",
@@ -20,7 +21,7 @@ STEP_COLUMNS = {"unit_id", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "us_rig
 def _run(seed: int, **kw):
     p = rt.Params(**kw)
     u = Unit("t", f"u{seed}", 0, 0, seed, {"coordinator": p.coordinator}, p)
-    return rt.run(u, UnitContext(rng=np.random.default_rng(seed)))
+    return written(u, rt.run(u, UnitContext(rng=np.random.default_rng(seed))))
 
 
 @pytest.mark.parametrize("coordinator", ["subsumption", "motor_schema"])
