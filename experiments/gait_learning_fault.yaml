@@ -15,6 +15,5 @@ params:
   alpha: 0.5               # ASSUMPTION (as hexapod_gait_learning.yaml)
   gamma: 0.8               # ASSUMPTION (as hexapod_gait_learning.yaml)
   rollout_steps: 60
-  fill_workers: 2           # the faulty leg's transitions are new: two processes fill them (the healthy unit hits the cache)
 quick:
   params: {iterations: 3000, rollout_steps: 30}

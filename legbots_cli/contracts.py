@@ -53,6 +53,7 @@ class UnitContext:
     rng: np.random.Generator
     progress: Callable[[int], None] = _no_progress  # call with episodes just finished
     cache_dir: str | None = None  # shared, content-addressed cache folder (e.g. gait transitions)
+    workers: int = 1  # processes this unit may use, itself included (decided by execution.runner.plan_workers)
 
 
 @dataclass

@@ -16,20 +16,20 @@ OnEpisodes = Callable[[int], None]
 
 
 def run_in_process(task: str, units: list[Unit], run_path: str, cache_dir: str | None,
-                   on_episodes: OnEpisodes) -> Iterator[dict[str, Any]]:
-    """Run units one after another in this process."""
+                   on_episodes: OnEpisodes, unit_workers: int = 1) -> Iterator[dict[str, Any]]:
+    """Run units one after another in this process (each may use `unit_workers` processes)."""
     for u in units:
-        yield execute_unit(task, u, run_path, cache_dir, on_episodes)
+        yield execute_unit(task, u, run_path, cache_dir, on_episodes, unit_workers)
 
 
 def run_in_pool(task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes,
-                workers: int) -> Iterator[dict[str, Any]]:
+                workers: int, unit_workers: int = 1) -> Iterator[dict[str, Any]]:
     """Run units over a pool of spawned processes; each builds its own physics world."""
     ctx = mp.get_context("spawn")
     with ctx.Manager() as manager:
         q = manager.Queue()
         with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            pending = {pool.submit(execute_unit_pooled, task, u, run_path, cache_dir, q) for u in units}
+            pending = {pool.submit(execute_unit_pooled, task, u, run_path, cache_dir, q, unit_workers) for u in units}
             try:
                 while pending:
                     done, pending = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)

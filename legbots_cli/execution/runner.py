@@ -60,7 +60,7 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists."""
     progress = progress or Progress()
     if resume is not None:
-        exp, rd = _reopen(resume, workers)
+        exp, rd = _reopen(resume)  # the resumed run goes on with this call's workers (plan_workers)
     else:
         exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
         check_writable(out)
@@ -88,6 +88,7 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     manifest.setdefault("resumed_utc", [])
     if resume is not None:
         manifest["resumed_utc"].append(utc_now())
+    manifest.setdefault("workers", []).append(workers)  # per start and resume: provenance, not identity
     rd.write_manifest(manifest)
     by_id = {u["unit_id"]: u for u in manifest["units"]}
     for u in units:
@@ -129,20 +130,42 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     return RunOutcome(path=rd.path, status=status, n_units=len(units), n_run=n_run, failed=failed)
 
 
+@dataclass(frozen=True)
+class WorkerPlan:
+    """How a run spends its `--workers` processes: the one place that decides it."""
+
+    executor: Literal["process", "pool", "ray"]
+    pool_size: int  # processes running units side by side (1: in this process)
+    unit_workers: int  # processes each unit may use itself (UnitContext.workers; e.g. a gait-cache fill)
+
+
+def plan_workers(workers: int, n_units: int, executor: Executor = "auto") -> WorkerPlan:
+    """Units first: up to `workers` of them side by side; the processes left over go to the units (at least 1)."""
+    workers = max(1, workers)
+    if executor == "ray":
+        return WorkerPlan("ray", 1, 1)  # the cluster schedules; a remote unit stays single-process
+    if executor == "process" or (executor == "auto" and (workers <= 1 or n_units <= 1)):
+        return WorkerPlan("process", 1, workers)
+    pool = max(1, min(workers, n_units))
+    return WorkerPlan("pool", pool, max(1, workers // pool))
+
+
 def _stream(task: str, todo: list[Unit], run_path: str, cache_dir: str, progress: Progress, workers: int,
             executor: Executor, ray_address: str | None, eps: dict[str, int]):
-    if executor == "ray":
+    plan = plan_workers(workers, len(todo), executor)
+    if plan.executor == "ray":
         for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
             progress.episodes(eps[rec["unit_id"]])
             yield rec
-    elif executor == "process" or (executor == "auto" and (workers <= 1 or len(todo) <= 1)):
-        yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes)
+    elif plan.executor == "process":
+        yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes, plan.unit_workers)
     else:
-        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, max(1, workers))
+        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers)
 
 
-def _reopen(run_dir: Path, workers: int) -> tuple[Experiment, RunDir]:
-    """Re-resolve a run's experiment from its own saved copy and invocation, for --resume."""
+def _reopen(run_dir: Path) -> tuple[Experiment, RunDir]:
+    """Re-resolve a run's experiment from its own saved copy and invocation, for --resume (workers are not part of
+    a run's identity: the resuming call's `workers` decide, through plan_workers)."""
     rd = RunDir(run_dir)
     if not (run_dir / "manifest.json").is_file():
         raise ConfigError("not a run directory (no manifest.json)", file=str(run_dir), field="--resume")

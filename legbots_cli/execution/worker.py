@@ -15,13 +15,13 @@ from legbots_cli.registry import load_task
 
 
 def execute_unit(task_name: str, unit: Unit, run_path: str, cache_dir: str | None,
-                 progress: Callable[[int], None] | None = None) -> dict[str, Any]:
+                 progress: Callable[[int], None] | None = None, unit_workers: int = 1) -> dict[str, Any]:
     """Run one unit and write its results; returns its status record (never raises for task errors)."""
     t0 = time.perf_counter()
     try:
         task = load_task(task_name)
         ctx = UnitContext(rng=np.random.default_rng(unit.seed), progress=progress or (lambda n: None),
-                          cache_dir=cache_dir)
+                          cache_dir=cache_dir, workers=unit_workers)
         out = task.run(unit, ctx)
         meta = {"unit_id": unit.unit_id, "index": unit.index, "status": "complete",
                 "rows": {k: int(len(v)) for k, v in out.tables.items()}}
@@ -47,6 +47,7 @@ class _QueueProgress:
 
 
 def execute_unit_pooled(task_name: str, unit: Unit, run_path: str, cache_dir: str | None,
-                        queue: Any) -> dict[str, Any]:
+                        queue: Any, unit_workers: int = 1) -> dict[str, Any]:
     """Entry point for process-pool workers: progress goes through a manager queue."""
-    return execute_unit(task_name, unit, run_path, cache_dir, _QueueProgress(queue) if queue is not None else None)
+    return execute_unit(task_name, unit, run_path, cache_dir, _QueueProgress(queue) if queue is not None else None,
+                        unit_workers)

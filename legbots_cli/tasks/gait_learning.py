@@ -70,16 +70,17 @@ def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[
 
 
 def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulate,
-          progress: Callable[[int], None]) -> None:
-    """Simulate every feasible pair into the cache, with `fill_workers - 1` helper processes."""
+          progress: Callable[[int], None], workers: int) -> None:
+    """Simulate every feasible pair into the cache, with `workers - 1` helper processes (the runner's UnitContext
+    .workers: the one place that decides how many processes a unit may use)."""
     helpers = []
-    if params.fill_workers > 1 and cache.folder is not None:
+    if workers > 1 and cache.folder is not None:
         import multiprocessing as mp
 
         ctx = mp.get_context("spawn")
-        pool = ctx.Pool(params.fill_workers - 1)
+        pool = ctx.Pool(workers - 1)
         args = (str(cache.folder.parents[1]), cache.key, settings, tuple(params.faults))
-        helpers = [pool.apply_async(_fill_helper, args) for _ in range(params.fill_workers - 1)]
+        helpers = [pool.apply_async(_fill_helper, args) for _ in range(workers - 1)]
         pool.close()
     reported = 0
 
@@ -118,7 +119,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
                         ucb_reward_bound=params.ucb_reward_bound, scales=params.reward_scales)
     try:
         if _precomputes(params):
-            _fill(cache, params, settings, simulate, ctx.progress)
+            _fill(cache, params, settings, simulate, ctx.progress, ctx.workers)
         res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
     finally:
         cache.flush()

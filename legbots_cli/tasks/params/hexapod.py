@@ -77,7 +77,6 @@ class GaitLearningParams(TaskParams):
     # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
     # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
     precompute: Literal["auto", "all", "lazy"] = "auto"
-    fill_workers: int = Field(1, ge=1, le=8)  # processes filling the feasible set (helpers share chunks by lock)
 
     @field_validator("faults")
     @classmethod
