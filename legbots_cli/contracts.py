@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 import io
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -64,6 +65,14 @@ class UnitOutput:
 
     tables: dict[str, pd.DataFrame] = field(default_factory=dict)
     blobs: dict[str, bytes] = field(default_factory=dict)  # small binary artefacts (e.g. .npy Q-tables)
+
+
+def table(rows: Sequence[Any], row_type: type) -> pd.DataFrame:
+    """Rows (instances of the dataclass `row_type`) as a table at the boundary: one column per field, in order."""
+    names = [f.name for f in dataclasses.fields(row_type)]
+    if not rows:
+        return pd.DataFrame(columns=names)
+    return pd.DataFrame([{n: getattr(r, n) for n in names} for r in rows], columns=names)
 
 
 def npy_blob(array: np.ndarray) -> bytes:

@@ -25,7 +25,7 @@ def bench_learning(n: int = 50_000, seed: int = 0) -> pd.DataFrame:
     rows: list[tuple[str, float, str]] = []
 
     small = QLearner(4, 3, alpha=0.7, gamma=0.7)  # the NXT behaviours' size: 4 states
-    ss, aa, rr = rng.integers(4, size=n), rng.integers(3, size=n), rng.normal(size=n)
+    ss, aa, rr = rng.integers(4, size=n).tolist(), rng.integers(3, size=n).tolist(), rng.normal(size=n).tolist()
     rows.append(("q_updates_per_s_4x3", _rate(lambda i: small.update(ss[i], aa[i], rr[i], ss[i - 1]), n),
                  "1/s"))
     rows.append(("egreedy_selections_per_s_3_actions",
@@ -36,8 +36,8 @@ def bench_learning(n: int = 50_000, seed: int = 0) -> pd.DataFrame:
     mask = feasible_mask()
     big = QLearner(729, 729, alpha=0.5, gamma=0.9, mask=mask)
     idx = [np.flatnonzero(r) for r in mask]
-    bs = rng.integers(729, size=n)
-    ba = np.array([idx[s][rng.integers(idx[s].size)] for s in bs])
+    bs = rng.integers(729, size=n).tolist()
+    ba = [int(idx[s][rng.integers(idx[s].size)]) for s in bs]
     rows.append(("q_updates_per_s_729x729_feasible",
                  _rate(lambda i: big.update(bs[i], ba[i], rr[i], ba[i]), n), "1/s"))
     rows.append(("egreedy_selections_per_s_729_masked",

@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import time
 from collections.abc import Iterator
+from typing import cast
 
 import numpy as np
 import pandas as pd
@@ -50,7 +51,7 @@ def bench_qlearning(condition: int = 1, seed: int = 0) -> pd.DataFrame:
     (action selection + Q update + bookkeeping, target < 5 %), and Q-updates per second.
     """
     exp = load_experiment("table2_learning_rate")
-    params = exp.condition_params[condition]
+    params = cast(q_navigation.Params, exp.condition_params[condition])
     unit = Unit(exp.name, "bench", condition, 0, seed, exp.conditions[condition], params)
     acc: dict[str, float] = {}
     with _timed_learning(acc):

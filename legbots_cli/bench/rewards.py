@@ -59,7 +59,8 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0) -> 
     add("functional", "python_scalar",
         _per_eval_s(lambda: [functional_reward(*(float(x1[k][i]) for k in k6)) for i in range(n_single)],
                     n_single), 1)
-    add("functional", "numpy_batched", _per_eval_s(lambda: functional_reward(*(xb[k] for k in k6)), n_batch),
+    dx, dy, dz, tx, ty, tz = (xb[k] for k in k6)
+    add("functional", "numpy_batched", _per_eval_s(lambda: functional_reward(dx, dy, dz, tx, ty, tz), n_batch),
         n_batch)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # scikit-fuzzy 0.5 calls np.maximum with 3 positionals

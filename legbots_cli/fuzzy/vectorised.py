@@ -51,11 +51,11 @@ class VectorisedFis:
         # per universe segment, the terms non-zero at either end (padded with a zero dummy term K)
         k_n = len(self.mfs)
         self.mf_ext = np.vstack([self.mf_table, np.zeros(len(self.x))])
-        nz = (self.mf_table[:, :-1] > 0) | (self.mf_table[:, 1:] > 0)  # (K, M-1)
-        width = max(1, int(nz.sum(axis=0).max()))
+        seg_nz = (self.mf_table[:, :-1] > 0) | (self.mf_table[:, 1:] > 0)  # (K, M-1)
+        width = max(1, int(seg_nz.sum(axis=0).max()))
         self.seg_terms = np.full((len(self.x) - 1, width), k_n, dtype=np.intp)
         for i in range(len(self.x) - 1):
-            ks = np.flatnonzero(nz[:, i])
+            ks = np.flatnonzero(seg_nz[:, i])
             self.seg_terms[i, : ks.size] = ks
         self.seg_terms_t = np.ascontiguousarray(self.seg_terms.T)  # (J, M-1)
         # rising parts mf[:p+1] and reversed falling parts mf[q:][::-1] of all terms, each lifted by 2k so that
@@ -130,8 +130,8 @@ class VectorisedFis:
         fall = np.where((q + cnt - 1 < m - 1) & (cnt > 0) & (c > 0.0), fall, x[-1])
         return np.stack([rise, fall], axis=-1)
 
-    def _all_crossings(self, cut: np.ndarray) -> np.ndarray:
-        """(n, 2K) refinement points of every term at once (same points as `_crossings` term by term)."""
+    def _all_crossings(self, cut: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(n, K) rising and (n, K) falling refinement points of every term at once (same points as `_crossings` term by term)."""
         x, m = self.x, len(self.x)
         flat = self.mf_table.ravel()
         c = cut

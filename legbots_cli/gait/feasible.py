@@ -29,8 +29,8 @@ def leg_move_allowed(frm: np.ndarray | int, to: np.ndarray | int) -> np.ndarray 
 @lru_cache(maxsize=1)
 def _mask() -> np.ndarray:
     d = digits_table().astype(np.int64)
-    per_leg = leg_move_allowed(d[:, None, :], d[None, :, :])  # (s, a, leg)
-    ok = per_leg.all(axis=2)
+    per_leg = np.asarray(leg_move_allowed(d[:, None, :], d[None, :, :]))  # (s, a, leg)
+    ok = np.asarray(per_leg.all(axis=2))
     ok[np.arange(N_STATES), np.arange(N_STATES)] = False  # a = s: no leg moves
     ok.setflags(write=False)
     return ok

@@ -82,8 +82,8 @@ def _q_panel(ax: plt.Axes, q: np.ndarray, title: str) -> None:
 
 
 def _heatmaps(run: RunData, unit_id: str, title: str, out: Path, name: str, iterations: list[int]) -> str | None:
-    qs = [(it, _load(run, unit_id, f"q_{it}.npy")) for it in iterations]
-    qs = [(it, q) for it, q in qs if q is not None]
+    loaded = [(it, _load(run, unit_id, f"q_{it}.npy")) for it in iterations]
+    qs = [(it, q) for it, q in loaded if q is not None]
     if not qs:
         return None
     ncol = min(3, len(qs))

@@ -98,7 +98,10 @@ def _band(ax: plt.Axes, x: np.ndarray, per_unit: list[np.ndarray], colour: str, 
         if vals.size < max(1, math.ceil(MIN_SHARE * n_units)):
             break
         m, a, b = median_ci(vals)
-        xs.append(xv), med.append(m), lo.append(a), hi.append(b)
+        xs.append(xv)
+        med.append(m)
+        lo.append(a)
+        hi.append(b)
     if not xs:
         return
     ax.plot(xs, med, color=colour, lw=1.8, label=f"{label} (median, n = {n_units})")
@@ -264,7 +267,11 @@ def _table2(eps: pd.DataFrame, learning: pd.DataFrame, paper: dict) -> tuple[str
     t2, fnd = paper["table2"], paper["findings"]
     last = int(eps["trial"].max())
     late = eps["trial"] > last - max(1, last // 3)  # the last third of the trials: "after learning" for the verdict
-    rows, learned, med_before, med_after, units = [], {}, {}, {}, []
+    rows: list[dict] = []
+    learned: dict = {}
+    med_before: dict = {}
+    med_after: dict = {}
+    units: list = []
     for alpha, g in eps.groupby("alpha", sort=True):
         b, a = g[g["trial"] == 1].sort_values("unit_id"), g[g["trial"] == last].sort_values("unit_id")
         pv = t2["time_s"].get(float(alpha)) or t2["time_s"].get(alpha)

@@ -22,7 +22,8 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     """Stand, walk n_cycles of the gait open-loop, and return the episodes and (thinned) steps tables."""
     params: Params = unit.params  # type: ignore[assignment]
     rng = ctx.rng
-    xy = tuple(float(v) for v in rng.uniform(-params.jitter_xy_m, params.jitter_xy_m, size=2))
+    jx, jy = (float(v) for v in rng.uniform(-params.jitter_xy_m, params.jitter_xy_m, size=2))
+    xy = (jx, jy)
     yaw = float(rng.uniform(-params.jitter_yaw_rad, params.jitter_yaw_rad))
     qj = tuple(float(v) for v in rng.uniform(-params.jitter_q_rad, params.jitter_q_rad, size=18))
     spec = WalkSpec(gait=params.gait, step_length_m=params.step_length_m, period_s=params.period_s,

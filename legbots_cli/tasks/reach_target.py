@@ -4,8 +4,8 @@ the candle under subsumption or motor-schema coordination; one episode per unit.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
-import pandas as pd
 
 from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
                                    WanderState, avoid, seek, stop, wander, wander_update)
@@ -15,12 +15,57 @@ from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
 from legbots_cli.tasks.params.nxt import ReachTargetParams as Params
 from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start, open_scene
 
 BEHAVIORS: tuple[str, ...] = ("avoid", "stop", "seek", "wander")
 CLEARANCE_CAP_M: float = 0.5  # clearances beyond this are not resolved (reported as this value), m
+
+
+@dataclass(frozen=True)
+class StepRow:
+    """One logged control step (the `steps` table)."""
+
+    t_s: float
+    x_m: float
+    y_m: float
+    yaw_rad: float
+    us_left_cm: float
+    us_right_cm: float
+    light_left: float
+    light_right: float
+    behavior: str
+    wheel_left_cmd: float
+    wheel_right_cmd: float
+    w_avoid: float  # motor-schema weight (subsumption: 1 for the winner, else 0) of each behaviour
+    w_stop: float
+    w_seek: float
+    w_wander: float
+
+
+@dataclass(frozen=True)
+class EpisodeRow:
+    """The outcome of one episode (the `episodes` table; the run writer adds the unit's identity)."""
+
+    home: str
+    coordinator: str
+    arena: str
+    success: bool
+    time_to_target_s: float
+    duration_s: float
+    path_length_m: float
+    collisions: int
+    min_clearance_m: float
+    mean_abs_turn_rate_rad_s: float
+    sharp_turns: int
+    mean_speed_m_s: float
+    final_distance_m: float
+    target_seen_frac: float
+    target_lost_s: float
+    start_x_m: float
+    start_y_m: float
+    start_yaw_rad: float
 
 
 def episodes(params: Params) -> int:
@@ -69,7 +114,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         max_steps = int(math.ceil(params.timeout_s / period))
 
         wstate = WanderState()
-        rows: list[dict] = []
+        rows: list[StepRow] = []
         min_clear = CLEARANCE_CAP_M
         path = 0.0
         abs_turn_sum = 0.0
@@ -95,14 +140,10 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             contacts.update(world, robot.body)
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
             if k % log_every == 0 or d.stop or k == max_steps:
-                row = {"t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
-                       "yaw_rad": pose.yaw_rad, "us_left_cm": readings.us_left_cm,
-                       "us_right_cm": readings.us_right_cm, "light_left": readings.light_left,
-                       "light_right": readings.light_right, "behavior": d.behavior,
-                       "wheel_left_cmd": d.left, "wheel_right_cmd": d.right}
-                for b in BEHAVIORS:
-                    row[f"w_{b}"] = float(d.weights.get(b, 0.0))
-                rows.append(row)
+                w = {b: float(d.weights.get(b, 0.0)) for b in BEHAVIORS}
+                rows.append(StepRow(round(t, 9), pose.x_m, pose.y_m, pose.yaw_rad, readings.us_left_cm,
+                                    readings.us_right_cm, readings.light_left, readings.light_right, d.behavior,
+                                    d.left, d.right, w["avoid"], w["stop"], w["seek"], w["wander"]))
             if d.stop:
                 success, t_hit = True, t
                 robot.set_wheels(0.0, 0.0)
@@ -126,18 +167,17 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     finally:
         world.close()
 
-    episode: dict = {}  # the unit's identity columns are added by the run writer
-    episode.update({
-        "home": params.home, "coordinator": params.coordinator, "arena": arena.name,
-        "success": success, "time_to_target_s": t_hit, "duration_s": duration,
-        "path_length_m": path, "collisions": contacts.onsets, "min_clearance_m": min_clear,
-        "mean_abs_turn_rate_rad_s": abs_turn_sum / n_moves,
-        "sharp_turns": sharp_turns,
-        "mean_speed_m_s": path / duration if duration > 0 else 0.0,
-        "final_distance_m": final_dist,
-        "target_seen_frac": seen / (k + 1),
-        "target_lost_s": lost_steps * period,
-        "start_x_m": start.x_m, "start_y_m": start.y_m, "start_yaw_rad": start.yaw_rad,
-    })
+    episode = EpisodeRow(
+        home=params.home, coordinator=params.coordinator, arena=arena.name,
+        success=success, time_to_target_s=t_hit, duration_s=duration,
+        path_length_m=path, collisions=contacts.onsets, min_clearance_m=min_clear,
+        mean_abs_turn_rate_rad_s=abs_turn_sum / n_moves,
+        sharp_turns=sharp_turns,
+        mean_speed_m_s=path / duration if duration > 0 else 0.0,
+        final_distance_m=final_dist,
+        target_seen_frac=seen / (k + 1),
+        target_lost_s=lost_steps * period,
+        start_x_m=start.x_m, start_y_m=start.y_m, start_yaw_rad=start.yaw_rad,
+    )
     ctx.progress(1)
-    return UnitOutput(tables={"episodes": pd.DataFrame([episode]), "steps": pd.DataFrame(rows)})
+    return UnitOutput(tables={"episodes": table([episode], EpisodeRow), "steps": table(rows, StepRow)})

@@ -74,7 +74,7 @@ CONVERGED_RAD: float = 1e-4  # a start "reproduces" Table 5.1 at its 4-decimal r
 def _residual_vector(x: np.ndarray, mount: np.ndarray, h: float, table: np.ndarray) -> np.ndarray:
     l0, l1, l2, reach, step, lreach, lz = x
     with np.errstate(invalid="ignore", divide="ignore"):
-        q = ik_lengths(state_vectors(mount, reach, h, step, lreach, lz), (l0, l1, l2), check=False)
+        q = ik_lengths(state_vectors(mount, reach, h, step, lreach, lz), np.array((l0, l1, l2)), check=False)
     return np.nan_to_num(q, nan=10.0).ravel() - table.ravel()
 
 

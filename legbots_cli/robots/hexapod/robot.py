@@ -140,7 +140,7 @@ class Hexapod:
     def _others(self) -> list[int]:
         return [b for b in self.world.body_ids() if b != self.body]
 
-    def _nearest(self, link: int) -> tuple[float, tuple[float, float, float] | None]:
+    def _nearest(self, link: int) -> tuple[float, tuple[float, ...] | None]:
         """Smallest distance (m) from a link to another body within CONTACT_TOL_M, and the point on that body."""
         best, where = float("inf"), None
         for other in self._others():
