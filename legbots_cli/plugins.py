@@ -30,8 +30,8 @@ NXT = Plugin(
 # thesis 003: the SiWaReL hexapod
 HEXAPOD = Plugin(
     tasks={
-        "hexapod_walk": TaskEntry("legbots_cli.tasks.hexapod_walk", "legbots_cli.tasks.params.hexapod:HexapodWalkParams",
-                                  "legbots_cli.report.hexapod"),
+        "hexapod_walk": TaskEntry("legbots_cli.tasks.hexapod_walk",
+                                  "legbots_cli.tasks.params.hexapod:HexapodWalkParams", "legbots_cli.report.hexapod"),
         "gait_learning": TaskEntry("legbots_cli.tasks.gait_learning",
                                    "legbots_cli.tasks.params.hexapod:GaitLearningParams",
                                    "legbots_cli.report.gait_learning"),

@@ -67,12 +67,13 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0) -> 
         for name, spec, ins1, insb in (("fuzzy6", fuzzy6_spec(s), x1, xb), ("fuzzy_lambda", lambda_spec(s), lam1, lamb)):
             sim = skfuzzy_simulation(spec)
             names = spec.input_names()
-            sk = _per_eval_s(lambda: [skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names})
-                                      for i in range(n_single)], n_single)
+            sk = _per_eval_s(lambda sim=sim, spec=spec, ins1=ins1, names=names:
+                             [skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names}) for i in range(n_single)],
+                             n_single)
             add(name, "skfuzzy_ControlSystemSimulation", sk, 1)
             fis = VectorisedFis(spec)
             fis(**{k: insb[k][:100] for k in names})  # warm-up
-            vec = _per_eval_s(lambda: fis(**{k: insb[k] for k in names}), n_batch)
+            vec = _per_eval_s(lambda fis=fis, insb=insb, names=names: fis(**{k: insb[k] for k in names}), n_batch)
             add(name, "vectorised_batched", vec, n_batch)
             rows[-1]["speedup_vs_skfuzzy"] = sk / vec
     return pd.DataFrame(rows)

@@ -32,7 +32,7 @@ def run_bench(name: str, out: Path) -> pd.DataFrame:
 
 @guarded
 def bench(
-    names: list[str] = typer.Argument(None, help="Benchmark names (default: the quick set); `legbots list benchmarks`."),
+    names: list[str] = typer.Argument(None, help="Benchmarks (default: the quick set; see `legbots list benchmarks`)."),
     out: Path = typer.Option(Path("reports/bench"), "--out", help="Where the CSV tables go."),
 ) -> None:
     """Measure speed: physics steps/s, real-time factor, Q-updates/s, IK solves/s, reward evaluation times."""

@@ -184,7 +184,7 @@ def load_experiment(
         raise ConfigError(first["msg"], file=str(path), field=".".join(str(x) for x in first["loc"])) from None
     params_model = load_params(ef2.task)  # the Params model alone: no physics imported
     keys = list(ef2.grid)
-    conditions = [dict(zip(keys, combo)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
+    conditions = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
     set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
     condition_params: list[TaskParams] = []
     for cond in conditions:

@@ -26,7 +26,7 @@ def unit_hash(spec: dict) -> str:
 def expand_units(exp: Experiment) -> list[Unit]:
     """All units of an experiment, condition-major, replicate-minor; index fixes the seed."""
     units: list[Unit] = []
-    for ci, (cond, params) in enumerate(zip(exp.conditions, exp.condition_params)):
+    for ci, (cond, params) in enumerate(zip(exp.conditions, exp.condition_params, strict=True)):
         for r in range(exp.replicates):
             index = ci * exp.replicates + r
             seed = unit_seed(exp.seed, index)

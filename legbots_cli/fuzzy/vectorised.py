@@ -36,7 +36,7 @@ class VectorisedFis:
         self.out_terms = tuple(t for t in out.terms if any(r.then == t for r in spec.rules))
         self.mfs = [np.asarray(out.terms[t], dtype=np.float64) for t in self.out_terms]
         self.peaks = []
-        for t, mf in zip(self.out_terms, self.mfs):
+        for t, mf in zip(self.out_terms, self.mfs, strict=True):
             p = int(np.argmax(mf))
             q = len(mf) - 1 - int(np.argmax(mf[::-1]))  # last index of the maximum
             if np.any(np.diff(mf[: p + 1]) < 0) or np.any(np.diff(mf[q:]) > 0) or np.any(mf[p:q + 1] != mf[p]):
@@ -61,8 +61,8 @@ class VectorisedFis:
         # rising parts mf[:p+1] and reversed falling parts mf[q:][::-1] of all terms, each lifted by 2k so that
         # one searchsorted finds every term's crossing (memberships lie in [0, 1])
         self.lift = 2.0 * np.arange(k_n)[:, None]
-        rises = [mf[: p + 1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks))]
-        tails = [mf[q:][::-1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks))]
+        rises = [mf[: p + 1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks, strict=True))]
+        tails = [mf[q:][::-1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks, strict=True))]
         self.rise_all, self.tail_all = np.concatenate(rises), np.concatenate(tails)
         self.rise_off = np.cumsum([0] + [len(r) for r in rises[:-1]])[:, None]
         self.tail_off = np.cumsum([0] + [len(t) for t in tails[:-1]])[:, None]

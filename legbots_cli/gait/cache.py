@@ -109,7 +109,7 @@ class TransitionCache:
             self._read.add(f.name)
             df = pd.read_parquet(f)
             cols = [df[c].to_numpy() for c in ("s", "a", *COLUMNS)]
-            for s, a, dx, dy, dz, tx, ty, tz, sn, fell in zip(*cols):
+            for s, a, dx, dy, dz, tx, ty, tz, sn, fell in zip(*cols, strict=True):
                 k = (int(s), int(a))
                 if k not in self._data:
                     self._data[k] = Transition(float(dx), float(dy), float(dz), float(tx), float(ty), float(tz),

@@ -116,7 +116,7 @@ def trajectory_figure(eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     homes = [h for h in arena.homes if h in set(eps["home"])]
     fig, axes = plt.subplots(1, len(coords), figsize=(5.2 * len(coords), 4.6), squeeze=False)
-    for ax, coord in zip(axes[0], coords):
+    for ax, coord in zip(axes[0], coords, strict=False):
         draw_arena(ax, arena)
         for i, home in enumerate(homes):
             colour = HOME_COLOURS[i % len(HOME_COLOURS)]

@@ -91,7 +91,7 @@ def _heatmaps(run: RunData, unit_id: str, title: str, out: Path, name: str, iter
     fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.6 * nrow), squeeze=False)
     for ax in axes.ravel()[len(qs):]:
         ax.axis("off")
-    for ax, (it, q) in zip(axes.ravel(), qs):
+    for ax, (it, q) in zip(axes.ravel(), qs, strict=False):
         _q_panel(ax, q, f"{it} iterations")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
@@ -200,8 +200,8 @@ def build(run: RunData, out: Path) -> Section:
             vals = [float(g[it]) for it in pts]
             findings.append(Finding(paper["claims"]["random_fills_q"]["text"],
                                     paper["claims"]["random_fills_q"]["source"],
-                                    bool(len(vals) >= 2 and all(b > a for a, b in zip(vals, vals[1:]))),
-                                    ", ".join(f"{100 * v:.2f} % at {it}" for it, v in zip(pts, vals))))
+                                    bool(len(vals) >= 2 and all(b > a for a, b in zip(vals, vals[1:], strict=False))),
+                                    ", ".join(f"{100 * v:.2f} % at {it}" for it, v in zip(pts, vals, strict=False))))
 
     if len(eps):
         md += ["### The learned gait walked on the dynamic model (Fig. 5.17) beside the tripod gait", ""]

@@ -166,7 +166,7 @@ def footprint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path, n_snapshots
     contact = np.stack([s[f"contact_{leg + 1}"].to_numpy(dtype=bool) for leg in range(6)], axis=1)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     colors = plt.cm.viridis(np.linspace(0, 0.9, n_snapshots))
-    for c, k in zip(colors, np.linspace(0, len(s) - 1, n_snapshots).round().astype(int)):
+    for c, k in zip(colors, np.linspace(0, len(s) - 1, n_snapshots).round().astype(int), strict=False):
         on = contact[k]
         pts = tips[k, on, :2]
         if len(pts) >= 3:

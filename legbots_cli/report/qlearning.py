@@ -52,7 +52,9 @@ def _fmt_rank_ci(values: np.ndarray, digits: int = 1) -> str:
     med, lo, hi = median_ci(values)
     if not np.isfinite(med):
         return "n/a"
-    f = (lambda v: "not finished" if v >= BIG / 2 else f"{v:.{digits}f}")
+    def f(v: float) -> str:
+        return "not finished" if v >= BIG / 2 else f"{v:.{digits}f}"
+
     return f"{f(med)} [{f(lo)}, {f(hi)}]"
 
 
@@ -181,7 +183,7 @@ def q_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, actions: list
     fig, axes = plt.subplots(1, len(tables), figsize=(3.3 * len(tables) + 0.6, 3.0), squeeze=False)
     allq = np.concatenate([np.stack(t).ravel() for _, t in tables])
     lim = max(float(np.abs(allq).max()), 1e-9)
-    for ax, (lab, t) in zip(axes[0], tables):
+    for ax, (lab, t) in zip(axes[0], tables, strict=False):
         q = np.median(np.stack(t), axis=0)
         ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
         for s in range(q.shape[0]):
@@ -202,7 +204,7 @@ def trajectories(eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, aren
     groups = [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
     fig, axes = plt.subplots(1, len(groups), figsize=(4.3 * len(groups), 4.2), squeeze=False)
     last = int(eps["trial"].max())
-    for ax, (lab, g) in zip(axes[0], groups):
+    for ax, (lab, g) in zip(axes[0], groups, strict=False):
         draw_arena(ax, arena)
         rep = int(g["replicate"].min())
         sel = g[g["replicate"] == rep]
@@ -366,7 +368,7 @@ def _trial_table(eps: pd.DataFrame, group: str | None) -> str:
     rows = []
     for key, g in eps.groupby(keys, sort=True):
         key = key if isinstance(key, tuple) else (key,)
-        row = dict(zip(keys, key))
+        row = dict(zip(keys, key, strict=False))
         row.update({"finished": f"{int(g['success'].sum())}/{len(g)}",
                     "time (s)": _fmt_rank_ci(_ranked(g)),
                     "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),

@@ -42,7 +42,7 @@ def summarise(df: pd.DataFrame, keys: list[str], metrics: list[str], digits: int
     groups = df.groupby(keys, sort=False, dropna=False) if keys else [((), df)]
     for key, g in groups:
         key = key if isinstance(key, tuple) else (key,)
-        row = dict(zip(keys, key))
+        row = dict(zip(keys, key, strict=False))
         row["n"] = len(g)
         for m in metrics:
             row[m] = fmt_ci(*median_ci(g[m]), digits=digits)

@@ -55,7 +55,7 @@ def compare_runs(a: Path, b: Path, tol: Tolerance, tables: list[str] | None = No
         ga = dict(iter(da.groupby(k, sort=True, dropna=False))) if k else {(): da}
         gb = dict(iter(db.groupby(k, sort=True, dropna=False))) if k else {(): db}
         for cond in sorted(set(ga) | set(gb), key=str):
-            label = ", ".join(f"{kk}={v}" for kk, v in zip(k, cond if isinstance(cond, tuple) else (cond,)))
+            label = ", ".join(f"{kk}={v}" for kk, v in zip(k, cond if isinstance(cond, tuple) else (cond,), strict=False))
             sa, sb = ga.get(cond), gb.get(cond)
             for m in metrics:
                 xa = sa[m].astype("float64").to_numpy() if sa is not None else np.array([])

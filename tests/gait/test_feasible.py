@@ -17,7 +17,7 @@ def test_rule_brute_force_agrees() -> None:
     rng = np.random.default_rng(0)
     for s, a in rng.integers(729, size=(3000, 2)):
         ds, da = S.decode(int(s)), S.decode(int(a))
-        expected = all((x, y) in cycle for x, y in zip(ds, da)) and s != a
+        expected = all((x, y) in cycle for x, y in zip(ds, da, strict=True)) and s != a
         assert mask[s, a] == expected
 
 

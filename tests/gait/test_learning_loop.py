@@ -11,7 +11,7 @@ from legbots_cli.gait.states import decode
 def fake_sim(s: int, a: int) -> Transition:
     """Forward motion when more legs go front -> back; the next state is the action."""
     ds, da = decode(s), decode(a)
-    pushes = sum(1 for x, y in zip(ds, da) if (x, y) == (1, 2))
+    pushes = sum(1 for x, y in zip(ds, da, strict=True) if (x, y) == (1, 2))
     return Transition(0.01 * pushes, 0.001, 0.0, 0.0, 0.0, 0.01, a, False)
 
 

@@ -12,7 +12,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_report_from_tiny_run(tmp_path: Path) -> None:
-    outcome = run_experiment(ROOT / "experiments" / "hexapod_gait_learning.yaml", tmp_path / "runs",
+    run_experiment(ROOT / "experiments" / "hexapod_gait_learning.yaml", tmp_path / "runs",
                              overrides=["iterations=120", "rollout_steps=4", "selection=[random,egreedy_0.1]"])
     run_dir = next((tmp_path / "runs" / "hexapod_gait_learning").iterdir())
     bench = tmp_path / "reports" / "bench"

@@ -95,7 +95,7 @@ def fit(base: Geometry | None = None, n_starts: int = 30, seed: int = 51) -> Fit
     good = [s.x for s in sols if np.max(np.abs(s.fun)) < CONVERGED_RAD]
     spread = float(np.max(np.abs(np.array(good) - best.x))) if good else float("nan")
     r = best.fun
-    return FitResult(values=dict(zip(FIT_NAMES, (float(v) for v in best.x))), stance_height_m=h,
+    return FitResult(values=dict(zip(FIT_NAMES, (float(v) for v in best.x), strict=True)), stance_height_m=h,
                      max_abs_residual_rad=float(np.max(np.abs(r))), rms_residual_rad=float(np.sqrt(np.mean(r**2))),
                      n_starts=n_starts, n_converged=len(good), converged_spread_m=spread)
 

@@ -14,7 +14,8 @@ from legbots_cli.learning.policies import POLICIES
 
 
 class NxtSceneParams(TaskParams):
-    """Knobs shared by the NXT tasks (scene, sensors, motors, fixed behaviours); reach-target's defaults; defaults are plausible values where the paper is silent (see the report)."""
+    """Knobs shared by the NXT tasks (scene, sensors, motors, fixed behaviours) with reach-target's defaults:
+    plausible values where the paper is silent (see the report)."""
 
     arena: str = "complete"  # arena name (arenas/<name>.yaml) or path
     home: str = "home1"  # key of the arena's homes
