@@ -3,6 +3,7 @@ walking episode per unit, measured against the speed of eq. (1.1)."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -10,8 +11,38 @@ import pandas as pd
 from legbots_cli.robots.hexapod.gait import GAITS, predicted_speed
 from legbots_cli.tasks.hexapod_episode import WalkSpec, walk
 from legbots_cli.sim.world import WorldSettings
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
 from legbots_cli.tasks.params.hexapod import HexapodWalkParams as Params, parse_faults
+
+
+
+@dataclass(frozen=True)
+class EpisodeRow:
+    """One walking episode (the `episodes` table; the run writer adds the unit's identity)."""
+
+    gait: str
+    step_length_m: float
+    period_s: float
+    n_cycles: int
+    fault: str  # 'none' or e.g. 'leg2_limp'
+    duty_factor: float
+    forward_speed_m_s: float
+    forward_m: float
+    lateral_drift_m: float
+    yaw_change_rad: float
+    max_tilt_rad: float
+    mean_tilt_rad: float
+    mean_height_m: float
+    support_fraction: float
+    fell: bool
+    duration_s: float
+    predicted_speed_printed_m_s: float  # eq. (1.1) as printed
+    predicted_speed_text_m_s: float  # eq. (1.1) as the text derives it
+    planned_max_joint_speed_rad_s: float
+    start_x_m: float
+    start_y_m: float
+    start_yaw_rad: float
+
 
 def episodes(params: Params) -> int:
     """One episode per unit."""
@@ -33,19 +64,18 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s))
     beta = GAITS[params.gait].duty_factor
     s = rec.summary
-    episode: dict = {}  # the unit's identity columns are added by the run writer
-    episode.update({
-        "gait": params.gait, "step_length_m": params.step_length_m, "period_s": params.period_s,
-        "n_cycles": params.n_cycles, "fault": params.faults, "duty_factor": beta,
-        "forward_speed_m_s": s["forward_speed_m_s"], "forward_m": s["forward_m"],
-        "lateral_drift_m": s["lateral_drift_m"], "yaw_change_rad": s["yaw_change_rad"],
-        "max_tilt_rad": s["max_tilt_rad"], "mean_tilt_rad": s["mean_tilt_rad"], "mean_height_m": s["mean_height_m"],
-        "support_fraction": s["support_fraction"], "fell": s["fell"], "duration_s": s["duration_s"],
-        "predicted_speed_printed_m_s": predicted_speed(params.step_length_m, params.period_s, beta, "printed"),
-        "predicted_speed_text_m_s": predicted_speed(params.step_length_m, params.period_s, beta, "text"),
-        "planned_max_joint_speed_rad_s": s["planned_max_joint_speed_rad_s"],
-        "start_x_m": xy[0], "start_y_m": xy[1], "start_yaw_rad": yaw,
-    })
+    episode = EpisodeRow(
+        gait=params.gait, step_length_m=params.step_length_m, period_s=params.period_s,
+        n_cycles=params.n_cycles, fault=params.faults, duty_factor=beta,
+        forward_speed_m_s=s["forward_speed_m_s"], forward_m=s["forward_m"],
+        lateral_drift_m=s["lateral_drift_m"], yaw_change_rad=s["yaw_change_rad"],
+        max_tilt_rad=s["max_tilt_rad"], mean_tilt_rad=s["mean_tilt_rad"], mean_height_m=s["mean_height_m"],
+        support_fraction=s["support_fraction"], fell=bool(s["fell"]), duration_s=s["duration_s"],
+        predicted_speed_printed_m_s=predicted_speed(params.step_length_m, params.period_s, beta, "printed"),
+        predicted_speed_text_m_s=predicted_speed(params.step_length_m, params.period_s, beta, "text"),
+        planned_max_joint_speed_rad_s=s["planned_max_joint_speed_rad_s"],
+        start_x_m=xy[0], start_y_m=xy[1], start_yaw_rad=yaw,
+    )
     every = max(1, int(round(params.log_period_s / float(rec.t_s[1] - rec.t_s[0])))) if rec.t_s.size > 1 else 1
     idx = np.arange(0, rec.t_s.size, every)
     steps = {"t_s": np.round(rec.t_s[idx], 9),
@@ -61,7 +91,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     steps["supported"] = rec.supported[idx]
     steps["com_x_m"], steps["com_y_m"] = rec.com[idx, 0], rec.com[idx, 1]
     steps_df = pd.DataFrame(steps)
-    for key in ("gait", "fault"):
-        steps_df.insert(1, key, episode[key])
+    steps_df.insert(0, "gait", episode.gait)
+    steps_df.insert(0, "fault", episode.fault)
     ctx.progress(1)
-    return UnitOutput(tables={"episodes": pd.DataFrame([episode]), "steps": steps_df})
+    return UnitOutput(tables={"episodes": table([episode], EpisodeRow), "steps": steps_df})
