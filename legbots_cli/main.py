@@ -5,11 +5,15 @@ from __future__ import annotations
 import typer
 
 from legbots_cli import __version__
-from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands import bench, common, compare, listing, report, reproduce, run, validate
+from legbots_cli.contracts import ExitStatus
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Reproduce robot coordination and learning papers in PyBullet.")
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    help="Reproduce robot coordination and learning papers in PyBullet.",
+)
 
 
 @app.callback()

@@ -4,14 +4,18 @@ from __future__ import annotations
 
 from legbots_cli.contracts import BenchEntry, Plugin, TaskEntry
 
-_QLEARN = TaskEntry("legbots_cli.tasks.q_navigation", "legbots_cli.tasks.params.nxt:QNavigationParams",
-                    "legbots_cli.report.qlearning")
+_QLEARN = TaskEntry(
+    "legbots_cli.tasks.q_navigation", "legbots_cli.tasks.params.nxt:QNavigationParams", "legbots_cli.report.qlearning"
+)
 
 # Wicaksono et al. 2011 (seeds 001/002): the LEGO NXT two-wheeler
 NXT = Plugin(
     tasks={
-        "reach_target": TaskEntry("legbots_cli.tasks.reach_target", "legbots_cli.tasks.params.nxt:ReachTargetParams",
-                                  "legbots_cli.report.coordination"),
+        "reach_target": TaskEntry(
+            "legbots_cli.tasks.reach_target",
+            "legbots_cli.tasks.params.nxt:ReachTargetParams",
+            "legbots_cli.report.coordination",
+        ),
         "q_avoid": _QLEARN,
         "q_search": _QLEARN,
         "q_navigation": _QLEARN,
@@ -20,21 +24,28 @@ NXT = Plugin(
         "sim": BenchEntry("legbots_cli.bench.sim:bench_nxt", quick=True),
         "learning": BenchEntry("legbots_cli.bench.learning:bench_learning", quick=True),
         "qlearning": BenchEntry("legbots_cli.bench.qlearning:bench_qlearning", quick=True),
-        "table1": BenchEntry("legbots_cli.bench.experiments:bench_experiment",
-                             {"name": "table1_coordination", "replicates": 10}),
-        "table2": BenchEntry("legbots_cli.bench.experiments:bench_experiment",
-                             {"name": "table2_learning_rate", "replicates": 10}),
+        "table1": BenchEntry(
+            "legbots_cli.bench.experiments:bench_experiment", {"name": "table1_coordination", "replicates": 10}
+        ),
+        "table2": BenchEntry(
+            "legbots_cli.bench.experiments:bench_experiment", {"name": "table2_learning_rate", "replicates": 10}
+        ),
     },
 )
 
 # thesis 003: the SiWaReL hexapod
 HEXAPOD = Plugin(
     tasks={
-        "hexapod_walk": TaskEntry("legbots_cli.tasks.hexapod_walk",
-                                  "legbots_cli.tasks.params.hexapod:HexapodWalkParams", "legbots_cli.report.hexapod"),
-        "gait_learning": TaskEntry("legbots_cli.tasks.gait_learning",
-                                   "legbots_cli.tasks.params.hexapod:GaitLearningParams",
-                                   "legbots_cli.report.gait_learning"),
+        "hexapod_walk": TaskEntry(
+            "legbots_cli.tasks.hexapod_walk",
+            "legbots_cli.tasks.params.hexapod:HexapodWalkParams",
+            "legbots_cli.report.hexapod",
+        ),
+        "gait_learning": TaskEntry(
+            "legbots_cli.tasks.gait_learning",
+            "legbots_cli.tasks.params.hexapod:GaitLearningParams",
+            "legbots_cli.report.gait_learning",
+        ),
     },
     benches={
         "hexapod": BenchEntry("legbots_cli.bench.hexapod:bench_hexapod", quick=True),

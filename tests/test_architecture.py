@@ -117,7 +117,9 @@ def test_pybullet_only_behind_the_world_wrapper() -> None:
 @pytest.mark.parametrize("name", sorted(p.stem for p in (PKG.parent / "experiments").glob("*.yaml")))
 def test_config_validates_without_physics(name: str) -> None:
     """Validating an experiment file imports the task's Params only: pybullet stays unloaded."""
-    code = ("import sys\nfrom legbots_cli.config.experiment import load_experiment\n"
-            f"load_experiment({name!r})\nprint('pybullet' in sys.modules)")
+    code = (
+        "import sys\nfrom legbots_cli.config.experiment import load_experiment\n"
+        f"load_experiment({name!r})\nprint('pybullet' in sys.modules)"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert r.stdout.strip() == "False", r.stderr

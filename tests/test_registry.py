@@ -42,7 +42,9 @@ def test_benches_have_a_quick_default_set() -> None:
 
 
 def test_reading_the_registry_imports_no_task() -> None:
-    code = ("import sys\nfrom legbots_cli import registry\nregistry.tasks(); registry.benches()\n"
-            "print(sorted(m for m in sys.modules if m.startswith('legbots_cli.tasks') or m == 'pybullet'))")
+    code = (
+        "import sys\nfrom legbots_cli import registry\nregistry.tasks(); registry.benches()\n"
+        "print(sorted(m for m in sys.modules if m.startswith('legbots_cli.tasks') or m == 'pybullet'))"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert r.stdout.strip() == "[]", r.stdout

@@ -6,5 +6,16 @@ from legbots_cli.behaviors.seek import SeekSettings, seek
 from legbots_cli.behaviors.stop import StopSettings, stop
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander, wander_update
 
-__all__ = ["AvoidSettings", "Readings", "SeekSettings", "StopSettings", "WanderSettings", "WanderState",
-           "avoid", "seek", "stop", "wander", "wander_update"]
+__all__ = [
+    "AvoidSettings",
+    "Readings",
+    "SeekSettings",
+    "StopSettings",
+    "WanderSettings",
+    "WanderState",
+    "avoid",
+    "seek",
+    "stop",
+    "wander",
+    "wander_update",
+]

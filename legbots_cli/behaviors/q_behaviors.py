@@ -109,13 +109,21 @@ class QBehavior:
     t: int = field(default=0, init=False)  # updates applied so far (UCB's t)
 
     @classmethod
-    def create(cls, name: str, actions: Sequence[QAction], alpha: float, gamma: float, q_init: float = 0.0,
-               policy: str = "greedy", epsilon: float = 0.1, beta: float = 1.0) -> "QBehavior":
+    def create(
+        cls,
+        name: str,
+        actions: Sequence[QAction],
+        alpha: float,
+        gamma: float,
+        q_init: float = 0.0,
+        policy: str = "greedy",
+        epsilon: float = 0.1,
+        beta: float = 1.0,
+    ) -> QBehavior:
         """A behaviour with a fresh Q-table (all entries q_init)."""
         if not actions:
             raise ValueError("a learned behaviour needs at least one action")
-        return cls(name, tuple(actions), QLearner(N_STATES, len(actions), alpha, gamma, q_init), policy,
-                   epsilon, beta)
+        return cls(name, tuple(actions), QLearner(N_STATES, len(actions), alpha, gamma, q_init), policy, epsilon, beta)
 
     @staticmethod
     def released(state: int) -> bool:
@@ -137,8 +145,15 @@ class QBehavior:
         if not self.released(state):
             return -1, INACTIVE
         values = self.learner.q[state]
-        a = select_action(self.policy, values, rng, epsilon=self.epsilon, beta=self.beta,
-                          counts=self.learner.visits[state], t=self.t + 1)
+        a = select_action(
+            self.policy,
+            values,
+            rng,
+            epsilon=self.epsilon,
+            beta=self.beta,
+            counts=self.learner.visits[state],
+            t=self.t + 1,
+        )
         act = self.actions[a]
         return a, Response(v=act.v, omega=act.omega, activation=1.0)
 

@@ -62,11 +62,16 @@ def bench_hexapod(n_steps: int = 4800, n_poses: int = 200_000, repeats: int = 3,
     """Rows (metric, value, unit)."""
     walking, bare = _physics_rate(n_steps)
     leg, whole = _ik_rate(n_poses, repeats, seed)
-    return pd.DataFrame([
-        {"metric": "hexapod_physics_steps_per_s_walking", "value": round(walking, 1), "unit": "1/s"},
-        {"metric": "hexapod_physics_steps_per_s_bare", "value": round(bare, 1), "unit": "1/s"},
-        {"metric": "hexapod_real_time_factor_walking", "value": round(walking * WorldSettings().dt_s, 2),
-         "unit": "x"},
-        {"metric": "ik_leg_solutions_per_s", "value": round(leg, 0), "unit": "1/s"},
-        {"metric": "ik_leg_solutions_per_s_with_trunk_transform", "value": round(whole, 0), "unit": "1/s"},
-    ])
+    return pd.DataFrame(
+        [
+            {"metric": "hexapod_physics_steps_per_s_walking", "value": round(walking, 1), "unit": "1/s"},
+            {"metric": "hexapod_physics_steps_per_s_bare", "value": round(bare, 1), "unit": "1/s"},
+            {
+                "metric": "hexapod_real_time_factor_walking",
+                "value": round(walking * WorldSettings().dt_s, 2),
+                "unit": "x",
+            },
+            {"metric": "ik_leg_solutions_per_s", "value": round(leg, 0), "unit": "1/s"},
+            {"metric": "ik_leg_solutions_per_s_with_trunk_transform", "value": round(whole, 0), "unit": "1/s"},
+        ]
+    )

@@ -12,8 +12,8 @@ import pandas as pd
 
 from legbots_cli.behaviors.q_behaviors import QBehavior
 from legbots_cli.config.experiment import load_experiment
-from legbots_cli.tasks import q_navigation
 from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.tasks import q_navigation
 
 TIMED = ("observe", "propose", "commit")  # the learning work of a control step: update, action selection, record
 
@@ -33,6 +33,7 @@ def _timed_learning(acc: dict[str, float]) -> Iterator[None]:
             finally:
                 acc[name] = acc.get(name, 0.0) + time.perf_counter() - t0
                 acc[name + "_n"] = acc.get(name + "_n", 0.0) + 1
+
         return timed
 
     try:
@@ -61,16 +62,26 @@ def bench_qlearning(condition: int = 1, seed: int = 0) -> pd.DataFrame:
     learn_s = sum(acc.get(n, 0.0) for n in TIMED)
     n_updates = int(len(out.tables["learning"]))
     sim_s = float(out.tables["episodes"]["duration_s"].sum())
-    return pd.DataFrame([
-        ("table2 unit wall time", round(wall, 3), "s"),
-        ("table2 unit simulated time", round(sim_s, 1), "s"),
-        ("table2 unit trials", int(params.n_trials), "trials"),
-        ("learning share of the unit wall time", round(100.0 * learn_s / wall, 3), "%"),
-        ("learning wall time per control step", round(1e6 * learn_s / max(acc.get("propose_n", 1.0), 1.0), 2), "us"),
-        ("Q-updates in the unit", n_updates, "updates"),
-        ("Q-updates per second of learning time", round(acc.get("observe_n", 0.0) / max(acc.get("observe", 1e-12), 1e-12)),
-         "1/s"),
-    ], columns=["metric", "value", "unit"])
+    return pd.DataFrame(
+        [
+            ("table2 unit wall time", round(wall, 3), "s"),
+            ("table2 unit simulated time", round(sim_s, 1), "s"),
+            ("table2 unit trials", int(params.n_trials), "trials"),
+            ("learning share of the unit wall time", round(100.0 * learn_s / wall, 3), "%"),
+            (
+                "learning wall time per control step",
+                round(1e6 * learn_s / max(acc.get("propose_n", 1.0), 1.0), 2),
+                "us",
+            ),
+            ("Q-updates in the unit", n_updates, "updates"),
+            (
+                "Q-updates per second of learning time",
+                round(acc.get("observe_n", 0.0) / max(acc.get("observe", 1e-12), 1e-12)),
+                "1/s",
+            ),
+        ],
+        columns=["metric", "value", "unit"],
+    )
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 import pandas as pd
 
-from legbots_cli.fuzzy.rewards import RewardScales, fuzzy6_spec, functional_reward, lambda_of, lambda_spec
+from legbots_cli.fuzzy.rewards import RewardScales, functional_reward, fuzzy6_spec, lambda_of, lambda_spec
 from legbots_cli.fuzzy.spec import skfuzzy_evaluate, skfuzzy_simulation
 from legbots_cli.fuzzy.vectorised import VectorisedFis
 
@@ -22,11 +22,14 @@ PAPER_MS_PER_EVAL: dict[str, tuple[float, float]] = {  # (from the "per 1000" co
 
 def _inputs(rng: np.random.Generator, n: int, s: RewardScales) -> dict[str, np.ndarray]:
     """Trunk-motion inputs spread over the reward universes."""
-    return {"dx": rng.uniform(-2 * s.forward_m, 2 * s.forward_m, n),
-            "dy": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n), "dz": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n),
-            "tx": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
-            "ty": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
-            "tz": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n)}
+    return {
+        "dx": rng.uniform(-2 * s.forward_m, 2 * s.forward_m, n),
+        "dy": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n),
+        "dz": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n),
+        "tx": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
+        "ty": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
+        "tz": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
+    }
 
 
 def _per_eval_s(fn, n: int, repeats: int = 3) -> float:
@@ -53,23 +56,39 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0) -> 
 
     def add(reward: str, impl: str, sec: float, batch: int) -> None:
         per1000, single = PAPER_MS_PER_EVAL[reward]
-        rows.append({"reward": reward, "implementation": impl, "batch_size": batch, "ms_per_eval": sec * 1e3,
-                     "paper_ms_per_eval_from_per_1000": per1000, "paper_ms_per_eval_single": single})
+        rows.append(
+            {
+                "reward": reward,
+                "implementation": impl,
+                "batch_size": batch,
+                "ms_per_eval": sec * 1e3,
+                "paper_ms_per_eval_from_per_1000": per1000,
+                "paper_ms_per_eval_single": single,
+            }
+        )
 
-    add("functional", "python_scalar",
-        _per_eval_s(lambda: [functional_reward(*(float(x1[k][i]) for k in k6)) for i in range(n_single)],
-                    n_single), 1)
+    add(
+        "functional",
+        "python_scalar",
+        _per_eval_s(lambda: [functional_reward(*(float(x1[k][i]) for k in k6)) for i in range(n_single)], n_single),
+        1,
+    )
     dx, dy, dz, tx, ty, tz = (xb[k] for k in k6)
-    add("functional", "numpy_batched", _per_eval_s(lambda: functional_reward(dx, dy, dz, tx, ty, tz), n_batch),
-        n_batch)
+    add("functional", "numpy_batched", _per_eval_s(lambda: functional_reward(dx, dy, dz, tx, ty, tz), n_batch), n_batch)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # scikit-fuzzy 0.5 calls np.maximum with 3 positionals
-        for name, spec, ins1, insb in (("fuzzy6", fuzzy6_spec(s), x1, xb), ("fuzzy_lambda", lambda_spec(s), lam1, lamb)):
+        for name, spec, ins1, insb in (
+            ("fuzzy6", fuzzy6_spec(s), x1, xb),
+            ("fuzzy_lambda", lambda_spec(s), lam1, lamb),
+        ):
             sim = skfuzzy_simulation(spec)
             names = spec.input_names()
-            sk = _per_eval_s(lambda sim=sim, spec=spec, ins1=ins1, names=names:
-                             [skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names}) for i in range(n_single)],
-                             n_single)
+            sk = _per_eval_s(
+                lambda sim=sim, spec=spec, ins1=ins1, names=names: [
+                    skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names}) for i in range(n_single)
+                ],
+                n_single,
+            )
             add(name, "skfuzzy_ControlSystemSimulation", sk, 1)
             fis = VectorisedFis(spec)
             fis(**{k: insb[k][:100] for k in names})  # warm-up

@@ -42,13 +42,21 @@ def bench_nxt(seconds: float = 20.0) -> pd.DataFrame:
         loop_wall = time.perf_counter() - t0
     steps = n_ctrl * n_sub
     sim_s = steps * DT_S
-    return pd.DataFrame([
-        {"metric": "physics steps per second (bare stepping)", "value": round(steps / physics_wall, 1),
-         "unit": "steps/s"},
-        {"metric": "real-time factor (bare stepping)", "value": round(sim_s / physics_wall, 1), "unit": "x"},
-        {"metric": "physics steps per second (with sensing at 20 Hz)", "value": round(steps / loop_wall, 1),
-         "unit": "steps/s"},
-        {"metric": "real-time factor (with sensing at 20 Hz)", "value": round(sim_s / loop_wall, 1), "unit": "x"},
-        {"metric": "simulated time per measurement", "value": round(sim_s, 2), "unit": "s"},
-        {"metric": "physics time step", "value": round(DT_S, 6), "unit": "s"},
-    ])
+    return pd.DataFrame(
+        [
+            {
+                "metric": "physics steps per second (bare stepping)",
+                "value": round(steps / physics_wall, 1),
+                "unit": "steps/s",
+            },
+            {"metric": "real-time factor (bare stepping)", "value": round(sim_s / physics_wall, 1), "unit": "x"},
+            {
+                "metric": "physics steps per second (with sensing at 20 Hz)",
+                "value": round(steps / loop_wall, 1),
+                "unit": "steps/s",
+            },
+            {"metric": "real-time factor (with sensing at 20 Hz)", "value": round(sim_s / loop_wall, 1), "unit": "x"},
+            {"metric": "simulated time per measurement", "value": round(sim_s, 2), "unit": "s"},
+            {"metric": "physics time step", "value": round(DT_S, 6), "unit": "s"},
+        ]
+    )

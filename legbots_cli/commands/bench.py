@@ -16,6 +16,7 @@ from legbots_cli.registry import benches, load_object
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.provenance import git_commit, host, package_versions
 
+
 def run_bench(name: str, out: Path) -> pd.DataFrame:
     """Run one benchmark and write reports/bench/<name>.csv (with host and commit columns)."""
     entry = benches()[name]

@@ -10,8 +10,8 @@ from typing import Any, TypeVar
 import typer
 
 from legbots_cli import console
-from legbots_cli.contracts import ExitStatus
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.contracts import ExitStatus
 
 F = TypeVar("F", bound=Callable[..., Any])
 DEBUG = {"on": False}

@@ -8,9 +8,9 @@ import typer
 from rich.table import Table
 
 from legbots_cli import console
-from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.results.compare import Tolerance, compare_runs
 
 
@@ -20,8 +20,9 @@ def compare(
     b: Path = typer.Argument(..., help="Run directory B (the reference, e.g. a golden set)."),
     rtol: float | None = typer.Option(None, "--rtol", min=0.0, help="Relative tolerance on medians."),
     atol: float | None = typer.Option(None, "--atol", min=0.0, help="Absolute tolerance on medians."),
-    alpha: float = typer.Option(0.05, "--alpha", min=0.0, max=1.0,
-                                help="Without tolerances: a metric fails when the rank test gives p < alpha."),
+    alpha: float = typer.Option(
+        0.05, "--alpha", min=0.0, max=1.0, help="Without tolerances: a metric fails when the rank test gives p < alpha."
+    ),
     tables: list[str] = typer.Option([], "--table", help="Tables to compare (default: all but steps)."),
     show: str = typer.Option("fail", "--show", help="Rows to print: all or fail."),
 ) -> None:
@@ -43,8 +44,18 @@ def compare(
         for c in ["table", "condition", "metric", "n_a", "n_b", "median_a", "median_b", "diff", "p_value", "ok"]:
             t.add_column(c)
         for r in shown.itertuples(index=False):
-            t.add_row(r.table, r.condition, r.metric, str(r.n_a), str(r.n_b), f"{r.median_a:.6g}",
-                      f"{r.median_b:.6g}", f"{r.diff:.3g}", f"{r.p_value:.3g}", "pass" if r.ok else "FAIL")
+            t.add_row(
+                r.table,
+                r.condition,
+                r.metric,
+                str(r.n_a),
+                str(r.n_b),
+                f"{r.median_a:.6g}",
+                f"{r.median_b:.6g}",
+                f"{r.diff:.3g}",
+                f"{r.p_value:.3g}",
+                "pass" if r.ok else "FAIL",
+            )
         console.out.print(t)
     n_fail = int((~df["ok"]).sum()) if len(df) else 0
     console.out.print(f"{len(df) - n_fail} passed, {n_fail} failed" if len(df) else "nothing to compare")

@@ -9,8 +9,8 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.results.run import RunData
 from legbots_cli.report.builder import build_one, write_index
+from legbots_cli.results.run import RunData
 from legbots_cli.results.rundir import check_writable, latest_runs
 
 
@@ -22,14 +22,15 @@ def do_report(run_dirs: list[Path], runs_root: Path, out: Path) -> list[Path]:
     if not run_dirs:
         run_dirs = latest_runs(runs_root)
         if not run_dirs:
-            raise ConfigError("no complete runs found; run an experiment first (legbots run ...)",
-                              file=str(runs_root))
+            raise ConfigError("no complete runs found; run an experiment first (legbots run ...)", file=str(runs_root))
     for rd in run_dirs:
         if not (rd / "manifest.json").is_file():
             raise ConfigError("not a run directory (no manifest.json)", file=str(rd))
         if RunData(rd).manifest.get("status") != "complete":
-            raise ConfigError(f"run is {RunData(rd).manifest.get('status')}, not complete; finish it with "
-                              f"legbots run --resume {rd}", file=str(rd))
+            raise ConfigError(
+                f"run is {RunData(rd).manifest.get('status')}, not complete; finish it with legbots run --resume {rd}",
+                file=str(rd),
+            )
     check_writable(out)
     written = []
     for rd in run_dirs:

@@ -12,8 +12,8 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from legbots_cli import console
-from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands.common import guarded
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
 
 
@@ -29,9 +29,17 @@ class RichProgress(runner.Progress):
         self.total_units, self.done_units = total_units, done_units
         if not self.enabled:
             return
-        self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                            TextColumn("episodes"), TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(),
-                            console=console.err, transient=False)
+        self.bar = Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("episodes"),
+            TimeElapsedColumn(),
+            TextColumn("eta"),
+            TimeRemainingColumn(),
+            console=console.err,
+            transient=False,
+        )
         self.bar.start()
         self.task = self.bar.add_task(self._desc(), total=max(total_episodes, 1), completed=done_episodes)
 
@@ -59,19 +67,41 @@ def _terminate_as_interrupt(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
-def do_run(experiment: str, out: Path, profile: str, seed: int | None, replicates: int | None, sets: list[str],
-           workers: int, executor: str, ray_address: str | None, resume: Path | None, quiet: bool) -> Path:
+def do_run(
+    experiment: str,
+    out: Path,
+    profile: str,
+    seed: int | None,
+    replicates: int | None,
+    sets: list[str],
+    workers: int,
+    executor: str,
+    ray_address: str | None,
+    resume: Path | None,
+    quiet: bool,
+) -> Path:
     """Run one experiment and print its run directory; exit 3 if a unit failed."""
     label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate_as_interrupt)
-    outcome = runner.run_experiment(experiment, out, profile=profile, overrides=sets, seed=seed,  # type: ignore[arg-type]
-                                    replicates=replicates, workers=workers, executor=executor,  # type: ignore[arg-type]
-                                    ray_address=ray_address, resume=resume,
-                                    progress=RichProgress(label, enabled=not quiet))
+    outcome = runner.run_experiment(
+        experiment,
+        out,
+        profile=profile,  # type: ignore[arg-type]
+        overrides=sets,
+        seed=seed,
+        replicates=replicates,
+        workers=workers,
+        executor=executor,  # type: ignore[arg-type]
+        ray_address=ray_address,
+        resume=resume,
+        progress=RichProgress(label, enabled=not quiet),
+    )
     if outcome.status != "complete":
-        console.error(f"{len(outcome.failed)} of {outcome.n_units} units failed; see {outcome.path}/manifest.json; "
-                      f"rerun them with: legbots run --resume {outcome.path}")
+        console.error(
+            f"{len(outcome.failed)} of {outcome.n_units} units failed; see {outcome.path}/manifest.json; "
+            f"rerun them with: legbots run --resume {outcome.path}"
+        )
         console.out.print(str(outcome.path))
         raise typer.Exit(ExitStatus.UNIT_FAILED)
     console.note(f"{outcome.n_units} units ({outcome.n_run} run now) -> {outcome.path}")
@@ -86,8 +116,9 @@ def run(
     seed: int | None = typer.Option(None, "--seed", help="Root seed (overrides the file's)."),
     replicates: int | None = typer.Option(None, "--replicates", min=1, help="Replicates per condition."),
     sets: list[str] = typer.Option([], "--set", help="Override a knob: key=value (YAML value; a list forms a grid)."),
-    workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1,
-                                help="Worker processes (default: one per core; 1 runs in-process)."),
+    workers: int = typer.Option(
+        os.cpu_count() or 1, "--workers", min=1, help="Worker processes (default: one per core; 1 runs in-process)."
+    ),
     profile: str = typer.Option("paper", "--profile", help="paper or quick."),
     executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),

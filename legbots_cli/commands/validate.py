@@ -5,10 +5,10 @@ from __future__ import annotations
 import typer
 
 from legbots_cli import console
-from legbots_cli.contracts import ExitStatus
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
+from legbots_cli.contracts import ExitStatus
 
 
 @guarded
@@ -27,7 +27,8 @@ def validate(
             bad += 1
             continue
         n = len(exp.conditions) * exp.replicates
-        console.out.print(f"ok {f}: task {exp.task}, {len(exp.conditions)} conditions x {exp.replicates} "
-                          f"replicates = {n} units")
+        console.out.print(
+            f"ok {f}: task {exp.task}, {len(exp.conditions)} conditions x {exp.replicates} replicates = {n} units"
+        )
     if bad:
         raise typer.Exit(ExitStatus.BAD_INPUT)

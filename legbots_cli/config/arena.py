@@ -73,11 +73,13 @@ class Arena(_Strict):
     homes: dict[str, Home] = Field(min_length=1)
 
     @model_validator(mode="after")
-    def _inside(self) -> "Arena":
+    def _inside(self) -> Arena:
         def check(what: str, x: float, y: float) -> None:
             if not (0.0 < x < self.size_x_m and 0.0 < y < self.size_y_m):
-                raise ValueError(f"{what} at ({x}, {y}) lies outside the arena "
-                                 f"[0, {self.size_x_m}] x [0, {self.size_y_m}]")
+                raise ValueError(
+                    f"{what} at ({x}, {y}) lies outside the arena [0, {self.size_x_m}] x [0, {self.size_y_m}]"
+                )
+
         check("candle", self.candle.x_m, self.candle.y_m)
         for name, h in self.homes.items():
             check(f"home {name!r}", h.x_m, h.y_m)

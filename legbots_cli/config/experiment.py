@@ -81,9 +81,16 @@ class Experiment(BaseModel):
     def resolved_dict(self) -> dict[str, Any]:
         """The resolved experiment as plain data (written to config.yaml and the manifest)."""
         return {
-            "name": self.name, "title": self.title, "source": self.source, "task": self.task,
-            "seed": self.seed, "replicates": self.replicates, "profile": self.profile,
-            "grid": self.grid, "params": self.params, "file": self.path,
+            "name": self.name,
+            "title": self.title,
+            "source": self.source,
+            "task": self.task,
+            "seed": self.seed,
+            "replicates": self.replicates,
+            "profile": self.profile,
+            "grid": self.grid,
+            "params": self.params,
+            "file": self.path,
             "resolved_params": [p.model_dump(mode="json") for p in self.condition_params],
         }
 
@@ -162,8 +169,12 @@ def load_experiment(
         raise_validation(e, doc)
         raise
     if check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
-        raise ConfigError(f"name {ef.name!r} must equal the file name {path.stem!r}", file=str(path),
-                          line=doc.line_of(("name",)), field="name")
+        raise ConfigError(
+            f"name {ef.name!r} must equal the file name {path.stem!r}",
+            file=str(path),
+            line=doc.line_of(("name",)),
+            field="name",
+        )
     data = copy.deepcopy(ef.model_dump())
     if profile == "quick":
         if ef.quick.replicates is not None:
@@ -194,14 +205,24 @@ def load_experiment(
         except ValidationError as e:
             _raise_param_error(e, doc, path, cond, set_keys, profile)
     return Experiment(
-        name=ef2.name, title=ef2.title, source=ef2.source, task=ef2.task, seed=ef2.seed,
-        replicates=ef2.replicates, profile=profile, grid=ef2.grid, params=ef2.params, path=str(path),
-        conditions=conditions, condition_params=condition_params,
+        name=ef2.name,
+        title=ef2.title,
+        source=ef2.source,
+        task=ef2.task,
+        seed=ef2.seed,
+        replicates=ef2.replicates,
+        profile=profile,
+        grid=ef2.grid,
+        params=ef2.params,
+        path=str(path),
+        conditions=conditions,
+        condition_params=condition_params,
     )
 
 
-def _raise_param_error(e: ValidationError, doc: Located, path: Path, cond: dict[str, Any],
-                       set_keys: set[str], profile: Profile) -> None:
+def _raise_param_error(
+    e: ValidationError, doc: Located, path: Path, cond: dict[str, Any], set_keys: set[str], profile: Profile
+) -> None:
     """Locate a task-parameter error in the file (grid, quick.params or params) and raise it."""
     first = e.errors()[0]
     loc = tuple(first["loc"])

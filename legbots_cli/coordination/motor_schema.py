@@ -30,7 +30,8 @@ def blend(responses: Mapping[str, Response], gains: Mapping[str, float], stop_na
     return Decision(left=left, right=right, behavior=best, weights=weights, stop=False)
 
 
-def motor_schema(avoid: Response, stop: Response, seek: Response, wander: Response,
-                 gains: Mapping[str, float]) -> Decision:
+def motor_schema(
+    avoid: Response, stop: Response, seek: Response, wander: Response, gains: Mapping[str, float]
+) -> Decision:
     """Sec. 3.1 motor schema over avoid, stop, search target and wander with the given gains."""
     return blend({"avoid": avoid, "stop": stop, "seek": seek, "wander": wander}, gains)

@@ -1,9 +1,9 @@
 """Subsumption coordinator (Brooks 1986; Wicaksono et al. 2011, sec. 3.1 pseudocode): one behaviour at a time.
 
-    IF distance sensors near the obstacle      THEN avoid
-    ELSE IF light sensors very near the candle THEN stop
-    ELSE IF light sensors near the candle      THEN move towards the candle (search target)
-    ELSE wander
+IF distance sensors near the obstacle      THEN avoid
+ELSE IF light sensors very near the candle THEN stop
+ELSE IF light sensors near the candle      THEN move towards the candle (search target)
+ELSE wander
 """
 
 from __future__ import annotations

@@ -9,21 +9,29 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any
 
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.execution.worker import execute_unit, execute_unit_pooled
 from legbots_cli.contracts import Unit
+from legbots_cli.execution.worker import execute_unit, execute_unit_pooled
 
 OnEpisodes = Callable[[int], None]
 
 
-def run_in_process(task: str, units: list[Unit], run_path: str, cache_dir: str | None,
-                   on_episodes: OnEpisodes, unit_workers: int = 1) -> Iterator[dict[str, Any]]:
+def run_in_process(
+    task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes, unit_workers: int = 1
+) -> Iterator[dict[str, Any]]:
     """Run units one after another in this process (each may use `unit_workers` processes)."""
     for u in units:
         yield execute_unit(task, u, run_path, cache_dir, on_episodes, unit_workers)
 
 
-def run_in_pool(task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes,
-                workers: int, unit_workers: int = 1) -> Iterator[dict[str, Any]]:
+def run_in_pool(
+    task: str,
+    units: list[Unit],
+    run_path: str,
+    cache_dir: str | None,
+    on_episodes: OnEpisodes,
+    workers: int,
+    unit_workers: int = 1,
+) -> Iterator[dict[str, Any]]:
     """Run units over a pool of spawned processes; each builds its own physics world."""
     ctx = mp.get_context("spawn")
     with ctx.Manager() as manager:
@@ -54,8 +62,9 @@ def _drain(q: Any, on_episodes: OnEpisodes) -> None:
             return
 
 
-def run_on_ray(task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes,
-               address: str | None) -> Iterator[dict[str, Any]]:
+def run_on_ray(
+    task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes, address: str | None
+) -> Iterator[dict[str, Any]]:
     """Run units as Ray tasks (`--executor ray`, `--ray-address`); the run folder must be on shared storage."""
     try:
         import ray

@@ -10,12 +10,12 @@ from typing import Any, Literal
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.config.paths import project_root
+from legbots_cli.contracts import Unit
 from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
 from legbots_cli.execution.units import expand_units, unit_hash
+from legbots_cli.registry import load_task
 from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
-from legbots_cli.contracts import Unit
-from legbots_cli.registry import load_task
 
 Executor = Literal["auto", "process", "pool", "ray"]
 
@@ -42,21 +42,50 @@ class Progress:
 
 def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[str, Any]) -> dict:
     return {
-        "experiment": exp.name, "run_id": run_id, "status": "running", "task": exp.task,
-        "profile": exp.profile, "root_seed": exp.seed, "replicates": exp.replicates,
-        "n_units": len(units), "invocation": invocation,
+        "experiment": exp.name,
+        "run_id": run_id,
+        "status": "running",
+        "task": exp.task,
+        "profile": exp.profile,
+        "root_seed": exp.seed,
+        "replicates": exp.replicates,
+        "n_units": len(units),
+        "invocation": invocation,
         "config": exp.resolved_dict(),
-        "units": [{"unit_id": u.unit_id, "index": u.index, "replicate": u.replicate, "seed": u.seed,
-                   "condition": dict(u.condition), "status": "pending"} for u in units],
-        "versions": package_versions(), **git_commit(project_root()), "host": {**host(), "fqdn": socket.getfqdn()},
-        "started_utc": utc_now(), "ended_utc": None, "tables": [],
+        "units": [
+            {
+                "unit_id": u.unit_id,
+                "index": u.index,
+                "replicate": u.replicate,
+                "seed": u.seed,
+                "condition": dict(u.condition),
+                "status": "pending",
+            }
+            for u in units
+        ],
+        "versions": package_versions(),
+        **git_commit(project_root()),
+        "host": {**host(), "fqdn": socket.getfqdn()},
+        "started_utc": utc_now(),
+        "ended_utc": None,
+        "tables": [],
     }
 
 
-def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "quick"] = "paper",
-                   overrides: list[str] | None = None, seed: int | None = None, replicates: int | None = None,
-                   workers: int = 1, executor: Executor = "auto", ray_address: str | None = None,
-                   resume: Path | None = None, progress: Progress | None = None) -> RunOutcome:
+def run_experiment(
+    path: str | Path,
+    out: Path,
+    *,
+    profile: Literal["paper", "quick"] = "paper",
+    overrides: list[str] | None = None,
+    seed: int | None = None,
+    replicates: int | None = None,
+    workers: int = 1,
+    executor: Executor = "auto",
+    ray_address: str | None = None,
+    resume: Path | None = None,
+    progress: Progress | None = None,
+) -> RunOutcome:
     """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists."""
     progress = progress or Progress()
     if resume is not None:
@@ -70,20 +99,35 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     if rd is None:
         config_hash = unit_hash({"units": [u.unit_id for u in units]})
         run_path = out / exp.name / new_run_id(config_hash)
-        invocation = {"file": str(path), "profile": profile, "overrides": list(overrides or []),
-                      "seed": seed, "replicates": replicates}
-        rd = RunDir.create(run_path, _manifest(exp, run_path.name, units, invocation), exp.resolved_dict(),
-                           Path(exp.path).read_text(encoding="utf-8"))
+        invocation = {
+            "file": str(path),
+            "profile": profile,
+            "overrides": list(overrides or []),
+            "seed": seed,
+            "replicates": replicates,
+        }
+        rd = RunDir.create(
+            run_path,
+            _manifest(exp, run_path.name, units, invocation),
+            exp.resolved_dict(),
+            Path(exp.path).read_text(encoding="utf-8"),
+        )
     manifest = rd.read_manifest()
     known = [u["unit_id"] for u in manifest["units"]]
     if known != [u.unit_id for u in units]:
-        raise ConfigError("the run's units no longer match its experiment (code or file changed); "
-                          "start a new run", file=str(rd.path / "manifest.json"))
+        raise ConfigError(
+            "the run's units no longer match its experiment (code or file changed); start a new run",
+            file=str(rd.path / "manifest.json"),
+        )
     rd.clean_temp()
     todo = [u for u in units if not rd.is_done(u.unit_id)]
     eps = {u.unit_id: task.episodes(u.params) for u in units}
-    progress.start(len(units), sum(eps.values()), len(units) - len(todo),
-                   sum(eps[u.unit_id] for u in units if rd.is_done(u.unit_id)))
+    progress.start(
+        len(units),
+        sum(eps.values()),
+        len(units) - len(todo),
+        sum(eps[u.unit_id] for u in units if rd.is_done(u.unit_id)),
+    )
     manifest["status"] = "running"
     manifest.setdefault("resumed_utc", [])
     if resume is not None:
@@ -150,8 +194,17 @@ def plan_workers(workers: int, n_units: int, executor: Executor = "auto") -> Wor
     return WorkerPlan("pool", pool, max(1, workers // pool))
 
 
-def _stream(task: str, todo: list[Unit], run_path: str, cache_dir: str, progress: Progress, workers: int,
-            executor: Executor, ray_address: str | None, eps: dict[str, int]):
+def _stream(
+    task: str,
+    todo: list[Unit],
+    run_path: str,
+    cache_dir: str,
+    progress: Progress,
+    workers: int,
+    executor: Executor,
+    ray_address: str | None,
+    eps: dict[str, int],
+):
     plan = plan_workers(workers, len(todo), executor)
     if plan.executor == "ray":
         for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
@@ -172,7 +225,12 @@ def _reopen(run_dir: Path) -> tuple[Experiment, RunDir]:
     m = rd.read_manifest()
     inv = m.get("invocation", {})
     saved = run_dir / "experiment.yaml"
-    exp = load_experiment(saved if saved.is_file() else inv["file"], profile=inv.get("profile", "paper"),
-                          overrides=inv.get("overrides"), seed=inv.get("seed"), replicates=inv.get("replicates"),
-                          check_name=not saved.is_file())
+    exp = load_experiment(
+        saved if saved.is_file() else inv["file"],
+        profile=inv.get("profile", "paper"),
+        overrides=inv.get("overrides"),
+        seed=inv.get("seed"),
+        replicates=inv.get("replicates"),
+        check_name=not saved.is_file(),
+    )
     return exp, rd

@@ -30,8 +30,22 @@ def expand_units(exp: Experiment) -> list[Unit]:
         for r in range(exp.replicates):
             index = ci * exp.replicates + r
             seed = unit_seed(exp.seed, index)
-            spec = {"experiment": exp.name, "task": exp.task, "params": params.model_dump(mode="json"),
-                    "replicate": r, "seed": seed}
-            units.append(Unit(experiment=exp.name, unit_id=unit_hash(spec), index=index, replicate=r,
-                              seed=seed, condition=dict(cond), params=params))
+            spec = {
+                "experiment": exp.name,
+                "task": exp.task,
+                "params": params.model_dump(mode="json"),
+                "replicate": r,
+                "seed": seed,
+            }
+            units.append(
+                Unit(
+                    experiment=exp.name,
+                    unit_id=unit_hash(spec),
+                    index=index,
+                    replicate=r,
+                    seed=seed,
+                    condition=dict(cond),
+                    params=params,
+                )
+            )
     return units

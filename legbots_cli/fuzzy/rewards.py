@@ -50,14 +50,21 @@ class RewardScales(BaseModel):
 def functional_reward(dx, dy, dz, tx, ty, tz, floor: float = 1e-3):
     """Eq. (5.6): R = forward / sqrt(translation^2 + tilt^2), forward = dx, translation^2 = dy^2 + dz^2,
     tilt^2 = tx^2 + ty^2 + tz^2; `floor` keeps a motionless move finite."""
-    return np.asarray(dx) / np.sqrt(np.asarray(dy) ** 2 + np.asarray(dz) ** 2 + np.asarray(tx) ** 2
-                                    + np.asarray(ty) ** 2 + np.asarray(tz) ** 2 + floor**2)
+    return np.asarray(dx) / np.sqrt(
+        np.asarray(dy) ** 2
+        + np.asarray(dz) ** 2
+        + np.asarray(tx) ** 2
+        + np.asarray(ty) ** 2
+        + np.asarray(tz) ** 2
+        + floor**2
+    )
 
 
 def lambda_of(dy, dz, tx, ty, tz):
     """Eq. (5.7): Lambda = sqrt(dy^2 + dz^2 + tx^2 + ty^2 + tz^2)."""
-    return np.sqrt(np.asarray(dy) ** 2 + np.asarray(dz) ** 2 + np.asarray(tx) ** 2
-                   + np.asarray(ty) ** 2 + np.asarray(tz) ** 2)
+    return np.sqrt(
+        np.asarray(dy) ** 2 + np.asarray(dz) ** 2 + np.asarray(tx) ** 2 + np.asarray(ty) ** 2 + np.asarray(tz) ** 2
+    )
 
 
 def _tri(x: np.ndarray, a: float, b: float, c: float) -> np.ndarray:
@@ -75,8 +82,15 @@ def _trap(x: np.ndarray, a: float, b: float, c: float, d: float) -> np.ndarray:
 def _dx_var(s: RewardScales) -> FuzzyVar:
     X = s.forward_m
     u = np.linspace(-2 * X, 2 * X, N_UNIVERSE)
-    return FuzzyVar("dx", u, {"backward": _trap(u, -2 * X, -2 * X, -X, 0.0), "zero": _tri(u, -X, 0.0, X),
-                              "forward": _trap(u, 0.0, X, 2 * X, 2 * X)})
+    return FuzzyVar(
+        "dx",
+        u,
+        {
+            "backward": _trap(u, -2 * X, -2 * X, -X, 0.0),
+            "zero": _tri(u, -X, 0.0, X),
+            "forward": _trap(u, 0.0, X, 2 * X, 2 * X),
+        },
+    )
 
 
 def _undesired_var(name: str, U: float) -> FuzzyVar:
@@ -87,21 +101,35 @@ def _undesired_var(name: str, U: float) -> FuzzyVar:
 
 def _reward_var() -> FuzzyVar:
     u = np.linspace(-1.0, 1.0, N_UNIVERSE)
-    return FuzzyVar("reward", u, {"very_bad": _tri(u, -1.0, -1.0, -0.5), "bad": _tri(u, -1.0, -0.5, 0.0),
-                                  "neutral": _tri(u, -0.5, 0.0, 0.5), "good": _tri(u, 0.0, 0.5, 1.0),
-                                  "very_good": _tri(u, 0.5, 1.0, 1.0)})
+    return FuzzyVar(
+        "reward",
+        u,
+        {
+            "very_bad": _tri(u, -1.0, -1.0, -0.5),
+            "bad": _tri(u, -1.0, -0.5, 0.0),
+            "neutral": _tri(u, -0.5, 0.0, 0.5),
+            "good": _tri(u, 0.0, 0.5, 1.0),
+            "very_good": _tri(u, 0.5, 1.0, 1.0),
+        },
+    )
 
 
-_DX_RULES = (Rule((("dx", "forward"),), "good"), Rule((("dx", "zero"),), "neutral"),
-             Rule((("dx", "backward"),), "very_bad"))
+_DX_RULES = (
+    Rule((("dx", "forward"),), "good"),
+    Rule((("dx", "zero"),), "neutral"),
+    Rule((("dx", "backward"),), "very_bad"),
+)
 
 
 def fuzzy6_spec(s: RewardScales = RewardScales()) -> FisSpec:
     """The 6-input fuzzy reward of §5.3 (Figs. 5.4-5.5, reconstructed)."""
     scale = {"dy": s.drift_m, "dz": s.drift_m, "tx": s.tilt_rad, "ty": s.tilt_rad, "tz": s.tilt_rad}
     inputs = (_dx_var(s),) + tuple(_undesired_var(n, scale[n]) for n in UNDESIRED)
-    rules = (Rule((("dx", "forward"),) + tuple((n, "small") for n in UNDESIRED), "very_good"),) + _DX_RULES \
+    rules = (
+        (Rule((("dx", "forward"),) + tuple((n, "small") for n in UNDESIRED), "very_good"),)
+        + _DX_RULES
         + tuple(Rule(((n, "large"),), "bad") for n in UNDESIRED)
+    )
     return FisSpec("fuzzy6", inputs, _reward_var(), rules)
 
 
@@ -111,8 +139,9 @@ def lambda_spec(s: RewardScales = RewardScales()) -> FisSpec:
     u = np.linspace(0.0, 2 * L, N_UNIVERSE)
     small = _tri(u, 0.0, 0.0, L)
     lam = FuzzyVar("lam", u, {"small": small, "large": 1.0 - small})
-    rules = (Rule((("dx", "forward"), ("lam", "small")), "very_good"),) + _DX_RULES \
-        + (Rule((("lam", "large"),), "bad"),)
+    rules = (
+        (Rule((("dx", "forward"), ("lam", "small")), "very_good"),) + _DX_RULES + (Rule((("lam", "large"),), "bad"),)
+    )
     return FisSpec("fuzzy_lambda", (_dx_var(s), lam), _reward_var(), rules)
 
 

@@ -39,7 +39,7 @@ class VectorisedFis:
         for t, mf in zip(self.out_terms, self.mfs, strict=True):
             p = int(np.argmax(mf))
             q = len(mf) - 1 - int(np.argmax(mf[::-1]))  # last index of the maximum
-            if np.any(np.diff(mf[: p + 1]) < 0) or np.any(np.diff(mf[q:]) > 0) or np.any(mf[p:q + 1] != mf[p]):
+            if np.any(np.diff(mf[: p + 1]) < 0) or np.any(np.diff(mf[q:]) > 0) or np.any(mf[p : q + 1] != mf[p]):
                 raise ValueError(f"output term {t!r} is not convex; the vectorised evaluator needs convex terms")
             self.peaks.append((p, q))
         # contiguous support [lo, hi) of each output term on the universe
@@ -101,8 +101,9 @@ class VectorisedFis:
     def cuts(self, inputs: dict[str, np.ndarray]) -> np.ndarray:
         """(K, N) activation level of each used output term."""
         n = np.broadcast(*[np.asarray(inputs[k]) for k in self.in_names]).shape
-        mu = {k: self.memberships(k, np.broadcast_to(np.asarray(inputs[k], dtype=np.float64), n))
-              for k in self.in_names}
+        mu = {
+            k: self.memberships(k, np.broadcast_to(np.asarray(inputs[k], dtype=np.float64), n)) for k in self.in_names
+        }
         cut = np.full((len(self.out_terms),) + n, np.nan)
         for when, k in self.rules:
             strength = mu[when[0][0]][when[0][1]]
@@ -125,8 +126,7 @@ class VectorisedFis:
         tail = mf[q:][::-1]  # non-decreasing
         cnt = len(tail) - np.searchsorted(tail, c, side="left")  # how many of mf[q:] are >= c
         i2 = np.clip(q + cnt - 1, 0, m - 2)
-        fall = x[i2] + (c - mf[i2]) * (x[i2 + 1] - x[i2]) / np.where(mf[i2 + 1] != mf[i2],
-                                                                      mf[i2 + 1] - mf[i2], 1.0)
+        fall = x[i2] + (c - mf[i2]) * (x[i2 + 1] - x[i2]) / np.where(mf[i2 + 1] != mf[i2], mf[i2 + 1] - mf[i2], 1.0)
         fall = np.where((q + cnt - 1 < m - 1) & (cnt > 0) & (c > 0.0), fall, x[-1])
         return np.stack([rise, fall], axis=-1)
 
@@ -170,7 +170,7 @@ class VectorisedFis:
             raise ValueError("an output term got no rule activation")
         out = np.empty(cut.shape[1])
         for lo in range(0, cut.shape[1], CHUNK):  # chunks keep the (rows x grid) arrays in cache
-            out[lo:lo + CHUNK] = self._defuzz(cut[:, lo:lo + CHUNK])
+            out[lo : lo + CHUNK] = self._defuzz(cut[:, lo : lo + CHUNK])
         return out.reshape(shape)
 
     def _defuzz(self, cut: np.ndarray) -> np.ndarray:

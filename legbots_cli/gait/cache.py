@@ -80,8 +80,9 @@ def _write_atomic(df: pd.DataFrame, path: Path) -> None:
 
 def _frame(items: list[tuple[tuple[int, int], Transition]]) -> pd.DataFrame:
     items = sorted(items)
-    return pd.DataFrame([(s, a, *(getattr(t, c) for c in COLUMNS)) for (s, a), t in items],
-                        columns=["s", "a", *COLUMNS])
+    return pd.DataFrame(
+        [(s, a, *(getattr(t, c) for c in COLUMNS)) for (s, a), t in items], columns=["s", "a", *COLUMNS]
+    )
 
 
 class TransitionCache:
@@ -112,8 +113,9 @@ class TransitionCache:
             for s, a, dx, dy, dz, tx, ty, tz, sn, fell in zip(*cols, strict=True):
                 k = (int(s), int(a))
                 if k not in self._data:
-                    self._data[k] = Transition(float(dx), float(dy), float(dz), float(tx), float(ty), float(tz),
-                                               int(sn), bool(fell))
+                    self._data[k] = Transition(
+                        float(dx), float(dy), float(dz), float(tx), float(ty), float(tz), int(sn), bool(fell)
+                    )
 
     def __len__(self) -> int:
         return len(self._data)
@@ -155,9 +157,15 @@ class TransitionCache:
         _write_atomic(_frame([(k, self._data[k]) for k in pending]), self.folder / name)
         self._read.add(name)
 
-    def fill_all(self, feasible: Callable[[int], np.ndarray], simulate: Callable[[int, int], Transition],
-                 states_per_chunk: int = 9, poll_s: float = 0.5, stale_s: float = 900.0,
-                 on_pairs: Callable[[int], None] = lambda n: None) -> None:
+    def fill_all(
+        self,
+        feasible: Callable[[int], np.ndarray],
+        simulate: Callable[[int, int], Transition],
+        states_per_chunk: int = 9,
+        poll_s: float = 0.5,
+        stale_s: float = 900.0,
+        on_pairs: Callable[[int], None] = lambda n: None,
+    ) -> None:
         """Make every feasible pair cached, sharing the work with other processes on the same key."""
         if self.folder is None:
             for s in range(729):

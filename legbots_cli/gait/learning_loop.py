@@ -63,8 +63,12 @@ def _select(st: LoopSettings, learner: QLearner, s: int, rng: np.random.Generato
     raise ValueError(f"unknown selection {st.selection!r}")
 
 
-def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: np.random.Generator,
-                 on_progress: Callable[[int], None] = lambda n: None) -> LoopResult:
+def run_learning(
+    st: LoopSettings,
+    sim: Callable[[int, int], Transition],
+    rng: np.random.Generator,
+    on_progress: Callable[[int], None] = lambda n: None,
+) -> LoopResult:
     """Run `st.iterations` updates of eq. (5.12) from s0, calling `sim(s, a)` for each new pair."""
     mask = feasible_mask()
     learner = QLearner(N_STATES, N_ACTIONS, alpha=st.alpha, gamma=st.gamma, q_init=0.0, mask=mask)
@@ -97,8 +101,17 @@ def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: n
         if done % 1000 == 0 or done == n:
             on_progress(done - reported)  # iterations finished since the last call
             reported = done
-    log = pd.DataFrame({"iteration": np.arange(1, n + 1), "s": cols["s"], "a": cols["a"], "reward": rew,
-                        "s_next": cols["s_next"], "td_change": td, "explored_fraction": expl})
+    log = pd.DataFrame(
+        {
+            "iteration": np.arange(1, n + 1),
+            "s": cols["s"],
+            "a": cols["a"],
+            "reward": rew,
+            "s_next": cols["s_next"],
+            "td_change": td,
+            "explored_fraction": expl,
+        }
+    )
     return LoopResult(learner, log, snaps, explored, r_table)
 
 

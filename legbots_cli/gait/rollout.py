@@ -22,6 +22,7 @@ def tripod_policy() -> Callable[[int], int]:
     (A, B) = (lifted, front) -> (front, back) -> (back, lifted) -> (lifted, front) ..., every leg advancing one
     step of the positive cycle per action (a feasible action in every state); from any other state all legs step
     toward the nearest tripod state."""
+
     def pi(s: int) -> int:
         legs = decode(s)
         a_state, b_state = legs[0], legs[1]
@@ -33,11 +34,13 @@ def tripod_policy() -> Callable[[int], int]:
             a = encode(out)
             return a if a != s else encode([(x + 1) % 3 for x in legs])
         return encode([nxt_a if i % 2 == 0 else nxt_b for i in range(N_LEGS)])
+
     return pi
 
 
-def walk(policy: Callable[[int], int], steps: int, settings: SimSettings, faults: tuple[int, ...] = (),
-         s0: int = 0) -> pd.DataFrame:
+def walk(
+    policy: Callable[[int], int], steps: int, settings: SimSettings, faults: tuple[int, ...] = (), s0: int = 0
+) -> pd.DataFrame:
     """Execute `policy` for `steps` actions from s0 in one world; one row per step (pose after the step)."""
     sim = TransitionSimulator(settings, faults)
     try:
@@ -54,10 +57,23 @@ def walk(policy: Callable[[int], int], steps: int, settings: SimSettings, faults
             pos, quat = robot.trunk_pose()
             roll, pitch, yaw = sim.world.euler_from_quaternion(quat)
             s_next = encode(classify_legs(robot.joint_angles(), sim.state_angles))
-            rows.append({"step": k + 1, "time_s": sim.world.t_s, "s": s, "a": a, "s_next": s_next,
-                         "x_m": pos[0] - pos0[0], "y_m": pos[1] - pos0[1], "z_m": pos[2],
-                         "roll_rad": roll, "pitch_rad": pitch, "yaw_rad": yaw, "fallen": robot.fallen(),
-                         "feet_down": int(robot.foot_contacts().sum())})
+            rows.append(
+                {
+                    "step": k + 1,
+                    "time_s": sim.world.t_s,
+                    "s": s,
+                    "a": a,
+                    "s_next": s_next,
+                    "x_m": pos[0] - pos0[0],
+                    "y_m": pos[1] - pos0[1],
+                    "z_m": pos[2],
+                    "roll_rad": roll,
+                    "pitch_rad": pitch,
+                    "yaw_rad": yaw,
+                    "fallen": robot.fallen(),
+                    "feet_down": int(robot.foot_contacts().sum()),
+                }
+            )
             s = s_next
         return pd.DataFrame(rows)
     finally:
@@ -68,8 +84,13 @@ def summarise(steps: pd.DataFrame) -> dict[str, float]:
     """Distance in +x, lateral drift, peak tilt, falls and speed of one walk."""
     last = steps.iloc[-1]
     tilt = np.sqrt(steps["roll_rad"] ** 2 + steps["pitch_rad"] ** 2)
-    return {"distance_x_m": float(last["x_m"]), "drift_y_m": float(last["y_m"]),
-            "heading_change_rad": float(last["yaw_rad"]), "max_tilt_rad": float(tilt.max()),
-            "fell": bool(steps["fallen"].any()), "duration_s": float(last["time_s"]),
-            "speed_x_m_s": float(last["x_m"] / last["time_s"]) if last["time_s"] > 0 else 0.0,
-            "distinct_states": int(steps["s"].nunique())}
+    return {
+        "distance_x_m": float(last["x_m"]),
+        "drift_y_m": float(last["y_m"]),
+        "heading_change_rad": float(last["yaw_rad"]),
+        "max_tilt_rad": float(tilt.max()),
+        "fell": bool(steps["fallen"].any()),
+        "duration_s": float(last["time_s"]),
+        "speed_x_m_s": float(last["x_m"] / last["time_s"]) if last["time_s"] > 0 else 0.0,
+        "distinct_states": int(steps["s"].nunique()),
+    }

@@ -50,8 +50,9 @@ def classify_legs(q: np.ndarray, state_angles: np.ndarray) -> tuple[int, ...]:
 class TransitionSimulator:
     """Sim(s, a) for one geometry, settings and fault set; owns one PyBullet world for its lifetime."""
 
-    def __init__(self, settings: SimSettings = SimSettings(), faults: tuple[int, ...] = (),
-                 geometry_path: str | None = None) -> None:
+    def __init__(
+        self, settings: SimSettings = SimSettings(), faults: tuple[int, ...] = (), geometry_path: str | None = None
+    ) -> None:
         from legbots_cli.gait.robot_adapter import RobotAdapter
 
         self.settings = settings
@@ -96,5 +97,13 @@ class TransitionSimulator:
         dx, dy = c * d[0] + sn * d[1], -sn * d[0] + c * d[1]  # in the start heading
         rpy = _rel_rpy(self.world, quat0, quat1)
         s_next = encode(classify_legs(self.robot.joint_angles(), self.state_angles))
-        return Transition(float(dx), float(dy), float(d[2]), float(rpy[0]), float(rpy[1]), float(rpy[2]),
-                          int(s_next), bool(self.robot.fallen()))
+        return Transition(
+            float(dx),
+            float(dy),
+            float(d[2]),
+            float(rpy[0]),
+            float(rpy[1]),
+            float(rpy[2]),
+            int(s_next),
+            bool(self.robot.fallen()),
+        )

@@ -39,8 +39,7 @@ def greedy(values: np.ndarray, rng: np.random.Generator, mask: np.ndarray | None
     return int(best[0]) if best.size == 1 else int(best[rng.integers(best.size)])
 
 
-def epsilon_greedy(values: np.ndarray, rng: np.random.Generator, epsilon: float,
-                   mask: np.ndarray | None = None) -> int:
+def epsilon_greedy(values: np.ndarray, rng: np.random.Generator, epsilon: float, mask: np.ndarray | None = None) -> int:
     """With probability epsilon a uniformly random allowed action, otherwise the greedy one (§5.4)."""
     if not 0.0 <= epsilon <= 1.0:
         raise ValueError(f"epsilon must be in [0, 1], got {epsilon}")
@@ -61,8 +60,7 @@ def softmax_probabilities(values: np.ndarray, beta: float, mask: np.ndarray | No
     return p
 
 
-def softmax(values: np.ndarray, rng: np.random.Generator, beta: float,
-            mask: np.ndarray | None = None) -> int:
+def softmax(values: np.ndarray, rng: np.random.Generator, beta: float, mask: np.ndarray | None = None) -> int:
     """Draw an action from the Boltzmann distribution of eq. (5.8)."""
     p = softmax_probabilities(values, beta, mask)
     cdf = np.cumsum(p)
@@ -79,8 +77,14 @@ def ucb_scores(values: np.ndarray, counts: np.ndarray, t: int, reward_bound: flo
     return np.asarray(values, dtype=np.float64) + bonus
 
 
-def ucb(values: np.ndarray, rng: np.random.Generator, counts: np.ndarray, t: int,
-        reward_bound: float = 1.0, mask: np.ndarray | None = None) -> int:
+def ucb(
+    values: np.ndarray,
+    rng: np.random.Generator,
+    counts: np.ndarray,
+    t: int,
+    reward_bound: float = 1.0,
+    mask: np.ndarray | None = None,
+) -> int:
     """Allowed action of highest upper confidence bound (eq. 5.9); every untried action comes first."""
     return greedy(ucb_scores(values, counts, t, reward_bound), rng, mask)
 
@@ -88,9 +92,18 @@ def ucb(values: np.ndarray, rng: np.random.Generator, counts: np.ndarray, t: int
 POLICIES: tuple[str, ...] = ("greedy", "egreedy", "softmax", "ucb", "random")
 
 
-def select_action(kind: str, values: np.ndarray, rng: np.random.Generator, *,
-                  mask: np.ndarray | None = None, epsilon: float = 0.1, beta: float = 1.0,
-                  counts: np.ndarray | None = None, t: int = 1, reward_bound: float = 1.0) -> int:
+def select_action(
+    kind: str,
+    values: np.ndarray,
+    rng: np.random.Generator,
+    *,
+    mask: np.ndarray | None = None,
+    epsilon: float = 0.1,
+    beta: float = 1.0,
+    counts: np.ndarray | None = None,
+    t: int = 1,
+    reward_bound: float = 1.0,
+) -> int:
     """Dispatch by policy name (one of POLICIES); UCB needs `counts` (tries per action) and `t`."""
     if kind == "greedy":
         return greedy(values, rng, mask)

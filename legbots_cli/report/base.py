@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+
 from legbots_cli.results.run import RunData
 
 __all__ = ["Finding", "RunData", "Section"]

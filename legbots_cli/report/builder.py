@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
+import importlib
 import shutil
 from pathlib import Path
 
 import pandas as pd
-
-import importlib
 
 from legbots_cli.registry import reporter_module
 from legbots_cli.report.base import Section
@@ -31,11 +30,13 @@ def _provenance_md(run: RunData) -> str:
     v = m.get("versions", {})
     versions = ", ".join(f"{k} {v[k]}" for k in ("legbots", "pybullet", "numpy", "pandas", "scikit-fuzzy") if k in v)
     dirty = " (uncommitted changes)" if m.get("git_dirty") else ""
-    return (f"- run: `runs/{m['experiment']}/{m['run_id']}` ({m['n_units']} units, profile `{m.get('profile')}`)\n"
-            f"- root seed: {m['root_seed']}; replicates per condition: {m.get('replicates')}\n"
-            f"- commit: `{str(m.get('git_commit') or 'unknown')[:12]}`{dirty}\n"
-            f"- versions: {versions}\n"
-            f"- resolved configuration: `config.yaml` in the run directory\n")
+    return (
+        f"- run: `runs/{m['experiment']}/{m['run_id']}` ({m['n_units']} units, profile `{m.get('profile')}`)\n"
+        f"- root seed: {m['root_seed']}; replicates per condition: {m.get('replicates')}\n"
+        f"- commit: `{str(m.get('git_commit') or 'unknown')[:12]}`{dirty}\n"
+        f"- versions: {versions}\n"
+        f"- resolved configuration: `config.yaml` in the run directory\n"
+    )
 
 
 def build_one(run: RunData, out_root: Path) -> Path:
@@ -58,11 +59,20 @@ def build_one(run: RunData, out_root: Path) -> Path:
                     raise
         section = builder(run, tmp)
         title = run.config.get("title") or exp
-        parts = [f"# {title}\n", f"Source: {run.config.get('source') or 'n/a'}\n",
-                 "## Provenance\n", _provenance_md(run), section.markdown.rstrip() + "\n", _findings_md(section)]
+        parts = [
+            f"# {title}\n",
+            f"Source: {run.config.get('source') or 'n/a'}\n",
+            "## Provenance\n",
+            _provenance_md(run),
+            section.markdown.rstrip() + "\n",
+            _findings_md(section),
+        ]
         if section.assumptions:
-            parts.append("## Assumptions (values the paper does not give)\n\n"
-                         + "\n".join(f"- {a}" for a in section.assumptions) + "\n")
+            parts.append(
+                "## Assumptions (values the paper does not give)\n\n"
+                + "\n".join(f"- {a}" for a in section.assumptions)
+                + "\n"
+            )
         write_text(tmp / "index.md", "\n".join(p for p in parts if p))
         write_text(tmp / "SUMMARY.txt", section.title + "\n")
         if final.exists():
@@ -76,8 +86,12 @@ def build_one(run: RunData, out_root: Path) -> Path:
 
 def write_index(out_root: Path) -> Path:
     """reports/README.md: one line per experiment report and per benchmark table."""
-    lines = ["# legbots reports\n", "Built by `legbots report` from run directories under `runs/`; every figure "
-             "names its run (experiment/run-id, root seed, commit) in its report.\n", "## Experiments\n"]
+    lines = [
+        "# legbots reports\n",
+        "Built by `legbots report` from run directories under `runs/`; every figure "
+        "names its run (experiment/run-id, root seed, commit) in its report.\n",
+        "## Experiments\n",
+    ]
     for d in sorted(p for p in out_root.iterdir() if p.is_dir() and (p / "index.md").is_file()):
         summary = (d / "SUMMARY.txt").read_text().strip() if (d / "SUMMARY.txt").is_file() else ""
         lines.append(f"- [{d.name}]({d.name}/index.md) — {summary}")

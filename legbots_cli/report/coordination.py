@@ -88,8 +88,10 @@ def draw_arena(ax: plt.Axes, arena: Arena) -> None:
     for b in arena.boxes:
         c, s = math.cos(b.yaw_rad), math.sin(b.yaw_rad)
         hx, hy = b.size_x_m / 2, b.size_y_m / 2
-        corners = [(b.x_m + c * dx - s * dy, b.y_m + s * dx + c * dy)
-                   for dx, dy in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+        corners = [
+            (b.x_m + c * dx - s * dy, b.y_m + s * dx + c * dy)
+            for dx, dy in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
+        ]
         ax.add_patch(Polygon(corners, closed=True, fc="0.55", ec="0.3"))
     for cyl in arena.cylinders:
         ax.add_patch(Circle((cyl.x_m, cyl.y_m), cyl.radius_m, fc="0.55", ec="0.3"))
@@ -124,8 +126,14 @@ def trajectory_figure(eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path
             for _, e in sel.iterrows():
                 s = steps[steps["unit_id"] == e["unit_id"]].sort_values("t_s")
                 bold = int(e["replicate"]) == rep
-                ax.plot(s["x_m"], s["y_m"], color=colour, lw=1.8 if bold else 0.6, alpha=1.0 if bold else 0.25,
-                        label=(f"{home}" + ("" if e["success"] else " (timeout)")) if bold else None)
+                ax.plot(
+                    s["x_m"],
+                    s["y_m"],
+                    color=colour,
+                    lw=1.8 if bold else 0.6,
+                    alpha=1.0 if bold else 0.25,
+                    label=(f"{home}" + ("" if e["success"] else " (timeout)")) if bold else None,
+                )
                 if bold and len(s):
                     ax.plot([s["x_m"].iloc[-1]], [s["y_m"].iloc[-1]], marker="x", color=colour, ms=8, mew=2)
         ax.set_title(f"{LABELS[coord]} (bold: replicate {rep})")
@@ -149,7 +157,8 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         f"Arena `{arena.name}` is a reconstruction (the paper's figure is an image): {arena.description}; "
         f"{arena.size_x_m} m x {arena.size_y_m} m, walls {arena.wall_height_m} m, "
         f"{len(arena.boxes)} boxes and {len(arena.cylinders)} cylinders, homes "
-        + ", ".join(f"{n} ({h.x_m}, {h.y_m}, {h.heading_rad:.2f} rad)" for n, h in arena.homes.items()) + ".",
+        + ", ".join(f"{n} ({h.x_m}, {h.y_m}, {h.heading_rad:.2f} rad)" for n, h in arena.homes.items())
+        + ".",
         f"Candle: body radius {arena.candle.radius_m} m, height {arena.candle.height_m} m, flame "
         f"{arena.candle.flame_above_m} m above it; {arena.candle.light_at_1m} light counts on axis at 1 m; ambient "
         f"light {arena.ambient_light} counts (NXT raw scale 0-1024). The candle is also an ultrasonic target.",
@@ -180,8 +189,9 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
     ]
 
 
-def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena,
-            out: Path) -> tuple[str, list[Finding]]:
+def _table1(
+    run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena, out: Path
+) -> tuple[str, list[Finding]]:
     paper = paper_values()
     t1 = paper["table1"]
     fnd = paper["findings"]
@@ -197,25 +207,30 @@ def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: 
             t = median_interval(_times(g))
             med[(home, coord)] = t[0]
             pv = t1["time_to_target_s"].get(home, {}).get(coord) if is_paper_arena else None
-            rows.append({
-                "home": home, "coordinator": LABELS[coord],
-                "paper time (s)": "n/a" if pv is None else f"{pv}",
-                "time to target (s), median [95 % CI]": _fmt_ci(t),
-                "success": f"{int(g['success'].sum())}/{len(g)}",
-                "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"].to_numpy()), 3),
-                "mean abs turn rate (rad/s)": _fmt_ci(median_interval(g["mean_abs_turn_rate_rad_s"].to_numpy()), 2),
-                "sharp turns": _fmt_ci(median_interval(g["sharp_turns"].to_numpy()), 0),
-                "path (m)": _fmt_ci(median_interval(g["path_length_m"].to_numpy()), 2),
-                "candle lost (s)": _fmt_ci(median_interval(g["target_lost_s"].to_numpy()), 1),
-                "collisions (mean)": f"{g['collisions'].mean():.1f}",
-                "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"].to_numpy()), 3),
-            })
-    md = ["## Table 1 - time to reach the target\n",
-          f"Arena `{arena.name}`; {len(eps)} episodes. Time to target: median over replicates with a 95 % "
-          "percentile-bootstrap interval of the median; an episode that timed out counts as *not reached* "
-          "(+infinity), so a median of *not reached* means at least half the replicates failed. "
-          f"Paper values: {t1['source']} ({t1['note']}).\n",
-          pd.DataFrame(rows).to_markdown(index=False) + "\n"]
+            rows.append(
+                {
+                    "home": home,
+                    "coordinator": LABELS[coord],
+                    "paper time (s)": "n/a" if pv is None else f"{pv}",
+                    "time to target (s), median [95 % CI]": _fmt_ci(t),
+                    "success": f"{int(g['success'].sum())}/{len(g)}",
+                    "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"].to_numpy()), 3),
+                    "mean abs turn rate (rad/s)": _fmt_ci(median_interval(g["mean_abs_turn_rate_rad_s"].to_numpy()), 2),
+                    "sharp turns": _fmt_ci(median_interval(g["sharp_turns"].to_numpy()), 0),
+                    "path (m)": _fmt_ci(median_interval(g["path_length_m"].to_numpy()), 2),
+                    "candle lost (s)": _fmt_ci(median_interval(g["target_lost_s"].to_numpy()), 1),
+                    "collisions (mean)": f"{g['collisions'].mean():.1f}",
+                    "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"].to_numpy()), 3),
+                }
+            )
+    md = [
+        "## Table 1 - time to reach the target\n",
+        f"Arena `{arena.name}`; {len(eps)} episodes. Time to target: median over replicates with a 95 % "
+        "percentile-bootstrap interval of the median; an episode that timed out counts as *not reached* "
+        "(+infinity), so a median of *not reached* means at least half the replicates failed. "
+        f"Paper values: {t1['source']} ({t1['note']}).\n",
+        pd.DataFrame(rows).to_markdown(index=False) + "\n",
+    ]
 
     findings: list[Finding] = []
     if len(coords) == 2:
@@ -223,101 +238,166 @@ def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: 
         for h in homes:
             ms_t = _times(eps[(eps["home"] == h) & (eps["coordinator"] == "motor_schema")])
             sa_t = _times(eps[(eps["home"] == h) & (eps["coordinator"] == "subsumption")])
-            per_home.append((h, med.get((h, "motor_schema"), math.nan), med.get((h, "subsumption"), math.nan),
-                             less_p(ms_t, sa_t)))
+            per_home.append(
+                (h, med.get((h, "motor_schema"), math.nan), med.get((h, "subsumption"), math.nan), less_p(ms_t, sa_t))
+            )
         ok = all(_verdict(p) for *_, p in per_home)
-        ev = "; ".join(f"{h}: motor schema {_secs(m)} vs subsumption {_secs(s)} (p = {p:.3f})"
-                       for h, m, s, p in per_home)
-        findings.append(Finding(fnd["motor_schema_faster"]["claim"], fnd["motor_schema_faster"]["source"],
-                                ok if is_paper_arena else None,
-                                f"median time to target (held only if motor schema is faster at every home "
-                                f"with one-sided Mann-Whitney p < {ALPHA}): " + ev))
+        ev = "; ".join(
+            f"{h}: motor schema {_secs(m)} vs subsumption {_secs(s)} (p = {p:.3f})" for h, m, s, p in per_home
+        )
+        findings.append(
+            Finding(
+                fnd["motor_schema_faster"]["claim"],
+                fnd["motor_schema_faster"]["source"],
+                ok if is_paper_arena else None,
+                f"median time to target (held only if motor schema is faster at every home "
+                f"with one-sided Mann-Whitney p < {ALPHA}): " + ev,
+            )
+        )
         if is_paper_arena and "home2" in homes:
             slowest = {c: max(homes, key=lambda h: med.get((h, c), -math.inf)) for c in coords}
-            findings.append(Finding(fnd["home2_slowest"]["claim"], fnd["home2_slowest"]["source"],
-                                    all(v == "home2" for v in slowest.values()),
-                                    "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items())))
+            findings.append(
+                Finding(
+                    fnd["home2_slowest"]["claim"],
+                    fnd["home2_slowest"]["source"],
+                    all(v == "home2" for v in slowest.values()),
+                    "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items()),
+                )
+            )
         sp, p_sp = _motor_schema_less(eps, "mean_speed_m_s", coords)
-        findings.append(Finding(fnd["subsumption_moves_faster"]["claim"], fnd["subsumption_moves_faster"]["source"],
-                                _verdict(p_sp),
-                                "mean speed over all episodes, median [95 % CI]: "
-                                + "; ".join(f"{LABELS[c]} {_fmt_ci(sp[c], 3)} m/s" for c in coords)
-                                + f"; one-sided Mann-Whitney p = {p_sp:.3f}"))
+        findings.append(
+            Finding(
+                fnd["subsumption_moves_faster"]["claim"],
+                fnd["subsumption_moves_faster"]["source"],
+                _verdict(p_sp),
+                "mean speed over all episodes, median [95 % CI]: "
+                + "; ".join(f"{LABELS[c]} {_fmt_ci(sp[c], 3)} m/s" for c in coords)
+                + f"; one-sided Mann-Whitney p = {p_sp:.3f}",
+            )
+        )
         tr, p_tr = _motor_schema_less(eps, "mean_abs_turn_rate_rad_s", coords)
-        per_m = {c: eps.loc[eps["coordinator"] == c, "sharp_turns"].sum()
-                 / max(eps.loc[eps["coordinator"] == c, "path_length_m"].sum(), 1e-9) for c in coords}
-        findings.append(Finding(fnd["subsumption_sharper"]["claim"], fnd["subsumption_sharper"]["source"],
-                                _verdict(p_tr),
-                                "mean absolute turn rate, median [95 % CI]: "
-                                + "; ".join(f"{LABELS[c]} {_fmt_ci(tr[c], 2)} rad/s" for c in coords)
-                                + f" (one-sided Mann-Whitney p = {p_tr:.3f}); sharp turns per metre: "
-                                + "; ".join(f"{LABELS[c]} {per_m[c]:.1f}" for c in coords)))
+        per_m = {
+            c: eps.loc[eps["coordinator"] == c, "sharp_turns"].sum()
+            / max(eps.loc[eps["coordinator"] == c, "path_length_m"].sum(), 1e-9)
+            for c in coords
+        }
+        findings.append(
+            Finding(
+                fnd["subsumption_sharper"]["claim"],
+                fnd["subsumption_sharper"]["source"],
+                _verdict(p_tr),
+                "mean absolute turn rate, median [95 % CI]: "
+                + "; ".join(f"{LABELS[c]} {_fmt_ci(tr[c], 2)} rad/s" for c in coords)
+                + f" (one-sided Mann-Whitney p = {p_tr:.3f}); sharp turns per metre: "
+                + "; ".join(f"{LABELS[c]} {per_m[c]:.1f}" for c in coords),
+            )
+        )
     if steps is not None and len(steps):
-        rep = trajectory_figure(eps, steps, arena, out / "trajectories.png",
-                                "Trajectories (Figs. 11-12 style): squares = homes, x = end of the episode")
-        md.append("## Trajectories (Figs. 11 and 12)\n\n"
-                  f"One path per home and coordinator in bold (replicate {rep} of each condition); the other "
-                  "replicates faint. A path ending away from the candle timed out.\n\n"
-                  "![trajectories](trajectories.png)\n")
+        rep = trajectory_figure(
+            eps,
+            steps,
+            arena,
+            out / "trajectories.png",
+            "Trajectories (Figs. 11-12 style): squares = homes, x = end of the episode",
+        )
+        md.append(
+            "## Trajectories (Figs. 11 and 12)\n\n"
+            f"One path per home and coordinator in bold (replicate {rep} of each condition); the other "
+            "replicates faint. A path ending away from the candle timed out.\n\n"
+            "![trajectories](trajectories.png)\n"
+        )
     return "\n".join(md), findings
 
 
-def _target_vs_obstacle(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena,
-                        out: Path) -> tuple[str, list[Finding]]:
+def _target_vs_obstacle(
+    run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena, out: Path
+) -> tuple[str, list[Finding]]:
     fnd = paper_values()["findings"]
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     stats: dict[str, dict[str, Any]] = {}
     rows = []
     for c in coords:
         g = eps[eps["coordinator"] == c]
-        st = {"success": g["success"].astype(bool).mean(), "n": len(g),
-              "time": median_interval(_times(g)),
-              "seen": median_interval(g["target_seen_frac"].to_numpy()),
-              "lost": median_interval(g["target_lost_s"].to_numpy()),
-              "n_lost": int((g["target_lost_s"] > 0).sum()),
-              "speed": median_interval(g["mean_speed_m_s"].to_numpy()),
-              "coll": g["collisions"].mean(),
-              "clear": median_interval(g["min_clearance_m"].to_numpy())}
+        st = {
+            "success": g["success"].astype(bool).mean(),
+            "n": len(g),
+            "time": median_interval(_times(g)),
+            "seen": median_interval(g["target_seen_frac"].to_numpy()),
+            "lost": median_interval(g["target_lost_s"].to_numpy()),
+            "n_lost": int((g["target_lost_s"] > 0).sum()),
+            "speed": median_interval(g["mean_speed_m_s"].to_numpy()),
+            "coll": g["collisions"].mean(),
+            "clear": median_interval(g["min_clearance_m"].to_numpy()),
+        }
         stats[c] = st
-        rows.append({"coordinator": LABELS[c], "success": f"{int(g['success'].sum())}/{len(g)}",
-                     "time to target (s)": _fmt_ci(st["time"]),
-                     "candle in sight (fraction of steps)": _fmt_ci(st["seen"], 2),
-                     "candle lost after first sight (s)": _fmt_ci(st["lost"], 2),
-                     "episodes that lost it": f"{st['n_lost']}/{len(g)}",
-                     "mean speed (m/s)": _fmt_ci(st["speed"], 3),
-                     "collisions (mean)": f"{st['coll']:.1f}", "min clearance (m)": _fmt_ci(st["clear"], 3)})
-    md = ["## Target versus obstacle (Fig. 13)\n",
-          f"Arena `{arena.name}`; {len(eps)} episodes; timeout {_timeout(run)} s. "
-          "'Candle in sight' is the fraction of control steps in which a light sensor read above the "
-          "search-target threshold; 'candle lost' is the time, after the first sighting, with no light sensor "
-          "above it. Medians with 95 % bootstrap intervals.\n",
-          pd.DataFrame(rows).to_markdown(index=False) + "\n"]
+        rows.append(
+            {
+                "coordinator": LABELS[c],
+                "success": f"{int(g['success'].sum())}/{len(g)}",
+                "time to target (s)": _fmt_ci(st["time"]),
+                "candle in sight (fraction of steps)": _fmt_ci(st["seen"], 2),
+                "candle lost after first sight (s)": _fmt_ci(st["lost"], 2),
+                "episodes that lost it": f"{st['n_lost']}/{len(g)}",
+                "mean speed (m/s)": _fmt_ci(st["speed"], 3),
+                "collisions (mean)": f"{st['coll']:.1f}",
+                "min clearance (m)": _fmt_ci(st["clear"], 3),
+            }
+        )
+    md = [
+        "## Target versus obstacle (Fig. 13)\n",
+        f"Arena `{arena.name}`; {len(eps)} episodes; timeout {_timeout(run)} s. "
+        "'Candle in sight' is the fraction of control steps in which a light sensor read above the "
+        "search-target threshold; 'candle lost' is the time, after the first sighting, with no light sensor "
+        "above it. Medians with 95 % bootstrap intervals.\n",
+        pd.DataFrame(rows).to_markdown(index=False) + "\n",
+    ]
     findings: list[Finding] = []
     if len(coords) == 2:
         sa, ms = stats["subsumption"], stats["motor_schema"]
-        p_lost = less_p(eps.loc[eps["coordinator"] == "motor_schema", "target_lost_s"].to_numpy(),
-                        eps.loc[eps["coordinator"] == "subsumption", "target_lost_s"].to_numpy())
+        p_lost = less_p(
+            eps.loc[eps["coordinator"] == "motor_schema", "target_lost_s"].to_numpy(),
+            eps.loc[eps["coordinator"] == "subsumption", "target_lost_s"].to_numpy(),
+        )
         held = bool(_verdict(p_lost) and sa["success"] <= ms["success"])
-        findings.append(Finding(fnd["tvo_subsumption_leaves_target"]["claim"],
-                                fnd["tvo_subsumption_leaves_target"]["source"], held,
-                                f"candle lost after first sight: subsumption {_fmt_ci(sa['lost'], 2)} s "
-                                f"({sa['n_lost']}/{sa['n']} episodes), motor schema {_fmt_ci(ms['lost'], 2)} s "
-                                f"({ms['n_lost']}/{ms['n']} episodes), one-sided Mann-Whitney p = {p_lost:.3f} "
-                                f"(held if p < {ALPHA} and subsumption succeeds no more often); success: subsumption {sa['success']:.0%}, motor schema "
-                                f"{ms['success']:.0%}; collisions (mean): subsumption {sa['coll']:.1f}, motor "
-                                f"schema {ms['coll']:.1f}"))
-        p_v = less_p(eps.loc[eps["coordinator"] == "motor_schema", "mean_speed_m_s"].to_numpy(),
-                     eps.loc[eps["coordinator"] == "subsumption", "mean_speed_m_s"].to_numpy())
-        findings.append(Finding(fnd["tvo_motor_schema_slower"]["claim"], fnd["tvo_motor_schema_slower"]["source"],
-                                _verdict(p_v),
-                                f"mean speed: motor schema {_fmt_ci(ms['speed'], 3)} m/s, subsumption "
-                                f"{_fmt_ci(sa['speed'], 3)} m/s (one-sided Mann-Whitney p = {p_v:.3f})"))
+        findings.append(
+            Finding(
+                fnd["tvo_subsumption_leaves_target"]["claim"],
+                fnd["tvo_subsumption_leaves_target"]["source"],
+                held,
+                f"candle lost after first sight: subsumption {_fmt_ci(sa['lost'], 2)} s "
+                f"({sa['n_lost']}/{sa['n']} episodes), motor schema {_fmt_ci(ms['lost'], 2)} s "
+                f"({ms['n_lost']}/{ms['n']} episodes), one-sided Mann-Whitney p = {p_lost:.3f} "
+                f"(held if p < {ALPHA} and subsumption succeeds no more often); success: subsumption {sa['success']:.0%}, motor schema "
+                f"{ms['success']:.0%}; collisions (mean): subsumption {sa['coll']:.1f}, motor "
+                f"schema {ms['coll']:.1f}",
+            )
+        )
+        p_v = less_p(
+            eps.loc[eps["coordinator"] == "motor_schema", "mean_speed_m_s"].to_numpy(),
+            eps.loc[eps["coordinator"] == "subsumption", "mean_speed_m_s"].to_numpy(),
+        )
+        findings.append(
+            Finding(
+                fnd["tvo_motor_schema_slower"]["claim"],
+                fnd["tvo_motor_schema_slower"]["source"],
+                _verdict(p_v),
+                f"mean speed: motor schema {_fmt_ci(ms['speed'], 3)} m/s, subsumption "
+                f"{_fmt_ci(sa['speed'], 3)} m/s (one-sided Mann-Whitney p = {p_v:.3f})",
+            )
+        )
     if steps is not None and len(steps):
-        rep = trajectory_figure(eps, steps, arena, out / "target_vs_obstacle.png",
-                                "Target versus obstacle (Fig. 13 style): x = end of the episode")
-        md.append("## Trajectories (Fig. 13)\n\n"
-                  f"Bold: replicate {rep} of each coordinator; faint: the other replicates.\n\n"
-                  "![target versus obstacle](target_vs_obstacle.png)\n")
+        rep = trajectory_figure(
+            eps,
+            steps,
+            arena,
+            out / "target_vs_obstacle.png",
+            "Target versus obstacle (Fig. 13 style): x = end of the episode",
+        )
+        md.append(
+            "## Trajectories (Fig. 13)\n\n"
+            f"Bold: replicate {rep} of each coordinator; faint: the other replicates.\n\n"
+            "![target versus obstacle](target_vs_obstacle.png)\n"
+        )
     return "\n".join(md), findings
 
 

@@ -72,8 +72,18 @@ def _q_panel(ax: plt.Axes, q: np.ndarray, title: str) -> None:
     s_idx, a_idx = np.nonzero(q)
     vals = q[s_idx, a_idx]
     lim = float(np.abs(vals).max()) if vals.size else 1.0
-    ax.scatter(a_idx, s_idx, c=vals, cmap="RdBu_r", vmin=-lim, vmax=lim, s=2 if vals.size < 2000 else 0.3,
-               marker="s", linewidths=0, rasterized=True)
+    ax.scatter(
+        a_idx,
+        s_idx,
+        c=vals,
+        cmap="RdBu_r",
+        vmin=-lim,
+        vmax=lim,
+        s=2 if vals.size < 2000 else 0.3,
+        marker="s",
+        linewidths=0,
+        rasterized=True,
+    )
     ax.set_xlim(0, 729)
     ax.set_ylim(729, 0)
     ax.set_title(f"{title}\n{vals.size} non-zero, |Q| <= {lim:.2f}", fontsize=8)
@@ -89,7 +99,7 @@ def _heatmaps(run: RunData, unit_id: str, title: str, out: Path, name: str, iter
     ncol = min(3, len(qs))
     nrow = int(np.ceil(len(qs) / ncol))
     fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.6 * nrow), squeeze=False)
-    for ax in axes.ravel()[len(qs):]:
+    for ax in axes.ravel()[len(qs) :]:
         ax.axis("off")
     for ax, (it, q) in zip(axes.ravel(), qs, strict=False):
         _q_panel(ax, q, f"{it} iterations")
@@ -120,8 +130,13 @@ def _trend(learning: pd.DataFrame, out: Path) -> str:
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for sel, g in learning.groupby("selection", sort=True):
         med = g.groupby("iteration")["explored_fraction"].median()
-        ax.plot(med.index, 100 * med.values, label=sel, lw=2 if sel in EPS_SELECTIONS else 1,
-                ls="-" if sel in EPS_SELECTIONS else "--")
+        ax.plot(
+            med.index,
+            100 * med.values,
+            label=sel,
+            lw=2 if sel in EPS_SELECTIONS else 1,
+            ls="-" if sel in EPS_SELECTIONS else "--",
+        )
     ax.set_xlabel("learning iteration")
     ax.set_ylabel("explored feasible pairs (%)")
     ax.set_title("Q filling trend (Fig. 5.15)")
@@ -153,24 +168,38 @@ def build(run: RunData, out: Path) -> Section:
 
     n_feas = feasible_count()
     fp = paper["feasible_pairs"]
-    md += ["### Feasible state-action set (thesis 5.2)", "",
-           f"Derived from the positive-cycling rule: **{n_feas}** of 729² = {729 ** 2} pairs "
-           f"({100 * n_feas / 729 ** 2:.2f} %); thesis: {fp['value']} ({fp['percent']} %).", ""]
-    findings.append(Finding("feasible set has 45927 pairs (8.64 %)", fp["source"], n_feas == fp["value"],
-                            f"{n_feas} pairs from the rule"))
+    md += [
+        "### Feasible state-action set (thesis 5.2)",
+        "",
+        f"Derived from the positive-cycling rule: **{n_feas}** of 729² = {729**2} pairs "
+        f"({100 * n_feas / 729**2:.2f} %); thesis: {fp['value']} ({fp['percent']} %).",
+        "",
+    ]
+    findings.append(
+        Finding(
+            "feasible set has 45927 pairs (8.64 %)",
+            fp["source"],
+            n_feas == fp["value"],
+            f"{n_feas} pairs from the rule",
+        )
+    )
 
     eps = run.table("episodes") if run.has_table("episodes") else pd.DataFrame()
     learning = run.table("learning") if run.has_table("learning") else pd.DataFrame()
-    units = eps.drop_duplicates("unit_id")[["unit_id", "selection", "faults", "iterations", "replicate"]] \
-        if len(eps) else pd.DataFrame()
+    units = (
+        eps.drop_duplicates("unit_id")[["unit_id", "selection", "faults", "iterations", "replicate"]]
+        if len(eps)
+        else pd.DataFrame()
+    )
 
     # Figs. 5.12-5.14: random selection, snapshots
     rnd = units[(units["selection"] == "random") & (units["faults"] == "")] if len(units) else units
     if len(rnd):
         u = rnd.iloc[0]
         its = [it for it in SNAPSHOTS if it <= int(u["iterations"])]
-        name = _heatmaps(run, u["unit_id"], "Q matrix, random action selection (Figs. 5.12-5.14)", out,
-                         "q_random_snapshots.png", its)
+        name = _heatmaps(
+            run, u["unit_id"], "Q matrix, random action selection (Figs. 5.12-5.14)", out, "q_random_snapshots.png", its
+        )
         if name:
             md += ["### Q matrix with random action selection (Figs. 5.12-5.14)", "", f"![]({name})", ""]
     # Fig. 5.16: each epsilon, final Q and explored mask
@@ -178,8 +207,7 @@ def build(run: RunData, out: Path) -> Section:
         rows = units[(units["selection"] == sel) & (units["faults"] == "")] if len(units) else units
         if len(rows):
             u = rows.iloc[0]
-            name = _final_with_mask(run, u["unit_id"], int(u["iterations"]), f"{sel} (Fig. 5.16)", out,
-                                    f"q_{sel}.png")
+            name = _final_with_mask(run, u["unit_id"], int(u["iterations"]), f"{sel} (Fig. 5.16)", out, f"q_{sel}.png")
             if name:
                 md += [f"### Q after learning, {sel} (Fig. 5.16)", "", f"![]({name})", ""]
 
@@ -191,17 +219,26 @@ def build(run: RunData, out: Path) -> Section:
         md += [f"| {k} | {fmt_ci(*v)} |" for k, v in sorted(fill.items())] + [""]
         if all(s in fill for s in EPS_SELECTIONS):
             vals = [fill[s][0] for s in EPS_SELECTIONS]
-            findings.append(Finding(paper["claims"]["epsilon_wider"]["text"], paper["claims"]["epsilon_wider"]["source"],
-                                    bool(vals[0] < vals[1] < vals[2]),
-                                    "explored % at the end, eps 0.1/0.2/0.5: " + " / ".join(f"{v:.2f}" for v in vals)))
+            findings.append(
+                Finding(
+                    paper["claims"]["epsilon_wider"]["text"],
+                    paper["claims"]["epsilon_wider"]["source"],
+                    bool(vals[0] < vals[1] < vals[2]),
+                    "explored % at the end, eps 0.1/0.2/0.5: " + " / ".join(f"{v:.2f}" for v in vals),
+                )
+            )
         if "random" in fill and len(rnd):
             g = learning[learning["unit_id"] == rnd.iloc[0]["unit_id"]].set_index("iteration")["explored_fraction"]
             pts = [it for it in (10, 100, 1000, 10000) if it in g.index]
             vals = [float(g[it]) for it in pts]
-            findings.append(Finding(paper["claims"]["random_fills_q"]["text"],
-                                    paper["claims"]["random_fills_q"]["source"],
-                                    bool(len(vals) >= 2 and all(b > a for a, b in zip(vals, vals[1:], strict=False))),
-                                    ", ".join(f"{100 * v:.2f} % at {it}" for it, v in zip(pts, vals, strict=False))))
+            findings.append(
+                Finding(
+                    paper["claims"]["random_fills_q"]["text"],
+                    paper["claims"]["random_fills_q"]["source"],
+                    bool(len(vals) >= 2 and all(b > a for a, b in zip(vals, vals[1:], strict=False))),
+                    ", ".join(f"{100 * v:.2f} % at {it}" for it, v in zip(pts, vals, strict=False)),
+                )
+            )
 
     if len(eps):
         md += ["### The learned gait walked on the dynamic model (Fig. 5.17) beside the tripod gait", ""]
@@ -215,24 +252,39 @@ def build(run: RunData, out: Path) -> Section:
                 r[m] = fmt_ci(*median_ci(g[m]), digits=3)
             r["falls"] = int(g["fell"].sum())
             rows.append(r)
-        md += [_md_table(pd.DataFrame(rows)), "",
-               "Values: median [95 % bootstrap interval] over replicates; distance and drift after "
-               "the whole walk (no resets).", ""]
+        md += [
+            _md_table(pd.DataFrame(rows)),
+            "",
+            "Values: median [95 % bootstrap interval] over replicates; distance and drift after "
+            "the whole walk (no resets).",
+            "",
+        ]
         healthy = eps[(eps["gait"] == "learned") & (eps["faults"] == "")]
         if len(healthy):
             d = healthy["distance_x_m"]
             ok = (d > WALK_MIN_M) & ~healthy["fell"].astype(bool)
-            findings.append(Finding(paper["claims"]["learned_walks_x"]["text"],
-                                    paper["claims"]["learned_walks_x"]["source"], bool(ok.mean() >= 0.5),
-                                    f"{int(ok.sum())} of {len(ok)} learned gaits walked > {WALK_MIN_M} m in +x without a "
-                                    f"fall; distances {', '.join(f'{v:.3f}' for v in d)} m"))
+            findings.append(
+                Finding(
+                    paper["claims"]["learned_walks_x"]["text"],
+                    paper["claims"]["learned_walks_x"]["source"],
+                    bool(ok.mean() >= 0.5),
+                    f"{int(ok.sum())} of {len(ok)} learned gaits walked > {WALK_MIN_M} m in +x without a "
+                    f"fall; distances {', '.join(f'{v:.3f}' for v in d)} m",
+                )
+            )
         faulty = eps[(eps["gait"] == "learned") & (eps["faults"] != "")]
         if len(faulty):
             ok = (faulty["distance_x_m"] > WALK_MIN_M) & ~faulty["fell"].astype(bool)
-            findings.append(Finding(paper["claims"]["fault_tolerant"]["text"],
-                                    paper["claims"]["fault_tolerant"]["source"], bool(ok.mean() >= 0.5),
-                                    "; ".join(f"leg(s) {r.faults}: {r.distance_x_m:.3f} m, fell {bool(r.fell)}"
-                                              for r in faulty.itertuples())))
+            findings.append(
+                Finding(
+                    paper["claims"]["fault_tolerant"]["text"],
+                    paper["claims"]["fault_tolerant"]["source"],
+                    bool(ok.mean() >= 0.5),
+                    "; ".join(
+                        f"leg(s) {r.faults}: {r.distance_x_m:.3f} m, fell {bool(r.fell)}" for r in faulty.itertuples()
+                    ),
+                )
+            )
 
     bench = _bench_table(run, out)
     t52 = paper["table_5_2"]
@@ -243,19 +295,37 @@ def build(run: RunData, out: Path) -> Section:
         rows = []
         for r in bench.itertuples():
             p = t52[r.reward]
-            rows.append({"reward": r.reward, "implementation": r.implementation,
-                         "ms per evaluation (here)": f"{r.ms_per_eval:.5f}",
-                         "thesis ms (per-1000 column)": p["s_per_1000"], "thesis ms (single column)": p["ms_single"],
-                         "speed-up vs scikit-fuzzy": "" if pd.isna(getattr(r, "speedup_vs_skfuzzy", np.nan))
-                         else f"{r.speedup_vs_skfuzzy:.0f}x"})
+            rows.append(
+                {
+                    "reward": r.reward,
+                    "implementation": r.implementation,
+                    "ms per evaluation (here)": f"{r.ms_per_eval:.5f}",
+                    "thesis ms (per-1000 column)": p["s_per_1000"],
+                    "thesis ms (single column)": p["ms_single"],
+                    "speed-up vs scikit-fuzzy": ""
+                    if pd.isna(getattr(r, "speedup_vs_skfuzzy", np.nan))
+                    else f"{r.speedup_vs_skfuzzy:.0f}x",
+                }
+            )
         md += [_md_table(pd.DataFrame(rows)), ""]
         sk = bench[bench["implementation"] == "skfuzzy_ControlSystemSimulation"].set_index("reward")["ms_per_eval"]
         if {"fuzzy6", "fuzzy_lambda"} <= set(sk.index):
-            findings.append(Finding(paper["claims"]["lambda_faster"]["text"], paper["claims"]["lambda_faster"]["source"],
-                                    bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"]),
-                                    f"scikit-fuzzy: Lambda {sk['fuzzy_lambda']:.3f} ms vs 6-input {sk['fuzzy6']:.3f} ms"))
+            findings.append(
+                Finding(
+                    paper["claims"]["lambda_faster"]["text"],
+                    paper["claims"]["lambda_faster"]["source"],
+                    bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"]),
+                    f"scikit-fuzzy: Lambda {sk['fuzzy_lambda']:.3f} ms vs 6-input {sk['fuzzy6']:.3f} ms",
+                )
+            )
     md += ["### Findings", "", "| claim | held | evidence |", "|---|---|---|"]
-    md += [f"| {f.claim} | {'held' if f.held else ('not held' if f.held is False else 'not testable')} | "
-           f"{f.evidence} |" for f in findings]
-    return Section(title=run.config.get("title", "Hexapod gait learning"), markdown="\n".join(md) + "\n",
-                   assumptions=list(ASSUMPTIONS), findings=findings)
+    md += [
+        f"| {f.claim} | {'held' if f.held else ('not held' if f.held is False else 'not testable')} | {f.evidence} |"
+        for f in findings
+    ]
+    return Section(
+        title=run.config.get("title", "Hexapod gait learning"),
+        markdown="\n".join(md) + "\n",
+        assumptions=list(ASSUMPTIONS),
+        findings=findings,
+    )

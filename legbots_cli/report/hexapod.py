@@ -47,10 +47,19 @@ def table51_section() -> tuple[str, Finding, list[str]]:
     geom = load_geometry()
     res = fit(geom)
     committed = {**geom.legs.model_dump(), **geom.stance.model_dump()}
-    dims = pd.DataFrame([{"dimension": k, "fitted (m)": f"{v:.5f}", "robot geometry.yaml (m)": f"{committed[k]:.4f}"}
-                         for k, v in res.values.items()]
-                        + [{"dimension": "height_m (stance height, scale)", "fitted (m)": "fixed",
-                            "robot geometry.yaml (m)": f"{geom.stance.height_m:.4f}"}])
+    dims = pd.DataFrame(
+        [
+            {"dimension": k, "fitted (m)": f"{v:.5f}", "robot geometry.yaml (m)": f"{committed[k]:.4f}"}
+            for k, v in res.values.items()
+        ]
+        + [
+            {
+                "dimension": "height_m (stance height, scale)",
+                "fitted (m)": "fixed",
+                "robot geometry.yaml (m)": f"{geom.stance.height_m:.4f}",
+            }
+        ]
+    )
     df = residual_table(geom)
     wide = []
     for joint, g in df.groupby("joint", sort=False):
@@ -61,23 +70,31 @@ def table51_section() -> tuple[str, Finding, list[str]]:
             row[f"{r.state}: residual"] = f"{r.residual_rad:+.1e}"
         wide.append(row)
     worst = float(df.residual_rad.abs().max())
-    md = ["## Table 5.1: leg-state joint angles from the thesis's IK with one fitted geometry\n",
-          "The thesis's IK (eqs. 3.14-3.20) was fitted (scipy least squares, "
-          f"{res.n_starts} seeded starts) to all 54 entries; angles fix only ratios, so the stance height sets the "
-          f"scale. Fit: max abs residual {res.max_abs_residual_rad:.1e} rad, rms {res.rms_residual_rad:.1e} rad; "
-          f"{res.n_converged} of the {res.n_starts} starts reach < 1e-4 rad and all of them agree within "
-          f"{res.converged_spread_m * 1000:.3f} mm (no second geometry was found). "
-          "The robot uses the fit rounded to 0.1 mm:\n", _md_table(dims),
-          f"\nWith the robot's geometry, max abs residual over the 54 entries is **{worst:.1e} rad** "
-          "(the table prints 4 decimals, i.e. +-5e-5 rad). States: lifted = thesis 'state 1', front = 'state 2', "
-          "back = 'state 3'; the extraction's second 'θ63' row is θ62.\n", _md_table(pd.DataFrame(wide))]
+    md = [
+        "## Table 5.1: leg-state joint angles from the thesis's IK with one fitted geometry\n",
+        "The thesis's IK (eqs. 3.14-3.20) was fitted (scipy least squares, "
+        f"{res.n_starts} seeded starts) to all 54 entries; angles fix only ratios, so the stance height sets the "
+        f"scale. Fit: max abs residual {res.max_abs_residual_rad:.1e} rad, rms {res.rms_residual_rad:.1e} rad; "
+        f"{res.n_converged} of the {res.n_starts} starts reach < 1e-4 rad and all of them agree within "
+        f"{res.converged_spread_m * 1000:.3f} mm (no second geometry was found). "
+        "The robot uses the fit rounded to 0.1 mm:\n",
+        _md_table(dims),
+        f"\nWith the robot's geometry, max abs residual over the 54 entries is **{worst:.1e} rad** "
+        "(the table prints 4 decimals, i.e. +-5e-5 rad). States: lifted = thesis 'state 1', front = 'state 2', "
+        "back = 'state 3'; the extraction's second 'θ63' row is θ62.\n",
+        _md_table(pd.DataFrame(wide)),
+    ]
     finding = Finding(
         claim="One leg geometry makes the thesis's IK give all 54 joint values of Table 5.1 (issue bar: < 1e-3 rad)",
-        source=f"{SEED}, §5.2, Table 5.1", held=worst < TABLE51_TOL_RAD,
+        source=f"{SEED}, §5.2, Table 5.1",
+        held=worst < TABLE51_TOL_RAD,
         evidence=f"max abs residual {worst:.1e} rad with l0/l1/l2 = {geom.legs.coxa_m:.4f}/{geom.legs.femur_m:.4f}/"
-                 f"{geom.legs.tibia_m:.4f} m, step {geom.stance.step_length_m:.3f} m")
-    assumptions = [f"Table 5.1 fixes only length ratios; the scale is set by a stance height of "
-                   f"{geom.stance.height_m:.3f} m (links then come out 2.5 / 7.4 / 11.4 cm)."]
+        f"{geom.legs.tibia_m:.4f} m, step {geom.stance.step_length_m:.3f} m",
+    )
+    assumptions = [
+        f"Table 5.1 fixes only length ratios; the scale is set by a stance height of "
+        f"{geom.stance.height_m:.3f} m (links then come out 2.5 / 7.4 / 11.4 cm)."
+    ]
     return "\n".join(md), finding, assumptions
 
 
@@ -88,13 +105,21 @@ def speed_formula_section(paper: dict[str, Any]) -> str:
     rows = []
     for n in (4, 6, 8):
         beta = 3.0 / n
-        rows.append({"legs n": n, "β = 3/n": f"{beta:.3f}", "printed V = Ls/(Tβ) [Ls/T]": f"{1 / beta:.2f}",
-                     "V = (Ls/T)(1-β)/β [Ls/T]": f"{(1 - beta) / beta:.2f}",
-                     "thesis text [Ls/T]": f"{text_vals[n]:.2f}"})
-    return ("## Speed of eq. (1.1)\n\n"
-            "The printed formula and the printed numbers disagree: the numbers (0.33, 1, 1.6) follow "
-            "V = (Ls/T)(1-β)/β, the formula gives 1.33, 2, 2.67 (and 1.6 for n = 8 is 1.67 rounded down).\n\n"
-            + _md_table(pd.DataFrame(rows)))
+        rows.append(
+            {
+                "legs n": n,
+                "β = 3/n": f"{beta:.3f}",
+                "printed V = Ls/(Tβ) [Ls/T]": f"{1 / beta:.2f}",
+                "V = (Ls/T)(1-β)/β [Ls/T]": f"{(1 - beta) / beta:.2f}",
+                "thesis text [Ls/T]": f"{text_vals[n]:.2f}",
+            }
+        )
+    return (
+        "## Speed of eq. (1.1)\n\n"
+        "The printed formula and the printed numbers disagree: the numbers (0.33, 1, 1.6) follow "
+        "V = (Ls/T)(1-β)/β, the formula gives 1.33, 2, 2.67 (and 1.6 for n = 8 is 1.67 rounded down).\n\n"
+        + _md_table(pd.DataFrame(rows))
+    )
 
 
 # ---- figures ---------------------------------------------------------------------------------------------------------
@@ -127,8 +152,11 @@ def joint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path) -> None:
         ax.grid(alpha=0.3)
     axes[0].legend(ncol=6, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 1.3))
     axes[-1].set_xlabel("time in the cycle (s)")
-    fig.suptitle(f"{ep.gait} gait, Ls = {ep.step_length_m:.2f} m, T = {T:g} s: IK targets (solid), measured (dashed)",
-                 fontsize=9, y=0.995)
+    fig.suptitle(
+        f"{ep.gait} gait, Ls = {ep.step_length_m:.2f} m, T = {T:g} s: IK targets (solid), measured (dashed)",
+        fontsize=9,
+        y=0.995,
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -159,8 +187,9 @@ def footprint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path, n_snapshots
     geom = load_geometry()
     T = float(ep.period_s)
     s = steps[(steps.unit_id == ep.unit_id) & (steps.t_s >= T - 1e-9) & (steps.t_s <= 2 * T + 1e-9)]
-    q = np.stack([np.stack([s[f"q{leg + 1}{j + 1}_rad"].to_numpy() for j in range(3)], axis=-1)
-                  for leg in range(6)], axis=1)  # (N, 6, 3)
+    q = np.stack(
+        [np.stack([s[f"q{leg + 1}{j + 1}_rad"].to_numpy() for j in range(3)], axis=-1) for leg in range(6)], axis=1
+    )  # (N, 6, 3)
     pose = s[["x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"]].to_numpy()
     tips = leg_to_world(leg_fk(q, geom), pose, geom)
     contact = np.stack([s[f"contact_{leg + 1}"].to_numpy(dtype=bool) for leg in range(6)], axis=1)
@@ -183,8 +212,10 @@ def footprint_figure(steps: pd.DataFrame, ep: pd.Series, path: Path, n_snapshots
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(f"{ep.gait}: one cycle from above; ▲ foot on the ground, ○ swinging, × COM, shaded = support "
-                 "polygon", fontsize=8)
+    ax.set_title(
+        f"{ep.gait}: one cycle from above; ▲ foot on the ground, ○ swinging, × COM, shaded = support polygon",
+        fontsize=8,
+    )
     ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -198,18 +229,24 @@ def speed_table(eps: pd.DataFrame) -> pd.DataFrame:
     for key, g in eps.groupby(["gait", "fault", "step_length_m", "period_s"], sort=True):
         gait, fault, L, T = key
         ratio = g.forward_speed_m_s / g.predicted_speed_printed_m_s
-        rows.append({
-            "gait": gait, "fault": fault, "Ls (m)": f"{L:.2f}", "T (s)": f"{T:g}", "n": len(g),
-            "V printed Ls/(Tβ) (m/s)": f"{g.predicted_speed_printed_m_s.iloc[0]:.4f}",
-            "V text (Ls/T)(1-β)/β (m/s)": f"{g.predicted_speed_text_m_s.iloc[0]:.4f}",
-            "measured V (m/s)": fmt_ci(*median_ci(g.forward_speed_m_s), digits=4),
-            "measured / printed": fmt_ci(*median_ci(ratio), digits=2),
-            "lateral drift (m)": fmt_ci(*median_ci(g.lateral_drift_m), digits=3),
-            "max tilt (rad)": fmt_ci(*median_ci(g.max_tilt_rad), digits=3),
-            "COM in support": fmt_ci(*median_ci(g.support_fraction), digits=3),
-            "fell": int(g.fell.sum()),
-            "planned max joint rate (rad/s)": f"{g.planned_max_joint_speed_rad_s.iloc[0]:.2f}",
-        })
+        rows.append(
+            {
+                "gait": gait,
+                "fault": fault,
+                "Ls (m)": f"{L:.2f}",
+                "T (s)": f"{T:g}",
+                "n": len(g),
+                "V printed Ls/(Tβ) (m/s)": f"{g.predicted_speed_printed_m_s.iloc[0]:.4f}",
+                "V text (Ls/T)(1-β)/β (m/s)": f"{g.predicted_speed_text_m_s.iloc[0]:.4f}",
+                "measured V (m/s)": fmt_ci(*median_ci(g.forward_speed_m_s), digits=4),
+                "measured / printed": fmt_ci(*median_ci(ratio), digits=2),
+                "lateral drift (m)": fmt_ci(*median_ci(g.lateral_drift_m), digits=3),
+                "max tilt (rad)": fmt_ci(*median_ci(g.max_tilt_rad), digits=3),
+                "COM in support": fmt_ci(*median_ci(g.support_fraction), digits=3),
+                "fell": int(g.fell.sum()),
+                "planned max joint rate (rad/s)": f"{g.planned_max_joint_speed_rad_s.iloc[0]:.2f}",
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -224,44 +261,69 @@ def gait_findings(eps: pd.DataFrame, servo_speed: float) -> list[Finding]:
         if len(tv) and len(wv):
             pairs.append(f"Ls {L:.2f}/T {T:g}: {np.median(tv):.3f} vs {np.median(wv):.3f} m/s")
             wins += int(np.median(tv) > np.median(wv))
-    out.append(Finding(
-        claim="Tripod (β = 1/2) is faster than the wave gait, which moves one leg at a time",
-        source=f"{SEED}, §1.3.3 and §3.3.1", held=(wins == len(pairs)) if pairs else None,
-        evidence=("tripod vs wave median speed, healthy: " + "; ".join(pairs)) if pairs else "no healthy pairs"))
+    out.append(
+        Finding(
+            claim="Tripod (β = 1/2) is faster than the wave gait, which moves one leg at a time",
+            source=f"{SEED}, §1.3.3 and §3.3.1",
+            held=(wins == len(pairs)) if pairs else None,
+            evidence=("tripod vs wave median speed, healthy: " + "; ".join(pairs)) if pairs else "no healthy pairs",
+        )
+    )
     if len(ok):
         lo = float(ok.support_fraction.min())
         med = float(ok.support_fraction.median())
-        out.append(Finding(
-            claim="Both gaits are statically stable: the CoM stays inside the support polygon",
-            source=f"{SEED}, §1.3.1, §1.3.3", held=lo >= 0.95,
-            evidence=f"fraction of time the COM projection is inside the polygon of feet on the ground "
-                     f"(gap <= 1 mm), healthy units: median {med:.3f}, min {lo:.3f} (bar: >= 0.95)"))
+        out.append(
+            Finding(
+                claim="Both gaits are statically stable: the CoM stays inside the support polygon",
+                source=f"{SEED}, §1.3.1, §1.3.3",
+                held=lo >= 0.95,
+                evidence=f"fraction of time the COM projection is inside the polygon of feet on the ground "
+                f"(gap <= 1 mm), healthy units: median {med:.3f}, min {lo:.3f} (bar: >= 0.95)",
+            )
+        )
         r = ok.forward_speed_m_s / ok.predicted_speed_printed_m_s
         m, a, b = median_ci(r)
-        per_gait = "; ".join(f"{g}: {np.median(v.forward_speed_m_s / v.predicted_speed_printed_m_s):.2f}"
-                             for g, v in ok.groupby("gait", sort=True))
+        per_gait = "; ".join(
+            f"{g}: {np.median(v.forward_speed_m_s / v.predicted_speed_printed_m_s):.2f}"
+            for g, v in ok.groupby("gait", sort=True)
+        )
         lagging = int((ok.planned_max_joint_speed_rad_s > servo_speed).sum())
-        out.append(Finding(
-            claim="Eq. (1.1) printed form V = Ls/(Tβ) predicts the walking speed",
-            source=f"{SEED}, §1.3.2, eq. (1.1)", held=bool(abs(m - 1.0) <= SPEED_TOL),
-            evidence=f"measured / predicted over {len(ok)} healthy units: median {m:.2f} [{a:.2f}, {b:.2f}] "
-                     f"(per gait {per_gait}; bar: within {SPEED_TOL:.0%}); {lagging} of them plan joint rates "
-                     f"above the servo's {servo_speed:.2f} rad/s"))
+        out.append(
+            Finding(
+                claim="Eq. (1.1) printed form V = Ls/(Tβ) predicts the walking speed",
+                source=f"{SEED}, §1.3.2, eq. (1.1)",
+                held=bool(abs(m - 1.0) <= SPEED_TOL),
+                evidence=f"measured / predicted over {len(ok)} healthy units: median {m:.2f} [{a:.2f}, {b:.2f}] "
+                f"(per gait {per_gait}; bar: within {SPEED_TOL:.0%}); {lagging} of them plan joint rates "
+                f"above the servo's {servo_speed:.2f} rad/s",
+            )
+        )
         r2 = ok.forward_speed_m_s / ok.predicted_speed_text_m_s
         m2, a2, b2 = median_ci(r2)
-        out.append(Finding(
-            claim="The text's numbers V = (Ls/T)(1-β)/β (0.33 / 1 / 1.6 Ls/T) predict the walking speed",
-            source=f"{SEED}, §1.3.2 (text after eq. 1.1)", held=bool(abs(m2 - 1.0) <= SPEED_TOL),
-            evidence=f"measured / predicted median {m2:.2f} [{a2:.2f}, {b2:.2f}]; with Ls the stroke relative to "
-                     "the trunk the stance-phase kinematics give Ls/(Tβ)"))
+        out.append(
+            Finding(
+                claim="The text's numbers V = (Ls/T)(1-β)/β (0.33 / 1 / 1.6 Ls/T) predict the walking speed",
+                source=f"{SEED}, §1.3.2 (text after eq. 1.1)",
+                held=bool(abs(m2 - 1.0) <= SPEED_TOL),
+                evidence=f"measured / predicted median {m2:.2f} [{a2:.2f}, {b2:.2f}]; with Ls the stroke relative to "
+                "the trunk the stance-phase kinematics give Ls/(Tβ)",
+            )
+        )
     bad = eps[eps.fault != "none"]
     if len(bad):
-        parts = [f"{g}/{f}: {np.median(v.forward_speed_m_s):.3f} m/s, drift {np.median(v.lateral_drift_m):+.3f} m, "
-                 f"yaw {np.median(v.yaw_change_rad):+.2f} rad, fell {int(v.fell.sum())}/{len(v)}"
-                 for (g, f), v in bad.groupby(["gait", "fault"], sort=True)]
-        out.append(Finding(
-            claim="(no gait-level claim) walking with a malfunctioning leg; the thesis treats it only in learning",
-            source=f"{SEED}, §5.5", held=None, evidence="; ".join(parts)))
+        parts = [
+            f"{g}/{f}: {np.median(v.forward_speed_m_s):.3f} m/s, drift {np.median(v.lateral_drift_m):+.3f} m, "
+            f"yaw {np.median(v.yaw_change_rad):+.2f} rad, fell {int(v.fell.sum())}/{len(v)}"
+            for (g, f), v in bad.groupby(["gait", "fault"], sort=True)
+        ]
+        out.append(
+            Finding(
+                claim="(no gait-level claim) walking with a malfunctioning leg; the thesis treats it only in learning",
+                source=f"{SEED}, §5.5",
+                held=None,
+                evidence="; ".join(parts),
+            )
+        )
     return out
 
 
@@ -316,15 +378,22 @@ def build(run: RunData, out: Path) -> Section:
                 joint_figure(steps, ep, out / jp)
                 gait_diagram(steps, ep, out / gp)
                 footprint_figure(steps, ep, out / fp)
-                md.append(f"### {gait.capitalize()} gait (cf. Fig. {fig_no})\n\n"
-                          f"Unit `{ep.unit_id}` (Ls = {ep.step_length_m:.2f} m, T = {ep.period_s:g} s, replicate "
-                          f"{ep.replicate}), second cycle.\n\n![{gait} joints]({jp})\n\n![{gait} footprints]({fp})\n\n"
-                          f"![{gait} gait diagram]({gp})\n")
-        md.append("### Measured speed, drift, tilt and stability (median [95 % interval] over replicates)\n\n"
-                  "V printed = Ls/(Tβ) is the trunk speed the IK plan commands (Ls = stroke of a foot relative "
-                  "to the trunk); rows whose planned joint rate exceeds the servo's "
-                  f"{load_geometry().servo.speed_rad_s:.2f} rad/s lag their plan.\n\n"
-                  + _md_table(speed_table(eps)))
+                md.append(
+                    f"### {gait.capitalize()} gait (cf. Fig. {fig_no})\n\n"
+                    f"Unit `{ep.unit_id}` (Ls = {ep.step_length_m:.2f} m, T = {ep.period_s:g} s, replicate "
+                    f"{ep.replicate}), second cycle.\n\n![{gait} joints]({jp})\n\n![{gait} footprints]({fp})\n\n"
+                    f"![{gait} gait diagram]({gp})\n"
+                )
+        md.append(
+            "### Measured speed, drift, tilt and stability (median [95 % interval] over replicates)\n\n"
+            "V printed = Ls/(Tβ) is the trunk speed the IK plan commands (Ls = stroke of a foot relative "
+            "to the trunk); rows whose planned joint rate exceeds the servo's "
+            f"{load_geometry().servo.speed_rad_s:.2f} rad/s lag their plan.\n\n" + _md_table(speed_table(eps))
+        )
         findings += gait_findings(eps, load_geometry().servo.speed_rad_s)
-    return Section(title="SiWaReL hexapod: Table 5.1, tripod and wave gaits, eq. (1.1)", markdown="\n".join(md),
-                   assumptions=t51_assume + _assumptions(run), findings=findings)
+    return Section(
+        title="SiWaReL hexapod: Table 5.1, tripod and wave gaits, eq. (1.1)",
+        markdown="\n".join(md),
+        assumptions=t51_assume + _assumptions(run),
+        findings=findings,
+    )

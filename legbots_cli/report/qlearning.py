@@ -52,6 +52,7 @@ def _fmt_rank_ci(values: np.ndarray, digits: int = 1) -> str:
     med, lo, hi = median_ci(values)
     if not np.isfinite(med):
         return "n/a"
+
     def f(v: float) -> str:
         return "not finished" if v >= BIG / 2 else f"{v:.{digits}f}"
 
@@ -90,6 +91,7 @@ def _save(fig: plt.Figure, path: Path) -> None:
 
 
 # --- curves -------------------------------------------------------------------------------------------------------
+
 
 def _band(ax: plt.Axes, x: np.ndarray, per_unit: list[np.ndarray], colour: str, label: str) -> None:
     """Median line and 95 % bootstrap band over units at each x (units shorter than x drop out)."""
@@ -143,8 +145,16 @@ def reward_curves(learning: pd.DataFrame, group: str | None, out: Path, stem: st
     return names
 
 
-def per_trial_curve(eps: pd.DataFrame, group: str, column: str, out: Path, name: str, ylab: str, title: str,
-                    ceiling: float | None = None) -> None:
+def per_trial_curve(
+    eps: pd.DataFrame,
+    group: str,
+    column: str,
+    out: Path,
+    name: str,
+    ylab: str,
+    title: str,
+    ceiling: float | None = None,
+) -> None:
     """Median over robots of `column` per trial, one line per `group` value, with 95 % bands."""
     fig, ax = plt.subplots(figsize=(6.4, 3.8))
     for i, (key, g) in enumerate(eps.groupby(group, sort=True)):
@@ -163,6 +173,7 @@ def per_trial_curve(eps: pd.DataFrame, group: str, column: str, out: Path, name:
 
 # --- Q-tables and trajectories --------------------------------------------------------------------------------
 
+
 def _q_tables(run: RunData, eps: pd.DataFrame, blob: str) -> dict[str, np.ndarray]:
     out: dict[str, np.ndarray] = {}
     for uid in eps["unit_id"].drop_duplicates():
@@ -172,10 +183,13 @@ def _q_tables(run: RunData, eps: pd.DataFrame, blob: str) -> dict[str, np.ndarra
     return out
 
 
-def q_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, actions: list[str], blob: str,
-               out: Path, name: str, title: str) -> bool:
+def q_heatmaps(
+    run: RunData, eps: pd.DataFrame, group: str | None, actions: list[str], blob: str, out: Path, name: str, title: str
+) -> bool:
     """Median final Q-table over robots per condition, as annotated 4 x n_actions heatmaps."""
-    groups = [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
+    groups = (
+        [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
+    )
     tables = [(lab, list(_q_tables(run, g, blob).values())) for lab, g in groups]
     tables = [(lab, t) for lab, t in tables if t]
     if not tables:
@@ -189,7 +203,7 @@ def q_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, actions: list
         for s in range(q.shape[0]):
             for a in range(q.shape[1]):
                 ax.text(a, s, f"{q[s, a]:.2f}", ha="center", va="center", fontsize=7)
-        ax.set_xticks(range(q.shape[1]), actions[:q.shape[1]], rotation=35, ha="right", fontsize=7)
+        ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=35, ha="right", fontsize=7)
         ax.set_yticks(range(q.shape[0]), [f"{i}: {n}" for i, n in enumerate(STATE_NAMES)], fontsize=7)
         ax.set_title(f"{lab} (median of {len(t)})", fontsize=8)
     fig.suptitle(title, fontsize=9)
@@ -197,11 +211,14 @@ def q_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, actions: list
     return True
 
 
-def trajectories(eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, arena_name: str, out: Path,
-                 name: str, title: str) -> None:
+def trajectories(
+    eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, arena_name: str, out: Path, name: str, title: str
+) -> None:
     """Per condition, the lowest replicate's first trial (dashed) and last trial (solid) on the arena."""
     arena = load_arena(arena_name)
-    groups = [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
+    groups = (
+        [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
+    )
     fig, axes = plt.subplots(1, len(groups), figsize=(4.3 * len(groups), 4.2), squeeze=False)
     last = int(eps["trial"].max())
     for ax, (lab, g) in zip(axes[0], groups, strict=False):
@@ -211,9 +228,14 @@ def trajectories(eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, aren
         for _, e in sel[sel["trial"].isin([1, last])].sort_values("trial").iterrows():
             s = steps[(steps["unit_id"] == e["unit_id"]) & (steps["trial"] == e["trial"])].sort_values("t_s")
             first = int(e["trial"]) == 1
-            ax.plot(s["x_m"], s["y_m"], ls="--" if first else "-", lw=1.2 if first else 1.8,
-                    color="tab:red" if first else "tab:blue",
-                    label=f"trial {int(e['trial'])} ({'before' if first else 'after'} learning): {e['finish']}")
+            ax.plot(
+                s["x_m"],
+                s["y_m"],
+                ls="--" if first else "-",
+                lw=1.2 if first else 1.8,
+                color="tab:red" if first else "tab:blue",
+                label=f"trial {int(e['trial'])} ({'before' if first else 'after'} learning): {e['finish']}",
+            )
         ax.set_title(f"{lab}, replicate {rep}", fontsize=8)
         ax.legend(fontsize=7, loc="lower center")
     fig.suptitle(title, fontsize=9)
@@ -221,6 +243,7 @@ def trajectories(eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, aren
 
 
 # --- sections -------------------------------------------------------------------------------------------------
+
 
 def _avoid_learning_findings(eps: pd.DataFrame, learning: pd.DataFrame, fnd: dict) -> list[Finding]:
     """Figs. 16-17 and 14-15: reward per 10 iterations improves, accumulated reward grows, robots differ."""
@@ -235,28 +258,52 @@ def _avoid_learning_findings(eps: pd.DataFrame, learning: pd.DataFrame, fnd: dic
     p = _one_sided_less(np.array(first_bin), np.array(last_bin))
     f0, f1 = median_ci(np.array(first_bin)), median_ci(np.array(last_bin))
     held = bool(np.isfinite(p) and p < P_LEVEL and f1[0] > f0[0])
-    out = [Finding(fnd["avoid_reward_improves"]["claim"], fnd["avoid_reward_improves"]["source"], held,
-                   f"mean reward of a robot's first {BIN} learning iterations {fmt_ci(*f0)}, of its last {BIN} "
-                   f"{fmt_ci(*f1)} (median [95 % CI] over {len(first_bin)} robots; one-sided Wilcoxon p = {p:.3f}; "
-                   f"held if p < {P_LEVEL})")]
+    out = [
+        Finding(
+            fnd["avoid_reward_improves"]["claim"],
+            fnd["avoid_reward_improves"]["source"],
+            held,
+            f"mean reward of a robot's first {BIN} learning iterations {fmt_ci(*f0)}, of its last {BIN} "
+            f"{fmt_ci(*f1)} (median [95 % CI] over {len(first_bin)} robots; one-sided Wilcoxon p = {p:.3f}; "
+            f"held if p < {P_LEVEL})",
+        )
+    ]
     fin = median_ci(np.array(finals))
-    out.append(Finding(fnd["avoid_total_grows"]["claim"], fnd["avoid_total_grows"]["source"], bool(fin[1] > 0),
-                       f"accumulated reward at the end of the run {fmt_ci(*fin, digits=1)} over {len(finals)} robots "
-                       "(held if the lower end of the interval is above 0)"))
+    out.append(
+        Finding(
+            fnd["avoid_total_grows"]["claim"],
+            fnd["avoid_total_grows"]["source"],
+            bool(fin[1] > 0),
+            f"accumulated reward at the end of the run {fmt_ci(*fin, digits=1)} over {len(finals)} robots "
+            "(held if the lower end of the interval is above 0)",
+        )
+    )
     n_last = int(eps["trial"].max())
     late = eps[eps["trial"] > n_last - max(1, n_last // 3)]
     c_first, c_late = _clean(eps[eps["trial"] == 1]), _clean(late)
     _, p_l = fisher_exact([[c_late.sum(), (~c_late).sum()], [c_first.sum(), (~c_first).sum()]], alternative="greater")
-    out.append(Finding(fnd["learns_avoid"]["claim"], fnd["learns_avoid"]["source"], bool(p_l < P_LEVEL),
-                       f"trials finished without a collision: {c_first.mean():.0%} of {c_first.size} first trials, "
-                       f"{c_late.mean():.0%} of {c_late.size} trials in the last third (all robots pooled; one-sided "
-                       f"Fisher exact p = {p_l:.3f}, held if p < {P_LEVEL})"))
+    out.append(
+        Finding(
+            fnd["learns_avoid"]["claim"],
+            fnd["learns_avoid"]["source"],
+            bool(p_l < P_LEVEL),
+            f"trials finished without a collision: {c_first.mean():.0%} of {c_first.size} first trials, "
+            f"{c_late.mean():.0%} of {c_late.size} trials in the last third (all robots pooled; one-sided "
+            f"Fisher exact p = {p_l:.3f}, held if p < {P_LEVEL})",
+        )
+    )
     last = eps[(eps["trial"] == n_last) & eps["success"].astype(bool)]
     sides = np.sign(last["final_x_m"].to_numpy() - last["start_x_m"].to_numpy())
     n_left, n_right = int((sides < 0).sum()), int((sides > 0).sum())
-    out.append(Finding(fnd["robots_differ"]["claim"], fnd["robots_differ"]["source"], bool(n_left and n_right),
-                       f"robots that finished their last trial: {n_left} passed the obstacle on the left, {n_right} "
-                       f"on the right (of {int(eps['unit_id'].nunique())} robots)"))
+    out.append(
+        Finding(
+            fnd["robots_differ"]["claim"],
+            fnd["robots_differ"]["source"],
+            bool(n_left and n_right),
+            f"robots that finished their last trial: {n_left} passed the obstacle on the left, {n_right} "
+            f"on the right (of {int(eps['unit_id'].nunique())} robots)",
+        )
+    )
     return out
 
 
@@ -280,64 +327,95 @@ def _table2(eps: pd.DataFrame, learning: pd.DataFrame, paper: dict) -> tuple[str
         rb, ra = _ranked(b), _ranked(a)
         med_before[alpha], med_after[alpha] = median_ci(rb)[0], median_ci(ra)[0]
         c_first, c_late = _clean(b), _clean(g[late[g.index]])
-        _, p = fisher_exact([[c_late.sum(), (~c_late).sum()], [c_first.sum(), (~c_first).sum()]],
-                            alternative="greater")
+        _, p = fisher_exact([[c_late.sum(), (~c_late).sum()], [c_first.sum(), (~c_first).sum()]], alternative="greater")
         learned[alpha] = (float(p), c_first.mean(), c_late.mean())
         tot = learning[learning["alpha"] == alpha].groupby("unit_id")["cumulative_reward"].last()
         units.extend((float(alpha), float(v)) for v in tot.to_numpy())
         paper_cell = ("does not learn" if float(alpha) in t2["not_learning"] else "n/a") if pv is None else None
-        rows.append({"alpha": alpha,
-                     "paper before (s)": paper_cell or f"{pv['before']}",
-                     "before: trial 1 (s)": _fmt_rank_ci(rb),
-                     "finished": f"{int(b['success'].sum())}/{len(b)}",
-                     "paper after (s)": paper_cell or f"{pv['after']}",
-                     f"after: trial {last} (s)": _fmt_rank_ci(ra),
-                     "finished ": f"{int(a['success'].sum())}/{len(a)}",
-                     "collisions trial 1 / last (mean)": f"{b['collisions'].mean():.1f} / {a['collisions'].mean():.1f}",
-                     "clean finish: trial 1 -> last third": f"{c_first.mean():.0%} -> {c_late.mean():.0%} (p = {p:.3f})",
-                     "total reward": fmt_ci(*median_ci(tot.to_numpy()), digits=0)})
-    md = ["## Table 2 - time to finish the obstacle task before and after learning\n",
-          f"Before learning = trial 1, after learning = trial {last} of each robot. Times are medians over robots "
-          "with a 95 % bootstrap interval of the median; an unfinished trial (timeout or stuck) counts as *not "
-          "finished* (slower than any time), so a median of *not finished* means at least half the robots did not "
-          f"finish. 'Clean finish' = finished without a collision; its change from trial 1 to the last third of the "
-          f"trials is tested with a one-sided Fisher exact test (the robot *learns* if p < {P_LEVEL}). Paper: "
-          f"{t2['source']} ({t2['note']})\n",
-          pd.DataFrame(rows).to_markdown(index=False) + "\n"]
+        rows.append(
+            {
+                "alpha": alpha,
+                "paper before (s)": paper_cell or f"{pv['before']}",
+                "before: trial 1 (s)": _fmt_rank_ci(rb),
+                "finished": f"{int(b['success'].sum())}/{len(b)}",
+                "paper after (s)": paper_cell or f"{pv['after']}",
+                f"after: trial {last} (s)": _fmt_rank_ci(ra),
+                "finished ": f"{int(a['success'].sum())}/{len(a)}",
+                "collisions trial 1 / last (mean)": f"{b['collisions'].mean():.1f} / {a['collisions'].mean():.1f}",
+                "clean finish: trial 1 -> last third": f"{c_first.mean():.0%} -> {c_late.mean():.0%} (p = {p:.3f})",
+                "total reward": fmt_ci(*median_ci(tot.to_numpy()), digits=0),
+            }
+        )
+    md = [
+        "## Table 2 - time to finish the obstacle task before and after learning\n",
+        f"Before learning = trial 1, after learning = trial {last} of each robot. Times are medians over robots "
+        "with a 95 % bootstrap interval of the median; an unfinished trial (timeout or stuck) counts as *not "
+        "finished* (slower than any time), so a median of *not finished* means at least half the robots did not "
+        f"finish. 'Clean finish' = finished without a collision; its change from trial 1 to the last third of the "
+        f"trials is tested with a one-sided Fisher exact test (the robot *learns* if p < {P_LEVEL}). Paper: "
+        f"{t2['source']} ({t2['note']})\n",
+        pd.DataFrame(rows).to_markdown(index=False) + "\n",
+    ]
     findings: list[Finding] = []
     paper_alphas = [a for a in learned if float(a) in (0.5, 0.75, 1.0)]
     after_ok = [med_after[a] < BIG / 2 and med_after[a] <= med_before[a] for a in paper_alphas]
-    findings.append(Finding(fnd["after_faster"]["claim"], fnd["after_faster"]["source"],
-                            bool(paper_alphas) and all(after_ok),
-                            "; ".join(f"alpha {a}: before {_fmt_time(med_before[a])} s, after "
-                                      f"{_fmt_time(med_after[a])} s" for a in paper_alphas)
-                            + " (medians; held if, for every paper alpha, the median robot finishes after learning and is no "
-                              "slower than before)"))
+    findings.append(
+        Finding(
+            fnd["after_faster"]["claim"],
+            fnd["after_faster"]["source"],
+            bool(paper_alphas) and all(after_ok),
+            "; ".join(
+                f"alpha {a}: before {_fmt_time(med_before[a])} s, after {_fmt_time(med_after[a])} s"
+                for a in paper_alphas
+            )
+            + " (medians; held if, for every paper alpha, the median robot finishes after learning and is no "
+            "slower than before)",
+        )
+    )
     if 0.25 in learned:
         held = learned[0.25][0] >= P_LEVEL and all(learned[a][0] < P_LEVEL for a in paper_alphas)
-        findings.append(Finding(fnd["alpha_025_fails"]["claim"], fnd["alpha_025_fails"]["source"], bool(held),
-                                "; ".join(f"alpha {a}: clean finish {learned[a][1]:.0%} -> {learned[a][2]:.0%}, "
-                                          f"p = {learned[a][0]:.3f}" for a in learned)
-                                + f" (held if alpha 0.25 does not learn, p >= {P_LEVEL}, while 0.5, 0.75 and 1 do)"))
+        findings.append(
+            Finding(
+                fnd["alpha_025_fails"]["claim"],
+                fnd["alpha_025_fails"]["source"],
+                bool(held),
+                "; ".join(
+                    f"alpha {a}: clean finish {learned[a][1]:.0%} -> {learned[a][2]:.0%}, p = {learned[a][0]:.3f}"
+                    for a in learned
+                )
+                + f" (held if alpha 0.25 does not learn, p >= {P_LEVEL}, while 0.5, 0.75 and 1 do)",
+            )
+        )
     b1 = eps[eps["trial"] == 1]
     rho, p_rho = _spearman(b1["alpha"].astype(float).to_numpy(), _ranked(b1))
-    findings.append(Finding(fnd["higher_alpha_faster"]["claim"], fnd["higher_alpha_faster"]["source"],
-                            bool(rho < 0 and p_rho / 2 < P_LEVEL) if np.isfinite(p_rho) else None,
-                            f"trial-1 time (unfinished ranked last) vs alpha: Spearman rho = {rho:.2f}, one-sided "
-                            f"p = {p_rho / 2:.3f} over {len(b1)} robots; medians "
-                            + ", ".join(f"{a}: {_fmt_time(med_before[a])}" for a in med_before)))
+    findings.append(
+        Finding(
+            fnd["higher_alpha_faster"]["claim"],
+            fnd["higher_alpha_faster"]["source"],
+            bool(rho < 0 and p_rho / 2 < P_LEVEL) if np.isfinite(p_rho) else None,
+            f"trial-1 time (unfinished ranked last) vs alpha: Spearman rho = {rho:.2f}, one-sided "
+            f"p = {p_rho / 2:.3f} over {len(b1)} robots; medians "
+            + ", ".join(f"{a}: {_fmt_time(med_before[a])}" for a in med_before),
+        )
+    )
     ua = np.array(units)
     if len(ua) > 2:
         rho2, p2 = _spearman(ua[:, 0], ua[:, 1])
-        findings.append(Finding(fnd["higher_alpha_more_reward"]["claim"], fnd["higher_alpha_more_reward"]["source"],
-                                bool(rho2 > 0 and p2 / 2 < P_LEVEL) if np.isfinite(p2) else None,
-                                f"total reward per robot vs alpha: Spearman rho = {rho2:.2f}, one-sided p = "
-                                f"{p2 / 2:.3f} over {len(ua)} robots"))
+        findings.append(
+            Finding(
+                fnd["higher_alpha_more_reward"]["claim"],
+                fnd["higher_alpha_more_reward"]["source"],
+                bool(rho2 > 0 and p2 / 2 < P_LEVEL) if np.isfinite(p2) else None,
+                f"total reward per robot vs alpha: Spearman rho = {rho2:.2f}, one-sided p = "
+                f"{p2 / 2:.3f} over {len(ua)} robots",
+            )
+        )
     return "\n".join(md), findings
 
 
-def _avoid_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, steps: pd.DataFrame | None,
-                   out: Path, paper: dict) -> tuple[str, list[Finding]]:
+def _avoid_section(
+    run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, steps: pd.DataFrame | None, out: Path, paper: dict
+) -> tuple[str, list[Finding]]:
     """Secs. 4.4-4.5: obstacle-avoidance learning with one or several learning rates."""
     p = _params(run)
     multi = eps["alpha"].nunique() > 1
@@ -349,16 +427,29 @@ def _avoid_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, step
         findings.extend(f2)
     else:
         md.append(_trial_table(eps, None))
-    names = reward_curves(learning[learning["behaviour"] == "avoid"], group, out, "avoid",
-                          "Obstacle-avoidance learning")
+    names = reward_curves(
+        learning[learning["behaviour"] == "avoid"], group, out, "avoid", "Obstacle-avoidance learning"
+    )
     fig_a, fig_b = ("Fig. 16", "Fig. 17") if not multi else ("Fig. 16 style", "Fig. 19")
-    md.append(f"## Rewards ({fig_a} and {fig_b})\n\nMedian over robots with a 95 % bootstrap band; the reward "
-              f"average is over consecutive blocks of {BIN} learning iterations (a learning iteration = a control "
-              f"step in which the learned avoid behaviour drove). A curve stops where fewer than half of its "
-              f"robots are still learning.\n\n![average reward]({names[0]})\n\n![accumulated reward]({names[1]})\n")
+    md.append(
+        f"## Rewards ({fig_a} and {fig_b})\n\nMedian over robots with a 95 % bootstrap band; the reward "
+        f"average is over consecutive blocks of {BIN} learning iterations (a learning iteration = a control "
+        f"step in which the learned avoid behaviour drove). A curve stops where fewer than half of its "
+        f"robots are still learning.\n\n![average reward]({names[0]})\n\n![accumulated reward]({names[1]})\n"
+    )
     findings.extend(_avoid_learning_findings(eps, learning, paper["findings"]))
-    md.append(_common_figures(run, eps, steps, group, [a["name"] for a in p.get("avoid_actions", [])],
-                              "q_final_avoid.npy", out, "Learned obstacle-avoidance Q-table"))
+    md.append(
+        _common_figures(
+            run,
+            eps,
+            steps,
+            group,
+            [a["name"] for a in p.get("avoid_actions", [])],
+            "q_final_avoid.npy",
+            out,
+            "Learned obstacle-avoidance Q-table",
+        )
+    )
     return "\n".join(md), findings
 
 
@@ -369,72 +460,128 @@ def _trial_table(eps: pd.DataFrame, group: str | None) -> str:
     for key, g in eps.groupby(keys, sort=True):
         key = key if isinstance(key, tuple) else (key,)
         row = dict(zip(keys, key, strict=False))
-        row.update({"finished": f"{int(g['success'].sum())}/{len(g)}",
-                    "time (s)": _fmt_rank_ci(_ranked(g)),
-                    "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),
-                    "reward": fmt_ci(*median_ci(g["total_reward"]), digits=0),
-                    "iterations": fmt_ci(*median_ci(g["control_steps"]), digits=0)})
+        row.update(
+            {
+                "finished": f"{int(g['success'].sum())}/{len(g)}",
+                "time (s)": _fmt_rank_ci(_ranked(g)),
+                "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),
+                "reward": fmt_ci(*median_ci(g["total_reward"]), digits=0),
+                "iterations": fmt_ci(*median_ci(g["control_steps"]), digits=0),
+            }
+        )
         rows.append(row)
-    return ("## Trials\n\nMedian [95 % CI] over robots per trial; time of an unfinished trial counts as *not "
-            "finished*; iterations = control steps of the trial.\n\n" + pd.DataFrame(rows).to_markdown(index=False)
-            + "\n")
+    return (
+        "## Trials\n\nMedian [95 % CI] over robots per trial; time of an unfinished trial counts as *not "
+        "finished*; iterations = control steps of the trial.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    )
 
 
-def _common_figures(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, group: str | None,
-                    actions: list[str], blob: str, out: Path, title: str) -> str:
+def _common_figures(
+    run: RunData,
+    eps: pd.DataFrame,
+    steps: pd.DataFrame | None,
+    group: str | None,
+    actions: list[str],
+    blob: str,
+    out: Path,
+    title: str,
+) -> str:
     md = []
     if q_heatmaps(run, eps, group, actions, blob, out, "q_tables.png", title):
-        md.append("## Learned Q-tables\n\nFinal Q-table of each robot, median over robots per condition "
-                  "(rows: the four sec. 3.1 states; the behaviour is not released in state 0, so its row stays at "
-                  "the initial value).\n\n![Q-tables](q_tables.png)\n")
+        md.append(
+            "## Learned Q-tables\n\nFinal Q-table of each robot, median over robots per condition "
+            "(rows: the four sec. 3.1 states; the behaviour is not released in state 0, so its row stays at "
+            "the initial value).\n\n![Q-tables](q_tables.png)\n"
+        )
     if steps is not None and len(steps):
         arena = str(eps["arena"].iloc[0])
-        trajectories(eps, steps, group, arena, out, "trajectories.png",
-                     "Before (trial 1, dashed) and after learning (last trial, solid)")
-        md.append("## Trajectories before and after learning (Figs. 14, 15, 18, 20, 22 style)\n\n"
-                  "![trajectories](trajectories.png)\n")
+        trajectories(
+            eps,
+            steps,
+            group,
+            arena,
+            out,
+            "trajectories.png",
+            "Before (trial 1, dashed) and after learning (last trial, solid)",
+        )
+        md.append(
+            "## Trajectories before and after learning (Figs. 14, 15, 18, 20, 22 style)\n\n"
+            "![trajectories](trajectories.png)\n"
+        )
     return "\n".join(md)
 
 
-def _search_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, steps: pd.DataFrame | None,
-                    out: Path, paper: dict) -> tuple[str, list[Finding]]:
+def _search_section(
+    run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, steps: pd.DataFrame | None, out: Path, paper: dict
+) -> tuple[str, list[Finding]]:
     """Sec. 4.6: search-target learning from two homes; iterations to reach the candle per trial (Fig. 21)."""
     fnd, p = paper["findings"], _params(run)
     group = "home"
     md = [_trial_table(eps, group)]
     cap = math.ceil(float(p.get("timeout_s", 30.0)) / float(p.get("control_period_s", 0.1))) + 1
     iters = np.where(eps["success"].astype(bool), eps["control_steps"].astype(float), float(cap))
-    per_trial_curve(eps.assign(iters=iters), group, "iters", out, "iterations.png",
-                    "iterations (control steps) to the candle", "Fig. 21 style: iterations to reach the target",
-                    ceiling=float(cap))
-    md.append("## Iterations to reach the target (Fig. 21)\n\nMedian over robots with a 95 % bootstrap band; an "
-              f"unfinished trial (timeout or stuck) is drawn at the timeout's {cap} iterations (dotted line).\n\n"
-              "![iterations](iterations.png)\n")
+    per_trial_curve(
+        eps.assign(iters=iters),
+        group,
+        "iters",
+        out,
+        "iterations.png",
+        "iterations (control steps) to the candle",
+        "Fig. 21 style: iterations to reach the target",
+        ceiling=float(cap),
+    )
+    md.append(
+        "## Iterations to reach the target (Fig. 21)\n\nMedian over robots with a 95 % bootstrap band; an "
+        f"unfinished trial (timeout or stuck) is drawn at the timeout's {cap} iterations (dotted line).\n\n"
+        "![iterations](iterations.png)\n"
+    )
     seek = learning[learning["behaviour"] == "seek"]
     names = reward_curves(seek, group, out, "search", "Search-target learning")
-    md.append(f"## Rewards of search-target learning\n\n![average reward]({names[0]})\n\n"
-              f"![accumulated reward]({names[1]})\n")
+    md.append(
+        f"## Rewards of search-target learning\n\n![average reward]({names[0]})\n\n![accumulated reward]({names[1]})\n"
+    )
     neg = float((seek["reward"] < 0).mean()) if len(seek) else math.nan
-    findings = [Finding(fnd["search_negative"]["claim"], fnd["search_negative"]["source"],
-                        bool(np.isfinite(neg) and neg > 0.5),
-                        f"{neg:.0%} of {len(seek)} search-target learning iterations were rewarded negatively "
-                        "(held if more than half)")]
+    findings = [
+        Finding(
+            fnd["search_negative"]["claim"],
+            fnd["search_negative"]["source"],
+            bool(np.isfinite(neg) and neg > 0.5),
+            f"{neg:.0%} of {len(seek)} search-target learning iterations were rewarded negatively "
+            "(held if more than half)",
+        )
+    ]
     last = int(eps["trial"].max())
     b = eps[eps["trial"] == 1].sort_values("unit_id")
     a = eps[eps["trial"] == last].sort_values("unit_id")
     pw = _one_sided_less(_ranked(a, "control_steps"), _ranked(b, "control_steps"))
     mb, ma = _fmt_rank_ci(_ranked(b, "control_steps"), 0), _fmt_rank_ci(_ranked(a, "control_steps"), 0)
-    findings.append(Finding(fnd["search_faster_later"]["claim"], fnd["search_faster_later"]["source"],
-                            bool(np.isfinite(pw) and pw < P_LEVEL),
-                            f"iterations to the candle, trial 1 {mb}, trial {last} {ma} (median [95 % CI] over "
-                            f"{len(a)} robots, unfinished ranked last; paired one-sided Wilcoxon p = {pw:.3f})"))
-    md.append(_common_figures(run, eps, steps, group, [x["name"] for x in p.get("search_actions", [])],
-                              "q_final_seek.npy", out, "Learned search-target Q-table"))
+    findings.append(
+        Finding(
+            fnd["search_faster_later"]["claim"],
+            fnd["search_faster_later"]["source"],
+            bool(np.isfinite(pw) and pw < P_LEVEL),
+            f"iterations to the candle, trial 1 {mb}, trial {last} {ma} (median [95 % CI] over "
+            f"{len(a)} robots, unfinished ranked last; paired one-sided Wilcoxon p = {pw:.3f})",
+        )
+    )
+    md.append(
+        _common_figures(
+            run,
+            eps,
+            steps,
+            group,
+            [x["name"] for x in p.get("search_actions", [])],
+            "q_final_seek.npy",
+            out,
+            "Learned search-target Q-table",
+        )
+    )
     return "\n".join(md), findings
 
 
-def _navigation_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame | None,
-                        steps: pd.DataFrame | None, out: Path, paper: dict) -> tuple[str, list[Finding]]:
+def _navigation_section(
+    run: RunData, eps: pd.DataFrame, learning: pd.DataFrame | None, steps: pd.DataFrame | None, out: Path, paper: dict
+) -> tuple[str, list[Finding]]:
     """Sec. 4.7: learned vs fixed obstacle avoidance on the complete arena (Fig. 22)."""
     fnd, p = paper["findings"], _params(run)
     last = int(eps["trial"].max())
@@ -442,34 +589,65 @@ def _navigation_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame 
     for (learn, home), g in eps.groupby(["learn", "home"], sort=True):
         for tr in (1, last):
             e = g[g["trial"] == tr]
-            rows.append({"avoid layer": "learned" if learn != "none" else "fixed (Table 1 robot)", "home": home,
-                         "trial": tr, "success": f"{int(e['success'].sum())}/{len(e)}",
-                         "time (s)": _fmt_rank_ci(_ranked(e)),
-                         "collisions": fmt_ci(*median_ci(e["collisions"]), digits=1)})
-    md = ["## Learned vs fixed obstacle avoidance on the complete arena (Fig. 22)\n",
-          f"Trial 1 and trial {last} of each robot; success = the stop behaviour fired at the candle; medians with "
-          "95 % bootstrap intervals, unfinished trials ranked last.\n", pd.DataFrame(rows).to_markdown(index=False)
-          + "\n", _trial_table(eps, "learn")]
+            rows.append(
+                {
+                    "avoid layer": "learned" if learn != "none" else "fixed (Table 1 robot)",
+                    "home": home,
+                    "trial": tr,
+                    "success": f"{int(e['success'].sum())}/{len(e)}",
+                    "time (s)": _fmt_rank_ci(_ranked(e)),
+                    "collisions": fmt_ci(*median_ci(e["collisions"]), digits=1),
+                }
+            )
+    md = [
+        "## Learned vs fixed obstacle avoidance on the complete arena (Fig. 22)\n",
+        f"Trial 1 and trial {last} of each robot; success = the stop behaviour fired at the candle; medians with "
+        "95 % bootstrap intervals, unfinished trials ranked last.\n",
+        pd.DataFrame(rows).to_markdown(index=False) + "\n",
+        _trial_table(eps, "learn"),
+    ]
     lr = eps[eps["learn"] != "none"]
     findings = []
     if len(lr):
         a, b = lr[lr["trial"] == last], lr[lr["trial"] == 1]
         ok = a["success"].mean() >= 0.5 and a["collisions"].mean() <= b["collisions"].mean()
         fx = eps[(eps["learn"] == "none") & (eps["trial"] == last)]
-        findings.append(Finding(fnd["navigation_succeeds"]["claim"], fnd["navigation_succeeds"]["source"], bool(ok),
-                                f"learned robots, last trial: success {a['success'].mean():.0%}, collisions (mean) "
-                                f"{a['collisions'].mean():.1f} vs {b['collisions'].mean():.1f} in trial 1; fixed "
-                                f"robots, last trial: success {fx['success'].mean():.0%}, collisions "
-                                f"{fx['collisions'].mean():.1f} (held if at least half the learned robots succeed "
-                                "and collide no more than in trial 1)"))
+        findings.append(
+            Finding(
+                fnd["navigation_succeeds"]["claim"],
+                fnd["navigation_succeeds"]["source"],
+                bool(ok),
+                f"learned robots, last trial: success {a['success'].mean():.0%}, collisions (mean) "
+                f"{a['collisions'].mean():.1f} vs {b['collisions'].mean():.1f} in trial 1; fixed "
+                f"robots, last trial: success {fx['success'].mean():.0%}, collisions "
+                f"{fx['collisions'].mean():.1f} (held if at least half the learned robots succeed "
+                "and collide no more than in trial 1)",
+            )
+        )
     if learning is not None and len(learning):
-        names = reward_curves(learning[learning["behaviour"] == "avoid"], "home", out, "navigation",
-                              "Learned avoidance on the complete arena")
-        md.append(f"## Rewards of the learned avoid layer\n\n![average reward]({names[0]})\n\n"
-                  f"![accumulated reward]({names[1]})\n")
-    md.append(_common_figures(run, lr if len(lr) else eps, steps, "home",
-                              [x["name"] for x in p.get("avoid_actions", [])], "q_final_avoid.npy", out,
-                              "Learned obstacle-avoidance Q-table (complete arena)"))
+        names = reward_curves(
+            learning[learning["behaviour"] == "avoid"],
+            "home",
+            out,
+            "navigation",
+            "Learned avoidance on the complete arena",
+        )
+        md.append(
+            f"## Rewards of the learned avoid layer\n\n![average reward]({names[0]})\n\n"
+            f"![accumulated reward]({names[1]})\n"
+        )
+    md.append(
+        _common_figures(
+            run,
+            lr if len(lr) else eps,
+            steps,
+            "home",
+            [x["name"] for x in p.get("avoid_actions", [])],
+            "q_final_avoid.npy",
+            out,
+            "Learned obstacle-avoidance Q-table (complete arena)",
+        )
+    )
     return "\n".join(md), findings
 
 
@@ -501,9 +679,12 @@ def _assumptions(run: RunData) -> list[str]:
         "lower layers in state 0; a transition ending at the candle (stop) is terminal.",
         f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
         f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
-        + ("Finishing the obstacle task = the axle crosses a goal line "
-           f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behaviour fires. "
-           if p.get("goal") == "line" else "A trial succeeds when the stop behaviour fires at the candle. ")
+        + (
+            "Finishing the obstacle task = the axle crosses a goal line "
+            f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behaviour fires. "
+            if p.get("goal") == "line"
+            else "A trial succeeds when the stop behaviour fires at the candle. "
+        )
         + f"A trial ends unfinished at {p.get('timeout_s')} s, or when the robot is stuck against a wall or obstacle "
         f"(in contact for {p.get('stall_s')} s while its axle moved less than {p.get('stall_m')} m and it turned less "
         "than 0.3 rad: the experimenter lifts it).",

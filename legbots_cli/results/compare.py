@@ -44,18 +44,38 @@ def compare_runs(a: Path, b: Path, tol: Tolerance, tables: list[str] | None = No
     rows = []
     for name in names:
         if not (ra.has_table(name) and rb.has_table(name)):
-            rows.append({"table": name, "condition": "", "metric": "(table)", "n_a": int(ra.has_table(name)),
-                         "n_b": int(rb.has_table(name)), "median_a": np.nan, "median_b": np.nan, "diff": np.nan,
-                         "p_value": np.nan, "ok": False})
+            rows.append(
+                {
+                    "table": name,
+                    "condition": "",
+                    "metric": "(table)",
+                    "n_a": int(ra.has_table(name)),
+                    "n_b": int(rb.has_table(name)),
+                    "median_a": np.nan,
+                    "median_b": np.nan,
+                    "diff": np.nan,
+                    "p_value": np.nan,
+                    "ok": False,
+                }
+            )
             continue
         da, db = ra.table(name), rb.table(name)
         k = [c for c in keys if c in da.columns and c in db.columns]
-        metrics = [c for c in da.columns if c in db.columns and c not in ID_COLUMNS and c not in k
-                   and da[c].dtype.kind in "fiub" and db[c].dtype.kind in "fiub"]
+        metrics = [
+            c
+            for c in da.columns
+            if c in db.columns
+            and c not in ID_COLUMNS
+            and c not in k
+            and da[c].dtype.kind in "fiub"
+            and db[c].dtype.kind in "fiub"
+        ]
         ga = dict(iter(da.groupby(k, sort=True, dropna=False))) if k else {(): da}
         gb = dict(iter(db.groupby(k, sort=True, dropna=False))) if k else {(): db}
         for cond in sorted(set(ga) | set(gb), key=str):
-            label = ", ".join(f"{kk}={v}" for kk, v in zip(k, cond if isinstance(cond, tuple) else (cond,), strict=False))
+            label = ", ".join(
+                f"{kk}={v}" for kk, v in zip(k, cond if isinstance(cond, tuple) else (cond,), strict=False)
+            )
             sa, sb = ga.get(cond), gb.get(cond)
             for m in metrics:
                 xa = sa[m].astype("float64").to_numpy() if sa is not None else np.array([])
@@ -69,8 +89,23 @@ def compare_runs(a: Path, b: Path, tol: Tolerance, tables: list[str] | None = No
                 if tol.statistical:
                     ok = len(xa) > 0 and len(xb) > 0 and (both_nan or not p < tol.alpha)
                 else:
-                    ok = (len(xa) == len(xb) and na_a.sum() == na_b.sum()
-                          and (both_nan or (abs(ma - mb) <= tol.atol + tol.rtol * abs(mb))))
-                rows.append({"table": name, "condition": label, "metric": m, "n_a": len(xa), "n_b": len(xb),
-                             "median_a": ma, "median_b": mb, "diff": ma - mb, "p_value": p, "ok": bool(ok)})
+                    ok = (
+                        len(xa) == len(xb)
+                        and na_a.sum() == na_b.sum()
+                        and (both_nan or (abs(ma - mb) <= tol.atol + tol.rtol * abs(mb)))
+                    )
+                rows.append(
+                    {
+                        "table": name,
+                        "condition": label,
+                        "metric": m,
+                        "n_a": len(xa),
+                        "n_b": len(xb),
+                        "median_a": ma,
+                        "median_b": mb,
+                        "diff": ma - mb,
+                        "p_value": p,
+                        "ok": bool(ok),
+                    }
+                )
     return pd.DataFrame(rows)

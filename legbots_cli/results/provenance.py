@@ -7,8 +7,20 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
-PACKAGES = ("legbots", "numpy", "pandas", "pyarrow", "pybullet", "scikit-fuzzy", "scipy", "pydantic",
-            "pyyaml", "matplotlib", "typer", "rich")
+PACKAGES = (
+    "legbots",
+    "numpy",
+    "pandas",
+    "pyarrow",
+    "pybullet",
+    "scikit-fuzzy",
+    "scipy",
+    "pydantic",
+    "pyyaml",
+    "matplotlib",
+    "typer",
+    "rich",
+)
 
 
 def package_versions() -> dict[str, str]:
@@ -25,11 +37,21 @@ def package_versions() -> dict[str, str]:
 def git_commit(root: Path) -> dict[str, object]:
     """The checkout's HEAD commit and whether tracked files (reports/ aside: outputs, not inputs) were changed."""
     try:
-        sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
-                             timeout=10).stdout.strip() or None
-        dirty = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
-                                     ":(exclude)reports"], cwd=root,
-                                    capture_output=True, text=True, timeout=10).stdout.strip())
+        sha = (
+            subprocess.run(
+                ["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10
+            ).stdout.strip()
+            or None
+        )
+        dirty = bool(
+            subprocess.run(
+                ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":(exclude)reports"],
+                cwd=root,
+                capture_output=True,
+                text=True,
+                timeout=10,
+            ).stdout.strip()
+        )
     except (OSError, subprocess.SubprocessError):
         sha, dirty = None, None
     return {"git_commit": sha, "git_dirty": dirty}

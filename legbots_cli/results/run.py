@@ -49,5 +49,7 @@ class RunData:
     def provenance(self) -> str:
         """One line naming the run: experiment/run-id, root seed, commit."""
         m = self.manifest
-        return (f"run `{m['experiment']}/{m['run_id']}` (root seed {m['root_seed']}, "
-                f"commit {str(m.get('git_commit') or 'unknown')[:10]}, {m.get('n_units')} units)")
+        return (
+            f"run `{m['experiment']}/{m['run_id']}` (root seed {m['root_seed']}, "
+            f"commit {str(m.get('git_commit') or 'unknown')[:10]}, {m.get('n_units')} units)"
+        )

@@ -6,8 +6,8 @@ import datetime as dt
 import json
 import os
 import shutil
-from pathlib import Path
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -15,8 +15,8 @@ import pandas as pd
 import yaml
 
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, write_text
 from legbots_cli.contracts import Unit, UnitOutput
+from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, write_text
 
 UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means the unit is complete
 
@@ -24,8 +24,13 @@ UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means
 def identity_columns(unit: Unit, renames: Mapping[str, str] | None = None) -> dict[str, Any]:
     """The columns naming a unit, in table order: unit_index, unit_id, experiment, replicate, seed (uint64), then
     its condition knobs (grid values; non-scalars as text), each under `renames.get(knob, knob)`."""
-    cols: dict[str, Any] = {"unit_index": unit.index, "unit_id": unit.unit_id, "experiment": unit.experiment,
-                            "replicate": unit.replicate, "seed": np.uint64(unit.seed)}
+    cols: dict[str, Any] = {
+        "unit_index": unit.index,
+        "unit_id": unit.unit_id,
+        "experiment": unit.experiment,
+        "replicate": unit.replicate,
+        "seed": np.uint64(unit.seed),
+    }
     for key, value in unit.condition.items():
         name = (renames or {}).get(str(key), str(key))
         cols.setdefault(name, value if np.isscalar(value) else str(value))
@@ -48,12 +53,12 @@ def with_identity(df: pd.DataFrame, ids: Mapping[str, Any]) -> pd.DataFrame:
 
 
 def utc_now() -> str:
-    return dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    return dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 def new_run_id(config_hash: str) -> str:
     """Sortable run id: UTC time plus a short config hash."""
-    return dt.datetime.now(dt.timezone.utc).strftime("%Y%m%d-%H%M%S") + f"-{config_hash[:6]}"
+    return dt.datetime.now(dt.UTC).strftime("%Y%m%d-%H%M%S") + f"-{config_hash[:6]}"
 
 
 def check_writable(out: Path) -> None:
@@ -75,7 +80,7 @@ class RunDir:
         self.units_dir = path / "units"
 
     @classmethod
-    def create(cls, path: Path, manifest: dict[str, Any], resolved: dict[str, Any], source_text: str) -> "RunDir":
+    def create(cls, path: Path, manifest: dict[str, Any], resolved: dict[str, Any], source_text: str) -> RunDir:
         path.mkdir(parents=True, exist_ok=False)
         rd = cls(path)
         rd.units_dir.mkdir()
@@ -96,8 +101,9 @@ class RunDir:
     def is_done(self, unit_id: str) -> bool:
         return (self.unit_dir(unit_id) / UNIT_DONE).is_file()
 
-    def write_unit(self, unit: Unit, out: UnitOutput, meta: dict[str, Any],
-                   renames: Mapping[str, str] | None = None) -> None:
+    def write_unit(
+        self, unit: Unit, out: UnitOutput, meta: dict[str, Any], renames: Mapping[str, str] | None = None
+    ) -> None:
         """Write a unit's tables (identity columns added here, once for every task) and blobs into a temp folder,
         then rename it into place. `renames`: the task's CONDITION_COLUMNS (grid knob -> column name)."""
         ids = identity_columns(unit, renames)
@@ -127,8 +133,11 @@ class RunDir:
         for uid in unit_ids_in_order:
             names.update(p.stem for p in self.unit_dir(uid).glob("*.parquet"))
         for name in sorted(names):
-            frames = [pd.read_parquet(self.unit_dir(uid) / f"{name}.parquet")
-                      for uid in unit_ids_in_order if (self.unit_dir(uid) / f"{name}.parquet").is_file()]
+            frames = [
+                pd.read_parquet(self.unit_dir(uid) / f"{name}.parquet")
+                for uid in unit_ids_in_order
+                if (self.unit_dir(uid) / f"{name}.parquet").is_file()
+            ]
             frames = [f for f in frames if len(f)]
             df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
             write_parquet(self.path / f"{name}.parquet", df)

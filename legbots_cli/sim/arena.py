@@ -31,13 +31,19 @@ class BuiltArena:
         return self.walls + tuple(self.obstacles.values())
 
 
-def _static_box(world: World, half: tuple[float, float, float], pos: tuple[float, float, float],
-                yaw: float, rgba: tuple[float, float, float, float]) -> int:
+def _static_box(
+    world: World,
+    half: tuple[float, float, float],
+    pos: tuple[float, float, float],
+    yaw: float,
+    rgba: tuple[float, float, float, float],
+) -> int:
     return world.static_box(half, pos, yaw, rgba)
 
 
-def _static_cylinder(world: World, radius: float, height: float, pos: tuple[float, float, float],
-                     rgba: tuple[float, float, float, float]) -> int:
+def _static_cylinder(
+    world: World, radius: float, height: float, pos: tuple[float, float, float], rgba: tuple[float, float, float, float]
+) -> int:
     return world.static_cylinder(radius, height, pos, rgba)
 
 
@@ -55,13 +61,26 @@ def build_arena(world: World, arena: Arena) -> BuiltArena:
     )
     obstacles: dict[str, int] = {}
     for b in arena.boxes:
-        obstacles[b.name] = _static_box(world, (b.size_x_m / 2, b.size_y_m / 2, b.height_m / 2),
-                                        (b.x_m, b.y_m, b.height_m / 2), b.yaw_rad, OBSTACLE_RGBA)
+        obstacles[b.name] = _static_box(
+            world,
+            (b.size_x_m / 2, b.size_y_m / 2, b.height_m / 2),
+            (b.x_m, b.y_m, b.height_m / 2),
+            b.yaw_rad,
+            OBSTACLE_RGBA,
+        )
     for c in arena.cylinders:
-        obstacles[c.name] = _static_cylinder(world, c.radius_m, c.height_m, (c.x_m, c.y_m, c.height_m / 2),
-                                             OBSTACLE_RGBA)
+        obstacles[c.name] = _static_cylinder(
+            world, c.radius_m, c.height_m, (c.x_m, c.y_m, c.height_m / 2), OBSTACLE_RGBA
+        )
     k = arena.candle
     candle = _static_cylinder(world, k.radius_m, k.height_m, (k.x_m, k.y_m, k.height_m / 2), CANDLE_RGBA)
     flame = (k.x_m, k.y_m, k.height_m + k.flame_above_m)
-    return BuiltArena(floor=floor, walls=walls, obstacles=obstacles, candle=candle, flame_xyz=flame,
-                      light_at_1m=k.light_at_1m, ambient_light=arena.ambient_light)
+    return BuiltArena(
+        floor=floor,
+        walls=walls,
+        obstacles=obstacles,
+        candle=candle,
+        flame_xyz=flame,
+        light_at_1m=k.light_at_1m,
+        ambient_light=arena.ambient_light,
+    )

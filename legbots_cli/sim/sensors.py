@@ -57,10 +57,15 @@ class SensorMounts:
     light_right: Mount
 
 
-
-
-def light_level(sensor_xyz: np.ndarray, axis_yaw: float, flame_xyz: np.ndarray, light_at_1m: float,
-                ambient: float, cos_power: float, visible: bool) -> float:
+def light_level(
+    sensor_xyz: np.ndarray,
+    axis_yaw: float,
+    flame_xyz: np.ndarray,
+    light_at_1m: float,
+    ambient: float,
+    cos_power: float,
+    visible: bool,
+) -> float:
     """Noise-free light reading: ambient + I1 * max(0, cos theta)^k / d^2, clipped to full scale."""
     d_vec = flame_xyz - sensor_xyz
     d = float(np.linalg.norm(d_vec))
@@ -76,9 +81,16 @@ def light_level(sensor_xyz: np.ndarray, axis_yaw: float, flame_xyz: np.ndarray, 
 class SensorSuite:
     """The robot's two ultrasonic and two light sensors, read with a single rayTestBatch per call."""
 
-    def __init__(self, world: World, robot_body: int, arena: BuiltArena,
-                 us: UltrasonicModel | None = None, light: LightModel | None = None, *,
-                 mounts: SensorMounts) -> None:
+    def __init__(
+        self,
+        world: World,
+        robot_body: int,
+        arena: BuiltArena,
+        us: UltrasonicModel | None = None,
+        light: LightModel | None = None,
+        *,
+        mounts: SensorMounts,
+    ) -> None:
         self.world = world
         self.mounts = mounts
         self.robot_body = robot_body
@@ -100,8 +112,9 @@ class SensorSuite:
             for off in self._offsets:
                 a = yaw + off
                 starts.append(origin.tolist())
-                ends.append([origin[0] + self._range_m * math.cos(a), origin[1] + self._range_m * math.sin(a),
-                             origin[2]])
+                ends.append(
+                    [origin[0] + self._range_m * math.cos(a), origin[1] + self._range_m * math.sin(a), origin[2]]
+                )
         light_origins = []
         for mount in light_mounts:
             origin, yaw = mount_in_world(pose, mount)
@@ -115,7 +128,7 @@ class SensorSuite:
         light_noise = rng.normal(0.0, 1.0, 2) * self.light.noise
         us_cm = []
         for i in range(2):
-            fractions = [h[2] for h in hits[i * n:(i + 1) * n] if h[0] >= 0]
+            fractions = [h[2] for h in hits[i * n : (i + 1) * n] if h[0] >= 0]
             if not fractions:
                 us_cm.append(US_MAX_CM)
                 continue
@@ -125,7 +138,17 @@ class SensorSuite:
         for i, (origin, yaw) in enumerate(light_origins):
             hit = hits[2 * n + i]
             visible = hit[0] < 0 or hit[0] == self.arena.candle
-            level = light_level(origin, yaw, self.flame, self.arena.light_at_1m, self.arena.ambient_light,
-                                self.light.cos_power, visible) + light_noise[i]
+            level = (
+                light_level(
+                    origin,
+                    yaw,
+                    self.flame,
+                    self.arena.light_at_1m,
+                    self.arena.ambient_light,
+                    self.light.cos_power,
+                    visible,
+                )
+                + light_noise[i]
+            )
             lights.append(float(min(LIGHT_MAX, max(0.0, round(level)))))
         return Readings(us_left_cm=us_cm[0], us_right_cm=us_cm[1], light_left=lights[0], light_right=lights[1])

@@ -89,8 +89,14 @@ class World:
         self.t_s = self.steps * self.settings.dt_s
 
     # ---- bodies -------------------------------------------------------------------------------------------------
-    def load_urdf(self, path: str, position: Vec3 = (0.0, 0.0, 0.0), orientation: Quat = (0.0, 0.0, 0.0, 1.0), *,
-                  inertia_from_file: bool = False) -> int:
+    def load_urdf(
+        self,
+        path: str,
+        position: Vec3 = (0.0, 0.0, 0.0),
+        orientation: Quat = (0.0, 0.0, 0.0, 1.0),
+        *,
+        inertia_from_file: bool = False,
+    ) -> int:
         """Load a URDF (a path, or a pybullet_data name such as plane.urdf) at a pose; returns its body id."""
         if inertia_from_file:
             return int(self.client.loadURDF(path, position, orientation, flags=self.client.URDF_USE_INERTIA_FROM_FILE))
@@ -129,8 +135,9 @@ class World:
         """Number of joints (= links besides the base) of a body."""
         return int(self.client.getNumJoints(body))
 
-    def set_friction(self, body: int, link: int, lateral: float, rolling: float | None = None,
-                     spinning: float | None = None) -> None:
+    def set_friction(
+        self, body: int, link: int, lateral: float, rolling: float | None = None, spinning: float | None = None
+    ) -> None:
         """Contact friction coefficients of one link (-1: the base)."""
         kw: dict[str, float] = {"lateralFriction": lateral}
         if rolling is not None:
@@ -181,8 +188,7 @@ class World:
         """Set-up only: put a body's base at a pose (no dynamics)."""
         self.client.resetBasePositionAndOrientation(body, position, orientation)
 
-    def reset_base_velocity(self, body: int, linear: Vec3 = (0.0, 0.0, 0.0),
-                            angular: Vec3 = (0.0, 0.0, 0.0)) -> None:
+    def reset_base_velocity(self, body: int, linear: Vec3 = (0.0, 0.0, 0.0), angular: Vec3 = (0.0, 0.0, 0.0)) -> None:
         """Set-up only: set a body's base velocity."""
         self.client.resetBaseVelocity(body, list(linear), list(angular))
 
@@ -197,18 +203,31 @@ class World:
     # ---- actuation ----------------------------------------------------------------------------------------------
     def velocity_control(self, body: int, joints: list[int], velocities: list[float], forces: list[float]) -> None:
         """Velocity motors on several joints: target velocities (rad/s) with torque limits (N*m)."""
-        self.client.setJointMotorControlArray(body, joints, self.client.VELOCITY_CONTROL,
-                                              targetVelocities=velocities, forces=forces)
+        self.client.setJointMotorControlArray(
+            body, joints, self.client.VELOCITY_CONTROL, targetVelocities=velocities, forces=forces
+        )
 
     def disable_motor(self, body: int, joint: int) -> None:
         """Switch a joint's default motor off (zero-force velocity control): the joint goes limp."""
         self.client.setJointMotorControl2(body, joint, self.client.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0)
 
-    def position_servo(self, body: int, joint: int, target_rad: float, force_n_m: float, position_gain: float,
-                       velocity_gain: float, max_velocity_rad_s: float | None = None) -> None:
+    def position_servo(
+        self,
+        body: int,
+        joint: int,
+        target_rad: float,
+        force_n_m: float,
+        position_gain: float,
+        velocity_gain: float,
+        max_velocity_rad_s: float | None = None,
+    ) -> None:
         """A joint's position servo: target (rad), torque limit (N*m), PD gains and an optional speed limit."""
-        kw: dict[str, float] = {"targetPosition": target_rad, "force": force_n_m, "positionGain": position_gain,
-                                "velocityGain": velocity_gain}
+        kw: dict[str, float] = {
+            "targetPosition": target_rad,
+            "force": force_n_m,
+            "positionGain": position_gain,
+            "velocityGain": velocity_gain,
+        }
         if max_velocity_rad_s is not None:
             kw["maxVelocity"] = max_velocity_rad_s
         self.client.setJointMotorControl2(body, joint, self.client.POSITION_CONTROL, **kw)
@@ -222,12 +241,16 @@ class World:
         """Ids of the bodies in contact with `body` after the last step (one entry per contact point)."""
         return [int(c[2]) for c in self.client.getContactPoints(bodyA=body)]
 
-    def closest_points(self, body_a: int, body_b: int, max_distance_m: float,
-                       link_a: int | None = None) -> list[tuple[float, Vec3]]:
+    def closest_points(
+        self, body_a: int, body_b: int, max_distance_m: float, link_a: int | None = None
+    ) -> list[tuple[float, Vec3]]:
         """(distance m, point on body_b) of each closest-point pair within max_distance_m."""
         p = self.client
-        pts = (p.getClosestPoints(body_a, body_b, max_distance_m) if link_a is None
-               else p.getClosestPoints(body_a, body_b, max_distance_m, linkIndexA=link_a))
+        pts = (
+            p.getClosestPoints(body_a, body_b, max_distance_m)
+            if link_a is None
+            else p.getClosestPoints(body_a, body_b, max_distance_m, linkIndexA=link_a)
+        )
         return [(float(c[8]), tuple(c[6])) for c in pts]
 
     # ---- transforms (pure functions of the client's math) ------------------------------------------------------
@@ -260,7 +283,7 @@ class World:
         except Exception:  # already disconnected
             pass
 
-    def __enter__(self) -> "World":
+    def __enter__(self) -> World:
         return self
 
     def __exit__(self, *exc: object) -> None:

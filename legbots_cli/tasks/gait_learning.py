@@ -16,12 +16,12 @@ from collections.abc import Callable
 import numpy as np
 import pandas as pd
 
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.gait.cache import TransitionCache, cache_key
 from legbots_cli.gait.feasible import feasible_actions, feasible_count
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 
 CONDITION_COLUMNS: dict[str, str] = {"reward": "reward_kind"}  # grid knob -> its column (`reward` is a number)
@@ -44,8 +44,9 @@ def _selection(params: Params) -> tuple[str, float]:
 
 
 def sim_settings(params: Params) -> SimSettings:
-    return SimSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations, settle_s=params.settle_s,
-                       margin_s=params.margin_s)
+    return SimSettings(
+        dt_s=params.dt_s, solver_iterations=params.solver_iterations, settle_s=params.settle_s, margin_s=params.margin_s
+    )
 
 
 def transition_key(params: Params) -> str:
@@ -54,8 +55,9 @@ def transition_key(params: Params) -> str:
     from legbots_cli.robots.hexapod.urdf import URDF_PATH
 
     urdf = hashlib.sha256(URDF_PATH.read_bytes()).hexdigest()
-    return cache_key(geometry=load_geometry().model_dump(), urdf=urdf, settings=sim_settings(params),
-                     faults=list(params.faults))
+    return cache_key(
+        geometry=load_geometry().model_dump(), urdf=urdf, settings=sim_settings(params), faults=list(params.faults)
+    )
 
 
 def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[int, ...]) -> int:
@@ -69,8 +71,14 @@ def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[
     return cache.simulated
 
 
-def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulate,
-          progress: Callable[[int], None], workers: int) -> None:
+def _fill(
+    cache: TransitionCache,
+    params: Params,
+    settings: SimSettings,
+    simulate,
+    progress: Callable[[int], None],
+    workers: int,
+) -> None:
     """Simulate every feasible pair into the cache, with `workers - 1` helper processes (the runner's UnitContext
     .workers: the one place that decides how many processes a unit may use)."""
     helpers = []
@@ -97,7 +105,6 @@ def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulat
     progress(feasible_count() - reported)  # chunks other processes simulated
 
 
-
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     params: Params = unit.params  # type: ignore[assignment]
     kind, eps = _selection(params)
@@ -114,9 +121,17 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     def sim(s: int, a: int):
         return cache.get(s, a, simulate)
 
-    loop = LoopSettings(iterations=params.iterations, selection=kind, reward=params.reward, alpha=params.alpha,
-                        gamma=params.gamma, epsilon=eps, softmax_beta=params.softmax_beta,
-                        ucb_reward_bound=params.ucb_reward_bound, scales=params.reward_scales)
+    loop = LoopSettings(
+        iterations=params.iterations,
+        selection=kind,
+        reward=params.reward,
+        alpha=params.alpha,
+        gamma=params.gamma,
+        epsilon=eps,
+        softmax_beta=params.softmax_beta,
+        ucb_reward_bound=params.ucb_reward_bound,
+        scales=params.reward_scales,
+    )
     try:
         if _precomputes(params):
             _fill(cache, params, settings, simulate, ctx.progress, ctx.workers)
@@ -144,8 +159,11 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         summaries.append({"gait": gait, **summarise(steps)})
     rollout = pd.concat(walks, ignore_index=True).assign(**ids)
     eps_df = pd.DataFrame(summaries).assign(
-        **ids, iterations=params.iterations,
-        explored_fraction=res.learner.explored_fraction(), pairs_simulated=int(np.isfinite(res.rewards).sum()))
+        **ids,
+        iterations=params.iterations,
+        explored_fraction=res.learner.explored_fraction(),
+        pairs_simulated=int(np.isfinite(res.rewards).sum()),
+    )
 
     blobs = {f"q_{it}.npy": npy_blob(q) for it, q in res.snapshots.items()}
     blobs.update({f"explored_{it}.npy": npy_blob(m) for it, m in res.explored.items()})

@@ -8,12 +8,12 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from legbots_cli.robots.hexapod.gait import GAITS, predicted_speed
-from legbots_cli.tasks.hexapod_episode import WalkSpec, walk
-from legbots_cli.sim.world import WorldSettings
 from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
-from legbots_cli.tasks.params.hexapod import HexapodWalkParams as Params, parse_faults
-
+from legbots_cli.robots.hexapod.gait import GAITS, predicted_speed
+from legbots_cli.sim.world import WorldSettings
+from legbots_cli.tasks.hexapod_episode import WalkSpec, walk
+from legbots_cli.tasks.params.hexapod import HexapodWalkParams as Params
+from legbots_cli.tasks.params.hexapod import parse_faults
 
 
 @dataclass(frozen=True)
@@ -57,29 +57,48 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     xy = (jx, jy)
     yaw = float(rng.uniform(-params.jitter_yaw_rad, params.jitter_yaw_rad))
     qj = tuple(float(v) for v in rng.uniform(-params.jitter_q_rad, params.jitter_q_rad, size=18))
-    spec = WalkSpec(gait=params.gait, step_length_m=params.step_length_m, period_s=params.period_s,
-                    n_cycles=params.n_cycles, swing_height_m=params.swing_height_m,
-                    faults=parse_faults(params.faults), settle_s=params.settle_s, xy0_m=xy, yaw0_rad=yaw,
-                    q_jitter_rad=qj)
+    spec = WalkSpec(
+        gait=params.gait,
+        step_length_m=params.step_length_m,
+        period_s=params.period_s,
+        n_cycles=params.n_cycles,
+        swing_height_m=params.swing_height_m,
+        faults=parse_faults(params.faults),
+        settle_s=params.settle_s,
+        xy0_m=xy,
+        yaw0_rad=yaw,
+        q_jitter_rad=qj,
+    )
     rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s))
     beta = GAITS[params.gait].duty_factor
     s = rec.summary
     episode = EpisodeRow(
-        gait=params.gait, step_length_m=params.step_length_m, period_s=params.period_s,
-        n_cycles=params.n_cycles, fault=params.faults, duty_factor=beta,
-        forward_speed_m_s=s["forward_speed_m_s"], forward_m=s["forward_m"],
-        lateral_drift_m=s["lateral_drift_m"], yaw_change_rad=s["yaw_change_rad"],
-        max_tilt_rad=s["max_tilt_rad"], mean_tilt_rad=s["mean_tilt_rad"], mean_height_m=s["mean_height_m"],
-        support_fraction=s["support_fraction"], fell=bool(s["fell"]), duration_s=s["duration_s"],
+        gait=params.gait,
+        step_length_m=params.step_length_m,
+        period_s=params.period_s,
+        n_cycles=params.n_cycles,
+        fault=params.faults,
+        duty_factor=beta,
+        forward_speed_m_s=s["forward_speed_m_s"],
+        forward_m=s["forward_m"],
+        lateral_drift_m=s["lateral_drift_m"],
+        yaw_change_rad=s["yaw_change_rad"],
+        max_tilt_rad=s["max_tilt_rad"],
+        mean_tilt_rad=s["mean_tilt_rad"],
+        mean_height_m=s["mean_height_m"],
+        support_fraction=s["support_fraction"],
+        fell=bool(s["fell"]),
+        duration_s=s["duration_s"],
         predicted_speed_printed_m_s=predicted_speed(params.step_length_m, params.period_s, beta, "printed"),
         predicted_speed_text_m_s=predicted_speed(params.step_length_m, params.period_s, beta, "text"),
         planned_max_joint_speed_rad_s=s["planned_max_joint_speed_rad_s"],
-        start_x_m=xy[0], start_y_m=xy[1], start_yaw_rad=yaw,
+        start_x_m=xy[0],
+        start_y_m=xy[1],
+        start_yaw_rad=yaw,
     )
     every = max(1, int(round(params.log_period_s / float(rec.t_s[1] - rec.t_s[0])))) if rec.t_s.size > 1 else 1
     idx = np.arange(0, rec.t_s.size, every)
-    steps = {"t_s": np.round(rec.t_s[idx], 9),
-             "phase": np.round(np.mod(rec.t_s[idx] / params.period_s, 1.0), 9)}
+    steps = {"t_s": np.round(rec.t_s[idx], 9), "phase": np.round(np.mod(rec.t_s[idx] / params.period_s, 1.0), 9)}
     for k, name in enumerate(("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad")):
         steps[name] = rec.trunk_pose[idx, k]
     for leg in range(6):

@@ -16,17 +16,28 @@ import math
 import numpy as np
 import pandas as pd
 
-from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
-                                   WanderState, avoid, seek, stop, wander, wander_update)
+from legbots_cli.behaviors import (
+    AvoidSettings,
+    Readings,
+    SeekSettings,
+    StopSettings,
+    WanderSettings,
+    WanderState,
+    avoid,
+    seek,
+    stop,
+    wander,
+    wander_update,
+)
 from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign
 from legbots_cli.config.arena import Arena, load_arena
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
-from legbots_cli.tasks.params.nxt import QNavigationParams as Params
 from legbots_cli.tasks.nxt_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
+from legbots_cli.tasks.params.nxt import QNavigationParams as Params
 
 STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
 LEARNED_LAYER: dict[str, str] = {"avoid": "avoid", "search": "seek"}  # learn mode -> subsumption layer it replaces
@@ -48,9 +59,16 @@ def make_learners(params: Params) -> dict[str, QBehavior]:
     out: dict[str, QBehavior] = {}
     for layer in learned_layers(params):
         specs = params.avoid_actions if layer == "avoid" else params.search_actions
-        out[layer] = QBehavior.create(layer, [QAction(a.name, a.v, a.omega) for a in specs], params.alpha,
-                                      params.gamma, params.q_init, params.policy, params.epsilon,
-                                      params.softmax_beta)
+        out[layer] = QBehavior.create(
+            layer,
+            [QAction(a.name, a.v, a.omega) for a in specs],
+            params.alpha,
+            params.gamma,
+            params.q_init,
+            params.policy,
+            params.epsilon,
+            params.softmax_beta,
+        )
     return out
 
 
@@ -77,16 +95,28 @@ class _Tally:
         self.cumulative = {k: 0.0 for k in layers}
 
 
-def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learners: dict[str, QBehavior],
-           tally: _Tally, rng: np.random.Generator) -> tuple[dict, list[dict], list[dict]]:
+def _trial(
+    unit: Unit,
+    trial: int,
+    p: Params,
+    arena: Arena,
+    world: World,
+    learners: dict[str, QBehavior],
+    tally: _Tally,
+    rng: np.random.Generator,
+) -> tuple[dict, list[dict], list[dict]]:
     """Run one trial from the (jittered) home pose; returns its episode row, step rows and learning rows."""
     dz = _Designs(p)
     home = arena.homes[p.home]
     goal_ref = Pose2D(home.x_m, home.y_m, home.heading_rad)
     start = jittered_start(home, p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
-    scene: Scene = open_scene(world, arena, start,
-                              UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm),
-                              LightModel(p.light_cos_power, p.light_noise))
+    scene: Scene = open_scene(
+        world,
+        arena,
+        start,
+        UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm),
+        LightModel(p.light_cos_power, p.light_noise),
+    )
     contacts = ContactCounter(scene.built.solid)
     n_sub = max(1, round(p.control_period_s / p.dt_s))
     period = n_sub * p.dt_s
@@ -120,12 +150,25 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
             tally.cumulative[layer] += tr.reward
             trial_iter[layer] += 1
             trial_reward[layer] += tr.reward
-            learning.append({"alpha": p.alpha, "trial": trial, "iteration": tally.iterations[layer],
-                             "trial_iteration": trial_iter[layer], "time_s": round(t, 9), "behaviour": layer,
-                             "state": tr.state, "action": tr.action, "action_name": qb.actions[tr.action].name,
-                             "next_state": tr.next_state, "reward": tr.reward,
-                             "cumulative_reward": tally.cumulative[layer], "collision": collided_since[layer],
-                             "terminal": bool(stop_resp.active), "q_delta": tr.delta})
+            learning.append(
+                {
+                    "alpha": p.alpha,
+                    "trial": trial,
+                    "iteration": tally.iterations[layer],
+                    "trial_iteration": trial_iter[layer],
+                    "time_s": round(t, 9),
+                    "behaviour": layer,
+                    "state": tr.state,
+                    "action": tr.action,
+                    "action_name": qb.actions[tr.action].name,
+                    "next_state": tr.next_state,
+                    "reward": tr.reward,
+                    "cumulative_reward": tally.cumulative[layer],
+                    "collision": collided_since[layer],
+                    "terminal": bool(stop_resp.active),
+                    "q_delta": tr.delta,
+                }
+            )
             collided_since[layer] = False
         proposals = {layer: qb.propose(states[layer], rng) for layer, qb in learners.items()}
         avoid_resp = proposals["avoid"][1] if "avoid" in learners else avoid(r, dz.avoid_fixed)
@@ -147,11 +190,25 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
         done = success or how == "stalled" or k == max_steps
         if k % log_every == 0 or done:
             act = proposals[d.behavior][0] if d.behavior in learners else -1
-            steps.append({"trial": trial, "t_s": round(t, 9), "x_m": pose.x_m,
-                          "y_m": pose.y_m, "yaw_rad": pose.yaw_rad, "us_left_cm": r.us_left_cm,
-                          "us_right_cm": r.us_right_cm, "light_left": r.light_left, "light_right": r.light_right,
-                          "behavior": d.behavior, "action": act, "state_avoid": dz.avoid.state(r),
-                          "state_search": dz.search.state(r), "wheel_left_cmd": d.left, "wheel_right_cmd": d.right})
+            steps.append(
+                {
+                    "trial": trial,
+                    "t_s": round(t, 9),
+                    "x_m": pose.x_m,
+                    "y_m": pose.y_m,
+                    "yaw_rad": pose.yaw_rad,
+                    "us_left_cm": r.us_left_cm,
+                    "us_right_cm": r.us_right_cm,
+                    "light_left": r.light_left,
+                    "light_right": r.light_right,
+                    "behavior": d.behavior,
+                    "action": act,
+                    "state_avoid": dz.avoid.state(r),
+                    "state_search": dz.search.state(r),
+                    "wheel_left_cmd": d.left,
+                    "wheel_right_cmd": d.right,
+                }
+            )
         if done:
             break
         scene.robot.set_wheels(d.left, d.right)
@@ -166,16 +223,32 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
     scene.robot.set_wheels(0.0, 0.0)
     for qb in learners.values():  # a transition whose outcome was never observed teaches nothing
         qb.drop()
-    episode = {"learn": p.learn, "alpha": p.alpha, "gamma": p.gamma, "policy": p.policy,
-               "arena": arena.name, "home": p.home, "trial": trial, "success": success, "finish": how,
-               "time_s": t_finish, "duration_s": world.t_s - t0, "collisions": contacts.onsets,
-               "total_reward": float(sum(trial_reward.values())),
-               "reward_avoid": trial_reward.get("avoid", float("nan")),
-               "reward_seek": trial_reward.get("seek", float("nan")),
-               "iterations": int(sum(trial_iter.values())), "control_steps": k + 1, "path_length_m": path,
-               "final_x_m": pose.x_m, "final_y_m": pose.y_m,
-               "final_distance_m": math.hypot(pose.x_m - arena.candle.x_m, pose.y_m - arena.candle.y_m),
-               "start_x_m": start.x_m, "start_y_m": start.y_m, "start_yaw_rad": start.yaw_rad}
+    episode = {
+        "learn": p.learn,
+        "alpha": p.alpha,
+        "gamma": p.gamma,
+        "policy": p.policy,
+        "arena": arena.name,
+        "home": p.home,
+        "trial": trial,
+        "success": success,
+        "finish": how,
+        "time_s": t_finish,
+        "duration_s": world.t_s - t0,
+        "collisions": contacts.onsets,
+        "total_reward": float(sum(trial_reward.values())),
+        "reward_avoid": trial_reward.get("avoid", float("nan")),
+        "reward_seek": trial_reward.get("seek", float("nan")),
+        "iterations": int(sum(trial_iter.values())),
+        "control_steps": k + 1,
+        "path_length_m": path,
+        "final_x_m": pose.x_m,
+        "final_y_m": pose.y_m,
+        "final_distance_m": math.hypot(pose.x_m - arena.candle.x_m, pose.y_m - arena.candle.y_m),
+        "start_x_m": start.x_m,
+        "start_y_m": start.y_m,
+        "start_yaw_rad": start.yaw_rad,
+    }
     return episode, steps, learning
 
 
@@ -205,6 +278,20 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     return UnitOutput(tables=tables, blobs=blobs)
 
 
-_LEARNING_COLUMNS = ["alpha", "trial", "iteration", "trial_iteration",
-                     "time_s", "behaviour", "state", "action", "action_name", "next_state", "reward",
-                     "cumulative_reward", "collision", "terminal", "q_delta"]
+_LEARNING_COLUMNS = [
+    "alpha",
+    "trial",
+    "iteration",
+    "trial_iteration",
+    "time_s",
+    "behaviour",
+    "state",
+    "action",
+    "action_name",
+    "next_state",
+    "reward",
+    "cumulative_reward",
+    "collision",
+    "terminal",
+    "q_delta",
+]

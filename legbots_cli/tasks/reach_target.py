@@ -6,18 +6,28 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-
-from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
-                                   WanderState, avoid, seek, stop, wander, wander_update)
+from legbots_cli.behaviors import (
+    AvoidSettings,
+    Readings,
+    SeekSettings,
+    StopSettings,
+    WanderSettings,
+    WanderState,
+    avoid,
+    seek,
+    stop,
+    wander,
+    wander_update,
+)
 from legbots_cli.config.arena import load_arena
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
 from legbots_cli.coordination.motor_schema import motor_schema
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
-from legbots_cli.tasks.params.nxt import ReachTargetParams as Params
 from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start, open_scene
+from legbots_cli.tasks.params.nxt import ReachTargetParams as Params
 
 BEHAVIORS: tuple[str, ...] = ("avoid", "stop", "seek", "wander")
 CLEARANCE_CAP_M: float = 0.5  # clearances beyond this are not resolved (reported as this value), m
@@ -102,9 +112,13 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
 
     world = World(WorldSettings(dt_s=params.dt_s))
     try:
-        scene = open_scene(world, arena, start,
-                           UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm),
-                           LightModel(params.light_cos_power, params.light_noise))
+        scene = open_scene(
+            world,
+            arena,
+            start,
+            UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm),
+            LightModel(params.light_cos_power, params.light_noise),
+        )
         robot, sensors, solids = scene.robot, scene.sensors, scene.built.solid
         contacts = ContactCounter(tuple(solids))
         t0 = world.t_s
@@ -130,8 +144,9 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         for k in range(max_steps + 1):
             t = world.t_s - t0
             readings = sensors.read(pose, rng)
-            wstate = wander_update(wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max,
-                                                             params.wander_period_s), rng)
+            wstate = wander_update(
+                wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s), rng
+            )
             d = _decide(params, readings, wstate)
             in_sight = max(readings.light_left, readings.light_right) > params.light_near
             seen += int(in_sight)
@@ -141,9 +156,25 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
             if k % log_every == 0 or d.stop or k == max_steps:
                 w = {b: float(d.weights.get(b, 0.0)) for b in BEHAVIORS}
-                rows.append(StepRow(round(t, 9), pose.x_m, pose.y_m, pose.yaw_rad, readings.us_left_cm,
-                                    readings.us_right_cm, readings.light_left, readings.light_right, d.behavior,
-                                    d.left, d.right, w["avoid"], w["stop"], w["seek"], w["wander"]))
+                rows.append(
+                    StepRow(
+                        round(t, 9),
+                        pose.x_m,
+                        pose.y_m,
+                        pose.yaw_rad,
+                        readings.us_left_cm,
+                        readings.us_right_cm,
+                        readings.light_left,
+                        readings.light_right,
+                        d.behavior,
+                        d.left,
+                        d.right,
+                        w["avoid"],
+                        w["stop"],
+                        w["seek"],
+                        w["wander"],
+                    )
+                )
             if d.stop:
                 success, t_hit = True, t
                 robot.set_wheels(0.0, 0.0)
@@ -168,16 +199,24 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         world.close()
 
     episode = EpisodeRow(
-        home=params.home, coordinator=params.coordinator, arena=arena.name,
-        success=success, time_to_target_s=t_hit, duration_s=duration,
-        path_length_m=path, collisions=contacts.onsets, min_clearance_m=min_clear,
+        home=params.home,
+        coordinator=params.coordinator,
+        arena=arena.name,
+        success=success,
+        time_to_target_s=t_hit,
+        duration_s=duration,
+        path_length_m=path,
+        collisions=contacts.onsets,
+        min_clearance_m=min_clear,
         mean_abs_turn_rate_rad_s=abs_turn_sum / n_moves,
         sharp_turns=sharp_turns,
         mean_speed_m_s=path / duration if duration > 0 else 0.0,
         final_distance_m=final_dist,
         target_seen_frac=seen / (k + 1),
         target_lost_s=lost_steps * period,
-        start_x_m=start.x_m, start_y_m=start.y_m, start_yaw_rad=start.yaw_rad,
+        start_x_m=start.x_m,
+        start_y_m=start.y_m,
+        start_yaw_rad=start.yaw_rad,
     )
     ctx.progress(1)
     return UnitOutput(tables={"episodes": table([episode], EpisodeRow), "steps": table(rows, StepRow)})

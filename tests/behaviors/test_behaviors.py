@@ -3,8 +3,19 @@
 import numpy as np
 import pytest
 
-from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
-                                   WanderState, avoid, seek, stop, wander, wander_update)
+from legbots_cli.behaviors import (
+    AvoidSettings,
+    Readings,
+    SeekSettings,
+    StopSettings,
+    WanderSettings,
+    WanderState,
+    avoid,
+    seek,
+    stop,
+    wander,
+    wander_update,
+)
 
 FAR = 255.0
 AMBIENT = 200.0

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from legbots_cli.behaviors.q_behaviors import (AvoidDesign, QAction, QBehavior, SearchDesign, pair_state)
+from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign, pair_state
 from legbots_cli.behaviors.readings import Readings
 
 AV = AvoidDesign(near_cm=30.0, very_near_cm=15.0)
@@ -19,37 +19,47 @@ def _light(left: float, right: float) -> Readings:
 
 
 def test_pair_state_numbering_follows_section_3_1() -> None:
-    assert [pair_state(False, False), pair_state(True, False), pair_state(False, True), pair_state(True, True)] \
-        == [0, 1, 2, 3]
+    assert [pair_state(False, False), pair_state(True, False), pair_state(False, True), pair_state(True, True)] == [
+        0,
+        1,
+        2,
+        3,
+    ]
 
 
-@pytest.mark.parametrize("left,right,state,reward", [
-    (255, 255, 0, 2.0),   # nothing in range: far both, not very near
-    (20, 100, 1, 2.0),    # near left only, not very near
-    (100, 25, 2, 2.0),    # near right only
-    (20, 25, 3, 2.0),     # near both, neither very near
-    (10, 100, 1, -1.0),   # very near on the left only
-    (100, 5, 2, -1.0),    # very near on the right only
-    (12, 25, 3, -1.0),    # near both, very near on one side
-    (10, 14, 3, -2.0),    # very near on both sides
-    (30, 15, 2, 2.0),     # strict thresholds: exactly 30 cm is far, exactly 15 cm near but not very near
-])
+@pytest.mark.parametrize(
+    "left,right,state,reward",
+    [
+        (255, 255, 0, 2.0),  # nothing in range: far both, not very near
+        (20, 100, 1, 2.0),  # near left only, not very near
+        (100, 25, 2, 2.0),  # near right only
+        (20, 25, 3, 2.0),  # near both, neither very near
+        (10, 100, 1, -1.0),  # very near on the left only
+        (100, 5, 2, -1.0),  # very near on the right only
+        (12, 25, 3, -1.0),  # near both, very near on one side
+        (10, 14, 3, -2.0),  # very near on both sides
+        (30, 15, 2, 2.0),  # strict thresholds: exactly 30 cm is far, exactly 15 cm near but not very near
+    ],
+)
 def test_avoid_state_and_reward(left: float, right: float, state: int, reward: float) -> None:
     r = _us(left, right)
     assert AV.state(r) == state
     assert AV.reward(r) == reward
 
 
-@pytest.mark.parametrize("left,right,state,reward", [
-    (200, 200, 0, -2.0),  # candle out of sight: far both, neither very near
-    (260, 210, 1, -2.0),  # near left only
-    (210, 300, 2, -2.0),  # near right only
-    (300, 300, 3, -2.0),  # near both, neither very near
-    (400, 250, 3, -1.0),  # very near on the left only
-    (240, 500, 3, -1.0),  # very near on the right only
-    (350, 200, 1, -1.0),  # very near left, right far
-    (400, 420, 3, 4.0),   # very near on both sides: facing the candle close up
-])
+@pytest.mark.parametrize(
+    "left,right,state,reward",
+    [
+        (200, 200, 0, -2.0),  # candle out of sight: far both, neither very near
+        (260, 210, 1, -2.0),  # near left only
+        (210, 300, 2, -2.0),  # near right only
+        (300, 300, 3, -2.0),  # near both, neither very near
+        (400, 250, 3, -1.0),  # very near on the left only
+        (240, 500, 3, -1.0),  # very near on the right only
+        (350, 200, 1, -1.0),  # very near left, right far
+        (400, 420, 3, 4.0),  # very near on both sides: facing the candle close up
+    ],
+)
 def test_search_state_and_reward(left: float, right: float, state: int, reward: float) -> None:
     r = _light(left, right)
     assert SE.state(r) == state

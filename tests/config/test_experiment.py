@@ -6,8 +6,8 @@ import pytest
 
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
-from tests.helpers import cli
 from legbots_cli.contracts import ExitStatus
+from tests.helpers import cli
 
 TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
 

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from legbots_cli.execution.runner import run_experiment
 from legbots_cli.contracts import ExitStatus
+from legbots_cli.execution.runner import run_experiment
 
 ROOT = Path(__file__).resolve().parents[2]
 TOY = ROOT / "tests" / "fixtures" / "toy.yaml"
@@ -19,8 +19,22 @@ TOY = ROOT / "tests" / "fixtures" / "toy.yaml"
 
 def test_sigterm_then_resume(tmp_path: Path) -> None:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "legbots_cli", "run", str(TOY), "--out", str(tmp_path), "-q", "--workers", "2",
-           "--set", "delay_s=0.6", "--replicates", "6"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "legbots_cli",
+        "run",
+        str(TOY),
+        "--out",
+        str(tmp_path),
+        "-q",
+        "--workers",
+        "2",
+        "--set",
+        "delay_s=0.6",
+        "--replicates",
+        "6",
+    ]
     proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     units = tmp_path / "toy"
     deadline = time.monotonic() + 60
@@ -43,5 +57,6 @@ def test_sigterm_then_resume(tmp_path: Path) -> None:
     resumed = run_experiment("", tmp_path, resume=run_dir)
     assert resumed.status == "complete" and resumed.n_run == 12 - n_done
     full = run_experiment(TOY, tmp_path / "full", overrides=["delay_s=0.6"], replicates=6, workers=2)
-    pd.testing.assert_frame_equal(pd.read_parquet(run_dir / "episodes.parquet"),
-                                  pd.read_parquet(full.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(run_dir / "episodes.parquet"), pd.read_parquet(full.path / "episodes.parquet")
+    )

@@ -17,5 +17,6 @@ def test_ray_matches_in_process(tmp_path: Path) -> None:
         b = run_experiment(TOY, tmp_path / "b", executor="ray")
     finally:
         ray.shutdown()
-    pd.testing.assert_frame_equal(pd.read_parquet(a.path / "episodes.parquet"),
-                                  pd.read_parquet(b.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(a.path / "episodes.parquet"), pd.read_parquet(b.path / "episodes.parquet")
+    )

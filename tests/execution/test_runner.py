@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution.runner import run_experiment
 from tests.helpers import cli
-from legbots_cli.contracts import ExitStatus
 
 TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
 
@@ -29,8 +29,9 @@ def test_run_writes_manifest_config_and_tables(tmp_path: Path) -> None:
 def test_same_tables_with_one_or_two_workers(tmp_path: Path) -> None:
     one = run_experiment(TOY, tmp_path / "a", workers=1)
     two = run_experiment(TOY, tmp_path / "b", workers=2)
-    pd.testing.assert_frame_equal(pd.read_parquet(one.path / "episodes.parquet"),
-                                  pd.read_parquet(two.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(one.path / "episodes.parquet"), pd.read_parquet(two.path / "episodes.parquet")
+    )
 
 
 def test_failed_unit_exit_3_then_resume_completes(tmp_path: Path, monkeypatch) -> None:
@@ -61,5 +62,6 @@ def test_resume_runs_only_missing_units_and_matches_full_run(tmp_path: Path) -> 
     assert out.status == "complete" and out.n_run == 2
     assert {u.name: u.stat().st_mtime_ns for u in units[2:]} == before
     assert not list((killed.path / "units").glob(".tmp-*"))
-    pd.testing.assert_frame_equal(pd.read_parquet(full.path / "episodes.parquet"),
-                                  pd.read_parquet(killed.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(full.path / "episodes.parquet"), pd.read_parquet(killed.path / "episodes.parquet")
+    )

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from legbots_cli.fuzzy.rewards import fuzzy6_spec, lambda_spec, RewardScales
+from legbots_cli.fuzzy.rewards import RewardScales, fuzzy6_spec, lambda_spec
 from legbots_cli.fuzzy.spec import FisSpec, FuzzyVar, Rule, skfuzzy_evaluate, skfuzzy_simulation
 from legbots_cli.fuzzy.vectorised import VectorisedFis
 
@@ -19,8 +19,9 @@ def _random_inputs(spec: FisSpec, rng: np.random.Generator, n: int) -> dict[str,
     return out
 
 
-@pytest.mark.parametrize("make", [fuzzy6_spec, lambda_spec,
-                                  lambda: fuzzy6_spec(RewardScales(forward_m=0.011, tilt_rad=0.3))])
+@pytest.mark.parametrize(
+    "make", [fuzzy6_spec, lambda_spec, lambda: fuzzy6_spec(RewardScales(forward_m=0.011, tilt_rad=0.3))]
+)
 def test_matches_skfuzzy_on_random_inputs(make) -> None:
     spec = make()
     rng = np.random.default_rng(1234)
@@ -38,11 +39,26 @@ def test_matches_skfuzzy_on_a_generic_system_with_plateaus() -> None:
     a = FuzzyVar("a", u, {"lo": fuzz.trapmf(u, [0, 0, 2, 6]), "hi": fuzz.trapmf(u, [3, 7, 10, 10])})
     b = FuzzyVar("b", u, {"lo": fuzz.trimf(u, [0, 0, 10]), "hi": fuzz.trimf(u, [0, 10, 10])})
     y = np.linspace(-5.0, 5.0, 33)
-    o = FuzzyVar("o", y, {"neg": fuzz.trapmf(y, [-5, -5, -3, 0]), "mid": fuzz.trapmf(y, [-2, -1, 1, 2]),
-                          "pos": fuzz.trimf(y, [0, 5, 5])})
-    spec = FisSpec("generic", (a, b), o, (Rule((("a", "lo"), ("b", "lo")), "neg"),
-                                          Rule((("a", "hi"),), "pos"), Rule((("b", "hi"),), "mid"),
-                                          Rule((("a", "lo"), ("b", "hi")), "pos")))
+    o = FuzzyVar(
+        "o",
+        y,
+        {
+            "neg": fuzz.trapmf(y, [-5, -5, -3, 0]),
+            "mid": fuzz.trapmf(y, [-2, -1, 1, 2]),
+            "pos": fuzz.trimf(y, [0, 5, 5]),
+        },
+    )
+    spec = FisSpec(
+        "generic",
+        (a, b),
+        o,
+        (
+            Rule((("a", "lo"), ("b", "lo")), "neg"),
+            Rule((("a", "hi"),), "pos"),
+            Rule((("b", "hi"),), "mid"),
+            Rule((("a", "lo"), ("b", "hi")), "pos"),
+        ),
+    )
     rng = np.random.default_rng(5)
     ins = _random_inputs(spec, rng, 120)
     sim = skfuzzy_simulation(spec)
@@ -64,10 +80,14 @@ def test_matches_skfuzzy_when_terms_overlap_out_of_order() -> None:
     u = np.linspace(0.0, 1.0, 21)
     a = FuzzyVar("a", u, {"lo": fuzz.trimf(u, [0, 0, 1]), "hi": fuzz.trimf(u, [0, 1, 1])})
     y = np.linspace(0.0, 10.0, 51)
-    o = FuzzyVar("o", y, {"wide": fuzz.trimf(y, [0, 5, 10]), "left": fuzz.trimf(y, [1, 2, 6]),
-                          "right": fuzz.trapmf(y, [3, 8, 9, 10])})
-    spec = FisSpec("overlap", (a,), o, (Rule((("a", "lo"),), "wide"), Rule((("a", "hi"),), "right"),
-                                        Rule((("a", "lo"),), "left")))
+    o = FuzzyVar(
+        "o",
+        y,
+        {"wide": fuzz.trimf(y, [0, 5, 10]), "left": fuzz.trimf(y, [1, 2, 6]), "right": fuzz.trapmf(y, [3, 8, 9, 10])},
+    )
+    spec = FisSpec(
+        "overlap", (a,), o, (Rule((("a", "lo"),), "wide"), Rule((("a", "hi"),), "right"), Rule((("a", "lo"),), "left"))
+    )
     fis = VectorisedFis(spec)
     assert not fis.ordered
     assert VectorisedFis(lambda_spec()).ordered

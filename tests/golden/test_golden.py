@@ -20,8 +20,12 @@ def test_golden(case: str, tmp_path: Path) -> None:
     spec = yaml.safe_load((HERE / case / "tolerance.yaml").read_text())
     out = run_experiment(HERE / case / "experiment.yaml", tmp_path, workers=2)
     assert out.status == "complete"
-    df = compare_runs(out.path, HERE / case / "expected",
-                      Tolerance(rtol=float(spec["rtol"]), atol=float(spec["atol"])), spec.get("tables"))
+    df = compare_runs(
+        out.path,
+        HERE / case / "expected",
+        Tolerance(rtol=float(spec["rtol"]), atol=float(spec["atol"])),
+        spec.get("tables"),
+    )
     bad = df[~df["ok"]]
     assert len(df) > 0
     assert bad.empty, bad.to_string()

@@ -10,8 +10,7 @@ from legbots_cli.learning.q_learning import QLearner
 MDP = {(0, 0): (0, 0.0), (0, 1): (1, 1.0), (1, 0): (0, 2.0), (1, 1): (1, 0.0)}
 GAMMA = 0.5
 # Bellman optimality by hand: V0 = 1 + g V1, V1 = 2 + g V0  ->  V0 = 8/3, V1 = 10/3
-Q_STAR = np.array([[0 + GAMMA * 8 / 3, 1 + GAMMA * 10 / 3],
-                   [2 + GAMMA * 8 / 3, 0 + GAMMA * 10 / 3]])
+Q_STAR = np.array([[0 + GAMMA * 8 / 3, 1 + GAMMA * 10 / 3], [2 + GAMMA * 8 / 3, 0 + GAMMA * 10 / 3]])
 
 
 def test_converges_to_analytic_q_star() -> None:

@@ -2,9 +2,9 @@
 
 from pathlib import Path
 
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution.runner import run_experiment
 from tests.helpers import cli
-from legbots_cli.contracts import ExitStatus
 
 TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
 

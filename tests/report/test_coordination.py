@@ -17,8 +17,9 @@ def test_median_interval_keeps_not_reached_and_p_value_direction() -> None:
 
 
 def test_table1_report_from_a_real_short_run(tmp_path: Path) -> None:
-    res = run_experiment("table1_coordination", tmp_path / "runs", profile="quick", replicates=1, workers=1,
-                         overrides=["timeout_s=15"])
+    res = run_experiment(
+        "table1_coordination", tmp_path / "runs", profile="quick", replicates=1, workers=1, overrides=["timeout_s=15"]
+    )
     run = RunData(res.path)
     out = tmp_path / "rep"
     section = coordination.build(run, out)

@@ -12,14 +12,20 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_report_from_tiny_run(tmp_path: Path) -> None:
-    run_experiment(ROOT / "experiments" / "hexapod_gait_learning.yaml", tmp_path / "runs",
-                             overrides=["iterations=120", "rollout_steps=4", "selection=[random,egreedy_0.1]"])
+    run_experiment(
+        ROOT / "experiments" / "hexapod_gait_learning.yaml",
+        tmp_path / "runs",
+        overrides=["iterations=120", "rollout_steps=4", "selection=[random,egreedy_0.1]"],
+    )
     run_dir = next((tmp_path / "runs" / "hexapod_gait_learning").iterdir())
     bench = tmp_path / "reports" / "bench"
     bench.mkdir(parents=True)
-    pd.DataFrame([{"reward": "fuzzy6", "implementation": "skfuzzy_ControlSystemSimulation", "ms_per_eval": 2.0},
-                  {"reward": "fuzzy_lambda", "implementation": "skfuzzy_ControlSystemSimulation",
-                   "ms_per_eval": 0.8}]).to_csv(bench / "rewards.csv", index=False)
+    pd.DataFrame(
+        [
+            {"reward": "fuzzy6", "implementation": "skfuzzy_ControlSystemSimulation", "ms_per_eval": 2.0},
+            {"reward": "fuzzy_lambda", "implementation": "skfuzzy_ControlSystemSimulation", "ms_per_eval": 0.8},
+        ]
+    ).to_csv(bench / "rewards.csv", index=False)
     out = tmp_path / "reports" / "hexapod_gait_learning"
     sec = R.build(RunData(run_dir), out)
     assert "45927" in sec.markdown

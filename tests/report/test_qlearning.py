@@ -10,8 +10,9 @@ from legbots_cli.results.run import RunData
 
 
 def _tiny(name: str, tmp: Path, *extra: str) -> RunData:
-    res = run_experiment(name, tmp / "runs", profile="quick", replicates=2, workers=1,
-                         overrides=["n_trials=2", "timeout_s=3", *extra])
+    res = run_experiment(
+        name, tmp / "runs", profile="quick", replicates=2, workers=1, overrides=["n_trials=2", "timeout_s=3", *extra]
+    )
     assert res.status == "complete"
     return RunData(res.path)
 
@@ -37,8 +38,9 @@ def test_table2_report_prints_paper_values_findings_and_figures(tmp_path: Path) 
     assert again.markdown == md and (out / "q_tables.png").read_bytes() == first
 
 
-@pytest.mark.parametrize("name,expect", [("qlearning_search_target", "iterations.png"),
-                                         ("qlearning_navigation", "Learned vs fixed")])
+@pytest.mark.parametrize(
+    "name,expect", [("qlearning_search_target", "iterations.png"), ("qlearning_navigation", "Learned vs fixed")]
+)
 def test_search_and_navigation_reports(tmp_path: Path, name: str, expect: str) -> None:
     extra = ("replicates=1",) if name == "qlearning_navigation" else ()
     run = _tiny(name, tmp_path, *extra)

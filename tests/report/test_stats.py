@@ -47,6 +47,8 @@ def test_fmt_ci() -> None:
 def test_summarise_one_row_per_condition() -> None:
     df = pd.DataFrame({"home": ["a", "a", "b"], "t_s": [1.0, 3.0, 5.0]})
     s = summarise(df, ["home"], ["t_s"], digits=1)
-    assert s.to_dict("records") == [{"home": "a", "n": 2, "t_s": "2.0 [1.0, 3.0]"},
-                                    {"home": "b", "n": 1, "t_s": "5.0 [5.0, 5.0]"}]
+    assert s.to_dict("records") == [
+        {"home": "a", "n": 2, "t_s": "2.0 [1.0, 3.0]"},
+        {"home": "b", "n": 1, "t_s": "5.0 [5.0, 5.0]"},
+    ]
     assert summarise(df, [], ["t_s"])["n"].tolist() == [3]

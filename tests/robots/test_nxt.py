@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from legbots_cli.robots.nxt import MAX_SPEED_M_S, NxtRobot, Pose2D, TRACK_M
+from legbots_cli.robots.nxt import MAX_SPEED_M_S, TRACK_M, NxtRobot, Pose2D
 from legbots_cli.sim.world import World
 
 

@@ -23,21 +23,27 @@ def test_unknown_arena_lists_known_ones() -> None:
 
 def test_bad_arena_file_names_line_and_field(tmp_path: Path) -> None:
     f = tmp_path / "bad.yaml"
-    f.write_text("name: bad\nsize_x_m: 1.0\nsize_y_m: -1.0\ncandle: {x_m: 0.5, y_m: 0.5}\n"
-                 "homes: {h: {x_m: 0.2, y_m: 0.2, heading_rad: 0}}\n")
+    f.write_text(
+        "name: bad\nsize_x_m: 1.0\nsize_y_m: -1.0\ncandle: {x_m: 0.5, y_m: 0.5}\n"
+        "homes: {h: {x_m: 0.2, y_m: 0.2, heading_rad: 0}}\n"
+    )
     with pytest.raises(ConfigError) as e:
         load_arena(f)
     assert e.value.line == 3 and e.value.field == "size_y_m"
-    f.write_text("name: bad\nsize_x_m: 1.0\nsize_y_m: 1.0\ncandle: {x_m: 0.5, y_m: 0.5}\n"
-                 "homes: {h: {x_m: 2.0, y_m: 0.2, heading_rad: 0}}\nwalls: 3\n")
+    f.write_text(
+        "name: bad\nsize_x_m: 1.0\nsize_y_m: 1.0\ncandle: {x_m: 0.5, y_m: 0.5}\n"
+        "homes: {h: {x_m: 2.0, y_m: 0.2, heading_rad: 0}}\nwalls: 3\n"
+    )
     with pytest.raises(ConfigError, match="unknown field"):
         load_arena(f)
 
 
 def test_home_outside_arena_is_rejected(tmp_path: Path) -> None:
     f = tmp_path / "out.yaml"
-    f.write_text("name: out\nsize_x_m: 1.0\nsize_y_m: 1.0\ncandle: {x_m: 0.5, y_m: 0.5}\n"
-                 "homes: {h: {x_m: 2.0, y_m: 0.2, heading_rad: 0}}\n")
+    f.write_text(
+        "name: out\nsize_x_m: 1.0\nsize_y_m: 1.0\ncandle: {x_m: 0.5, y_m: 0.5}\n"
+        "homes: {h: {x_m: 2.0, y_m: 0.2, heading_rad: 0}}\n"
+    )
     with pytest.raises(ConfigError, match="outside the arena"):
         load_arena(f)
 

@@ -48,8 +48,9 @@ def scene(tmp_path: Path):
 
 def test_ultrasonic_reads_distance_to_wall_in_whole_cm(scene) -> None:
     w, built, robot = scene
-    quiet = SensorSuite(w, robot.body, built, UltrasonicModel(n_rays=7, noise_cm=0.0), LightModel(noise=0.0),
-                        mounts=NXT_MOUNTS)
+    quiet = SensorSuite(
+        w, robot.body, built, UltrasonicModel(n_rays=7, noise_cm=0.0), LightModel(noise=0.0), mounts=NXT_MOUNTS
+    )
     rng = np.random.default_rng(0)
     # facing -y: the south wall's inner face is at y = 0, the left/right sensors look 20 deg off
     pose = Pose2D(1.0, 0.5, -math.pi / 2)

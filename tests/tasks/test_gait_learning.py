@@ -7,14 +7,21 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from legbots_cli.tasks import gait_learning as G
 from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.tasks import gait_learning as G
 from tests.helpers import written
 
 
 def _unit(params: G.Params, seed: int = 5) -> Unit:
-    return Unit(experiment="t", unit_id="u1", index=0, replicate=0, seed=seed,
-                condition={"selection": params.selection}, params=params)
+    return Unit(
+        experiment="t",
+        unit_id="u1",
+        index=0,
+        replicate=0,
+        seed=seed,
+        condition={"selection": params.selection},
+        params=params,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -39,8 +46,19 @@ def test_tables_and_blobs(outputs) -> None:
     a = written(_unit(G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)), a, G.CONDITION_COLUMNS)
     learn = a.tables["learning"]
     assert len(learn) == 300 and learn["iteration"].iloc[-1] == 300
-    for col in ("iteration", "s", "a", "reward", "s_next", "td_change", "explored_fraction", "unit_id",
-                "replicate", "seed", "selection"):
+    for col in (
+        "iteration",
+        "s",
+        "a",
+        "reward",
+        "s_next",
+        "td_change",
+        "explored_fraction",
+        "unit_id",
+        "replicate",
+        "seed",
+        "selection",
+    ):
         assert col in learn.columns
     assert set(a.tables["episodes"]["gait"]) == {"learned", "tripod"}
     assert {"q_0.npy", "q_10.npy", "q_100.npy", "q_300.npy", "explored_300.npy"} <= set(a.blobs)

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
-from legbots_cli.tasks import hexapod_walk as hw
 from legbots_cli.contracts import Unit, UnitContext
 from legbots_cli.registry import load_task
+from legbots_cli.tasks import hexapod_walk as hw
 from tests.helpers import written
 
 
@@ -18,8 +18,14 @@ def test_registered_and_params_validate():
     assert load_task("hexapod_walk") is hw
     assert hw.parse_faults("none") == ()
     assert hw.parse_faults("leg5_locked+leg2_limp") == ((2, "limp"), (5, "locked"))
-    for bad in ({"faults": "leg7_limp"}, {"faults": "leg2_broken"}, {"faults": "leg2_limp+leg2_locked"},
-                {"gait": "gallop"}, {"period_s": 0.0}, {"colour": "red"}):
+    for bad in (
+        {"faults": "leg7_limp"},
+        {"faults": "leg2_broken"},
+        {"faults": "leg2_limp+leg2_locked"},
+        {"gait": "gallop"},
+        {"period_s": 0.0},
+        {"colour": "red"},
+    ):
         with pytest.raises(ValidationError):
             hw.Params(**bad)
     assert hw.episodes(hw.Params()) == 1
@@ -30,9 +36,23 @@ def test_run_returns_tidy_tables_and_is_deterministic():
     out = written(_unit(p), hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11))))
     eps, steps = out.tables["episodes"], out.tables["steps"]
     assert len(eps) == 1
-    for col in ("unit_id", "replicate", "seed", "gait", "faults", "fault", "step_length_m", "period_s",
-                "forward_speed_m_s", "lateral_drift_m", "max_tilt_rad", "support_fraction", "fell",
-                "predicted_speed_printed_m_s", "predicted_speed_text_m_s"):
+    for col in (
+        "unit_id",
+        "replicate",
+        "seed",
+        "gait",
+        "faults",
+        "fault",
+        "step_length_m",
+        "period_s",
+        "forward_speed_m_s",
+        "lateral_drift_m",
+        "max_tilt_rad",
+        "support_fraction",
+        "fell",
+        "predicted_speed_printed_m_s",
+        "predicted_speed_text_m_s",
+    ):
         assert col in eps.columns, col
     assert eps.predicted_speed_printed_m_s.iloc[0] == pytest.approx(0.08 / (0.5 * 1.5))
     assert eps.forward_speed_m_s.iloc[0] > 0.0

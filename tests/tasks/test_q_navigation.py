@@ -6,14 +6,37 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
-from legbots_cli.tasks import q_navigation as qn
 from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.tasks import q_navigation as qn
 from tests.helpers import written
 
-LEARNING_COLUMNS = {"unit_id", "replicate", "alpha", "trial", "iteration", "state", "action", "reward",
-                    "cumulative_reward", "collision", "behaviour"}
-EPISODE_COLUMNS = {"unit_id", "replicate", "seed", "alpha", "trial", "time_s", "success", "collisions",
-                   "total_reward", "iterations", "control_steps", "finish"}
+LEARNING_COLUMNS = {
+    "unit_id",
+    "replicate",
+    "alpha",
+    "trial",
+    "iteration",
+    "state",
+    "action",
+    "reward",
+    "cumulative_reward",
+    "collision",
+    "behaviour",
+}
+EPISODE_COLUMNS = {
+    "unit_id",
+    "replicate",
+    "seed",
+    "alpha",
+    "trial",
+    "time_s",
+    "success",
+    "collisions",
+    "total_reward",
+    "iterations",
+    "control_steps",
+    "finish",
+}
 STEP_COLUMNS = {"unit_id", "trial", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "behavior", "action"}
 
 
@@ -30,7 +53,9 @@ def short_run():
 
 def test_tables_have_the_columns_and_one_episode_per_trial(short_run) -> None:
     ep, lr, st = (short_run.tables[k] for k in ("episodes", "learning", "steps"))
-    assert EPISODE_COLUMNS <= set(ep.columns) and LEARNING_COLUMNS <= set(lr.columns) and STEP_COLUMNS <= set(st.columns)
+    assert (
+        EPISODE_COLUMNS <= set(ep.columns) and LEARNING_COLUMNS <= set(lr.columns) and STEP_COLUMNS <= set(st.columns)
+    )
     assert list(ep["trial"]) == [1, 2, 3] and (ep["replicate"] == 2).all() and (ep["alpha"] == 0.7).all()
     assert len(lr) > 0 and set(lr["behaviour"]) == {"avoid"}
     assert set(lr["state"]) <= {1, 2, 3} and set(lr["reward"]) <= {2.0, -1.0, -2.0}

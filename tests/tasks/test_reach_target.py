@@ -7,15 +7,42 @@ import pytest
 from pydantic import ValidationError
 
 from legbots_cli.config.arena import load_arena
-from legbots_cli.tasks import reach_target as rt
 from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.tasks import reach_target as rt
 from tests.helpers import written
 
-EPISODE_COLUMNS = {"experiment", "unit_id", "replicate", "seed", "home", "coordinator", "success",
-                   "time_to_target_s", "path_length_m", "collisions", "min_clearance_m",
-                   "mean_abs_turn_rate_rad_s", "mean_speed_m_s", "final_distance_m"}
-STEP_COLUMNS = {"unit_id", "t_s", "x_m", "y_m", "yaw_rad", "us_left_cm", "us_right_cm", "light_left",
-                "light_right", "behavior", "wheel_left_cmd", "wheel_right_cmd", "w_avoid", "w_seek"}
+EPISODE_COLUMNS = {
+    "experiment",
+    "unit_id",
+    "replicate",
+    "seed",
+    "home",
+    "coordinator",
+    "success",
+    "time_to_target_s",
+    "path_length_m",
+    "collisions",
+    "min_clearance_m",
+    "mean_abs_turn_rate_rad_s",
+    "mean_speed_m_s",
+    "final_distance_m",
+}
+STEP_COLUMNS = {
+    "unit_id",
+    "t_s",
+    "x_m",
+    "y_m",
+    "yaw_rad",
+    "us_left_cm",
+    "us_right_cm",
+    "light_left",
+    "light_right",
+    "behavior",
+    "wheel_left_cmd",
+    "wheel_right_cmd",
+    "w_avoid",
+    "w_seek",
+}
 
 
 def _run(seed: int, **kw):
@@ -32,8 +59,9 @@ def test_near_candle_episode_succeeds_with_complete_tables(coordinator: str) -> 
     e = ep.iloc[0]
     assert bool(e["success"]) and 0 < e["time_to_target_s"] <= 15.0
     candle = load_arena("target_vs_obstacle").candle
-    assert e["final_distance_m"] == pytest.approx(math.hypot(steps["x_m"].iloc[-1] - candle.x_m,
-                                                             steps["y_m"].iloc[-1] - candle.y_m), abs=0.02)
+    assert e["final_distance_m"] == pytest.approx(
+        math.hypot(steps["x_m"].iloc[-1] - candle.x_m, steps["y_m"].iloc[-1] - candle.y_m), abs=0.02
+    )
     assert e["final_distance_m"] < 0.45  # "very near" the candle
     assert steps["behavior"].iloc[-1] == "stop"
     assert e["path_length_m"] > 0.2 and steps["t_s"].is_monotonic_increasing

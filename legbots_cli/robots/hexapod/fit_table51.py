@@ -20,8 +20,15 @@ from legbots_cli.robots.hexapod.kinematics import ik_lengths
 from legbots_cli.robots.hexapod.states import STATE_NAMES, leg_state_angles, state_vectors
 
 PAPER_PATH: Path = Path(__file__).resolve().parents[2] / "report" / "paper" / "hexapod.yaml"
-FIT_NAMES: tuple[str, ...] = ("coxa_m", "femur_m", "tibia_m", "foot_reach_m", "step_length_m",
-                              "lifted_reach_m", "lifted_z_m")
+FIT_NAMES: tuple[str, ...] = (
+    "coxa_m",
+    "femur_m",
+    "tibia_m",
+    "foot_reach_m",
+    "step_length_m",
+    "lifted_reach_m",
+    "lifted_z_m",
+)
 
 
 def table51(path: Path = PAPER_PATH) -> np.ndarray:
@@ -48,10 +55,17 @@ def residual_table(geom: Geometry, table: np.ndarray | None = None) -> pd.DataFr
     for leg in range(6):
         for j in range(3):
             for s in range(3):
-                rows.append({"joint": f"theta{leg + 1}{j + 1}", "leg": leg + 1, "joint_index": j + 1,
-                             "state": STATE_NAMES[s], "paper_rad": float(table[leg, s, j]),
-                             "reproduced_rad": float(got[leg, s, j]),
-                             "residual_rad": float(got[leg, s, j] - table[leg, s, j])})
+                rows.append(
+                    {
+                        "joint": f"theta{leg + 1}{j + 1}",
+                        "leg": leg + 1,
+                        "joint_index": j + 1,
+                        "state": STATE_NAMES[s],
+                        "paper_rad": float(table[leg, s, j]),
+                        "reproduced_rad": float(got[leg, s, j]),
+                        "residual_rad": float(got[leg, s, j] - table[leg, s, j]),
+                    }
+                )
     return pd.DataFrame(rows)
 
 
@@ -89,15 +103,24 @@ def fit(base: Geometry | None = None, n_starts: int = 30, seed: int = 51) -> Fit
     sols = []
     for _ in range(n_starts):
         x0 = rng.uniform(lo, hi)
-        sols.append(least_squares(_residual_vector, x0, bounds=(lo, hi), args=(base.mount_angles_rad, h, table),
-                                  xtol=1e-14, ftol=1e-14))
+        sols.append(
+            least_squares(
+                _residual_vector, x0, bounds=(lo, hi), args=(base.mount_angles_rad, h, table), xtol=1e-14, ftol=1e-14
+            )
+        )
     best = min(sols, key=lambda s: s.cost)
     good = [s.x for s in sols if np.max(np.abs(s.fun)) < CONVERGED_RAD]
     spread = float(np.max(np.abs(np.array(good) - best.x))) if good else float("nan")
     r = best.fun
-    return FitResult(values=dict(zip(FIT_NAMES, (float(v) for v in best.x), strict=True)), stance_height_m=h,
-                     max_abs_residual_rad=float(np.max(np.abs(r))), rms_residual_rad=float(np.sqrt(np.mean(r**2))),
-                     n_starts=n_starts, n_converged=len(good), converged_spread_m=spread)
+    return FitResult(
+        values=dict(zip(FIT_NAMES, (float(v) for v in best.x), strict=True)),
+        stance_height_m=h,
+        max_abs_residual_rad=float(np.max(np.abs(r))),
+        rms_residual_rad=float(np.sqrt(np.mean(r**2))),
+        n_starts=n_starts,
+        n_converged=len(good),
+        converged_spread_m=spread,
+    )
 
 
 def main() -> None:
@@ -105,8 +128,10 @@ def main() -> None:
     geom = load_geometry()
     res = fit(geom)
     print(f"fit from {res.n_starts} starts, stance height fixed at {res.stance_height_m:.4f} m (scale assumption)")
-    print(f"max |residual| {res.max_abs_residual_rad:.2e} rad, rms {res.rms_residual_rad:.2e} rad; "
-          f"{res.n_converged} starts reproduce the table, all within {res.converged_spread_m:.1e} m of the best")
+    print(
+        f"max |residual| {res.max_abs_residual_rad:.2e} rad, rms {res.rms_residual_rad:.2e} rad; "
+        f"{res.n_converged} starts reproduce the table, all within {res.converged_spread_m:.1e} m of the best"
+    )
     committed = {**geom.legs.model_dump(), **geom.stance.model_dump()}
     for k, v in res.values.items():
         print(f"  {k:16s} fitted {v:.6f} m   committed {committed[k]:.4f} m")

@@ -65,8 +65,9 @@ class GaitPlan:
         return float(np.max(np.abs(dq)))
 
 
-def leg_offsets(gait: Gait, phase: np.ndarray, step_length_m: float, swing_height_m: float
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def leg_offsets(
+    gait: Gait, phase: np.ndarray, step_length_m: float, swing_height_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Foot offset from its rest point along the walking direction u (m), lift z (m) and swing flag, each (N, 6),
     for cycle phases `phase` = t / T (N,). Stroke: u runs +L/2 -> -L/2 in stance; swing follows (3.21)-(3.23)."""
     beta = gait.duty_factor
@@ -82,8 +83,16 @@ def leg_offsets(gait: Gait, phase: np.ndarray, step_length_m: float, swing_heigh
     return u, z, swing
 
 
-def plan_gait(gait: Gait, geom: Geometry, period_s: float, step_length_m: float, swing_height_m: float,
-              duration_s: float, dt_s: float, direction_rad: float = 0.0) -> GaitPlan:
+def plan_gait(
+    gait: Gait,
+    geom: Geometry,
+    period_s: float,
+    step_length_m: float,
+    swing_height_m: float,
+    duration_s: float,
+    dt_s: float,
+    direction_rad: float = 0.0,
+) -> GaitPlan:
     """Sample the gait every dt_s over [0, duration_s]: trunk moves at V along direction_rad (trunk frame) at
     constant height, level; stance feet fixed on the ground; joints from the IK (raises UnreachableError)."""
     t = np.arange(int(round(duration_s / dt_s)) + 1) * dt_s
@@ -113,5 +122,16 @@ def initial_leg_states_tripod() -> tuple[int, ...]:
     return tuple(1 if v > 0 else 2 for v in u[0])
 
 
-__all__ = ["Gait", "GaitPlan", "GAITS", "TRIPOD", "WAVE", "WAVE_ORDER", "N_LEGS", "leg_offsets", "plan_gait",
-           "predicted_speed", "initial_leg_states_tripod"]
+__all__ = [
+    "Gait",
+    "GaitPlan",
+    "GAITS",
+    "TRIPOD",
+    "WAVE",
+    "WAVE_ORDER",
+    "N_LEGS",
+    "leg_offsets",
+    "plan_gait",
+    "predicted_speed",
+    "initial_leg_states_tripod",
+]

@@ -104,7 +104,7 @@ class Geometry(_Frozen):
         leg = lk.coxa_mass_kg + lk.femur_mass_kg + lk.tibia_mass_kg + lk.foot_mass_kg
         return self.trunk.mass_kg + N_LEGS * leg
 
-    def with_legs(self, **kw: float) -> "Geometry":
+    def with_legs(self, **kw: float) -> Geometry:
         """A copy with some leg/stance values replaced (used by the Table 5.1 fit)."""
         legs = self.legs.model_copy(update={k: v for k, v in kw.items() if k in Legs.model_fields})
         stance = self.stance.model_copy(update={k: v for k, v in kw.items() if k in Stance.model_fields})
@@ -119,5 +119,3 @@ def _load(path: str) -> Geometry:
 def load_geometry(path: str | Path | None = None) -> Geometry:
     """Load (and cache) the hexapod geometry; a bad file raises ConfigError naming file:line: field."""
     return _load(str(Path(path) if path else GEOMETRY_PATH))
-
-

@@ -27,8 +27,9 @@ class UnreachableError(ValueError):
         self.target = np.asarray(target, dtype=float)
         self.reason = reason
         x, y, z = self.target
-        super().__init__(f"leg {leg}: foot target ({x:.4f}, {y:.4f}, {z:.4f}) m relative to P_{leg} "
-                         f"is unreachable: {reason}")
+        super().__init__(
+            f"leg {leg}: foot target ({x:.4f}, {y:.4f}, {z:.4f}) m relative to P_{leg} is unreachable: {reason}"
+        )
 
 
 def rotation(rpy: np.ndarray) -> np.ndarray:

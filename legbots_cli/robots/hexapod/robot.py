@@ -40,15 +40,22 @@ def add_ground(world: World, friction: float = 1.0) -> int:
 class Hexapod:
     """One SiWaReL hexapod body in a World, driven by 18 position servos."""
 
-    def __init__(self, world: World, geometry: Geometry | None = None, urdf_path: Path = URDF_PATH,
-                 base_xyz: tuple[float, float, float] = (0.0, 0.0, 0.3), base_yaw_rad: float = 0.0) -> None:
+    def __init__(
+        self,
+        world: World,
+        geometry: Geometry | None = None,
+        urdf_path: Path = URDF_PATH,
+        base_xyz: tuple[float, float, float] = (0.0, 0.0, 0.3),
+        base_yaw_rad: float = 0.0,
+    ) -> None:
         self.world = world
         self.geom = geometry or load_geometry()
         w = world
         self.body = w.load_urdf(str(urdf_path), base_xyz, w.quaternion_from_yaw(base_yaw_rad), inertia_from_file=True)
         names = w.joint_indices(self.body)
-        self.joint_ids = np.array([[names[f"{k}_{i + 1}"] for k in ("coxa", "femur", "tibia")]
-                                   for i in range(N_LEGS)], dtype=int)
+        self.joint_ids = np.array(
+            [[names[f"{k}_{i + 1}"] for k in ("coxa", "femur", "tibia")] for i in range(N_LEGS)], dtype=int
+        )
         self.foot_links = np.array([names[f"foot_{i + 1}"] for i in range(N_LEGS)], dtype=int)
         self._foot_index = {int(f): i for i, f in enumerate(self.foot_links)}
         self.mount = self.geom.mount_angles_rad
@@ -88,11 +95,24 @@ class Hexapod:
             for j in range(3):
                 jid = int(self.joint_ids[i, j])
                 if mode == "locked":
-                    w.position_servo(self.body, jid, float(self._locked_q[i + 1][j]), LOCK_TORQUE_N_M,
-                                     sv.position_gain, sv.velocity_gain)
+                    w.position_servo(
+                        self.body,
+                        jid,
+                        float(self._locked_q[i + 1][j]),
+                        LOCK_TORQUE_N_M,
+                        sv.position_gain,
+                        sv.velocity_gain,
+                    )
                 else:
-                    w.position_servo(self.body, jid, float(u[i, j]), sv.torque_n_m, sv.position_gain,
-                                     sv.velocity_gain, max_velocity_rad_s=sv.speed_rad_s)
+                    w.position_servo(
+                        self.body,
+                        jid,
+                        float(u[i, j]),
+                        sv.torque_n_m,
+                        sv.position_gain,
+                        sv.velocity_gain,
+                        max_velocity_rad_s=sv.speed_rad_s,
+                    )
 
     def set_fault(self, leg: int, mode: str) -> None:
         """Leg `leg` (1..6): 'locked' = seized at its current angles, 'limp' = zero motor force, 'ok' = healthy."""
@@ -198,8 +218,9 @@ class Hexapod:
         """Step the world for duration_s with the current set-points held."""
         self.world.step(int(round(duration_s / self.world.settings.dt_s)))
 
-    def stand(self, q: np.ndarray, xy: tuple[float, float] = (0.0, 0.0), yaw_rad: float = 0.0,
-              settle_s: float = 0.5) -> np.ndarray:
+    def stand(
+        self, q: np.ndarray, xy: tuple[float, float] = (0.0, 0.0), yaw_rad: float = 0.0, settle_s: float = 0.5
+    ) -> np.ndarray:
         """Place the robot in configuration q on the ground and let it settle; returns the trunk pose."""
         self.place(q, xy, yaw_rad)
         self.settle(settle_s)

@@ -28,12 +28,14 @@ def rest_leg_vectors(geom: Geometry) -> np.ndarray:
 def leg_state_vectors(geom: Geometry) -> np.ndarray:
     """Foot targets of the three states for every leg, m, shape (6 legs, 3 states, 3 xyz)."""
     st = geom.stance
-    return state_vectors(geom.mount_angles_rad, st.foot_reach_m, st.height_m, st.step_length_m,
-                         st.lifted_reach_m, st.lifted_z_m)
+    return state_vectors(
+        geom.mount_angles_rad, st.foot_reach_m, st.height_m, st.step_length_m, st.lifted_reach_m, st.lifted_z_m
+    )
 
 
-def state_vectors(mount_rad: np.ndarray, reach_m: float, height_m: float, step_m: float,
-                  lifted_reach_m: float, lifted_z_m: float) -> np.ndarray:
+def state_vectors(
+    mount_rad: np.ndarray, reach_m: float, height_m: float, step_m: float, lifted_reach_m: float, lifted_z_m: float
+) -> np.ndarray:
     """The §5.2 state foot targets from raw dimensions, shape (n_legs, 3 states, 3 xyz)."""
     a = np.asarray(mount_rad, dtype=float)
     c, s = np.cos(a), np.sin(a)

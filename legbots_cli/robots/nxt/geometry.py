@@ -12,6 +12,7 @@ def urdf_path() -> Path:
     """robots/nxt/nxt.urdf of the project."""
     return data_dir("robots") / "nxt" / "nxt.urdf"
 
+
 # --- geometry (must match robots/nxt/nxt.urdf) ---------------------------------------------------------------
 WHEEL_RADIUS_M: float = 0.028  # LEGO 56 mm tyre
 TRACK_M: float = 0.12  # distance between the wheel contact lines, m
@@ -21,7 +22,9 @@ BODY_RADIUS_M: float = 0.12  # radius of a circle around the robot's footprint (
 NO_LOAD_RPM: float = 170.0  # NXT motor no-load speed at 9 V, rpm
 MAX_WHEEL_RAD_S: float = NO_LOAD_RPM * 2.0 * math.pi / 60.0  # = 17.8 rad/s; a command of 1 maps to this
 STALL_TORQUE_NM: float = 0.5  # NXT motor stall torque at 9 V, N*m (reference only)
-CONTINUOUS_TORQUE_NM: float = 0.3  # torque limit of the velocity controller: 60 % of stall, a plausible continuous rating
+CONTINUOUS_TORQUE_NM: float = (
+    0.3  # torque limit of the velocity controller: 60 % of stall, a plausible continuous rating
+)
 MAX_SPEED_M_S: float = MAX_WHEEL_RAD_S * WHEEL_RADIUS_M  # = 0.50 m/s straight-line top speed
 
 # --- contact properties ---------------------------------------------------------------------------------------

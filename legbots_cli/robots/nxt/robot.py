@@ -4,8 +4,14 @@ from __future__ import annotations
 
 import math
 
-from legbots_cli.robots.nxt.geometry import (CASTER_FRICTION, CONTINUOUS_TORQUE_NM, MAX_WHEEL_RAD_S, WHEEL_FRICTION,
-                                             WHEEL_RADIUS_M, urdf_path)
+from legbots_cli.robots.nxt.geometry import (
+    CASTER_FRICTION,
+    CONTINUOUS_TORQUE_NM,
+    MAX_WHEEL_RAD_S,
+    WHEEL_FRICTION,
+    WHEEL_RADIUS_M,
+    urdf_path,
+)
 from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.world import World
 
@@ -33,9 +39,12 @@ class NxtRobot:
         """Command the wheels with values in [-1, 1] (fractions of the motor's no-load speed), torque-limited."""
         left = max(-1.0, min(1.0, float(left)))
         right = max(-1.0, min(1.0, float(right)))
-        self.world.velocity_control(self.body, [self.left_joint, self.right_joint],
-                                    [left * MAX_WHEEL_RAD_S, right * MAX_WHEEL_RAD_S],
-                                    [CONTINUOUS_TORQUE_NM, CONTINUOUS_TORQUE_NM])
+        self.world.velocity_control(
+            self.body,
+            [self.left_joint, self.right_joint],
+            [left * MAX_WHEEL_RAD_S, right * MAX_WHEEL_RAD_S],
+            [CONTINUOUS_TORQUE_NM, CONTINUOUS_TORQUE_NM],
+        )
 
     def pose(self) -> Pose2D:
         """Ground-truth planar pose of the axle midpoint (the URDF base frame; no odometry)."""

@@ -47,7 +47,7 @@ class NxtSceneParams(TaskParams):
     sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
 
     @model_validator(mode="after")
-    def _consistent(self) -> "NxtSceneParams":
+    def _consistent(self) -> NxtSceneParams:
         if self.us_very_near_cm >= self.us_near_cm:
             raise ValueError("us_very_near_cm must be below us_near_cm")
         if self.light_stop <= self.light_near:
@@ -123,7 +123,9 @@ class QNavigationParams(NxtSceneParams):
     goal: Literal["line", "candle"] = "line"  # what finishes a trial (see the module docstring)
     goal_distance_m: float = Field(default=0.75, gt=0.0, le=20.0)  # goal line, along the home heading, m
     timeout_s: float = Field(default=20.0, gt=0.0, le=3600.0)  # a trial ends unfinished after this, s
-    stall_s: float = Field(default=4.0, ge=0.0, le=3600.0)  # ... or when pushing against a solid this long (0: never), s
+    stall_s: float = Field(
+        default=4.0, ge=0.0, le=3600.0
+    )  # ... or when pushing against a solid this long (0: never), s
     stall_m: float = Field(default=0.02, ge=0.0, le=1.0)  # "stuck": the axle moved less than this over stall_s, m
     control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
     log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
@@ -140,7 +142,7 @@ class QNavigationParams(NxtSceneParams):
     search_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_SEARCH_ACTIONS, min_length=1, max_length=16)
 
     @model_validator(mode="after")
-    def _learning_consistent(self) -> "QNavigationParams":
+    def _learning_consistent(self) -> QNavigationParams:
         if self.policy not in POLICIES:
             raise ValueError(f"unknown policy {self.policy!r}; one of {', '.join(POLICIES)}")
         if not self.light_near < self.light_very_near < self.light_stop:

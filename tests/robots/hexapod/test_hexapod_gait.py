@@ -62,6 +62,5 @@ def test_support_polygon_known_answers():
     assert not com_in_support(np.array([0.1, 0.1]), tri[:2])  # two feet: no polygon
     assert not com_in_support(np.array([0.5, 0.0]), np.array([[0, 0], [1, 0], [2, 0]]))  # collinear
     assert com_in_support(np.array([0.2, 0.2]), np.vstack([tri, [[np.nan, np.nan]]]))
-    assert stability_margin(np.array([0.25, 0.25]), np.array([[0, 0], [1, 0], [1, 1], [0, 1.0]])) == \
-        pytest.approx(0.25)
+    assert stability_margin(np.array([0.25, 0.25]), np.array([[0, 0], [1, 0], [1, 1], [0, 1.0]])) == pytest.approx(0.25)
     assert tilt(np.array([0.0, 0.1]), np.array([0.0, 0.0])) == pytest.approx([0.0, 0.1])

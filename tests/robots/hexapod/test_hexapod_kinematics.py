@@ -5,8 +5,16 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from legbots_cli.robots.hexapod.geometry import load_geometry
-from legbots_cli.robots.hexapod.kinematics import (UnreachableError, body_fk, leg_fk, leg_ik, leg_to_world,
-                                                   rotation, world_ik, world_to_leg)
+from legbots_cli.robots.hexapod.kinematics import (
+    UnreachableError,
+    body_fk,
+    leg_fk,
+    leg_ik,
+    leg_to_world,
+    rotation,
+    world_ik,
+    world_to_leg,
+)
 
 G = load_geometry()
 
@@ -41,8 +49,16 @@ def test_fk_of_ik_is_identity_on_random_reachable_feet_all_legs():
 
 def test_ik_of_fk_recovers_angles_in_the_thesis_branch():
     # elbow-up branch of (3.16)-(3.20): theta3 in (0, pi), foot outward of the femur joint
-    q = np.array([[0.5236, -0.4593, 1.8850], [1.5708, -0.2, 2.0], [2.618, 0.3, 1.2],
-                  [-2.618, -1.0, 2.5], [-1.5708, 0.0, 1.5708], [-0.5236, -1.8928, 2.8055]])
+    q = np.array(
+        [
+            [0.5236, -0.4593, 1.8850],
+            [1.5708, -0.2, 2.0],
+            [2.618, 0.3, 1.2],
+            [-2.618, -1.0, 2.5],
+            [-1.5708, 0.0, 1.5708],
+            [-0.5236, -1.8928, 2.8055],
+        ]
+    )
     np.testing.assert_allclose(leg_ik(leg_fk(q, G), G), q, atol=1e-12)
 
 

@@ -3,15 +3,16 @@
 import numpy as np
 
 from legbots_cli.robots.hexapod.geometry import load_geometry
+from legbots_cli.robots.hexapod.robot import Hexapod
 from legbots_cli.robots.hexapod.states import leg_state_angles
 from legbots_cli.robots.hexapod.urdf import URDF_PATH, build_urdf
-from legbots_cli.robots.hexapod.robot import Hexapod
 from legbots_cli.sim.world import World
 
 
 def test_committed_urdf_is_current():
     assert URDF_PATH.read_text(encoding="utf-8") == build_urdf(load_geometry()), (
-        "robots/hexapod/hexapod.urdf is stale: run `python -m legbots_cli.robots.hexapod.urdf`")
+        "robots/hexapod/hexapod.urdf is stale: run `python -m legbots_cli.robots.hexapod.urdf`"
+    )
 
 
 def test_urdf_loads_with_servo_limits_and_mass():
