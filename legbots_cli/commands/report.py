@@ -9,13 +9,18 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.report.base import RunData
 from legbots_cli.report.builder import PAPER_PROFILE, build_one, default_out, update_readme, write_index
+from legbots_cli.results.run import RunData
 from legbots_cli.results.rundir import check_writable, latest_runs
 
 
-def do_report(run_dirs: list[Path], runs_root: Path, out: Path | None, reports_root: Path = Path("reports"),
-              readme: Path | None = None) -> list[Path]:
+def do_report(
+    run_dirs: list[Path],
+    runs_root: Path,
+    out: Path | None,
+    reports_root: Path = Path("reports"),
+    readme: Path | None = None,
+) -> list[Path]:
     """Build one report per run (default: the latest complete run of each experiment) and the index.
 
     With `out` None, paper-profile runs go to `reports_root` and every other profile to `reports_root`/quick, so
@@ -27,17 +32,17 @@ def do_report(run_dirs: list[Path], runs_root: Path, out: Path | None, reports_r
     if not run_dirs:
         run_dirs = latest_runs(runs_root)
         if not run_dirs:
-            raise ConfigError("no complete runs found; run an experiment first (legbots run ...)",
-                              file=str(runs_root))
+            raise ConfigError("no complete runs found; run an experiment first (legbots run ...)", file=str(runs_root))
     for rd in run_dirs:
         if not (rd / "manifest.json").is_file():
             raise ConfigError("not a run directory (no manifest.json)", file=str(rd))
         if RunData(rd).manifest.get("status") != "complete":
-            raise ConfigError(f"run is {RunData(rd).manifest.get('status')}, not complete; finish it with "
-                              f"legbots run --resume {rd}", file=str(rd))
+            raise ConfigError(
+                f"run is {RunData(rd).manifest.get('status')}, not complete; finish it with legbots run --resume {rd}",
+                file=str(rd),
+            )
     runs = [RunData(rd) for rd in run_dirs]
-    targets = {r.path: (out if out is not None else default_out(r.manifest.get("profile"), reports_root))
-               for r in runs}
+    targets = {r.path: (out if out is not None else default_out(r.manifest.get("profile"), reports_root)) for r in runs}
     for t in set(targets.values()):
         check_writable(t)
     written = []
@@ -58,8 +63,9 @@ def do_report(run_dirs: list[Path], runs_root: Path, out: Path | None, reports_r
 @guarded
 def report(
     run_dirs: list[Path] = typer.Argument(None, help="Run directories (default: latest run of each experiment)."),
-    out: Path = typer.Option(None, "--out", help="Report folder (default: reports/ for paper-profile runs, "
-                                                 "reports/quick/ for the others)."),
+    out: Path = typer.Option(
+        None, "--out", help="Report folder (default: reports/ for paper-profile runs, reports/quick/ for the others)."
+    ),
     runs: Path = typer.Option(Path("runs"), "--runs", help="Where to look for the latest runs."),
 ) -> None:
     """Rebuild tables and figures from Parquet results."""

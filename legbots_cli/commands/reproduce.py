@@ -21,8 +21,11 @@ def reproduce(
     profile: str = typer.Option("quick", "--profile", help="quick (minutes) or paper (the papers' sizes)."),
     workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes."),
     out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories."),
-    reports: Path = typer.Option(None, "--reports", help="Report folder (default: reports/ for the paper profile, "
-                                                         "reports/quick/ for the quick one)."),
+    reports: Path = typer.Option(
+        None,
+        "--reports",
+        help="Report folder (default: reports/ for the paper profile, reports/quick/ for the quick one).",
+    ),
     only: list[str] = typer.Option([], "--only", help="Run only these experiments (names)."),
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
 ) -> None:

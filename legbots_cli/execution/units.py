@@ -8,7 +8,7 @@ import json
 import numpy as np
 
 from legbots_cli.config.experiment import Experiment
-from legbots_cli.tasks.base import Unit
+from legbots_cli.contracts import Unit
 
 
 def unit_seed(root_seed: int, index: int) -> int:
@@ -26,12 +26,26 @@ def unit_hash(spec: dict) -> str:
 def expand_units(exp: Experiment) -> list[Unit]:
     """All units of an experiment, condition-major, replicate-minor; index fixes the seed."""
     units: list[Unit] = []
-    for ci, (cond, params) in enumerate(zip(exp.conditions, exp.condition_params)):
+    for ci, (cond, params) in enumerate(zip(exp.conditions, exp.condition_params, strict=True)):
         for r in range(exp.replicates):
             index = ci * exp.replicates + r
             seed = unit_seed(exp.seed, index)
-            spec = {"experiment": exp.name, "task": exp.task, "params": params.model_dump(mode="json"),
-                    "replicate": r, "seed": seed}
-            units.append(Unit(experiment=exp.name, unit_id=unit_hash(spec), index=index, replicate=r,
-                              seed=seed, condition=dict(cond), params=params))
+            spec = {
+                "experiment": exp.name,
+                "task": exp.task,
+                "params": params.model_dump(mode="json"),
+                "replicate": r,
+                "seed": seed,
+            }
+            units.append(
+                Unit(
+                    experiment=exp.name,
+                    unit_id=unit_hash(spec),
+                    index=index,
+                    replicate=r,
+                    seed=seed,
+                    condition=dict(cond),
+                    params=params,
+                )
+            )
     return units

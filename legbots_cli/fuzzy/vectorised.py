@@ -36,10 +36,10 @@ class VectorisedFis:
         self.out_terms = tuple(t for t in out.terms if any(r.then == t for r in spec.rules))
         self.mfs = [np.asarray(out.terms[t], dtype=np.float64) for t in self.out_terms]
         self.peaks = []
-        for t, mf in zip(self.out_terms, self.mfs):
+        for t, mf in zip(self.out_terms, self.mfs, strict=True):
             p = int(np.argmax(mf))
             q = len(mf) - 1 - int(np.argmax(mf[::-1]))  # last index of the maximum
-            if np.any(np.diff(mf[: p + 1]) < 0) or np.any(np.diff(mf[q:]) > 0) or np.any(mf[p:q + 1] != mf[p]):
+            if np.any(np.diff(mf[: p + 1]) < 0) or np.any(np.diff(mf[q:]) > 0) or np.any(mf[p : q + 1] != mf[p]):
                 raise ValueError(f"output term {t!r} is not convex; the vectorised evaluator needs convex terms")
             self.peaks.append((p, q))
         # contiguous support [lo, hi) of each output term on the universe
@@ -51,18 +51,18 @@ class VectorisedFis:
         # per universe segment, the terms non-zero at either end (padded with a zero dummy term K)
         k_n = len(self.mfs)
         self.mf_ext = np.vstack([self.mf_table, np.zeros(len(self.x))])
-        nz = (self.mf_table[:, :-1] > 0) | (self.mf_table[:, 1:] > 0)  # (K, M-1)
-        width = max(1, int(nz.sum(axis=0).max()))
+        seg_nz = (self.mf_table[:, :-1] > 0) | (self.mf_table[:, 1:] > 0)  # (K, M-1)
+        width = max(1, int(seg_nz.sum(axis=0).max()))
         self.seg_terms = np.full((len(self.x) - 1, width), k_n, dtype=np.intp)
         for i in range(len(self.x) - 1):
-            ks = np.flatnonzero(nz[:, i])
+            ks = np.flatnonzero(seg_nz[:, i])
             self.seg_terms[i, : ks.size] = ks
         self.seg_terms_t = np.ascontiguousarray(self.seg_terms.T)  # (J, M-1)
         # rising parts mf[:p+1] and reversed falling parts mf[q:][::-1] of all terms, each lifted by 2k so that
         # one searchsorted finds every term's crossing (memberships lie in [0, 1])
         self.lift = 2.0 * np.arange(k_n)[:, None]
-        rises = [mf[: p + 1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks))]
-        tails = [mf[q:][::-1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks))]
+        rises = [mf[: p + 1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks, strict=True))]
+        tails = [mf[q:][::-1] + 2.0 * k for k, (mf, (p, q)) in enumerate(zip(self.mfs, self.peaks, strict=True))]
         self.rise_all, self.tail_all = np.concatenate(rises), np.concatenate(tails)
         self.rise_off = np.cumsum([0] + [len(r) for r in rises[:-1]])[:, None]
         self.tail_off = np.cumsum([0] + [len(t) for t in tails[:-1]])[:, None]
@@ -101,8 +101,9 @@ class VectorisedFis:
     def cuts(self, inputs: dict[str, np.ndarray]) -> np.ndarray:
         """(K, N) activation level of each used output term."""
         n = np.broadcast(*[np.asarray(inputs[k]) for k in self.in_names]).shape
-        mu = {k: self.memberships(k, np.broadcast_to(np.asarray(inputs[k], dtype=np.float64), n))
-              for k in self.in_names}
+        mu = {
+            k: self.memberships(k, np.broadcast_to(np.asarray(inputs[k], dtype=np.float64), n)) for k in self.in_names
+        }
         cut = np.full((len(self.out_terms),) + n, np.nan)
         for when, k in self.rules:
             strength = mu[when[0][0]][when[0][1]]
@@ -125,13 +126,12 @@ class VectorisedFis:
         tail = mf[q:][::-1]  # non-decreasing
         cnt = len(tail) - np.searchsorted(tail, c, side="left")  # how many of mf[q:] are >= c
         i2 = np.clip(q + cnt - 1, 0, m - 2)
-        fall = x[i2] + (c - mf[i2]) * (x[i2 + 1] - x[i2]) / np.where(mf[i2 + 1] != mf[i2],
-                                                                      mf[i2 + 1] - mf[i2], 1.0)
+        fall = x[i2] + (c - mf[i2]) * (x[i2 + 1] - x[i2]) / np.where(mf[i2 + 1] != mf[i2], mf[i2 + 1] - mf[i2], 1.0)
         fall = np.where((q + cnt - 1 < m - 1) & (cnt > 0) & (c > 0.0), fall, x[-1])
         return np.stack([rise, fall], axis=-1)
 
-    def _all_crossings(self, cut: np.ndarray) -> np.ndarray:
-        """(n, 2K) refinement points of every term at once (same points as `_crossings` term by term)."""
+    def _all_crossings(self, cut: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(n, K) rising and (n, K) falling refinement points of every term at once (same points as `_crossings` term by term)."""
         x, m = self.x, len(self.x)
         flat = self.mf_table.ravel()
         c = cut
@@ -170,7 +170,7 @@ class VectorisedFis:
             raise ValueError("an output term got no rule activation")
         out = np.empty(cut.shape[1])
         for lo in range(0, cut.shape[1], CHUNK):  # chunks keep the (rows x grid) arrays in cache
-            out[lo:lo + CHUNK] = self._defuzz(cut[:, lo:lo + CHUNK])
+            out[lo : lo + CHUNK] = self._defuzz(cut[:, lo : lo + CHUNK])
         return out.reshape(shape)
 
     def _defuzz(self, cut: np.ndarray) -> np.ndarray:

@@ -65,8 +65,16 @@ def ucb_R(st: LoopSettings, seen_min: float, seen_max: float) -> float:
     return float(width) if np.isfinite(width) and width > 0 else 1.0
 
 
-def _select(st: LoopSettings, learner: QLearner, s: int, rng: np.random.Generator, mask_row: np.ndarray,
-            t: int, r_sum: np.ndarray, r_range: tuple[float, float]) -> int:
+def _select(
+    st: LoopSettings,
+    learner: QLearner,
+    s: int,
+    rng: np.random.Generator,
+    mask_row: np.ndarray,
+    t: int,
+    r_sum: np.ndarray,
+    r_range: tuple[float, float],
+) -> int:
     q = learner.q[s]
     if st.selection == "random":
         return policies.random_action(q, rng, mask_row)
@@ -81,8 +89,12 @@ def _select(st: LoopSettings, learner: QLearner, s: int, rng: np.random.Generato
     raise ValueError(f"unknown selection {st.selection!r}")
 
 
-def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: np.random.Generator,
-                 on_progress: Callable[[int], None] = lambda n: None) -> LoopResult:
+def run_learning(
+    st: LoopSettings,
+    sim: Callable[[int, int], Transition],
+    rng: np.random.Generator,
+    on_progress: Callable[[int], None] = lambda n: None,
+) -> LoopResult:
     """Run `st.iterations` updates of eq. (5.12) from s0, calling `sim(s, a)` for each new pair."""
     mask = feasible_mask()
     learner = QLearner(N_STATES, N_ACTIONS, alpha=st.alpha, gamma=st.gamma, q_init=0.0, mask=mask)
@@ -120,8 +132,17 @@ def run_learning(st: LoopSettings, sim: Callable[[int, int], Transition], rng: n
         if done % 1000 == 0 or done == n:
             on_progress(done - reported)  # iterations finished since the last call
             reported = done
-    log = pd.DataFrame({"iteration": np.arange(1, n + 1), "state": cols["state"], "action": cols["action"],
-                        "reward": rew, "next_state": cols["next_state"], "td_change": td, "explored_fraction": expl})
+    log = pd.DataFrame(
+        {
+            "iteration": np.arange(1, n + 1),
+            "state": cols["state"],
+            "action": cols["action"],
+            "reward": rew,
+            "next_state": cols["next_state"],
+            "td_change": td,
+            "explored_fraction": expl,
+        }
+    )
     return LoopResult(learner, log, snaps, explored, r_table)
 
 

@@ -10,19 +10,29 @@ from pathlib import Path
 
 import pandas as pd
 
-from legbots_cli.report.base import REPORTERS, RunData, Section
+from legbots_cli.registry import reporter_module
+from legbots_cli.report.base import Section
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.report.paper import references_md
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import ALPHA, label
 from legbots_cli.results.atomic import write_text
+from legbots_cli.results.run import RunData
 
 PAPER_PROFILE = "paper"
 QUICK_DIR = "quick"  # reports of any other profile go to reports/quick/, never over the committed paper reports
 README_BEGIN, README_END = "<!-- results:begin -->", "<!-- results:end -->"
-README_ORDER = ("table1_coordination", "target_vs_obstacle", "qlearning_fixed_alpha", "table2_learning_rate",
-                "qlearning_search_target", "qlearning_navigation", "hexapod_gaits", "hexapod_gait_learning",
-                "gait_learning_fault")
+README_ORDER = (
+    "table1_coordination",
+    "target_vs_obstacle",
+    "qlearning_fixed_alpha",
+    "table2_learning_rate",
+    "qlearning_search_target",
+    "qlearning_navigation",
+    "hexapod_gaits",
+    "hexapod_gait_learning",
+    "gait_learning_fault",
+)
 
 
 def default_out(profile: str | None, reports_root: Path = Path("reports")) -> Path:
@@ -37,19 +47,23 @@ def _findings_md(section: Section) -> str:
     for f in section.findings:
         verdict = label(f.held)
         rows.append(f"| {f.claim} | {f.source} | **{verdict}** | {f.evidence} |")
-    return ("## Paper findings\n\n"
-            f"Verdicts: **held** (the test's one-sided p < {ALPHA}, or the stated criterion met), **not reproduced**, "
-            "or **not testable at this n** (the smallest p the test can reach with this many replicates is not below "
-            f"{ALPHA}, or there are too few values for an interval), whatever the data.\n\n" + "\n".join(rows) + "\n")
+    return (
+        "## Paper findings\n\n"
+        f"Verdicts: **held** (the test's one-sided p < {ALPHA}, or the stated criterion met), **not reproduced**, "
+        "or **not testable at this n** (the smallest p the test can reach with this many replicates is not below "
+        f"{ALPHA}, or there are too few values for an interval), whatever the data.\n\n" + "\n".join(rows) + "\n"
+    )
 
 
 def _banner(run: RunData) -> str:
     m = run.manifest
     if m.get("profile") == PAPER_PROFILE:
         return ""
-    return (f"> **{m.get('profile')} profile** ({m.get('replicates')} replicate(s) per condition, shortened runs): "
-            "a smoke check of the pipeline, not the reproduction. Many verdicts below are *not testable at this n* "
-            "by construction; the committed `reports/` folder holds the paper profile.\n")
+    return (
+        f"> **{m.get('profile')} profile** ({m.get('replicates')} replicate(s) per condition, shortened runs): "
+        "a smoke check of the pipeline, not the reproduction. Many verdicts below are *not testable at this n* "
+        "by construction; the committed `reports/` folder holds the paper profile.\n"
+    )
 
 
 def _provenance_md(run: RunData) -> str:
@@ -57,18 +71,23 @@ def _provenance_md(run: RunData) -> str:
     v = m.get("versions", {})
     versions = ", ".join(f"{k} {v[k]}" for k in ("legbots", "pybullet", "numpy", "pandas", "scikit-fuzzy") if k in v)
     dirty = " (uncommitted changes)" if m.get("git_dirty") else ""
-    return (f"- run: `runs/{m['experiment']}/{m['run_id']}` ({m['n_units']} units, profile `{m.get('profile')}`)\n"
-            f"- root seed: {m['root_seed']}; replicates per condition: {m.get('replicates')}\n"
-            f"- commit: `{str(m.get('git_commit') or 'unknown')[:12]}`{dirty}; run started {m.get('started_utc')}\n"
-            f"- versions: {versions}\n"
-            f"- resolved configuration: `config.yaml` in the run directory\n")
+    return (
+        f"- run: `runs/{m['experiment']}/{m['run_id']}` ({m['n_units']} units, profile `{m.get('profile')}`)\n"
+        f"- root seed: {m['root_seed']}; replicates per condition: {m.get('replicates')}\n"
+        f"- commit: `{str(m.get('git_commit') or 'unknown')[:12]}`{dirty}; run started {m.get('started_utc')}\n"
+        f"- versions: {versions}\n"
+        f"- resolved configuration: `config.yaml` in the run directory\n"
+    )
 
 
 def summary_md(run: RunData, section: Section) -> str:
     """The report's entry in the README: title, the reporter's key table/figure, and every finding's verdict."""
     m = run.manifest
-    parts = [f"### {section.title}\n", f"Profile `{m.get('profile')}`, {m.get('replicates')} replicate(s) per "
-             f"condition, run `{m['experiment']}/{m['run_id']}`.\n"]
+    parts = [
+        f"### {section.title}\n",
+        f"Profile `{m.get('profile')}`, {m.get('replicates')} replicate(s) per "
+        f"condition, run `{m['experiment']}/{m['run_id']}`.\n",
+    ]
     if section.summary:
         parts.append(section.summary.rstrip() + "\n")
     if section.findings:
@@ -78,7 +97,7 @@ def summary_md(run: RunData, section: Section) -> str:
 
 def _builder(run: RunData):
     task = run.config["task"]
-    mod_name = REPORTERS.get(task)
+    mod_name = reporter_module(task)
     if mod_name:
         try:
             return importlib.import_module(mod_name).build
@@ -101,17 +120,32 @@ def build_one(run: RunData, out_root: Path) -> Path:
         title = run.config.get("title") or exp
         source = run.config.get("source") or "n/a"
         findings_md = _findings_md(section)
-        parts = [f"# {title}\n", _banner(run), f"Source: {source}\n",
-                 "## Provenance\n", _provenance_md(run), section.markdown.rstrip() + "\n", findings_md]
+        parts = [
+            f"# {title}\n",
+            _banner(run),
+            f"Source: {source}\n",
+            "## Provenance\n",
+            _provenance_md(run),
+            section.markdown.rstrip() + "\n",
+            findings_md,
+        ]
         if section.assumptions:
-            parts.append("## Assumptions (values the paper does not give)\n\n"
-                         + "\n".join(f"- {a}" for a in section.assumptions) + "\n")
+            parts.append(
+                "## Assumptions (values the paper does not give)\n\n"
+                + "\n".join(f"- {a}" for a in section.assumptions)
+                + "\n"
+            )
         parts.append(references_md(source, section.markdown, findings_md, "\n".join(section.assumptions)))
         write_text(tmp / "index.md", "\n".join(p for p in parts if p))
         write_text(tmp / "SUMMARY.txt", section.title + "\n")
-        meta = {"experiment": exp, "run_id": run.run_id, "profile": run.manifest.get("profile"),
-                "title": section.title, "replicates": run.manifest.get("replicates"),
-                "verdicts": [{"claim": f.claim, "verdict": label(f.held)} for f in section.findings]}
+        meta = {
+            "experiment": exp,
+            "run_id": run.run_id,
+            "profile": run.manifest.get("profile"),
+            "title": section.title,
+            "replicates": run.manifest.get("replicates"),
+            "verdicts": [{"claim": f.claim, "verdict": label(f.held)} for f in section.findings],
+        }
         write_text(tmp / "report.json", json.dumps(meta, indent=2) + "\n")
         write_text(tmp / "summary.md", summary_md(run, section))
         if final.exists():
@@ -134,13 +168,22 @@ def write_index(out_root: Path) -> Path:
     """reports/README.md: which profile it holds, one line per experiment report and per benchmark table."""
     profiles = _profiles(out_root)
     if profiles == {PAPER_PROFILE}:
-        head = ("**This folder is the paper profile** (`legbots reproduce --profile paper`): the papers' sizes. "
-                "The README's results section is generated from these reports.\n")
+        head = (
+            "**This folder is the paper profile** (`legbots reproduce --profile paper`): the papers' sizes. "
+            "The README's results section is generated from these reports.\n"
+        )
     else:
-        head = (f"**Profile: {', '.join(sorted(profiles)) or 'none'}** - not the paper profile; a quick check of the "
-                "pipeline. The committed paper-profile reports are in `reports/`.\n")
-    lines = ["# legbots reports\n", head, "Built by `legbots report` from run directories under `runs/`; every "
-             "figure names its run (experiment/run-id, root seed, commit) in its report.\n", "## Experiments\n"]
+        head = (
+            f"**Profile: {', '.join(sorted(profiles)) or 'none'}** - not the paper profile; a quick check of the "
+            "pipeline. The committed paper-profile reports are in `reports/`.\n"
+        )
+    lines = [
+        "# legbots reports\n",
+        head,
+        "Built by `legbots report` from run directories under `runs/`; every "
+        "figure names its run (experiment/run-id, root seed, commit) in its report.\n",
+        "## Experiments\n",
+    ]
     for d in sorted(p for p in out_root.iterdir() if p.is_dir() and (p / "index.md").is_file()):
         summary = (d / "SUMMARY.txt").read_text().strip() if (d / "SUMMARY.txt").is_file() else ""
         lines.append(f"- [{d.name}]({d.name}/index.md) — {summary}")
@@ -169,7 +212,7 @@ def readme_results(reports_root: Path) -> str:
         if meta.get("profile") != PAPER_PROFILE:
             continue
         text = (reports_root / n / "summary.md").read_text().rstrip()
-        text = _IMG.sub(lambda m: f"{m.group(1)}{rel}/{n}/{m.group(2)})", text)
+        text = _IMG.sub(f"\\1{rel}/{n}/\\2)", text)
         parts.append(f"{text}\n\n(Full report: [{rel}/{n}/index.md]({rel}/{n}/index.md), run `{meta['run_id']}`.)\n")
     if len(parts) == 1:
         parts.append("_No paper-profile reports yet: run `legbots reproduce --profile paper`._\n")
@@ -184,7 +227,7 @@ def update_readme(readme: Path, reports_root: Path) -> bool:
     i, j = text.find(README_BEGIN), text.find(README_END)
     if i < 0 or j < i:
         return False
-    new = text[:i + len(README_BEGIN)] + "\n" + readme_results(reports_root) + text[j:]
+    new = text[: i + len(README_BEGIN)] + "\n" + readme_results(reports_root) + text[j:]
     if new != text:
         write_text(readme, new)
     return True

@@ -66,14 +66,15 @@ def _shown_replicate(eps: pd.DataFrame) -> int:
     return int(eps["replicate"].min())
 
 
-def trajectory_figure(eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path: Path, title: str,
-                      stop_radius: float, source: str) -> int:
+def trajectory_figure(
+    eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path: Path, title: str, stop_radius: float, source: str
+) -> int:
     """Top view per coordinator: all replicates faint, the lowest replicate bold; returns that replicate."""
     rep = _shown_replicate(eps)
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     homes = [h for h in arena.homes if h in set(eps["home"])]
     fig, axes = plt.subplots(1, len(coords), figsize=(5.2 * len(coords), 4.6), squeeze=False)
-    for ax, coord in zip(axes[0], coords):
+    for ax, coord in zip(axes[0], coords, strict=False):
         draw_arena(ax, arena, stop_radius=stop_radius, homes=homes)
         for i, home in enumerate(homes):
             colour = HOME_COLOURS[i % len(HOME_COLOURS)]
@@ -82,9 +83,16 @@ def trajectory_figure(eps: pd.DataFrame, steps: pd.DataFrame, arena: Arena, path
             for _, e in sel.iterrows():
                 s = steps[steps["unit_id"] == e["unit_id"]].sort_values("time_s")
                 bold = int(e["replicate"]) == rep
-                ax.plot(s["x_m"], s["y_m"], color=colour, lw=1.8 if bold else 0.6, alpha=1.0 if bold else 0.3,
-                        label=(f"{home}: {n_ok}/{len(sel)} reached" + ("" if e["success"] else "; bold timed out"))
-                        if bold else None)
+                ax.plot(
+                    s["x_m"],
+                    s["y_m"],
+                    color=colour,
+                    lw=1.8 if bold else 0.6,
+                    alpha=1.0 if bold else 0.3,
+                    label=(f"{home}: {n_ok}/{len(sel)} reached" + ("" if e["success"] else "; bold timed out"))
+                    if bold
+                    else None,
+                )
                 if bold and len(s):
                     ax.plot([s["x_m"].iloc[-1]], [s["y_m"].iloc[-1]], marker="x", color=colour, ms=8, mew=2)
         ax.set_title(f"{LABELS[coord]} (bold: replicate {rep})")
@@ -102,6 +110,7 @@ def _stop_radius(run: RunData, arena: Arena) -> float:
 
 # --- findings: pure functions of the episodes table ---------------------------------------------------------------
 
+
 def _by(eps: pd.DataFrame, col: str, coord: str, home: str | None = None) -> np.ndarray:
     g = eps[eps["coordinator"] == coord]
     if home is not None:
@@ -116,12 +125,18 @@ def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], 
         ms, sa = _by(eps, "time", "motor_schema", h), _by(eps, "time", "subsumption", h)
         t = rt.less(ms, sa)
         verdicts.append(by_test(t))
-        parts.append(f"{h}: motor schema {_secs(median_interval(ms)[0])} vs subsumption "
-                     f"{_secs(median_interval(sa)[0])} ({t.text()})")
-    return Finding(fnd["motor_schema_faster"]["claim"], fnd["motor_schema_faster"]["source"],
-                   all_of(verdicts) if paper_arena else None,
-                   "median time to target, held only if motor schema is faster at every home: " + "; ".join(parts)
-                   + ("" if paper_arena else " (not the paper's arena)"))
+        parts.append(
+            f"{h}: motor schema {_secs(median_interval(ms)[0])} vs subsumption "
+            f"{_secs(median_interval(sa)[0])} ({t.text()})"
+        )
+    return Finding(
+        fnd["motor_schema_faster"]["claim"],
+        fnd["motor_schema_faster"]["source"],
+        all_of(verdicts) if paper_arena else None,
+        "median time to target, held only if motor schema is faster at every home: "
+        + "; ".join(parts)
+        + ("" if paper_arena else " (not the paper's arena)"),
+    )
 
 
 def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Finding:
@@ -129,18 +144,25 @@ def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Fin
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     med = {(h, c): median_interval(_by(eps, "time", c, h))[0] for h in homes for c in coords}
     slowest = {c: max(homes, key=lambda h: med[(h, c)]) for c in coords}
-    return Finding(fnd["home2_slowest"]["claim"], fnd["home2_slowest"]["source"],
-                   all(v == "home2" for v in slowest.values()),
-                   "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items()))
+    return Finding(
+        fnd["home2_slowest"]["claim"],
+        fnd["home2_slowest"]["source"],
+        all(v == "home2" for v in slowest.values()),
+        "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items()),
+    )
 
 
 def finding_lower(eps: pd.DataFrame, fnd: dict, key: str, col: str, what: str, unit: str, digits: int) -> Finding:
     """A claim that motor schema's `col` is lower than subsumption's (one-sided Mann-Whitney over all episodes)."""
     ms, sa = _by(eps, col, "motor_schema"), _by(eps, col, "subsumption")
     t = rt.less(ms, sa)
-    return Finding(fnd[key]["claim"], fnd[key]["source"], by_test(t, bool(np.median(ms) < np.median(sa))),
-                   f"{what}, median [95 % interval]: motor schema {_fmt_ci(median_interval(ms), digits)} {unit}, "
-                   f"subsumption {_fmt_ci(median_interval(sa), digits)} {unit}; {t.text()}")
+    return Finding(
+        fnd[key]["claim"],
+        fnd[key]["source"],
+        by_test(t, bool(np.median(ms) < np.median(sa))),
+        f"{what}, median [95 % interval]: motor schema {_fmt_ci(median_interval(ms), digits)} {unit}, "
+        f"subsumption {_fmt_ci(median_interval(sa), digits)} {unit}; {t.text()}",
+    )
 
 
 def finding_leaves_target(eps: pd.DataFrame, fnd: dict) -> Finding:
@@ -150,11 +172,15 @@ def finding_leaves_target(eps: pd.DataFrame, fnd: dict) -> Finding:
     s_sa = float(eps.loc[eps["coordinator"] == "subsumption", "success"].astype(bool).mean())
     t = rt.less(ms, sa)
     k = "tvo_subsumption_leaves_target"
-    return Finding(fnd[k]["claim"], fnd[k]["source"], by_test(t, s_sa <= s_ms),
-                   f"candle lost after first sight: subsumption {_fmt_ci(median_interval(sa), 2)} s "
-                   f"({int((sa > 0).sum())}/{sa.size} episodes), motor schema {_fmt_ci(median_interval(ms), 2)} s "
-                   f"({int((ms > 0).sum())}/{ms.size} episodes), {t.text()} (held if p < {ALPHA} and subsumption "
-                   f"succeeds no more often); success: subsumption {s_sa:.0%}, motor schema {s_ms:.0%}")
+    return Finding(
+        fnd[k]["claim"],
+        fnd[k]["source"],
+        by_test(t, s_sa <= s_ms),
+        f"candle lost after first sight: subsumption {_fmt_ci(median_interval(sa), 2)} s "
+        f"({int((sa > 0).sum())}/{sa.size} episodes), motor schema {_fmt_ci(median_interval(ms), 2)} s "
+        f"({int((ms > 0).sum())}/{ms.size} episodes), {t.text()} (held if p < {ALPHA} and subsumption "
+        f"succeeds no more often); success: subsumption {s_sa:.0%}, motor schema {s_ms:.0%}",
+    )
 
 
 def _assumptions(run: RunData, arena: Arena) -> list[str]:
@@ -169,7 +195,8 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         f"Arena `{arena.name}` is a reconstruction (the paper's figure is an image): {arena.description}; "
         f"{arena.size_x_m} m x {arena.size_y_m} m, walls {arena.wall_height_m} m, "
         f"{len(arena.boxes)} boxes and {len(arena.cylinders)} cylinders, homes "
-        + ", ".join(f"{n} ({h.x_m}, {h.y_m}, {h.heading_rad:.2f} rad)" for n, h in arena.homes.items()) + ".",
+        + ", ".join(f"{n} ({h.x_m}, {h.y_m}, {h.heading_rad:.2f} rad)" for n, h in arena.homes.items())
+        + ".",
         f"Candle: body radius {arena.candle.radius_m} m, height {arena.candle.height_m} m, flame "
         f"{arena.candle.flame_above_m} m above it; {arena.candle.light_at_1m} light counts on axis at 1 m; ambient "
         f"light {arena.ambient_light} counts (NXT raw scale 0-1024). The candle is also an ultrasonic target.",
@@ -200,15 +227,17 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
     ]
 
 
-def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena,
-            out: Path) -> tuple[str, list[Finding], str]:
+def _table1(
+    run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena, out: Path
+) -> tuple[str, list[Finding], str]:
     paper = paper_values()
     t1 = paper["table1"]
     fnd = paper["findings"]
     is_paper_arena = arena.name == "complete"
     homes = [h for h in arena.homes if h in set(eps["home"])]
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
-    rows, short = [], {}
+    rows: list[dict[str, Any]] = []
+    short: dict[str, dict[str, str]] = {}
     for home in homes:
         for coord in coords:
             g = eps[(eps["home"] == home) & (eps["coordinator"] == coord)]
@@ -220,83 +249,128 @@ def _table1(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: 
             short.setdefault(home, {"home": home})
             short[home][f"paper {LABELS[coord]} (s)"] = "n/a" if pv is None else f"{pv}"
             short[home][f"ours {LABELS[coord]} (s)"] = f"{_fmt_ci(t)} ({ok} reached)"
-            rows.append({
-                "home": home, "coordinator": LABELS[coord],
-                "paper time (s)": "n/a" if pv is None else f"{pv}",
-                "time to target (s), median [95 % interval]": _fmt_ci(t),
-                "success": ok,
-                "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"].to_numpy()), 3),
-                "mean abs turn rate (rad/s)": _fmt_ci(median_interval(g["mean_abs_turn_rate_rad_s"].to_numpy()), 2),
-                "sharp turns": _fmt_ci(median_interval(g["sharp_turns"].to_numpy()), 0),
-                "path (m)": _fmt_ci(median_interval(g["path_length_m"].to_numpy()), 2),
-                "candle lost (s)": _fmt_ci(median_interval(g["target_lost_s"].to_numpy()), 1),
-                "collisions (mean)": f"{g['collisions'].mean():.1f}",
-                "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"].to_numpy()), 3),
-            })
-    md = ["## Table 1 - time to reach the target\n",
-          f"Arena `{arena.name}`; {len(eps)} episodes. Time to target: median over replicates with a {CI_TEXT}; "
-          "an episode that timed out counts as *not reached* (+infinity), so a median of *not reached* means at "
-          f"least half the replicates failed. Paper values: {t1['source']} ({t1['note']}).\n",
-          md_table(pd.DataFrame(rows))]
+            rows.append(
+                {
+                    "home": home,
+                    "coordinator": LABELS[coord],
+                    "paper time (s)": "n/a" if pv is None else f"{pv}",
+                    "time to target (s), median [95 % interval]": _fmt_ci(t),
+                    "success": ok,
+                    "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"].to_numpy()), 3),
+                    "mean abs turn rate (rad/s)": _fmt_ci(median_interval(g["mean_abs_turn_rate_rad_s"].to_numpy()), 2),
+                    "sharp turns": _fmt_ci(median_interval(g["sharp_turns"].to_numpy()), 0),
+                    "path (m)": _fmt_ci(median_interval(g["path_length_m"].to_numpy()), 2),
+                    "candle lost (s)": _fmt_ci(median_interval(g["target_lost_s"].to_numpy()), 1),
+                    "collisions (mean)": f"{g['collisions'].mean():.1f}",
+                    "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"].to_numpy()), 3),
+                }
+            )
+    md = [
+        "## Table 1 - time to reach the target\n",
+        f"Arena `{arena.name}`; {len(eps)} episodes. Time to target: median over replicates with a {CI_TEXT}; "
+        "an episode that timed out counts as *not reached* (+infinity), so a median of *not reached* means at "
+        f"least half the replicates failed. Paper values: {t1['source']} ({t1['note']}).\n",
+        md_table(pd.DataFrame(rows)),
+    ]
     findings: list[Finding] = []
     if len(coords) == 2:
         findings.append(finding_motor_schema_faster(eps, fnd, homes, is_paper_arena))
         if is_paper_arena and "home2" in homes:
             findings.append(finding_home2_slowest(eps, fnd, homes))
-        findings.append(finding_lower(eps, fnd, "subsumption_moves_faster", "mean_speed_m_s",
-                                      "mean speed over all episodes", "m/s", 3))
-        f = finding_lower(eps, fnd, "subsumption_sharper", "mean_abs_turn_rate_rad_s",
-                          "mean absolute turn rate", "rad/s", 2)
-        per_m = {c: eps.loc[eps["coordinator"] == c, "sharp_turns"].sum()
-                 / max(eps.loc[eps["coordinator"] == c, "path_length_m"].sum(), 1e-9) for c in coords}
-        findings.append(Finding(f.claim, f.source, f.held, f.evidence + "; sharp turns per metre: "
-                                + "; ".join(f"{LABELS[c]} {per_m[c]:.1f}" for c in coords)))
-    summary = (f"**Table 1** ({run.manifest.get('replicates')} replicates): time to reach the candle, median "
-               f"[95 % interval] (s); paper values from {t1['source']}.\n\n" + md_table(pd.DataFrame(short.values())))
+        findings.append(
+            finding_lower(
+                eps, fnd, "subsumption_moves_faster", "mean_speed_m_s", "mean speed over all episodes", "m/s", 3
+            )
+        )
+        f = finding_lower(
+            eps, fnd, "subsumption_sharper", "mean_abs_turn_rate_rad_s", "mean absolute turn rate", "rad/s", 2
+        )
+        per_m = {
+            c: eps.loc[eps["coordinator"] == c, "sharp_turns"].sum()
+            / max(eps.loc[eps["coordinator"] == c, "path_length_m"].sum(), 1e-9)
+            for c in coords
+        }
+        findings.append(
+            Finding(
+                f.claim,
+                f.source,
+                f.held,
+                f.evidence + "; sharp turns per metre: " + "; ".join(f"{LABELS[c]} {per_m[c]:.1f}" for c in coords),
+            )
+        )
+    summary = (
+        f"**Table 1** ({run.manifest.get('replicates')} replicates): time to reach the candle, median "
+        f"[95 % interval] (s); paper values from {t1['source']}.\n\n" + md_table(pd.DataFrame(short.values()))
+    )
     if steps is not None and len(steps):
-        rep = trajectory_figure(eps, steps, arena, out / "trajectories.png",
-                                "Trajectories (Figs. 11-12 style): squares = homes, x = end of the episode, "
-                                "dotted = stop radius", _stop_radius(run, arena), run.provenance())
-        md.append("## Trajectories (Figs. 11 and 12)\n\n"
-                  f"One path per home and coordinator in bold (replicate {rep} of each condition); the other "
-                  "replicates faint; the legend gives each home's reached count over all replicates. The dotted "
-                  "circle is the stop radius (the light reading reaches the stop threshold there). A path ending "
-                  "away from the candle timed out.\n\n![trajectories](trajectories.png)\n")
+        rep = trajectory_figure(
+            eps,
+            steps,
+            arena,
+            out / "trajectories.png",
+            "Trajectories (Figs. 11-12 style): squares = homes, x = end of the episode, dotted = stop radius",
+            _stop_radius(run, arena),
+            run.provenance(),
+        )
+        md.append(
+            "## Trajectories (Figs. 11 and 12)\n\n"
+            f"One path per home and coordinator in bold (replicate {rep} of each condition); the other "
+            "replicates faint; the legend gives each home's reached count over all replicates. The dotted "
+            "circle is the stop radius (the light reading reaches the stop threshold there). A path ending "
+            "away from the candle timed out.\n\n![trajectories](trajectories.png)\n"
+        )
         summary += "\n![Table 1 trajectories](trajectories.png)\n"
     return "\n".join(md), findings, summary
 
 
-def _target_vs_obstacle(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena,
-                        out: Path) -> tuple[str, list[Finding], str]:
+def _target_vs_obstacle(
+    run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None, arena: Arena, out: Path
+) -> tuple[str, list[Finding], str]:
     fnd = paper_values()["findings"]
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     rows = []
     for c in coords:
         g = eps[eps["coordinator"] == c]
-        rows.append({"coordinator": LABELS[c], "success": f"{int(g['success'].sum())}/{len(g)}",
-                     "time to target (s)": _fmt_ci(median_interval(_times(g))),
-                     "candle in sight (fraction of steps)": _fmt_ci(median_interval(g["target_seen_frac"]), 2),
-                     "candle lost after first sight (s)": _fmt_ci(median_interval(g["target_lost_s"]), 2),
-                     "episodes that lost it": f"{int((g['target_lost_s'] > 0).sum())}/{len(g)}",
-                     "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"]), 3),
-                     "collisions (mean)": f"{g['collisions'].mean():.1f}",
-                     "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"]), 3)})
-    md = ["## Target versus obstacle (Fig. 13)\n",
-          f"Arena `{arena.name}`; {len(eps)} episodes; timeout {_timeout(run)} s. "
-          "'Candle in sight' is the fraction of control steps in which a light sensor read above the "
-          "search-target threshold; 'candle lost' is the time, after the first sighting, with no light sensor "
-          f"above it. Medians with a {CI_TEXT}.\n", md_table(pd.DataFrame(rows))]
+        rows.append(
+            {
+                "coordinator": LABELS[c],
+                "success": f"{int(g['success'].sum())}/{len(g)}",
+                "time to target (s)": _fmt_ci(median_interval(_times(g))),
+                "candle in sight (fraction of steps)": _fmt_ci(median_interval(g["target_seen_frac"]), 2),
+                "candle lost after first sight (s)": _fmt_ci(median_interval(g["target_lost_s"]), 2),
+                "episodes that lost it": f"{int((g['target_lost_s'] > 0).sum())}/{len(g)}",
+                "mean speed (m/s)": _fmt_ci(median_interval(g["mean_speed_m_s"]), 3),
+                "collisions (mean)": f"{g['collisions'].mean():.1f}",
+                "min clearance (m)": _fmt_ci(median_interval(g["min_clearance_m"]), 3),
+            }
+        )
+    md = [
+        "## Target versus obstacle (Fig. 13)\n",
+        f"Arena `{arena.name}`; {len(eps)} episodes; timeout {_timeout(run)} s. "
+        "'Candle in sight' is the fraction of control steps in which a light sensor read above the "
+        "search-target threshold; 'candle lost' is the time, after the first sighting, with no light sensor "
+        f"above it. Medians with a {CI_TEXT}.\n",
+        md_table(pd.DataFrame(rows)),
+    ]
     findings: list[Finding] = []
     if len(coords) == 2:
         findings.append(finding_leaves_target(eps, fnd))
         findings.append(finding_lower(eps, fnd, "tvo_motor_schema_slower", "mean_speed_m_s", "mean speed", "m/s", 3))
     if steps is not None and len(steps):
-        rep = trajectory_figure(eps, steps, arena, out / "target_vs_obstacle.png",
-                                "Target versus obstacle (Fig. 13 style): x = end of the episode, dotted = stop radius",
-                                _stop_radius(run, arena), run.provenance())
-        md.append("## Trajectories (Fig. 13)\n\n"
-                  f"Bold: replicate {rep} of each coordinator; faint: the other replicates.\n\n"
-                  "![target versus obstacle](target_vs_obstacle.png)\n")
+        rep = trajectory_figure(
+            eps,
+            steps,
+            arena,
+            out / "target_vs_obstacle.png",
+            "Target versus obstacle (Fig. 13 style): x = end of the episode, dotted = stop radius",
+            _stop_radius(run, arena),
+            run.provenance(),
+        )
+        md.append(
+            "## Trajectories (Fig. 13)\n\n"
+            f"Bold: replicate {rep} of each coordinator; faint: the other replicates.\n\n"
+            "![target versus obstacle](target_vs_obstacle.png)\n"
+        )
     return "\n".join(md), findings, ""
 
 
@@ -323,5 +397,4 @@ def build(run: RunData, out: Path) -> Section:
     else:
         md, findings, summary = _table1(run, eps, steps, arena, out)
     md = f"Reproduced from {run.provenance()}.\n\n" + md
-    return Section(title=title, markdown=md, assumptions=_assumptions(run, arena), findings=findings,
-                   summary=summary)
+    return Section(title=title, markdown=md, assumptions=_assumptions(run, arena), findings=findings, summary=summary)

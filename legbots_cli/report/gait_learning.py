@@ -32,9 +32,11 @@ WALK_MIN_M: float = 0.2  # at least 0.2 m (about one body length, 18 cm plate) i
 STRAIGHT_MAX: float = 0.25  # |lateral drift| / distance in +x at most 0.25 (the path within ~14 deg of +x)
 HEADING_MAX_RAD: float = 0.35  # |heading change| at most 0.35 rad (20 deg) over the walk
 TILT_MAX_RAD: float = 0.15  # peak trunk tilt at most 0.15 rad (8.6 deg; the tripod baseline peaks near 0.07)
-CRITERIA_TEXT = (f"a walk *walks straight* when it covers > {WALK_MIN_M} m in +x without a fall, with |drift| / "
-                 f"distance <= {STRAIGHT_MAX}, |heading change| <= {HEADING_MAX_RAD} rad and peak tilt <= "
-                 f"{TILT_MAX_RAD} rad")
+CRITERIA_TEXT = (
+    f"a walk *walks straight* when it covers > {WALK_MIN_M} m in +x without a fall, with |drift| / "
+    f"distance <= {STRAIGHT_MAX}, |heading change| <= {HEADING_MAX_RAD} rad and peak tilt <= "
+    f"{TILT_MAX_RAD} rad"
+)
 
 
 def paper_values() -> dict[str, Any]:
@@ -45,9 +47,13 @@ def paper_values() -> dict[str, Any]:
 def walks_straight(w: pd.DataFrame) -> pd.Series:
     """Per walk: the straight-line, little-tilt criteria of thesis 003 sec. 5.1 (see CRITERIA_TEXT)."""
     d = w["distance_x_m"].astype(float)
-    return ((d > WALK_MIN_M) & ~w["fallen"].astype(bool)
-            & (w["drift_y_m"].abs() <= STRAIGHT_MAX * d.clip(lower=1e-9))
-            & (w["heading_change_rad"].abs() <= HEADING_MAX_RAD) & (w["max_tilt_rad"] <= TILT_MAX_RAD))
+    return (
+        (d > WALK_MIN_M)
+        & ~w["fallen"].astype(bool)
+        & (w["drift_y_m"].abs() <= STRAIGHT_MAX * d.clip(lower=1e-9))
+        & (w["heading_change_rad"].abs() <= HEADING_MAX_RAD)
+        & (w["max_tilt_rad"] <= TILT_MAX_RAD)
+    )
 
 
 def _load(run: RunData, unit_id: str, name: str) -> np.ndarray | None:
@@ -60,8 +66,18 @@ def _q_panel(fig: plt.Figure, ax: plt.Axes, q: np.ndarray, title: str) -> None:
     s_idx, a_idx = np.nonzero(q)
     vals = q[s_idx, a_idx]
     lim = float(np.abs(vals).max()) if vals.size else 1.0
-    sc = ax.scatter(a_idx, s_idx, c=vals, cmap="RdBu_r", vmin=-lim, vmax=lim, s=MARKER_PT2, marker="s",
-                    linewidths=0, rasterized=True)
+    sc = ax.scatter(
+        a_idx,
+        s_idx,
+        c=vals,
+        cmap="RdBu_r",
+        vmin=-lim,
+        vmax=lim,
+        s=MARKER_PT2,
+        marker="s",
+        linewidths=0,
+        rasterized=True,
+    )
     ax.set_xlim(0, 729)
     ax.set_ylim(729, 0)
     sub = f"{vals.size} non-zero entries, |Q| <= {lim:.2f}" if vals.size else "all entries 0 (no update yet)"
@@ -74,28 +90,32 @@ def _q_panel(fig: plt.Figure, ax: plt.Axes, q: np.ndarray, title: str) -> None:
 
 def _heatmaps(run: RunData, unit_id: str, title: str, out: Path, name: str, iterations: list[int]) -> str | None:
     """One panel per stored snapshot, in one row (no empty slots)."""
-    qs = [(it, _load(run, unit_id, f"q_{it}.npy")) for it in iterations]
-    qs = [(it, q) for it, q in qs if q is not None]
+    qs: list[tuple[int, np.ndarray]] = []
+    for it in iterations:
+        q = _load(run, unit_id, f"q_{it}.npy")
+        if q is not None:
+            qs.append((it, q))
     if not qs:
         return None
     fig, axes = plt.subplots(1, len(qs), figsize=(3.6 * len(qs), 3.7), squeeze=False)
-    for ax, (it, q) in zip(axes[0], qs):
+    for ax, (it, q) in zip(axes[0], qs, strict=False):
         _q_panel(fig, ax, q, f"{it} iterations")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return save_png(fig, out / name, source=run.provenance(), dpi=90)
 
 
-def _final_with_mask(run: RunData, items: list[tuple[str, int, str]], title: str, out: Path,
-                     name: str) -> str | None:
+def _final_with_mask(run: RunData, items: list[tuple[str, int, str]], title: str, out: Path, name: str) -> str | None:
     """Per (unit, iterations, label) one row: the final Q and the explored pairs (the faulty run below the healthy)."""
-    loaded = [(lab, it, _load(run, uid, f"q_{it}.npy"), _load(run, uid, f"explored_{it}.npy"))
-              for uid, it, lab in items]
-    loaded = [x for x in loaded if x[2] is not None and x[3] is not None]
+    loaded: list[tuple[str, int, np.ndarray, np.ndarray]] = []
+    for uid, it, lab in items:
+        q, m = _load(run, uid, f"q_{it}.npy"), _load(run, uid, f"explored_{it}.npy")
+        if q is not None and m is not None:
+            loaded.append((lab, it, q, m))
     if not loaded:
         return None
     fig, axes = plt.subplots(len(loaded), 2, figsize=(9.0, 4.2 * len(loaded)), squeeze=False)
-    for (a1, a2), (lab, it, q, m) in zip(axes, loaded):
+    for (a1, a2), (lab, it, q, m) in zip(axes, loaded, strict=False):
         _q_panel(fig, a1, q, f"{lab}: Q after {it} iterations")
         s_idx, a_idx = np.nonzero(m)
         a2.scatter(a_idx, s_idx, c="k", s=MARKER_PT2, marker="s", linewidths=0, rasterized=True)
@@ -115,8 +135,13 @@ def _trend(learning: pd.DataFrame, out: Path, source: str) -> str:
     for (sel, flt), g in learning.groupby(["selection", "fault"], sort=True):
         med = g.groupby("iteration")["explored_fraction"].median()
         lab = sel if learning["fault"].nunique() == 1 else f"{sel}, fault {flt}"
-        ax.plot(med.index, 100 * med.values, label=f"{lab} (n = {g['unit_id'].nunique()})",
-                lw=2 if sel in EPS_SELECTIONS else 1, ls="-" if flt == "none" else "--")
+        ax.plot(
+            med.index,
+            100 * med.values,
+            label=f"{lab} (n = {g['unit_id'].nunique()})",
+            lw=2 if sel in EPS_SELECTIONS else 1,
+            ls="-" if flt == "none" else "--",
+        )
     ax.set_xlabel("learning iteration")
     ax.set_ylabel("explored feasible pairs (%)")
     ax.set_title("Q filling trend (Fig. 5.15): median over replicates")
@@ -127,8 +152,10 @@ def _trend(learning: pd.DataFrame, out: Path, source: str) -> str:
 
 def _bench_table(out: Path) -> tuple[pd.DataFrame, str] | None:
     """The reward benchmark beside the report folder (else reports/bench), and its path as printed."""
-    for cand, shown in ((out.parent / BENCH_NAME, f"{out.parent.name}/{BENCH_NAME}"),
-                        (Path("reports") / BENCH_NAME, f"reports/{BENCH_NAME}")):
+    for cand, shown in (
+        (out.parent / BENCH_NAME, f"{out.parent.name}/{BENCH_NAME}"),
+        (Path("reports") / BENCH_NAME, f"reports/{BENCH_NAME}"),
+    ):
         if cand.is_file():
             return pd.read_csv(cand), shown
     return None
@@ -143,9 +170,12 @@ def _assumptions(run: RunData) -> list[str]:
     p = _params(run)
     grid = run.config.get("grid", {}) or {}
     ucb_r = p.get("ucb_reward_bound")
-    ucb_txt = (f"R = {ucb_r} (set in the experiment)" if ucb_r is not None else
-               "R = the width of the reward's range (2 for the fuzzy rewards, whose outputs lie in [-1, 1]; the "
-               "width of the rewards seen so far for the unbounded functional reward)")
+    ucb_txt = (
+        f"R = {ucb_r} (set in the experiment)"
+        if ucb_r is not None
+        else "R = the width of the reward's range (2 for the fuzzy rewards, whose outputs lie in [-1, 1]; the "
+        "width of the rewards seen so far for the unbounded functional reward)"
+    )
     return [
         "Feasible set (thesis 5.2, rule derived from the text): each leg keeps its state or advances one step of the "
         "positive cycle lifted -> front -> back -> lifted, and at least one leg moves; gives 63 actions per state.",
@@ -183,10 +213,12 @@ def _assumptions(run: RunData) -> list[str]:
 
 # --- findings: pure functions of the episodes / learning tables ---------------------------------------------------
 
+
 def finding_feasible(paper: dict) -> Finding:
     n_feas, fp = feasible_count(), paper["feasible_pairs"]
-    return Finding("feasible set has 45927 pairs (8.64 %)", fp["source"], n_feas == fp["value"],
-                   f"{n_feas} pairs from the rule")
+    return Finding(
+        "feasible set has 45927 pairs (8.64 %)", fp["source"], n_feas == fp["value"], f"{n_feas} pairs from the rule"
+    )
 
 
 def finding_epsilon_wider(last: pd.DataFrame, paper: dict) -> Finding | None:
@@ -196,11 +228,17 @@ def finding_epsilon_wider(last: pd.DataFrame, paper: dict) -> Finding | None:
         return None
     eps = g["selection"].str.split("_").str[1].astype(float).to_numpy()
     rho, t = rt.trend(eps, g["explored_fraction"].to_numpy(float), +1)
-    meds = " / ".join(f"{100 * float(v.median()):.1f} %" for _, v in g.groupby("selection", sort=True)["explored_fraction"])
+    meds = " / ".join(
+        f"{100 * float(v.median()):.1f} %" for _, v in g.groupby("selection", sort=True)["explored_fraction"]
+    )
     c = paper["claims"]["epsilon_wider"]
-    return Finding(c["text"], c["source"], by_test(t, bool(rho > 0)),
-                   f"explored share of the feasible pairs at the end, median per epsilon "
-                   f"{' / '.join(sorted(g['selection'].unique()))}: {meds}; Spearman rho = {rho:.2f}, {t.text()}")
+    return Finding(
+        c["text"],
+        c["source"],
+        by_test(t, bool(rho > 0)),
+        f"explored share of the feasible pairs at the end, median per epsilon "
+        f"{' / '.join(sorted(g['selection'].unique()))}: {meds}; Spearman rho = {rho:.2f}, {t.text()}",
+    )
 
 
 def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Finding | None:
@@ -218,13 +256,17 @@ def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Findin
     else:
         held = by_test(t, bool(dl[0] > dc[0]))
         held = held if held is None else bool(held and ok.mean() >= 0.5)
-    return Finding(claim["text"], claim["source"], held,
-                   f"distance in +x: learned {fmt_ci(*dl, digits=3)} m over {len(learned)} walks, random feasible "
-                   f"control {fmt_ci(*dc, digits=3)} m over {len(control)} walks ({t.text()}, learned farther); "
-                   f"{int(ok.sum())} of {len(ok)} learned walks walk straight (peak tilt "
-                   f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad; drift "
-                   f"{', '.join(f'{v:+.2f}' for v in learned['drift_y_m'])} m); held if the test passes and at "
-                   "least half walk straight")
+    return Finding(
+        claim["text"],
+        claim["source"],
+        held,
+        f"distance in +x: learned {fmt_ci(*dl, digits=3)} m over {len(learned)} walks, random feasible "
+        f"control {fmt_ci(*dc, digits=3)} m over {len(control)} walks ({t.text()}, learned farther); "
+        f"{int(ok.sum())} of {len(ok)} learned walks walk straight (peak tilt "
+        f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad; drift "
+        f"{', '.join(f'{v:+.2f}' for v in learned['drift_y_m'])} m); held if the test passes and at "
+        "least half walk straight",
+    )
 
 
 def finding_lambda_faster(bench: pd.DataFrame, paper: dict) -> Finding | None:
@@ -232,9 +274,13 @@ def finding_lambda_faster(bench: pd.DataFrame, paper: dict) -> Finding | None:
     if not {"fuzzy6", "fuzzy_lambda"} <= set(sk.index):
         return None
     c = paper["claims"]["lambda_faster"]
-    return Finding(c["text"], c["source"], bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"]),
-                   f"scikit-fuzzy: Lambda {sk['fuzzy_lambda']:.3f} ms vs 6-input {sk['fuzzy6']:.3f} ms per "
-                   "evaluation (held if less than half)")
+    return Finding(
+        c["text"],
+        c["source"],
+        bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"]),
+        f"scikit-fuzzy: Lambda {sk['fuzzy_lambda']:.3f} ms vs 6-input {sk['fuzzy6']:.3f} ms per "
+        "evaluation (held if less than half)",
+    )
 
 
 def walk_table(eps: pd.DataFrame) -> pd.DataFrame:
@@ -245,10 +291,16 @@ def walk_table(eps: pd.DataFrame) -> pd.DataFrame:
     table = pd.concat([eps[eps["gait"] == "learned"], tri], ignore_index=True)
     rows = []
     order = {"learned": 0, "tripod": 1, "random": 2}
-    for (flt, sel, gait), g in sorted(table.groupby(["fault", "selection", "gait"], sort=True),
-                                      key=lambda kv: (kv[0][0] != "none", kv[0][0], order.get(kv[0][2], 3), kv[0][1])):
-        r = {"fault": flt, "gait": gait if gait != "random" else "random feasible (control)", "selection": sel,
-             "walks": len(g)}
+    for (flt, sel, gait), g in sorted(
+        table.groupby(["fault", "selection", "gait"], sort=True),
+        key=lambda kv: (kv[0][0] != "none", kv[0][0], order.get(kv[0][2], 3), kv[0][1]),
+    ):
+        r = {
+            "fault": flt,
+            "gait": gait if gait != "random" else "random feasible (control)",
+            "selection": sel,
+            "walks": len(g),
+        }
         for m in metrics:
             r[m] = fmt_ci(*median_ci(g[m]), digits=3)
         r["falls"] = int(g["fallen"].astype(bool).sum())
@@ -264,27 +316,48 @@ def build(run: RunData, out: Path) -> Section:
     findings: list[Finding] = [finding_feasible(paper)]
     summary: list[str] = []
     n_feas, fp = feasible_count(), paper["feasible_pairs"]
-    md += ["## Feasible state-action set (thesis 5.2)", "",
-           f"Derived from the positive-cycling rule: **{n_feas}** of 729² = {729 ** 2} pairs "
-           f"({100 * n_feas / 729 ** 2:.2f} %); thesis: {fp['value']} ({fp['percent']} %).", ""]
+    md += [
+        "## Feasible state-action set (thesis 5.2)",
+        "",
+        f"Derived from the positive-cycling rule: **{n_feas}** of 729² = {729**2} pairs "
+        f"({100 * n_feas / 729**2:.2f} %); thesis: {fp['value']} ({fp['percent']} %).",
+        "",
+    ]
 
     eps = run.table("episodes") if run.has_table("episodes") else pd.DataFrame()
     learning = run.table("learning") if run.has_table("learning") else pd.DataFrame()
-    units = (eps.drop_duplicates("unit_id")[["unit_id", "selection", "fault", "iterations", "replicate"]]
-             .sort_values(["fault", "selection", "replicate"]) if len(eps) else pd.DataFrame())
+    units = (
+        eps.drop_duplicates("unit_id")[["unit_id", "selection", "fault", "iterations", "replicate"]].sort_values(
+            ["fault", "selection", "replicate"]
+        )
+        if len(eps)
+        else pd.DataFrame()
+    )
     faults = sorted(set(units["fault"]), key=lambda f: (f != "none", f)) if len(units) else []
 
     rnd = units[(units["selection"] == "random") & (units["fault"] == "none")] if len(units) else units
     if len(rnd):
         u = rnd.iloc[0]
         its = [it for it in SNAPSHOTS if it <= int(u["iterations"])]
-        name = _heatmaps(run, u["unit_id"], f"Q matrix, random action selection (Figs. 5.12-5.14), unit "
-                         f"{u['unit_id'][:8]} (replicate {u['replicate']})", out, "q_random_snapshots.png", its)
+        name = _heatmaps(
+            run,
+            u["unit_id"],
+            f"Q matrix, random action selection (Figs. 5.12-5.14), unit "
+            f"{u['unit_id'][:8]} (replicate {u['replicate']})",
+            out,
+            "q_random_snapshots.png",
+            its,
+        )
         if name:
-            md += ["## Q matrix with random action selection (Figs. 5.12-5.14)", "",
-                   "Snapshots of one run (the lowest replicate). Not a finding: the number of updated pairs can only "
-                   "grow with the iterations, so 'random selection fills Q progressively' holds by construction.", "",
-                   f"![]({name})", ""]
+            md += [
+                "## Q matrix with random action selection (Figs. 5.12-5.14)",
+                "",
+                "Snapshots of one run (the lowest replicate). Not a finding: the number of updated pairs can only "
+                "grow with the iterations, so 'random selection fills Q progressively' holds by construction.",
+                "",
+                f"![]({name})",
+                "",
+            ]
     sels = [*EPS_SELECTIONS, *sorted(set(units["selection"]) - set(EPS_SELECTIONS) - {"random"})] if len(units) else []
     for sel in sels:
         items = []
@@ -292,21 +365,37 @@ def build(run: RunData, out: Path) -> Section:
             rows = units[(units["selection"] == sel) & (units["fault"] == flt)]
             if len(rows):
                 u = rows.iloc[0]
-                items.append((u["unit_id"], int(u["iterations"]),
-                              f"fault {flt}, unit {u['unit_id'][:8]} (replicate {u['replicate']})"))
+                items.append(
+                    (
+                        u["unit_id"],
+                        int(u["iterations"]),
+                        f"fault {flt}, unit {u['unit_id'][:8]} (replicate {u['replicate']})",
+                    )
+                )
         name = _final_with_mask(run, items, f"{sel} (Fig. 5.16)", out, f"q_{sel}.png") if items else None
         if name:
-            md += [f"## Q after learning, {sel} (Fig. 5.16)", "",
-                   "One run per fault condition (the lowest replicate)"
-                   + ("; the faulty robot's run is below the healthy one's." if len(items) > 1 else "."), "",
-                   f"![]({name})", ""]
+            md += [
+                f"## Q after learning, {sel} (Fig. 5.16)",
+                "",
+                "One run per fault condition (the lowest replicate)"
+                + ("; the faulty robot's run is below the healthy one's." if len(items) > 1 else "."),
+                "",
+                f"![]({name})",
+                "",
+            ]
 
     if len(learning):
         md += ["## Q filling trend (Fig. 5.15)", "", f"![]({_trend(learning, out, run.provenance())})", ""]
         last = learning.sort_values("iteration").groupby("unit_id").tail(1)
-        rows = [{"selection": sel, "fault": flt, "runs": len(g),
-                 "explored feasible pairs at the end (%)": fmt_ci(*median_ci(g["explored_fraction"] * 100))}
-                for (sel, flt), g in last.groupby(["selection", "fault"], sort=True)]
+        rows = [
+            {
+                "selection": sel,
+                "fault": flt,
+                "runs": len(g),
+                "explored feasible pairs at the end (%)": fmt_ci(*median_ci(g["explored_fraction"] * 100)),
+            }
+            for (sel, flt), g in last.groupby(["selection", "fault"], sort=True)
+        ]
         md += [f"Median over runs with a {CI_TEXT}.", "", md_table(pd.DataFrame(rows))]
         summary.append("Explored feasible pairs at the end of learning (%):\n\n" + md_table(pd.DataFrame(rows)))
         f = finding_epsilon_wider(last, paper)
@@ -315,16 +404,23 @@ def build(run: RunData, out: Path) -> Section:
 
     if len(eps):
         wt = walk_table(eps)
-        md += ["## The learned gait walked on the dynamic model (Fig. 5.17), beside the tripod gait and random "
-               "feasible controls", "",
-               "Each walk is one continuous PyBullet run from s0 (no resets); distance and drift after the whole walk. "
-               f"Medians over walks with a {CI_TEXT}. The control is a uniformly random feasible policy walked the "
-               f"same way. {CRITERIA_TEXT[0].upper() + CRITERIA_TEXT[1:]}."
-               + (" The faulty robot's rows (fault leg2_limp) are beside the healthy one's." if len(faults) > 1 else ""),
-               "", md_table(wt)]
-        summary.append("Learned gaits beside the tripod gait and random feasible controls (medians):\n\n"
-                       + md_table(wt[["fault", "gait", "selection", "walks", "distance_x_m", "max_tilt_rad",
-                                      "falls", "walk straight"]]))
+        md += [
+            "## The learned gait walked on the dynamic model (Fig. 5.17), beside the tripod gait and random "
+            "feasible controls",
+            "",
+            "Each walk is one continuous PyBullet run from s0 (no resets); distance and drift after the whole walk. "
+            f"Medians over walks with a {CI_TEXT}. The control is a uniformly random feasible policy walked the "
+            f"same way. {CRITERIA_TEXT[0].upper() + CRITERIA_TEXT[1:]}."
+            + (" The faulty robot's rows (fault leg2_limp) are beside the healthy one's." if len(faults) > 1 else ""),
+            "",
+            md_table(wt),
+        ]
+        summary.append(
+            "Learned gaits beside the tripod gait and random feasible controls (medians):\n\n"
+            + md_table(
+                wt[["fault", "gait", "selection", "walks", "distance_x_m", "max_tilt_rad", "falls", "walk straight"]]
+            )
+        )
         for healthy in (True, False):
             f = finding_walks(eps, healthy, paper["claims"]["learned_walks_x" if healthy else "fault_tolerant"])
             if f is not None:
@@ -343,17 +439,32 @@ def build(run: RunData, out: Path) -> Section:
         rows = []
         for r in bench.itertuples():
             pv = t52[r.reward]
-            rows.append({"reward": r.reward, "implementation": r.implementation,
-                         "ms per evaluation (here)": f"{r.ms_per_eval:.5f}",
-                         "thesis ms (per-1000 column)": pv["s_per_1000"], "thesis ms (single column)": pv["ms_single"],
-                         "speed-up vs scikit-fuzzy": "" if pd.isna(getattr(r, "speedup_vs_skfuzzy", np.nan))
-                         else f"{r.speedup_vs_skfuzzy:.0f}x"})
-        md += [f"From the benchmark run `legbots bench rewards` at commit `{commit}`{dirty}, {date} (file "
-               f"`{path}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
-               f"from this learning run. Thesis: {t52['source']} ({t52['note']}).", "",
-               md_table(pd.DataFrame(rows))]
+            rows.append(
+                {
+                    "reward": r.reward,
+                    "implementation": r.implementation,
+                    "ms per evaluation (here)": f"{r.ms_per_eval:.5f}",
+                    "thesis ms (per-1000 column)": pv["s_per_1000"],
+                    "thesis ms (single column)": pv["ms_single"],
+                    "speed-up vs scikit-fuzzy": ""
+                    if pd.isna(getattr(r, "speedup_vs_skfuzzy", np.nan))
+                    else f"{r.speedup_vs_skfuzzy:.0f}x",
+                }
+            )
+        md += [
+            f"From the benchmark run `legbots bench rewards` at commit `{commit}`{dirty}, {date} (file "
+            f"`{path}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
+            f"from this learning run. Thesis: {t52['source']} ({t52['note']}).",
+            "",
+            md_table(pd.DataFrame(rows)),
+        ]
         f = finding_lambda_faster(bench, paper)
         if f is not None:
             findings.append(f)
-    return Section(title=run.config.get("title", "Hexapod gait learning"), markdown="\n".join(md) + "\n",
-                   assumptions=_assumptions(run), findings=findings, summary="\n".join(summary))
+    return Section(
+        title=run.config.get("title", "Hexapod gait learning"),
+        markdown="\n".join(md) + "\n",
+        assumptions=_assumptions(run),
+        findings=findings,
+        summary="\n".join(summary),
+    )

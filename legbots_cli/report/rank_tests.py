@@ -46,7 +46,7 @@ def min_p_fisher(n1: int, n2: int) -> float:
 
 def min_p_wilcoxon(n: int) -> float:
     """Smallest one-sided exact Wilcoxon signed-rank p on n non-zero differences: 1 / 2^n."""
-    return math.nan if n < 1 else 0.5 ** n
+    return math.nan if n < 1 else 0.5**n
 
 
 def min_p_spearman(x: np.ndarray) -> float:

@@ -8,8 +8,9 @@ import numpy as np
 import pandas as pd
 from scipy.stats import binom
 
-CI_TEXT = ("95 % distribution-free interval of the median (order statistics, binomial coverage >= 95 %; "
-           "none below 6 values)")
+CI_TEXT = (
+    "95 % distribution-free interval of the median (order statistics, binomial coverage >= 95 %; none below 6 values)"
+)
 MIN_N_FOR_INTERVAL: int = 6  # 1 - 2 * 0.5**n >= 0.95 needs n >= 6 (the widest interval is [min, max])
 
 
@@ -22,8 +23,11 @@ def median_ci(values: np.ndarray | pd.Series, level: float = 0.95) -> tuple[floa
     n = x.size
     if n == 0:
         return (math.nan,) * 3
-    med = float(np.median(x)) if np.isfinite(x).all() else float(x[(n - 1) // 2] if n % 2 else
-                                                                   _mid(x[n // 2 - 1], x[n // 2]))
+    med = (
+        float(np.median(x))
+        if np.isfinite(x).all()
+        else float(x[(n - 1) // 2] if n % 2 else _mid(x[n // 2 - 1], x[n // 2]))
+    )
     k = interval_rank(n, level)
     if k == 0:
         return med, math.nan, math.nan
@@ -71,7 +75,7 @@ def summarise(df: pd.DataFrame, keys: list[str], metrics: list[str], digits: int
     groups = df.groupby(keys, sort=False, dropna=False) if keys else [((), df)]
     for key, g in groups:
         key = key if isinstance(key, tuple) else (key,)
-        row = dict(zip(keys, key))
+        row = dict(zip(keys, key, strict=False))
         row["n"] = len(g)
         for m in metrics:
             row[m] = fmt_ci(*median_ci(g[m]), digits=digits)

@@ -44,8 +44,9 @@ def write_parquet(path: Path, df: pd.DataFrame) -> None:
     os.close(fd)
     try:
         table = pa.Table.from_pandas(df.reset_index(drop=True), preserve_index=False)
-        table = table.replace_schema_metadata({**(table.schema.metadata or {}),
-                                               **parquet_metadata([str(c) for c in df.columns])})
+        table = table.replace_schema_metadata(
+            {**(table.schema.metadata or {}), **parquet_metadata([str(c) for c in df.columns])}
+        )
         pq.write_table(table, tmp)
         os.replace(tmp, path)
     except BaseException:

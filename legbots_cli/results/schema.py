@@ -52,11 +52,18 @@ COLUMNS: dict[str, Column] = {
     "iterations": Column("", "gait-learning iterations of the unit"),
     # reach-target and Q-navigation episodes
     "success": Column("", "the episode reached its goal (candle: stop fired; obstacle task: goal line or stop)"),
-    "time_to_target_s": Column("s", "time from start until the stop behaviour fired at the candle",
-                               "NaN = not reached before the timeout (the report ranks it as slower than any time)"),
+    "time_to_target_s": Column(
+        "s",
+        "time from start until the stop behaviour fired at the candle",
+        "NaN = not reached before the timeout (the report ranks it as slower than any time)",
+    ),
     "finish": Column("", "how a trial ended: candle, goal_line, timeout or stalled"),
-    "time_s": Column("s", "simulated time since the start of the episode/trial (steps, learning, rollout); in "
-                          "Q-learning `episodes`, the time the trial finished", NOT_FINISHED + " (episodes only)"),
+    "time_s": Column(
+        "s",
+        "simulated time since the start of the episode/trial (steps, learning, rollout); in "
+        "Q-learning `episodes`, the time the trial finished",
+        NOT_FINISHED + " (episodes only)",
+    ),
     "duration_s": Column("s", "simulated length of the episode/trial/walk"),
     "path_length_m": Column("m", "length of the robot's axle-midpoint path"),
     "collisions": Column("", "contact onsets with walls or obstacles (the candle excluded)"),
@@ -94,8 +101,11 @@ COLUMNS: dict[str, Column] = {
     "state_search": Column("", "sec. 3.1 state (0-3) of the search behaviour at that step"),
     # learning
     "state": Column("", "state s of the transition (NXT: 0-3 of sec. 3.1; hexapod: 0-728, base-3 leg states)"),
-    "action": Column("", "action a (NXT: index into the behaviour's action set; hexapod: 0-728)",
-                     "-1 in NXT steps = a fixed behaviour drove"),
+    "action": Column(
+        "",
+        "action a (NXT: index into the behaviour's action set; hexapod: 0-728)",
+        "-1 in NXT steps = a fixed behaviour drove",
+    ),
     "next_state": Column("", "state s' after the action"),
     "action_name": Column("", "name of the NXT action"),
     "reward": Column("", "reward of the transition (NXT: sec. 3.1 values; hexapod: eq. 5.6 or the fuzzy rewards)"),
@@ -139,8 +149,15 @@ PATTERNS: list[tuple[re.Pattern[str], Column]] = [
     (re.compile(r"w_([a-z_]+)"), Column("", "motor-schema weight (activation) of that behaviour at the step")),
 ]
 
-RETIRED: dict[str, str] = {"behaviour": "behavior", "faults": "fault", "s": "state", "a": "action",
-                           "s_next": "next_state", "t_s": "time_s", "fell": "fallen"}
+RETIRED: dict[str, str] = {
+    "behaviour": "behavior",
+    "faults": "fault",
+    "s": "state",
+    "a": "action",
+    "s_next": "next_state",
+    "t_s": "time_s",
+    "fell": "fallen",
+}
 
 
 def describe(name: str) -> Column | None:
@@ -165,20 +182,29 @@ def parquet_metadata(columns: list[str]) -> dict[bytes, bytes]:
 
 def data_dictionary_md() -> str:
     """docs/data.md."""
-    lines = ["# Data dictionary", "",
-             "Generated from `legbots_cli/results/schema.py` by `python -m legbots_cli.results.schema > docs/data.md`"
-             " (a test checks it is current). Every Parquet table of a run directory carries the same entries in "
-             "its schema metadata (`legbots.column.<name>`).", "",
-             "Tables: `episodes` (one row per episode / trial / walk), `steps` (sampled time series), `learning` "
-             "(one row per learning iteration), `gait_rollout` (one row per walked gait action). Every table has "
-             "`experiment`, `unit_index`, `unit_id`; `seed` is stored as uint64 (never float).", "",
-             "| column | unit | meaning | missing value |", "|---|---|---|---|"]
+    lines = [
+        "# Data dictionary",
+        "",
+        "Generated from `legbots_cli/results/schema.py` by `python -m legbots_cli.results.schema > docs/data.md`"
+        " (a test checks it is current). Every Parquet table of a run directory carries the same entries in "
+        "its schema metadata (`legbots.column.<name>`).",
+        "",
+        "Tables: `episodes` (one row per episode / trial / walk), `steps` (sampled time series), `learning` "
+        "(one row per learning iteration), `gait_rollout` (one row per walked gait action). Every table has "
+        "`experiment`, `unit_index`, `unit_id`; `seed` is stored as uint64 (never float).",
+        "",
+        "| column | unit | meaning | missing value |",
+        "|---|---|---|---|",
+    ]
     for name, c in COLUMNS.items():
         lines.append(f"| `{name}` | {c.unit or '-'} | {c.meaning} | {c.missing} |")
     for pat, c in PATTERNS:
         lines.append(f"| `{pat.pattern}` (pattern) | {c.unit or '-'} | {c.meaning} | {c.missing} |")
-    lines += ["", "Retired names (not used in any table): "
-              + ", ".join(f"`{k}` -> `{v}`" for k, v in RETIRED.items()) + ".", ""]
+    lines += [
+        "",
+        "Retired names (not used in any table): " + ", ".join(f"`{k}` -> `{v}`" for k, v in RETIRED.items()) + ".",
+        "",
+    ]
     return "\n".join(lines)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from legbots_cli.report import rank_tests as rt
-from legbots_cli.report.builder import (README_BEGIN, README_END, default_out, readme_results, update_readme)
+from legbots_cli.report.builder import README_BEGIN, README_END, default_out, readme_results, update_readme
 from legbots_cli.report.paper import citation, references_md
 from legbots_cli.report.stats import fmt_ci, median_ci
 from legbots_cli.report.verdicts import NOT_TESTABLE, all_of, by_interval, by_test, label
@@ -87,7 +87,7 @@ def test_readme_results_match_the_committed_reports() -> None:
     """The README's numbers come from the committed (paper-profile) reports: its block is exactly what they give."""
     root = Path(__file__).resolve().parents[2]
     text = (root / "README.md").read_text(encoding="utf-8")
-    block = text[text.index(README_BEGIN) + len(README_BEGIN):text.index(README_END)]
+    block = text[text.index(README_BEGIN) + len(README_BEGIN) : text.index(README_END)]
     assert block == "\n" + readme_results(root / "reports")
 
 

@@ -36,7 +36,9 @@ def test_golden_tables_use_the_vocabulary(path: Path) -> None:
 
 
 def test_parquet_metadata_names_unit_and_missing_meaning(tmp_path: Path) -> None:
-    write_parquet(tmp_path / "t.parquet", pd.DataFrame({"time_to_target_s": [1.0, float("nan")], "q12_rad": [0.1, 0.2]}))
+    write_parquet(
+        tmp_path / "t.parquet", pd.DataFrame({"time_to_target_s": [1.0, float("nan")], "q12_rad": [0.1, 0.2]})
+    )
     meta = pq.read_schema(tmp_path / "t.parquet").metadata
     entry = meta[b"legbots.column.time_to_target_s"].decode()
     assert "unit=s" in entry and "not reached" in entry

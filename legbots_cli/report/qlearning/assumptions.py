@@ -43,9 +43,12 @@ def assumptions(run: RunData) -> list[str]:
         "lower layers in state 0; a transition ending at the candle (stop) is terminal.",
         f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
         f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
-        + ("Finishing the obstacle task = the axle crosses a goal line "
-           f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behavior fires. "
-           if p.get("goal") == "line" else "A trial succeeds when the stop behavior fires at the candle. ")
+        + (
+            "Finishing the obstacle task = the axle crosses a goal line "
+            f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behavior fires. "
+            if p.get("goal") == "line"
+            else "A trial succeeds when the stop behavior fires at the candle. "
+        )
         + f"A trial ends unfinished at {p.get('timeout_s')} s, or when the robot is stuck against a wall or obstacle "
         f"(in contact for {p.get('stall_s')} s while its axle moved less than {p.get('stall_m')} m and it turned less "
         "than 0.3 rad: the experimenter lifts it).",
@@ -56,5 +59,3 @@ def assumptions(run: RunData) -> list[str]:
         f"{p.get('cruise_speed')}, avoid speed {p.get('avoid_speed')} / turn {p.get('avoid_turn')}, search turn gain "
         f"{p.get('seek_turn_gain')}, wander turn +/-{p.get('wander_turn_max')} every {p.get('wander_period_s')} s.",
     ]
-
-

@@ -23,8 +23,15 @@ from legbots_cli.robots.hexapod.kinematics import ik_lengths
 from legbots_cli.robots.hexapod.states import STATE_NAMES, leg_state_angles, state_vectors
 
 PAPER_PATH: Path = Path(__file__).resolve().parents[2] / "report" / "paper" / "hexapod.yaml"
-FIT_NAMES: tuple[str, ...] = ("coxa_m", "femur_m", "tibia_m", "foot_reach_m", "step_length_m",
-                              "lifted_reach_m", "lifted_z_m")
+FIT_NAMES: tuple[str, ...] = (
+    "coxa_m",
+    "femur_m",
+    "tibia_m",
+    "foot_reach_m",
+    "step_length_m",
+    "lifted_reach_m",
+    "lifted_z_m",
+)
 
 
 def table51(path: Path = PAPER_PATH) -> np.ndarray:
@@ -51,10 +58,17 @@ def residual_table(geom: Geometry, table: np.ndarray | None = None) -> pd.DataFr
     for leg in range(6):
         for j in range(3):
             for s in range(3):
-                rows.append({"joint": f"theta{leg + 1}{j + 1}", "leg": leg + 1, "joint_index": j + 1,
-                             "state": STATE_NAMES[s], "paper_rad": float(table[leg, s, j]),
-                             "reproduced_rad": float(got[leg, s, j]),
-                             "residual_rad": float(got[leg, s, j] - table[leg, s, j])})
+                rows.append(
+                    {
+                        "joint": f"theta{leg + 1}{j + 1}",
+                        "leg": leg + 1,
+                        "joint_index": j + 1,
+                        "state": STATE_NAMES[s],
+                        "paper_rad": float(table[leg, s, j]),
+                        "reproduced_rad": float(got[leg, s, j]),
+                        "residual_rad": float(got[leg, s, j] - table[leg, s, j]),
+                    }
+                )
     return pd.DataFrame(rows)
 
 
@@ -77,7 +91,7 @@ CONVERGED_RAD: float = 1e-4  # a start "reproduces" Table 5.1 at its 4-decimal r
 def _residual_vector(x: np.ndarray, mount: np.ndarray, h: float, table: np.ndarray) -> np.ndarray:
     l0, l1, l2, reach, step, lreach, lz = x
     with np.errstate(invalid="ignore", divide="ignore"):
-        q = ik_lengths(state_vectors(mount, reach, h, step, lreach, lz), (l0, l1, l2), check=False)
+        q = ik_lengths(state_vectors(mount, reach, h, step, lreach, lz), np.array((l0, l1, l2)), check=False)
     return np.nan_to_num(q, nan=10.0).ravel() - table.ravel()
 
 
@@ -92,15 +106,24 @@ def fit(base: Geometry | None = None, n_starts: int = 30, seed: int = 51) -> Fit
     sols = []
     for _ in range(n_starts):
         x0 = rng.uniform(lo, hi)
-        sols.append(least_squares(_residual_vector, x0, bounds=(lo, hi), args=(base.mount_angles_rad, h, table),
-                                  xtol=1e-14, ftol=1e-14))
+        sols.append(
+            least_squares(
+                _residual_vector, x0, bounds=(lo, hi), args=(base.mount_angles_rad, h, table), xtol=1e-14, ftol=1e-14
+            )
+        )
     best = min(sols, key=lambda s: s.cost)
     good = [s.x for s in sols if np.max(np.abs(s.fun)) < CONVERGED_RAD]
     spread = float(np.max(np.abs(np.array(good) - best.x))) if good else float("nan")
     r = best.fun
-    return FitResult(values=dict(zip(FIT_NAMES, (float(v) for v in best.x))), stance_height_m=h,
-                     max_abs_residual_rad=float(np.max(np.abs(r))), rms_residual_rad=float(np.sqrt(np.mean(r**2))),
-                     n_starts=n_starts, n_converged=len(good), converged_spread_m=spread)
+    return FitResult(
+        values=dict(zip(FIT_NAMES, (float(v) for v in best.x), strict=True)),
+        stance_height_m=h,
+        max_abs_residual_rad=float(np.max(np.abs(r))),
+        rms_residual_rad=float(np.sqrt(np.mean(r**2))),
+        n_starts=n_starts,
+        n_converged=len(good),
+        converged_spread_m=spread,
+    )
 
 
 FIT_FILE: Path = data_dir("robots") / "hexapod" / "table51_fit.json"
@@ -108,11 +131,15 @@ FIT_FILE: Path = data_dir("robots") / "hexapod" / "table51_fit.json"
 
 def fit_record(res: FitResult) -> dict:
     """The fit as stored in FIT_FILE (numbers rounded so the file is stable across platforms)."""
-    return {"values_m": {k: round(v, 7) for k, v in res.values.items()},
-            "stance_height_m": round(res.stance_height_m, 7),
-            "max_abs_residual_rad": float(f"{res.max_abs_residual_rad:.2e}"),
-            "rms_residual_rad": float(f"{res.rms_residual_rad:.2e}"), "n_starts": res.n_starts,
-            "n_converged": res.n_converged, "converged_spread_m": float(f"{res.converged_spread_m:.2e}")}
+    return {
+        "values_m": {k: round(v, 7) for k, v in res.values.items()},
+        "stance_height_m": round(res.stance_height_m, 7),
+        "max_abs_residual_rad": float(f"{res.max_abs_residual_rad:.2e}"),
+        "rms_residual_rad": float(f"{res.rms_residual_rad:.2e}"),
+        "n_starts": res.n_starts,
+        "n_converged": res.n_converged,
+        "converged_spread_m": float(f"{res.converged_spread_m:.2e}"),
+    }
 
 
 def load_fit(path: Path = FIT_FILE) -> FitResult:
@@ -120,9 +147,15 @@ def load_fit(path: Path = FIT_FILE) -> FitResult:
     import json
 
     d = json.loads(path.read_text(encoding="utf-8"))
-    return FitResult(values=dict(d["values_m"]), stance_height_m=d["stance_height_m"],
-                     max_abs_residual_rad=d["max_abs_residual_rad"], rms_residual_rad=d["rms_residual_rad"],
-                     n_starts=d["n_starts"], n_converged=d["n_converged"], converged_spread_m=d["converged_spread_m"])
+    return FitResult(
+        values=dict(d["values_m"]),
+        stance_height_m=d["stance_height_m"],
+        max_abs_residual_rad=d["max_abs_residual_rad"],
+        rms_residual_rad=d["rms_residual_rad"],
+        n_starts=d["n_starts"],
+        n_converged=d["n_converged"],
+        converged_spread_m=d["converged_spread_m"],
+    )
 
 
 def main() -> None:
@@ -136,8 +169,10 @@ def main() -> None:
         FIT_FILE.write_text(json.dumps(fit_record(res), indent=2) + "\n", encoding="utf-8")
         print(f"wrote {FIT_FILE}")
     print(f"fit from {res.n_starts} starts, stance height fixed at {res.stance_height_m:.4f} m (scale assumption)")
-    print(f"max |residual| {res.max_abs_residual_rad:.2e} rad, rms {res.rms_residual_rad:.2e} rad; "
-          f"{res.n_converged} starts reproduce the table, all within {res.converged_spread_m:.1e} m of the best")
+    print(
+        f"max |residual| {res.max_abs_residual_rad:.2e} rad, rms {res.rms_residual_rad:.2e} rad; "
+        f"{res.n_converged} starts reproduce the table, all within {res.converged_spread_m:.1e} m of the best"
+    )
     committed = {**geom.legs.model_dump(), **geom.stance.model_dump()}
     for k, v in res.values.items():
         print(f"  {k:16s} fitted {v:.6f} m   committed {committed[k]:.4f} m")
