@@ -35,7 +35,7 @@ def paper_values() -> dict[str, Any]:
 
 def less_p(a: np.ndarray, b: np.ndarray) -> float:
     """One-sided Mann-Whitney U p-value for 'a tends to be smaller than b' (+inf allowed; NaN if too few)."""
-    return rt.less(a, b).p
+    return rt.less(a, b).p_value
 
 
 def _fmt(v: float, digits: int = 1) -> str:

@@ -17,13 +17,13 @@ from scipy.stats import fisher_exact, mannwhitneyu, spearmanr, wilcoxon
 class TestResult:
     """A one-sided test: its p-value, the smallest p any data could give at these sample sizes, and its name."""
 
-    p: float
+    p_value: float
     p_min: float
     name: str
     n: str  # the sample sizes, as printed
 
     def text(self) -> str:
-        return f"{self.name} p = {_p(self.p)} (n = {self.n}; smallest achievable p {_p(self.p_min)})"
+        return f"{self.name} p = {_p(self.p_value)} (n = {self.n}; smallest achievable p {_p(self.p_min)})"
 
 
 def _p(v: float) -> str:

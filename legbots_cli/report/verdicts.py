@@ -24,7 +24,7 @@ def by_test(test: TestResult, direction_ok: bool = True, alpha: float = ALPHA) -
     """Held if p < alpha (and the effect points the claimed way); None if no data at this n could pass."""
     if not testable(test, alpha=alpha):
         return None
-    return bool(np.isfinite(test.p) and test.p < alpha and direction_ok)
+    return bool(np.isfinite(test.p_value) and test.p_value < alpha and direction_ok)
 
 
 def all_of(verdicts: list[bool | None]) -> bool | None:

@@ -114,6 +114,8 @@ class RunDir:
         tmp.mkdir()
         for name, df in sorted(out.tables.items()):
             df = with_identity(df, ids)
+            if "seed" in df.columns:  # the unit's seed, whoever wrote it: uint64 (int64/uint64 frames merge as float)
+                df["seed"] = np.full(len(df), np.uint64(unit.seed), dtype=np.uint64)
             write_parquet(tmp / f"{name}.parquet", df)
         for name, data in sorted(out.blobs.items()):
             write_bytes(tmp / name, data)

@@ -24,7 +24,7 @@ def test_smallest_achievable_p_is_exact() -> None:
     assert rt.min_p_spearman(np.repeat([0.25, 0.5], 2)) == pytest.approx(2 * 2 / 24)
     # complete separation at 3 vs 3 reaches exactly the smallest p, which is not below 0.05
     t = rt.less(np.array([9.0, 9.1, 9.2]), np.array([21.0, 21.4, 22.0]))
-    assert t.p == pytest.approx(0.05) and by_test(t) is None and label(by_test(t)) == NOT_TESTABLE
+    assert t.p_value == pytest.approx(0.05) and by_test(t) is None and label(by_test(t)) == NOT_TESTABLE
 
 
 def test_verdicts_held_not_reproduced_untestable() -> None:
@@ -40,7 +40,7 @@ def test_verdicts_held_not_reproduced_untestable() -> None:
 
 
 def test_not_reached_ranks_slowest() -> None:
-    assert rt.less(np.array([1.0, 2, 3, 4, 5, 6]), np.array([7.0, 8, 9, np.inf, np.inf, np.inf])).p < 0.01
+    assert rt.less(np.array([1.0, 2, 3, 4, 5, 6]), np.array([7.0, 8, 9, np.inf, np.inf, np.inf])).p_value < 0.01
 
 
 def test_median_interval_needs_six_values() -> None:

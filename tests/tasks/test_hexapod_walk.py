@@ -58,7 +58,7 @@ def test_run_returns_tidy_tables_and_is_deterministic():
     assert eps.forward_speed_m_s.iloc[0] > 0.0
     assert {"time_s", "x_m", "yaw_rad", "q11_rad", "q63_target_rad", "contact_6", "supported"} <= set(steps.columns)
     assert steps.time_s.diff().dropna().round(6).eq(0.05).all()
-    again = hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11)))
+    again = written(_unit(p), hw.run(_unit(p), UnitContext(rng=np.random.default_rng(11))), hw.CONDITION_COLUMNS)
     assert eps.equals(again.tables["episodes"]) and steps.equals(again.tables["steps"])
     other = hw.run(_unit(p, 12), UnitContext(rng=np.random.default_rng(12)))
     assert other.tables["episodes"].start_yaw_rad.iloc[0] != eps.start_yaw_rad.iloc[0]  # jitter from the seed

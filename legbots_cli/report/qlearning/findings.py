@@ -157,7 +157,7 @@ def alpha_025_fails(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | None:
     if not testable(*(tests[a][0] for a in [0.25, *others])):
         held = None
     else:
-        held = bool(tests[0.25][0].p >= ALPHA and all(tests[a][0].p < ALPHA for a in others))
+        held = bool(tests[0.25][0].p_value >= ALPHA and all(tests[a][0].p_value < ALPHA for a in others))
     return _f(
         fnd,
         "alpha_025_fails",
