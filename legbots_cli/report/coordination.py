@@ -73,7 +73,7 @@ def trajectory_figure(
     rep = _shown_replicate(eps)
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     homes = [h for h in arena.homes if h in set(eps["home"])]
-    fig, axes = plt.subplots(1, len(coords), figsize=(5.2 * len(coords), 4.6), squeeze=False)
+    fig, axes = plt.subplots(1, len(coords), figsize=(5.4 * len(coords), 5.4), squeeze=False)
     for ax, coord in zip(axes[0], coords, strict=False):
         draw_arena(ax, arena, stop_radius=stop_radius, homes=homes)
         for i, home in enumerate(homes):
@@ -96,7 +96,7 @@ def trajectory_figure(
                 if bold and len(s):
                     ax.plot([s["x_m"].iloc[-1]], [s["y_m"].iloc[-1]], marker="x", color=colour, ms=8, mew=2)
         ax.set_title(f"{LABELS[coord]} (bold: replicate {rep})")
-        ax.legend(loc="lower center", fontsize=7, ncol=max(1, len(homes)), framealpha=0.8)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), fontsize=7, ncol=2, framealpha=0.8)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     save_png(fig, path, source=source)

@@ -147,7 +147,7 @@ def q_tables(
     if not shown:
         return None
     lim = max(max(float(np.abs(q).max()) for *_, q in shown), 1e-9)
-    fig, axes = plt.subplots(1, len(shown), figsize=(3.5 * len(shown) + 0.8, 3.1), squeeze=False)
+    fig, axes = plt.subplots(1, len(shown), figsize=(3.6 * len(shown) + 1.6, 3.6), squeeze=False, layout="constrained")
     im = None
     for ax, (lab, uid, rep, q) in zip(axes[0], shown, strict=False):
         im = ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
@@ -182,7 +182,7 @@ def trajectories(
     groups = (
         [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
     )
-    fig, axes = plt.subplots(1, len(groups), figsize=(4.4 * len(groups), 4.4), squeeze=False)
+    fig, axes = plt.subplots(1, len(groups), figsize=(4.4 * len(groups), 5.2), squeeze=False)
     last = int(eps["trial"].max())
     radius = stop_radius_m(arena, float(params.get("light_stop", 700.0)))
     finish = float(params["goal_distance_m"]) if params.get("goal") == "line" and "goal_distance_m" in params else None
@@ -219,7 +219,7 @@ def trajectories(
                     label=f"fixed avoidance, trial {last}: {b['finish'].iloc[0]}",
                 )
         ax.set_title(f"{lab}, robot {uid[:8]} (replicate {int(e_u['replicate'].iloc[0])})", fontsize=8)
-        ax.legend(fontsize=6, loc="lower center")
+        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1)
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     return save_png(fig, out / name, source=source)
