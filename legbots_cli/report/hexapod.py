@@ -325,22 +325,24 @@ def gait_findings(eps: pd.DataFrame, servo_speed: float) -> list[Finding]:
                 "the trunk the stance-phase kinematics give Ls/(Tβ)",
             )
         )
-    bad = eps[eps.fault != "none"]
-    if len(bad):
-        parts = [
-            f"{g}/{f}: {np.median(v.forward_speed_m_s):.3f} m/s, drift {np.median(v.lateral_drift_m):+.3f} m, "
-            f"yaw {np.median(v.yaw_change_rad):+.2f} rad, fell {int(v.fallen.sum())}/{len(v)}"
-            for (g, f), v in bad.groupby(["gait", "fault"], sort=True)
-        ]
-        out.append(
-            Finding(
-                claim="(no gait-level claim) walking with a malfunctioning leg; the thesis treats it only in learning",
-                source=f"{SEED}, §5.5",
-                held=None,
-                evidence="; ".join(parts),
-            )
-        )
     return out
+
+
+def faulty_walk_md(eps: pd.DataFrame) -> str:
+    """Walking with a faulty leg: measured, not a finding (the thesis treats a faulty leg only in learning, §5.5)."""
+    bad = eps[eps.fault != "none"]
+    if bad.empty:
+        return ""
+    parts = [
+        f"- {g} / {f}: {np.median(v.forward_speed_m_s):.3f} m/s, drift {np.median(v.lateral_drift_m):+.3f} m, "
+        f"yaw {np.median(v.yaw_change_rad):+.2f} rad, fell {int(v.fallen.sum())}/{len(v)} (medians)"
+        for (g, f), v in bad.groupby(["gait", "fault"], sort=True)
+    ]
+    return (
+        "### Walking with a faulty leg (measured; the thesis makes no gait-level claim, §5.5)\n\n"
+        + "\n".join(parts)
+        + "\n"
+    )
 
 
 def _assumptions(run: RunData) -> list[str]:
@@ -407,6 +409,7 @@ def build(run: RunData, out: Path) -> Section:
             f"{load_geometry().servo.speed_rad_s:.2f} rad/s lag their plan.\n\n" + _md_table(speed_table(eps))
         )
         findings += gait_findings(eps, load_geometry().servo.speed_rad_s)
+        md.append(faulty_walk_md(eps))
     summary = f"Table 5.1: {t51_finding.evidence}."
     if len(eps):
         st = speed_table(eps)
