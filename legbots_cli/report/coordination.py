@@ -18,7 +18,7 @@ from legbots_cli.report import rank_tests as rt
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.figures import draw_arena, save_png, stop_radius_m
 from legbots_cli.report.paper import paper_values as _paper_values
-from legbots_cli.report.stats import CI_TEXT
+from legbots_cli.report.stats import CI_TEXT, fmt_ci
 from legbots_cli.report.stats import median_ci as median_interval
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import ALPHA, all_of, by_test
@@ -51,10 +51,8 @@ def _secs(v: float) -> str:
 
 
 def _fmt_ci(t: tuple[float, float, float], digits: int = 1) -> str:
-    med, lo, hi = t
-    if math.isnan(med):
-        return "n/a"
-    return f"{_fmt(med, digits)} [{_fmt(lo, digits)}, {_fmt(hi, digits)}]"
+    """Median [interval] with +inf as 'not reached' (report/stats.fmt_ci)."""
+    return fmt_ci(*t, digits=digits)
 
 
 def _times(g: pd.DataFrame) -> np.ndarray:
