@@ -158,9 +158,12 @@ def build_one(run: RunData, out_root: Path) -> Path:
 
 
 def _profiles(out_root: Path) -> set[str]:
+    """The profiles of the reports in `out_root` ('unknown' for a report without report.json)."""
     out = set()
-    for f in out_root.glob("*/report.json"):
-        out.add(str(json.loads(f.read_text()).get("profile")))
+    for d in out_root.iterdir():
+        if d.is_dir() and (d / "index.md").is_file():
+            meta = d / "report.json"
+            out.add(str(json.loads(meta.read_text()).get("profile")) if meta.is_file() else "unknown")
     return out
 
 
