@@ -7,7 +7,7 @@ from pathlib import Path
 from legbots_cli.report.base import RunData, Section
 from legbots_cli.report.stats import summarise
 
-ID_COLUMNS = {"unit_index", "unit_id", "replicate", "seed", "episode", "trial"}
+ID_COLUMNS = {"unit_index", "unit_id", "replicate", "seed", "episode", "trial", "iteration", "step", "walk"}
 
 
 def build(run: RunData, out: Path) -> Section:
