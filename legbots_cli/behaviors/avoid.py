@@ -1,10 +1,18 @@
-"""Obstacle avoidance (Wicaksono et al. 2011, sec. 3.1): turn away from the side whose ultrasonic range is near."""
+"""Obstacle avoidance (Wicaksono et al. 2011, sec. 3.1): turn away from the side whose ultrasonic range is near.
+
+`avoid` is the competitive (subsumption) behaviour; `avoid_vector` is Arkin's (1987) avoid-obstacle schema for the
+motor-schema coordinator: per ultrasonic sensor a vector pointing back along the sensor's axis, of length 0 beyond
+the sphere of influence (near_cm), gain x (S - d) / (S - R) between it and the safety margin R (very_near_cm), and
+infinite (dominant) inside the safety margin.
+"""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from legbots_cli.behaviors.readings import Readings
+from legbots_cli.coordination.motor_schema import ZERO, SchemaVector
 from legbots_cli.coordination.types import INACTIVE, Response
 
 
@@ -16,6 +24,7 @@ class AvoidSettings:
     very_near_cm: float = 10.0  # at or below this range the activation is 1 and the robot backs off, cm
     speed: float = 0.2  # forward command while turning away (fraction of max wheel speed)
     turn: float = 0.4  # turn command magnitude (fraction of max wheel speed)
+    sensor_yaw_rad: float = math.radians(20.0)  # the ultrasonic sensors' axes, +/- this from the heading (NXT mounts)
 
 
 def avoid(r: Readings, s: AvoidSettings) -> Response:
@@ -42,3 +51,24 @@ def avoid(r: Readings, s: AvoidSettings) -> Response:
         omega = s.turn if r.us_left_cm >= r.us_right_cm else -s.turn
     v = -s.speed if nearest <= s.very_near_cm else s.speed
     return Response(v=v, omega=omega, activation=activation)
+
+
+def avoid_vector(r: Readings, s: AvoidSettings, gain: float) -> SchemaVector:
+    """Arkin's avoid-obstacle vector from the two ranges: away from each sensor's axis; dominant inside very_near_cm."""
+    span = max(s.near_cm - s.very_near_cm, 1e-9)
+    x = y = 0.0
+    dx = dy = 0.0  # directions of the sides inside the safety margin
+    for d, yaw in ((r.us_left_cm, s.sensor_yaw_rad), (r.us_right_cm, -s.sensor_yaw_rad)):
+        if d >= s.near_cm:
+            continue
+        ux, uy = -math.cos(yaw), -math.sin(yaw)  # pointing back from the obstacle seen along this axis
+        if d <= s.very_near_cm:
+            dx, dy = dx + ux, dy + uy
+        else:
+            mag = gain * (s.near_cm - d) / span
+            x, y = x + mag * ux, y + mag * uy
+    if dx or dy:
+        return SchemaVector(dx, dy, dominant=True)
+    if x == 0.0 and y == 0.0:
+        return ZERO
+    return SchemaVector(x, y)

@@ -1,7 +1,11 @@
 """NXT ultrasonic and light sensors: one batched ray cast per control step gives all four readings.
 
 Ultrasonic (NXT 9846): a horizontal fan of rays over the sensor's ~30 deg cone; the nearest echo in cm,
-rounded to 1 cm, 0-255, 255 = no echo; additive Gaussian noise (cm) on echoes.
+rounded to 1 cm, 0-255, 255 = no echo; additive Gaussian noise (cm) on echoes.  Minimum range: the sensor's
+transducer is still ringing from its own ping when an echo from a surface closer than about 5-7 cm comes back,
+so such a surface is not measured and the sensor reports no echo (255) - e.g. when the robot is pressed against a
+box (a ray starting inside the box finds no echo either).  The robot's controller reads that as "inside the
+minimum range" when the echo was near just before (legbots_cli.behaviors.readings.RangeLatch).
 Light (NXT 9844, floodlight off): ambient + I1 * g(theta) / d^2 in raw counts (0-1024 scale, like NXT's raw
 reading), where I1 is the candle's on-axis count at 1 m, d the distance to the flame, g = max(0, cos theta)^k a
 directional gain about the sensor axis, and the candle term is dropped when a ray to the flame is blocked.
@@ -31,6 +35,7 @@ class UltrasonicModel:
     cone_rad: float = math.radians(30.0)  # full cone width, rad
     n_rays: int = 7  # rays spread evenly over the cone
     noise_cm: float = 1.0  # Gaussian noise standard deviation on an echo, cm
+    min_range_cm: float = 6.0  # nearer echoes are lost in the transducer's ring-down (NXT 9846: ~5-7 cm), cm
 
 
 @dataclass(frozen=True)
@@ -112,7 +117,11 @@ class SensorSuite:
             if not fractions:
                 us_cm.append(US_MAX_CM)
                 continue
-            cm = min(fractions) * US_MAX_CM + us_noise[i]
+            true_cm = min(fractions) * US_MAX_CM
+            if true_cm < self.us.min_range_cm:  # inside the minimum range: no echo
+                us_cm.append(US_MAX_CM)
+                continue
+            cm = true_cm + us_noise[i]
             us_cm.append(float(min(US_MAX_CM, max(0.0, round(cm)))))
         lights = []
         for i, (origin, yaw) in enumerate(light_origins):

@@ -14,6 +14,7 @@ from legbots_cli.sim.sensors import LightModel, SensorSuite, UltrasonicModel
 from legbots_cli.sim.world import World
 
 SETTLE_S: float = 0.05  # wheels held still this long after placing the robot, before the clock starts, s
+SIDE_BAND_M: float = 0.02  # a contact within this of the robot's centre line is in front of both sensors, m
 
 
 def jittered_start(home: Home, xy_std_m: float, yaw_std_rad: float, rng: np.random.Generator) -> Pose2D:
@@ -50,14 +51,27 @@ class ContactCounter:
     solids: tuple[int, ...]
     touching: frozenset[int] = field(default_factory=frozenset)
     onsets: int = 0
+    points: tuple[tuple[float, float], ...] = ()  # world (x, y) of the current contact points with solids, m
 
     def update(self, world: World, body: int) -> int:
         """Check contacts now; returns how many solids started touching the robot (and adds them to onsets)."""
-        now = frozenset(int(c[2]) for c in world.p.getContactPoints(bodyA=body) if int(c[2]) in self.solids)
+        pts = [c for c in world.p.getContactPoints(bodyA=body) if int(c[2]) in self.solids]
+        now = frozenset(int(c[2]) for c in pts)
+        self.points = tuple((float(c[5][0]), float(c[5][1])) for c in pts)
         new = len(now - self.touching)
         self.touching = now
         self.onsets += new
         return new
+
+    def sides(self, pose: Pose2D) -> tuple[bool, bool]:
+        """(left, right): whether a current contact lies on the robot's left / right (both near the centre line)."""
+        left = right = False
+        c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
+        for x, y in self.points:
+            lateral = -s * (x - pose.x_m) + c * (y - pose.y_m)
+            left = left or lateral > -SIDE_BAND_M
+            right = right or lateral < SIDE_BAND_M
+        return left, right
 
 
 def heading_progress_m(start: Pose2D, pose: Pose2D) -> float:

@@ -165,7 +165,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
     goal_ref = Pose2D(home.x_m, home.y_m, home.heading_rad)
     start = jittered_start(home, p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
     scene: Scene = open_scene(world, arena, start,
-                              UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm),
+                              UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm, p.us_min_range_cm),
                               LightModel(p.light_cos_power, p.light_noise))
     contacts = ContactCounter(scene.built.solid)
     n_sub = max(1, round(p.control_period_s / p.dt_s))

@@ -10,12 +10,15 @@ import pandas as pd
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
-                                   WanderState, avoid, seek, stop, wander, wander_update)
+                                   WanderState, avoid, avoid_vector, seek, seek_vector, stop, wander, wander_update,
+                                   wander_vector)
+from legbots_cli.behaviors.readings import RangeLatch
 from legbots_cli.config.arena import load_arena
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.coordination.motor_schema import motor_schema
+from legbots_cli.coordination.motor_schema import SchemaDrive, motor_schema
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
+from legbots_cli.robots.nxt import LIGHT_LEFT, US_LEFT
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
@@ -40,6 +43,7 @@ class Params(TaskParams):
     us_noise_cm: float = Field(default=1.0, ge=0.0, le=50.0)  # ultrasonic noise std, cm
     us_rays: int = Field(default=7, ge=1, le=64)  # rays per ultrasonic cone
     us_cone_rad: float = Field(default=math.radians(30.0), gt=0.0, le=math.pi)  # ultrasonic cone width, rad
+    us_min_range_cm: float = Field(default=6.0, ge=0.0, le=50.0)  # NXT 9846: no echo from nearer surfaces, cm
     light_noise: float = Field(default=2.0, ge=0.0, le=100.0)  # light sensor noise std, raw counts
     light_cos_power: float = Field(default=1.0, ge=0.0, le=10.0)  # exponent of the light sensor's cosine gain
     cruise_speed: float = Field(default=0.5, ge=0.0, le=1.0)  # forward command of seek and wander
@@ -55,6 +59,7 @@ class Params(TaskParams):
     gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid
     gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek
     gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor-schema gain of wander
+    schema_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # motor schema: turn command at >= 90 deg error
     sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
 
     @model_validator(mode="after")
@@ -95,14 +100,16 @@ def episodes(params: Params) -> int:
 
 
 def _decide(params: Params, r: Readings, wstate: WanderState) -> Decision:
-    a = avoid(r, AvoidSettings(params.us_near_cm, params.us_very_near_cm, params.avoid_speed, params.avoid_turn))
+    av = AvoidSettings(params.us_near_cm, params.us_very_near_cm, params.avoid_speed, params.avoid_turn,
+                       US_LEFT.yaw_rad)
+    sk = SeekSettings(params.light_near, params.cruise_speed, params.seek_turn_gain, LIGHT_LEFT.yaw_rad)
+    wa = WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s)
     s = stop(r, StopSettings(params.light_stop))
-    k = seek(r, SeekSettings(params.light_near, params.cruise_speed, params.seek_turn_gain))
-    w = wander(wstate, WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s))
     if params.coordinator == "subsumption":
-        return subsumption(a, s, k, w)
-    gains = {"avoid": params.gain_avoid, "stop": 1.0, "seek": params.gain_seek, "wander": params.gain_wander}
-    return motor_schema(a, s, k, w, gains)
+        return subsumption(avoid(r, av), s, seek(r, sk), wander(wstate, wa))
+    vectors = {"avoid": avoid_vector(r, av, params.gain_avoid), "seek": seek_vector(r, sk, params.gain_seek),
+               "wander": wander_vector(wstate, wa, params.gain_wander)}
+    return motor_schema(vectors, s.active, SchemaDrive(params.cruise_speed, params.schema_turn_gain))
 
 
 def _clearance(world: World, robot: int, solids: tuple[int, ...]) -> float:
@@ -124,7 +131,8 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     world = World(WorldSettings(dt_s=params.dt_s))
     try:
         scene = open_scene(world, arena, start,
-                           UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm),
+                           UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm,
+                                           params.us_min_range_cm),
                            LightModel(params.light_cos_power, params.light_noise))
         robot, sensors, solids = scene.robot, scene.sensors, scene.built.solid
         contacts = ContactCounter(tuple(solids))
@@ -146,11 +154,13 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         ever_seen = False
         success = False
         t_hit = float("nan")
+        latch = RangeLatch(params.us_near_cm)
         pose = robot.pose()
         k = 0
         for k in range(max_steps + 1):
             t = world.t_s - t0
-            readings = sensors.read(pose, rng)
+            contacts.update(world, robot.body)
+            readings = latch.apply(sensors.read(pose, rng), *contacts.sides(pose))
             wstate = wander_update(wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max,
                                                              params.wander_period_s), rng)
             d = _decide(params, readings, wstate)
@@ -158,7 +168,6 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             seen += int(in_sight)
             ever_seen = ever_seen or in_sight
             lost_steps += int(ever_seen and not in_sight)
-            contacts.update(world, robot.body)
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
             if k % log_every == 0 or d.stop or k == max_steps:
                 row = {"unit_id": unit.unit_id, "t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
