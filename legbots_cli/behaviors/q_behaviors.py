@@ -9,8 +9,15 @@ Rewards (sec. 3.1; signs from the second extraction 002, sec. 3.1, which keeps t
 "Near" / "very near" mean a short ultrasonic range (cm, below a threshold) for obstacles and a bright light
 reading (raw counts, above a threshold) for the candle.  The learner is Watkins' one-step Q-learning (sec. 2.2
 pseudocode; legbots_cli.learning.q_learning): Q(s,a) <- Q(s,a) + alpha [r + gamma max_a' Q(s',a') - Q(s,a)],
-applied online, one update per control step in which the learned behaviour drove the wheels.  A behaviour is
-released (fires in the subsumption architecture of Fig. 7) in states 1-3; state 0 is where it hands control down.
+applied online, one update per learning iteration (the task holds an action for one iteration).
+
+Where the behaviour acts:
+- alone (secs. 4.4-4.6, "Q learning is applied in obstacle avoidance behavior only"): released in all four states,
+  so it acts and learns in state 0 too and every iteration is its own, rewarded one.
+- as a layer of the Fig. 7 subsumption robot (sec. 4.7): released in states 1-3; in state 0 it hands control down
+  to the layers below.  It still learns the value of state 0: each iteration the lower layers drive in state 0 is a
+  "hand-off" transition (action -1) whose reward moves every entry of Q(0, .) towards r + gamma max Q(s', .) (a
+  TD(0) evaluation of the lower layers' policy), so the bootstrap max Q(0, .) is learned, never a frozen zero.
 """
 
 from __future__ import annotations
@@ -105,30 +112,41 @@ class QBehavior:
     policy: str = "greedy"  # one of legbots_cli.learning.policies.POLICIES
     epsilon: float = 0.1  # for epsilon-greedy
     beta: float = 1.0  # for softmax (1 / temperature)
+    everywhere: bool = False  # released in all four states (alone) rather than in states 1-3 (a Fig. 7 layer)
     pending: tuple[int, int] | None = field(default=None, init=False)
     t: int = field(default=0, init=False)  # updates applied so far (UCB's t)
 
     @classmethod
     def create(cls, name: str, actions: Sequence[QAction], alpha: float, gamma: float, q_init: float = 0.0,
-               policy: str = "greedy", epsilon: float = 0.1, beta: float = 1.0) -> "QBehavior":
+               policy: str = "greedy", epsilon: float = 0.1, beta: float = 1.0,
+               everywhere: bool = False) -> QBehavior:
         """A behaviour with a fresh Q-table (all entries q_init)."""
         if not actions:
             raise ValueError("a learned behaviour needs at least one action")
         return cls(name, tuple(actions), QLearner(N_STATES, len(actions), alpha, gamma, q_init), policy,
-                   epsilon, beta)
+                   epsilon, beta, everywhere)
 
-    @staticmethod
-    def released(state: int) -> bool:
-        """The behaviour fires in states 1-3 (something near on at least one side)."""
-        return state != 0
+    def released(self, state: int) -> bool:
+        """Alone: in every state; as a Fig. 7 layer: in states 1-3 (something near on at least one side)."""
+        return self.everywhere or state != 0
 
     def observe(self, state: int, reward: float, terminal: bool = False) -> Transition | None:
-        """Close the pending transition with the newly observed state and reward: one Watkins update."""
+        """Close the pending transition with the newly observed state and reward: one Watkins update.
+
+        A hand-off transition (action -1: the lower layers drove) updates every entry of Q(s, .) alike.
+        """
         if self.pending is None:
             return None
         s, a = self.pending
         self.pending = None
-        delta = self.learner.update(s, a, reward, state, terminal=terminal)
+        if a < 0:
+            ql = self.learner
+            target = reward + (0.0 if terminal else ql.gamma * ql.max_q(state))
+            old = float(ql.q[s, 0])
+            ql.q[s] += ql.alpha * (target - ql.q[s])
+            delta = float(ql.q[s, 0]) - old
+        else:
+            delta = self.learner.update(s, a, reward, state, terminal=terminal)
         self.t += 1
         return Transition(s, a, reward, state, delta)
 
@@ -143,8 +161,14 @@ class QBehavior:
         return a, Response(v=act.v, omega=act.omega, activation=1.0)
 
     def commit(self, state: int, action: int) -> None:
-        """Record that the coordinator applied `action` in `state` (its outcome is observed next step)."""
+        """Record that the coordinator applied `action` in `state` (its outcome is observed next iteration)."""
         self.pending = (state, action)
+
+    def hand_off(self, state: int) -> None:
+        """Record that the lower layers drive in the unreleased `state` this iteration (learned as action -1)."""
+        if self.released(state):
+            raise ValueError(f"{self.name} is released in state {state}: it acts there itself")
+        self.pending = (state, -1)
 
     def drop(self) -> None:
         """Forget a pending transition without learning from it (e.g. a trial cut off by its timeout)."""

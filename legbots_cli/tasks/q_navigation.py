@@ -7,11 +7,20 @@ midpoint has advanced `goal_distance_m` along the home heading (a goal line past
 behaviour fires at the candle beyond it; `goal: candle` - finished when stop fires.  Otherwise the trial ends
 unfinished at `timeout_s`, or earlier when it is stuck against a wall or obstacle (in contact for the last
 `stall_s` while its axle moved less than `stall_m`: the experimenter lifts a robot that keeps pushing).
+
+One learning iteration (sec. 2.2: choose a, take it, observe r and s') holds the chosen action until the learner's
+state changes or for `iteration_s`, whichever comes first (sensing every `control_period_s`); the reward is that
+of the readings that close the iteration.  `scope: alone` (secs. 4.4-4.6) - the learner acts in all four states;
+`scope: layer` (sec. 4.7, Fig. 7) - it is released in states 1-3 and learns Q(0, .) from the iterations the lower
+layers drive in state 0 (legbots_cli.behaviors.q_behaviors).  The robot reads its ultrasonic sensors through a
+RangeLatch: an echo lost right after a near reading, or a side touching a solid, reads 0 cm, so a bump is very near
+(reward -1 or -2), never the +2 of "no echo".
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -21,8 +30,10 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from legbots_cli.behaviors import (AvoidSettings, Readings, SeekSettings, StopSettings, WanderSettings,
                                    WanderState, avoid, seek, stop, wander, wander_update)
 from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign
+from legbots_cli.behaviors.readings import RangeLatch
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.coordination.subsumption import subsumption
+from legbots_cli.coordination.types import INACTIVE, Response
 from legbots_cli.learning.policies import POLICIES
 from legbots_cli.robots.nxt import Pose2D
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
@@ -79,6 +90,10 @@ class Params(reach_target.Params):
     stall_s: float = Field(default=4.0, ge=0.0, le=3600.0)  # ... or when pushing against a solid this long (0: never), s
     stall_m: float = Field(default=0.02, ge=0.0, le=1.0)  # "stuck": the axle moved less than this over stall_s, m
     control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
+    iteration_s: float = Field(default=0.5, gt=0.0, le=10.0)  # a learning iteration holds its action until the
+    #   state changes or this long: 10 cm at the 0.2 m/s forward action, so very near is 1-2 iterations from near, s
+    scope: Literal["alone", "layer"] = "alone"  # alone: the learner acts in all 4 states (secs. 4.4-4.6);
+    #   layer: a Fig. 7 subsumption layer, released in states 1-3, learning Q(0, .) from the lower layers (sec. 4.7)
     log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
     us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
     us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
@@ -96,6 +111,10 @@ class Params(reach_target.Params):
     def _learning_consistent(self) -> "Params":
         if self.policy not in POLICIES:
             raise ValueError(f"unknown policy {self.policy!r}; one of {', '.join(POLICIES)}")
+        if self.learn == "both" and self.scope == "alone":
+            raise ValueError("learn: both needs scope: layer (two learners cannot both act in every state)")
+        if self.iteration_s < self.control_period_s:
+            raise ValueError("iteration_s must be at least control_period_s")
         if not self.light_near < self.light_very_near < self.light_stop:
             raise ValueError("need light_near < light_very_near < light_stop")
         for key in ("avoid_actions", "search_actions"):
@@ -123,7 +142,7 @@ def make_learners(params: Params) -> dict[str, QBehavior]:
         specs = params.avoid_actions if layer == "avoid" else params.search_actions
         out[layer] = QBehavior.create(layer, [QAction(a.name, a.v, a.omega) for a in specs], params.alpha,
                                       params.gamma, params.q_init, params.policy, params.epsilon,
-                                      params.softmax_beta)
+                                      params.softmax_beta, everywhere=params.scope == "alone")
     return out
 
 
@@ -140,6 +159,16 @@ class _Designs:
 
     def of(self, layer: str) -> AvoidDesign | SearchDesign:
         return self.avoid if layer == "avoid" else self.search
+
+
+@dataclass
+class _Iteration:
+    """An open learning iteration: the state it started in, the held action (-1: hand-off), its first step."""
+
+    state: int
+    action: int
+    k0: int
+    name: str  # the action's name, or the lower behaviour that drove a hand-off
 
 
 class _Tally:
@@ -168,8 +197,10 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
                               UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm, p.us_min_range_cm),
                               LightModel(p.light_cos_power, p.light_noise))
     contacts = ContactCounter(scene.built.solid)
+    latch = RangeLatch(p.us_near_cm)
     n_sub = max(1, round(p.control_period_s / p.dt_s))
     period = n_sub * p.dt_s
+    it_steps = max(1, round(p.iteration_s / period))  # control steps an action is held at most
     log_every = max(1, round(p.log_period_s / period))
     max_steps = int(math.ceil(p.timeout_s / period))
     stall_steps = int(math.ceil(p.stall_s / period)) if p.stall_s > 0 else 0
@@ -182,42 +213,24 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
     learning: list[dict] = []
     trial_iter = {k: 0 for k in learners}
     trial_reward = {k: 0.0 for k in learners}
-    collided_since = {k: False for k in learners}  # a collision onset during the pending transition
+    collided_since = {k: False for k in learners}  # a collision onset during the open iteration
+    iteration: dict[str, _Iteration] = {}  # open learning iteration per learned layer
     success, how, t_finish, path = False, "timeout", float("nan"), 0.0
     pose = scene.robot.pose()
     k = 0
     for k in range(max_steps + 1):
         t = world.t_s - t0
-        r: Readings = scene.sensors.read(pose, rng)
+        r: Readings = latch.apply(scene.sensors.read(pose, rng), *contacts.sides(pose))
         wstate = wander_update(wstate, t, dz.wander, rng)
         stop_resp = stop(r, dz.stop)
-        # close the previous step's transitions (sec. 2.2: take a, observe r, s'; update Q)
         states = {layer: dz.of(layer).state(r) for layer in learners}
-        for layer, qb in learners.items():
-            tr = qb.observe(states[layer], dz.of(layer).reward(r), terminal=stop_resp.active)
-            if tr is None:
-                continue
-            tally.iterations[layer] += 1
-            tally.cumulative[layer] += tr.reward
-            trial_iter[layer] += 1
-            trial_reward[layer] += tr.reward
-            learning.append({**keys, "alpha": p.alpha, "trial": trial, "iteration": tally.iterations[layer],
-                             "trial_iteration": trial_iter[layer], "time_s": round(t, 9), "behaviour": layer,
-                             "state": tr.state, "action": tr.action, "action_name": qb.actions[tr.action].name,
-                             "next_state": tr.next_state, "reward": tr.reward,
-                             "cumulative_reward": tally.cumulative[layer], "collision": collided_since[layer],
-                             "terminal": bool(stop_resp.active), "q_delta": tr.delta})
-            collided_since[layer] = False
-        proposals = {layer: qb.propose(states[layer], rng) for layer, qb in learners.items()}
-        avoid_resp = proposals["avoid"][1] if "avoid" in learners else avoid(r, dz.avoid_fixed)
-        seek_resp = proposals["seek"][1] if "seek" in learners else seek(r, dz.seek_fixed)
-        d = subsumption(avoid_resp, stop_resp, seek_resp, wander(wstate, dz.wander))
-        if d.behavior in learners:
-            learners[d.behavior].commit(states[d.behavior], proposals[d.behavior][0])
-        progressed = heading_progress_m(goal_ref, pose) >= p.goal_distance_m
-        if d.stop:
+        # trial end, decided on this step's readings and pose: stop fires (and drives, or the learner is alone)
+        fixed_avoid = avoid(r, dz.avoid_fixed)
+        avoid_drives = learners["avoid"].released(states["avoid"]) if "avoid" in learners else fixed_avoid.active
+        at_candle = stop_resp.active and (not avoid_drives or ("avoid" in learners and learners["avoid"].everywhere))
+        if at_candle:
             success, how, t_finish = True, "candle", t
-        elif p.goal == "line" and progressed:
+        elif p.goal == "line" and heading_progress_m(goal_ref, pose) >= p.goal_distance_m:
             success, how, t_finish = True, "goal_line", t
         trace.append(pose)
         if not success and stall_steps and touch_run >= stall_steps:
@@ -226,8 +239,60 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
             if math.hypot(pose.x_m - old.x_m, pose.y_m - old.y_m) < p.stall_m and turned < STALL_YAW_RAD:
                 how = "stalled"
         done = success or how == "stalled" or k == max_steps
+        # layers above each learner (Fig. 7 order avoid > stop > seek > wander) that take the wheels this step
+        above = {"avoid": False, "seek": stop_resp.active or avoid_drives}
+        # close iterations: the state changed, the action was held it_steps, a higher layer took over, or the end
+        for layer, qb in learners.items():
+            it = iteration.get(layer)
+            if it is None:
+                continue
+            if not (done or above[layer] or states[layer] != it.state or k - it.k0 >= it_steps):
+                continue
+            del iteration[layer]
+            tr = qb.observe(states[layer], dz.of(layer).reward(r), terminal=at_candle)
+            if tr is None:
+                continue
+            tally.iterations[layer] += 1
+            tally.cumulative[layer] += tr.reward
+            trial_iter[layer] += 1
+            trial_reward[layer] += tr.reward
+            learning.append({**keys, "alpha": p.alpha, "trial": trial, "iteration": tally.iterations[layer],
+                             "trial_iteration": trial_iter[layer], "time_s": round(t, 9), "behaviour": layer,
+                             "state": tr.state, "action": tr.action, "action_name": it.name,
+                             "next_state": tr.next_state, "reward": tr.reward,
+                             "cumulative_reward": tally.cumulative[layer], "collision": collided_since[layer],
+                             "terminal": bool(at_candle), "q_delta": tr.delta,
+                             "duration_s": round((k - it.k0) * period, 9)})
+            collided_since[layer] = False
+        # open iterations: the learner acts where released, else (a Fig. 7 layer in state 0) it hands off
+        for layer, qb in learners.items():
+            if done or layer in iteration or above[layer]:
+                continue
+            st = states[layer]
+            if qb.released(st):
+                a, _ = qb.propose(st, rng)
+                qb.commit(st, a)
+                iteration[layer] = _Iteration(st, a, k, qb.actions[a].name)
+            else:
+                qb.hand_off(st)
+                iteration[layer] = _Iteration(st, -1, k, "")
+        held = {layer: (it.action, qb.actions[it.action]) for layer, qb in learners.items()
+                if (it := iteration.get(layer)) is not None and it.action >= 0}
+        resp = {layer: Response(act.v, act.omega, 1.0) for layer, (_, act) in held.items()}
+        avoid_resp = resp.get("avoid", INACTIVE) if "avoid" in learners else fixed_avoid
+        if "seek" in learners:
+            seek_resp = resp.get("seek", INACTIVE)
+        else:
+            seek_resp = seek(r, dz.seek_fixed)
+        wander_resp = wander(wstate, dz.wander)
+        if "seek" in learners and learners["seek"].everywhere:
+            wander_resp = INACTIVE  # the learned search target acts in all states: nothing below it drives
+        d = subsumption(avoid_resp, stop_resp, seek_resp, wander_resp)
+        for layer, it in iteration.items():
+            if it.action < 0 and not it.name:
+                it.name = d.behavior  # who drove the hand-off iteration (its first step)
         if k % log_every == 0 or done:
-            act = proposals[d.behavior][0] if d.behavior in learners else -1
+            act = held[d.behavior][0] if d.behavior in held else -1
             steps.append({"unit_id": unit.unit_id, "trial": trial, "t_s": round(t, 9), "x_m": pose.x_m,
                           "y_m": pose.y_m, "yaw_rad": pose.yaw_rad, "us_left_cm": r.us_left_cm,
                           "us_right_cm": r.us_right_cm, "light_left": r.light_left, "light_right": r.light_right,
@@ -239,7 +304,7 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
         world.step(n_sub)
         if contacts.update(world, scene.robot.body):
             for layer in learners:
-                collided_since[layer] = collided_since[layer] or learners[layer].pending is not None
+                collided_since[layer] = collided_since[layer] or layer in iteration
         touch_run = touch_run + 1 if contacts.touching else 0
         new = scene.robot.pose()
         path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
@@ -253,7 +318,8 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
                "total_reward": float(sum(trial_reward.values())),
                "reward_avoid": trial_reward.get("avoid", float("nan")),
                "reward_seek": trial_reward.get("seek", float("nan")),
-               "iterations": int(sum(trial_iter.values())), "control_steps": k + 1, "path_length_m": path,
+               "iterations": int(sum(trial_iter.values())), "iterations_avoid": trial_iter.get("avoid", 0),
+               "iterations_seek": trial_iter.get("seek", 0), "control_steps": k + 1, "path_length_m": path,
                "final_x_m": pose.x_m, "final_y_m": pose.y_m,
                "final_distance_m": math.hypot(pose.x_m - arena.candle.x_m, pose.y_m - arena.candle.y_m),
                "start_x_m": start.x_m, "start_y_m": start.y_m, "start_yaw_rad": start.yaw_rad}
@@ -288,4 +354,4 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
 
 _LEARNING_COLUMNS = ["experiment", "unit_id", "replicate", "seed", "alpha", "trial", "iteration", "trial_iteration",
                      "time_s", "behaviour", "state", "action", "action_name", "next_state", "reward",
-                     "cumulative_reward", "collision", "terminal", "q_delta"]
+                     "cumulative_reward", "collision", "terminal", "q_delta", "duration_s"]

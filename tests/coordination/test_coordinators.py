@@ -1,11 +1,32 @@
-"""Subsumption picks one behaviour by the sec. 3.1 priority; motor schema sums gain-weighted vectors."""
+"""Subsumption picks one behaviour by the sec. 3.1 priority; motor schema sums planar vectors (Arkin 1987)."""
+
+import math
 
 import pytest
 
-from legbots_cli.behaviors import AvoidSettings, Readings, SeekSettings, StopSettings, avoid, seek, stop
-from legbots_cli.coordination.motor_schema import blend, motor_schema
+from legbots_cli.behaviors import (
+    AvoidSettings,
+    Readings,
+    SeekSettings,
+    StopSettings,
+    WanderSettings,
+    WanderState,
+    avoid,
+    avoid_vector,
+    seek,
+    seek_vector,
+    stop,
+    wander_vector,
+)
+from legbots_cli.coordination.motor_schema import (
+    SchemaDrive,
+    SchemaVector,
+    motor_schema,
+    steer,
+    vector_sum,
+)
 from legbots_cli.coordination.subsumption import subsumption
-from legbots_cli.coordination.types import INACTIVE, Response, wheel_commands
+from legbots_cli.coordination.types import Response, wheel_commands
 
 WANDER = Response(0.5, 0.1, 1.0)
 GAINS = {"avoid": 1.0, "stop": 1.0, "seek": 0.7, "wander": 0.3}
@@ -37,29 +58,55 @@ def test_subsumption_priority_stop_then_seek_then_wander() -> None:
     assert d.behavior == "wander" and (d.left, d.right) == pytest.approx((0.4, 0.6))
 
 
-def test_motor_schema_hand_computed_sum() -> None:
-    a = Response(0.2, -0.4, 0.5)
-    k = Response(0.5, 0.4, 1.0)
-    w = Response(0.5, 0.1, 1.0)
-    d = motor_schema(a, INACTIVE, k, w, GAINS)
-    v = 1.0 * 0.5 * 0.2 + 0.7 * 0.5 + 0.3 * 0.5  # 0.6
-    om = 1.0 * 0.5 * -0.4 + 0.7 * 0.4 + 0.3 * 0.1  # 0.11
-    assert (d.left, d.right) == pytest.approx((v - om, v + om))
-    assert d.weights["avoid"] == pytest.approx(0.5) and d.weights["seek"] == pytest.approx(0.7)
-    assert d.behavior == "seek" and not d.stop
+def _schema(rd: Readings, turn: float = 0.0):
+    av, sk = AvoidSettings(), SeekSettings()
+    vectors = {"avoid": avoid_vector(rd, av, GAINS["avoid"]), "seek": seek_vector(rd, sk, GAINS["seek"]),
+               "wander": wander_vector(WanderState(turn=turn), WanderSettings(), GAINS["wander"])}
+    return motor_schema(vectors, stop(rd, StopSettings()).active, SchemaDrive())
+
+
+def test_motor_schema_hand_computed_planar_sum() -> None:
+    vs = {"seek": SchemaVector(0.7, 0.0), "wander": SchemaVector(0.0, 0.3), "avoid": SchemaVector(-0.2, -0.1)}
+    total = vector_sum(vs)
+    assert (total.x, total.y) == pytest.approx((0.5, 0.2)) and not total.dominant
+    phi = math.atan2(0.2, 0.5)
+    v, om = steer(total, SchemaDrive(cruise=0.5, turn_gain=0.4))
+    assert v == pytest.approx(0.5 * math.hypot(0.5, 0.2) * math.cos(phi))
+    assert om == pytest.approx(0.4 * phi / (math.pi / 2))
+    d = motor_schema(vs, False, SchemaDrive(cruise=0.5, turn_gain=0.4))
+    assert (d.left, d.right) == pytest.approx((v - om, v + om)) and d.behavior == "seek" and not d.stop
+
+
+def test_avoid_vector_arkin_magnitudes() -> None:
+    s = AvoidSettings(near_cm=25.0, very_near_cm=10.0)
+    assert avoid_vector(Readings(200, 200, 200, 200), s, 1.0).length == 0.0  # outside the sphere of influence
+    half = avoid_vector(Readings(17.5, 200, 200, 200), s, 1.0)  # halfway to the safety margin on the left
+    assert half.length == pytest.approx(0.5) and half.x < 0 and half.y < 0  # back and to the right
+    inside = avoid_vector(Readings(9, 8, 200, 200), s, 1.0)
+    assert inside.dominant and inside.length == math.inf and inside.x < 0
+
+
+def test_motor_schema_box_straight_ahead_candle_visible_behind_does_not_drive_on() -> None:
+    """Inside the safety margin the unbounded avoid vector wins over seek + wander: no forward command."""
+    rd = Readings(us_left_cm=9, us_right_cm=8, light_left=420, light_right=420)  # box ahead, candle bright behind
+    d = _schema(rd, turn=0.1)
+    assert d.behavior == "avoid" and d.left + d.right <= 0.0
+    # just outside the margin the robot still slows but seeks; farther out the obstacle has no say
+    far = _schema(Readings(us_left_cm=60, us_right_cm=60, light_left=420, light_right=420))
+    assert far.behavior == "seek" and far.left + far.right > 0.0 and far.weights["avoid"] == 0.0
 
 
 def test_motor_schema_blends_where_subsumption_switches() -> None:
     rd = Readings(us_left_cm=200, us_right_cm=22, light_left=260, light_right=320)  # obstacle right, light right
     a, s, k = responses(rd)
     sub = subsumption(a, s, k, WANDER)
-    ms = motor_schema(a, s, k, WANDER, GAINS)
+    ms = _schema(rd)
     assert sub.behavior == "avoid" and sub.right > sub.left  # turns left, away from the light
-    assert ms.right < ms.left  # the weak avoid contribution does not override seeking the light
+    assert ms.right < ms.left  # the weak avoid contribution (far from the safety margin) does not override the light
 
 
 def test_motor_schema_stop_brakes_everything() -> None:
-    d = blend({"avoid": Response(0.2, 0.4, 1.0), "stop": Response(0, 0, 1.0), "wander": WANDER}, GAINS)
+    d = _schema(Readings(200, 200, 750, 720))
     assert d.stop and (d.left, d.right) == (0.0, 0.0) and d.behavior == "stop"
 
 
