@@ -25,6 +25,8 @@ from legbots_cli.sim.world import World
 
 US_MAX_CM: float = 255.0  # NXT ultrasonic full scale; also the "no echo" value, cm
 LIGHT_MAX: float = 1023.0  # NXT raw light reading full scale (10-bit ADC)
+US_RAY_SETBACK_M: float = 0.05  # rays start this far behind the transducer (above the brick, where no solid can
+#   be), so a surface touching or overlapping the sensor face is found, and read as inside the minimum range, m
 MIN_LIGHT_DISTANCE_M: float = 0.03  # the inverse-square law is capped closer than this (sensor aperture), m
 
 
@@ -97,9 +99,9 @@ class SensorSuite:
             origin, yaw = _mount_world(pose, mount)
             for off in self._offsets:
                 a = yaw + off
-                starts.append(origin.tolist())
-                ends.append([origin[0] + self._range_m * math.cos(a), origin[1] + self._range_m * math.sin(a),
-                             origin[2]])
+                c, s = math.cos(a), math.sin(a)
+                starts.append([origin[0] - US_RAY_SETBACK_M * c, origin[1] - US_RAY_SETBACK_M * s, origin[2]])
+                ends.append([origin[0] + self._range_m * c, origin[1] + self._range_m * s, origin[2]])
         light_origins = []
         for mount in light_mounts:
             origin, yaw = _mount_world(pose, mount)
@@ -117,8 +119,8 @@ class SensorSuite:
             if not fractions:
                 us_cm.append(US_MAX_CM)
                 continue
-            true_cm = min(fractions) * US_MAX_CM
-            if true_cm < self.us.min_range_cm:  # inside the minimum range: no echo
+            true_cm = min(fractions) * (US_MAX_CM + 100.0 * US_RAY_SETBACK_M) - 100.0 * US_RAY_SETBACK_M
+            if true_cm < self.us.min_range_cm:  # inside the minimum range (or touching the face): no echo
                 us_cm.append(US_MAX_CM)
                 continue
             cm = true_cm + us_noise[i]

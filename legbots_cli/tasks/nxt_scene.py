@@ -64,10 +64,13 @@ class ContactCounter:
         return new
 
     def sides(self, pose: Pose2D) -> tuple[bool, bool]:
-        """(left, right): whether a current contact lies on the robot's left / right (both near the centre line)."""
+        """(left, right): whether a current contact ahead of the axle lies on the robot's left / right (both when
+        near the centre line); contacts behind the axle are out of the forward-looking sensors' reach."""
         left = right = False
         c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
         for x, y in self.points:
+            if c * (x - pose.x_m) + s * (y - pose.y_m) <= 0.0:
+                continue
             lateral = -s * (x - pose.x_m) + c * (y - pose.y_m)
             left = left or lateral > -SIDE_BAND_M
             right = right or lateral < SIDE_BAND_M

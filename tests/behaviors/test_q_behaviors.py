@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from legbots_cli.behaviors.q_behaviors import (AvoidDesign, QAction, QBehavior, SearchDesign, pair_state)
-from legbots_cli.behaviors.readings import Readings
+from legbots_cli.behaviors.readings import TOUCHING_CM, RangeLatch, Readings
 
 AV = AvoidDesign(near_cm=30.0, very_near_cm=15.0)
 SE = SearchDesign(near_level=230.0, very_near_level=330.0)
@@ -61,13 +61,46 @@ def _behaviour(alpha: float = 0.5, gamma: float = 0.5) -> QBehavior:
     return QBehavior.create("avoid", acts, alpha=alpha, gamma=gamma)
 
 
-def test_not_released_in_state_0_and_response_is_the_action_vector() -> None:
-    qb = _behaviour()
+def test_alone_the_learner_acts_and_learns_in_state_0() -> None:
+    """Secs. 4.4-4.6: the learned behaviour alone drives in all four states, state 0 included."""
+    qb = QBehavior.create("avoid", _behaviour().actions, alpha=0.5, gamma=0.5, everywhere=True)
+    rng = np.random.default_rng(0)
+    a, resp = qb.propose(0, rng)
+    assert 0 <= a < 3 and resp.active and (resp.v, resp.omega) == (qb.actions[a].v, qb.actions[a].omega)
+    qb.commit(0, a)
+    qb.observe(0, 2.0)
+    assert qb.learner.q[0, a] == pytest.approx(1.0)
+
+
+def test_as_a_layer_state_0_is_handed_off_and_its_value_learned() -> None:
+    """Sec. 4.7 / Fig. 7: released in states 1-3; the lower layers' iterations in state 0 teach Q(0, .)."""
+    qb = _behaviour(alpha=0.5, gamma=0.5)
     rng = np.random.default_rng(0)
     a, resp = qb.propose(0, rng)
     assert a == -1 and not resp.active
     a, resp = qb.propose(2, rng)
-    assert 0 <= a < 3 and resp.active and (resp.v, resp.omega) == (qb.actions[a].v, qb.actions[a].omega)
+    assert 0 <= a < 3 and resp.active
+    with pytest.raises(ValueError):
+        qb.hand_off(2)
+    qb.hand_off(0)
+    tr = qb.observe(0, 2.0)  # wander drove one iteration in state 0 and earned +2
+    assert tr is not None and tr.action == -1 and np.allclose(qb.learner.q[0], 1.0)  # never a frozen zero
+    qb.commit(3, 1)
+    qb.observe(0, 2.0)  # leaving "near both" for state 0 bootstraps on the learned value of state 0
+    assert qb.learner.q[3, 1] == pytest.approx(0.5 * (2.0 + 0.5 * 1.0))
+
+
+def test_range_latch_a_bump_is_very_near_and_punished() -> None:
+    """An echo lost right after a near reading, or a touching side, reads 0 cm: a bump yields a negative reward."""
+    latch = RangeLatch(near_cm=30.0)
+    assert latch.apply(_us(20, 120)) == _us(20, 120)
+    lost = latch.apply(_us(255, 120))  # the box came inside the minimum range on the left
+    assert lost.us_left_cm == TOUCHING_CM and AV.reward(lost) == -1.0 and AV.state(lost) == 1
+    assert latch.apply(_us(255, 255)).us_left_cm == TOUCHING_CM  # still no echo: still touching
+    assert latch.apply(_us(40, 255)).us_left_cm == 40  # a real echo again; the right side was far: stays 255
+    pressed = RangeLatch(near_cm=30.0).apply(_us(255, 255), touch_left=True, touch_right=True)
+    assert AV.reward(pressed) == -2.0 and AV.state(pressed) == 3
+    assert RangeLatch(near_cm=30.0).apply(_us(255, 255)) == _us(255, 255)  # open space is no bump
 
 
 def test_observe_applies_watkins_update_only_after_commit() -> None:

@@ -91,3 +91,17 @@ def test_noise_comes_only_from_the_generator(scene) -> None:
     assert a == b
     assert len({x.us_left_cm for x in c}) > 1 and len({x.light_left for x in c}) > 1
     assert LIGHT_LEFT.yaw_rad > 0
+
+
+def test_ultrasonic_minimum_range_gives_no_echo(scene) -> None:
+    """NXT 9846: a surface inside the ~6 cm minimum range returns no echo (255), as when pressed against it."""
+    w, built, robot = scene
+    rng = np.random.default_rng(0)
+    us = UltrasonicModel(n_rays=7, noise_cm=0.0)
+    quiet = SensorSuite(w, robot.body, built, us, LightModel(noise=0.0))
+    near = Pose2D(1.0, US_LEFT.x_m + 0.03, -math.pi / 2)  # the sensors 3 cm from the south wall
+    assert quiet.read(near, rng).us_left_cm == 255.0
+    ok = Pose2D(1.0, US_LEFT.x_m + 0.12, -math.pi / 2)  # 12 cm: a normal echo
+    assert quiet.read(ok, rng).us_left_cm == pytest.approx(12.0 / math.cos(math.radians(5.0)), abs=1)
+    blind = SensorSuite(w, robot.body, built, UltrasonicModel(n_rays=7, noise_cm=0.0, min_range_cm=0.0))
+    assert blind.read(near, rng).us_left_cm <= 4.0  # without the minimum range the 3 cm would be measured

@@ -32,7 +32,10 @@ def test_tables_have_the_columns_and_one_episode_per_trial(short_run) -> None:
     assert EPISODE_COLUMNS <= set(ep.columns) and LEARNING_COLUMNS <= set(lr.columns) and STEP_COLUMNS <= set(st.columns)
     assert list(ep["trial"]) == [1, 2, 3] and (ep["replicate"] == 2).all() and (ep["alpha"] == 0.7).all()
     assert len(lr) > 0 and set(lr["behaviour"]) == {"avoid"}
-    assert set(lr["state"]) <= {1, 2, 3} and set(lr["reward"]) <= {2.0, -1.0, -2.0}
+    assert set(lr["state"]) <= {0, 1, 2, 3} and set(lr["reward"]) <= {2.0, -1.0, -2.0}
+    # alone (sec. 4.4) the learner acts and learns in state 0 too: every iteration is one of its actions
+    assert 0 in set(lr["state"]) and (lr["action"] >= 0).all()
+    assert (lr["duration_s"] <= qn.Params().iteration_s + 1e-9).all() and (lr["duration_s"] > 0).all()
     assert (ep["duration_s"] <= 6.0 + 1e-9).all()
     assert set(ep["finish"]) <= {"candle", "goal_line", "timeout", "stalled"}
 
@@ -59,8 +62,49 @@ def _replay(lr, p, reset_each_trial: bool) -> np.ndarray:
             q[:] = 0.0
         trial = r.trial
         target = r.reward + (0.0 if r.terminal else p.gamma * q[r.next_state].max())
-        q[r.state, r.action] += p.alpha * (target - q[r.state, r.action])
+        cols = slice(None) if r.action < 0 else r.action  # a hand-off moves the whole row of its state
+        q[r.state, cols] += p.alpha * (target - q[r.state, cols])
     return q
+
+
+FORWARD_ONLY = [{"name": "forward", "v": 0.4, "omega": 0.0}]
+
+
+@pytest.fixture(scope="module")
+def into_the_box():
+    """A robot whose only action is forward, from home_centre straight at the simple arena's box."""
+    return _run(5, n_trials=1, timeout_s=6.0, alpha=1.0, avoid_actions=FORWARD_ONLY)
+
+
+def test_a_bump_yields_a_negative_reward(into_the_box) -> None:
+    lr, ep = into_the_box.tables["learning"], into_the_box.tables["episodes"]
+    assert int(ep["collisions"].iloc[0]) >= 1 and lr["collision"].any()
+    assert (lr.loc[lr["collision"], "reward"] < 0).all()  # the iteration with the bump is punished
+    last = lr.iloc[-1]  # pressed against the box until the trial stalls: very near on both sides, never +2
+    assert ep["finish"].iloc[0] == "stalled" and last["reward"] == -2.0 and last["next_state"] == 3
+
+
+def test_penalty_reaches_the_action_that_caused_it_within_two_iterations(into_the_box) -> None:
+    """Iteration = action held until the state changes or iteration_s: very near is 1-2 iterations from near, so
+    the -2 lands at most one iteration after the first forward taken in "near", and Q(near, forward) turns negative."""
+    lr = into_the_box.tables["learning"].reset_index(drop=True)
+    first_near = int(np.flatnonzero(lr["state"].to_numpy() != 0)[0])
+    first_penalty = int(np.flatnonzero(lr["reward"].to_numpy() < 0)[0])
+    assert 0 <= first_penalty - first_near <= 1
+    q = np.load(io.BytesIO(into_the_box.blobs["q_final.npy"]))
+    assert q[int(lr["state"].iloc[first_near]), 0] < 0.0
+
+
+def test_as_a_fig7_layer_state_0_is_learned_from_the_lower_layers() -> None:
+    out = _run(6, n_trials=1, timeout_s=6.0, scope="layer")
+    lr = out.tables["learning"]
+    hand = lr[lr["action"] < 0]
+    assert len(hand) > 0 and (hand["state"] == 0).all() and set(hand["action_name"]) <= {"wander", "seek", "stop"}
+    assert (lr.loc[lr["action"] >= 0, "state"] != 0).all()  # the learner itself acts only in states 1-3
+    q = np.load(io.BytesIO(out.blobs["q_final.npy"]))
+    assert np.all(q[0] == q[0, 0]) and q[0, 0] > 0.0  # V(0) learned from the +2 iterations, not a frozen 0
+    p = qn.Params(n_trials=1, timeout_s=6.0, scope="layer")
+    assert np.allclose(q, _replay(lr, p, reset_each_trial=False))
 
 
 def test_same_seed_same_tables_other_seed_differs() -> None:
@@ -93,4 +137,8 @@ def test_params_are_checked() -> None:
         qn.Params(avoid_actions=[{"name": "a", "v": 0.1, "omega": 0.0}, {"name": "a", "v": 0.2, "omega": 0.0}])
     with pytest.raises(ValidationError):
         qn.Params(coordinator="motor_schema")
+    with pytest.raises(ValidationError):
+        qn.Params(learn="both", scope="alone")
+    with pytest.raises(ValidationError):
+        qn.Params(iteration_s=0.05, control_period_s=0.1)
     assert qn.episodes(qn.Params(n_trials=7)) == 7

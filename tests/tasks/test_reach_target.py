@@ -59,3 +59,13 @@ def test_params_reject_unknown_home_and_inconsistent_thresholds() -> None:
         rt.Params(us_near_cm=10.0, us_very_near_cm=20.0)
     with pytest.raises(ValidationError):
         rt.Params(not_a_knob=1)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_motor_schema_keeps_off_the_box_between_robot_and_candle(seed: int) -> None:
+    """Fig. 13 scene: a box ahead (front-right) and the candle visible beyond it.  Arkin's unbounded avoid vector
+    inside the safety margin dominates the pull of the candle, so the motor-schema robot never touches the box."""
+    out = _run(seed, arena="target_vs_obstacle", coordinator="motor_schema", timeout_s=20.0)
+    e, steps = out.tables["episodes"].iloc[0], out.tables["steps"]
+    assert steps["light_right"].iloc[0] > rt.Params().light_near  # the candle is in sight from the start
+    assert int(e["collisions"]) == 0 and bool(e["success"])
