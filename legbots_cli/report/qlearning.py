@@ -47,6 +47,12 @@ def _ranked(e: pd.DataFrame, col: str = "time_s") -> np.ndarray:
     return np.where(e["success"].astype(bool), e[col].astype(float), BIG)
 
 
+def search_iterations(eps: pd.DataFrame) -> pd.Series:
+    """Fig. 21's count per trial: the search-target behaviour's learning iterations (not all control steps)."""
+    col = "iterations_seek" if "iterations_seek" in eps.columns else "iterations"
+    return eps[col].astype(float)
+
+
 def _fmt_rank_ci(values: np.ndarray, digits: int = 1) -> str:
     """Median [95 % CI] of values in which BIG means 'not finished'."""
     med, lo, hi = median_ci(values)
@@ -364,10 +370,11 @@ def _trial_table(eps: pd.DataFrame, group: str | None) -> str:
                     "time (s)": _fmt_rank_ci(_ranked(g)),
                     "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),
                     "reward": fmt_ci(*median_ci(g["total_reward"]), digits=0),
-                    "iterations": fmt_ci(*median_ci(g["control_steps"]), digits=0)})
+                    "iterations": fmt_ci(*median_ci(g["iterations"]), digits=0)})
         rows.append(row)
     return ("## Trials\n\nMedian [95 % CI] over robots per trial; time of an unfinished trial counts as *not "
-            "finished*; iterations = control steps of the trial.\n\n" + pd.DataFrame(rows).to_markdown(index=False)
+            "finished*; iterations = learning iterations of the trial (an action held until the state changes or "
+            "iteration_s).\n\n" + pd.DataFrame(rows).to_markdown(index=False)
             + "\n")
 
 
@@ -376,8 +383,8 @@ def _common_figures(run: RunData, eps: pd.DataFrame, steps: pd.DataFrame | None,
     md = []
     if q_heatmaps(run, eps, group, actions, blob, out, "q_tables.png", title):
         md.append("## Learned Q-tables\n\nFinal Q-table of each robot, median over robots per condition "
-                  "(rows: the four sec. 3.1 states; the behaviour is not released in state 0, so its row stays at "
-                  "the initial value).\n\n![Q-tables](q_tables.png)\n")
+                  "(rows: the four sec. 3.1 states; alone the behaviour acts in state 0 too; as a Fig. 7 layer its "
+                  "state-0 row is the value learned while the lower layers drive).\n\n![Q-tables](q_tables.png)\n")
     if steps is not None and len(steps):
         arena = str(eps["arena"].iloc[0])
         trajectories(eps, steps, group, arena, out, "trajectories.png",
@@ -393,13 +400,15 @@ def _search_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, ste
     fnd, p = paper["findings"], _params(run)
     group = "home"
     md = [_trial_table(eps, group)]
-    cap = math.ceil(float(p.get("timeout_s", 30.0)) / float(p.get("control_period_s", 0.1))) + 1
-    iters = np.where(eps["success"].astype(bool), eps["control_steps"].astype(float), float(cap))
+    n_it = search_iterations(eps)
+    cap = int(n_it.max()) if len(n_it) else 0
+    iters = np.where(eps["success"].astype(bool), n_it, float(cap))
     per_trial_curve(eps.assign(iters=iters), group, "iters", out, "iterations.png",
-                    "iterations (control steps) to the candle", "Fig. 21 style: iterations to reach the target",
+                    "search-target learning iterations to the candle", "Fig. 21 style: iterations to reach the target",
                     ceiling=float(cap))
-    md.append("## Iterations to reach the target (Fig. 21)\n\nMedian over robots with a 95 % bootstrap band; an "
-              f"unfinished trial (timeout or stuck) is drawn at the timeout's {cap} iterations (dotted line).\n\n"
+    md.append("## Iterations to reach the target (Fig. 21)\n\nMedian over robots with a 95 % bootstrap band of the "
+              "search-target behaviour's learning iterations per trial; an unfinished trial (timeout or stuck) is "
+              f"drawn at the largest count of any trial, {cap} iterations (dotted line).\n\n"
               "![iterations](iterations.png)\n")
     seek = learning[learning["behaviour"] == "seek"]
     names = reward_curves(seek, group, out, "search", "Search-target learning")
@@ -413,8 +422,9 @@ def _search_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, ste
     last = int(eps["trial"].max())
     b = eps[eps["trial"] == 1].sort_values("unit_id")
     a = eps[eps["trial"] == last].sort_values("unit_id")
-    pw = _one_sided_less(_ranked(a, "control_steps"), _ranked(b, "control_steps"))
-    mb, ma = _fmt_rank_ci(_ranked(b, "control_steps"), 0), _fmt_rank_ci(_ranked(a, "control_steps"), 0)
+    a, b = a.assign(search_iterations=search_iterations(a)), b.assign(search_iterations=search_iterations(b))
+    pw = _one_sided_less(_ranked(a, "search_iterations"), _ranked(b, "search_iterations"))
+    mb, ma = _fmt_rank_ci(_ranked(b, "search_iterations"), 0), _fmt_rank_ci(_ranked(a, "search_iterations"), 0)
     findings.append(Finding(fnd["search_faster_later"]["claim"], fnd["search_faster_later"]["source"],
                             bool(np.isfinite(pw) and pw < P_LEVEL),
                             f"iterations to the candle, trial 1 {mb}, trial {last} {ma} (median [95 % CI] over "
@@ -486,10 +496,12 @@ def _assumptions(run: RunData) -> list[str]:
         "dithering in front of an obstacle that sat in the blind gap between the two ultrasonic cones.",
         f"Learning: Watkins Q-learning, alpha "
         f"{run.config.get('grid', {}).get('alpha') or p.get('alpha')}, gamma {p.get('gamma')}, "
-        f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per control "
-        f"step in which the learned behaviour drove (period {p.get('control_period_s')} s, the NXC loop pinging both "
-        "ultrasonic sensors in turn); the learned behaviour is released in states 1-3 and hands control to the "
-        "lower layers in state 0; a transition ending at the candle (stop) is terminal.",
+        f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per learning "
+        f"iteration, an action held until the state changes or {p.get('iteration_s')} s (sensing every "
+        f"{p.get('control_period_s')} s, the NXC loop pinging both ultrasonic sensors in turn); scope "
+        f"{p.get('scope')}: alone = the learned behaviour acts in all four states (secs. 4.4-4.6), layer = released "
+        "in states 1-3, with Q(0, .) learned from the iterations the lower layers drive in state 0 (sec. 4.7); a "
+        "transition ending at the candle (stop) is terminal.",
         f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
         f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
         + ("Finishing the obstacle task = the axle crosses a goal line "
@@ -499,8 +511,9 @@ def _assumptions(run: RunData) -> list[str]:
         f"(in contact for {p.get('stall_s')} s while its axle moved less than {p.get('stall_m')} m and it turned less "
         "than 0.3 rad: the experimenter lifts it).",
         "Collisions are contact onsets with walls or obstacles, checked once per control step. The ultrasonic "
-        "model returns no echo when the sensor face touches the obstacle (rays start inside it), so a robot "
-        "pressed against a box reads 'far' - the kind of ultrasonic limitation the paper's Fig. 23 describes.",
+        "model has the NXT 9846's minimum range (no echo from a surface nearer than 6 cm, e.g. when pressed "
+        "against it); the robot reads an echo lost right after a near reading, or a side in contact ahead of the "
+        "axle, as 0 cm, so a bump is very near and punished (-1 / -2).",
         f"Fixed behaviours (search target, stop, wander, and avoid for the baseline) as in the Table 1 robot: cruise "
         f"{p.get('cruise_speed')}, avoid speed {p.get('avoid_speed')} / turn {p.get('avoid_turn')}, search turn gain "
         f"{p.get('seek_turn_gain')}, wander turn +/-{p.get('wander_turn_max')} every {p.get('wander_period_s')} s.",

@@ -45,3 +45,10 @@ def test_search_and_navigation_reports(tmp_path: Path, name: str, expect: str) -
     section = qlearning.build(run, tmp_path / "rep")
     assert expect in section.markdown
     assert section.findings and all(f.evidence for f in section.findings)
+
+
+def test_fig21_counts_search_learning_iterations_not_control_steps() -> None:
+    import pandas as pd
+    eps = pd.DataFrame({"success": [True, False], "control_steps": [300, 301], "iterations": [61, 70],
+                        "iterations_seek": [61, 70]})
+    assert qlearning.search_iterations(eps).tolist() == [61.0, 70.0]
