@@ -158,7 +158,9 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         "limited to 0.3 N*m (60 % of the 0.5 N*m stall torque).",
         "Sensor mounts: ultrasonic at 0.10 m height, +/-20 deg outwards; light sensors at 0.04 m, +/-30 deg outwards.",
         f"Ultrasonic model: {g('us_rays', 7)} horizontal rays over a {math.degrees(g('us_cone_rad', math.radians(30))):.0f} "
-        f"deg cone, nearest echo in whole cm, 255 = no echo, Gaussian noise {g('us_noise_cm', 1.0)} cm.",
+        f"deg cone, nearest echo in whole cm, 255 = no echo, Gaussian noise {g('us_noise_cm', 1.0)} cm; no echo from "
+        f"a surface nearer than {g('us_min_range_cm', 6.0)} cm (NXT 9846 minimum range), read by the robot as 0 cm "
+        "when the echo was near just before or the front touches a solid.",
         f"Light model: ambient + I1 cos(theta)^{g('light_cos_power', 1.0)} / d^2, zero candle term when a ray to the "
         f"flame is blocked, Gaussian noise {g('light_noise', 2.0)} counts, clipped to 1023.",
         f"Thresholds: obstacle near < {g('us_near_cm', 25.0)} cm (avoid fully active and reversing at "
@@ -168,9 +170,11 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         f"and wander; avoid forward {g('avoid_speed', 0.2)} and turn {g('avoid_turn', 0.4)}; search turn "
         f"{g('seek_turn_gain', 0.4)} at full left/right imbalance; wander turn uniform in +/-"
         f"{g('wander_turn_max', 0.2)}, redrawn every {g('wander_period_s', 1.0)} s.",
-        f"Motor-schema gains: avoid {g('gain_avoid', 1.0)} (times an activation rising linearly from the near to "
-        f"the very-near range), search {g('gain_seek', 0.7)}, wander {g('gain_wander', 0.3)} (search + wander = 1 "
-        "so free-space cruise equals subsumption's); the released stop schema brakes the sum to zero.",
+        f"Motor schema (Arkin 1987): planar vectors summed, then steered along (forward = cruise x min(|V|, 1) x "
+        f"cos(phi), turn = {g('schema_turn_gain', 0.4)} x phi / 90 deg); gains avoid {g('gain_avoid', 1.0)} (zero "
+        "beyond the near range, rising linearly to the very-near range, unbounded and dominant inside it), search "
+        f"{g('gain_seek', 0.7)} towards the light bearing, wander {g('gain_wander', 0.3)} along its random turn "
+        "(search + wander = 1 so free-space cruise equals subsumption's); the released stop schema brakes the sum.",
         f"Timing: physics step {g('dt_s', 1 / 240):.5f} s, control period {g('control_period_s', 0.05)} s, "
         f"timeout {g('timeout_s', 120.0)} s, start-pose jitter {g('pose_jitter_xy_m', 0.01)} m / "
         f"{g('pose_jitter_yaw_rad', 0.035)} rad (std).",
