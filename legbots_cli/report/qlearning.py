@@ -350,13 +350,28 @@ def _avoid_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame, step
                           "Obstacle-avoidance learning")
     fig_a, fig_b = ("Fig. 16", "Fig. 17") if not multi else ("Fig. 16 style", "Fig. 19")
     md.append(f"## Rewards ({fig_a} and {fig_b})\n\nMedian over robots with a 95 % bootstrap band; the reward "
-              f"average is over consecutive blocks of {BIN} learning iterations (a learning iteration = a control "
-              f"step in which the learned avoid behaviour drove). A curve stops where fewer than half of its "
+              f"average is over consecutive blocks of {BIN} learning iterations (a learning iteration = one action "
+              f"held until the state changes or {p.get('iteration_s')} s). A curve stops where fewer than half of its "
               f"robots are still learning.\n\n![average reward]({names[0]})\n\n![accumulated reward]({names[1]})\n")
+    md.append(_why_unfinished(eps, learning))
     findings.extend(_avoid_learning_findings(eps, learning, paper["findings"]))
     md.append(_common_figures(run, eps, steps, group, [a["name"] for a in p.get("avoid_actions", [])],
                               "q_final_avoid.npy", out, "Learned obstacle-avoidance Q-table"))
     return "\n".join(md), findings
+
+
+def _why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
+    """One checkable sentence on why trials end unfinished: the sec. 3.1 reward does not pay for passing."""
+    avoid = learning[learning["behaviour"] == "avoid"]
+    last = avoid[avoid["trial"] == avoid["trial"].max()] if len(avoid) else avoid
+    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
+    zero = float((last["state"] == 0).mean()) if len(last) else math.nan
+    n_to = int((eps["finish"] == "timeout").sum())
+    return ("Why trials end unfinished: the sec. 3.1 reward pays +2 for every iteration that is not very near, "
+            "whether the robot passes the obstacle or stays clear of it, so in the last trial "
+            f"{neg:.1%} of the learning iterations were punished and {zero:.0%} were spent in state 0 (far on both "
+            f"sides), while {n_to} of {len(eps)} trials ended at the timeout (see the trajectories and the state-0 "
+            "row of the Q-tables).\n")
 
 
 def _trial_table(eps: pd.DataFrame, group: str | None) -> str:
