@@ -20,7 +20,7 @@ params:
   goal: line
   timeout_s: 6
   stall_s: 2.0
-file: /work/main/tests/golden/qlearning_small/experiment.yaml
+file: /work/wt/h10/tests/golden/qlearning_small/experiment.yaml
 resolved_params:
 - arena: simple
   home: home_centre
@@ -34,6 +34,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -49,6 +50,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
   learn: avoid
   n_trials: 3
@@ -56,6 +58,8 @@ resolved_params:
   goal_distance_m: 0.75
   stall_s: 2.0
   stall_m: 0.02
+  iteration_s: 0.5
+  scope: alone
   light_very_near: 330.0
   alpha: 0.5
   gamma: 0.7
@@ -107,6 +111,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -122,6 +127,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
   learn: avoid
   n_trials: 3
@@ -129,6 +135,8 @@ resolved_params:
   goal_distance_m: 0.75
   stall_s: 2.0
   stall_m: 0.02
+  iteration_s: 0.5
+  scope: alone
   light_very_near: 330.0
   alpha: 1.0
   gamma: 0.7

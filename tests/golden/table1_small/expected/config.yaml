@@ -17,7 +17,7 @@ grid:
 params:
   arena: complete
   timeout_s: 30
-file: /work/main/tests/golden/table1_small/experiment.yaml
+file: /work/wt/h10/tests/golden/table1_small/experiment.yaml
 resolved_params:
 - arena: complete
   home: home1
@@ -31,6 +31,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -46,6 +47,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
   home: home1
@@ -59,6 +61,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -74,6 +77,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
   home: home2
@@ -87,6 +91,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -102,6 +107,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
   home: home2
@@ -115,6 +121,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -130,6 +137,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
   home: home3
@@ -143,6 +151,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -158,6 +167,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
   home: home3
@@ -171,6 +181,7 @@ resolved_params:
   us_noise_cm: 1.0
   us_rays: 7
   us_cone_rad: 0.5235987755982988
+  us_min_range_cm: 6.0
   light_noise: 2.0
   light_cos_power: 1.0
   cruise_speed: 0.5
@@ -186,4 +197,5 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
