@@ -374,6 +374,23 @@ def _why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
             "row of the Q-tables).\n")
 
 
+def _why_navigation(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
+    """One checkable sentence on the learned layer's last trial: how often punished, how often it drove forward."""
+    av = learning[learning["behaviour"] == "avoid"]
+    last = av[av["trial"] == av["trial"].max()]
+    own = last[last["action"] >= 0]
+    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
+    fwd = float((own["action_name"] == "forward").mean()) if len(own) else math.nan
+    t_last = eps[eps["trial"] == eps["trial"].max()]
+    to = {k: int((g["finish"] == "timeout").sum()) for k, g in t_last.groupby("learn")}
+    n = {k: len(g) for k, g in t_last.groupby("learn")}
+    return ("Why: in the last trial the learned layer was punished in "
+            f"{neg:.1%} of its iterations and chose forward in {fwd:.0%} of the near-state iterations it drove: the "
+            "sec. 3.1 reward pays +2 for staying clear whether or not the robot makes progress, so it turns away "
+            f"from every obstacle and {to.get('avoid', 0)} of {n.get('avoid', 0)} learned last trials timed out "
+            f"(fixed: {to.get('none', 0)} of {n.get('none', 0)}).\n")
+
+
 def _trial_table(eps: pd.DataFrame, group: str | None) -> str:
     """Per condition and trial: finished share, time, collisions, reward and iterations (medians [95 % CI])."""
     keys = ([group] if group else []) + ["trial"]
@@ -483,6 +500,7 @@ def _navigation_section(run: RunData, eps: pd.DataFrame, learning: pd.DataFrame 
                               "Learned avoidance on the complete arena")
         md.append(f"## Rewards of the learned avoid layer\n\n![average reward]({names[0]})\n\n"
                   f"![accumulated reward]({names[1]})\n")
+        md.append(_why_navigation(eps, learning))
     md.append(_common_figures(run, lr if len(lr) else eps, steps, "home",
                               [x["name"] for x in p.get("avoid_actions", [])], "q_final_avoid.npy", out,
                               "Learned obstacle-avoidance Q-table (complete arena)"))
