@@ -6,5 +6,19 @@ from legbots_cli.behaviors.seek import SeekSettings, seek, seek_vector
 from legbots_cli.behaviors.stop import StopSettings, stop
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander, wander_update, wander_vector
 
-__all__ = ["AvoidSettings", "Readings", "SeekSettings", "StopSettings", "WanderSettings", "WanderState",
-           "avoid", "avoid_vector", "seek", "seek_vector", "stop", "wander", "wander_update", "wander_vector"]
+__all__ = [
+    "AvoidSettings",
+    "Readings",
+    "SeekSettings",
+    "StopSettings",
+    "WanderSettings",
+    "WanderState",
+    "avoid",
+    "avoid_vector",
+    "seek",
+    "seek_vector",
+    "stop",
+    "wander",
+    "wander_update",
+    "wander_vector",
+]

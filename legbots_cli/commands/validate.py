@@ -8,6 +8,7 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
+from legbots_cli.contracts import ExitStatus
 
 
 @guarded
@@ -26,7 +27,8 @@ def validate(
             bad += 1
             continue
         n = len(exp.conditions) * exp.replicates
-        console.out.print(f"ok {f}: task {exp.task}, {len(exp.conditions)} conditions x {exp.replicates} "
-                          f"replicates = {n} units")
+        console.out.print(
+            f"ok {f}: task {exp.task}, {len(exp.conditions)} conditions x {exp.replicates} replicates = {n} units"
+        )
     if bad:
-        raise typer.Exit(console.EXIT_BAD_INPUT)
+        raise typer.Exit(ExitStatus.BAD_INPUT)

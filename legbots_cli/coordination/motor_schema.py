@@ -69,8 +69,9 @@ def steer(total: SchemaVector, drive: SchemaDrive) -> tuple[float, float]:
     return v, omega
 
 
-def motor_schema(vectors: Mapping[str, SchemaVector], stop_active: bool, drive: SchemaDrive,
-                 stop_name: str = "stop") -> Decision:
+def motor_schema(
+    vectors: Mapping[str, SchemaVector], stop_active: bool, drive: SchemaDrive, stop_name: str = "stop"
+) -> Decision:
     """Sec. 3.1 motor schema: stop brakes; otherwise sum the schema vectors and steer along the sum."""
     weights = {name: v.length for name, v in vectors.items()}
     weights[stop_name] = 1.0 if stop_active else 0.0

@@ -12,53 +12,19 @@ from __future__ import annotations
 
 import hashlib
 from collections.abc import Callable
-from typing import Literal
 
 import numpy as np
 import pandas as pd
-from pydantic import Field, field_validator
 
-from legbots_cli.fuzzy.rewards import RewardScales
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.gait.cache import TransitionCache, cache_key
 from legbots_cli.gait.feasible import feasible_actions, feasible_count
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
-from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 
-Selection = Literal["random", "egreedy", "egreedy_0.1", "egreedy_0.2", "egreedy_0.5", "softmax", "ucb"]
-
-
-class Params(TaskParams):
-    """Knobs of a gait-learning unit; values the thesis does not give are marked in the experiment YAML."""
-
-    iterations: int = Field(150_000, ge=1)
-    selection: Selection = "random"  # egreedy_<eps> is shorthand for selection egreedy with that epsilon
-    epsilon: float = Field(0.1, ge=0.0, le=1.0)
-    softmax_beta: float = Field(5.0, gt=0.0)  # eq. 5.8 greediness beta (1 / temperature)
-    ucb_reward_bound: float = Field(1.0, gt=0.0)  # R of eq. 5.9: fuzzy rewards lie in [-1, 1]
-    reward: Literal["functional", "fuzzy6", "fuzzy_lambda"] = "fuzzy_lambda"  # Algorithm 1 line 9: Lambda FIS
-    alpha: float = Field(0.5, gt=0.0, le=1.0)
-    gamma: float = Field(0.8, ge=0.0, lt=1.0)  # the thesis's lambda < 1
-    faults: list[int] = Field(default_factory=list)  # disabled (limp) legs, 1..6
-    reward_scales: RewardScales = RewardScales()
-    dt_s: float = Field(1.0 / 120.0, gt=0.0, le=0.02)
-    solver_iterations: int = Field(30, ge=1)
-    settle_s: float = Field(1.0, gt=0.0)
-    margin_s: float = Field(0.15, ge=0.0)
-    rollout_steps: int = Field(60, ge=1)
-    log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
-    # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
-    # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
-    precompute: Literal["auto", "all", "lazy"] = "auto"
-    fill_workers: int = Field(1, ge=1, le=8)  # processes filling the feasible set (helpers share chunks by lock)
-
-    @field_validator("faults")
-    @classmethod
-    def _legs(cls, v: list[int]) -> list[int]:
-        if any(not 1 <= x <= 6 for x in v) or len(set(v)) != len(v):
-            raise ValueError("faults are distinct leg numbers 1..6")
-        return sorted(v)
+CONDITION_COLUMNS: dict[str, str] = {"reward": "reward_kind"}  # grid knob -> its column (`reward` is a number)
 
 
 def _precomputes(params: Params) -> bool:
@@ -78,8 +44,9 @@ def _selection(params: Params) -> tuple[str, float]:
 
 
 def sim_settings(params: Params) -> SimSettings:
-    return SimSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations, settle_s=params.settle_s,
-                       margin_s=params.margin_s)
+    return SimSettings(
+        dt_s=params.dt_s, solver_iterations=params.solver_iterations, settle_s=params.settle_s, margin_s=params.margin_s
+    )
 
 
 def transition_key(params: Params) -> str:
@@ -88,8 +55,9 @@ def transition_key(params: Params) -> str:
     from legbots_cli.robots.hexapod.urdf import URDF_PATH
 
     urdf = hashlib.sha256(URDF_PATH.read_bytes()).hexdigest()
-    return cache_key(geometry=load_geometry().model_dump(), urdf=urdf, settings=sim_settings(params),
-                     faults=list(params.faults))
+    return cache_key(
+        geometry=load_geometry().model_dump(), urdf=urdf, settings=sim_settings(params), faults=list(params.faults)
+    )
 
 
 def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[int, ...]) -> int:
@@ -103,17 +71,24 @@ def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[
     return cache.simulated
 
 
-def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulate,
-          progress: Callable[[int], None]) -> None:
-    """Simulate every feasible pair into the cache, with `fill_workers - 1` helper processes."""
+def _fill(
+    cache: TransitionCache,
+    params: Params,
+    settings: SimSettings,
+    simulate,
+    progress: Callable[[int], None],
+    workers: int,
+) -> None:
+    """Simulate every feasible pair into the cache, with `workers - 1` helper processes (the runner's UnitContext
+    .workers: the one place that decides how many processes a unit may use)."""
     helpers = []
-    if params.fill_workers > 1 and cache.folder is not None:
+    if workers > 1 and cache.folder is not None:
         import multiprocessing as mp
 
         ctx = mp.get_context("spawn")
-        pool = ctx.Pool(params.fill_workers - 1)
+        pool = ctx.Pool(workers - 1)
         args = (str(cache.folder.parents[1]), cache.key, settings, tuple(params.faults))
-        helpers = [pool.apply_async(_fill_helper, args) for _ in range(params.fill_workers - 1)]
+        helpers = [pool.apply_async(_fill_helper, args) for _ in range(workers - 1)]
         pool.close()
     reported = 0
 
@@ -128,7 +103,6 @@ def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulat
         for h in helpers:
             h.get()
     progress(feasible_count() - reported)  # chunks other processes simulated
-
 
 
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
@@ -147,24 +121,29 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     def sim(s: int, a: int):
         return cache.get(s, a, simulate)
 
-    loop = LoopSettings(iterations=params.iterations, selection=kind, reward=params.reward, alpha=params.alpha,
-                        gamma=params.gamma, epsilon=eps, softmax_beta=params.softmax_beta,
-                        ucb_reward_bound=params.ucb_reward_bound, scales=params.reward_scales)
+    loop = LoopSettings(
+        iterations=params.iterations,
+        selection=kind,
+        reward=params.reward,
+        alpha=params.alpha,
+        gamma=params.gamma,
+        epsilon=eps,
+        softmax_beta=params.softmax_beta,
+        ucb_reward_bound=params.ucb_reward_bound,
+        scales=params.reward_scales,
+    )
     try:
         if _precomputes(params):
-            _fill(cache, params, settings, simulate, ctx.progress)
+            _fill(cache, params, settings, simulate, ctx.progress, ctx.workers)
         res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
     finally:
         cache.flush()
         if simulator is not None:
             simulator.close()
 
-    ids = {"unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
-    knobs = {"selection": params.selection, "reward_kind": params.reward,
-             "faults": ",".join(map(str, params.faults))}  # condition keys in the form the report reads
-    cond = {k: (str(v) if isinstance(v, (list, tuple)) else v) for k, v in unit.condition.items()
-            if k not in knobs and k != "reward"}
-    ids = {**ids, **cond, **knobs}
+    # the knobs in the form the report reads (whether or not they are grid knobs); the run writer adds the
+    # unit's identity columns and its other grid knobs (CONDITION_COLUMNS names the renamed one)
+    ids = {"selection": params.selection, "reward_kind": params.reward, "faults": ",".join(map(str, params.faults))}
     log = res.log
     if params.log_every > 1:
         keep = (log["iteration"] % params.log_every == 0) | (log["iteration"] == params.iterations)
@@ -180,8 +159,11 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         summaries.append({"gait": gait, **summarise(steps)})
     rollout = pd.concat(walks, ignore_index=True).assign(**ids)
     eps_df = pd.DataFrame(summaries).assign(
-        **ids, iterations=params.iterations,
-        explored_fraction=res.learner.explored_fraction(), pairs_simulated=int(np.isfinite(res.rewards).sum()))
+        **ids,
+        iterations=params.iterations,
+        explored_fraction=res.learner.explored_fraction(),
+        pairs_simulated=int(np.isfinite(res.rewards).sum()),
+    )
 
     blobs = {f"q_{it}.npy": npy_blob(q) for it, q in res.snapshots.items()}
     blobs.update({f"explored_{it}.npy": npy_blob(m) for it, m in res.explored.items()})

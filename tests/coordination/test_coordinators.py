@@ -60,8 +60,11 @@ def test_subsumption_priority_stop_then_seek_then_wander() -> None:
 
 def _schema(rd: Readings, turn: float = 0.0):
     av, sk = AvoidSettings(), SeekSettings()
-    vectors = {"avoid": avoid_vector(rd, av, GAINS["avoid"]), "seek": seek_vector(rd, sk, GAINS["seek"]),
-               "wander": wander_vector(WanderState(turn=turn), WanderSettings(), GAINS["wander"])}
+    vectors = {
+        "avoid": avoid_vector(rd, av, GAINS["avoid"]),
+        "seek": seek_vector(rd, sk, GAINS["seek"]),
+        "wander": wander_vector(WanderState(turn=turn), WanderSettings(), GAINS["wander"]),
+    }
     return motor_schema(vectors, stop(rd, StopSettings()).active, SchemaDrive())
 
 
