@@ -249,6 +249,16 @@ def _table1(
         ev = "; ".join(
             f"{h}: motor schema {_secs(m)} vs subsumption {_secs(s)} (p = {p:.3f})" for h, m, s, p in per_home
         )
+        for h in homes:  # one checkable sentence where the motor-schema robot mostly fails to arrive
+            e = eps[(eps["home"] == h) & (eps["coordinator"] == "motor_schema")]
+            if len(e) and e["success"].mean() < 0.5:
+                ev += (
+                    f". Motor schema from {h} reached the candle in {int(e['success'].sum())}/{len(e)} runs without "
+                    f"touching anything ({e['collisions'].mean():.1f} collisions), ending a median "
+                    f"{e['final_distance_m'].median():.2f} m from it after {e['path_length_m'].median():.1f} m of path: "
+                    "it circles near its home (see the trajectories), where the avoid vectors of the walls and boxes around it "
+                    "cancel the wander vector"
+                )
         findings.append(
             Finding(
                 fnd["motor_schema_faster"]["claim"],
