@@ -5,11 +5,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
-from legbots_cli.config.yamlio import load_model
+from legbots_cli.config.yamlio import load_model, load_yaml
 
 
 class _Strict(BaseModel):
@@ -97,19 +98,52 @@ def known_arenas(directory: Path | None = None) -> list[str]:
 
 
 def arena_path(name_or_path: str | Path) -> Path:
-    """Resolve `complete` to arenas/complete.yaml, or accept a path to a YAML file; unknown names raise ConfigError."""
+    """Resolve `complete` to arenas/complete.yaml (confined there), or accept an explicit path to a .yaml file.
+
+    An explicit path (one with a `/` or a .yaml suffix) is read but never echoed: `load_arena` reports only the
+    line and field of what is wrong with it, never its values. Anything else raises ConfigError."""
     s = str(name_or_path)
     p = Path(s)
     if s.endswith((".yaml", ".yml")) or "/" in s or "\\" in s:
+        if not s.endswith((".yaml", ".yml")):
+            raise ConfigError("an arena is a name from arenas/ or a path to a .yaml file", field="arena")
         if not p.is_file():
             raise ConfigError("no such arena file", file=s)
         return p
-    candidate = data_dir("arenas") / f"{s}.yaml"
+    candidate = confined(data_dir("arenas"), f"{s}.yaml", field="arena", what="arena")
     if candidate.is_file():
         return candidate
     raise ConfigError(f"unknown arena {s!r}; known arenas: {', '.join(known_arenas()) or '(none)'}", field="arena")
 
 
+def _is_shipped(path: Path) -> bool:
+    """True for a file inside the project's arenas/ folder (its values may be shown in errors)."""
+    root = data_dir("arenas").resolve()
+    return root in path.resolve().parents
+
+
+def _load_quietly(path: Path) -> Arena:
+    """Validate a user-given arena file, naming the line and field of an error but none of its values."""
+    doc = load_yaml(path)
+    if not isinstance(doc.data, dict):
+        raise ConfigError("not an arena file (not a YAML mapping)", file=str(path), line=1)
+    try:
+        return Arena.model_validate(doc.data)
+    except ValidationError as e:
+        first = e.errors()[0]
+        loc = tuple(first["loc"])
+        msg = first["msg"].removeprefix("Value error, ")
+        if first["type"] == "extra_forbidden":
+            msg, loc_shown = "unknown field", loc[:-1]
+        else:
+            loc_shown = loc
+        field = ".".join(str(x) for x in loc_shown) or None
+        raise ConfigError(msg, file=str(path), line=doc.line_of(loc), field=field) from None
+
+
 def load_arena(name_or_path: str | Path) -> Arena:
     """Load and validate an arena by name (a file in arenas/) or by path; errors are ConfigError with file:line."""
-    return load_model(arena_path(name_or_path), Arena)
+    path = arena_path(name_or_path)
+    if _is_shipped(path):
+        return load_model(path, Arena)
+    return _load_quietly(path)

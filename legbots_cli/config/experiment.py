@@ -7,9 +7,9 @@ import itertools
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from legbots_cli.config import strict_yaml
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
@@ -22,7 +22,7 @@ class QuickProfile(BaseModel):
     """What the quick profile shortens: fewer replicates and/or cheaper parameters."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
-    replicates: int | None = Field(default=None, ge=1, le=10_000)
+    replicates: int | None = Field(default=None, ge=1, le=10_000, strict=True)  # strict: `true` is not 1
     params: dict[str, Any] = Field(default_factory=dict)
     grid: dict[str, list[Any]] = Field(default_factory=dict)
 
@@ -36,8 +36,8 @@ class ExperimentFile(BaseModel):
     source: str = ""  # seed file, table/figure the experiment reproduces
     description: str = ""
     task: str
-    seed: int = Field(default=0, ge=0, le=2**63 - 1)
-    replicates: int = Field(default=1, ge=1, le=10_000)
+    seed: int = Field(default=0, ge=0, le=2**63 - 1, strict=True)
+    replicates: int = Field(default=1, ge=1, le=10_000, strict=True)  # strict: `true` is not 1
     grid: dict[str, list[Any]] = Field(default_factory=dict)
     params: dict[str, Any] = Field(default_factory=dict)
     quick: QuickProfile = Field(default_factory=QuickProfile)
@@ -107,9 +107,9 @@ def parse_set(item: str) -> tuple[str, Any]:
     if not key:
         raise ConfigError(f"--set {item!r}: empty key")
     try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
-    except yaml.YAMLError:
-        value = raw
+        value = strict_yaml.parse_value(raw) if raw.strip() else ""
+    except ValueError as e:
+        raise ConfigError(f"--set {key}: {e}") from None
     return key, value
 
 

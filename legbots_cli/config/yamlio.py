@@ -8,6 +8,7 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from legbots_cli.config import strict_yaml
 from legbots_cli.config.errors import ConfigError
 
 M = TypeVar("M", bound=BaseModel)
@@ -45,23 +46,11 @@ def _walk(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> None:
 
 
 def load_yaml(path: str | Path) -> Located:
-    """Load a YAML file safely; a missing file or a syntax error raises ConfigError with its line."""
+    """Load a YAML file strictly (see strict_yaml); a missing file or a syntax error raises ConfigError with its line."""
     path = Path(path)
     if not path.is_file():
         raise ConfigError("no such file", file=str(path))
-    text = path.read_text(encoding="utf-8")
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
-    except yaml.MarkedYAMLError as e:
-        mark = e.problem_mark or e.context_mark
-        if e.context_mark is not None and "stream end" in str(e.problem):  # unclosed: point at the opening
-            mark = e.context_mark
-        line = mark.line + 1 if mark else None
-        what = f"{e.problem}" + (f" ({e.context})" if e.context else "")
-        raise ConfigError(f"malformed YAML: {what}", file=str(path), line=line) from None
-    except yaml.YAMLError as e:
-        raise ConfigError(f"malformed YAML: {e}", file=str(path)) from None
+    node, data = strict_yaml.parse(path, strict_yaml.read_text(path))
     lines: dict[tuple, int] = {}
     if node is not None:
         _walk(node, (), lines)
