@@ -11,6 +11,7 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.results.compare import Tolerance, compare_runs
+from legbots_cli.results.manifest import load_config, load_manifest
 
 
 @guarded
@@ -28,9 +29,12 @@ def compare(
 
     With --rtol/--atol the verdict is the tolerance on medians (golden checks; same counts and missing values
     required); without, it is statistical: a metric differs when Mann-Whitney's p < --alpha."""
-    for p in (a, b):
-        if not (p / "manifest.json").is_file():
-            raise ConfigError("not a run directory (no manifest.json)", file=str(p))
+    for p in (a, b):  # a garbage or unfinished run is refused, not compared
+        m = load_manifest(p)
+        if m["status"] != "complete":
+            raise ConfigError(f"run is {m['status']}, not complete; finish it with legbots run --resume {p}",
+                              file=str(p))
+        load_config(p)
     statistical = rtol is None and atol is None
     tol = Tolerance(rtol=rtol or 0.0, atol=atol or 0.0, statistical=statistical, alpha=alpha)
     df = compare_runs(a, b, tol, tables or None)

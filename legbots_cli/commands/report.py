@@ -11,6 +11,7 @@ from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.report.base import RunData
 from legbots_cli.report.builder import build_one, write_index
+from legbots_cli.results.manifest import load_config, load_manifest
 from legbots_cli.results.rundir import check_writable, latest_runs
 
 
@@ -24,12 +25,12 @@ def do_report(run_dirs: list[Path], runs_root: Path, out: Path) -> list[Path]:
         if not run_dirs:
             raise ConfigError("no complete runs found; run an experiment first (legbots run ...)",
                               file=str(runs_root))
-    for rd in run_dirs:
-        if not (rd / "manifest.json").is_file():
-            raise ConfigError("not a run directory (no manifest.json)", file=str(rd))
-        if RunData(rd).manifest.get("status") != "complete":
-            raise ConfigError(f"run is {RunData(rd).manifest.get('status')}, not complete; finish it with "
-                              f"legbots run --resume {rd}", file=str(rd))
+    for rd in run_dirs:  # every run checked (manifest, config, status) before anything is written
+        m = load_manifest(rd)
+        if m["status"] != "complete":
+            raise ConfigError(f"run is {m['status']}, not complete; finish it with legbots run --resume {rd}",
+                              file=str(rd))
+        load_config(rd)
     check_writable(out)
     written = []
     for rd in run_dirs:

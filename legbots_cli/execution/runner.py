@@ -3,16 +3,19 @@
 from __future__ import annotations
 
 import socket
+from contextlib import ExitStack
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
+from legbots_cli.config.confine import confined, is_safe_name
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.config.paths import project_root
 from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.results.provenance import git_commit, host, package_versions
+from legbots_cli.results.lock import RunLock
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
 from legbots_cli.tasks.base import Unit, load_task
 
@@ -56,19 +59,33 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
                    overrides: list[str] | None = None, seed: int | None = None, replicates: int | None = None,
                    workers: int = 1, executor: Executor = "auto", ray_address: str | None = None,
                    resume: Path | None = None, progress: Progress | None = None) -> RunOutcome:
-    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists."""
+    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
+
+    The run directory is created with an atomic mkdir (a unique id even for identical runs started in the same
+    second) and locked (results/lock.py) for as long as this call writes it; `resume` takes the lock first, so a
+    run another live process is writing is refused before its manifest is touched."""
     progress = progress or Progress()
-    if resume is not None:
-        exp, rd = _reopen(resume, workers)
-    else:
-        exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
-        check_writable(out)
-        rd = None
+    with ExitStack() as held:  # the run lock, released however this call ends
+        if resume is not None:
+            exp, rd, lock = _reopen(resolve_resume(resume, out))
+            held.callback(lock.release)
+        else:
+            exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
+            check_writable(out)
+            rd = None
+        return _run(exp, rd, path, out, profile, overrides, seed, replicates, workers, executor, ray_address,
+                    resume, progress, held)
+
+
+def _run(exp: Experiment, rd: RunDir | None, path: str | Path, out: Path, profile: str,
+         overrides: list[str] | None, seed: int | None, replicates: int | None, workers: int, executor: Executor,
+         ray_address: str | None, resume: Path | None, progress: Progress, held: ExitStack) -> RunOutcome:
     units = expand_units(exp)
     task = load_task(exp.task)
     if rd is None:
         config_hash = unit_hash({"units": [u.unit_id for u in units]})
-        run_path = out / exp.name / new_run_id(config_hash)
+        run_path = RunDir.allocate(confined(out, exp.name, field="name"), new_run_id(config_hash))
+        held.enter_context(RunLock(run_path))
         invocation = {"file": str(path), "profile": profile, "overrides": list(overrides or []),
                       "seed": seed, "replicates": replicates}
         rd = RunDir.create(run_path, _manifest(exp, run_path.name, units, invocation), exp.resolved_dict(),
@@ -92,7 +109,7 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     for u in units:
         if rd.is_done(u.unit_id):
             by_id[u.unit_id]["status"] = "complete"
-    cache_dir = str(out / "cache") if resume is None else str(rd.path.parents[1] / "cache")
+    cache_dir = str(out / "cache") if resume is None else str(rd.path.resolve().parents[1] / "cache")
     failed: list[dict[str, Any]] = []
     n_run = 0
     status = "complete"
@@ -140,15 +157,44 @@ def _stream(task: str, todo: list[Unit], run_path: str, cache_dir: str, progress
         yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, max(1, workers))
 
 
-def _reopen(run_dir: Path, workers: int) -> tuple[Experiment, RunDir]:
-    """Re-resolve a run's experiment from its own saved copy and invocation, for --resume."""
-    rd = RunDir(run_dir)
-    if not (run_dir / "manifest.json").is_file():
-        raise ConfigError("not a run directory (no manifest.json)", file=str(run_dir), field="--resume")
-    m = rd.read_manifest()
-    inv = m.get("invocation", {})
-    saved = run_dir / "experiment.yaml"
-    exp = load_experiment(saved if saved.is_file() else inv["file"], profile=inv.get("profile", "paper"),
-                          overrides=inv.get("overrides"), seed=inv.get("seed"), replicates=inv.get("replicates"),
-                          check_name=not saved.is_file())
-    return exp, rd
+def resolve_resume(arg: Path, out: Path) -> Path:
+    """`--resume` takes a run directory, or a bare run id looked up as `out/<experiment>/<id>`; else ConfigError."""
+    if (arg / "manifest.json").is_file():
+        return arg
+    s = str(arg)
+    if is_safe_name(s) and not arg.exists():
+        matches = sorted(p for p in out.glob(f"*/{s}") if (p / "manifest.json").is_file()) if out.is_dir() else []
+        if len(matches) == 1:
+            return matches[0]
+        if matches:
+            raise ConfigError(f"run id {s!r} is in {len(matches)} experiments; give the run directory",
+                              field="--resume")
+        raise ConfigError(f"no run {s!r} under {out}/; give the run directory (runs/<experiment>/<run-id>)",
+                          field="--resume")
+    if not arg.is_dir():
+        raise ConfigError("no such run directory", file=s, field="--resume")
+    raise ConfigError("not a run directory (no manifest.json)", file=s, field="--resume")
+
+
+def _reopen(run_dir: Path) -> tuple[Experiment, RunDir, RunLock]:
+    """Lock a run directory, then re-resolve its experiment from its own saved copy and invocation (--resume).
+
+    Everything is checked before anything is written: the lock, the manifest, the saved experiment.yaml."""
+    lock = RunLock(run_dir).acquire()
+    try:
+        rd = RunDir(run_dir)
+        m = rd.read_manifest()
+        inv = m.get("invocation", {})
+        saved = run_dir / "experiment.yaml"
+        if not saved.is_file():
+            raise ConfigError("run directory has no experiment.yaml (its saved experiment); start a new run",
+                              file=str(run_dir), field="--resume")
+        exp = load_experiment(saved, profile=inv.get("profile", "paper"), overrides=inv.get("overrides"),
+                              seed=inv.get("seed"), replicates=inv.get("replicates"), check_name=False)
+        if exp.name != m["experiment"]:
+            raise ConfigError(f"manifest names experiment {m['experiment']!r} but its experiment.yaml is "
+                              f"{exp.name!r}", file=str(run_dir / "manifest.json"), field="experiment")
+    except BaseException:
+        lock.release()
+        raise
+    return exp, rd, lock

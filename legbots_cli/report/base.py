@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
-import yaml
+
+from legbots_cli.results.manifest import load_config, load_manifest, read_table
 
 
 @dataclass(frozen=True)
@@ -40,12 +40,12 @@ class RunData:
 
     @cached_property
     def manifest(self) -> dict[str, Any]:
-        return json.loads((self.path / "manifest.json").read_text())
+        return load_manifest(self.path)
 
     @cached_property
     def config(self) -> dict[str, Any]:
         """The resolved experiment (as written to config.yaml)."""
-        return yaml.safe_load((self.path / "config.yaml").read_text())
+        return load_config(self.path)
 
     @property
     def experiment(self) -> str:
@@ -60,7 +60,7 @@ class RunData:
 
     def table(self, name: str) -> pd.DataFrame:
         """A run-level table (episodes, steps, learning, ...), rows ordered by unit index."""
-        return pd.read_parquet(self.path / f"{name}.parquet")
+        return read_table(self.path / f"{name}.parquet")
 
     def blob_path(self, unit_id: str, name: str) -> Path:
         """Path of a unit's binary artefact (e.g. a Q-table .npy)."""

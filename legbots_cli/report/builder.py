@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from legbots_cli.config.confine import confined
 from legbots_cli.report.base import REPORTERS, RunData, Section
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.results.atomic import write_text
@@ -37,9 +38,9 @@ def _provenance_md(run: RunData) -> str:
 
 def build_one(run: RunData, out_root: Path) -> Path:
     """Write reports/<experiment>/ for one run (built in a temp folder, then swapped in)."""
-    exp = run.experiment
-    final = out_root / exp
-    tmp = out_root / f".tmp-{exp}"
+    exp = run.experiment  # a plain name (results/manifest.py), and confined to out_root here as well
+    final = confined(out_root, exp, field="experiment", what="experiment")
+    tmp = confined(out_root, f".tmp-{exp}", field="experiment", what="experiment")
     if tmp.exists():
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)

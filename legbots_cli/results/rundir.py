@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import datetime as dt
-import json
 import os
 import shutil
 from pathlib import Path
@@ -12,11 +11,20 @@ from typing import Any
 import pandas as pd
 import yaml
 
+from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, write_text
+from legbots_cli.results.manifest import load_manifest, read_table
 from legbots_cli.tasks.base import Unit, UnitOutput
 
 UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means the unit is complete
+
+
+class _NoAliasDumper(yaml.SafeDumper):
+    """SafeDumper that writes repeated values out instead of as &anchors (the strict reader refuses aliases)."""
+
+    def ignore_aliases(self, data: Any) -> bool:
+        return True
 
 
 def utc_now() -> str:
@@ -46,18 +54,35 @@ class RunDir:
         self.path = path
         self.units_dir = path / "units"
 
+    @staticmethod
+    def allocate(parent: Path, run_id: str, tries: int = 1000) -> Path:
+        """Create a new, empty run directory `parent/run_id` atomically (mkdir); if that id is taken (two identical
+        runs started in the same second), `run_id-2`, `run_id-3`, ... The returned folder belongs to the caller."""
+        confined(parent, run_id, field="run id")
+        parent.mkdir(parents=True, exist_ok=True)
+        for n in range(1, tries + 1):
+            path = parent / (run_id if n == 1 else f"{run_id}-{n}")
+            try:
+                path.mkdir()
+                return path
+            except FileExistsError:
+                continue
+        raise ConfigError(f"{tries} run directories named {run_id}* already exist", file=str(parent))
+
     @classmethod
     def create(cls, path: Path, manifest: dict[str, Any], resolved: dict[str, Any], source_text: str) -> "RunDir":
-        path.mkdir(parents=True, exist_ok=False)
+        """Fill a folder made by `allocate` (or make it) with config.yaml, experiment.yaml and the manifest."""
+        path.mkdir(parents=True, exist_ok=True)
         rd = cls(path)
         rd.units_dir.mkdir()
-        write_text(path / "config.yaml", yaml.safe_dump(resolved, sort_keys=False))
+        write_text(path / "config.yaml", yaml.dump(resolved, Dumper=_NoAliasDumper, sort_keys=False))
         write_text(path / "experiment.yaml", source_text)
         rd.write_manifest(manifest)
         return rd
 
     def read_manifest(self) -> dict[str, Any]:
-        return json.loads((self.path / "manifest.json").read_text())
+        """The manifest, checked (results/manifest.py)."""
+        return load_manifest(self.path)
 
     def write_manifest(self, manifest: dict[str, Any]) -> None:
         write_json(self.path / "manifest.json", manifest)
@@ -100,7 +125,7 @@ class RunDir:
         for uid in unit_ids_in_order:
             names.update(p.stem for p in self.unit_dir(uid).glob("*.parquet"))
         for name in sorted(names):
-            frames = [pd.read_parquet(self.unit_dir(uid) / f"{name}.parquet")
+            frames = [read_table(self.unit_dir(uid) / f"{name}.parquet")
                       for uid in unit_ids_in_order if (self.unit_dir(uid) / f"{name}.parquet").is_file()]
             frames = [f for f in frames if len(f)]
             df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
@@ -118,9 +143,9 @@ def find_runs(root: Path, experiment: str | None = None, complete_only: bool = T
         for r in sorted(e.glob("*/manifest.json")):
             if complete_only:
                 try:
-                    if json.loads(r.read_text()).get("status") != "complete":
+                    if load_manifest(r.parent).get("status") != "complete":
                         continue
-                except (OSError, json.JSONDecodeError):
+                except ConfigError:  # a corrupt run directory is not anyone's latest run
                     continue
             out.append(r.parent)
     return out
