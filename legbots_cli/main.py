@@ -2,18 +2,57 @@
 
 from __future__ import annotations
 
+import sys
+from typing import Any
+
 import typer
+from typer.core import TyperGroup
 
 from legbots_cli import __version__
 from legbots_cli.commands import bench, common, compare, listing, report, reproduce, run, validate
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Reproduce robot coordination and learning papers in PyBullet.")
+try:  # typer >= 0.20 vendors click
+    from typer._click import exceptions as _click_errors
+except ImportError:  # pragma: no cover - older typer uses click itself
+    from click import exceptions as _click_errors  # type: ignore[no-redef]
 
 
-@app.callback()
+class _Group(TyperGroup):
+    """The root command group, with usage errors in one line (not rich's boxed panel) and exit code 2."""
+
+    def main(self, args: Any = None, prog_name: str | None = None, complete_var: str | None = None,
+             standalone_mode: bool = True, **extra: Any) -> Any:
+        try:
+            rv = super().main(args=args, prog_name=prog_name, complete_var=complete_var, standalone_mode=False,
+                              **extra)
+        except _click_errors.NoArgsIsHelpError as e:
+            sys.stdout.write(e.format_message() + "\n")
+            rv = 0
+        except _click_errors.UsageError as e:
+            where = e.ctx.command_path if e.ctx is not None else "legbots"
+            message = " ".join(e.format_message().split())
+            sys.stderr.write(f"error: {message} (see: {where} --help)\n")
+            rv = 2
+        except _click_errors.ClickException as e:
+            sys.stderr.write(f"error: {' '.join(e.format_message().split())}\n")
+            rv = e.exit_code
+        except _click_errors.Abort:
+            sys.stderr.write("error: aborted\n")
+            rv = 130
+        code = rv if isinstance(rv, int) else 0
+        if standalone_mode:
+            sys.exit(code)
+        return code
+
+
+app = typer.Typer(cls=_Group, add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  rich_markup_mode=None, help="Reproduce robot coordination and learning papers in PyBullet.")
+
+
+@app.callback(invoke_without_command=True)
 def _root(
-    debug: bool = typer.Option(False, "--debug", help="Show tracebacks on errors."),
+    ctx: typer.Context,
+    debug: bool = typer.Option(False, "--debug", help="Show tracebacks on errors (otherwise one line)."),
     version: bool = typer.Option(False, "--version", help="Print the version and exit."),
 ) -> None:
     """legbots: YAML experiments -> PyBullet runs -> Parquet results -> reports."""
@@ -21,6 +60,9 @@ def _root(
     if version:
         typer.echo(__version__)
         raise typer.Exit(0)
+    if ctx.invoked_subcommand is None:
+        sys.stderr.write("error: give a command (see: legbots --help)\n")
+        raise typer.Exit(2)
 
 
 app.command("run")(run.run)

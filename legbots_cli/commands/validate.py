@@ -9,24 +9,33 @@ from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 
+PROFILES = ("paper", "quick")
+
 
 @guarded
 def validate(
     files: list[str] = typer.Argument(..., help="Experiment YAML files."),
-    profile: str = typer.Option("paper", "--profile", help="paper or quick."),
+    profile: str | None = typer.Option(None, "--profile", help="paper or quick (default: check both)."),
     sets: list[str] = typer.Option([], "--set", help="Override a knob: key=value."),
 ) -> None:
-    """Validate experiment files; print one line per file, exit 2 on the first bad one."""
+    """Validate experiment files on every profile (or the one given); one line per file, exit 2 if any is bad."""
+    if profile is not None and profile not in PROFILES:
+        raise ConfigError(f"unknown profile {profile!r}; use {' or '.join(PROFILES)}", field="--profile")
+    profiles = [profile] if profile else list(PROFILES)
     bad = 0
     for f in files:
-        try:
-            exp = load_experiment(f, profile=profile, overrides=sets)  # type: ignore[arg-type]
-        except ConfigError as e:
-            console.error(str(e))
+        exps = []
+        for p in profiles:
+            try:
+                exps.append(load_experiment(f, profile=p, overrides=sets))  # type: ignore[arg-type]
+            except ConfigError as e:
+                console.error(f"{e} ({p} profile)" if len(profiles) > 1 else str(e))
+                break
+        if len(exps) < len(profiles):
             bad += 1
             continue
-        n = len(exp.conditions) * exp.replicates
-        console.out.print(f"ok {f}: task {exp.task}, {len(exp.conditions)} conditions x {exp.replicates} "
-                          f"replicates = {n} units")
+        counts = ", ".join(f"{e.profile}: {len(e.conditions)} conditions x {e.replicates} replicates = "
+                           f"{len(e.conditions) * e.replicates} units" for e in exps)
+        console.out.print(f"ok {f}: task {exps[0].task}; {counts}")
     if bad:
         raise typer.Exit(console.EXIT_BAD_INPUT)

@@ -138,6 +138,8 @@ def _apply_overrides(data: dict[str, Any], overrides: list[tuple[str, Any]]) -> 
         target = params
         for p in parts[:-1]:
             target = target.setdefault(p, {})
+            if not isinstance(target, dict):  # `--set arena.x=1` where arena is a name, not a mapping
+                raise ConfigError(f"--set {key}: {p!r} is a single value, not a group of parameters")
         target[parts[-1]] = value
 
 

@@ -90,7 +90,19 @@ _plugin_tasks()
 
 
 def load_task(name: str) -> Task:
-    """Import the task module registered under `name`."""
+    """Import the task module registered under `name`; a module that is not there is a ConfigError (exit 2)."""
     import importlib
 
-    return importlib.import_module(TASKS[name])  # type: ignore[return-value]
+    from legbots_cli.config.errors import ConfigError
+
+    module = TASKS[name]
+    try:
+        mod = importlib.import_module(module)
+    except ImportError as e:
+        if e.name and (module + ".").startswith(e.name + "."):  # the registered module itself is missing
+            raise ConfigError(f"task {name!r}: no module {module!r} (check LEGBOTS_TASKS)", field="task") from None
+        raise
+    missing = [a for a in ("Params", "episodes", "run") if not hasattr(mod, a)]
+    if missing:
+        raise ConfigError(f"task {name!r}: module {module!r} has no {', '.join(missing)}", field="task")
+    return mod  # type: ignore[return-value]
