@@ -3,19 +3,20 @@
 from __future__ import annotations
 
 import typer
-import yaml
 from rich.table import Table
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
+from legbots_cli.config.yamlio import load_yaml
 
 
 def _first_line(path) -> str:
     try:
-        d = yaml.safe_load(path.read_text()) or {}
+        d = load_yaml(path).data  # the strict reader: a hostile file in the folder cannot hang `list`
         return str(d.get("title") or d.get("description") or "").splitlines()[0] if isinstance(d, dict) else ""
-    except (yaml.YAMLError, IndexError, OSError):
+    except (ConfigError, IndexError):
         return ""
 
 
@@ -25,8 +26,6 @@ def list_(what: str = typer.Argument("all", help="experiments, arenas, robots or
     kinds = ["experiments", "arenas", "robots"] if what == "all" else [what]
     for kind in kinds:
         if kind not in ("experiments", "arenas", "robots"):
-            from legbots_cli.config.errors import ConfigError
-
             raise ConfigError(f"unknown kind {kind!r}; use experiments, arenas, robots or all", field="WHAT")
         table = Table(title=kind, show_header=True)
         table.add_column("name")

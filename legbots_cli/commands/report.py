@@ -31,12 +31,18 @@ def do_report(run_dirs: list[Path], runs_root: Path, out: Path) -> list[Path]:
             raise ConfigError(f"run is {m['status']}, not complete; finish it with legbots run --resume {rd}",
                               file=str(rd))
         load_config(rd)
+    created = not out.exists()
     check_writable(out)
     written = []
-    for rd in run_dirs:
-        path = build_one(RunData(rd), out)
-        console.note(f"report {path}")
-        written.append(path)
+    try:
+        for rd in run_dirs:
+            path = build_one(RunData(rd), out)
+            console.note(f"report {path}")
+            written.append(path)
+    except BaseException:
+        if created and not any(out.iterdir()):  # leave no empty folder behind a refused report
+            out.rmdir()
+        raise
     index = write_index(out)
     console.out.print(str(index))
     return written

@@ -9,6 +9,7 @@ from typing import Any
 
 import pandas as pd
 
+from legbots_cli.config.confine import confined
 from legbots_cli.results.manifest import load_config, load_manifest, read_table
 
 
@@ -64,7 +65,7 @@ class RunData:
 
     def blob_path(self, unit_id: str, name: str) -> Path:
         """Path of a unit's binary artefact (e.g. a Q-table .npy)."""
-        return self.path / "units" / unit_id / name
+        return confined(self.path / "units", f"{unit_id}/{name}", what="unit blob")
 
     def provenance(self) -> str:
         """One line naming the run: experiment/run-id, root seed, commit."""

@@ -124,6 +124,5 @@ def read_table(path: Path) -> pd.DataFrame:
         return pd.read_parquet(path)
     except FileNotFoundError:
         raise ConfigError("no such table", file=str(path)) from None
-    except (OSError, ValueError) as e:  # pyarrow.ArrowInvalid is a ValueError; ArrowIOError an OSError
-        reason = str(e).splitlines()[0][:120] if str(e) else type(e).__name__
-        raise ConfigError(f"not a readable Parquet file (truncated or corrupt: {reason})", file=str(path)) from None
+    except (OSError, ValueError):  # pyarrow.ArrowInvalid is a ValueError; ArrowIOError an OSError
+        raise ConfigError("not a readable Parquet file (truncated or corrupt)", file=str(path)) from None
