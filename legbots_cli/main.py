@@ -36,7 +36,7 @@ class _Group(TyperGroup):
         except _click_errors.ClickException as e:
             sys.stderr.write(f"error: {' '.join(e.format_message().split())}\n")
             rv = e.exit_code
-        except _click_errors.Abort:
+        except typer.Abort:
             sys.stderr.write("error: aborted\n")
             rv = 130
         code = rv if isinstance(rv, int) else 0
