@@ -45,7 +45,7 @@ class _Group(TyperGroup):
         return code
 
 
-app = typer.Typer(cls=_Group, add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+app = typer.Typer(name="legbots", cls=_Group, add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   rich_markup_mode=None, help="Reproduce robot coordination and learning papers in PyBullet.")
 
 

@@ -29,7 +29,7 @@ def validate(
             try:
                 exps.append(load_experiment(f, profile=p, overrides=sets))  # type: ignore[arg-type]
             except ConfigError as e:
-                console.error(f"{e} ({p} profile)" if len(profiles) > 1 else str(e))
+                console.error(f"{e} ({p} profile)" if exps else str(e))  # the profile, if only it fails
                 break
         if len(exps) < len(profiles):
             bad += 1

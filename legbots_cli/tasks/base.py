@@ -2,19 +2,38 @@
 
 from __future__ import annotations
 
+import types
+import typing
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 import numpy as np
 import pandas as pd
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, ValidationInfo, field_validator
+
+
+def _scalar_kinds(annotation: Any) -> set[Any]:
+    """The types an annotation admits, `None` left out (`int | None` -> {int})."""
+    union = typing.get_origin(annotation) in (typing.Union, types.UnionType)
+    return {a for a in (typing.get_args(annotation) if union else (annotation,)) if a is not type(None)}
 
 
 class TaskParams(BaseModel):
-    """Base of every task's parameter model: frozen, unknown keys rejected."""
+    """Base of every task's parameter model: frozen, unknown keys rejected, YAML booleans and numbers kept apart."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _booleans_are_not_numbers(cls, v: Any, info: ValidationInfo) -> Any:
+        """`n: true` is not 1 and `flag: 1` is not true (pydantic's lax mode would take both)."""
+        kinds = _scalar_kinds(cls.model_fields[info.field_name].annotation) if info.field_name else set()
+        if isinstance(v, bool) and kinds and kinds <= {int, float}:
+            raise ValueError("expected a number, not true/false")
+        if kinds == {bool} and v is not None and not isinstance(v, bool):
+            raise ValueError("expected true or false")
+        return v
 
 
 @dataclass(frozen=True)

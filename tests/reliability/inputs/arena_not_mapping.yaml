@@ -1,0 +1,2 @@
+s3cr3t line one
+s3cr3t line two

@@ -1,0 +1,3 @@
+name: bad_key_type
+task: toy
+1: 2

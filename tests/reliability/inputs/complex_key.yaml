@@ -1,0 +1,4 @@
+name: complex_key
+task: toy
+? [a, b]
+: 1

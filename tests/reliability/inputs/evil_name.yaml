@@ -1,0 +1,2 @@
+name: "../../evil"
+task: toy

@@ -1,0 +1,2 @@
+name: ghost_task
+task: ghost

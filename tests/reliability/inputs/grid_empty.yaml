@@ -1,0 +1,4 @@
+name: grid_empty
+task: toy
+grid:
+  mu: []

@@ -1,0 +1,4 @@
+name: grid_scalar
+task: toy
+grid:
+  mu: 1.0

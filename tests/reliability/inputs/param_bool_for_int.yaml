@@ -1,0 +1,4 @@
+name: param_bool_for_int
+task: toy
+params:
+  n: true

@@ -1,0 +1,2 @@
+name: python_tag
+task: !!python/object:os.system ls

@@ -1,0 +1,5 @@
+name: quick_bad
+task: toy
+quick:
+  params:
+    n: 0

@@ -1,0 +1,4 @@
+name: quick_replicates_bool
+task: toy
+quick:
+  replicates: yes

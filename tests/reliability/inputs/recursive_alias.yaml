@@ -1,0 +1,4 @@
+name: recursive_alias
+task: toy
+params: &p
+  n: *p

@@ -1,0 +1,3 @@
+name: toy_huge
+task: toy
+replicates: 100000000000000000000000

@@ -1,0 +1,3 @@
+name: toy_neg
+task: toy
+replicates: -1

@@ -1,0 +1,3 @@
+name: replicates_true
+task: toy
+replicates: true

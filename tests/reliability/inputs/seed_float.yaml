@@ -1,0 +1,3 @@
+name: seed_float
+task: toy
+seed: 1.5

@@ -1,0 +1,4 @@
+name: tab_indent
+task: toy
+params:
+	n: 3

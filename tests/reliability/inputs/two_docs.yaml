@@ -1,0 +1,4 @@
+name: two_docs
+task: toy
+---
+name: other

@@ -1,0 +1,5 @@
+name: unclosed_quote
+task: toy
+title: "an unclosed title
+params:
+  n: 3

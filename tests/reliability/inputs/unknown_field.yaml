@@ -1,0 +1,3 @@
+name: unknown_field
+task: toy
+replicate: 3
