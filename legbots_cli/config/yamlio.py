@@ -49,7 +49,7 @@ def load_yaml(path: str | Path) -> Located:
     """Load a YAML file strictly (see strict_yaml); a missing file or a syntax error raises ConfigError with its line."""
     path = Path(path)
     if not path.is_file():
-        raise ConfigError("no such file", file=str(path))
+        raise ConfigError("a folder, not a file" if path.is_dir() else "no such file", file=str(path))
     node, data = strict_yaml.parse(path, strict_yaml.read_text(path))
     lines: dict[tuple, int] = {}
     if node is not None:

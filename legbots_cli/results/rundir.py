@@ -38,6 +38,8 @@ def new_run_id(config_hash: str) -> str:
 
 def check_writable(out: Path) -> None:
     """Fail early (ConfigError, exit 2) if the output folder cannot be created or written."""
+    if out.exists() and not out.is_dir():
+        raise ConfigError("output folder is a file", file=str(out), field="--out")
     try:
         out.mkdir(parents=True, exist_ok=True)
         probe = out / f".probe-{os.getpid()}"
