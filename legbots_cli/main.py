@@ -39,14 +39,20 @@ class _Group(TyperGroup):
         except typer.Abort:
             sys.stderr.write("error: aborted\n")
             rv = 130
+        except Exception as e:  # outside a command's own guard: still one line unless --debug
+            if common.DEBUG["on"]:
+                raise
+            sys.stderr.write(f"error: {type(e).__name__}: {e} (rerun with --debug for the traceback)\n")
+            rv = 3
         code = rv if isinstance(rv, int) else 0
         if standalone_mode:
             sys.exit(code)
         return code
 
 
-app = typer.Typer(name="legbots", cls=_Group, add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  rich_markup_mode=None, help="Reproduce robot coordination and learning papers in PyBullet.")
+app = typer.Typer(name="legbots", cls=_Group, add_completion=False, no_args_is_help=True,
+                  pretty_exceptions_enable=False, rich_markup_mode=None,
+                  help="Reproduce robot coordination and learning papers in PyBullet.")
 
 
 @app.callback(invoke_without_command=True)
