@@ -46,7 +46,7 @@ def _walk(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> None:
 
 
 def load_yaml(path: str | Path) -> Located:
-    """Load a YAML file strictly (see strict_yaml); a missing file or a syntax error raises ConfigError with its line."""
+    """Load a YAML file strictly (strict_yaml); a missing file or a syntax error raises ConfigError with its line."""
     path = Path(path)
     if not path.is_file():
         raise ConfigError("a folder, not a file" if path.is_dir() else "no such file", file=str(path))
