@@ -1,4 +1,4 @@
-"""Path confinement: the one function through which a name (from a file, a manifest, the command line) becomes a path."""
+"""Path confinement: the one function through which a name (from a file, a manifest, the CLI) becomes a path."""
 
 from __future__ import annotations
 
