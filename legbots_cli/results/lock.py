@@ -16,6 +16,21 @@ from pathlib import Path
 from legbots_cli.config.errors import ConfigError
 
 LOCK_NAME = ".lock"
+_HELD: set[int] = set()  # lock file descriptors this process holds
+
+
+def _drop_inherited_locks() -> None:
+    """In a forked child (a pool worker): close the inherited lock descriptors, so that only the process that
+    took a lock holds it (closing, unlike LOCK_UN, leaves the parent's lock in place)."""
+    for fd in list(_HELD):
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+    _HELD.clear()
+
+
+os.register_at_fork(after_in_child=_drop_inherited_locks)
 
 
 class RunLock:
@@ -43,11 +58,13 @@ class RunLock:
         os.ftruncate(fd, 0)
         os.pwrite(fd, (json.dumps(info) + "\n").encode(), 0)
         self.fd = fd
+        _HELD.add(fd)
         return self
 
     def release(self) -> None:
         """Let go of the lock (the file stays; it is only a name to lock)."""
         if self.fd is not None:
+            _HELD.discard(self.fd)
             os.close(self.fd)
             self.fd = None
 

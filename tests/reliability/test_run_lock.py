@@ -132,3 +132,28 @@ def test_bare_run_id_resolves_under_runs(tmp_path: Path, monkeypatch: pytest.Mon
     r = cli("run", "--resume", run.name, "--quiet")
     assert r.code == 0, r.err
     assert Path(r.out.strip().splitlines()[-1]).resolve() == run.resolve()
+
+
+def _fork_child_holds_nothing(run: str, q) -> None:  # a forked "worker": it must not keep its parent's lock
+    q.put("forked")
+    import time as _t
+
+    _t.sleep(600)
+
+
+def test_a_forked_worker_does_not_keep_the_lock(tmp_path: Path) -> None:
+    """Pool workers forked while a run is locked must not hold its lock after the run lets go of it."""
+    ctx = mp.get_context("fork")
+    q = ctx.Queue()
+    lock = RunLock(tmp_path).acquire()
+    child = ctx.Process(target=_fork_child_holds_nothing, args=(str(tmp_path), q))
+    child.start()
+    try:
+        assert q.get(timeout=120) == "forked"
+        with pytest.raises(ConfigError):  # still ours while we hold it
+            RunLock(tmp_path).acquire()
+        lock.release()
+        RunLock(tmp_path).acquire().release()  # the live child does not hold it
+    finally:
+        child.kill()
+        child.join()
