@@ -90,7 +90,7 @@ def run(
     profile: str = typer.Option("paper", "--profile", help="paper or quick."),
     executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
-    resume: Path | None = typer.Option(None, "--resume", help="Run only the missing units of this run directory."),
+    resume: Path | None = typer.Option(None, "--resume", help="Run only the missing units of this run directory (or bare run id under --out)."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
 ) -> None:
     """Simulate an experiment; write Parquet results under runs/<experiment>/<run-id>/."""
@@ -102,4 +102,7 @@ def run(
         raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
     if not experiment and resume is None:
         raise ConfigError("give an experiment file or --resume RUN_DIR", field="EXPERIMENT")
+    if resume is not None and (experiment or sets or seed is not None or replicates is not None):
+        raise ConfigError("a resumed run keeps its experiment and settings; drop EXPERIMENT, --set, --seed and "
+                          "--replicates", field="--resume")
     do_run(experiment, out, profile, seed, replicates, sets, workers, executor, ray_address, resume, quiet)
