@@ -90,7 +90,8 @@ def run(
     profile: str = typer.Option("paper", "--profile", help="paper or quick."),
     executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
-    resume: Path | None = typer.Option(None, "--resume", help="Run only the missing units of this run directory (or bare run id under --out)."),
+    resume: Path | None = typer.Option(None, "--resume",
+                                       help="Run only the missing units of this run directory (or run id)."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
 ) -> None:
     """Simulate an experiment; write Parquet results under runs/<experiment>/<run-id>/."""
