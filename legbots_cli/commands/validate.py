@@ -8,6 +8,7 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
+from legbots_cli.contracts import ExitStatus
 
 PROFILES = ("paper", "quick")
 
@@ -34,8 +35,11 @@ def validate(
         if len(exps) < len(profiles):
             bad += 1
             continue
-        counts = ", ".join(f"{e.profile}: {len(e.conditions)} conditions x {e.replicates} replicates = "
-                           f"{len(e.conditions) * e.replicates} units" for e in exps)
+        counts = ", ".join(
+            f"{e.profile}: {len(e.conditions)} conditions x {e.replicates} replicates = "
+            f"{len(e.conditions) * e.replicates} units"
+            for e in exps
+        )
         console.out.print(f"ok {f}: task {exps[0].task}; {counts}")
     if bad:
-        raise typer.Exit(console.EXIT_BAD_INPUT)
+        raise typer.Exit(ExitStatus.BAD_INPUT)

@@ -14,8 +14,9 @@ MAX_NAME_CHARS = 128
 
 def is_safe_name(name: object) -> bool:
     """True if `name` is one plain path component: letters, digits, `_ . -`, not starting with a dot, no `..`."""
-    return (isinstance(name, str) and 0 < len(name) <= MAX_NAME_CHARS and _NAME.match(name) is not None
-            and ".." not in name)
+    return (
+        isinstance(name, str) and 0 < len(name) <= MAX_NAME_CHARS and _NAME.match(name) is not None and ".." not in name
+    )
 
 
 def confined(base: Path, name: str, *, field: str | None = None, what: str = "name") -> Path:

@@ -13,7 +13,8 @@ from legbots_cli.config import strict_yaml
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
-from legbots_cli.tasks.base import TASKS, TaskParams, load_task
+from legbots_cli.contracts import TaskParams
+from legbots_cli.registry import load_params, tasks
 
 Profile = Literal["paper", "quick"]
 
@@ -46,8 +47,9 @@ class ExperimentFile(BaseModel):
     @field_validator("task")
     @classmethod
     def _known_task(cls, v: str) -> str:
-        if v not in TASKS:
-            raise ValueError(f"unknown task {v!r}; known: {', '.join(sorted(TASKS))}")
+        known = tasks()
+        if v not in known:
+            raise ValueError(f"unknown task {v!r}; known: {', '.join(sorted(known))}")
         return v
 
     @field_validator("grid")
@@ -79,9 +81,16 @@ class Experiment(BaseModel):
     def resolved_dict(self) -> dict[str, Any]:
         """The resolved experiment as plain data (written to config.yaml and the manifest)."""
         return {
-            "name": self.name, "title": self.title, "source": self.source, "task": self.task,
-            "seed": self.seed, "replicates": self.replicates, "profile": self.profile,
-            "grid": self.grid, "params": self.params, "file": self.path,
+            "name": self.name,
+            "title": self.title,
+            "source": self.source,
+            "task": self.task,
+            "seed": self.seed,
+            "replicates": self.replicates,
+            "profile": self.profile,
+            "grid": self.grid,
+            "params": self.params,
+            "file": self.path,
             "resolved_params": [p.model_dump(mode="json") for p in self.condition_params],
         }
 
@@ -162,8 +171,12 @@ def load_experiment(
         raise_validation(e, doc)
         raise
     if check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
-        raise ConfigError(f"name {ef.name!r} must equal the file name {path.stem!r}", file=str(path),
-                          line=doc.line_of(("name",)), field="name")
+        raise ConfigError(
+            f"name {ef.name!r} must equal the file name {path.stem!r}",
+            file=str(path),
+            line=doc.line_of(("name",)),
+            field="name",
+        )
     data = copy.deepcopy(ef.model_dump())
     if profile == "quick":
         if ef.quick.replicates is not None:
@@ -182,26 +195,52 @@ def load_experiment(
     except ValidationError as e:
         first = e.errors()[0]
         raise ConfigError(first["msg"], file=str(path), field=".".join(str(x) for x in first["loc"])) from None
-    task = load_task(ef2.task)
+    params_model = _params_model(ef2.task)  # the Params model alone: no physics imported
     keys = list(ef2.grid)
-    conditions = [dict(zip(keys, combo)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
+    conditions = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
     set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
     condition_params: list[TaskParams] = []
     for cond in conditions:
         merged = {**copy.deepcopy(ef2.params), **cond}
         try:
-            condition_params.append(task.Params.model_validate(merged, context={"experiment_file": str(path)}))
+            condition_params.append(params_model.model_validate(merged, context={"experiment_file": str(path)}))
         except ValidationError as e:
             _raise_param_error(e, doc, path, cond, set_keys, profile)
     return Experiment(
-        name=ef2.name, title=ef2.title, source=ef2.source, task=ef2.task, seed=ef2.seed,
-        replicates=ef2.replicates, profile=profile, grid=ef2.grid, params=ef2.params, path=str(path),
-        conditions=conditions, condition_params=condition_params,
+        name=ef2.name,
+        title=ef2.title,
+        source=ef2.source,
+        task=ef2.task,
+        seed=ef2.seed,
+        replicates=ef2.replicates,
+        profile=profile,
+        grid=ef2.grid,
+        params=ef2.params,
+        path=str(path),
+        conditions=conditions,
+        condition_params=condition_params,
     )
 
 
-def _raise_param_error(e: ValidationError, doc: Located, path: Path, cond: dict[str, Any],
-                       set_keys: set[str], profile: Profile) -> None:
+def _params_model(task: str) -> type[TaskParams]:
+    """The task's Params model; a registered module that is not there (a LEGBOTS_TASKS typo) is a ConfigError."""
+    target = tasks()[task].params
+    module = target.partition(":")[0]
+    try:
+        return load_params(task)
+    except ImportError as e:
+        if e.name and (module + ".").startswith(e.name + "."):  # the registered module itself is missing
+            raise ConfigError(f"task {task!r}: no module {module!r} (check LEGBOTS_TASKS)", field="task") from None
+        raise
+    except AttributeError:
+        raise ConfigError(
+            f"task {task!r}: {target!r} does not exist (a task module needs Params)", field="task"
+        ) from None
+
+
+def _raise_param_error(
+    e: ValidationError, doc: Located, path: Path, cond: dict[str, Any], set_keys: set[str], profile: Profile
+) -> None:
     """Locate a task-parameter error in the file (grid, quick.params or params) and raise it."""
     first = e.errors()[0]
     loc = tuple(first["loc"])

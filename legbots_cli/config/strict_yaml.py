@@ -35,7 +35,7 @@ class _BoundedLoader(yaml.SafeLoader):
 
     depth = 0
 
-    def compose_node(self, parent: Node | None, index: Any) -> Node | None:  # type: ignore[override]
+    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
         event = self.peek_event()
         line = event.start_mark.line + 1 if event.start_mark else None
         if isinstance(event, AliasEvent):
@@ -48,7 +48,7 @@ class _BoundedLoader(yaml.SafeLoader):
             if self.depth > MAX_DEPTH:
                 raise _Refused(f"nested more than {MAX_DEPTH} levels deep", line)
         try:
-            return super().compose_node(parent, index)  # type: ignore[misc]
+            return super().compose_node(parent, index)
         finally:
             if nested:
                 self.depth -= 1
@@ -92,8 +92,9 @@ def read_text(path: Path, max_bytes: int = MAX_YAML_BYTES) -> str:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
         line = raw[: e.start].count(b"\n") + 1
-        raise ConfigError(f"not UTF-8 text (byte 0x{raw[e.start]:02x}); save it as UTF-8", file=str(path),
-                          line=line) from None
+        raise ConfigError(
+            f"not UTF-8 text (byte 0x{raw[e.start]:02x}); save it as UTF-8", file=str(path), line=line
+        ) from None
     return text.removeprefix("\ufeff")
 
 

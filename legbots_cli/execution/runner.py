@@ -12,12 +12,13 @@ from legbots_cli.config.confine import confined, is_safe_name
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.config.paths import project_root
+from legbots_cli.contracts import Unit
 from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
 from legbots_cli.execution.units import expand_units, unit_hash
-from legbots_cli.results.provenance import git_commit, host, package_versions
+from legbots_cli.registry import load_task
 from legbots_cli.results.lock import RunLock
+from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
-from legbots_cli.tasks.base import Unit, load_task
 
 Executor = Literal["auto", "process", "pool", "ray"]
 
@@ -44,21 +45,50 @@ class Progress:
 
 def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[str, Any]) -> dict:
     return {
-        "experiment": exp.name, "run_id": run_id, "status": "running", "task": exp.task,
-        "profile": exp.profile, "root_seed": exp.seed, "replicates": exp.replicates,
-        "n_units": len(units), "invocation": invocation,
+        "experiment": exp.name,
+        "run_id": run_id,
+        "status": "running",
+        "task": exp.task,
+        "profile": exp.profile,
+        "root_seed": exp.seed,
+        "replicates": exp.replicates,
+        "n_units": len(units),
+        "invocation": invocation,
         "config": exp.resolved_dict(),
-        "units": [{"unit_id": u.unit_id, "index": u.index, "replicate": u.replicate, "seed": u.seed,
-                   "condition": dict(u.condition), "status": "pending"} for u in units],
-        "versions": package_versions(), **git_commit(project_root()), "host": {**host(), "fqdn": socket.getfqdn()},
-        "started_utc": utc_now(), "ended_utc": None, "tables": [],
+        "units": [
+            {
+                "unit_id": u.unit_id,
+                "index": u.index,
+                "replicate": u.replicate,
+                "seed": u.seed,
+                "condition": dict(u.condition),
+                "status": "pending",
+            }
+            for u in units
+        ],
+        "versions": package_versions(),
+        **git_commit(project_root()),
+        "host": {**host(), "fqdn": socket.getfqdn()},
+        "started_utc": utc_now(),
+        "ended_utc": None,
+        "tables": [],
     }
 
 
-def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "quick"] = "paper",
-                   overrides: list[str] | None = None, seed: int | None = None, replicates: int | None = None,
-                   workers: int = 1, executor: Executor = "auto", ray_address: str | None = None,
-                   resume: Path | None = None, progress: Progress | None = None) -> RunOutcome:
+def run_experiment(
+    path: str | Path,
+    out: Path,
+    *,
+    profile: Literal["paper", "quick"] = "paper",
+    overrides: list[str] | None = None,
+    seed: int | None = None,
+    replicates: int | None = None,
+    workers: int = 1,
+    executor: Executor = "auto",
+    ray_address: str | None = None,
+    resume: Path | None = None,
+    progress: Progress | None = None,
+) -> RunOutcome:
     """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
 
     The run directory is created with an atomic mkdir (a unique id even for identical runs started in the same
@@ -67,43 +97,86 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     progress = progress or Progress()
     with ExitStack() as held:  # the run lock, released however this call ends
         if resume is not None:
-            exp, rd, lock = _reopen(resolve_resume(resume, out))
+            exp, rd, lock = _reopen(resolve_resume(resume, out))  # goes on with this call's workers (plan_workers)
             held.callback(lock.release)
         else:
             exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
             check_writable(out)
             rd = None
-        return _run(exp, rd, path, out, profile, overrides, seed, replicates, workers, executor, ray_address,
-                    resume, progress, held)
+        return _run(
+            exp,
+            rd,
+            path,
+            out,
+            profile,
+            overrides,
+            seed,
+            replicates,
+            workers,
+            executor,
+            ray_address,
+            resume,
+            progress,
+            held,
+        )
 
 
-def _run(exp: Experiment, rd: RunDir | None, path: str | Path, out: Path, profile: str,
-         overrides: list[str] | None, seed: int | None, replicates: int | None, workers: int, executor: Executor,
-         ray_address: str | None, resume: Path | None, progress: Progress, held: ExitStack) -> RunOutcome:
+def _run(
+    exp: Experiment,
+    rd: RunDir | None,
+    path: str | Path,
+    out: Path,
+    profile: str,
+    overrides: list[str] | None,
+    seed: int | None,
+    replicates: int | None,
+    workers: int,
+    executor: Executor,
+    ray_address: str | None,
+    resume: Path | None,
+    progress: Progress,
+    held: ExitStack,
+) -> RunOutcome:
     units = expand_units(exp)
     task = load_task(exp.task)
     if rd is None:
         config_hash = unit_hash({"units": [u.unit_id for u in units]})
         run_path = RunDir.allocate(confined(out, exp.name, field="name"), new_run_id(config_hash))
         held.enter_context(RunLock(run_path))
-        invocation = {"file": str(path), "profile": profile, "overrides": list(overrides or []),
-                      "seed": seed, "replicates": replicates}
-        rd = RunDir.create(run_path, _manifest(exp, run_path.name, units, invocation), exp.resolved_dict(),
-                           Path(exp.path).read_text(encoding="utf-8"))
+        invocation = {
+            "file": str(path),
+            "profile": profile,
+            "overrides": list(overrides or []),
+            "seed": seed,
+            "replicates": replicates,
+        }
+        rd = RunDir.create(
+            run_path,
+            _manifest(exp, run_path.name, units, invocation),
+            exp.resolved_dict(),
+            Path(exp.path).read_text(encoding="utf-8"),
+        )
     manifest = rd.read_manifest()
     known = [u["unit_id"] for u in manifest["units"]]
     if known != [u.unit_id for u in units]:
-        raise ConfigError("the run's units no longer match its experiment (code or file changed); "
-                          "start a new run", file=str(rd.path / "manifest.json"))
+        raise ConfigError(
+            "the run's units no longer match its experiment (code or file changed); start a new run",
+            file=str(rd.path / "manifest.json"),
+        )
     rd.clean_temp()
     todo = [u for u in units if not rd.is_done(u.unit_id)]
     eps = {u.unit_id: task.episodes(u.params) for u in units}
-    progress.start(len(units), sum(eps.values()), len(units) - len(todo),
-                   sum(eps[u.unit_id] for u in units if rd.is_done(u.unit_id)))
+    progress.start(
+        len(units),
+        sum(eps.values()),
+        len(units) - len(todo),
+        sum(eps[u.unit_id] for u in units if rd.is_done(u.unit_id)),
+    )
     manifest["status"] = "running"
     manifest.setdefault("resumed_utc", [])
     if resume is not None:
         manifest["resumed_utc"].append(utc_now())
+    manifest.setdefault("workers", []).append(workers)  # per start and resume: provenance, not identity
     rd.write_manifest(manifest)
     by_id = {u["unit_id"]: u for u in manifest["units"]}
     for u in units:
@@ -145,16 +218,46 @@ def _run(exp: Experiment, rd: RunDir | None, path: str | Path, out: Path, profil
     return RunOutcome(path=rd.path, status=status, n_units=len(units), n_run=n_run, failed=failed)
 
 
-def _stream(task: str, todo: list[Unit], run_path: str, cache_dir: str, progress: Progress, workers: int,
-            executor: Executor, ray_address: str | None, eps: dict[str, int]):
+@dataclass(frozen=True)
+class WorkerPlan:
+    """How a run spends its `--workers` processes: the one place that decides it."""
+
+    executor: Literal["process", "pool", "ray"]
+    pool_size: int  # processes running units side by side (1: in this process)
+    unit_workers: int  # processes each unit may use itself (UnitContext.workers; e.g. a gait-cache fill)
+
+
+def plan_workers(workers: int, n_units: int, executor: Executor = "auto") -> WorkerPlan:
+    """Units first: up to `workers` of them side by side; the processes left over go to the units (at least 1)."""
+    workers = max(1, workers)
     if executor == "ray":
+        return WorkerPlan("ray", 1, 1)  # the cluster schedules; a remote unit stays single-process
+    if executor == "process" or (executor == "auto" and (workers <= 1 or n_units <= 1)):
+        return WorkerPlan("process", 1, workers)
+    pool = max(1, min(workers, n_units))
+    return WorkerPlan("pool", pool, max(1, workers // pool))
+
+
+def _stream(
+    task: str,
+    todo: list[Unit],
+    run_path: str,
+    cache_dir: str,
+    progress: Progress,
+    workers: int,
+    executor: Executor,
+    ray_address: str | None,
+    eps: dict[str, int],
+):
+    plan = plan_workers(workers, len(todo), executor)
+    if plan.executor == "ray":
         for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
             progress.episodes(eps[rec["unit_id"]])
             yield rec
-    elif executor == "process" or (executor == "auto" and (workers <= 1 or len(todo) <= 1)):
-        yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes)
+    elif plan.executor == "process":
+        yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes, plan.unit_workers)
     else:
-        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, max(1, workers))
+        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers)
 
 
 def resolve_resume(arg: Path, out: Path) -> Path:
@@ -167,10 +270,12 @@ def resolve_resume(arg: Path, out: Path) -> Path:
         if len(matches) == 1:
             return matches[0]
         if matches:
-            raise ConfigError(f"run id {s!r} is in {len(matches)} experiments; give the run directory",
-                              field="--resume")
-        raise ConfigError(f"no run {s!r} under {out}/; give the run directory (runs/<experiment>/<run-id>)",
-                          field="--resume")
+            raise ConfigError(
+                f"run id {s!r} is in {len(matches)} experiments; give the run directory", field="--resume"
+            )
+        raise ConfigError(
+            f"no run {s!r} under {out}/; give the run directory (runs/<experiment>/<run-id>)", field="--resume"
+        )
     if not arg.is_dir():
         raise ConfigError("no such run directory", file=s, field="--resume")
     raise ConfigError("not a run directory (no manifest.json)", file=s, field="--resume")
@@ -179,7 +284,8 @@ def resolve_resume(arg: Path, out: Path) -> Path:
 def _reopen(run_dir: Path) -> tuple[Experiment, RunDir, RunLock]:
     """Lock a run directory, then re-resolve its experiment from its own saved copy and invocation (--resume).
 
-    Everything is checked before anything is written: the lock, the manifest, the saved experiment.yaml."""
+    Everything is checked before anything is written: the lock, the manifest, the saved experiment.yaml. Workers
+    are not part of a run's identity: the resuming call's `workers` decide, through plan_workers."""
     lock = RunLock(run_dir).acquire()
     try:
         rd = RunDir(run_dir)
@@ -187,13 +293,25 @@ def _reopen(run_dir: Path) -> tuple[Experiment, RunDir, RunLock]:
         inv = m.get("invocation", {})
         saved = run_dir / "experiment.yaml"
         if not saved.is_file():
-            raise ConfigError("run directory has no experiment.yaml (its saved experiment); start a new run",
-                              file=str(run_dir), field="--resume")
-        exp = load_experiment(saved, profile=inv.get("profile", "paper"), overrides=inv.get("overrides"),
-                              seed=inv.get("seed"), replicates=inv.get("replicates"), check_name=False)
+            raise ConfigError(
+                "run directory has no experiment.yaml (its saved experiment); start a new run",
+                file=str(run_dir),
+                field="--resume",
+            )
+        exp = load_experiment(
+            saved,
+            profile=inv.get("profile", "paper"),
+            overrides=inv.get("overrides"),
+            seed=inv.get("seed"),
+            replicates=inv.get("replicates"),
+            check_name=False,
+        )
         if exp.name != m["experiment"]:
-            raise ConfigError(f"manifest names experiment {m['experiment']!r} but its experiment.yaml is "
-                              f"{exp.name!r}", file=str(run_dir / "manifest.json"), field="experiment")
+            raise ConfigError(
+                f"manifest names experiment {m['experiment']!r} but its experiment.yaml is {exp.name!r}",
+                file=str(run_dir / "manifest.json"),
+                field="experiment",
+            )
     except BaseException:
         lock.release()
         raise

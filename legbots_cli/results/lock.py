@@ -41,7 +41,7 @@ class RunLock:
         self.path = run_dir / LOCK_NAME
         self.fd: int | None = None
 
-    def acquire(self) -> "RunLock":
+    def acquire(self) -> RunLock:
         """Take the lock or raise ConfigError naming the live process that holds it."""
         import fcntl
 
@@ -51,10 +51,16 @@ class RunLock:
         except OSError:
             holder = _describe(fd)
             os.close(fd)
-            raise ConfigError(f"the run is being written by {holder}; wait for it to end (or stop it), then "
-                              f"resume", file=str(self.run_dir), field="--resume") from None
-        info = {"pid": os.getpid(), "host": socket.gethostname(),
-                "started_utc": dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
+            raise ConfigError(
+                f"the run is being written by {holder}; wait for it to end (or stop it), then resume",
+                file=str(self.run_dir),
+                field="--resume",
+            ) from None
+        info = {
+            "pid": os.getpid(),
+            "host": socket.gethostname(),
+            "started_utc": dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        }
         os.ftruncate(fd, 0)
         os.pwrite(fd, (json.dumps(info) + "\n").encode(), 0)
         self.fd = fd
@@ -68,7 +74,7 @@ class RunLock:
             os.close(self.fd)
             self.fd = None
 
-    def __enter__(self) -> "RunLock":
+    def __enter__(self) -> RunLock:
         return self.acquire()
 
     def __exit__(self, *exc: object) -> None:

@@ -89,8 +89,9 @@ def load_manifest(run_dir: Path) -> dict[str, Any]:
     except UnicodeDecodeError:
         raise ConfigError("not UTF-8 text (corrupt)", file=str(path)) from None
     except json.JSONDecodeError as e:
-        raise ConfigError(f"not valid JSON ({e.msg}, column {e.colno}; truncated or edited?)", file=str(path),
-                          line=e.lineno) from None
+        raise ConfigError(
+            f"not valid JSON ({e.msg}, column {e.colno}; truncated or edited?)", file=str(path), line=e.lineno
+        ) from None
     except RecursionError:
         raise ConfigError("not a manifest (nested too deeply)", file=str(path)) from None
     if not isinstance(data, dict):
@@ -102,8 +103,9 @@ def load_manifest(run_dir: Path) -> dict[str, Any]:
         field = ".".join(str(x) for x in first["loc"]) or None
         raise ConfigError(first["msg"].removeprefix("Value error, "), file=str(path), field=field) from None
     if data["n_units"] != len(data["units"]):
-        raise ConfigError(f"n_units is {data['n_units']} but {len(data['units'])} units are listed", file=str(path),
-                          field="n_units")
+        raise ConfigError(
+            f"n_units is {data['n_units']} but {len(data['units'])} units are listed", file=str(path), field="n_units"
+        )
     return data
 
 

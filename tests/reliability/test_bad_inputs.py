@@ -66,13 +66,23 @@ def _setup(run: Path, setup: str) -> None:
 
 def _snapshot(folder: Path) -> dict[str, tuple[int, int]]:
     """Every file under `folder` (but run locks, which a refused --resume may leave) with its size and mtime."""
-    return {str(p.relative_to(folder)): (p.stat().st_size, p.stat().st_mtime_ns)
-            for p in sorted(folder.rglob("*")) if p.name != ".lock"}
+    return {
+        str(p.relative_to(folder)): (p.stat().st_size, p.stat().st_mtime_ns)
+        for p in sorted(folder.rglob("*"))
+        if p.name != ".lock"
+    }
 
 
 @pytest.mark.parametrize("code,words,setup,command", CASES, ids=[f"{i:02d}:{c[3][:60]}" for i, c in enumerate(CASES)])
-def test_bad_input(code: int, words: list[str], setup: str, command: str, tmp_path: Path, toy_run: Path,
-                   monkeypatch: pytest.MonkeyPatch) -> None:
+def test_bad_input(
+    code: int,
+    words: list[str],
+    setup: str,
+    command: str,
+    tmp_path: Path,
+    toy_run: Path,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     work = tmp_path / "work"
     work.mkdir()
     run = work / "run"
@@ -82,8 +92,15 @@ def test_bad_input(code: int, words: list[str], setup: str, command: str, tmp_pa
     _setup(run, setup)
     if "{big}" in command:
         (work / "big.yaml").write_text("name: big\ntask: toy\n" + "# padding\n" * 120_000)
-    subs = {"{in}": str(HERE / "inputs"), "{toy}": str(TOY), "{exp}": str(ROOT / "experiments"),
-            "{tmp}": str(work), "{run}": str(run), "{good}": str(good), "{big}": str(work / "big.yaml")}
+    subs = {
+        "{in}": str(HERE / "inputs"),
+        "{toy}": str(TOY),
+        "{exp}": str(ROOT / "experiments"),
+        "{tmp}": str(work),
+        "{run}": str(run),
+        "{good}": str(good),
+        "{big}": str(work / "big.yaml"),
+    }
     for k, v in subs.items():
         command = command.replace(k, v)
     args = shlex.split(command)
@@ -95,8 +112,14 @@ def test_bad_input(code: int, words: list[str], setup: str, command: str, tmp_pa
     before = _snapshot(work)
     if env:  # environment read at import time: a fresh interpreter
         full_env = {**os.environ, **env, "PYTHONPATH": str(ROOT)}
-        p = subprocess.run([sys.executable, "-m", "legbots_cli", *args], capture_output=True, text=True,
-                           env=full_env, cwd=work, timeout=300)
+        p = subprocess.run(
+            [sys.executable, "-m", "legbots_cli", *args],
+            capture_output=True,
+            text=True,
+            env=full_env,
+            cwd=work,
+            timeout=300,
+        )
         got_code, out, err = p.returncode, p.stdout, p.stderr
     else:
         r = cli(*args)

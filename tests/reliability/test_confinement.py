@@ -18,8 +18,11 @@ TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
 
 
 def _tree(folder: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(folder)): (p.read_bytes() if p.is_file() else b"<dir>")
-            for p in sorted(folder.rglob("*")) if p.name != ".lock"}
+    return {
+        str(p.relative_to(folder)): (p.read_bytes() if p.is_file() else b"<dir>")
+        for p in sorted(folder.rglob("*"))
+        if p.name != ".lock"
+    }
 
 
 @pytest.fixture()
@@ -33,8 +36,9 @@ def world(tmp_path: Path) -> tuple[Path, Path, Path]:
     return Path(r.out.strip().splitlines()[-1]), victim, tmp_path / "out"
 
 
-@pytest.mark.parametrize("experiment", ["../victim", "../../victim", "/tmp", "..", ".", "a/../../victim",
-                                        "victim/../..", ""])
+@pytest.mark.parametrize(
+    "experiment", ["../victim", "../../victim", "/tmp", "..", ".", "a/../../victim", "victim/../..", ""]
+)
 def test_crafted_experiment_name_cannot_escape_out(world: tuple[Path, Path, Path], experiment: str) -> None:
     run, victim, out = world
     m = json.loads((run / "manifest.json").read_text())

@@ -21,8 +21,9 @@ def test_internal_error_is_one_line_without_debug(monkeypatch: pytest.MonkeyPatc
     r = cli("validate", str(TOY))
     assert r.code == 3
     assert "Traceback" not in r.out + r.err
-    assert r.err.strip().splitlines() == ["error: RuntimeError: an internal error (rerun with --debug for the "
-                                          "traceback)"]
+    assert r.err.strip().splitlines() == [
+        "error: RuntimeError: an internal error (rerun with --debug for the traceback)"
+    ]
 
 
 def test_debug_shows_the_traceback(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -56,8 +56,9 @@ def test_identical_runs_in_the_same_second_get_distinct_ids(tmp_path: Path, monk
     b = runner.run_experiment(TOY, tmp_path, workers=1)
     assert a.status == b.status == "complete"
     assert a.path != b.path and b.path.name == a.path.name + "-2"
-    pd.testing.assert_frame_equal(pd.read_parquet(a.path / "episodes.parquet"),
-                                  pd.read_parquet(b.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(a.path / "episodes.parquet"), pd.read_parquet(b.path / "episodes.parquet")
+    )
 
 
 def test_second_lock_is_refused_and_names_the_holder(tmp_path: Path) -> None:
@@ -70,9 +71,25 @@ def test_second_lock_is_refused_and_names_the_holder(tmp_path: Path) -> None:
 def _interrupted_run(tmp_path: Path) -> Path:
     """A toy run stopped after its first units (SIGTERM), so that a resume has work to do."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    p = subprocess.Popen([sys.executable, "-m", "legbots_cli", "run", str(TOY), "--out", str(tmp_path / "runs"),
-                          "--workers", "1", "--quiet", "--set", "delay_s=0.3"], env=env,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "legbots_cli",
+            "run",
+            str(TOY),
+            "--out",
+            str(tmp_path / "runs"),
+            "--workers",
+            "1",
+            "--quiet",
+            "--set",
+            "delay_s=0.3",
+        ],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     units = tmp_path / "runs" / "toy"
     _wait_for(lambda: any(units.glob("*/units/*/unit.json")), "a first unit")
     p.send_signal(signal.SIGTERM)
@@ -84,10 +101,20 @@ def _interrupted_run(tmp_path: Path) -> Path:
 
 def test_resume_is_refused_while_the_writer_lives_and_allowed_after_it_dies(tmp_path: Path) -> None:
     run = _interrupted_run(tmp_path)
-    holder = subprocess.Popen([sys.executable, "-c", (
-        "import sys, time; from pathlib import Path; from legbots_cli.results.lock import RunLock; "
-        "RunLock(Path(sys.argv[1])).acquire(); print('locked', flush=True); time.sleep(600)"), str(run)],
-        env={**os.environ, "PYTHONPATH": str(ROOT)}, stdout=subprocess.PIPE, text=True)
+    holder = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            (
+                "import sys, time; from pathlib import Path; from legbots_cli.results.lock import RunLock; "
+                "RunLock(Path(sys.argv[1])).acquire(); print('locked', flush=True); time.sleep(600)"
+            ),
+            str(run),
+        ],
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        stdout=subprocess.PIPE,
+        text=True,
+    )
     try:
         assert holder.stdout is not None and holder.stdout.readline().strip() == "locked"
         manifest = (run / "manifest.json").read_bytes()
@@ -108,8 +135,12 @@ def test_two_live_resumes_race_and_one_is_refused(tmp_path: Path) -> None:
     """A real `legbots run --resume` in another process is writing; a second one here is refused, then allowed."""
     run = _interrupted_run(tmp_path)
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    first = subprocess.Popen([sys.executable, "-m", "legbots_cli", "run", "--resume", str(run), "--quiet"], env=env,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    first = subprocess.Popen(
+        [sys.executable, "-m", "legbots_cli", "run", "--resume", str(run), "--quiet"],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     try:
         _wait_for(lambda: json.loads((run / "manifest.json").read_text()).get("resumed_utc"), "the first resume")
         r = cli("run", "--resume", str(run), "--quiet")
