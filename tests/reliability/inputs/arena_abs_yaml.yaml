@@ -1,0 +1,4 @@
+name: arena_abs_yaml
+task: reach_target
+params:
+  arena: /etc/nonexistent/x.yaml

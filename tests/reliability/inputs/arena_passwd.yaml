@@ -1,0 +1,4 @@
+name: arena_passwd
+task: reach_target
+params:
+  arena: ../../../../../../etc/passwd
