@@ -10,6 +10,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from legbots_cli.config import strict_yaml
+from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
@@ -100,7 +101,7 @@ def resolve_experiment_path(name_or_path: str | Path) -> Path:
     p = Path(name_or_path)
     if p.suffix in (".yaml", ".yml") or p.exists():
         return p
-    cand = data_dir("experiments") / f"{name_or_path}.yaml"
+    cand = confined(data_dir("experiments"), f"{name_or_path}.yaml", field="EXPERIMENT", what="experiment")
     if cand.is_file():
         return cand
     known = sorted(x.stem for x in data_dir("experiments").glob("*.yaml"))
