@@ -16,7 +16,7 @@ from legbots_cli.contracts import ExitStatus
 try:  # typer >= 0.20 vendors click
     from typer._click import exceptions as _click_errors
 except ImportError:  # pragma: no cover - older typer uses click itself
-    from click import exceptions as _click_errors  # type: ignore[no-redef,import-not-found]
+    from click import exceptions as _click_errors  # type: ignore[no-redef,import-not-found,unused-ignore]
 
 
 class _Group(TyperGroup):
