@@ -10,6 +10,7 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.report.builder import PAPER_PROFILE, build_one, default_out, update_readme, write_index
+from legbots_cli.results.manifest import load_config, load_manifest
 from legbots_cli.results.run import RunData
 from legbots_cli.results.rundir import check_writable, latest_runs
 
@@ -33,23 +34,29 @@ def do_report(
         run_dirs = latest_runs(runs_root)
         if not run_dirs:
             raise ConfigError("no complete runs found; run an experiment first (legbots run ...)", file=str(runs_root))
-    for rd in run_dirs:
-        if not (rd / "manifest.json").is_file():
-            raise ConfigError("not a run directory (no manifest.json)", file=str(rd))
-        if RunData(rd).manifest.get("status") != "complete":
+    for rd in run_dirs:  # every run checked (manifest, config, status) before anything is written
+        m = load_manifest(rd)
+        if m["status"] != "complete":
             raise ConfigError(
-                f"run is {RunData(rd).manifest.get('status')}, not complete; finish it with legbots run --resume {rd}",
-                file=str(rd),
+                f"run is {m['status']}, not complete; finish it with legbots run --resume {rd}", file=str(rd)
             )
+        load_config(rd)
     runs = [RunData(rd) for rd in run_dirs]
     targets = {r.path: (out if out is not None else default_out(r.manifest.get("profile"), reports_root)) for r in runs}
+    created = {t for t in set(targets.values()) if not t.exists()}
     for t in set(targets.values()):
         check_writable(t)
     written = []
-    for r in runs:
-        path = build_one(r, targets[r.path])
-        console.note(f"report {path}")
-        written.append(path)
+    try:
+        for r in runs:
+            path = build_one(r, targets[r.path])
+            console.note(f"report {path}")
+            written.append(path)
+    except BaseException:
+        for t in created:  # leave no empty folder behind a refused report
+            if t.is_dir() and not any(t.iterdir()):
+                t.rmdir()
+        raise
     for t in sorted(set(targets.values())):
         console.out.print(str(write_index(t)))
     paper_root = out if out is not None else reports_root

@@ -49,7 +49,7 @@ COLUMNS: dict[str, Column] = {
     "fault": Column("", "disabled legs: 'none', or 'leg<n>_<limp|locked>' joined by '+', e.g. 'leg2_limp'"),
     "selection": Column("", "gait-learning action selection: random, egreedy_<eps>, softmax, ucb"),
     "reward_kind": Column("", "gait-learning reward: functional (5.6), fuzzy6 or fuzzy_lambda (5.7)"),
-    "iterations": Column("", "gait-learning iterations of the unit"),
+    "iterations": Column("", "learning iterations: of the trial (Q-navigation episodes), of the unit (gait learning)"),
     # reach-target and Q-navigation episodes
     "success": Column("", "the episode reached its goal (candle: stop fired; obstacle task: goal line or stop)"),
     "time_to_target_s": Column(
@@ -64,7 +64,9 @@ COLUMNS: dict[str, Column] = {
         "Q-learning `episodes`, the time the trial finished",
         NOT_FINISHED + " (episodes only)",
     ),
-    "duration_s": Column("s", "simulated length of the episode/trial/walk"),
+    "duration_s": Column(
+        "s", "simulated length of the episode/trial/walk (learning: of the iteration, the action held)"
+    ),
     "path_length_m": Column("m", "length of the robot's axle-midpoint path"),
     "collisions": Column("", "contact onsets with walls or obstacles (the candle excluded)"),
     "min_clearance_m": Column("m", "smallest distance to a wall or obstacle, capped at 0.5 m"),
@@ -82,7 +84,9 @@ COLUMNS: dict[str, Column] = {
     "total_reward": Column("", "sum of the rewards of the trial's learning iterations"),
     "reward_avoid": Column("", "sum of the avoid behaviour's rewards in the trial"),
     "reward_seek": Column("", "sum of the search-target behaviour's rewards in the trial"),
-    "control_steps": Column("", "control periods of the trial (the paper's 'iterations' to the target)"),
+    "control_steps": Column("", "control periods (sensing steps) of the trial"),
+    "iterations_avoid": Column("", "learning iterations of the avoid behaviour in the trial"),
+    "iterations_seek": Column("", "learning iterations of the search-target behaviour in the trial (Fig. 21's count)"),
     # NXT steps
     "x_m": Column("m", "position x (world frame; gait rollout: displacement from the start)"),
     "y_m": Column("m", "position y (world frame; gait rollout: displacement from the start)"),

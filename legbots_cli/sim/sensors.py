@@ -1,7 +1,11 @@
 """Ultrasonic and light sensors (NXT models) at mounts the robot gives: one batched ray cast per step reads all four.
 
 Ultrasonic (NXT 9846): a horizontal fan of rays over the sensor's ~30 deg cone; the nearest echo in cm,
-rounded to 1 cm, 0-255, 255 = no echo; additive Gaussian noise (cm) on echoes.
+rounded to 1 cm, 0-255, 255 = no echo; additive Gaussian noise (cm) on echoes.  Minimum range: the sensor's
+transducer is still ringing from its own ping when an echo from a surface closer than about 5-7 cm comes back,
+so such a surface is not measured and the sensor reports no echo (255) - e.g. when the robot is pressed against a
+box (a ray starting inside the box finds no echo either).  The robot's controller reads that as "inside the
+minimum range" when the echo was near just before (legbots_cli.behaviors.readings.RangeLatch).
 Light (NXT 9844, floodlight off): ambient + I1 * g(theta) / d^2 in raw counts (0-1024 scale, like NXT's raw
 reading), where I1 is the candle's on-axis count at 1 m, d the distance to the flame, g = max(0, cos theta)^k a
 directional gain about the sensor axis, and the candle term is dropped when a ray to the flame is blocked.
@@ -21,6 +25,8 @@ from legbots_cli.sim.world import World
 
 US_MAX_CM: float = 255.0  # NXT ultrasonic full scale; also the "no echo" value, cm
 LIGHT_MAX: float = 1023.0  # NXT raw light reading full scale (10-bit ADC)
+US_RAY_SETBACK_M: float = 0.05  # rays start this far behind the transducer (above the brick, where no solid can
+#   be), so a surface touching or overlapping the sensor face is found, and read as inside the minimum range, m
 MIN_LIGHT_DISTANCE_M: float = 0.03  # the inverse-square law is capped closer than this (sensor aperture), m
 
 
@@ -31,6 +37,7 @@ class UltrasonicModel:
     cone_rad: float = math.radians(30.0)  # full cone width, rad
     n_rays: int = 7  # rays spread evenly over the cone
     noise_cm: float = 1.0  # Gaussian noise standard deviation on an echo, cm
+    min_range_cm: float = 6.0  # nearer echoes are lost in the transducer's ring-down (NXT 9846: ~5-7 cm), cm
 
 
 @dataclass(frozen=True)
@@ -111,10 +118,9 @@ class SensorSuite:
             origin, yaw = mount_in_world(pose, mount)
             for off in self._offsets:
                 a = yaw + off
-                starts.append(origin.tolist())
-                ends.append(
-                    [origin[0] + self._range_m * math.cos(a), origin[1] + self._range_m * math.sin(a), origin[2]]
-                )
+                c, s = math.cos(a), math.sin(a)
+                starts.append([origin[0] - US_RAY_SETBACK_M * c, origin[1] - US_RAY_SETBACK_M * s, origin[2]])
+                ends.append([origin[0] + self._range_m * c, origin[1] + self._range_m * s, origin[2]])
         light_origins = []
         for mount in light_mounts:
             origin, yaw = mount_in_world(pose, mount)
@@ -132,7 +138,11 @@ class SensorSuite:
             if not fractions:
                 us_cm.append(US_MAX_CM)
                 continue
-            cm = min(fractions) * US_MAX_CM + us_noise[i]
+            true_cm = min(fractions) * (US_MAX_CM + 100.0 * US_RAY_SETBACK_M) - 100.0 * US_RAY_SETBACK_M
+            if true_cm < self.us.min_range_cm:  # inside the minimum range (or touching the face): no echo
+                us_cm.append(US_MAX_CM)
+                continue
+            cm = true_cm + us_noise[i]
             us_cm.append(float(min(US_MAX_CM, max(0.0, round(cm)))))
         lights = []
         for i, (origin, yaw) in enumerate(light_origins):

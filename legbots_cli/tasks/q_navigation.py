@@ -7,11 +7,20 @@ midpoint has advanced `goal_distance_m` along the home heading (a goal line past
 behaviour fires at the candle beyond it; `goal: candle` - finished when stop fires.  Otherwise the trial ends
 unfinished at `timeout_s`, or earlier when it is stuck against a wall or obstacle (in contact for the last
 `stall_s` while its axle moved less than `stall_m`: the experimenter lifts a robot that keeps pushing).
+
+One learning iteration (sec. 2.2: choose a, take it, observe r and s') holds the chosen action until the learner's
+state changes or for `iteration_s`, whichever comes first (sensing every `control_period_s`); the reward is that
+of the readings that close the iteration.  `scope: alone` (secs. 4.4-4.6) - the learner acts in all four states;
+`scope: layer` (sec. 4.7, Fig. 7) - it is released in states 1-3 and learns Q(0, .) from the iterations the lower
+layers drive in state 0 (legbots_cli.behaviors.q_behaviors).  The robot reads its ultrasonic sensors through a
+RangeLatch: an echo lost right after a near reading, or a side touching a solid, reads 0 cm, so a bump is very near
+(reward -1 or -2), never the +2 of "no echo".
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -30,9 +39,11 @@ from legbots_cli.behaviors import (
     wander_update,
 )
 from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign
+from legbots_cli.behaviors.readings import RangeLatch
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.coordination.subsumption import subsumption
+from legbots_cli.coordination.types import INACTIVE, Response
 from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
@@ -68,6 +79,7 @@ def make_learners(params: Params) -> dict[str, QBehavior]:
             params.policy,
             params.epsilon,
             params.softmax_beta,
+            everywhere=params.scope == "alone",
         )
     return out
 
@@ -85,6 +97,16 @@ class _Designs:
 
     def of(self, layer: str) -> AvoidDesign | SearchDesign:
         return self.avoid if layer == "avoid" else self.search
+
+
+@dataclass
+class _Iteration:
+    """An open learning iteration: the state it started in, the held action (-1: hand-off), its first step."""
+
+    state: int
+    action: int
+    k0: int
+    name: str  # the action's name, or the lower behaviour that drove a hand-off
 
 
 class _Tally:
@@ -114,12 +136,14 @@ def _trial(
         world,
         arena,
         start,
-        UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm),
+        UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm, p.us_min_range_cm),
         LightModel(p.light_cos_power, p.light_noise),
     )
     contacts = ContactCounter(scene.built.solid)
+    latch = RangeLatch(p.us_near_cm)
     n_sub = max(1, round(p.control_period_s / p.dt_s))
     period = n_sub * p.dt_s
+    it_steps = max(1, round(p.iteration_s / period))  # control steps an action is held at most
     log_every = max(1, round(p.log_period_s / period))
     max_steps = int(math.ceil(p.timeout_s / period))
     stall_steps = int(math.ceil(p.stall_s / period)) if p.stall_s > 0 else 0
@@ -131,19 +155,43 @@ def _trial(
     learning: list[dict] = []
     trial_iter = {k: 0 for k in learners}
     trial_reward = {k: 0.0 for k in learners}
-    collided_since = {k: False for k in learners}  # a collision onset during the pending transition
+    collided_since = {k: False for k in learners}  # a collision onset during the open iteration
+    iteration: dict[str, _Iteration] = {}  # open learning iteration per learned layer
     success, how, t_finish, path = False, "timeout", float("nan"), 0.0
     pose = scene.robot.pose()
     k = 0
     for k in range(max_steps + 1):
         t = world.t_s - t0
-        r: Readings = scene.sensors.read(pose, rng)
+        r: Readings = latch.apply(scene.sensors.read(pose, rng), *contacts.sides(pose))
         wstate = wander_update(wstate, t, dz.wander, rng)
         stop_resp = stop(r, dz.stop)
-        # close the previous step's transitions (sec. 2.2: take a, observe r, s'; update Q)
         states = {layer: dz.of(layer).state(r) for layer in learners}
+        # trial end, decided on this step's readings and pose: stop fires (and drives, or the learner is alone)
+        fixed_avoid = avoid(r, dz.avoid_fixed)
+        avoid_drives = learners["avoid"].released(states["avoid"]) if "avoid" in learners else fixed_avoid.active
+        at_candle = stop_resp.active and (not avoid_drives or ("avoid" in learners and learners["avoid"].everywhere))
+        if at_candle:
+            success, how, t_finish = True, "candle", t
+        elif p.goal == "line" and heading_progress_m(goal_ref, pose) >= p.goal_distance_m:
+            success, how, t_finish = True, "goal_line", t
+        trace.append(pose)
+        if not success and stall_steps and touch_run >= stall_steps:
+            old = trace[k - stall_steps]
+            turned = abs(math.remainder(pose.yaw_rad - old.yaw_rad, math.tau))
+            if math.hypot(pose.x_m - old.x_m, pose.y_m - old.y_m) < p.stall_m and turned < STALL_YAW_RAD:
+                how = "stalled"
+        done = success or how == "stalled" or k == max_steps
+        # layers above each learner (Fig. 7 order avoid > stop > seek > wander) that take the wheels this step
+        above = {"avoid": False, "seek": stop_resp.active or avoid_drives}
+        # close iterations: the state changed, the action was held it_steps, a higher layer took over, or the end
         for layer, qb in learners.items():
-            tr = qb.observe(states[layer], dz.of(layer).reward(r), terminal=stop_resp.active)
+            it = iteration.get(layer)
+            if it is None:
+                continue
+            if not (done or above[layer] or states[layer] != it.state or k - it.k0 >= it_steps):
+                continue
+            del iteration[layer]
+            tr = qb.observe(states[layer], dz.of(layer).reward(r), terminal=at_candle)
             if tr is None:
                 continue
             tally.iterations[layer] += 1
@@ -160,36 +208,49 @@ def _trial(
                     "behavior": layer,
                     "state": tr.state,
                     "action": tr.action,
-                    "action_name": qb.actions[tr.action].name,
+                    "action_name": it.name,
                     "next_state": tr.next_state,
                     "reward": tr.reward,
                     "cumulative_reward": tally.cumulative[layer],
                     "collision": collided_since[layer],
-                    "terminal": bool(stop_resp.active),
+                    "terminal": bool(at_candle),
                     "q_delta": tr.delta,
+                    "duration_s": round((k - it.k0) * period, 9),
                 }
             )
             collided_since[layer] = False
-        proposals = {layer: qb.propose(states[layer], rng) for layer, qb in learners.items()}
-        avoid_resp = proposals["avoid"][1] if "avoid" in learners else avoid(r, dz.avoid_fixed)
-        seek_resp = proposals["seek"][1] if "seek" in learners else seek(r, dz.seek_fixed)
-        d = subsumption(avoid_resp, stop_resp, seek_resp, wander(wstate, dz.wander))
-        if d.behavior in learners:
-            learners[d.behavior].commit(states[d.behavior], proposals[d.behavior][0])
-        progressed = heading_progress_m(goal_ref, pose) >= p.goal_distance_m
-        if d.stop:
-            success, how, t_finish = True, "candle", t
-        elif p.goal == "line" and progressed:
-            success, how, t_finish = True, "goal_line", t
-        trace.append(pose)
-        if not success and stall_steps and touch_run >= stall_steps:
-            old = trace[k - stall_steps]
-            turned = abs(math.remainder(pose.yaw_rad - old.yaw_rad, math.tau))
-            if math.hypot(pose.x_m - old.x_m, pose.y_m - old.y_m) < p.stall_m and turned < STALL_YAW_RAD:
-                how = "stalled"
-        done = success or how == "stalled" or k == max_steps
+        # open iterations: the learner acts where released, else (a Fig. 7 layer in state 0) it hands off
+        for layer, qb in learners.items():
+            if done or layer in iteration or above[layer]:
+                continue
+            st = states[layer]
+            if qb.released(st):
+                a, _ = qb.propose(st, rng)
+                qb.commit(st, a)
+                iteration[layer] = _Iteration(st, a, k, qb.actions[a].name)
+            else:
+                qb.hand_off(st)
+                iteration[layer] = _Iteration(st, -1, k, "")
+        held = {
+            layer: (it.action, qb.actions[it.action])
+            for layer, qb in learners.items()
+            if (it := iteration.get(layer)) is not None and it.action >= 0
+        }
+        resp = {layer: Response(act.v, act.omega, 1.0) for layer, (_, act) in held.items()}
+        avoid_resp = resp.get("avoid", INACTIVE) if "avoid" in learners else fixed_avoid
+        if "seek" in learners:
+            seek_resp = resp.get("seek", INACTIVE)
+        else:
+            seek_resp = seek(r, dz.seek_fixed)
+        wander_resp = wander(wstate, dz.wander)
+        if "seek" in learners and learners["seek"].everywhere:
+            wander_resp = INACTIVE  # the learned search target acts in all states: nothing below it drives
+        d = subsumption(avoid_resp, stop_resp, seek_resp, wander_resp)
+        for it in iteration.values():
+            if it.action < 0 and not it.name:
+                it.name = d.behavior  # who drove the hand-off iteration (its first step)
         if k % log_every == 0 or done:
-            act = proposals[d.behavior][0] if d.behavior in learners else -1
+            act = held[d.behavior][0] if d.behavior in held else -1
             steps.append(
                 {
                     "trial": trial,
@@ -215,7 +276,7 @@ def _trial(
         world.step(n_sub)
         if contacts.update(world, scene.robot.body):
             for layer in learners:
-                collided_since[layer] = collided_since[layer] or learners[layer].pending is not None
+                collided_since[layer] = collided_since[layer] or layer in iteration
         touch_run = touch_run + 1 if contacts.touching else 0
         new = scene.robot.pose()
         path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
@@ -240,6 +301,8 @@ def _trial(
         "reward_avoid": trial_reward.get("avoid", float("nan")),
         "reward_seek": trial_reward.get("seek", float("nan")),
         "iterations": int(sum(trial_iter.values())),
+        "iterations_avoid": trial_iter.get("avoid", 0),
+        "iterations_seek": trial_iter.get("seek", 0),
         "control_steps": k + 1,
         "path_length_m": path,
         "final_x_m": pose.x_m,
@@ -294,4 +357,5 @@ _LEARNING_COLUMNS = [
     "collision",
     "terminal",
     "q_delta",
+    "duration_s",
 ]

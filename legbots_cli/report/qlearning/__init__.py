@@ -6,7 +6,6 @@ values the paper does not give), this module (the Markdown sections and the disp
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +24,8 @@ from legbots_cli.report.qlearning.figures import (
 from legbots_cli.report.stats import CI_TEXT, fmt_ci, median_ci
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import ALPHA
+
+search_iterations = F.search_iterations  # Fig. 21's count (issue 10), importable from report.qlearning
 
 
 def paper_values() -> dict[str, Any]:
@@ -49,13 +50,14 @@ def trial_table(eps: pd.DataFrame, group: str | None) -> str:
                 "time (s)": F.fmt_rank_ci(F.ranked(g)),
                 "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),
                 "reward": fmt_ci(*median_ci(g["total_reward"]), digits=0),
-                "iterations": fmt_ci(*median_ci(g["control_steps"]), digits=0),
+                "iterations": fmt_ci(*median_ci(g["iterations"]), digits=0),
             }
         )
         rows.append(row)
     return (
         f"## Trials\n\nMedian over robots per trial with a {CI_TEXT}; time of an unfinished trial counts as "
-        "*not finished*; iterations = control steps of the trial.\n\n" + md_table(pd.DataFrame(rows))
+        "*not finished*; iterations = learning iterations of the trial (an action held until the state changes or "
+        "iteration_s).\n\n" + md_table(pd.DataFrame(rows))
     )
 
 
@@ -104,9 +106,10 @@ def table2(eps: pd.DataFrame, learning: pd.DataFrame, paper: dict) -> tuple[str,
     return "\n".join(md), findings, table
 
 
-def _rewards_md(names: list[str], figs: str) -> str:
+def _rewards_md(names: list[str], figs: str, iteration_s: object = None) -> str:
     return (
-        f"## Rewards ({figs})\n\nEvery robot is a thin line. The thick line is, per iteration (or per block of "
+        f"## Rewards ({figs})\n\nA learning iteration is one action held until the state changes or "
+        f"{iteration_s} s. Every robot is a thin line. The thick line is, per iteration (or per block of "
         f"{F.BIN} iterations), the median over the robots still learning at that iteration, with its "
         "interquartile band; the accumulated curve adds up those per-iteration medians (a robot that has "
         "finished its trials drops out instead of holding its last total). The median stops where fewer than "
@@ -131,8 +134,9 @@ def _common_figures(
         md.append(
             "## Learned Q-tables\n\nThe final Q-table of one robot per condition - the lowest replicate, "
             f"robot(s) {', '.join(f'`{u[:8]}`' for u in shown)}, the same robot as in the trajectories - "
-            "not a median of tables, which would be no robot's policy (rows: the four sec. 3.1 states; the "
-            "behaviour is not released in state 0, so its row stays at the initial value).\n\n"
+            "not a median of tables, which would be no robot's policy (rows: the four sec. 3.1 states; "
+            "alone the behaviour acts in state 0 too; as a Fig. 7 layer its state-0 row is the value learned "
+            "while the lower layers drive).\n\n"
             "![Q-tables](q_tables.png)\n"
         )
     if steps is not None and len(steps):
@@ -178,7 +182,8 @@ def avoid_section(
         md.append(trial_table(eps, None))
     av = learning[learning["behavior"] == "avoid"]
     names = reward_curves(av, group, out, "avoid", "Obstacle-avoidance learning", run.provenance())
-    md.append(_rewards_md(names, "Figs. 16 and 17" if not multi else "Fig. 16 style and Fig. 19"))
+    md.append(_rewards_md(names, "Figs. 16 and 17" if not multi else "Fig. 16 style and Fig. 19", p.get("iteration_s")))
+    md.append(F.why_unfinished(eps, learning))
     fnd = paper["findings"]
     findings.extend(
         [
@@ -210,27 +215,29 @@ def search_section(
     fnd, p = paper["findings"], params(run)
     group = "home"
     md = [trial_table(eps, group)]
-    cap = math.ceil(float(p.get("timeout_s", 30.0)) / float(p.get("control_period_s", 0.1))) + 1
-    iters = eps["control_steps"].astype(float).where(eps["success"].astype(bool), float(cap))
+    n_it = F.search_iterations(eps)
+    cap = int(n_it.max()) if len(n_it) else 0
+    iters = n_it.where(eps["success"].astype(bool), float(cap))
     per_trial_curve(
         eps.assign(iters=iters),
         group,
         "iters",
         out,
         "iterations.png",
-        "iterations (control steps) to the candle",
+        "search-target learning iterations to the candle",
         "Fig. 21 style: iterations to reach the target",
         run.provenance(),
         ceiling=float(cap),
     )
     md.append(
-        "## Iterations to reach the target (Fig. 21)\n\nEvery robot thin, the median per trial thick; an "
-        f"unfinished trial (timeout or stuck) is drawn at the timeout's {cap} iterations (dotted line).\n\n"
+        "## Iterations to reach the target (Fig. 21)\n\nThe search-target behaviour's learning iterations per "
+        "trial: every robot thin, the median per trial thick; an unfinished trial (timeout or stuck) is drawn at "
+        f"the largest count of any trial, {cap} iterations (dotted line).\n\n"
         "![iterations](iterations.png)\n"
     )
     seek = learning[learning["behavior"] == "seek"]
     names = reward_curves(seek, group, out, "search", "Search-target learning", run.provenance())
-    md.append(_rewards_md(names, "search-target learning"))
+    md.append(_rewards_md(names, "search-target learning", p.get("iteration_s")))
     findings = [F.search_negative(learning, fnd), F.search_faster_later(eps, fnd)]
     md.append(
         _common_figures(
@@ -285,7 +292,8 @@ def navigation_section(
             "Learned avoidance on the complete arena",
             run.provenance(),
         )
-        md.append(_rewards_md(names, "learned avoid layer"))
+        md.append(_rewards_md(names, "learned avoid layer", p.get("iteration_s")))
+        md.append(F.why_navigation(eps, learning))
     baseline = eps[eps["learn"] == "none"]
     md.append(
         _common_figures(

@@ -37,25 +37,28 @@ def assumptions(run: RunData) -> list[str]:
         "dithering in front of an obstacle that sat in the blind gap between the two ultrasonic cones.",
         f"Learning: Watkins Q-learning, alpha "
         f"{run.config.get('grid', {}).get('alpha') or p.get('alpha')}, gamma {p.get('gamma')}, "
-        f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per control "
-        f"step in which the learned behavior drove (period {p.get('control_period_s')} s, the NXC loop pinging both "
-        "ultrasonic sensors in turn); the learned behavior is released in states 1-3 and hands control to the "
-        "lower layers in state 0; a transition ending at the candle (stop) is terminal.",
+        f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per learning "
+        f"iteration, an action held until the state changes or {p.get('iteration_s')} s (sensing every "
+        f"{p.get('control_period_s')} s, the NXC loop pinging both ultrasonic sensors in turn); scope "
+        f"{p.get('scope')}: alone = the learned behaviour acts in all four states (secs. 4.4-4.6), layer = released "
+        "in states 1-3, with Q(0, .) learned from the iterations the lower layers drive in state 0 (sec. 4.7); a "
+        "transition ending at the candle (stop) is terminal.",
         f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
         f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
         + (
             "Finishing the obstacle task = the axle crosses a goal line "
-            f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behavior fires. "
+            f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behaviour fires. "
             if p.get("goal") == "line"
-            else "A trial succeeds when the stop behavior fires at the candle. "
+            else "A trial succeeds when the stop behaviour fires at the candle. "
         )
         + f"A trial ends unfinished at {p.get('timeout_s')} s, or when the robot is stuck against a wall or obstacle "
         f"(in contact for {p.get('stall_s')} s while its axle moved less than {p.get('stall_m')} m and it turned less "
         "than 0.3 rad: the experimenter lifts it).",
         "Collisions are contact onsets with walls or obstacles, checked once per control step. The ultrasonic "
-        "model returns no echo when the sensor face touches the obstacle (rays start inside it), so a robot "
-        "pressed against a box reads 'far' - the kind of ultrasonic limitation the paper's Fig. 23 describes.",
-        f"Fixed behaviors (search target, stop, wander, and avoid for the baseline) as in the Table 1 robot: cruise "
+        "model has the NXT 9846's minimum range (no echo from a surface nearer than 6 cm, e.g. when pressed "
+        "against it); the robot reads an echo lost right after a near reading, or a side in contact ahead of the "
+        "axle, as 0 cm, so a bump is very near and punished (-1 / -2).",
+        f"Fixed behaviours (search target, stop, wander, and avoid for the baseline) as in the Table 1 robot: cruise "
         f"{p.get('cruise_speed')}, avoid speed {p.get('avoid_speed')} / turn {p.get('avoid_turn')}, search turn gain "
         f"{p.get('seek_turn_gain')}, wander turn +/-{p.get('wander_turn_max')} every {p.get('wander_period_s')} s.",
     ]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -38,6 +39,12 @@ def fmt_rank_ci(values: np.ndarray, digits: int = 1) -> str:
     if np.isnan(lo):
         return f"{f(med)} (n < 6: no interval)"
     return f"{f(med)} [{f(lo)}, {f(hi)}]"
+
+
+def search_iterations(eps: pd.DataFrame) -> pd.Series:
+    """Fig. 21's count per trial: the search-target behaviour's learning iterations (not all control steps)."""
+    col = "iterations_seek" if "iterations_seek" in eps.columns else "iterations"
+    return eps[col].astype(float)
 
 
 def clean(e: pd.DataFrame) -> np.ndarray:
@@ -211,13 +218,15 @@ def search_faster_later(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
     last = int(eps["trial"].max())
     b = eps[eps["trial"] == 1].sort_values("unit_id")
     a = eps[eps["trial"] == last].sort_values("unit_id")
-    t = rt.paired_less(ranked(a, "control_steps"), ranked(b, "control_steps"))
+    a, b = a.assign(search_iterations=search_iterations(a)), b.assign(search_iterations=search_iterations(b))
+    t = rt.paired_less(ranked(a, "search_iterations"), ranked(b, "search_iterations"))
     return _f(
         fnd,
         "search_faster_later",
         by_test(t),
-        f"iterations to the candle, trial 1 {fmt_rank_ci(ranked(b, 'control_steps'), 0)}, trial {last} "
-        f"{fmt_rank_ci(ranked(a, 'control_steps'), 0)} (median over {len(a)} robots, unfinished ranked last); "
+        f"search-target learning iterations to the candle, trial 1 {fmt_rank_ci(ranked(b, 'search_iterations'), 0)}, "
+        f"trial {last} {fmt_rank_ci(ranked(a, 'search_iterations'), 0)} (median over {len(a)} robots, unfinished "
+        "ranked last); "
         f"{t.text()}",
     )
 
@@ -243,4 +252,39 @@ def navigation_succeeds(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | Non
         f"learned robots, last trial: success {a['success'].mean():.0%}, collisions (mean) "
         f"{a['collisions'].mean():.1f} vs {b['collisions'].mean():.1f} in trial 1{fixed} (held if at least "
         "half the learned robots succeed and collide no more than in trial 1)",
+    )
+
+
+def why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
+    """One checkable sentence on why trials end unfinished: the sec. 3.1 reward does not pay for passing."""
+    avoid = learning[learning["behavior"] == "avoid"]
+    last = avoid[avoid["trial"] == avoid["trial"].max()] if len(avoid) else avoid
+    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
+    zero = float((last["state"] == 0).mean()) if len(last) else math.nan
+    n_to = int((eps["finish"] == "timeout").sum())
+    return (
+        "Why trials end unfinished: the sec. 3.1 reward pays +2 for every iteration that is not very near, "
+        "whether the robot passes the obstacle or stays clear of it, so in the last trial "
+        f"{neg:.1%} of the learning iterations were punished and {zero:.0%} were spent in state 0 (far on both "
+        f"sides), while {n_to} of {len(eps)} trials ended at the timeout (see the trajectories and the state-0 "
+        "row of the Q-tables).\n"
+    )
+
+
+def why_navigation(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
+    """One checkable sentence on the learned layer's last trial: how often punished, how often it drove forward."""
+    av = learning[learning["behavior"] == "avoid"]
+    last = av[av["trial"] == av["trial"].max()]
+    own = last[last["action"] >= 0]
+    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
+    fwd = float((own["action_name"] == "forward").mean()) if len(own) else math.nan
+    t_last = eps[eps["trial"] == eps["trial"].max()]
+    to = {k: int((g["finish"] == "timeout").sum()) for k, g in t_last.groupby("learn")}
+    n = {k: len(g) for k, g in t_last.groupby("learn")}
+    return (
+        "Why: in the last trial the learned layer was punished in "
+        f"{neg:.1%} of its iterations and chose forward in {fwd:.0%} of the near-state iterations it drove: the "
+        "sec. 3.1 reward pays +2 for staying clear whether or not the robot makes progress, so it turns away "
+        f"from every obstacle and {to.get('avoid', 0)} of {n.get('avoid', 0)} learned last trials timed out "
+        f"(fixed: {to.get('none', 0)} of {n.get('none', 0)}).\n"
     )
