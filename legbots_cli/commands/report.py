@@ -9,6 +9,7 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.paths import project_root
 from legbots_cli.report.builder import PAPER_PROFILE, build_one, default_out, update_readme, write_index
 from legbots_cli.results.manifest import load_config, load_manifest
 from legbots_cli.results.run import RunData
@@ -26,7 +27,8 @@ def do_report(
 
     With `out` None, paper-profile runs go to `reports_root` and every other profile to `reports_root`/quick, so
     a quick run never overwrites the committed paper reports; when paper reports are written into `reports_root`,
-    the README's marked results block (`readme`, default README.md beside `reports_root`) is regenerated."""
+    the README's marked results block is regenerated: the project's README.md when the folder is the project's own
+    reports/, or `readme` when given."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -60,8 +62,12 @@ def do_report(
     for t in sorted(set(targets.values())):
         console.out.print(str(write_index(t)))
     paper_root = out if out is not None else reports_root
-    if any(r.manifest.get("profile") == PAPER_PROFILE and targets[r.path] == paper_root for r in runs):
-        readme = readme or paper_root.resolve().parent / "README.md"
+    # only the project's own reports/ feeds the project's README (never a file outside an arbitrary --out)
+    own = paper_root.resolve() == (project_root() / "reports").resolve()
+    if (own or readme is not None) and any(
+        r.manifest.get("profile") == PAPER_PROFILE and targets[r.path] == paper_root for r in runs
+    ):
+        readme = readme or project_root() / "README.md"
         if update_readme(readme, paper_root):
             console.note(f"results block of {readme} regenerated from {paper_root}")
     return written

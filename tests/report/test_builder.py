@@ -25,3 +25,25 @@ def test_report_traces_to_run_and_rebuilds_identically(tmp_path: Path) -> None:
 
 def test_report_without_runs_exits_2(tmp_path: Path) -> None:
     assert cli("report", "--runs", str(tmp_path / "none"), "--out", str(tmp_path / "rep")).code == ExitStatus.BAD_INPUT
+
+
+def test_profiles_are_routed_and_paper_reports_fill_the_readme(tmp_path: Path) -> None:
+    from legbots_cli.commands.report import do_report
+    from legbots_cli.report.builder import README_BEGIN, README_END
+
+    paper = run_experiment(TOY, tmp_path / "runs", profile="paper").path
+    quick = run_experiment(TOY, tmp_path / "runs_q", profile="quick").path
+    reports = tmp_path / "reports"
+    readme = tmp_path / "README.md"
+    readme.write_text(f"top\n{README_BEGIN}\nold\n{README_END}\n")
+    do_report([quick], tmp_path / "runs_q", None, reports_root=reports, readme=readme)
+    assert (reports / "quick" / "toy" / "index.md").is_file() and not (reports / "toy").exists()
+    assert "old" in readme.read_text()  # a quick report never feeds the README
+    assert "> **quick profile**" in (reports / "quick" / "toy" / "index.md").read_text()
+    do_report([paper], tmp_path / "runs", None, reports_root=reports, readme=readme)
+    assert (reports / "toy" / "index.md").is_file()
+    assert "This folder is the paper profile" in (reports / "README.md").read_text()
+    text = readme.read_text()
+    assert (
+        "old" not in text and paper.name in text and "quick profile" not in (reports / "toy" / "index.md").read_text()
+    )

@@ -63,6 +63,7 @@ def _eps(learns: bool, n: int = N, trials: int = 6, alpha: float = 0.5, both_sid
                     "collisions": 0 if good else 2,
                     "time_s": (20.0 - t - 0.1 * u) if good else np.nan,
                     "control_steps": (200 - 20 * t + u) if learns else (50 + 20 * t + u),
+                    "iterations_seek": (100 - 10 * t + u) if learns else (25 + 10 * t + u),
                     "start_x_m": 1.0,
                     "final_x_m": 1.0 + ((-1) ** u if both_sides else 1) * 0.3,
                 }
