@@ -1,0 +1,283 @@
+"""Sea-star behaviours (Prihastono et al. 2012, seed 000): stop, obstacle avoidance by FQL, target search by FQL, wander.
+
+Each behaviour maps sensor readings to the paper's normalised response (its Fig. 6): a control vector
+(forward, lateral, turn) for the SeaStarCommand, each in [-1, 1] (turn > 0 counter-clockwise), and an activation
+level in [0, 1].  Pure functions and small learners; no pybullet.
+
+Rewards, as printed (seed 000, eqs. 8 and 9; the sensors read 0..1024, 0 = far / dark, 1024 = touching / bright):
+
+    OA-FQL (8):  r = -1 if a collision or d_s > 1000;  0 if d_s > d_k (= 300);  +1 otherwise
+                 d_s = the largest IR reading while the action runs (the text's "shortest distance": on this scale
+                 the nearest obstacle gives the largest reading)
+    TS-FQL (9):  r = -1 if d_s < 300;  0 if d_s < 800;  +1 otherwise
+                 d_s = the largest light reading while the action runs
+
+The action sets are reconstructions (the paper lists 4 of its "five" and 7 of its "ten"; see OA_ACTIONS and
+TS_ACTIONS).  The FQL learner is legbots_cli.learning.fuzzy_q (Glorennec & Jouffe 1997).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from legbots_cli.behaviors.wander import WanderState
+from legbots_cli.coordination.competitive import competitive_vector
+from legbots_cli.coordination.hybrid import hierarchy_vector
+from legbots_cli.learning.fuzzy_q import FQLSystem, Partition
+
+SENSOR_MAX: float = 1024.0  # IR and light full scale (the paper's 0..1024), counts
+D_K: float = 300.0  # eq. (8): an IR reading above this is "near" (reward 0), counts
+D_COLLIDE: float = 1000.0  # eq. (8): an IR reading above this counts as a collision (reward -1), counts
+LIGHT_LOW: float = 300.0  # eq. (9): a largest light reading below this is punished (-1), counts
+LIGHT_HIGH: float = 800.0  # eq. (9): ... at or above this rewarded (+1), in between 0, counts
+
+
+def oa_reward(d_s: float, collided: bool = False, d_k: float = D_K, d_collide: float = D_COLLIDE) -> float:
+    """Eq. (8) as printed: -1 on a collision or d_s > 1000, 0 if d_s > d_k, else +1 (d_s: largest IR reading)."""
+    if collided or d_s > d_collide:
+        return -1.0
+    if d_s > d_k:
+        return 0.0
+    return 1.0
+
+
+def ts_reward(d_s: float, low: float = LIGHT_LOW, high: float = LIGHT_HIGH) -> float:
+    """Eq. (9) as printed: -1 if d_s < 300, 0 if d_s < 800, else +1 (d_s: largest light reading)."""
+    if d_s < low:
+        return -1.0
+    if d_s < high:
+        return 0.0
+    return 1.0
+
+
+@dataclass(frozen=True)
+class SeaAction:
+    """One candidate discrete action: a normalised body command (fractions of the robot's top speed / turn rate)."""
+
+    name: str
+    forward: float  # [-1, 1], > 0 ahead
+    lateral: float  # [-1, 1], > 0 to the left ("shift-left")
+    turn: float  # [-1, 1], > 0 counter-clockwise (left)
+
+    @property
+    def vector(self) -> tuple[float, float, float]:
+        return (self.forward, self.lateral, self.turn)
+
+
+# Obstacle avoidance (seed 000: "five actions: {turn-right, little turn-right, move-forward, little turn-left}").
+# Reconstructed fifth: turn-left.  The printed four are the mirror-symmetric set {turn-right, little turn-right,
+# move-forward, little turn-left, ...} minus its left end; the three IR sensors are mounted symmetrically, so a set
+# without turn-left could clear an obstacle on the right only slowly, and five = 2 x 2 turns + forward.
+# Magnitudes (assumed): a turn keeps a little forward motion so that an arc, not a spin, is the difference between
+# "turn" and the search set's "rotate"; a little turn is a gentle arc at most of the forward speed.
+OA_ACTIONS: tuple[SeaAction, ...] = (
+    SeaAction("turn_right", 0.2, 0.0, -1.0),
+    SeaAction("little_turn_right", 0.7, 0.0, -0.4),
+    SeaAction("move_forward", 1.0, 0.0, 0.0),
+    SeaAction("little_turn_left", 0.7, 0.0, 0.4),
+    SeaAction("turn_left", 0.2, 0.0, 1.0),
+)
+
+# Target search (seed 000: "ten actions: {turn-right, little turn-right, little turn-right, rotate, shift-right,
+# shift-left, and backward}": seven printed, one of them twice).  Reconstructed ten: the printed set made
+# mirror-symmetric, as the two light sensors are: the repeated "little turn-right" read as little turn-left;
+# turn-left added beside turn-right; "rotate" split into rotate-right and rotate-left (the robot rotates on the spot
+# either way); move-forward added (the OA set has it, and without it the robot cannot close in on a light ahead).
+# Result: forward and backward + four mirrored left/right pairs (turn, little turn, rotate, shift) = 10.
+TS_ACTIONS: tuple[SeaAction, ...] = (
+    SeaAction("move_forward", 1.0, 0.0, 0.0),
+    SeaAction("turn_right", 0.2, 0.0, -1.0),
+    SeaAction("little_turn_right", 0.7, 0.0, -0.4),
+    SeaAction("little_turn_left", 0.7, 0.0, 0.4),
+    SeaAction("turn_left", 0.2, 0.0, 1.0),
+    SeaAction("rotate_right", 0.0, 0.0, -1.0),
+    SeaAction("rotate_left", 0.0, 0.0, 1.0),
+    SeaAction("shift_right", 0.0, -1.0, 0.0),
+    SeaAction("shift_left", 0.0, 1.0, 0.0),
+    SeaAction("backward", -1.0, 0.0, 0.0),
+)
+
+# Fuzzy partitions (assumed; the paper gives none): three triangular sets per sensor whose centres sit at the
+# thresholds of the behaviour's own reward, so each rule's region matches one reward case.
+IR_CENTRES: tuple[float, ...] = (0.0, D_K, D_COLLIDE)  # far / near / very near, IR counts
+IR_LABELS: tuple[str, ...] = ("far", "near", "very_near")
+LIGHT_CENTRES: tuple[float, ...] = (0.0, LIGHT_LOW, LIGHT_HIGH)  # dark / dim / bright, light counts
+LIGHT_LABELS: tuple[str, ...] = ("dark", "dim", "bright")
+
+
+@dataclass(frozen=True)
+class SeaResponse:
+    """A behaviour's normalised response: control vector (forward, lateral, turn) and activation in [0, 1]."""
+
+    command: tuple[float, float, float]
+    activation: float
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.activation <= 1.0:
+            raise ValueError(f"activation must be in [0, 1], got {self.activation}")
+
+
+SEA_INACTIVE = SeaResponse((0.0, 0.0, 0.0), 0.0)
+
+
+def ramp(x: float, lo: float, hi: float) -> float:
+    """0 at or below lo, 1 at or above hi, linear in between."""
+    if x <= lo:
+        return 0.0
+    if x >= hi:
+        return 1.0
+    return (x - lo) / (hi - lo)
+
+
+@dataclass(frozen=True)
+class StopSettings:
+    """Stop: the target counts as reached when the brighter light sensor reads at least this (counts)."""
+
+    light_stop: float = 950.0
+
+
+def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
+    """Stop (highest priority): zero command, fully active once the target is reached, otherwise inactive."""
+    return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.max(light)) >= s.light_stop else 0.0)
+
+
+@dataclass(frozen=True)
+class OASettings:
+    """Activation ramp of obstacle avoidance over the largest IR reading (counts)."""
+
+    ir_on: float = 50.0  # below this nothing is seen: activation 0
+    ir_full: float = D_COLLIDE  # at and above this fully active
+
+
+def oa_activation(ir: np.ndarray, s: OASettings) -> float:
+    """Grows as the obstacle gets nearer (seed 000: proportional to the range reading): ramp of max(ir)."""
+    return ramp(float(np.max(ir)), s.ir_on, s.ir_full)
+
+
+@dataclass(frozen=True)
+class TSSettings:
+    """Activation ramp of target search over the largest light reading (counts)."""
+
+    light_on: float = 250.0  # the light is not seen below this (ambient): activation 0
+    light_full: float = 450.0  # fully active above this
+
+
+def ts_activation(light: np.ndarray, s: TSSettings) -> float:
+    """Rises with the brightest light reading: the target is in view."""
+    return ramp(float(np.max(light)), s.light_on, s.light_full)
+
+
+@dataclass(frozen=True)
+class SeaWanderSettings:
+    """Wander: forward at `speed` with a random turn in [-turn_max, turn_max] redrawn every period_s."""
+
+    speed: float = 0.8
+    turn_max: float = 0.5
+    period_s: float = 4.0
+
+
+def wander(state: WanderState, s: SeaWanderSettings) -> SeaResponse:
+    """Lowest priority, always fully active (state from behaviors.wander.wander_update)."""
+    return SeaResponse((s.speed, 0.0, state.turn), 1.0)
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """What an FQL behaviour proposes at one control step: firing strengths, chosen actions, its response."""
+
+    phi: np.ndarray
+    chosen: np.ndarray  # per rule, the chosen candidate action (-1: rule not firing)
+    response: SeaResponse
+
+
+@dataclass
+class FQLBehavior:
+    """A learned behaviour: an FQL system over its sensor inputs, with the transition waiting for its reward.
+
+    Per FQL iteration the task calls `observe(reward, x_next)` (closes the pending transition, if any),
+    `propose(x, activation, rng)`, and `commit(proposal)` when the coordinator let the response contribute."""
+
+    name: str
+    system: FQLSystem
+    action_names: tuple[str, ...]
+    pending: Proposal | None = field(default=None, init=False)
+
+    @classmethod
+    def create(cls, name: str, partitions: Sequence[Partition], actions: Sequence[SeaAction], alpha: float,
+               gamma: float, epsilon: float, q_init: float = 0.0, trace_lambda: float = 0.0) -> "FQLBehavior":
+        acts = np.array([a.vector for a in actions], dtype=np.float64)
+        return cls(name, FQLSystem.create(partitions, acts, alpha, gamma, epsilon, q_init, trace_lambda),
+                   tuple(a.name for a in actions))
+
+    def propose(self, x: Sequence[float], activation: float, rng: np.random.Generator) -> Proposal:
+        """Per-rule epsilon-greedy choice and the inferred command; no draw (and INACTIVE) when activation is 0."""
+        phi = self.system.firing(x)
+        if activation <= 0.0:
+            return Proposal(phi, np.full(phi.size, -1, dtype=np.int64), SEA_INACTIVE)
+        chosen = self.system.learner.select(phi, rng)
+        v = np.clip(self.system.inferred_action(phi, chosen), -1.0, 1.0)
+        return Proposal(phi, chosen, SeaResponse((float(v[0]), float(v[1]), float(v[2])), float(activation)))
+
+    def commit(self, proposal: Proposal) -> None:
+        """The coordinator applied (part of) this response: learn from its outcome at the next observe."""
+        self.pending = proposal
+
+    def observe(self, reward: float, x_next: Sequence[float], terminal: bool = False) -> float | None:
+        """One FQL update of the pending transition; returns the TD error, None when nothing was pending."""
+        if self.pending is None:
+            return None
+        p, self.pending = self.pending, None
+        return self.system.learner.update(p.phi, p.chosen, reward, self.system.firing(x_next), terminal)
+
+    def drop(self) -> None:
+        """Forget the pending transition (episode cut off before its outcome was seen)."""
+        self.pending = None
+        self.system.learner.reset_traces()
+
+    def dominant_action(self, proposal: Proposal) -> int:
+        """The chosen action of the most strongly firing rule (the action logged for the step)."""
+        if not np.any(proposal.chosen >= 0):
+            return -1
+        return int(proposal.chosen[int(np.argmax(np.where(proposal.chosen >= 0, proposal.phi, -1.0)))])
+
+
+def oa_partitions() -> tuple[Partition, ...]:
+    """OA-FQL inputs: the three IR sensors [ir_left, ir_front, ir_right], 3 sets each (27 rules)."""
+    return tuple(Partition(n, IR_CENTRES, IR_LABELS) for n in ("ir_left", "ir_front", "ir_right"))
+
+
+def ts_partitions() -> tuple[Partition, ...]:
+    """TS-FQL inputs: the two light sensors [light_left, light_right], 3 sets each (9 rules)."""
+    return tuple(Partition(n, LIGHT_CENTRES, LIGHT_LABELS) for n in ("light_left", "light_right"))
+
+
+@dataclass(frozen=True)
+class Coordinated:
+    """A coordinator's output: the command, its activation and each behaviour's contribution coefficient."""
+
+    command: np.ndarray  # (forward, lateral, turn)
+    activation: float
+    contributions: dict[str, float]
+
+    @property
+    def leader(self) -> str:
+        """The behaviour with the largest contribution ('none' when nothing is active)."""
+        if not self.contributions or max(self.contributions.values()) <= 0.0:
+            return "none"
+        return max(self.contributions, key=lambda k: self.contributions[k])
+
+
+def coordinate(kind: str, ordered: Sequence[tuple[str, SeaResponse]], k: int = 1) -> Coordinated:
+    """Hybrid (Carreras hierarchy, k) or competitive coordination of responses given highest priority first."""
+    vecs = [np.asarray(r.command, dtype=np.float64) for _, r in ordered]
+    acts = [r.activation for _, r in ordered]
+    if kind == "hybrid":
+        v, a, c = hierarchy_vector(vecs, acts, k)
+    elif kind == "competitive":
+        v, a, c = competitive_vector(vecs, acts)
+    else:
+        raise ValueError(f"unknown coordinator {kind!r}; hybrid or competitive")
+    return Coordinated(v, a, {name: float(ci) for (name, _), ci in zip(ordered, c)})
