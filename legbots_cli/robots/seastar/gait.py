@@ -1,0 +1,180 @@
+"""Five-leg ripple gait: a body command (forward, lateral, turn) in, foot positions in the body frame out.
+
+The paper's low level takes "speed setting and heading" and needs at least 3 feet on the ground at every instant;
+it names no gait and only counts the possible ones, N = (2k - 1)! (k legs; 9! = 362880 for k = 5). Ours (an
+assumption, geometry.yaml `gait:`): each leg swings for a fraction f < 0.4 of the cycle T, the swing starts 1/5 of a
+cycle apart in the pentagram order FC, BR, FL, FR, BL, so at most two legs are in the air at once and they are
+never neighbours (3 or 4 feet stand; the three standing feet of any non-adjacent pair surround the body centre).
+
+Stance feet stay fixed on the ground while the body moves with the commanded planar twist xi = (vx, vy, wz) in its
+own frame: each control step maps a world-fixed point b to R(-wz dt) (b - d(dt)), d the SE(2) translation of the
+step (exact for a constant twist). A swing foot leaves its lift-off point and lands where, under the current
+twist, it will pass its rest point at mid-stance (b(-beta T / 2) of the SE(2) flow), with the cosine profile of
+thesis 003 eqs. (3.21)-(3.23) as used for the hexapod: horizontal (1 - cos pi s) / 2, lift h (1 - cos 2 pi s) / 2.
+A command of 1 means the largest twist whose feet travel at most max_stride_m per stance; mixed commands are
+scaled down together so that no foot travels farther.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from legbots_cli.robots.seastar.geometry import N_LEGS, Geometry
+
+STANCE_CLIP_FACTOR: float = 0.9  # a stance foot never drifts farther than 0.9 max_stride_m from its rest point (m/m)
+
+
+def gait_count(k: int) -> int:
+    """The paper's number of possible gaits of a k-legged walker, N = (2k - 1)! (Prihastono et al. 2012)."""
+    if k < 1:
+        raise ValueError(f"k must be >= 1, got {k}")
+    return math.factorial(2 * k - 1)
+
+
+@dataclass(frozen=True)
+class Twist:
+    """Planar body velocity in the body frame: vx forward (m/s), vy left (m/s), wz counter-clockwise (rad/s)."""
+
+    vx_m_s: float = 0.0
+    vy_m_s: float = 0.0
+    wz_rad_s: float = 0.0
+
+    def as_array(self) -> np.ndarray:
+        return np.array([self.vx_m_s, self.vy_m_s, self.wz_rad_s])
+
+
+def duty_factor(geom: Geometry) -> float:
+    """beta = stance share of the cycle."""
+    return 1.0 - geom.gait.swing_fraction
+
+
+def stance_time_s(geom: Geometry) -> float:
+    return duty_factor(geom) * geom.gait.period_s
+
+
+def max_speed_m_s(geom: Geometry) -> float:
+    """Planned speed of a forward (or lateral) command of 1: max_stride / (beta T)."""
+    return geom.stance.max_stride_m / stance_time_s(geom)
+
+
+def foot_radius_m(geom: Geometry) -> float:
+    """Distance of a rest foot from the body centre, m."""
+    return float(np.hypot(*geom.rest_feet[0, :2]))
+
+
+def max_turn_rad_s(geom: Geometry) -> float:
+    """Planned turn rate of a turn command of 1: the rest feet travel max_stride along their arc per stance."""
+    return max_speed_m_s(geom) / foot_radius_m(geom)
+
+
+def command_twist(forward: float, lateral: float, turn: float, geom: Geometry) -> Twist:
+    """Normalised command (each in [-1, 1], clipped) -> the planned twist, scaled so no foot strides too far."""
+    f, lat, t = (float(np.clip(v, -1.0, 1.0)) for v in (forward, lateral, turn))
+    v, w = max_speed_m_s(geom), max_turn_rad_s(geom)
+    xi = np.array([f * v, lat * v, t * w])
+    p = geom.rest_feet[:, :2]
+    foot_v = np.stack([xi[0] - xi[2] * p[:, 1], xi[1] + xi[2] * p[:, 0]], axis=1)  # v + w x p at each rest foot
+    worst = float(np.max(np.hypot(foot_v[:, 0], foot_v[:, 1])))
+    if worst > v:
+        xi *= v / worst
+    return Twist(*(float(c) for c in xi))
+
+
+def se2_step(xi: np.ndarray, tau: float) -> tuple[np.ndarray, float]:
+    """Body displacement (dx, dy) in the start frame and rotation dtheta after moving tau seconds with twist xi."""
+    vx, vy, w = (float(c) for c in xi)
+    th = w * tau
+    if abs(th) < 1e-12:
+        return np.array([vx * tau, vy * tau]), th
+    s, c = math.sin(th), 1.0 - math.cos(th)
+    return np.array([(vx * s - vy * c) / w, (vx * c + vy * s) / w]), th
+
+
+def carry(points_xy: np.ndarray, xi: np.ndarray, tau: float) -> np.ndarray:
+    """World-fixed points (n, 2) in the body frame, re-expressed after the body moved tau seconds with twist xi."""
+    d, th = se2_step(xi, tau)
+    c, s = math.cos(th), math.sin(th)
+    rel = np.asarray(points_xy, dtype=float) - d
+    return np.stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]], axis=1)
+
+
+def schedule(phase: np.ndarray, geom: Geometry) -> tuple[np.ndarray, np.ndarray]:
+    """For cycle phases (N,) in [0, 1): swing flags (N, 5) and progress in the current swing or stance (N, 5)."""
+    tau = np.mod(np.asarray(phase, dtype=float)[..., None] - geom.swing_offsets, 1.0)
+    f = geom.gait.swing_fraction
+    swing = tau < f
+    progress = np.where(swing, tau / f, (tau - f) / (1.0 - f))
+    return swing, progress
+
+
+class RippleGait:
+    """Stateful ripple gait: call step(dt, twist) every control period; it returns the foot targets (body frame)."""
+
+    def __init__(self, geom: Geometry, phase: float = 0.0) -> None:
+        self.geom = geom
+        self.rest = geom.rest_feet.copy()
+        self.phase = float(phase) % 1.0
+        self.feet = self.rest.copy()  # start standing on the rest points
+        # a leg whose swing began before the start stays on the ground until its next stance begins
+        started, progress = schedule(np.array(self.phase), geom)
+        self.waiting = started & (progress > 0.0)
+        self.swing = np.zeros(N_LEGS, dtype=bool)
+        self.liftoff = self.rest[:, :2].copy()
+        self.t_s = 0.0
+
+    def touchdown(self, xi: np.ndarray) -> np.ndarray:
+        """Where each foot must land so that it passes its rest point at mid-stance under twist xi, (5, 2)."""
+        return carry(self.rest[:, :2], xi, -stance_time_s(self.geom) / 2.0)
+
+    def step(self, dt_s: float, twist: Twist) -> tuple[np.ndarray, np.ndarray]:
+        """Advance the gait by dt_s under `twist`: foot targets in the body frame (5, 3) and swing flags (5,)."""
+        g = self.geom
+        xi = twist.as_array()
+        self.phase = (self.phase + dt_s / g.gait.period_s) % 1.0
+        self.t_s += dt_s
+        swing, progress = schedule(np.array(self.phase), g)
+        self.waiting &= swing
+        swing = swing & ~self.waiting
+        feet = self.feet.copy()
+        stance_now = ~swing
+        # stance feet: carried by the body's motion (they stay put on the ground)
+        if np.any(stance_now):
+            xy = carry(feet[stance_now, :2], xi, dt_s)
+            off = xy - self.rest[stance_now, :2]
+            r = np.hypot(off[:, 0], off[:, 1])
+            lim = STANCE_CLIP_FACTOR * g.stance.max_stride_m
+            scale = np.where(r > lim, lim / np.maximum(r, 1e-12), 1.0)
+            feet[stance_now, :2] = self.rest[stance_now, :2] + off * scale[:, None]
+            feet[stance_now, 2] = self.rest[stance_now, 2]
+        lifting = swing & ~self.swing
+        self.liftoff[lifting] = self.feet[lifting, :2]
+        if np.any(swing):
+            td = self.touchdown(xi)
+            s = progress[swing]
+            u = (1.0 - np.cos(np.pi * s)) / 2.0
+            feet[swing, :2] = self.liftoff[swing] + (td[swing] - self.liftoff[swing]) * u[:, None]
+            feet[swing, 2] = self.rest[swing, 2] + g.stance.swing_height_m * (1.0 - np.cos(2.0 * np.pi * s)) / 2.0
+        landing = ~swing & self.swing  # swing just ended: land exactly on the touchdown point
+        if np.any(landing):
+            feet[landing, :2] = self.touchdown(xi)[landing]
+            feet[landing, 2] = self.rest[landing, 2]
+        self.swing = swing
+        self.feet = feet
+        return feet.copy(), swing.copy()
+
+
+def plan(geom: Geometry, twist: Twist, duration_s: float, dt_s: float, phase0: float = 0.0
+         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Run a RippleGait open loop: times (N,), foot targets (N, 5, 3), swing flags (N, 5); sample 0 is the start."""
+    gait = RippleGait(geom, phase0)
+    n = round(duration_s / dt_s)
+    t = np.arange(n + 1) * dt_s
+    feet = np.empty((n + 1, N_LEGS, 3))
+    swing = np.empty((n + 1, N_LEGS), dtype=bool)
+    feet[0], swing[0] = gait.feet, gait.swing
+    for k in range(1, n + 1):
+        feet[k], swing[k] = gait.step(dt_s, twist)
+    return t, feet, swing

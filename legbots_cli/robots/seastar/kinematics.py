@@ -1,0 +1,116 @@
+"""Sea-star leg kinematics (hip yaw, femur pitch, knee pitch), closed form, pure numpy, vectorised over legs and time.
+
+The paper gives only the joint count (3 DoF per leg) and the hip range (+-50 deg); this is the standard closed-form
+solution of a yaw-pitch-pitch leg (as in thesis 003, eqs. 3.9-3.20, for the hexapod), written in each leg's frame:
+the leg frame sits at the hip-yaw axis, x radially out along the leg's mount direction, z up.
+
+  q1 = hip yaw relative to the mount direction; q2 = femur depression below the hip plane; q3 = knee bend (+ folds
+  the tibia down). FK:  rho = l0 + l1 cos q2 + l2 cos(q2 + q3),  z = -(l1 sin q2 + l2 sin(q2 + q3)),
+  foot = (rho cos q1, rho sin q1, z).  IK: the knee-up branch (q3 >= 0), the spider posture of a sea-star leg.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from legbots_cli.robots.seastar.geometry import Geometry
+
+JOINT_NAMES: tuple[str, str, str] = ("hip", "femur", "knee")
+LIMIT_TOL_RAD: float = 1e-9  # numerical slack on the joint-limit check, rad
+
+
+class UnreachableError(ValueError):
+    """A foot target outside a leg's workspace or joint limits."""
+
+    def __init__(self, leg: int, target: np.ndarray, reason: str) -> None:
+        self.leg = leg  # 0-based leg index (FC, FR, BR, BL, FL)
+        self.target = np.asarray(target, dtype=float)
+        self.reason = reason
+        x, y, z = self.target
+        super().__init__(f"leg {leg}: foot target ({x:.4f}, {y:.4f}, {z:.4f}) m in the leg frame is unreachable: "
+                         f"{reason}")
+
+
+def _rot_z(a: np.ndarray) -> np.ndarray:
+    c, s = np.cos(a), np.sin(a)
+    out = np.zeros(np.shape(a) + (3, 3))
+    out[..., 0, 0], out[..., 0, 1], out[..., 1, 0], out[..., 1, 1], out[..., 2, 2] = c, -s, s, c, 1.0
+    return out
+
+
+def body_to_leg(feet: np.ndarray, geom: Geometry) -> np.ndarray:
+    """Foot positions in the body frame (..., 5, 3) -> positions in each leg's frame (..., 5, 3)."""
+    rt = np.swapaxes(_rot_z(geom.mount_angles_rad), -1, -2)  # (5, 3, 3)
+    return np.einsum("lij,...lj->...li", rt, np.asarray(feet, dtype=float) - geom.hips)
+
+
+def leg_to_body(p: np.ndarray, geom: Geometry) -> np.ndarray:
+    """Inverse of body_to_leg."""
+    return np.einsum("lij,...lj->...li", _rot_z(geom.mount_angles_rad), np.asarray(p, dtype=float)) + geom.hips
+
+
+def leg_fk(q: np.ndarray, geom: Geometry) -> np.ndarray:
+    """Joint angles (..., 5, 3) -> foot positions in the leg frames (..., 5, 3)."""
+    q = np.asarray(q, dtype=float)
+    l0, l1, l2 = geom.lengths
+    q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2]
+    rho = l0 + l1 * np.cos(q2) + l2 * np.cos(q2 + q3)
+    z = -(l1 * np.sin(q2) + l2 * np.sin(q2 + q3))
+    return np.stack([rho * np.cos(q1), rho * np.sin(q1), z], axis=-1)
+
+
+def body_fk(q: np.ndarray, geom: Geometry) -> np.ndarray:
+    """Joint angles (..., 5, 3) -> foot positions in the body frame (..., 5, 3)."""
+    return leg_to_body(leg_fk(q, geom), geom)
+
+
+def leg_ik(p: np.ndarray, geom: Geometry, check: bool = True) -> np.ndarray:
+    """Foot positions in the leg frames (..., 5, 3) -> joint angles (..., 5, 3), knee-up branch.
+
+    With check, raises UnreachableError (first offending leg) if a target is farther than l1 + l2 or nearer than
+    |l1 - l2| from the femur axis, or needs a joint outside geometry.yaml's limits (hip yaw +-50 deg, the paper's).
+    """
+    p = np.asarray(p, dtype=float)
+    if p.ndim < 2 or p.shape[-1] != 3:
+        raise ValueError(f"foot positions must have shape (..., n_legs, 3), got {p.shape}")
+    l0, l1, l2 = (float(v) for v in geom.lengths)
+    x, y, z = p[..., 0], p[..., 1], p[..., 2]
+    q1 = np.arctan2(y, x)
+    rho = np.hypot(x, y) - l0  # horizontal distance from the femur axis
+    d2 = rho**2 + z**2
+    cos3 = (d2 - l1**2 - l2**2) / (2.0 * l1 * l2)
+    q3 = np.arccos(np.clip(cos3, -1.0, 1.0))
+    q2 = np.arctan2(-z, rho) - np.arctan2(l2 * np.sin(q3), l1 + l2 * np.cos(q3))
+    q = np.stack([q1, q2, q3], axis=-1)
+    if check:
+        d = np.sqrt(d2)
+        lim = geom.limits_rad
+        out_lim = (q < lim[:, 0] - LIMIT_TOL_RAD) | (q > lim[:, 1] + LIMIT_TOL_RAD)
+        bad = (d > l1 + l2) | (d < abs(l1 - l2)) | np.any(out_lim, axis=-1) | ~np.isfinite(d)
+        if np.any(bad):
+            idx = tuple(np.argwhere(bad)[0])
+            leg = int(idx[-1])
+            di = float(d[idx])
+            if di > l1 + l2:
+                why = f"distance {di:.4f} m from the femur axis exceeds l1 + l2 = {l1 + l2:.4f} m"
+            elif di < abs(l1 - l2):
+                why = f"distance {di:.4f} m from the femur axis is below |l1 - l2| = {abs(l1 - l2):.4f} m"
+            elif not np.isfinite(di):
+                why = "not a finite point"
+            else:
+                j = int(np.argwhere(out_lim[idx])[0][0])
+                lo, hi = np.rad2deg(lim[j])
+                why = (f"{JOINT_NAMES[j]} angle {np.rad2deg(q[idx][j]):.1f} deg is outside its range "
+                       f"[{lo:.0f}, {hi:.0f}] deg")
+            raise UnreachableError(leg, p[idx], why)
+    return q
+
+
+def body_ik(feet: np.ndarray, geom: Geometry, check: bool = True) -> np.ndarray:
+    """Foot positions in the body frame (..., 5, 3) -> joint angles (..., 5, 3)."""
+    return leg_ik(body_to_leg(feet, geom), geom, check=check)
+
+
+def rest_angles(geom: Geometry) -> np.ndarray:
+    """Joint angles of the rest (standing) posture, (5, 3)."""
+    return body_ik(geom.rest_feet, geom)

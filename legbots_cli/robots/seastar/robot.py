@@ -1,0 +1,227 @@
+"""The sea-star in a World: load and stand, walk a body command by its 15 position servos, read pose, feet, sensors.
+
+Nothing ever pushes, drives or places the body once it stands: the gait (gait.py) turns the command into foot
+targets, the IK (kinematics.py) into joint targets, and PyBullet POSITION_CONTROL motors limited like the HS-422
+(0.324 N*m stall torque at 4.8 V) follow them; each servo's set-point moves at most 60 deg per 0.21 s (the HS-422's
+no-load speed), so a set-point the servo cannot follow lags as it would. Servo set-points are updated every
+CONTROL_STEPS physics steps (60 Hz at 240 Hz physics; hobby servos take a 50 Hz PWM frame).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from legbots_cli.robots.hexapod.metrics import com_in_support
+from legbots_cli.robots.seastar.gait import (
+    RippleGait,
+    Twist,
+    command_twist,
+    max_speed_m_s,
+    max_turn_rad_s,
+)
+from legbots_cli.robots.seastar.geometry import N_LEGS, Geometry, load_geometry
+from legbots_cli.robots.seastar.kinematics import body_ik, rest_angles
+from legbots_cli.robots.seastar.mounts import IR_MOUNTS, LIGHT_MOUNTS, Mount, Pose2D
+from legbots_cli.robots.seastar.urdf import URDF_PATH
+from legbots_cli.sim.ir import ROBOT_RAY_GROUP, IRModel, read_ir, read_light
+from legbots_cli.sim.sensors import LightModel
+from legbots_cli.sim.world import World
+
+CONTROL_STEPS: int = 4  # physics steps per servo update (1/60 s at 240 Hz)
+PLACE_CLEARANCE_M: float = 0.001  # gap under the feet when the robot is put down before settling, m
+FOOT_CONTACT_TOL_M: float = 0.001  # a foot is on the ground when its sphere is within 1 mm of the floor (z = 0), m
+FALL_TILT_RAD: float = math.pi / 4  # a body tilted beyond 45 deg has fallen
+BELLY_TOL_M: float = 0.002  # a belly this close to the floor means the legs collapsed: counted as fallen, m
+SETTLE_S: float = 0.5  # standing time after loading, s
+ORIGIN: Pose2D = Pose2D(0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class SeaStarCommand:
+    """Normalised body command, each in [-1, 1]: forward (+ ahead), lateral (+ left, "shift"), turn (+ counter-
+    clockwise, "rotate"). 1 means the gait's largest stride (robot.max_speed_m_s, robot.max_turn_rad_s)."""
+
+    forward: float = 0.0
+    lateral: float = 0.0
+    turn: float = 0.0
+
+
+@dataclass(frozen=True)
+class AdvanceStats:
+    """What one advance() saw at its servo updates: fewest feet on the ground, and whether the robot fell."""
+
+    min_feet_on_ground: int
+    fallen: bool
+    n_updates: int
+
+
+class SeaStar:
+    """One five-legged sea-star in a World, walking by its legs."""
+
+    def __init__(self, world: World, start: Pose2D = ORIGIN, geometry: Geometry | None = None,
+                 urdf_path: Path = URDF_PATH, settle_s: float = SETTLE_S, phase: float = 0.0) -> None:
+        self.world = world
+        self.geom = g = geometry or load_geometry()
+        p = world.p
+        self._p: Any = p
+        orn = p.getQuaternionFromEuler((0.0, 0.0, start.yaw_rad))
+        self.body = p.loadURDF(str(urdf_path), basePosition=(start.x_m, start.y_m, 0.5), baseOrientation=orn,
+                               flags=p.URDF_USE_INERTIA_FROM_FILE)
+        names = {p.getJointInfo(self.body, j)[1].decode(): j for j in range(p.getNumJoints(self.body))}
+        self.joint_ids = [names[f"{k}_{n}"] for n in g.legs.names for k in ("hip", "femur", "knee")]
+        self.foot_links = [names[f"foot_{n}"] for n in g.legs.names]
+        n_links = p.getNumJoints(self.body)
+        for link in range(-1, n_links):  # sensor rays skip the robot's own links
+            p.setCollisionFilterGroupMask(self.body, link, ROBOT_RAY_GROUP, 0xFFFF)
+        self._base_inertial = np.array(p.getDynamicsInfo(self.body, -1)[3])
+        self._masses = np.array([p.getDynamicsInfo(self.body, j)[0] for j in range(-1, n_links)])
+        self._links = list(range(n_links))
+        self.gait = RippleGait(g, phase)
+        self.twist = Twist()
+        self.cmd = SeaStarCommand()
+        self._forces = [g.servo.torque_n_m] * len(self.joint_ids)
+        self._kp = [g.servo.position_gain] * len(self.joint_ids)
+        self._kd = [g.servo.velocity_gain] * len(self.joint_ids)
+        self._lim = g.limits_rad
+        self.control_dt_s = CONTROL_STEPS * world.settings.dt_s
+        self.max_speed_m_s = max_speed_m_s(g)  # planned; the bench measures what the physics walk gives
+        self.max_turn_rad_s = max_turn_rad_s(g)
+        self._place(rest_angles(g), start)
+        world.step(round(settle_s / world.settings.dt_s))
+
+    # ---- set-up -------------------------------------------------------------------------------------------------
+    def _place(self, q: np.ndarray, start: Pose2D) -> None:
+        """Set-up only (before walking): level at start, joints at q, feet just above the floor, servos holding q."""
+        p = self._p
+        flat = np.asarray(q, dtype=float).reshape(-1)
+        for jid, v in zip(self.joint_ids, flat):
+            p.resetJointState(self.body, jid, float(v), 0.0)
+        orn = p.getQuaternionFromEuler((0.0, 0.0, start.yaw_rad))
+        r = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        z = self.geom.stance_z_m + PLACE_CLEARANCE_M
+        com = np.array([start.x_m, start.y_m, z]) + r @ self._base_inertial
+        p.resetBasePositionAndOrientation(self.body, com.tolist(), orn)
+        p.resetBaseVelocity(self.body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        self._q_set = flat.copy()
+        self._send(self._q_set)
+
+    def _send(self, q: np.ndarray) -> None:
+        p = self._p
+        p.setJointMotorControlArray(self.body, self.joint_ids, p.POSITION_CONTROL, targetPositions=q.tolist(),
+                                    forces=self._forces, positionGains=self._kp, velocityGains=self._kd)
+
+    # ---- walking ------------------------------------------------------------------------------------------------
+    def command(self, cmd: SeaStarCommand) -> None:
+        """Set the body command (kept until the next call); takes effect at the next servo update."""
+        self.cmd = cmd
+        self.twist = command_twist(cmd.forward, cmd.lateral, cmd.turn, self.geom)
+
+    def _servo_update(self) -> None:
+        feet, _ = self.gait.step(self.control_dt_s, self.twist)
+        q = body_ik(feet, self.geom, check=False)
+        q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(-1)
+        step = self.geom.servo.speed_rad_s * self.control_dt_s  # the servo's slew per update
+        self._q_set = self._q_set + np.clip(q - self._q_set, -step, step)
+        self._send(self._q_set)
+
+    def advance(self, duration_s: float) -> AdvanceStats:
+        """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s)."""
+        n = max(0, round(duration_s / self.control_dt_s))
+        fewest = N_LEGS
+        fell = False
+        for _ in range(n):
+            self._servo_update()
+            self.world.step(CONTROL_STEPS)
+            fewest = min(fewest, self.feet_on_ground())
+            fell = fell or self.fallen()
+        return AdvanceStats(fewest, fell, n)
+
+    # ---- state --------------------------------------------------------------------------------------------------
+    def _frame(self) -> tuple[np.ndarray, np.ndarray]:
+        pos, orn = self._p.getBasePositionAndOrientation(self.body)
+        r = np.array(self._p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        return np.array(pos) - r @ self._base_inertial, r
+
+    def pose3d(self) -> np.ndarray:
+        """(x, y, z, roll, pitch, yaw) of the body frame (hip-plane centre), m and rad."""
+        origin, _ = self._frame()
+        orn = self._p.getBasePositionAndOrientation(self.body)[1]
+        return np.concatenate([origin, self._p.getEulerFromQuaternion(orn)])
+
+    def pose(self) -> Pose2D:
+        """Body pose on the floor plane: hip-plane centre (x, y) and heading of the FC leg's direction."""
+        origin, r = self._frame()
+        return Pose2D(float(origin[0]), float(origin[1]), float(math.atan2(r[1, 0], r[0, 0])))
+
+    def tilt_rad(self) -> float:
+        """Angle between the body's z axis and the vertical, rad."""
+        _, r = self._frame()
+        return float(math.acos(max(-1.0, min(1.0, r[2, 2]))))
+
+    def foot_positions(self) -> np.ndarray:
+        """Foot-sphere centres in the world, m, (5, 3)."""
+        st = self._p.getLinkStates(self.body, self.foot_links)
+        return np.array([s[4] for s in st])
+
+    def foot_contacts(self) -> np.ndarray:
+        """Which feet are on the floor (sphere within FOOT_CONTACT_TOL_M of z = 0; the arenas' floors are flat at
+        z = 0), (5,) bool. Judged geometrically: PyBullet's contact manifold drops lightly loaded feet."""
+        z = self.foot_positions()[:, 2] - self.geom.links.foot_radius_m
+        return z <= FOOT_CONTACT_TOL_M
+
+    def feet_on_ground(self) -> int:
+        """Number of feet on the floor now."""
+        return int(self.foot_contacts().sum())
+
+    def com(self) -> np.ndarray:
+        """Whole-robot centre of mass in the world, m, (3,)."""
+        p = self._p
+        base = np.array(p.getBasePositionAndOrientation(self.body)[0])
+        links = np.array([s[0] for s in p.getLinkStates(self.body, self._links)])
+        pts = np.vstack([base, links])
+        return (self._masses[:, None] * pts).sum(axis=0) / self._masses.sum()
+
+    def com_in_support(self) -> bool:
+        """Whether the COM's floor projection lies inside the support polygon of the feet on the ground."""
+        feet = self.foot_positions()
+        on = self.foot_contacts()
+        return com_in_support(self.com()[:2], feet[on, :2])
+
+    def belly_height_m(self) -> float:
+        """Height of the body's lowest plate above the floor, m."""
+        origin, r = self._frame()
+        return float(origin[2] + r[2, 2] * self.geom.body.bottom_z_m - abs(r[2, 0]) * self.geom.body.radius_m
+                     - abs(r[2, 1]) * self.geom.body.radius_m)
+
+    def fallen(self) -> bool:
+        """Tilted beyond 45 deg, or the belly on the floor (legs collapsed)."""
+        return self.tilt_rad() > FALL_TILT_RAD or self.belly_height_m() < BELLY_TOL_M
+
+    def joint_angles(self) -> np.ndarray:
+        """Measured joint angles (5 legs, 3 joints: hip yaw, femur, knee), rad."""
+        st = self._p.getJointStates(self.body, self.joint_ids)
+        return np.array([s[0] for s in st]).reshape(N_LEGS, 3)
+
+    def touching(self, bodies: tuple[int, ...] | list[int]) -> bool:
+        """Whether any part of the robot touches one of `bodies` (e.g. an arena's walls and obstacles)."""
+        return any(self._p.getContactPoints(self.body, int(b)) for b in bodies)
+
+    # ---- sensors ------------------------------------------------------------------------------------------------
+    def ir_readings(self, arena: Any, rng: np.random.Generator, mounts: tuple[Mount, ...] = IR_MOUNTS,
+                    model: IRModel | None = None) -> np.ndarray:
+        """[ir_left, ir_front, ir_right], counts 0..1024 (0 far, 1024 touching); `arena` unused (rays see all)."""
+        return read_ir(self.world, self.pose(), mounts, model, rng)
+
+    def light_readings(self, arena: Any, rng: np.random.Generator, mounts: tuple[Mount, ...] = LIGHT_MOUNTS,
+                       model: LightModel | None = None, source_xyz: tuple[float, float, float] | None = None
+                       ) -> np.ndarray:
+        """[light_left, light_right], counts 0..1024: the arena's ambient light plus its light source (the candle,
+        or `source_xyz` for a moving light) unless an obstacle blocks the line of sight."""
+        src = arena.flame_xyz if source_xyz is None else source_xyz
+        return read_light(self.world, self.pose(), mounts, src, arena.light_at_1m, arena.ambient_light, rng, model,
+                          source_body=getattr(arena, "candle", None))
