@@ -49,6 +49,23 @@ class Candle(_Strict):
     light_at_1m: float = Field(default=60.0, ge=0.0, le=1024.0)  # light-sensor counts on axis at 1 m (raw 0-1024)
 
 
+class Waypoint(_Strict):
+    """A point of a scripted light path on the floor plane."""
+
+    x_m: float
+    y_m: float
+
+
+class LightPath(_Strict):
+    """A moving light (seed 000: "a moving light source, displaced manually"), scripted: it starts at the candle and
+    is carried at a constant speed through the waypoints; moved between control steps, never the robot."""
+
+    waypoints: list[Waypoint] = Field(min_length=1)
+    speed_m_s: float = Field(gt=0.0, le=1.0)  # carrying speed along the path, m/s
+    start_s: float = Field(default=0.0, ge=0.0, le=3600.0)  # the light stays at the candle until this time, s
+    loop: bool = True  # after the last waypoint, back to the candle and round again (else it stays at the end)
+
+
 class Home(_Strict):
     """A named start pose of the robot."""
 
@@ -71,6 +88,7 @@ class Arena(_Strict):
     cylinders: list[Cylinder] = Field(default_factory=list)
     candle: Candle
     homes: dict[str, Home] = Field(min_length=1)
+    light_path: LightPath | None = None  # a scripted path of the candle's light (the sea-star's moving target)
 
     @model_validator(mode="after")
     def _inside(self) -> "Arena":
@@ -85,6 +103,8 @@ class Arena(_Strict):
             check(f"box {b.name!r}", b.x_m, b.y_m)
         for c in self.cylinders:
             check(f"cylinder {c.name!r}", c.x_m, c.y_m)
+        for i, w in enumerate(self.light_path.waypoints if self.light_path else []):
+            check(f"light_path waypoint {i}", w.x_m, w.y_m)
         names = [b.name for b in self.boxes] + [c.name for c in self.cylinders]
         if len(set(names)) != len(names):
             raise ValueError("obstacle names must be unique")

@@ -81,4 +81,5 @@ REPORTERS: dict[str, str] = {
     "q_navigation": "legbots_cli.report.qlearning",
     "hexapod_walk": "legbots_cli.report.hexapod",
     "gait_learning": "legbots_cli.report.gait_learning",
+    "seastar_nav": "legbots_cli.report.seastar_nav",
 }

@@ -73,6 +73,7 @@ TASKS: dict[str, str] = {
     "q_navigation": "legbots_cli.tasks.q_navigation",
     "hexapod_walk": "legbots_cli.tasks.hexapod_walk",
     "gait_learning": "legbots_cli.tasks.gait_learning",
+    "seastar_nav": "legbots_cli.tasks.seastar_nav",
 }
 
 

@@ -1,0 +1,38 @@
+# Cluttered arena of the sea-star paper (Prihastono et al. 2012, seed 000, Figs. 9-10: "cluttered environment",
+# wandering and reaching a light while avoiding obstacles). The figures are images missing from the text: this is a
+# RECONSTRUCTED, plausible layout scaled to the robot (body 21 cm across, feet reach about 0.2 m from the centre,
+# so a passage must be ~0.45 m wide). Obstacles 0.25 m high: above the IR sensors and the light sensors, so they
+# are seen by the IR and they hide the light. The light is a candle-like source in the far corner; `light_path`
+# scripts the paper's "moving light source, displaced manually" for the moving-light condition.
+name: cluttered
+description: "Reconstructed Figs. 9-10 arena: 2.4 x 2.0 m, six obstacles, light top right, two homes bottom/top left"
+size_x_m: 2.4
+size_y_m: 2.0
+wall_height_m: 0.3          # hardboard arena wall, m
+wall_thickness_m: 0.02
+ambient_light: 150.0        # light-sensor counts with the light hidden (dim room), 0..1024 scale; below eq. (9)'s 300
+boxes:
+  - {name: box_mid, x_m: 1.30, y_m: 1.00, size_x_m: 0.30, size_y_m: 0.30, height_m: 0.25}
+  - {name: box_low, x_m: 1.85, y_m: 0.45, size_x_m: 0.20, size_y_m: 0.50, height_m: 0.25, yaw_rad: 0.3}
+  - {name: box_top, x_m: 0.75, y_m: 1.60, size_x_m: 0.40, size_y_m: 0.15, height_m: 0.25}
+cylinders:
+  - {name: cyl_a, x_m: 0.80, y_m: 0.70, radius_m: 0.10, height_m: 0.25}
+  - {name: cyl_b, x_m: 1.50, y_m: 1.70, radius_m: 0.08, height_m: 0.25}
+  - {name: cyl_c, x_m: 2.00, y_m: 1.05, radius_m: 0.07, height_m: 0.25}
+candle:
+  x_m: 2.10
+  y_m: 1.70
+  radius_m: 0.03            # a small lamp, m
+  height_m: 0.10
+  flame_above_m: 0.02       # bulb centre 0.12 m above the floor, near the light sensors' height
+  light_at_1m: 120.0        # counts added on axis at 1 m (falls off as 1/d^2): 800 counts within ~0.4 m
+homes:
+  home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 2.2 m from the light)
+  home2: {x_m: 0.35, y_m: 1.10, heading_rad: 0.0}    # middle left, facing +x towards box_mid
+light_path:                 # moving light: carried from the corner down the right side, inwards past box_mid and back, slower than the robot
+  waypoints:
+    - {x_m: 2.15, y_m: 1.15}
+    - {x_m: 1.55, y_m: 1.30}
+  speed_m_s: 0.01           # a slow hand, m/s (the robot walks several times faster)
+  start_s: 10.0             # the light stays put for the first 10 s
+  loop: true

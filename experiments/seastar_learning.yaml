@@ -1,0 +1,24 @@
+name: seastar_learning
+title: "Does hybrid coordination speed up fuzzy Q-learning? OA-FQL and TS-FQL learned under HHCN vs competitive"
+source: "000_c9ea17c6a866ab49.txt (Prihastono et al. 2012), Conclusion (the claim), Figs. 5-8 (the architecture)"
+description: >
+  The same two FQL behaviours (OA-FQL, TS-FQL) with the same stop and wander behaviours, learned from empty q-tables
+  under the hybrid coordination hierarchy (Carreras nodes, k = 1) or under competitive coordination (the
+  highest-priority active behaviour drives alone). One robot per replicate runs many episodes from the same home
+  to the static light, its q-tables kept. Criterion and test: see the report.
+task: seastar_nav
+seed: 9003
+replicates: 10
+grid:
+  coordinator: [hybrid, competitive]
+params:
+  arena: cluttered
+  home: home1
+  light: static
+  k: 1
+  n_episodes: 20
+  timeout_s: 90
+  iteration_s: 1.0
+quick:
+  replicates: 1
+  params: {n_episodes: 2, timeout_s: 40}

@@ -1,0 +1,24 @@
+name: seastar_search_target
+title: "Sea-star reaching a static and a moving light while avoiding obstacles (Fig. 10)"
+source: "000_c9ea17c6a866ab49.txt (Prihastono et al. 2012), Results b, Fig. 10; the moving light: section FQL and HHCN"
+description: >
+  The full hierarchy stop > OA-FQL > TS-FQL > wander of hybrid coordination nodes, both FQL behaviours learning
+  online and keeping their q-tables across a robot's episodes. The light is static (the candle of the arena) or
+  moving along the arena's scripted light_path ("a moving light source, displaced manually"). Success = the stop
+  behaviour fires (a light reading reaches light_stop).
+task: seastar_nav
+seed: 9002
+replicates: 5
+grid:
+  light: [static, moving]
+params:
+  arena: cluttered
+  home: home1
+  coordinator: hybrid
+  k: 1
+  n_episodes: 5
+  timeout_s: 150
+  iteration_s: 1.0
+quick:
+  replicates: 1
+  params: {n_episodes: 1, timeout_s: 60}

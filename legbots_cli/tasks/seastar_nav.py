@@ -1,0 +1,316 @@
+"""Sea-star navigation task (Prihastono et al. 2012, seed 000, Figs. 8-10): wander, search a static or moving light,
+and learn OA-FQL and TS-FQL under hybrid (Carreras node hierarchy) or competitive coordination; one unit = one robot.
+
+Behaviours, highest priority first: stop > obstacle avoidance (OA-FQL) > target search (TS-FQL) > wander
+(legbots_cli.behaviors.seastar).  With `light: none` (Fig. 9, wandering) stop and target search are left out.
+
+One FQL iteration = one coordinated command held for `iteration_s` (default one gait cycle of the robot) while
+the sensors are sampled `samples_per_iteration` times; d_s of eqs. (8)-(9) is the largest IR / light reading over
+those samples, and a collision is a new contact of the robot with a wall or obstacle during the iteration.  An FQL
+behaviour learns from an iteration when the coordinator gave its response a non-zero contribution (competitive:
+it won; hybrid: its node weight was above zero); the same rule under both coordinators.  The q-tables carry over
+from episode to episode within a unit; each episode restarts from the (jittered) home pose, the robot put down by
+hand.  An episode ends when stop fires (the target is reached: success), the robot falls, or at `timeout_s`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from typing import Any, Literal
+
+import numpy as np
+import pandas as pd
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from legbots_cli.behaviors.seastar import (OA_ACTIONS, TS_ACTIONS, FQLBehavior, OASettings, SeaAction, SeaResponse,
+                                          SeaWanderSettings, StopSettings, TSSettings, coordinate, oa_activation,
+                                          oa_partitions, oa_reward, stop, ts_activation, ts_partitions, ts_reward,
+                                          wander)
+from legbots_cli.behaviors.seastar import SEA_INACTIVE
+from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_update
+from legbots_cli.config.arena import Arena, load_arena
+from legbots_cli.sim.arena import BuiltArena, build_arena
+from legbots_cli.sim.light_path import light_position, make_light_carried, place_light
+from legbots_cli.sim.world import World, WorldSettings
+from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start
+
+BEHAVIORS: tuple[str, ...] = ("stop", "avoid", "search", "wander")  # priority order, highest first
+
+
+class ActionSpec(BaseModel):
+    """One candidate action of an FQL behaviour (normalised body command)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    name: str = Field(min_length=1, max_length=40)
+    forward: float = Field(ge=-1.0, le=1.0)
+    lateral: float = Field(ge=-1.0, le=1.0)  # > 0 shifts left
+    turn: float = Field(ge=-1.0, le=1.0)  # > 0 turns left
+
+    def action(self) -> SeaAction:
+        return SeaAction(self.name, self.forward, self.lateral, self.turn)
+
+
+def _specs(actions: tuple[SeaAction, ...]) -> tuple[ActionSpec, ...]:
+    return tuple(ActionSpec(name=a.name, forward=a.forward, lateral=a.lateral, turn=a.turn) for a in actions)
+
+
+class Params(TaskParams):
+    """Knobs of the sea-star navigation task; see experiments/seastar_*.yaml."""
+
+    arena: str = "cluttered"
+    home: str = "home1"
+    light: Literal["none", "static", "moving"] = "static"  # none: wander only (Fig. 9); moving: arena.light_path
+    coordinator: Literal["hybrid", "competitive"] = "hybrid"
+    k: int = Field(default=1, ge=1, le=20)  # Carreras node exponent (hybrid only)
+    learn: bool = True  # FQL updates on (off: the q-tables stay at q_init)
+    n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over
+    timeout_s: float = Field(default=120.0, gt=0.0, le=36_000.0)  # an episode ends unfinished after this, s
+    iteration_s: float = Field(default=1.0, gt=0.0, le=10.0)  # one FQL iteration: one command held this long, s
+    samples_per_iteration: int = Field(default=4, ge=1, le=100)  # sensor reads while the command runs
+    alpha: float = Field(default=0.2, gt=0.0, le=1.0)  # FQL learning rate
+    gamma: float = Field(default=0.9, ge=0.0, lt=1.0)  # discount
+    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # per-rule exploration probability
+    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)
+    trace_lambda: float = Field(default=0.0, ge=0.0, le=1.0)  # eligibility traces (Jouffe 1998); 0 = off
+    d_k: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (8) threshold, IR counts
+    d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
+    light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
+    light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
+    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: target reached at this light reading
+    ir_on: float = Field(default=50.0, ge=0.0, le=1024.0)  # OA activation 0 below this IR reading
+    ir_full: float = Field(default=1000.0, ge=0.0, le=1024.0)  # OA activation 1 at this IR reading
+    light_on: float = Field(default=250.0, ge=0.0, le=1024.0)  # TS activation 0 below this light reading
+    light_full: float = Field(default=450.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading
+    wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
+    wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
+    wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)
+    pose_jitter_xy_m: float = Field(default=0.02, ge=0.0, le=0.5)  # hand placement at home, std, m
+    pose_jitter_yaw_rad: float = Field(default=0.05, ge=0.0, le=1.0)  # std, rad
+    coverage_cell_m: float = Field(default=0.1, gt=0.0, le=2.0)  # grid cell of the coverage measure, m
+    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.05)  # physics step, s
+    oa_actions: tuple[ActionSpec, ...] = Field(default=_specs(OA_ACTIONS), min_length=1, max_length=20)
+    ts_actions: tuple[ActionSpec, ...] = Field(default=_specs(TS_ACTIONS), min_length=1, max_length=20)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "Params":
+        if not self.ir_on < self.ir_full:
+            raise ValueError("need ir_on < ir_full")
+        if not self.light_on < self.light_full:
+            raise ValueError("need light_on < light_full")
+        if not self.light_low < self.light_high:
+            raise ValueError("need light_low < light_high")
+        if not self.d_k < self.d_collide:
+            raise ValueError("need d_k < d_collide")
+        for key in ("oa_actions", "ts_actions"):
+            names = [a.name for a in getattr(self, key)]
+            if len(set(names)) != len(names):
+                raise ValueError(f"{key}: action names must be unique")
+        return self
+
+
+def episodes(params: Params) -> int:
+    """One progress tick per episode."""
+    return params.n_episodes
+
+
+def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
+    """Fresh OA-FQL (27 rules x its actions) and TS-FQL (9 rules x its actions) systems, all q at q_init."""
+    out = {"avoid": FQLBehavior.create("avoid", oa_partitions(), [a.action() for a in p.oa_actions], p.alpha,
+                                       p.gamma, p.epsilon, p.q_init, p.trace_lambda)}
+    if p.light != "none":
+        out["search"] = FQLBehavior.create("search", ts_partitions(), [a.action() for a in p.ts_actions], p.alpha,
+                                           p.gamma, p.epsilon, p.q_init, p.trace_lambda)
+    return out
+
+
+def _robot_api() -> tuple[Any, Any, Any]:
+    """The sea-star robot of the contract (robots/seastar/robot.py): SeaStar, SeaStarCommand, Pose2D."""
+    from legbots_cli.robots.seastar.robot import Pose2D, SeaStar, SeaStarCommand
+
+    return SeaStar, SeaStarCommand, Pose2D
+
+
+def _unit_keys(unit: Unit) -> dict[str, Any]:
+    keys: dict[str, Any] = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate,
+                            "seed": unit.seed}
+    for key, v in unit.condition.items():
+        keys[str(key)] = v
+    return keys
+
+
+class Coverage:
+    """Cells of a square grid over the arena visited by the body centre."""
+
+    def __init__(self, arena: Arena, cell_m: float) -> None:
+        self.nx = max(1, math.ceil(arena.size_x_m / cell_m))
+        self.ny = max(1, math.ceil(arena.size_y_m / cell_m))
+        self.cell = cell_m
+        self.seen: set[tuple[int, int]] = set()
+
+    def add(self, x: float, y: float) -> None:
+        i = min(self.nx - 1, max(0, int(x / self.cell)))
+        j = min(self.ny - 1, max(0, int(y / self.cell)))
+        self.seen.add((i, j))
+
+    @property
+    def fraction(self) -> float:
+        return len(self.seen) / (self.nx * self.ny)
+
+
+Timer = Callable[[str, float], None]  # (what, seconds) - the bench's hook for FQL vs episode wall time
+
+
+def _no_timer(what: str, seconds: float) -> None:
+    return None
+
+
+def run_episode(unit: Unit, episode: int, p: Params, arena: Arena, world: World,
+                fql: dict[str, FQLBehavior], rng: np.random.Generator,
+                timer: Timer = _no_timer) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """One episode from the jittered home pose; returns its episode row and one step row per FQL iteration."""
+    SeaStar, SeaStarCommand, Pose2D = _robot_api()
+    world.reset()
+    built: BuiltArena = build_arena(world, arena)
+    moving = p.light == "moving" and arena.light_path is not None
+    if moving:
+        make_light_carried(world, built)
+    home = arena.homes[p.home]
+    start = jittered_start(home, p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
+    robot = SeaStar(world, start=Pose2D(start.x_m, start.y_m, start.yaw_rad))
+    contacts = ContactCounter(built.solid)
+    contacts.update(world, robot.body)  # touching at the start is not a collision of this episode
+    contacts.onsets = 0
+    cover = Coverage(arena, p.coverage_cell_m)
+    stop_s = StopSettings(p.light_stop)
+    oa_s, ts_s = OASettings(p.ir_on, p.ir_full), TSSettings(p.light_on, p.light_full)
+    wander_s = SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s)
+    wstate = WanderState()
+    keys = _unit_keys(unit)
+    t0 = world.t_s
+    sub_s = p.iteration_s / p.samples_per_iteration
+    max_iters = int(math.ceil(p.timeout_s / p.iteration_s))
+    use_light = p.light != "none"
+
+    def read(t: float) -> tuple[np.ndarray, np.ndarray, BuiltArena]:
+        b = place_light(world, built, arena, *light_position(arena, t)) if moving else built
+        ir = np.asarray(robot.ir_readings(b, rng), dtype=np.float64)
+        light = np.asarray(robot.light_readings(b, rng), dtype=np.float64)
+        return ir, light, b
+
+    ir, light, cur = read(0.0)
+    steps: list[dict[str, Any]] = []
+    rewards = {"avoid": 0.0, "search": 0.0}
+    updates = {"avoid": 0, "search": 0}
+    success, finish, t_reach, path, min_feet = False, "timeout", math.nan, 0.0, 5
+    pose = robot.pose()
+    cover.add(pose.x_m, pose.y_m)
+    it = 0
+    for it in range(1, max_iters + 1):
+        t = world.t_s - t0
+        tic = time.perf_counter()
+        stop_r = stop(light, stop_s) if use_light else SEA_INACTIVE
+        if stop_r.activation >= 1.0:
+            success, finish, t_reach = True, "target", t
+            timer("fql", time.perf_counter() - tic)
+            break
+        wstate = wander_update(wstate, t, WanderSettings(wander_s.speed, wander_s.turn_max, wander_s.period_s), rng)
+        props = {"avoid": fql["avoid"].propose(ir, oa_activation(ir, oa_s), rng)}
+        if "search" in fql:
+            props["search"] = fql["search"].propose(light, ts_activation(light, ts_s), rng)
+        ordered: list[tuple[str, SeaResponse]] = [("stop", stop_r), ("avoid", props["avoid"].response),
+                                                  ("search", props["search"].response if "search" in props
+                                                   else SEA_INACTIVE), ("wander", wander(wstate, wander_s))]
+        out = coordinate(p.coordinator, ordered, p.k)
+        if p.learn:
+            for name, b in fql.items():
+                if out.contributions[name] > 0.0:
+                    b.commit(props[name])
+        timer("fql", time.perf_counter() - tic)
+        robot.command(SeaStarCommand(forward=float(out.command[0]), lateral=float(out.command[1]),
+                                     turn=float(out.command[2])))
+        max_ir, max_light, collided = 0.0, 0.0, False
+        for j in range(p.samples_per_iteration):
+            robot.advance(sub_s)
+            collided = contacts.update(world, robot.body) > 0 or collided
+            ir, light, cur = read(world.t_s - t0)
+            max_ir, max_light = max(max_ir, float(ir.max())), max(max_light, float(light.max()))
+            new = robot.pose()
+            path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
+            pose = new
+            cover.add(pose.x_m, pose.y_m)
+        feet = int(robot.feet_on_ground())
+        min_feet = min(min_feet, feet)
+        tic = time.perf_counter()
+        r_oa = oa_reward(max_ir, collided, p.d_k, p.d_collide)
+        r_ts = ts_reward(max_light, p.light_low, p.light_high)
+        reached = use_light and stop(light, stop_s).activation >= 1.0
+        td: dict[str, float | None] = {}
+        for name, b in fql.items():
+            x_next = ir if name == "avoid" else light
+            r = r_oa if name == "avoid" else r_ts
+            td[name] = b.observe(r, x_next, terminal=reached)
+            if td[name] is not None:
+                rewards[name] += r
+                updates[name] += 1
+        timer("fql", time.perf_counter() - tic)
+        lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
+        steps.append({"unit_id": unit.unit_id, "episode": episode, "step": it, "time_s": round(world.t_s - t0, 9),
+                      "x_m": pose.x_m, "y_m": pose.y_m, "yaw_rad": pose.yaw_rad,
+                      "ir_left": float(ir[0]), "ir_front": float(ir[1]), "ir_right": float(ir[2]),
+                      "light_left": float(light[0]), "light_right": float(light[1]),
+                      "light_x_m": lx, "light_y_m": ly, "behavior": out.leader,
+                      "action_avoid": fql["avoid"].dominant_action(props["avoid"]),
+                      "action_search": fql["search"].dominant_action(props["search"]) if "search" in fql else -1,
+                      "w_stop": out.contributions["stop"], "w_avoid": out.contributions["avoid"],
+                      "w_search": out.contributions["search"], "w_wander": out.contributions["wander"],
+                      "forward_cmd": float(out.command[0]), "lateral_cmd": float(out.command[1]),
+                      "turn_cmd": float(out.command[2]), "d_s_ir": max_ir, "d_s_light": max_light,
+                      "reward_avoid": r_oa, "reward_search": r_ts if use_light else math.nan,
+                      "learned_avoid": td["avoid"] is not None,
+                      "learned_search": td.get("search") is not None, "collision": collided,
+                      "feet_on_ground": feet})
+        if reached:
+            success, finish, t_reach = True, "target", world.t_s - t0
+            break
+        if robot.fallen():
+            finish = "fallen"
+            break
+    for b in fql.values():
+        b.drop()
+    final = robot.pose()
+    lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
+    row = {**keys, "coordinator": p.coordinator, "k": p.k, "light": p.light, "arena": arena.name, "home": p.home,
+           "episode": episode, "success": success, "finish": finish, "time_s": t_reach,
+           "duration_s": world.t_s - t0, "collisions": contacts.onsets, "iterations": it,
+           "reward_avoid": rewards["avoid"], "reward_search": rewards["search"] if use_light else math.nan,
+           "reward": rewards["avoid"] + rewards["search"], "updates_avoid": updates["avoid"],
+           "updates_search": updates["search"], "coverage": cover.fraction, "path_length_m": path,
+           "min_feet_on_ground": min_feet, "final_x_m": final.x_m, "final_y_m": final.y_m,
+           "final_distance_m": math.hypot(final.x_m - lx, final.y_m - ly),
+           "start_x_m": start.x_m, "start_y_m": start.y_m, "start_yaw_rad": start.yaw_rad}
+    return row, steps
+
+
+def run(unit: Unit, ctx: UnitContext, timer: Timer = _no_timer) -> UnitOutput:
+    """Run `n_episodes` episodes of one robot with the q-tables kept. Tables: episodes, steps; blobs: final q."""
+    p: Params = unit.params  # type: ignore[assignment]
+    arena = load_arena(p.arena)
+    if p.home not in arena.homes:
+        raise ValueError(f"arena {arena.name!r} has no home {p.home!r}; homes: {', '.join(arena.homes)}")
+    fql = make_behaviors(p)
+    eps: list[dict[str, Any]] = []
+    steps: list[dict[str, Any]] = []
+    world = World(WorldSettings(dt_s=p.dt_s))
+    try:
+        for e in range(1, p.n_episodes + 1):
+            row, s = run_episode(unit, e, p, arena, world, fql, ctx.rng, timer)
+            eps.append(row)
+            steps.extend(s)
+            ctx.progress(1)
+    finally:
+        world.close()
+    blobs = {f"q_final_{name}.npy": npy_blob(b.system.learner.q) for name, b in fql.items()}
+    return UnitOutput(tables={"episodes": pd.DataFrame(eps), "steps": pd.DataFrame(steps)}, blobs=blobs)
