@@ -21,6 +21,7 @@ BENCHES: dict[str, tuple[str, str, dict]] = {
     "learning": ("legbots_cli.bench.learning", "bench_learning", {}),
     "qlearning": ("legbots_cli.bench.qlearning", "bench_qlearning", {}),
     "hexapod": ("legbots_cli.bench.hexapod", "bench_hexapod", {}),
+    "seastar": ("legbots_cli.bench.seastar", "bench_seastar", {}),
     "rewards": ("legbots_cli.bench.rewards", "bench_rewards", {}),
     "table1": ("legbots_cli.bench.experiments", "bench_experiment",
                {"name": "table1_coordination", "replicates": 10}),
@@ -28,7 +29,7 @@ BENCHES: dict[str, tuple[str, str, dict]] = {
                {"name": "table2_learning_rate", "replicates": 10}),
     "gait": ("legbots_cli.bench.experiments", "bench_experiment", {"name": "hexapod_gait_learning"}),
 }
-QUICK = ("sim", "learning", "qlearning", "hexapod", "rewards")
+QUICK = ("sim", "learning", "qlearning", "hexapod", "rewards", "seastar")
 
 
 def run_bench(name: str, out: Path) -> pd.DataFrame:

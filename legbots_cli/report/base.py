@@ -82,4 +82,5 @@ REPORTERS: dict[str, str] = {
     "hexapod_walk": "legbots_cli.report.hexapod",
     "gait_learning": "legbots_cli.report.gait_learning",
     "seastar_nav": "legbots_cli.report.seastar_nav",
+    "seastar_walk": "legbots_cli.report.seastar_gait",
 }

@@ -74,6 +74,7 @@ TASKS: dict[str, str] = {
     "hexapod_walk": "legbots_cli.tasks.hexapod_walk",
     "gait_learning": "legbots_cli.tasks.gait_learning",
     "seastar_nav": "legbots_cli.tasks.seastar_nav",
+    "seastar_walk": "legbots_cli.tasks.seastar_walk",
 }
 
 

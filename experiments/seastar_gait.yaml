@@ -1,0 +1,27 @@
+name: seastar_gait
+title: "Sea-star walking - forward, backward, shift and rotate by the legs, >= 3 feet on the ground"
+source: "000_c9ea17c6a866ab49.txt, section 'Mechanical Design' (5 legs 72 deg apart, 3 DoF, hip -50..50 deg, at least 3 feet on the ground, N = (2k-1)!); Fig. 1"
+description: >
+  The five-legged sea-star (geometry reconstructed, every value the paper does not give marked as an assumption in
+  robots/seastar/geometry.yaml) walks each body command with a five-leg ripple gait (two non-adjacent legs in the air
+  at most) by 15 position-controlled HS-422 servos in PyBullet on flat ground; nothing is applied to the body.
+  Measured: feet on the ground at every servo update, centre of mass inside the support polygon, speed and turn rate
+  against the command, falls. Replicates differ by the start pose (position and heading jitter).
+task: seastar_walk
+seed: 2012
+replicates: 5
+grid:
+  motion: [forward, backward, shift_left, shift_right, rotate_left, rotate_right, arc_left]
+  magnitude: [0.5, 1.0]
+params:
+  n_cycles: 5
+  settle_s: 0.5
+  jitter_xy_m: 0.01
+  jitter_yaw_rad: 0.2          # ASSUMPTION: start heading jitter, rad (the paper reports no start poses)
+quick:
+  replicates: 2
+  grid:
+    motion: [forward, backward, shift_left, rotate_left]
+    magnitude: [1.0]
+  params:
+    n_cycles: 3

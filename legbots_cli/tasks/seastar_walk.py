@@ -1,0 +1,156 @@
+"""Sea-star walking task (Prihastono et al. 2012, "Mechanical Design"): one body command walked by the legs on flat
+ground for a few gait cycles; per servo update the feet on the ground, COM-in-support and pose; per episode the
+fewest feet on the ground, measured speed and turn rate against the command, and falls."""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import numpy as np
+import pandas as pd
+from pydantic import Field
+
+from legbots_cli.robots.hexapod.metrics import com_in_support
+from legbots_cli.robots.seastar.gait import command_twist, gait_count
+from legbots_cli.robots.seastar.geometry import N_LEGS, load_geometry
+from legbots_cli.robots.seastar.mounts import Pose2D
+from legbots_cli.robots.seastar.robot import SeaStar, SeaStarCommand
+from legbots_cli.sim.world import World, WorldSettings
+from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
+
+Motion = Literal["forward", "backward", "shift_left", "shift_right", "rotate_left", "rotate_right", "arc_left"]
+# unit body commands (forward, lateral, turn) of each named motion; the paper's "shift" and "rotate" are among
+# TS-FQL's actions, "backward" too; arc_left (forward while turning left) is the mix the learned behaviours use
+MOTIONS: dict[str, tuple[float, float, float]] = {
+    "forward": (1.0, 0.0, 0.0), "backward": (-1.0, 0.0, 0.0),
+    "shift_left": (0.0, 1.0, 0.0), "shift_right": (0.0, -1.0, 0.0),
+    "rotate_left": (0.0, 0.0, 1.0), "rotate_right": (0.0, 0.0, -1.0),
+    "arc_left": (1.0, 0.0, 0.5),
+}
+PAPER_K: int = 5  # legs of the sea-star
+
+
+class Params(TaskParams):
+    """Knobs of one walking episode (defaults: the robot's geometry.yaml gait; start jitter where the paper is
+    silent)."""
+
+    motion: Motion = "forward"
+    magnitude: float = Field(default=1.0, gt=0.0, le=1.0)  # scales the motion's unit command
+    n_cycles: int = Field(default=5, ge=1, le=200)  # gait cycles walked (geometry.yaml gait.period_s each)
+    settle_s: float = Field(default=0.5, ge=0.0, le=10.0)  # standing time before walking, s
+    jitter_xy_m: float = Field(default=0.01, ge=0.0, le=0.5)  # uniform +- start position jitter, m
+    jitter_yaw_rad: float = Field(default=0.2, ge=0.0, le=math.pi)  # uniform +- start heading jitter, rad
+    jitter_phase: float = Field(default=0.0, ge=0.0, le=1.0)  # uniform [0, x) start phase of the gait cycle
+    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.01)  # physics time step, s
+    solver_iterations: int = Field(default=50, ge=1, le=500)  # PyBullet constraint-solver iterations per step
+
+
+def episodes(params: Params) -> int:
+    """One episode per unit."""
+    return 1
+
+
+def _in_start_frame(p0: Pose2D, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    c, s = math.cos(p0.yaw_rad), math.sin(p0.yaw_rad)
+    dx, dy = x - p0.x_m, y - p0.y_m
+    return c * dx + s * dy, -s * dx + c * dy
+
+
+def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
+    """Stand, walk n_cycles of the commanded motion, and return the episodes and steps tables."""
+    params: Params = unit.params  # type: ignore[assignment]
+    rng = ctx.rng
+    geom = load_geometry()
+    xy = rng.uniform(-params.jitter_xy_m, params.jitter_xy_m, size=2)
+    yaw0 = float(rng.uniform(-params.jitter_yaw_rad, params.jitter_yaw_rad))
+    phase0 = float(rng.uniform(0.0, params.jitter_phase)) if params.jitter_phase > 0 else 0.0
+    f, lat, turn = (params.magnitude * c for c in MOTIONS[params.motion])
+    cmd = SeaStarCommand(f, lat, turn)
+    twist = command_twist(f, lat, turn, geom)
+    period = geom.gait.period_s
+    rows: dict[str, list] = {k: [] for k in ("step", "time_s", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad",
+                                              "yaw_rad", "feet_on_ground", "com_in_support", "com_x_m", "com_y_m",
+                                              "fallen")}
+    contact_rows: list[np.ndarray] = []
+    swing_rows: list[np.ndarray] = []
+    settings = WorldSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations)
+    with World(settings) as world:
+        world.p.loadURDF("plane.urdf")
+        robot = SeaStar(world, Pose2D(float(xy[0]), float(xy[1]), yaw0), geom, settle_s=params.settle_s,
+                        phase=phase0)
+        robot.command(cmd)
+        n = round(params.n_cycles * period / robot.control_dt_s)
+        for k in range(n + 1):
+            if k > 0:
+                robot.advance(robot.control_dt_s)
+            pose = robot.pose3d()
+            feet = robot.foot_positions()
+            on = robot.foot_contacts()
+            com = robot.com()
+            rows["step"].append(k)
+            rows["time_s"].append(round(k * robot.control_dt_s, 9))
+            for name, v in zip(("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"), pose):
+                rows[name].append(float(v))
+            rows["feet_on_ground"].append(int(on.sum()))
+            rows["com_in_support"].append(com_in_support(com[:2], feet[on, :2]))
+            rows["com_x_m"].append(float(com[0]))
+            rows["com_y_m"].append(float(com[1]))
+            rows["fallen"].append(robot.fallen())
+            contact_rows.append(on)
+            swing_rows.append(robot.gait.swing.copy())
+    steps = pd.DataFrame(rows)
+    contacts = np.array(contact_rows)
+    swings = np.array(swing_rows)
+    for i, name in enumerate(geom.legs.names):
+        steps[f"contact_{name}"] = contacts[:, i]
+        steps[f"swing_planned_{name}"] = swings[:, i]
+    steps["phase"] = np.round(np.mod(phase0 + steps.time_s / period, 1.0), 9)
+    base = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed,
+            "episode": 0}
+    for key, value in unit.condition.items():
+        base[str(key)] = value if np.isscalar(value) else str(value)
+    for i, (key, value) in enumerate(base.items()):
+        steps.insert(i, key, value)
+
+    t = steps.time_s.to_numpy()
+    p0 = Pose2D(float(steps.x_m.iloc[0]), float(steps.y_m.iloc[0]), float(steps.yaw_rad.iloc[0]))
+    along, side = _in_start_frame(p0, steps.x_m.to_numpy(), steps.y_m.to_numpy())
+    yaw = np.unwrap(steps.yaw_rad.to_numpy())
+    steady = t >= period - 1e-9  # the first cycle starts from standing: measure over the later ones
+    i0 = int(np.argmax(steady))
+    dur = float(t[-1] - t[i0])
+    speed_fwd = float((along[-1] - along[i0]) / dur) if dur > 0 else 0.0
+    speed_lat = float((side[-1] - side[i0]) / dur) if dur > 0 else 0.0
+    turn_rate = float((yaw[-1] - yaw[i0]) / dur) if dur > 0 else 0.0
+    planned_speed = math.hypot(twist.vx_m_s, twist.vy_m_s)
+    if planned_speed > 0:  # speed along the commanded direction of travel
+        ux, uy = twist.vx_m_s / planned_speed, twist.vy_m_s / planned_speed
+        speed = speed_fwd * ux + speed_lat * uy
+        cross = -speed_fwd * uy + speed_lat * ux
+    else:
+        speed, cross = math.hypot(speed_fwd, speed_lat), 0.0
+    episode = dict(base)
+    episode.update({
+        "motion": params.motion, "magnitude": params.magnitude,
+        "command_forward": f, "command_lateral": lat, "command_turn": turn,
+        "commanded_vx_m_s": twist.vx_m_s, "commanded_vy_m_s": twist.vy_m_s,
+        "commanded_speed_m_s": planned_speed, "commanded_turn_rate_rad_s": twist.wz_rad_s,
+        "speed_m_s": speed, "cross_speed_m_s": cross, "forward_speed_m_s": speed_fwd,
+        "lateral_speed_m_s": speed_lat, "turn_rate_rad_s": turn_rate,
+        "speed_ratio": speed / planned_speed if planned_speed > 0 else float("nan"),
+        "turn_ratio": turn_rate / twist.wz_rad_s if abs(twist.wz_rad_s) > 0 else float("nan"),
+        "distance_m": float(math.hypot(along[-1], side[-1])), "yaw_change_rad": float(yaw[-1] - yaw[0]),
+        "duration_s": float(t[-1]), "n_cycles": params.n_cycles, "period_s": period,
+        "min_feet_on_ground": int(steps.feet_on_ground.min()),
+        "mean_feet_on_ground": float(steps.feet_on_ground.mean()),
+        "com_in_support_share": float(steps.com_in_support.mean()),
+        "fallen": bool(steps.fallen.any()),
+        "max_tilt_rad": float(np.max(np.arccos(np.clip(np.cos(steps.roll_rad) * np.cos(steps.pitch_rad), -1, 1)))),
+        "mean_height_m": float(steps.z_m.mean()),
+        "planned_min_stance_feet": int((~swings).sum(axis=1).min()),
+        "gait": "ripple5", "gait_count_formula": gait_count(PAPER_K), "n_legs": N_LEGS,
+        "start_x_m": float(xy[0]), "start_y_m": float(xy[1]), "start_yaw_rad": yaw0, "start_phase": phase0,
+    })
+    ctx.progress(1)
+    return UnitOutput(tables={"episodes": pd.DataFrame([episode]), "steps": steps})
