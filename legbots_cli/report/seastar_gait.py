@@ -51,17 +51,16 @@ def geometry_assumptions(path: Path = GEOMETRY_PATH) -> list[str]:
     return out
 
 
-def _representative(eps: pd.DataFrame, motion: str) -> pd.Series | None:
+def _representative(eps: pd.DataFrame, motion: str) -> pd.Series:
+    """The first replicate of a motion at its largest magnitude (the motion must be in eps)."""
     g = eps[eps.motion == motion]
-    if g.empty:
-        return None
     return g.sort_values(["magnitude", "replicate"], ascending=[False, True]).iloc[0]
 
 
 def gait_diagram(steps: pd.DataFrame, eps: pd.DataFrame, names: tuple[str, ...], path: Path,
                  cycles: float = 2.0) -> list[str]:
     """Measured foot contacts of one unit per motion over its last `cycles` cycles: stance black, swing white."""
-    motions = [m for m in dict.fromkeys(eps.motion) if _representative(eps, m) is not None]
+    motions = list(dict.fromkeys(eps.motion))
     fig, axes = plt.subplots(len(motions), 1, figsize=(8, 1.5 + 1.1 * len(motions)), squeeze=False)
     shown = []
     for ax, motion in zip(axes[:, 0], motions):
@@ -144,6 +143,8 @@ def motion_table(eps: pd.DataFrame) -> pd.DataFrame:
             "min feet on ground": int(g.min_feet_on_ground.min()),
             "COM-in-support share": f"{g.com_in_support_share.min():.3f} (min)",
             "falls": f"{int(g.fallen.sum())}/{len(g)}",
+            "servo-updates saturated": f"{g.servo_saturated_share.median():.3f}",
+            "max tracking error (deg)": f"{np.rad2deg(g.max_tracking_error_rad.max()):.1f}",
         })
     return pd.DataFrame(rows)
 
@@ -206,7 +207,9 @@ def build(run: RunData, out: Path) -> Section:
         command_figure(eps, out / "speed_vs_command.png")
         md.append("## Speed and turn rate against the command\n\n"
                   "Measured over the steady cycles (the first cycle starts from standing), in the start frame; "
-                  "median [95 % bootstrap interval] over replicates.\n\n![speed vs command](speed_vs_command.png)\n\n"
+                  "median [95 % bootstrap interval] over replicates. 'Saturated' is the median share of servo "
+                  "updates x joints at >= 99 % of the HS-422's 0.324 N·m stall torque; the tracking error is the "
+                  "largest gap between a joint and its set-point.\n\n![speed vs command](speed_vs_command.png)\n\n"
                   + _md_table(motion_table(eps)))
         findings_list = findings(eps)
     p = run.config.get("params", {})

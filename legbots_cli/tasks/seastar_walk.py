@@ -29,6 +29,7 @@ MOTIONS: dict[str, tuple[float, float, float]] = {
     "arc_left": (1.0, 0.0, 0.5),
 }
 PAPER_K: int = 5  # legs of the sea-star
+SATURATED_SHARE: float = 0.99  # a servo at >= 99 % of its stall torque counts as saturated
 
 
 class Params(TaskParams):
@@ -71,7 +72,8 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     period = geom.gait.period_s
     rows: dict[str, list] = {k: [] for k in ("step", "time_s", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad",
                                               "yaw_rad", "feet_on_ground", "com_in_support", "com_x_m", "com_y_m",
-                                              "fallen")}
+                                              "fallen", "max_servo_torque_n_m", "max_tracking_error_rad")}
+    saturated: list[float] = []
     contact_rows: list[np.ndarray] = []
     swing_rows: list[np.ndarray] = []
     settings = WorldSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations)
@@ -97,6 +99,10 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             rows["com_x_m"].append(float(com[0]))
             rows["com_y_m"].append(float(com[1]))
             rows["fallen"].append(robot.fallen())
+            torque = np.abs(robot.joint_torques())
+            rows["max_servo_torque_n_m"].append(float(torque.max()))
+            rows["max_tracking_error_rad"].append(float(np.abs(robot.tracking_error_rad()).max()))
+            saturated.append(float((torque >= SATURATED_SHARE * geom.servo.torque_n_m).mean()))
             contact_rows.append(on)
             swing_rows.append(robot.gait.swing.copy())
     steps = pd.DataFrame(rows)
@@ -148,6 +154,9 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         "fallen": bool(steps.fallen.any()),
         "max_tilt_rad": float(np.max(np.arccos(np.clip(np.cos(steps.roll_rad) * np.cos(steps.pitch_rad), -1, 1)))),
         "mean_height_m": float(steps.z_m.mean()),
+        "max_servo_torque_share": float(steps.max_servo_torque_n_m.max() / geom.servo.torque_n_m),
+        "servo_saturated_share": float(np.mean(saturated[1:])) if len(saturated) > 1 else 0.0,
+        "max_tracking_error_rad": float(steps.max_tracking_error_rad.max()),
         "planned_min_stance_feet": int((~swings).sum(axis=1).min()),
         "gait": "ripple5", "gait_count_formula": gait_count(PAPER_K), "n_legs": N_LEGS,
         "start_x_m": float(xy[0]), "start_y_m": float(xy[1]), "start_yaw_rad": yaw0, "start_phase": phase0,

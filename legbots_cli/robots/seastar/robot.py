@@ -207,6 +207,15 @@ class SeaStar:
         st = self._p.getJointStates(self.body, self.joint_ids)
         return np.array([s[0] for s in st]).reshape(N_LEGS, 3)
 
+    def joint_torques(self) -> np.ndarray:
+        """Torque each servo applied in the last physics step (5 legs, 3 joints), N*m."""
+        st = self._p.getJointStates(self.body, self.joint_ids)
+        return np.array([s[3] for s in st]).reshape(N_LEGS, 3)
+
+    def tracking_error_rad(self) -> np.ndarray:
+        """Measured joint angle minus the servo set-point (5, 3), rad."""
+        return self.joint_angles() - self._q_set.reshape(N_LEGS, 3)
+
     def touching(self, bodies: tuple[int, ...] | list[int]) -> bool:
         """Whether any part of the robot touches one of `bodies` (e.g. an arena's walls and obstacles)."""
         return any(self._p.getContactPoints(self.body, int(b)) for b in bodies)
