@@ -21,6 +21,7 @@ from legbots_cli.robots.seastar.gait import (  # noqa: E402
     gait_count,
     max_speed_m_s,
     max_turn_rad_s,
+    schedule,
 )
 from legbots_cli.robots.seastar.geometry import GEOMETRY_PATH, N_LEGS, load_geometry  # noqa: E402
 
@@ -87,6 +88,32 @@ def gait_diagram(steps: pd.DataFrame, eps: pd.DataFrame, names: tuple[str, ...],
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return shown
+
+
+def schedule_figure(names: tuple[str, ...], path: Path) -> None:
+    """The planned phase schedule of one cycle (stance black, swing white) with the planned stance count."""
+    geom = load_geometry()
+    phase = np.linspace(0.0, 1.0, 1201)[:-1]
+    swing, _ = schedule(phase, geom)
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(8, 3.4), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
+    d = float(phase[1] - phase[0])
+    for i, name in enumerate(names):
+        y = len(names) - 1 - i
+        ax.broken_barh([(0.0, 1.0)], (y - 0.4, 0.8), facecolor="white", edgecolor="0.5", lw=0.5)
+        ax.broken_barh([(float(x), d) for x in phase[~swing[:, i]]], (y - 0.4, 0.8), color="black")
+    ax.set_yticks(range(len(names)))
+    ax.set_yticklabels(list(reversed(names)), fontsize=7)
+    ax.set_title(f"Planned ripple: swing {geom.gait.swing_fraction:.0%} of the cycle, order "
+                 f"{', '.join(geom.gait.swing_order)} (black = stance, white = swing)", fontsize=8)
+    bx.step(phase, (~swing).sum(axis=1), where="post", color="k", lw=1)
+    bx.axhline(MIN_FEET, color="red", ls="--", lw=0.8)
+    bx.set_ylim(2, N_LEGS + 0.5)
+    bx.set_ylabel("stance", fontsize=7)
+    bx.set_xlabel("phase of the cycle")
+    bx.set_xlim(0, 1)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def contact_count_figure(steps: pd.DataFrame, eps: pd.DataFrame, path: Path) -> None:
@@ -193,7 +220,9 @@ def build(run: RunData, out: Path) -> Section:
               "most two legs are in the air and never two neighbours. Forward, backward, shift and rotate are the "
               "same phase schedule with different foot placements (the gait generator maps a body command "
               "(forward, lateral, turn) to foot trajectories; the IK to joint targets of 15 position servos). "
-              f"A command of 1 is {max_speed_m_s(geom):.4f} m/s or {max_turn_rad_s(geom):.3f} rad/s planned.\n")
+              f"A command of 1 is {max_speed_m_s(geom):.4f} m/s or {max_turn_rad_s(geom):.3f} rad/s planned.\n\n"
+              "![planned gait schedule](gait_schedule.png)\n")
+    schedule_figure(names, out / "gait_schedule.png")
     findings_list: list[Finding] = []
     if len(eps):
         steps = run.table("steps") if run.has_table("steps") else None

@@ -54,7 +54,7 @@ def test_gait_report_from_a_tiny_run(tmp_path: Path):
     out = tmp_path / "rep"
     out.mkdir()
     sec = build(run, out)
-    for png in ("gait_diagram.png", "feet_on_ground.png", "speed_vs_command.png"):
+    for png in ("gait_schedule.png", "gait_diagram.png", "feet_on_ground.png", "speed_vs_command.png"):
         assert (out / png).is_file() and f"]({png})" in sec.markdown
     assert "362880" in sec.markdown and "min feet on ground" in sec.markdown
     assert sec.findings[0].held is True  # >= 3 feet on the ground at every servo update
