@@ -5,6 +5,7 @@ fewest feet on the ground, measured speed and turn rate against the command, and
 from __future__ import annotations
 
 import math
+from dataclasses import asdict, dataclass, fields
 from typing import Literal
 
 import numpy as np
@@ -52,10 +53,114 @@ def episodes(params: Params) -> int:
     return 1
 
 
+@dataclass(frozen=True)
+class StepRow:
+    """One servo update of a walk (per-leg flags in leg order FC, FR, BR, BL, FL)."""
+
+    episode: int
+    step: int
+    time_s: float
+    phase: float
+    x_m: float
+    y_m: float
+    z_m: float
+    roll_rad: float
+    pitch_rad: float
+    yaw_rad: float
+    feet_on_ground: int
+    com_in_support: bool
+    com_x_m: float
+    com_y_m: float
+    fallen: bool
+    max_servo_torque_n_m: float
+    max_tracking_error_rad: float
+    servo_saturated_share: float  # share of the 15 servos at >= SATURATED_SHARE of stall torque
+    contact_FC: bool
+    contact_FR: bool
+    contact_BR: bool
+    contact_BL: bool
+    contact_FL: bool
+    swing_planned_FC: bool
+    swing_planned_FR: bool
+    swing_planned_BR: bool
+    swing_planned_BL: bool
+    swing_planned_FL: bool
+
+
+@dataclass(frozen=True)
+class EpisodeRow:
+    """One walk's summary: the command, what was measured against it, and the stability measures."""
+
+    episode: int
+    motion: str
+    magnitude: float
+    command_forward: float
+    command_lateral: float
+    command_turn: float
+    commanded_vx_m_s: float
+    commanded_vy_m_s: float
+    commanded_speed_m_s: float
+    commanded_turn_rate_rad_s: float
+    speed_m_s: float  # along the commanded direction of travel, steady cycles
+    cross_speed_m_s: float  # across it
+    forward_speed_m_s: float
+    lateral_speed_m_s: float
+    turn_rate_rad_s: float
+    speed_ratio: float  # measured / commanded (NaN for a pure rotation)
+    turn_ratio: float  # measured / commanded (NaN without a turn command)
+    distance_m: float
+    yaw_change_rad: float
+    duration_s: float
+    n_cycles: int
+    period_s: float
+    min_feet_on_ground: int
+    mean_feet_on_ground: float
+    com_in_support_share: float
+    fallen: bool
+    max_tilt_rad: float
+    mean_height_m: float
+    max_servo_torque_share: float
+    servo_saturated_share: float
+    max_tracking_error_rad: float
+    planned_min_stance_feet: int
+    gait: str
+    gait_count_formula: int  # the paper's N = (2k-1)! for k = 5
+    n_legs: int
+    start_x_m: float
+    start_y_m: float
+    start_yaw_rad: float
+    start_phase: float
+
+
+def _frame(rows: list, row_type: type) -> pd.DataFrame:
+    """Dataclass rows as a table, one column per field in order."""
+    return pd.DataFrame([asdict(r) for r in rows], columns=[f.name for f in fields(row_type)])
+
+
 def _in_start_frame(p0: Pose2D, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     c, s = math.cos(p0.yaw_rad), math.sin(p0.yaw_rad)
     dx, dy = x - p0.x_m, y - p0.y_m
     return c * dx + s * dy, -s * dx + c * dy
+
+
+def _step_row(robot: SeaStar, k: int, phase0: float, names: tuple[str, ...]) -> StepRow:
+    g = robot.geom
+    pose = robot.pose3d()
+    feet = robot.foot_positions()
+    on = robot.foot_contacts()
+    com = robot.com()
+    torque = np.abs(robot.joint_torques())
+    t = round(k * robot.control_dt_s, 9)
+    legs = {f"contact_{n}": bool(on[i]) for i, n in enumerate(names)}
+    legs.update({f"swing_planned_{n}": bool(robot.gait.swing[i]) for i, n in enumerate(names)})
+    return StepRow(
+        episode=0, step=k, time_s=t, phase=round(float(np.mod(phase0 + t / g.gait.period_s, 1.0)), 9),
+        x_m=float(pose[0]), y_m=float(pose[1]), z_m=float(pose[2]), roll_rad=float(pose[3]),
+        pitch_rad=float(pose[4]), yaw_rad=float(pose[5]), feet_on_ground=int(on.sum()),
+        com_in_support=com_in_support(com[:2], feet[on, :2]), com_x_m=float(com[0]), com_y_m=float(com[1]),
+        fallen=robot.fallen(), max_servo_torque_n_m=float(torque.max()),
+        max_tracking_error_rad=float(np.abs(robot.tracking_error_rad()).max()),
+        servo_saturated_share=float((torque >= SATURATED_SHARE * g.servo.torque_n_m).mean()), **legs)
 
 
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
@@ -63,60 +168,30 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     params: Params = unit.params  # type: ignore[assignment]
     rng = ctx.rng
     geom = load_geometry()
+    names = tuple(geom.legs.names)
     xy = rng.uniform(-params.jitter_xy_m, params.jitter_xy_m, size=2)
     yaw0 = float(rng.uniform(-params.jitter_yaw_rad, params.jitter_yaw_rad))
     phase0 = float(rng.uniform(0.0, params.jitter_phase)) if params.jitter_phase > 0 else 0.0
     f, lat, turn = (params.magnitude * c for c in MOTIONS[params.motion])
-    cmd = SeaStarCommand(f, lat, turn)
     twist = command_twist(f, lat, turn, geom)
     period = geom.gait.period_s
-    rows: dict[str, list] = {k: [] for k in ("step", "time_s", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad",
-                                              "yaw_rad", "feet_on_ground", "com_in_support", "com_x_m", "com_y_m",
-                                              "fallen", "max_servo_torque_n_m", "max_tracking_error_rad")}
-    saturated: list[float] = []
-    contact_rows: list[np.ndarray] = []
-    swing_rows: list[np.ndarray] = []
+    rows: list[StepRow] = []
     settings = WorldSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations)
     with World(settings) as world:
         world.p.loadURDF("plane.urdf")
         robot = SeaStar(world, Pose2D(float(xy[0]), float(xy[1]), yaw0), geom, settle_s=params.settle_s,
                         phase=phase0)
-        robot.command(cmd)
+        robot.command(SeaStarCommand(f, lat, turn))
         n = round(params.n_cycles * period / robot.control_dt_s)
         for k in range(n + 1):
             if k > 0:
                 robot.advance(robot.control_dt_s)
-            pose = robot.pose3d()
-            feet = robot.foot_positions()
-            on = robot.foot_contacts()
-            com = robot.com()
-            rows["step"].append(k)
-            rows["time_s"].append(round(k * robot.control_dt_s, 9))
-            for name, v in zip(("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"), pose):
-                rows[name].append(float(v))
-            rows["feet_on_ground"].append(int(on.sum()))
-            rows["com_in_support"].append(com_in_support(com[:2], feet[on, :2]))
-            rows["com_x_m"].append(float(com[0]))
-            rows["com_y_m"].append(float(com[1]))
-            rows["fallen"].append(robot.fallen())
-            torque = np.abs(robot.joint_torques())
-            rows["max_servo_torque_n_m"].append(float(torque.max()))
-            rows["max_tracking_error_rad"].append(float(np.abs(robot.tracking_error_rad()).max()))
-            saturated.append(float((torque >= SATURATED_SHARE * geom.servo.torque_n_m).mean()))
-            contact_rows.append(on)
-            swing_rows.append(robot.gait.swing.copy())
-    steps = pd.DataFrame(rows)
-    contacts = np.array(contact_rows)
-    swings = np.array(swing_rows)
-    for i, name in enumerate(geom.legs.names):
-        steps[f"contact_{name}"] = contacts[:, i]
-        steps[f"swing_planned_{name}"] = swings[:, i]
-    steps["phase"] = np.round(np.mod(phase0 + steps.time_s / period, 1.0), 9)
-    base = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed,
-            "episode": 0}
+            rows.append(_step_row(robot, k, phase0, names))
+    steps = _frame(rows, StepRow)
+    base = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
     for key, value in unit.condition.items():
         base[str(key)] = value if np.isscalar(value) else str(value)
-    for i, (key, value) in enumerate(base.items()):
+    for i, (key, value) in enumerate((k, v) for k, v in base.items() if k not in steps.columns):
         steps.insert(i, key, value)
 
     t = steps.time_s.to_numpy()
@@ -136,30 +211,31 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         cross = -speed_fwd * uy + speed_lat * ux
     else:
         speed, cross = math.hypot(speed_fwd, speed_lat), 0.0
-    episode = dict(base)
-    episode.update({
-        "motion": params.motion, "magnitude": params.magnitude,
-        "command_forward": f, "command_lateral": lat, "command_turn": turn,
-        "commanded_vx_m_s": twist.vx_m_s, "commanded_vy_m_s": twist.vy_m_s,
-        "commanded_speed_m_s": planned_speed, "commanded_turn_rate_rad_s": twist.wz_rad_s,
-        "speed_m_s": speed, "cross_speed_m_s": cross, "forward_speed_m_s": speed_fwd,
-        "lateral_speed_m_s": speed_lat, "turn_rate_rad_s": turn_rate,
-        "speed_ratio": speed / planned_speed if planned_speed > 0 else float("nan"),
-        "turn_ratio": turn_rate / twist.wz_rad_s if abs(twist.wz_rad_s) > 0 else float("nan"),
-        "distance_m": float(math.hypot(along[-1], side[-1])), "yaw_change_rad": float(yaw[-1] - yaw[0]),
-        "duration_s": float(t[-1]), "n_cycles": params.n_cycles, "period_s": period,
-        "min_feet_on_ground": int(steps.feet_on_ground.min()),
-        "mean_feet_on_ground": float(steps.feet_on_ground.mean()),
-        "com_in_support_share": float(steps.com_in_support.mean()),
-        "fallen": bool(steps.fallen.any()),
-        "max_tilt_rad": float(np.max(np.arccos(np.clip(np.cos(steps.roll_rad) * np.cos(steps.pitch_rad), -1, 1)))),
-        "mean_height_m": float(steps.z_m.mean()),
-        "max_servo_torque_share": float(steps.max_servo_torque_n_m.max() / geom.servo.torque_n_m),
-        "servo_saturated_share": float(np.mean(saturated[1:])) if len(saturated) > 1 else 0.0,
-        "max_tracking_error_rad": float(steps.max_tracking_error_rad.max()),
-        "planned_min_stance_feet": int((~swings).sum(axis=1).min()),
-        "gait": "ripple5", "gait_count_formula": gait_count(PAPER_K), "n_legs": N_LEGS,
-        "start_x_m": float(xy[0]), "start_y_m": float(xy[1]), "start_yaw_rad": yaw0, "start_phase": phase0,
-    })
+    swings = steps[[f"swing_planned_{n}" for n in names]].to_numpy(dtype=bool)
+    tilt = np.arccos(np.clip(np.cos(steps.roll_rad) * np.cos(steps.pitch_rad), -1.0, 1.0))
+    ep = EpisodeRow(
+        episode=0, motion=params.motion, magnitude=params.magnitude,
+        command_forward=f, command_lateral=lat, command_turn=turn,
+        commanded_vx_m_s=twist.vx_m_s, commanded_vy_m_s=twist.vy_m_s,
+        commanded_speed_m_s=planned_speed, commanded_turn_rate_rad_s=twist.wz_rad_s,
+        speed_m_s=speed, cross_speed_m_s=cross, forward_speed_m_s=speed_fwd, lateral_speed_m_s=speed_lat,
+        turn_rate_rad_s=turn_rate,
+        speed_ratio=speed / planned_speed if planned_speed > 0 else float("nan"),
+        turn_ratio=turn_rate / twist.wz_rad_s if abs(twist.wz_rad_s) > 0 else float("nan"),
+        distance_m=float(math.hypot(along[-1], side[-1])), yaw_change_rad=float(yaw[-1] - yaw[0]),
+        duration_s=float(t[-1]), n_cycles=params.n_cycles, period_s=period,
+        min_feet_on_ground=int(steps.feet_on_ground.min()),
+        mean_feet_on_ground=float(steps.feet_on_ground.mean()),
+        com_in_support_share=float(steps.com_in_support.mean()), fallen=bool(steps.fallen.any()),
+        max_tilt_rad=float(np.max(tilt)), mean_height_m=float(steps.z_m.mean()),
+        max_servo_torque_share=float(steps.max_servo_torque_n_m.max() / geom.servo.torque_n_m),
+        servo_saturated_share=float(steps.servo_saturated_share.iloc[1:].mean()) if len(steps) > 1 else 0.0,
+        max_tracking_error_rad=float(steps.max_tracking_error_rad.max()),
+        planned_min_stance_feet=int((~swings).sum(axis=1).min()),
+        gait="ripple5", gait_count_formula=gait_count(PAPER_K), n_legs=N_LEGS,
+        start_x_m=float(xy[0]), start_y_m=float(xy[1]), start_yaw_rad=yaw0, start_phase=phase0)
+    episodes_df = _frame([ep], EpisodeRow)
+    for i, (key, value) in enumerate((k, v) for k, v in base.items() if k not in episodes_df.columns):
+        episodes_df.insert(i, key, value)
     ctx.progress(1)
-    return UnitOutput(tables={"episodes": pd.DataFrame([episode]), "steps": steps})
+    return UnitOutput(tables={"episodes": episodes_df, "steps": steps})
