@@ -12,13 +12,13 @@ wall_height_m: 0.3          # hardboard arena wall, m
 wall_thickness_m: 0.02
 ambient_light: 150.0        # light-sensor counts with the light hidden (dim room), 0..1024 scale; below eq. (9)'s 300
 boxes:
-  - {name: box_mid, x_m: 1.30, y_m: 1.00, size_x_m: 0.30, size_y_m: 0.30, height_m: 0.25}
-  - {name: box_low, x_m: 1.85, y_m: 0.45, size_x_m: 0.20, size_y_m: 0.50, height_m: 0.25, yaw_rad: 0.3}
-  - {name: box_top, x_m: 0.75, y_m: 1.60, size_x_m: 0.40, size_y_m: 0.15, height_m: 0.25}
+  - {name: box_mid, x_m: 1.30, y_m: 1.00, size_x_m: 0.30, size_y_m: 0.30, height_m: 0.25}   # hides the light from home1
+  - {name: box_low, x_m: 1.90, y_m: 0.45, size_x_m: 0.20, size_y_m: 0.50, height_m: 0.25, yaw_rad: 0.3}
+  - {name: box_top, x_m: 0.80, y_m: 1.65, size_x_m: 0.40, size_y_m: 0.15, height_m: 0.25}
 cylinders:
-  - {name: cyl_a, x_m: 0.80, y_m: 0.70, radius_m: 0.10, height_m: 0.25}
-  - {name: cyl_b, x_m: 1.50, y_m: 1.70, radius_m: 0.08, height_m: 0.25}
-  - {name: cyl_c, x_m: 2.00, y_m: 1.05, radius_m: 0.07, height_m: 0.25}
+  - {name: cyl_a, x_m: 0.70, y_m: 0.95, radius_m: 0.10, height_m: 0.25}
+  - {name: cyl_b, x_m: 1.55, y_m: 1.65, radius_m: 0.08, height_m: 0.25}
+  - {name: cyl_c, x_m: 2.05, y_m: 1.10, radius_m: 0.07, height_m: 0.25}
 candle:
   x_m: 2.10
   y_m: 1.70
@@ -31,8 +31,8 @@ homes:
   home2: {x_m: 0.35, y_m: 1.10, heading_rad: 0.0}    # middle left, facing +x towards box_mid
 light_path:                 # moving light: carried from the corner down the right side, inwards past box_mid and back, slower than the robot
   waypoints:
-    - {x_m: 2.15, y_m: 1.15}
-    - {x_m: 1.55, y_m: 1.30}
+    - {x_m: 2.20, y_m: 1.30}
+    - {x_m: 1.60, y_m: 1.30}
   speed_m_s: 0.01           # a slow hand, m/s (the robot walks several times faster)
   start_s: 10.0             # the light stays put for the first 10 s
   loop: true

@@ -16,9 +16,9 @@ params:
   home: home1
   light: static
   k: 1
-  n_episodes: 20
-  timeout_s: 90
+  n_episodes: 12            # per robot; 10 robots x 2 coordinators x 12 x <= 120 s fits the 30-minute budget
+  timeout_s: 120            # the straight line home1 -> light is 2.2 m, at 0.064 m/s top speed about 35 s
   iteration_s: 1.0
 quick:
   replicates: 1
-  params: {n_episodes: 2, timeout_s: 40}
+  params: {n_episodes: 2, timeout_s: 40}   # timing and plumbing only: too short to reach the light

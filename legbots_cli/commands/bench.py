@@ -28,6 +28,7 @@ BENCHES: dict[str, tuple[str, str, dict]] = {
     "table2": ("legbots_cli.bench.experiments", "bench_experiment",
                {"name": "table2_learning_rate", "replicates": 10}),
     "gait": ("legbots_cli.bench.experiments", "bench_experiment", {"name": "hexapod_gait_learning"}),
+    "seastar_fql": ("legbots_cli.bench.seastar_fql", "bench_fql", {}),
 }
 QUICK = ("sim", "learning", "qlearning", "hexapod", "rewards", "seastar")
 

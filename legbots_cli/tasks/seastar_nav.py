@@ -80,10 +80,10 @@ class Params(TaskParams):
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
     light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: target reached at this light reading
-    ir_on: float = Field(default=50.0, ge=0.0, le=1024.0)  # OA activation 0 below this IR reading
-    ir_full: float = Field(default=1000.0, ge=0.0, le=1024.0)  # OA activation 1 at this IR reading
-    light_on: float = Field(default=250.0, ge=0.0, le=1024.0)  # TS activation 0 below this light reading
-    light_full: float = Field(default=450.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading
+    ir_on: float = Field(default=150.0, ge=0.0, le=1024.0)  # OA activation 0 below this IR reading (~0.3 m)
+    ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
+    light_on: float = Field(default=170.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient + noise)
+    light_full: float = Field(default=400.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading
     wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
     wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
     wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)

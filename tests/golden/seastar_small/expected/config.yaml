@@ -1,0 +1,207 @@
+name: seastar_small
+title: 'Golden: sea-star FQL learning, hybrid vs competitive, 1 robot each x 3 short
+  episodes'
+source: 000_c9ea17c6a866ab49.txt, Conclusion (a miniature of experiments/seastar_learning.yaml)
+task: seastar_nav
+seed: 4242
+replicates: 1
+profile: paper
+grid:
+  coordinator:
+  - hybrid
+  - competitive
+params:
+  arena: cluttered
+  home: home1
+  light: static
+  n_episodes: 3
+  timeout_s: 6
+  iteration_s: 1.0
+file: /work/wt/seastar/tests/golden/seastar_small/experiment.yaml
+resolved_params:
+- arena: cluttered
+  home: home1
+  light: static
+  coordinator: hybrid
+  k: 1
+  learn: true
+  n_episodes: 3
+  timeout_s: 6.0
+  iteration_s: 1.0
+  samples_per_iteration: 4
+  alpha: 0.2
+  gamma: 0.9
+  epsilon: 0.1
+  q_init: 0.0
+  trace_lambda: 0.0
+  d_k: 300.0
+  d_collide: 1000.0
+  light_low: 300.0
+  light_high: 800.0
+  light_stop: 950.0
+  ir_on: 150.0
+  ir_full: 600.0
+  light_on: 170.0
+  light_full: 400.0
+  wander_speed: 0.8
+  wander_turn_max: 0.5
+  wander_period_s: 4.0
+  pose_jitter_xy_m: 0.02
+  pose_jitter_yaw_rad: 0.05
+  coverage_cell_m: 0.1
+  dt_s: 0.004166666666666667
+  oa_actions:
+  - name: turn_right
+    forward: 0.2
+    lateral: 0.0
+    turn: -1.0
+  - name: little_turn_right
+    forward: 0.7
+    lateral: 0.0
+    turn: -0.4
+  - name: move_forward
+    forward: 1.0
+    lateral: 0.0
+    turn: 0.0
+  - name: little_turn_left
+    forward: 0.7
+    lateral: 0.0
+    turn: 0.4
+  - name: turn_left
+    forward: 0.2
+    lateral: 0.0
+    turn: 1.0
+  ts_actions:
+  - name: move_forward
+    forward: 1.0
+    lateral: 0.0
+    turn: 0.0
+  - name: turn_right
+    forward: 0.2
+    lateral: 0.0
+    turn: -1.0
+  - name: little_turn_right
+    forward: 0.7
+    lateral: 0.0
+    turn: -0.4
+  - name: little_turn_left
+    forward: 0.7
+    lateral: 0.0
+    turn: 0.4
+  - name: turn_left
+    forward: 0.2
+    lateral: 0.0
+    turn: 1.0
+  - name: rotate_right
+    forward: 0.0
+    lateral: 0.0
+    turn: -1.0
+  - name: rotate_left
+    forward: 0.0
+    lateral: 0.0
+    turn: 1.0
+  - name: shift_right
+    forward: 0.0
+    lateral: -1.0
+    turn: 0.0
+  - name: shift_left
+    forward: 0.0
+    lateral: 1.0
+    turn: 0.0
+  - name: backward
+    forward: -1.0
+    lateral: 0.0
+    turn: 0.0
+- arena: cluttered
+  home: home1
+  light: static
+  coordinator: competitive
+  k: 1
+  learn: true
+  n_episodes: 3
+  timeout_s: 6.0
+  iteration_s: 1.0
+  samples_per_iteration: 4
+  alpha: 0.2
+  gamma: 0.9
+  epsilon: 0.1
+  q_init: 0.0
+  trace_lambda: 0.0
+  d_k: 300.0
+  d_collide: 1000.0
+  light_low: 300.0
+  light_high: 800.0
+  light_stop: 950.0
+  ir_on: 150.0
+  ir_full: 600.0
+  light_on: 170.0
+  light_full: 400.0
+  wander_speed: 0.8
+  wander_turn_max: 0.5
+  wander_period_s: 4.0
+  pose_jitter_xy_m: 0.02
+  pose_jitter_yaw_rad: 0.05
+  coverage_cell_m: 0.1
+  dt_s: 0.004166666666666667
+  oa_actions:
+  - name: turn_right
+    forward: 0.2
+    lateral: 0.0
+    turn: -1.0
+  - name: little_turn_right
+    forward: 0.7
+    lateral: 0.0
+    turn: -0.4
+  - name: move_forward
+    forward: 1.0
+    lateral: 0.0
+    turn: 0.0
+  - name: little_turn_left
+    forward: 0.7
+    lateral: 0.0
+    turn: 0.4
+  - name: turn_left
+    forward: 0.2
+    lateral: 0.0
+    turn: 1.0
+  ts_actions:
+  - name: move_forward
+    forward: 1.0
+    lateral: 0.0
+    turn: 0.0
+  - name: turn_right
+    forward: 0.2
+    lateral: 0.0
+    turn: -1.0
+  - name: little_turn_right
+    forward: 0.7
+    lateral: 0.0
+    turn: -0.4
+  - name: little_turn_left
+    forward: 0.7
+    lateral: 0.0
+    turn: 0.4
+  - name: turn_left
+    forward: 0.2
+    lateral: 0.0
+    turn: 1.0
+  - name: rotate_right
+    forward: 0.0
+    lateral: 0.0
+    turn: -1.0
+  - name: rotate_left
+    forward: 0.0
+    lateral: 0.0
+    turn: 1.0
+  - name: shift_right
+    forward: 0.0
+    lateral: -1.0
+    turn: 0.0
+  - name: shift_left
+    forward: 0.0
+    lateral: 1.0
+    turn: 0.0
+  - name: backward
+    forward: -1.0
+    lateral: 0.0
+    turn: 0.0

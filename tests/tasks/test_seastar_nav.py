@@ -1,0 +1,73 @@
+"""Sea-star navigation task: a seeded short episode on the walking robot, determinism, moving light, wander mode."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from legbots_cli.config.arena import load_arena
+from legbots_cli.sim.light_path import light_position
+from legbots_cli.tasks import seastar_nav as nav
+from legbots_cli.tasks.base import Unit, UnitContext
+
+
+def _run(**kw: object) -> tuple:
+    p = nav.Params(**{"n_episodes": 1, "timeout_s": 4.0, **kw})
+    unit = Unit("seastar_test", "u0", 0, 0, 5, {}, p)
+    out = nav.run(unit, UnitContext(rng=np.random.default_rng(5)))
+    return out.tables["episodes"], out.tables["steps"], out.blobs
+
+
+def test_short_seeded_episode_walks_learns_and_repeats_bit_for_bit() -> None:
+    eps, steps, blobs = _run()
+    assert len(eps) == 1 and len(steps) == 4  # 4 s at one FQL iteration per 1 s
+    e = eps.iloc[0]
+    assert e["finish"] in ("timeout", "target", "fallen")
+    assert e["min_feet_on_ground"] >= 3 and not bool(e["success"])
+    assert e["path_length_m"] > 0.02  # it walked (by its legs: the robot's own contract)
+    assert set(steps["reward_avoid"]) <= {-1.0, 0.0, 1.0} and set(steps["reward_search"]) <= {-1.0, 0.0, 1.0}
+    assert int(e["updates_avoid"]) == int(steps["learned_avoid"].sum())
+    assert np.allclose(steps[["w_stop", "w_avoid", "w_search", "w_wander"]].sum(axis=1) > 0, True)
+    assert {"q_final_avoid.npy", "q_final_search.npy"} <= set(blobs)
+    eps2, steps2, blobs2 = _run()
+    assert eps.equals(eps2) and steps.equals(steps2)
+    assert blobs == blobs2
+
+
+def test_competitive_gives_one_behaviour_everything() -> None:
+    _, steps, _ = _run(coordinator="competitive")
+    w = steps[["w_stop", "w_avoid", "w_search", "w_wander"]].to_numpy()
+    assert np.all(np.isin(w, [0.0, 1.0])) and np.all(w.sum(axis=1) == 1.0)
+
+
+def test_wander_mode_has_no_search_and_moving_light_moves() -> None:
+    eps, steps, blobs = _run(light="none")
+    assert "q_final_search.npy" not in blobs and (steps["w_search"] == 0).all()
+    assert np.isnan(eps["reward_search"].iloc[0])
+    _, steps_m, _ = _run(light="moving", timeout_s=3.0)
+    arena = load_arena("cluttered")
+    assert arena.light_path is not None
+    # before start_s the light sits at the candle; the path is scripted, so the positions are known in advance
+    assert (steps_m["light_x_m"] == arena.candle.x_m).all()
+    x, y = light_position(arena, arena.light_path.start_s + 20.0)
+    assert (x, y) != (arena.candle.x_m, arena.candle.y_m)
+
+
+def test_light_path_known_points() -> None:
+    arena = load_arena("cluttered")
+    lp = arena.light_path
+    assert lp is not None
+    c = (arena.candle.x_m, arena.candle.y_m)
+    assert light_position(arena, 0.0) == c
+    w0 = (lp.waypoints[0].x_m, lp.waypoints[0].y_m)
+    d0 = float(np.hypot(w0[0] - c[0], w0[1] - c[1]))
+    assert light_position(arena, lp.start_s + d0 / lp.speed_m_s) == pytest.approx(w0)
+    half = light_position(arena, lp.start_s + 0.5 * d0 / lp.speed_m_s)
+    assert half == pytest.approx(((c[0] + w0[0]) / 2, (c[1] + w0[1]) / 2))
+
+
+def test_bad_params_are_rejected() -> None:
+    with pytest.raises(ValueError):
+        nav.Params(ir_on=500.0, ir_full=400.0)
+    with pytest.raises(ValueError):
+        nav.Params(coordinator="motor_schema")
