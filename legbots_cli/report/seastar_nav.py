@@ -115,7 +115,7 @@ def _band(ax: plt.Axes, x: np.ndarray, per_unit: np.ndarray, colour: str, label:
 def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path) -> str:
     """Collisions, time to target (timeout when not reached) and reward per episode, per condition."""
     cols = [("collisions", "collisions per episode"), ("time_plot", "time to target (s; timeout if not reached)"),
-            ("reward", "total FQL reward per episode")]
+            ("reward", "reward per episode, eqs. (8) + (9)")]
     e = eps.assign(time_plot=np.where(eps["success"].astype(bool), eps["time_s"], timeout))
     fig, axes = plt.subplots(1, 3, figsize=(13.5, 3.8))
     for ax, (col, lab) in zip(axes, cols):
@@ -183,11 +183,12 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
             ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
             best = np.argmax(q, axis=1)
             for i, j in enumerate(best):
-                ax.text(j, i, "*", ha="center", va="center", fontsize=8)
+                if np.ptp(q[i]) > 0.0:  # a rule whose q's never moved has no learned conclusion
+                    ax.text(j, i, "*", ha="center", va="center", fontsize=8)
             ax.set_xticks(range(q.shape[1]), actions[:q.shape[1]], rotation=45, ha="right", fontsize=6)
             ax.set_yticks(range(q.shape[0]), labels[:q.shape[0]], fontsize=5 if len(labels) > 12 else 7)
             ax.set_title(f"{lab} (median of {n})", fontsize=8)
-        fig.suptitle(f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table (q; * = greedy conclusion)",
+        fig.suptitle(f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table (q; * = greedy conclusion of a rule that learned)",
                      fontsize=9)
         name = f"rules_{beh}.png"
         _save(fig, out / name)

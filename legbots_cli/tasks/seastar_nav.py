@@ -11,6 +11,9 @@ behaviour learns from an iteration when the coordinator gave its response a non-
 it won; hybrid: its node weight was above zero); the same rule under both coordinators.  The q-tables carry over
 from episode to episode within a unit; each episode restarts from the (jittered) home pose, the robot put down by
 hand.  An episode ends when stop fires (the target is reached: success), the robot falls, or at `timeout_s`.
+An episode's reward is the sum of the eq. (8) and (9) rewards over all its iterations, learned from or not (a
+performance measure that does not depend on how often the coordinator let a behaviour learn).  A collision is a
+contact onset: a wall or obstacle touching the robot that did not touch it at the previous sensor sample.
 """
 
 from __future__ import annotations
@@ -252,9 +255,8 @@ def run_episode(unit: Unit, episode: int, p: Params, arena: Arena, world: World,
             x_next = ir if name == "avoid" else light
             r = r_oa if name == "avoid" else r_ts
             td[name] = b.observe(r, x_next, terminal=reached)
-            if td[name] is not None:
-                rewards[name] += r
-                updates[name] += 1
+            rewards[name] += r  # every iteration's reward, learned from or not: a performance measure
+            updates[name] += td[name] is not None
         timer("fql", time.perf_counter() - tic)
         lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
         steps.append({"unit_id": unit.unit_id, "episode": episode, "step": it, "time_s": round(world.t_s - t0, 9),
