@@ -1,4 +1,4 @@
-"""Sea-star behaviours (Prihastono et al. 2012, seed 000): stop, obstacle avoidance by FQL, target search by FQL, wander.
+"""Sea-star behaviours (Prihastono et al. 2012, seed 000): stop, obstacle avoidance and target search by FQL, wander.
 
 Each behaviour maps sensor readings to the paper's normalised response (its Fig. 6): a control vector
 (forward, lateral, turn) for the SeaStarCommand, each in [-1, 1] (turn > 0 counter-clockwise), and an activation
@@ -212,7 +212,7 @@ class FQLBehavior:
         return cls(name, FQLSystem.create(partitions, acts, alpha, gamma, epsilon, q_init, trace_lambda),
                    tuple(a.name for a in actions))
 
-    def propose(self, x: Sequence[float], activation: float, rng: np.random.Generator) -> Proposal:
+    def propose(self, x: Sequence[float] | np.ndarray, activation: float, rng: np.random.Generator) -> Proposal:
         """Per-rule epsilon-greedy choice and the inferred command; no draw (and INACTIVE) when activation is 0."""
         phi = self.system.firing(x)
         if activation <= 0.0:
@@ -225,7 +225,7 @@ class FQLBehavior:
         """The coordinator applied (part of) this response: learn from its outcome at the next observe."""
         self.pending = proposal
 
-    def observe(self, reward: float, x_next: Sequence[float], terminal: bool = False) -> float | None:
+    def observe(self, reward: float, x_next: Sequence[float] | np.ndarray, terminal: bool = False) -> float | None:
         """One FQL update of the pending transition; returns the TD error, None when nothing was pending."""
         if self.pending is None:
             return None

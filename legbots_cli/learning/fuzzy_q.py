@@ -1,4 +1,4 @@
-"""Fuzzy Q-learning (Glorennec & Jouffe 1997; Jouffe 1998, IEEE TSMC-C 28(3)), as cited by the sea-star paper (seed 000).
+"""Fuzzy Q-learning (Glorennec & Jouffe 1997; Jouffe 1998, IEEE TSMC-C 28(3)), as the sea-star paper (seed 000) cites.
 
 A zero-order Takagi-Sugeno system whose rule conclusions are *learned choices* among J candidate discrete actions.
 The inputs are covered by fuzzy partitions; rule i is one cell of their cartesian product, with a q-value q[i, j] per
@@ -178,7 +178,7 @@ class FQLSystem:
         """Sets per input (the rules are the C-ordered cells of this grid)."""
         return tuple(len(p.centres) for p in self.partitions)
 
-    def firing(self, x: Sequence[float]) -> np.ndarray:
+    def firing(self, x: Sequence[float] | np.ndarray) -> np.ndarray:
         """Normalised firing strengths phi(x) of every rule."""
         if len(x) != len(self.partitions):
             raise ValueError(f"expected {len(self.partitions)} inputs, got {len(x)}")
@@ -189,7 +189,7 @@ class FQLSystem:
         idx = np.flatnonzero(chosen >= 0)
         return phi[idx] @ self.actions[chosen[idx]]
 
-    def greedy_action(self, x: Sequence[float]) -> np.ndarray:
+    def greedy_action(self, x: Sequence[float] | np.ndarray) -> np.ndarray:
         """The exploitation policy's inferred action at x (every rule at its greedy conclusion)."""
         phi = self.firing(x)
         chosen = np.where(phi > 0.0, self.learner.greedy(), -1)

@@ -1,6 +1,8 @@
-"""Reporter of the sea-star navigation experiments (Prihastono et al. 2012, seed 000): wandering (Fig. 9), reaching a
-static and a moving light (Fig. 10), and the learning comparison behind the paper's claim that hybrid coordination
-speeds up fuzzy Q-learning (episodes to criterion, one-sided Mann-Whitney), with curves, trajectories and rule tables."""
+"""Reporter of the sea-star navigation experiments (Prihastono et al. 2012, seed 000): wander, search, learning.
+
+Wandering (Fig. 9), reaching a static and a moving light (Fig. 10), and the learning comparison behind the paper's
+claim that hybrid coordination speeds up fuzzy Q-learning (episodes to criterion, one-sided Mann-Whitney), with
+curves, trajectories and rule tables."""
 
 from __future__ import annotations
 
@@ -165,7 +167,8 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
     names = []
     specs = [("avoid", oa_partitions(), [a["name"] for a in p.get("oa_actions", [])]),
              ("search", ts_partitions(), [a["name"] for a in p.get("ts_actions", [])])]
-    groups = [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
+    groups = ([("all robots", eps)] if group is None
+              else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)])
     for beh, parts, actions in specs:
         tables = []
         for lab, g in groups:
@@ -188,8 +191,8 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
             ax.set_xticks(range(q.shape[1]), actions[:q.shape[1]], rotation=45, ha="right", fontsize=6)
             ax.set_yticks(range(q.shape[0]), labels[:q.shape[0]], fontsize=5 if len(labels) > 12 else 7)
             ax.set_title(f"{lab} (median of {n})", fontsize=8)
-        fig.suptitle(f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table (q; * = greedy conclusion of a rule that learned)",
-                     fontsize=9)
+        fig.suptitle(f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table "
+                     "(q; * = greedy conclusion of a rule that learned)", fontsize=9)
         name = f"rules_{beh}.png"
         _save(fig, out / name)
         names.append(name)
@@ -207,7 +210,8 @@ def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float) -> str:
         t = np.where(g["success"].astype(bool), g["time_s"].astype(float), np.inf)
         med, lo, hi = median_ci(t)
         f = (lambda v: "not reached" if not np.isfinite(v) else f"{v:.1f}")
-        row.update({"reached": f"{int(g['success'].sum())}/{len(g)}", "time to target (s)": f"{f(med)} [{f(lo)}, {f(hi)}]",
+        row.update({"reached": f"{int(g['success'].sum())}/{len(g)}",
+                    "time to target (s)": f"{f(med)} [{f(lo)}, {f(hi)}]",
                     "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),
                     "reward": fmt_ci(*median_ci(g["reward"]), digits=0),
                     "coverage": fmt_ci(*median_ci(g["coverage"]), digits=3),
@@ -221,9 +225,8 @@ def _share_table(steps: pd.DataFrame, group: str | None) -> str:
     if steps is None or steps.empty:
         return ""
     keys = [group] if group else []
-    src = steps if not group else steps
     rows = []
-    for key, g in (src.groupby(keys, sort=True) if keys else [((), src)]):
+    for key, g in (steps.groupby(keys, sort=True) if keys else [((), steps)]):
         key = key if isinstance(key, tuple) else (key,)
         row = dict(zip(keys, key))
         for b in ("stop", "avoid", "search", "wander"):

@@ -60,7 +60,7 @@ def test_vector_node_matches_the_2d_node() -> None:
     v, a, _ = hierarchy_vector([np.array([r.v, r.omega]) for r in rs], [r.activation for r in rs], k=2)
     assert a == pytest.approx(ref.activation)
     np.testing.assert_allclose(v, [ref.v, ref.omega])
-    v2, a2, c_d, c_nd = hybrid_node_vector(np.array([0.4, 0.2]), 0.5, np.array([0.1, -0.5]), 0.8, k=2)
+    _, a2, c_d, c_nd = hybrid_node_vector(np.array([0.4, 0.2]), 0.5, np.array([0.1, -0.5]), 0.8, k=2)
     assert a2 == pytest.approx(0.7) and c_d == pytest.approx(0.5 / 0.7) and c_nd == pytest.approx(0.2 / 0.7)
 
 
