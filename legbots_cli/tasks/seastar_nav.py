@@ -25,7 +25,7 @@ from typing import Any, Literal
 
 import numpy as np
 import pandas as pd
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from legbots_cli.behaviors.seastar import (OA_ACTIONS, TS_ACTIONS, FQLBehavior, OASettings, SeaAction, SeaResponse,
                                           SeaWanderSettings, StopSettings, TSSettings, coordinate, oa_activation,
@@ -34,6 +34,7 @@ from legbots_cli.behaviors.seastar import (OA_ACTIONS, TS_ACTIONS, FQLBehavior, 
 from legbots_cli.behaviors.seastar import SEA_INACTIVE
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_update
 from legbots_cli.config.arena import Arena, load_arena
+from legbots_cli.config.errors import ConfigError
 from legbots_cli.sim.arena import BuiltArena, build_arena
 from legbots_cli.sim.light_path import light_position, make_light_carried, place_light
 from legbots_cli.sim.world import World, WorldSettings
@@ -97,8 +98,31 @@ class Params(TaskParams):
     oa_actions: tuple[ActionSpec, ...] = Field(default=_specs(OA_ACTIONS), min_length=1, max_length=20)
     ts_actions: tuple[ActionSpec, ...] = Field(default=_specs(TS_ACTIONS), min_length=1, max_length=20)
 
+    @field_validator("arena")
+    @classmethod
+    def _known_arena(cls, v: str) -> str:
+        try:
+            load_arena(v)  # a broken arena file raises ConfigError naming that file's line
+        except ConfigError as e:
+            if e.file is None or e.message == "no such arena file":  # unknown name: point at this field
+                raise ValueError(e.message) from None
+            raise
+        return v
+
+    @field_validator("home")
+    @classmethod
+    def _known_home(cls, v: str, info: ValidationInfo) -> str:
+        name = info.data.get("arena")
+        if name is not None:
+            arena = load_arena(name)
+            if v not in arena.homes:
+                raise ValueError(f"unknown home {v!r} in arena {arena.name!r}; known: {', '.join(arena.homes)}")
+        return v
+
     @model_validator(mode="after")
     def _consistent(self) -> "Params":
+        if self.light == "moving" and load_arena(self.arena).light_path is None:
+            raise ValueError(f"light: moving needs an arena with a light_path; {self.arena!r} has none")
         if not self.ir_on < self.ir_full:
             raise ValueError("need ir_on < ir_full")
         if not self.light_on < self.light_full:

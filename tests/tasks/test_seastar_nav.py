@@ -71,3 +71,7 @@ def test_bad_params_are_rejected() -> None:
         nav.Params(ir_on=500.0, ir_full=400.0)
     with pytest.raises(ValueError):
         nav.Params(coordinator="motor_schema")
+    with pytest.raises(ValueError, match="unknown home"):
+        nav.Params(home="home9")
+    with pytest.raises(ValueError, match="light_path"):
+        nav.Params(arena="complete", home="home1", light="moving")
