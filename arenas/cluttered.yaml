@@ -5,20 +5,21 @@
 # are seen by the IR and they hide the light. The light is a candle-like source in the far corner; `light_path`
 # scripts the paper's "moving light source, displaced manually" for the moving-light condition.
 name: cluttered
-description: "Reconstructed Figs. 9-10 arena: 2.4 x 2.0 m, six obstacles, light top right, two homes bottom/top left"
+description: "Reconstructed Figs. 9-10 arena: 2.4 x 2.0 m, six obstacles, light top right, three homes"
 size_x_m: 2.4
 size_y_m: 2.0
 wall_height_m: 0.3          # hardboard arena wall, m
 wall_thickness_m: 0.02
 ambient_light: 150.0        # light-sensor counts with the light hidden (dim room), 0..1024 scale; below eq. (9)'s 300
-boxes:
+boxes:                      # every obstacle wider than the 0.23 m gap between two neighbouring feet, so the robot
+                            # cannot straddle one (a 0.2 m cylinder wedges between two legs against the body rim)
   - {name: box_mid, x_m: 1.30, y_m: 1.00, size_x_m: 0.30, size_y_m: 0.30, height_m: 0.25}   # hides the light from home1
-  - {name: box_low, x_m: 1.90, y_m: 0.45, size_x_m: 0.20, size_y_m: 0.50, height_m: 0.25, yaw_rad: 0.3}
-  - {name: box_top, x_m: 0.80, y_m: 1.65, size_x_m: 0.40, size_y_m: 0.15, height_m: 0.25}
+  - {name: box_low, x_m: 1.90, y_m: 0.45, size_x_m: 0.30, size_y_m: 0.50, height_m: 0.25, yaw_rad: 0.3}
+  - {name: box_top, x_m: 0.80, y_m: 1.55, size_x_m: 0.40, size_y_m: 0.30, height_m: 0.25}
 cylinders:
-  - {name: cyl_a, x_m: 0.70, y_m: 0.95, radius_m: 0.10, height_m: 0.25}
-  - {name: cyl_b, x_m: 1.55, y_m: 1.65, radius_m: 0.08, height_m: 0.25}
-  - {name: cyl_c, x_m: 2.05, y_m: 1.10, radius_m: 0.07, height_m: 0.25}
+  - {name: cyl_a, x_m: 0.70, y_m: 0.95, radius_m: 0.15, height_m: 0.25}
+  - {name: cyl_b, x_m: 1.55, y_m: 1.65, radius_m: 0.13, height_m: 0.25}
+  - {name: cyl_c, x_m: 2.05, y_m: 1.10, radius_m: 0.13, height_m: 0.25}
 candle:
   x_m: 2.10
   y_m: 1.70
@@ -28,7 +29,8 @@ candle:
   light_at_1m: 120.0        # counts added on axis at 1 m (falls off as 1/d^2): 800 counts within ~0.4 m
 homes:
   home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 2.2 m from the light)
-  home2: {x_m: 0.35, y_m: 1.10, heading_rad: 0.0}    # middle left, facing +x towards box_mid
+  home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x towards box_mid
+  home3: {x_m: 1.00, y_m: 0.45, heading_rad: 0.85}   # bottom middle, facing the light 1.6 m away with box_mid half in the way
 light_path:                 # moving light: carried from the corner down the right side, inwards past box_mid and back, slower than the robot
   waypoints:
     - {x_m: 2.20, y_m: 1.30}

@@ -13,11 +13,11 @@ grid:
   coordinator: [hybrid, competitive]
 params:
   arena: cluttered
-  home: home1
+  home: home3               # 1.6 m from the light, box_mid half in the way
   light: static
   k: 1
   n_episodes: 12            # per robot; 10 robots x 2 coordinators x 12 x <= 120 s fits the 30-minute budget
-  timeout_s: 120            # the straight line home1 -> light is 2.2 m, at 0.064 m/s top speed about 35 s
+  timeout_s: 120            # the straight line home3 -> light is 1.6 m, at the 0.064 m/s top speed 25 s
   iteration_s: 1.0
 quick:
   replicates: 1

@@ -13,7 +13,7 @@ grid:
   light: [static, moving]
 params:
   arena: cluttered
-  home: home1
+  home: home3               # 1.6 m from the light, box_mid half in the way
   coordinator: hybrid
   k: 1
   n_episodes: 5
