@@ -6,9 +6,14 @@ import typer
 
 from legbots_cli import __version__
 from legbots_cli.commands import bench, common, compare, listing, report, reproduce, run, validate
+from legbots_cli.contracts import ExitStatus
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Reproduce robot coordination and learning papers in PyBullet.")
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    help="Reproduce robot coordination and learning papers in PyBullet.",
+)
 
 
 @app.callback()
@@ -20,7 +25,7 @@ def _root(
     common.DEBUG["on"] = debug
     if version:
         typer.echo(__version__)
-        raise typer.Exit(0)
+        raise typer.Exit(ExitStatus.OK)
 
 
 app.command("run")(run.run)

@@ -91,11 +91,13 @@ class Arena(_Strict):
     light_path: LightPath | None = None  # a scripted path of the candle's light (the sea-star's moving target)
 
     @model_validator(mode="after")
-    def _inside(self) -> "Arena":
+    def _inside(self) -> Arena:
         def check(what: str, x: float, y: float) -> None:
             if not (0.0 < x < self.size_x_m and 0.0 < y < self.size_y_m):
-                raise ValueError(f"{what} at ({x}, {y}) lies outside the arena "
-                                 f"[0, {self.size_x_m}] x [0, {self.size_y_m}]")
+                raise ValueError(
+                    f"{what} at ({x}, {y}) lies outside the arena [0, {self.size_x_m}] x [0, {self.size_y_m}]"
+                )
+
         check("candle", self.candle.x_m, self.candle.y_m)
         for name, h in self.homes.items():
             check(f"home {name!r}", h.x_m, h.y_m)

@@ -1,4 +1,4 @@
-"""NXT ultrasonic and light sensors: one batched ray cast per control step gives all four readings.
+"""Ultrasonic and light sensors (NXT models) at mounts the robot gives: one batched ray cast per step reads all four.
 
 Ultrasonic (NXT 9846): a horizontal fan of rays over the sensor's ~30 deg cone; the nearest echo in cm,
 rounded to 1 cm, 0-255, 255 = no echo; additive Gaussian noise (cm) on echoes.
@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from legbots_cli.behaviors.readings import Readings
-from legbots_cli.robots.nxt import LIGHT_LEFT, LIGHT_RIGHT, US_LEFT, US_RIGHT, Mount, Pose2D
 from legbots_cli.sim.arena import BuiltArena
+from legbots_cli.sim.geometry import Mount, Pose2D, mount_in_world
 from legbots_cli.sim.world import World
 
 US_MAX_CM: float = 255.0  # NXT ultrasonic full scale; also the "no echo" value, cm
@@ -47,15 +47,25 @@ def _ray_offsets(m: UltrasonicModel) -> np.ndarray:
     return np.linspace(-m.cone_rad / 2, m.cone_rad / 2, m.n_rays)
 
 
-def _mount_world(pose: Pose2D, mount: Mount) -> tuple[np.ndarray, float]:
-    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
-    x = pose.x_m + c * mount.x_m - s * mount.y_m
-    y = pose.y_m + s * mount.x_m + c * mount.y_m
-    return np.array([x, y, mount.z_m]), pose.yaw_rad + mount.yaw_rad
+@dataclass(frozen=True)
+class SensorMounts:
+    """Where a robot carries the suite's sensors (each robot exports its own, e.g. robots.nxt.NXT_MOUNTS)."""
+
+    us_left: Mount
+    us_right: Mount
+    light_left: Mount
+    light_right: Mount
 
 
-def light_level(sensor_xyz: np.ndarray, axis_yaw: float, flame_xyz: np.ndarray, light_at_1m: float,
-                ambient: float, cos_power: float, visible: bool) -> float:
+def light_level(
+    sensor_xyz: np.ndarray,
+    axis_yaw: float,
+    flame_xyz: np.ndarray,
+    light_at_1m: float,
+    ambient: float,
+    cos_power: float,
+    visible: bool,
+) -> float:
     """Noise-free light reading: ambient + I1 * max(0, cos theta)^k / d^2, clipped to full scale."""
     d_vec = flame_xyz - sensor_xyz
     d = float(np.linalg.norm(d_vec))
@@ -71,9 +81,18 @@ def light_level(sensor_xyz: np.ndarray, axis_yaw: float, flame_xyz: np.ndarray, 
 class SensorSuite:
     """The robot's two ultrasonic and two light sensors, read with a single rayTestBatch per call."""
 
-    def __init__(self, world: World, robot_body: int, arena: BuiltArena,
-                 us: UltrasonicModel | None = None, light: LightModel | None = None) -> None:
+    def __init__(
+        self,
+        world: World,
+        robot_body: int,
+        arena: BuiltArena,
+        us: UltrasonicModel | None = None,
+        light: LightModel | None = None,
+        *,
+        mounts: SensorMounts,
+    ) -> None:
         self.world = world
+        self.mounts = mounts
         self.robot_body = robot_body
         self.arena = arena
         self.us = us or UltrasonicModel()
@@ -86,29 +105,30 @@ class SensorSuite:
         """All four readings at `pose`; noise is drawn from `rng` (always 2 + 2 draws, hit or miss)."""
         starts: list[list[float]] = []
         ends: list[list[float]] = []
-        us_mounts = (US_LEFT, US_RIGHT)
-        light_mounts = (LIGHT_LEFT, LIGHT_RIGHT)
+        us_mounts = (self.mounts.us_left, self.mounts.us_right)
+        light_mounts = (self.mounts.light_left, self.mounts.light_right)
         for mount in us_mounts:
-            origin, yaw = _mount_world(pose, mount)
+            origin, yaw = mount_in_world(pose, mount)
             for off in self._offsets:
                 a = yaw + off
                 starts.append(origin.tolist())
-                ends.append([origin[0] + self._range_m * math.cos(a), origin[1] + self._range_m * math.sin(a),
-                             origin[2]])
+                ends.append(
+                    [origin[0] + self._range_m * math.cos(a), origin[1] + self._range_m * math.sin(a), origin[2]]
+                )
         light_origins = []
         for mount in light_mounts:
-            origin, yaw = _mount_world(pose, mount)
+            origin, yaw = mount_in_world(pose, mount)
             light_origins.append((origin, yaw))
             starts.append(origin.tolist())
             ends.append(self.flame.tolist())
-        hits = self.world.p.rayTestBatch(starts, ends)
+        hits = self.world.ray_batch(starts, ends)
 
         n = len(self._offsets)
         us_noise = rng.normal(0.0, 1.0, 2) * self.us.noise_cm
         light_noise = rng.normal(0.0, 1.0, 2) * self.light.noise
         us_cm = []
         for i in range(2):
-            fractions = [h[2] for h in hits[i * n:(i + 1) * n] if h[0] >= 0]
+            fractions = [h[2] for h in hits[i * n : (i + 1) * n] if h[0] >= 0]
             if not fractions:
                 us_cm.append(US_MAX_CM)
                 continue
@@ -118,7 +138,17 @@ class SensorSuite:
         for i, (origin, yaw) in enumerate(light_origins):
             hit = hits[2 * n + i]
             visible = hit[0] < 0 or hit[0] == self.arena.candle
-            level = light_level(origin, yaw, self.flame, self.arena.light_at_1m, self.arena.ambient_light,
-                                self.light.cos_power, visible) + light_noise[i]
+            level = (
+                light_level(
+                    origin,
+                    yaw,
+                    self.flame,
+                    self.arena.light_at_1m,
+                    self.arena.ambient_light,
+                    self.light.cos_power,
+                    visible,
+                )
+                + light_noise[i]
+            )
             lights.append(float(min(LIGHT_MAX, max(0.0, round(level)))))
         return Readings(us_left_cm=us_cm[0], us_right_cm=us_cm[1], light_left=lights[0], light_right=lights[1])
