@@ -206,11 +206,23 @@ class FQLBehavior:
     pending: Proposal | None = field(default=None, init=False)
 
     @classmethod
-    def create(cls, name: str, partitions: Sequence[Partition], actions: Sequence[SeaAction], alpha: float,
-               gamma: float, epsilon: float, q_init: float = 0.0, trace_lambda: float = 0.0) -> "FQLBehavior":
+    def create(
+        cls,
+        name: str,
+        partitions: Sequence[Partition],
+        actions: Sequence[SeaAction],
+        alpha: float,
+        gamma: float,
+        epsilon: float,
+        q_init: float = 0.0,
+        trace_lambda: float = 0.0,
+    ) -> FQLBehavior:
         acts = np.array([a.vector for a in actions], dtype=np.float64)
-        return cls(name, FQLSystem.create(partitions, acts, alpha, gamma, epsilon, q_init, trace_lambda),
-                   tuple(a.name for a in actions))
+        return cls(
+            name,
+            FQLSystem.create(partitions, acts, alpha, gamma, epsilon, q_init, trace_lambda),
+            tuple(a.name for a in actions),
+        )
 
     def propose(self, x: Sequence[float] | np.ndarray, activation: float, rng: np.random.Generator) -> Proposal:
         """Per-rule epsilon-greedy choice and the inferred command; no draw (and INACTIVE) when activation is 0."""
@@ -280,4 +292,4 @@ def coordinate(kind: str, ordered: Sequence[tuple[str, SeaResponse]], k: int = 1
         v, a, c = competitive_vector(vecs, acts)
     else:
         raise ValueError(f"unknown coordinator {kind!r}; hybrid or competitive")
-    return Coordinated(v, a, {name: float(ci) for (name, _), ci in zip(ordered, c)})
+    return Coordinated(v, a, {name: float(ci) for (name, _), ci in zip(ordered, c, strict=True)})

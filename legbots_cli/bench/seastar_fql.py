@@ -25,18 +25,24 @@ def _updates_per_s(b: FQLBehavior, lo: float, hi: float, n: int, rng: np.random.
     return n / (time.perf_counter() - t0)
 
 
-def bench_fql(n: int = N_ITERATIONS, episode_s: float = EPISODE_S) -> pd.DataFrame:
-    """Rows: FQL iterations/s for OA-FQL (27 rules x 5) and TS-FQL (9 x 10); FQL share of one learning episode."""
+def fql_rows(n: int = N_ITERATIONS, episode_s: float = EPISODE_S) -> list[dict]:
+    """Rows (metric, value, unit): FQL iterations/s of OA-FQL (27 rules x 5) and TS-FQL (9 x 10), and FQL's share of
+    one learning episode's wall time (the rows of `legbots bench seastar` that bench/seastar.py's fql_rows returns)."""
+    from legbots_cli.contracts import Unit, UnitContext
     from legbots_cli.tasks import seastar_nav as nav
-    from legbots_cli.tasks.base import Unit, UnitContext
 
     rng = np.random.default_rng(0)
     rows = []
     oa = FQLBehavior.create("avoid", oa_partitions(), OA_ACTIONS, 0.2, 0.9, 0.1)
     ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, 0.2, 0.9, 0.1)
-    for name, b in (("OA-FQL 27 rules x 5 actions", oa), ("TS-FQL 9 rules x 10 actions", ts)):
-        rows.append({"measure": f"{name}: iterations/s (propose + TD update)", "value": _updates_per_s(b, 0.0, 1024.0,
-                                                                                                       n, rng)})
+    for name, b in (("oa", oa), ("ts", ts)):
+        rows.append(
+            {
+                "metric": f"seastar_fql_{name}_iterations_per_s",
+                "value": round(_updates_per_s(b, 0.0, 1024.0, n, rng), 1),
+                "unit": "1/s",
+            }
+        )
     acc: dict[str, float] = {}
 
     def timer(what: str, seconds: float) -> None:
@@ -48,8 +54,19 @@ def bench_fql(n: int = N_ITERATIONS, episode_s: float = EPISODE_S) -> pd.DataFra
     out = nav.run(unit, UnitContext(rng=np.random.default_rng(1)), timer=timer)
     wall = time.perf_counter() - t0
     sim = float(out.tables["episodes"]["duration_s"].sum())
-    rows.append({"measure": f"learning episode ({sim:.0f} s simulated): wall time, s", "value": wall})
-    rows.append({"measure": "learning episode: real-time factor", "value": sim / wall})
-    rows.append({"measure": "learning episode: FQL (behaviours, coordination, updates) share of wall time, %",
-                 "value": 100.0 * acc.get("fql", 0.0) / wall})
-    return pd.DataFrame(rows)
+    rows.append({"metric": "seastar_learning_episode_simulated_s", "value": round(sim, 1), "unit": "s"})
+    rows.append({"metric": "seastar_learning_episode_wall_s", "value": round(wall, 3), "unit": "s"})
+    rows.append({"metric": "seastar_learning_episode_real_time_factor", "value": round(sim / wall, 2), "unit": "x"})
+    rows.append(
+        {
+            "metric": "seastar_fql_share_of_episode_wall_time",
+            "value": round(100.0 * acc.get("fql", 0.0) / wall, 3),
+            "unit": "%",
+        }
+    )
+    return rows
+
+
+def bench_fql() -> pd.DataFrame:
+    """fql_rows as a table (for running this part alone)."""
+    return pd.DataFrame(fql_rows())

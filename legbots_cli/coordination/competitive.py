@@ -8,8 +8,9 @@ from collections.abc import Sequence
 import numpy as np
 
 
-def competitive_vector(vectors: Sequence[np.ndarray], activations: Sequence[float],
-                       threshold: float = 0.0) -> tuple[np.ndarray, float, np.ndarray]:
+def competitive_vector(
+    vectors: Sequence[np.ndarray], activations: Sequence[float], threshold: float = 0.0
+) -> tuple[np.ndarray, float, np.ndarray]:
     """Behaviours given highest priority first; the first with activation > threshold wins outright.
 
     Returns (v, a, contributions) like coordination.hybrid.hierarchy_vector: the winner's vector and activation,

@@ -46,8 +46,9 @@ def hierarchy(responses: Sequence[Response], k: int = 1) -> Response:
     return out
 
 
-def hybrid_node_vector(v_d: np.ndarray, a_d: float, v_nd: np.ndarray, a_nd: float,
-                       k: int = 1) -> tuple[np.ndarray, float, float, float]:
+def hybrid_node_vector(
+    v_d: np.ndarray, a_d: float, v_nd: np.ndarray, a_nd: float, k: int = 1
+) -> tuple[np.ndarray, float, float, float]:
     """The same Carreras node over control vectors of any length (the sea-star's forward, lateral, turn).
 
     Returns (v, a, c_d, c_nd): the output vector and activation, and the coefficients with which the dominant and
@@ -66,8 +67,9 @@ def hybrid_node_vector(v_d: np.ndarray, a_d: float, v_nd: np.ndarray, a_nd: floa
     return v, a, c_d, c_nd
 
 
-def hierarchy_vector(vectors: Sequence[np.ndarray], activations: Sequence[float],
-                     k: int = 1) -> tuple[np.ndarray, float, np.ndarray]:
+def hierarchy_vector(
+    vectors: Sequence[np.ndarray], activations: Sequence[float], k: int = 1
+) -> tuple[np.ndarray, float, np.ndarray]:
     """Fold vector nodes over behaviours given highest priority first; returns (v, a, contributions).
 
     contributions[i] is the coefficient of behaviour i's vector in the output (v = sum_i c_i v_i): 0 for a

@@ -134,8 +134,9 @@ class FuzzyQ:
         """The greedy conclusion of every rule (argmax_j q[i, j], first on ties): the learned rule table."""
         return np.argmax(self.q, axis=1)
 
-    def update(self, phi: np.ndarray, chosen: np.ndarray, reward: float, phi_next: np.ndarray | None,
-               terminal: bool = False) -> float:
+    def update(
+        self, phi: np.ndarray, chosen: np.ndarray, reward: float, phi_next: np.ndarray | None, terminal: bool = False
+    ) -> float:
         """One TD update of the q's chosen at x (firing phi) after reward r and next firing phi_next; returns dQ."""
         bootstrap = 0.0 if terminal or phi_next is None else self.value(phi_next)
         td = float(reward) + self.gamma * bootstrap - self.q_value(phi, chosen)
@@ -165,13 +166,20 @@ class FQLSystem:
     learner: FuzzyQ
 
     @classmethod
-    def create(cls, partitions: Sequence[Partition], actions: np.ndarray, alpha: float, gamma: float,
-               epsilon: float = 0.1, q_init: float = 0.0, trace_lambda: float = 0.0) -> "FQLSystem":
+    def create(
+        cls,
+        partitions: Sequence[Partition],
+        actions: np.ndarray,
+        alpha: float,
+        gamma: float,
+        epsilon: float = 0.1,
+        q_init: float = 0.0,
+        trace_lambda: float = 0.0,
+    ) -> FQLSystem:
         """A fresh system: one rule per cell of the partitions' product, every q at q_init."""
         acts = np.atleast_2d(np.asarray(actions, dtype=np.float64))
         n_rules = int(np.prod([len(p.centres) for p in partitions]))
-        return cls(tuple(partitions), acts,
-                   FuzzyQ(n_rules, acts.shape[0], alpha, gamma, epsilon, q_init, trace_lambda))
+        return cls(tuple(partitions), acts, FuzzyQ(n_rules, acts.shape[0], alpha, gamma, epsilon, q_init, trace_lambda))
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -182,7 +190,7 @@ class FQLSystem:
         """Normalised firing strengths phi(x) of every rule."""
         if len(x) != len(self.partitions):
             raise ValueError(f"expected {len(self.partitions)} inputs, got {len(x)}")
-        return firing_strengths([p.memberships(v) for p, v in zip(self.partitions, x)])
+        return firing_strengths([p.memberships(v) for p, v in zip(self.partitions, x, strict=True)])
 
     def inferred_action(self, phi: np.ndarray, chosen: np.ndarray) -> np.ndarray:
         """A(x) = sum_i phi_i a[j_i]: the continuous control vector."""

@@ -29,10 +29,17 @@ PNG_META = {"Software": None}  # no version string in the PNGs, so rebuilt repor
 ALPHA: float = 0.05  # significance level of the one-sided tests
 WINDOW: int = 3  # learning criterion: this many consecutive episodes reaching the target without a collision
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
-CLAIM_SOURCE = ("seed 000_c9ea17c6a866ab49.txt (Prihastono et al. 2012), Conclusion: \"the use of hybrid "
-                "coordination node can speed up the learning time of fuzzy q-learning\"; also the Abstract")
-COLOURS = {"hybrid": "tab:blue", "competitive": "tab:orange", "static": "tab:green", "moving": "tab:purple",
-           "none": "tab:gray"}
+CLAIM_SOURCE = (
+    "seed 000_c9ea17c6a866ab49.txt (Prihastono et al. 2012), Conclusion: \"the use of hybrid "
+    "coordination node can speed up the learning time of fuzzy q-learning\"; also the Abstract"
+)
+COLOURS = {
+    "hybrid": "tab:blue",
+    "competitive": "tab:orange",
+    "static": "tab:green",
+    "moving": "tab:purple",
+    "none": "tab:gray",
+}
 
 
 def _save(fig: plt.Figure, path: Path) -> None:
@@ -53,7 +60,7 @@ def episodes_to_criterion(e: pd.DataFrame, window: int = WINDOW) -> int:
     clean = (e["success"].astype(bool) & (e["collisions"] == 0)).to_numpy()
     n = len(clean)
     for i in range(0, n - window + 1):
-        if clean[i:i + window].all():
+        if clean[i : i + window].all():
             return int(e["episode"].iloc[i])
     return n + 1
 
@@ -91,20 +98,31 @@ def verdict(etc: dict[str, np.ndarray], auc: dict[str, np.ndarray], n_episodes: 
     ah, ac = fmt_ci(*median_ci(auc["hybrid"]), digits=1), fmt_ci(*median_ci(auc["competitive"]), digits=1)
     met = int((h <= n_episodes).sum() + (c <= n_episodes).sum())
     primary = met > 0
-    text = (f"episodes to criterion ({WINDOW} consecutive clean successes; never = {n_episodes + 1}): hybrid {mh}, "
-            f"competitive {mc} (median [95 % CI], {h.size} vs {c.size} robots, {met} met it), one-sided "
-            f"Mann-Whitney p = {p:.3f}; collisions summed over the {n_episodes} episodes: hybrid {ah}, "
-            f"competitive {ac}, p = {p_auc:.3f}")
+    text = (
+        f"episodes to criterion ({WINDOW} consecutive clean successes; never = {n_episodes + 1}): hybrid {mh}, "
+        f"competitive {mc} (median [95 % CI], {h.size} vs {c.size} robots, {met} met it), one-sided "
+        f"Mann-Whitney p = {p:.3f}; collisions summed over the {n_episodes} episodes: hybrid {ah}, "
+        f"competitive {ac}, p = {p_auc:.3f}"
+    )
     if p_min >= ALPHA:
-        return Finding(CLAIM, CLAIM_SOURCE, None, f"**not testable at this n**: the smallest p reachable with "
-                       f"{h.size} vs {c.size} robots is {p_min:.3f} >= {ALPHA}. " + text)
-    used, name = (p, "episodes to criterion") if primary else (p_auc, "summed collisions (no robot met the "
-                                                                       "criterion, so the stated fallback)")
+        return Finding(
+            CLAIM,
+            CLAIM_SOURCE,
+            None,
+            f"**not testable at this n**: the smallest p reachable with "
+            f"{h.size} vs {c.size} robots is {p_min:.3f} >= {ALPHA}. " + text,
+        )
+    used, name = (
+        (p, "episodes to criterion")
+        if primary
+        else (p_auc, "summed collisions (no robot met the criterion, so the stated fallback)")
+    )
     held = bool(np.isfinite(used) and used < ALPHA)
     return Finding(CLAIM, CLAIM_SOURCE, held, text + f". Tested on {name}: held if p < {ALPHA}")
 
 
 # --- figures -------------------------------------------------------------------------------------------------------
+
 
 def _band(ax: plt.Axes, x: np.ndarray, per_unit: np.ndarray, colour: str, label: str) -> None:
     """Median over units at each episode with a 95 % bootstrap band (per_unit: units x episodes)."""
@@ -116,11 +134,14 @@ def _band(ax: plt.Axes, x: np.ndarray, per_unit: np.ndarray, colour: str, label:
 
 def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path) -> str:
     """Collisions, time to target (timeout when not reached) and reward per episode, per condition."""
-    cols = [("collisions", "collisions per episode"), ("time_plot", "time to target (s; timeout if not reached)"),
-            ("reward", "reward per episode, eqs. (8) + (9)")]
+    cols = [
+        ("collisions", "collisions per episode"),
+        ("time_plot", "time to target (s; timeout if not reached)"),
+        ("reward", "reward per episode, eqs. (8) + (9)"),
+    ]
     e = eps.assign(time_plot=np.where(eps["success"].astype(bool), eps["time_s"], timeout))
     fig, axes = plt.subplots(1, 3, figsize=(13.5, 3.8))
-    for ax, (col, lab) in zip(axes, cols):
+    for ax, (col, lab) in zip(axes, cols, strict=True):
         for key, g in e.groupby(group, sort=True):
             mat = g.pivot_table(index="unit_id", columns="episode", values=col, aggfunc="first").to_numpy(float)
             _band(ax, np.arange(1, mat.shape[1] + 1), mat, COLOURS.get(str(key), "tab:red"), f"{group} = {key}")
@@ -132,29 +153,42 @@ def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path) ->
     return "learning_curves.png"
 
 
-def trajectories(eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, arena_name: str, out: Path,
-                 name: str, title: str) -> None:
+def trajectories(
+    eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, arena_name: str, out: Path, name: str, title: str
+) -> None:
     """Per condition, the lowest replicate's first (dashed) and last (solid) episode; the light's path if it moved."""
     arena = load_arena(arena_name)
     groups = [("all", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
     fig, axes = plt.subplots(1, len(groups), figsize=(4.6 * len(groups), 4.2), squeeze=False)
     last = int(eps["episode"].max())
-    for ax, (lab, g) in zip(axes[0], groups):
+    for ax, (lab, g) in zip(axes[0], groups, strict=True):
         draw_arena(ax, arena)
         rep = int(g["replicate"].min())
         sel = g[g["replicate"] == rep]
         for _, e in sel[sel["episode"].isin(sorted({1, last}))].sort_values("episode").iterrows():
             s = steps[(steps["unit_id"] == e["unit_id"]) & (steps["episode"] == e["episode"])].sort_values("step")
             first = int(e["episode"]) == 1 and last > 1
-            ax.plot(s["x_m"], s["y_m"], ls="--" if first else "-", lw=1.2 if first else 1.8,
-                    color="tab:red" if first else "tab:blue",
-                    label=f"episode {int(e['episode'])}: {e['finish']}, {int(e['collisions'])} collisions")
+            ax.plot(
+                s["x_m"],
+                s["y_m"],
+                ls="--" if first else "-",
+                lw=1.2 if first else 1.8,
+                color="tab:red" if first else "tab:blue",
+                label=f"episode {int(e['episode'])}: {e['finish']}, {int(e['collisions'])} collisions",
+            )
             moved = s[["light_x_m", "light_y_m"]].drop_duplicates()
             if len(moved) > 1:
-                ax.plot(moved["light_x_m"], moved["light_y_m"], color="goldenrod", lw=1.0, ls=":",
-                        label=f"light path (episode {int(e['episode'])})")
-                ax.plot(moved["light_x_m"].iloc[-1:], moved["light_y_m"].iloc[-1:], marker="*", color="goldenrod",
-                        ms=10)
+                ax.plot(
+                    moved["light_x_m"],
+                    moved["light_y_m"],
+                    color="goldenrod",
+                    lw=1.0,
+                    ls=":",
+                    label=f"light path (episode {int(e['episode'])})",
+                )
+                ax.plot(
+                    moved["light_x_m"].iloc[-1:], moved["light_y_m"].iloc[-1:], marker="*", color="goldenrod", ms=10
+                )
         ax.set_title(f"{lab}, replicate {rep}", fontsize=8)
         ax.legend(fontsize=6, loc="lower right")
     fig.suptitle(title, fontsize=9)
@@ -165,38 +199,53 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
     """Median final q-table over robots per condition, for OA-FQL (27 rules) and TS-FQL (9 rules), with the greedy
     conclusion of each rule marked."""
     names = []
-    specs = [("avoid", oa_partitions(), [a["name"] for a in p.get("oa_actions", [])]),
-             ("search", ts_partitions(), [a["name"] for a in p.get("ts_actions", [])])]
-    groups = ([("all robots", eps)] if group is None
-              else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)])
+    specs = [
+        ("avoid", oa_partitions(), [a["name"] for a in p.get("oa_actions", [])]),
+        ("search", ts_partitions(), [a["name"] for a in p.get("ts_actions", [])]),
+    ]
+    groups = (
+        [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
+    )
     for beh, parts, actions in specs:
         tables = []
         for lab, g in groups:
-            qs = [np.load(run.blob_path(str(u), f"q_final_{beh}.npy"), allow_pickle=False)
-                  for u in g["unit_id"].drop_duplicates() if run.blob_path(str(u), f"q_final_{beh}.npy").is_file()]
+            qs = [
+                np.load(run.blob_path(str(u), f"q_final_{beh}.npy"), allow_pickle=False)
+                for u in g["unit_id"].drop_duplicates()
+                if run.blob_path(str(u), f"q_final_{beh}.npy").is_file()
+            ]
             if qs:
                 tables.append((lab, np.median(np.stack(qs), axis=0), len(qs)))
         if not tables:
             continue
         labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), 0.5, 0.5).rule_labels()
         lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)
-        fig, axes = plt.subplots(1, len(tables), figsize=(0.55 * len(actions) * len(tables) + 2.6,
-                                                         0.22 * len(labels) + 1.6), squeeze=False)
-        for ax, (lab, q, n) in zip(axes[0], tables):
+        fig, axes = plt.subplots(
+            1, len(tables), figsize=(0.55 * len(actions) * len(tables) + 2.6, 0.22 * len(labels) + 1.6), squeeze=False
+        )
+        for ax, (lab, q, n) in zip(axes[0], tables, strict=True):
             ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
             best = np.argmax(q, axis=1)
             for i, j in enumerate(best):
                 if np.ptp(q[i]) > 0.0:  # a rule whose q's never moved has no learned conclusion
                     ax.text(j, i, "*", ha="center", va="center", fontsize=8)
-            ax.set_xticks(range(q.shape[1]), actions[:q.shape[1]], rotation=45, ha="right", fontsize=6)
-            ax.set_yticks(range(q.shape[0]), labels[:q.shape[0]], fontsize=5 if len(labels) > 12 else 7)
+            ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=45, ha="right", fontsize=6)
+            ax.set_yticks(range(q.shape[0]), labels[: q.shape[0]], fontsize=5 if len(labels) > 12 else 7)
             ax.set_title(f"{lab} (median of {n})", fontsize=8)
-        fig.suptitle(f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table "
-                     "(q; * = greedy conclusion of a rule that learned)", fontsize=9)
+        fig.suptitle(
+            f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table "
+            "(q; * = greedy conclusion of a rule that learned)",
+            fontsize=9,
+        )
         name = f"rules_{beh}.png"
         _save(fig, out / name)
         names.append(name)
     return names
+
+
+def _fmt_reach(v: float) -> str:
+    """A time to target, or 'not reached' (inf)."""
+    return "not reached" if not np.isfinite(v) else f"{v:.1f}"
 
 
 def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float) -> str:
@@ -206,19 +255,24 @@ def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float) -> str:
     rows = []
     for key, g in eps[eps["episode"].isin(shown)].groupby(keys, sort=True):
         key = key if isinstance(key, tuple) else (key,)
-        row = dict(zip(keys, key))
+        row = dict(zip(keys, key, strict=True))
         t = np.where(g["success"].astype(bool), g["time_s"].astype(float), np.inf)
         med, lo, hi = median_ci(t)
-        f = (lambda v: "not reached" if not np.isfinite(v) else f"{v:.1f}")
-        row.update({"reached": f"{int(g['success'].sum())}/{len(g)}",
-                    "time to target (s)": f"{f(med)} [{f(lo)}, {f(hi)}]",
-                    "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),
-                    "reward": fmt_ci(*median_ci(g["reward"]), digits=0),
-                    "coverage": fmt_ci(*median_ci(g["coverage"]), digits=3),
-                    "min feet on ground": int(g["min_feet_on_ground"].min())})
+        row.update(
+            {
+                "reached": f"{int(g['success'].sum())}/{len(g)}",
+                "time to target (s)": f"{_fmt_reach(med)} [{_fmt_reach(lo)}, {_fmt_reach(hi)}]",
+                "collisions": fmt_ci(*median_ci(g["collisions"]), digits=1),
+                "reward": fmt_ci(*median_ci(g["reward"]), digits=0),
+                "coverage": fmt_ci(*median_ci(g["coverage"]), digits=3),
+                "min feet on ground": int(g["min_feet_on_ground"].min()),
+            }
+        )
         rows.append(row)
-    return (f"Median [95 % bootstrap CI] over robots; an episode ends at the target (stop fired), a fall, or "
-            f"{timeout:g} s.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n")
+    return (
+        f"Median [95 % bootstrap CI] over robots; an episode ends at the target (stop fired), a fall, or "
+        f"{timeout:g} s.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    )
 
 
 def _share_table(steps: pd.DataFrame, group: str | None) -> str:
@@ -226,16 +280,18 @@ def _share_table(steps: pd.DataFrame, group: str | None) -> str:
         return ""
     keys = [group] if group else []
     rows = []
-    for key, g in (steps.groupby(keys, sort=True) if keys else [((), steps)]):
+    for key, g in steps.groupby(keys, sort=True) if keys else [((), steps)]:
         key = key if isinstance(key, tuple) else (key,)
-        row = dict(zip(keys, key))
+        row = dict(zip(keys, key, strict=True))
         for b in ("stop", "avoid", "search", "wander"):
             row[f"{b} leads"] = f"{(g['behavior'] == b).mean():.0%}"
         row["avoid learns"] = f"{g['learned_avoid'].mean():.0%}"
         row["search learns"] = f"{g['learned_search'].mean():.0%}"
         rows.append(row)
-    return ("Share of FQL iterations in which each behaviour had the largest contribution, and in which each FQL "
-            "behaviour contributed (and so learned):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n")
+    return (
+        "Share of FQL iterations in which each behaviour had the largest contribution, and in which each FQL "
+        "behaviour contributed (and so learned):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    )
 
 
 def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
@@ -292,53 +348,93 @@ def build(run: RunData, out: Path) -> Section:
     arena = load_arena(str(eps["arena"].iloc[0]))
     timeout = float(p.get("timeout_s", 120.0))
     grid = run.config.get("grid", {}) or {}
-    group = "coordinator" if len(grid.get("coordinator", [])) > 1 else ("light" if len(grid.get("light", [])) > 1
-                                                                         else None)
+    group = (
+        "coordinator" if len(grid.get("coordinator", [])) > 1 else ("light" if len(grid.get("light", [])) > 1 else None)
+    )
     if group and not steps.empty:
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
-    md = [f"Reproduced from {run.provenance()}.\n", "## Episodes\n", _episode_table(eps, group, timeout),
-          _share_table(steps, group)]
+    md = [
+        f"Reproduced from {run.provenance()}.\n",
+        "## Episodes\n",
+        _episode_table(eps, group, timeout),
+        _share_table(steps, group),
+    ]
     findings: list[Finding] = []
     if not steps.empty:
-        trajectories(eps, steps, group, arena.name, out, "trajectories.png",
-                     "Top view: first (dashed) and last (solid) episode of the lowest replicate")
+        trajectories(
+            eps,
+            steps,
+            group,
+            arena.name,
+            out,
+            "trajectories.png",
+            "Top view: first (dashed) and last (solid) episode of the lowest replicate",
+        )
         md.append("## Trajectories (Figs. 9-10 style)\n\n![trajectories](trajectories.png)\n")
     if int(eps["episode"].max()) > 1:
-        md.append("## Learning curves\n\n![learning curves](" + learning_curves(eps, group or "light", timeout, out)
-                  + ")\n")
+        md.append(
+            "## Learning curves\n\n![learning curves](" + learning_curves(eps, group or "light", timeout, out) + ")\n"
+        )
     if group == "coordinator":
-        etc = {str(k): np.array([episodes_to_criterion(u) for _, u in g.groupby("unit_id", sort=True)])
-               for k, g in eps.groupby("coordinator", sort=True)}
-        auc = {str(k): g.groupby("unit_id", sort=True)["collisions"].sum().to_numpy(float)
-               for k, g in eps.groupby("coordinator", sort=True)}
-        rows = [{"coordinator": k, "robots": v.size, "episodes to criterion": fmt_ci(*median_ci(v), digits=1),
-                 "met criterion": f"{int((v <= eps['episode'].max()).sum())}/{v.size}",
-                 "collisions, all episodes": fmt_ci(*median_ci(auc[k]), digits=1)} for k, v in etc.items()]
-        md.append(f"## Hybrid vs competitive: episodes to criterion\n\nCriterion: {WINDOW} consecutive episodes "
-                  "that reach the target without a collision; a robot that never meets it counts as "
-                  "n_episodes + 1.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n")
+        etc = {
+            str(k): np.array([episodes_to_criterion(u) for _, u in g.groupby("unit_id", sort=True)])
+            for k, g in eps.groupby("coordinator", sort=True)
+        }
+        auc = {
+            str(k): g.groupby("unit_id", sort=True)["collisions"].sum().to_numpy(float)
+            for k, g in eps.groupby("coordinator", sort=True)
+        }
+        rows = [
+            {
+                "coordinator": k,
+                "robots": v.size,
+                "episodes to criterion": fmt_ci(*median_ci(v), digits=1),
+                "met criterion": f"{int((v <= eps['episode'].max()).sum())}/{v.size}",
+                "collisions, all episodes": fmt_ci(*median_ci(auc[k]), digits=1),
+            }
+            for k, v in etc.items()
+        ]
+        md.append(
+            f"## Hybrid vs competitive: episodes to criterion\n\nCriterion: {WINDOW} consecutive episodes "
+            "that reach the target without a collision; a robot that never meets it counts as "
+            "n_episodes + 1.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+        )
         findings.append(verdict(etc, auc, int(eps["episode"].max())))
     if p.get("light") != "none" or group == "light":
         last = eps[eps["episode"] == eps["episode"].max()]
-        for key, g in (last.groupby("light", sort=True)):
+        for key, g in last.groupby("light", sort=True):
             if key == "none":
                 continue
             share = float(g["success"].mean())
-            findings.append(Finding(f"The robot finds the {key} light while avoiding obstacles (Fig. 10)",
-                                    "seed 000, Results (Fig. 10) and Conclusion", bool(share >= 0.5),
-                                    f"{int(g['success'].sum())}/{len(g)} robots reached the {key} light in their last "
-                                    f"episode (episode {int(g['episode'].iloc[0])}); held if at least half"))
+            findings.append(
+                Finding(
+                    f"The robot finds the {key} light while avoiding obstacles (Fig. 10)",
+                    "seed 000, Results (Fig. 10) and Conclusion",
+                    bool(share >= 0.5),
+                    f"{int(g['success'].sum())}/{len(g)} robots reached the {key} light in their last "
+                    f"episode (episode {int(g['episode'].iloc[0])}); held if at least half",
+                )
+            )
     else:
         cov = median_ci(eps["coverage"])
-        findings.append(Finding("The robot wanders the cluttered arena avoiding obstacles (Fig. 9)",
-                                "seed 000, Results (Fig. 9)", None,
-                                f"coverage {fmt_ci(*cov, digits=3)} of the arena's {p.get('coverage_cell_m')} m cells, "
-                                f"collisions per episode {fmt_ci(*median_ci(eps['collisions']), digits=1)}; the paper "
-                                "gives no number to test against"))
+        findings.append(
+            Finding(
+                "The robot wanders the cluttered arena avoiding obstacles (Fig. 9)",
+                "seed 000, Results (Fig. 9)",
+                None,
+                f"coverage {fmt_ci(*cov, digits=3)} of the arena's {p.get('coverage_cell_m')} m cells, "
+                f"collisions per episode {fmt_ci(*median_ci(eps['collisions']), digits=1)}; the paper "
+                "gives no number to test against",
+            )
+        )
     heat = rule_heatmaps(run, eps, group if group == "coordinator" else None, p, out)
     if heat:
-        md.append("## Learned rule tables\n\nMedian final q over robots; rows are rules (the sets of the inputs in "
-                  "order left, front, right / left, right), columns candidate actions.\n\n"
-                  + "\n\n".join(f"![{h}]({h})" for h in heat) + "\n")
-    return Section(title=title, markdown="\n".join(md), assumptions=_assumptions(p, arena.description),
-                   findings=findings)
+        md.append(
+            "## Learned rule tables\n\nMedian final q over robots; rows are rules (the sets of the inputs in "
+            "order left, front, right / left, right), columns candidate actions.\n\n"
+            + "\n\n".join(f"![{h}]({h})" for h in heat)
+            + "\n"
+        )
+    return Section(
+        title=title, markdown="\n".join(md), assumptions=_assumptions(p, arena.description), findings=findings
+    )

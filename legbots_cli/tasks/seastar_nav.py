@@ -21,121 +21,39 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import pandas as pd
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
-from legbots_cli.behaviors.seastar import (OA_ACTIONS, TS_ACTIONS, FQLBehavior, OASettings, SeaAction, SeaResponse,
-                                          SeaWanderSettings, StopSettings, TSSettings, coordinate, oa_activation,
-                                          oa_partitions, oa_reward, stop, ts_activation, ts_partitions, ts_reward,
-                                          wander)
-from legbots_cli.behaviors.seastar import SEA_INACTIVE
+from legbots_cli.behaviors.seastar import (
+    SEA_INACTIVE,
+    FQLBehavior,
+    OASettings,
+    SeaResponse,
+    SeaWanderSettings,
+    StopSettings,
+    TSSettings,
+    coordinate,
+    oa_activation,
+    oa_partitions,
+    oa_reward,
+    stop,
+    ts_activation,
+    ts_partitions,
+    ts_reward,
+    wander,
+)
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_update
 from legbots_cli.config.arena import Arena, load_arena
-from legbots_cli.config.errors import ConfigError
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.sim.arena import BuiltArena, build_arena
 from legbots_cli.sim.light_path import light_position, make_light_carried, place_light
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start
+from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
 BEHAVIORS: tuple[str, ...] = ("stop", "avoid", "search", "wander")  # priority order, highest first
-
-
-class ActionSpec(BaseModel):
-    """One candidate action of an FQL behaviour (normalised body command)."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-    name: str = Field(min_length=1, max_length=40)
-    forward: float = Field(ge=-1.0, le=1.0)
-    lateral: float = Field(ge=-1.0, le=1.0)  # > 0 shifts left
-    turn: float = Field(ge=-1.0, le=1.0)  # > 0 turns left
-
-    def action(self) -> SeaAction:
-        return SeaAction(self.name, self.forward, self.lateral, self.turn)
-
-
-def _specs(actions: tuple[SeaAction, ...]) -> tuple[ActionSpec, ...]:
-    return tuple(ActionSpec(name=a.name, forward=a.forward, lateral=a.lateral, turn=a.turn) for a in actions)
-
-
-class Params(TaskParams):
-    """Knobs of the sea-star navigation task; see experiments/seastar_*.yaml."""
-
-    arena: str = "cluttered"
-    home: str = "home1"
-    light: Literal["none", "static", "moving"] = "static"  # none: wander only (Fig. 9); moving: arena.light_path
-    coordinator: Literal["hybrid", "competitive"] = "hybrid"
-    k: int = Field(default=1, ge=1, le=20)  # Carreras node exponent (hybrid only)
-    learn: bool = True  # FQL updates on (off: the q-tables stay at q_init)
-    n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over
-    timeout_s: float = Field(default=120.0, gt=0.0, le=36_000.0)  # an episode ends unfinished after this, s
-    iteration_s: float = Field(default=1.0, gt=0.0, le=10.0)  # one FQL iteration: one command held this long, s
-    samples_per_iteration: int = Field(default=4, ge=1, le=100)  # sensor reads while the command runs
-    alpha: float = Field(default=0.2, gt=0.0, le=1.0)  # FQL learning rate
-    gamma: float = Field(default=0.9, ge=0.0, lt=1.0)  # discount
-    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # per-rule exploration probability
-    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)
-    trace_lambda: float = Field(default=0.0, ge=0.0, le=1.0)  # eligibility traces (Jouffe 1998); 0 = off
-    d_k: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (8) threshold, IR counts
-    d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
-    light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
-    light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
-    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: target reached at this light reading
-    ir_on: float = Field(default=150.0, ge=0.0, le=1024.0)  # OA activation 0 below this IR reading (~0.3 m)
-    ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
-    light_on: float = Field(default=170.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient + noise)
-    light_full: float = Field(default=400.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading
-    wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
-    wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
-    wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)
-    pose_jitter_xy_m: float = Field(default=0.02, ge=0.0, le=0.5)  # hand placement at home, std, m
-    pose_jitter_yaw_rad: float = Field(default=0.05, ge=0.0, le=1.0)  # std, rad
-    coverage_cell_m: float = Field(default=0.1, gt=0.0, le=2.0)  # grid cell of the coverage measure, m
-    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.05)  # physics step, s
-    oa_actions: tuple[ActionSpec, ...] = Field(default=_specs(OA_ACTIONS), min_length=1, max_length=20)
-    ts_actions: tuple[ActionSpec, ...] = Field(default=_specs(TS_ACTIONS), min_length=1, max_length=20)
-
-    @field_validator("arena")
-    @classmethod
-    def _known_arena(cls, v: str) -> str:
-        try:
-            load_arena(v)  # a broken arena file raises ConfigError naming that file's line
-        except ConfigError as e:
-            if e.file is None or e.message == "no such arena file":  # unknown name: point at this field
-                raise ValueError(e.message) from None
-            raise
-        return v
-
-    @field_validator("home")
-    @classmethod
-    def _known_home(cls, v: str, info: ValidationInfo) -> str:
-        name = info.data.get("arena")
-        if name is not None:
-            arena = load_arena(name)
-            if v not in arena.homes:
-                raise ValueError(f"unknown home {v!r} in arena {arena.name!r}; known: {', '.join(arena.homes)}")
-        return v
-
-    @model_validator(mode="after")
-    def _consistent(self) -> "Params":
-        if self.light == "moving" and load_arena(self.arena).light_path is None:
-            raise ValueError(f"light: moving needs an arena with a light_path; {self.arena!r} has none")
-        if not self.ir_on < self.ir_full:
-            raise ValueError("need ir_on < ir_full")
-        if not self.light_on < self.light_full:
-            raise ValueError("need light_on < light_full")
-        if not self.light_low < self.light_high:
-            raise ValueError("need light_low < light_high")
-        if not self.d_k < self.d_collide:
-            raise ValueError("need d_k < d_collide")
-        for key in ("oa_actions", "ts_actions"):
-            names = [a.name for a in getattr(self, key)]
-            if len(set(names)) != len(names):
-                raise ValueError(f"{key}: action names must be unique")
-        return self
 
 
 def episodes(params: Params) -> int:
@@ -145,11 +63,29 @@ def episodes(params: Params) -> int:
 
 def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
     """Fresh OA-FQL (27 rules x its actions) and TS-FQL (9 rules x its actions) systems, all q at q_init."""
-    out = {"avoid": FQLBehavior.create("avoid", oa_partitions(), [a.action() for a in p.oa_actions], p.alpha,
-                                       p.gamma, p.epsilon, p.q_init, p.trace_lambda)}
+    out = {
+        "avoid": FQLBehavior.create(
+            "avoid",
+            oa_partitions(),
+            [a.action() for a in p.oa_actions],
+            p.alpha,
+            p.gamma,
+            p.epsilon,
+            p.q_init,
+            p.trace_lambda,
+        )
+    }
     if p.light != "none":
-        out["search"] = FQLBehavior.create("search", ts_partitions(), [a.action() for a in p.ts_actions], p.alpha,
-                                           p.gamma, p.epsilon, p.q_init, p.trace_lambda)
+        out["search"] = FQLBehavior.create(
+            "search",
+            ts_partitions(),
+            [a.action() for a in p.ts_actions],
+            p.alpha,
+            p.gamma,
+            p.epsilon,
+            p.q_init,
+            p.trace_lambda,
+        )
     return out
 
 
@@ -158,14 +94,6 @@ def _robot_api() -> tuple[Any, Any, Any]:
     from legbots_cli.robots.seastar.robot import Pose2D, SeaStar, SeaStarCommand
 
     return SeaStar, SeaStarCommand, Pose2D
-
-
-def _unit_keys(unit: Unit) -> dict[str, Any]:
-    keys: dict[str, Any] = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate,
-                            "seed": unit.seed}
-    for key, v in unit.condition.items():
-        keys[str(key)] = v
-    return keys
 
 
 class Coverage:
@@ -194,9 +122,16 @@ def _no_timer(what: str, seconds: float) -> None:
     return None
 
 
-def run_episode(unit: Unit, episode: int, p: Params, arena: Arena, world: World,
-                fql: dict[str, FQLBehavior], rng: np.random.Generator,
-                timer: Timer = _no_timer) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+def run_episode(
+    unit: Unit,
+    episode: int,
+    p: Params,
+    arena: Arena,
+    world: World,
+    fql: dict[str, FQLBehavior],
+    rng: np.random.Generator,
+    timer: Timer = _no_timer,
+) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """One episode from the jittered home pose; returns its episode row and one step row per FQL iteration."""
     SeaStar, SeaStarCommand, Pose2D = _robot_api()
     world.reset()
@@ -215,7 +150,6 @@ def run_episode(unit: Unit, episode: int, p: Params, arena: Arena, world: World,
     oa_s, ts_s = OASettings(p.ir_on, p.ir_full), TSSettings(p.light_on, p.light_full)
     wander_s = SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s)
     wstate = WanderState()
-    keys = _unit_keys(unit)
     t0 = world.t_s
     sub_s = p.iteration_s / p.samples_per_iteration
     max_iters = int(math.ceil(p.timeout_s / p.iteration_s))
@@ -247,19 +181,23 @@ def run_episode(unit: Unit, episode: int, p: Params, arena: Arena, world: World,
         props = {"avoid": fql["avoid"].propose(ir, oa_activation(ir, oa_s), rng)}
         if "search" in fql:
             props["search"] = fql["search"].propose(light, ts_activation(light, ts_s), rng)
-        ordered: list[tuple[str, SeaResponse]] = [("stop", stop_r), ("avoid", props["avoid"].response),
-                                                  ("search", props["search"].response if "search" in props
-                                                   else SEA_INACTIVE), ("wander", wander(wstate, wander_s))]
+        ordered: list[tuple[str, SeaResponse]] = [
+            ("stop", stop_r),
+            ("avoid", props["avoid"].response),
+            ("search", props["search"].response if "search" in props else SEA_INACTIVE),
+            ("wander", wander(wstate, wander_s)),
+        ]
         out = coordinate(p.coordinator, ordered, p.k)
         if p.learn:
             for name, b in fql.items():
                 if out.contributions[name] > 0.0:
                     b.commit(props[name])
         timer("fql", time.perf_counter() - tic)
-        robot.command(SeaStarCommand(forward=float(out.command[0]), lateral=float(out.command[1]),
-                                     turn=float(out.command[2])))
+        robot.command(
+            SeaStarCommand(forward=float(out.command[0]), lateral=float(out.command[1]), turn=float(out.command[2]))
+        )
         max_ir, max_light, collided = 0.0, 0.0, False
-        for j in range(p.samples_per_iteration):
+        for _ in range(p.samples_per_iteration):
             robot.advance(sub_s)
             collided = contacts.update(world, robot.body) > 0 or collided
             ir, light, cur = read(world.t_s - t0)
@@ -283,21 +221,41 @@ def run_episode(unit: Unit, episode: int, p: Params, arena: Arena, world: World,
             updates[name] += td[name] is not None
         timer("fql", time.perf_counter() - tic)
         lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
-        steps.append({"unit_id": unit.unit_id, "episode": episode, "step": it, "time_s": round(world.t_s - t0, 9),
-                      "x_m": pose.x_m, "y_m": pose.y_m, "yaw_rad": pose.yaw_rad,
-                      "ir_left": float(ir[0]), "ir_front": float(ir[1]), "ir_right": float(ir[2]),
-                      "light_left": float(light[0]), "light_right": float(light[1]),
-                      "light_x_m": lx, "light_y_m": ly, "behavior": out.leader,
-                      "action_avoid": fql["avoid"].dominant_action(props["avoid"]),
-                      "action_search": fql["search"].dominant_action(props["search"]) if "search" in fql else -1,
-                      "w_stop": out.contributions["stop"], "w_avoid": out.contributions["avoid"],
-                      "w_search": out.contributions["search"], "w_wander": out.contributions["wander"],
-                      "forward_cmd": float(out.command[0]), "lateral_cmd": float(out.command[1]),
-                      "turn_cmd": float(out.command[2]), "d_s_ir": max_ir, "d_s_light": max_light,
-                      "reward_avoid": r_oa, "reward_search": r_ts if use_light else math.nan,
-                      "learned_avoid": td["avoid"] is not None,
-                      "learned_search": td.get("search") is not None, "collision": collided,
-                      "feet_on_ground": feet})
+        steps.append(
+            {
+                "episode": episode,
+                "step": it,
+                "time_s": round(world.t_s - t0, 9),
+                "x_m": pose.x_m,
+                "y_m": pose.y_m,
+                "yaw_rad": pose.yaw_rad,
+                "ir_left": float(ir[0]),
+                "ir_front": float(ir[1]),
+                "ir_right": float(ir[2]),
+                "light_left": float(light[0]),
+                "light_right": float(light[1]),
+                "light_x_m": lx,
+                "light_y_m": ly,
+                "behavior": out.leader,
+                "action_avoid": fql["avoid"].dominant_action(props["avoid"]),
+                "action_search": fql["search"].dominant_action(props["search"]) if "search" in fql else -1,
+                "w_stop": out.contributions["stop"],
+                "w_avoid": out.contributions["avoid"],
+                "w_search": out.contributions["search"],
+                "w_wander": out.contributions["wander"],
+                "forward_cmd": float(out.command[0]),
+                "lateral_cmd": float(out.command[1]),
+                "turn_cmd": float(out.command[2]),
+                "d_s_ir": max_ir,
+                "d_s_light": max_light,
+                "reward_avoid": r_oa,
+                "reward_search": r_ts if use_light else math.nan,
+                "learned_avoid": td["avoid"] is not None,
+                "learned_search": td.get("search") is not None,
+                "collision": collided,
+                "feet_on_ground": feet,
+            }
+        )
         if reached:
             success, finish, t_reach = True, "target", world.t_s - t0
             break
@@ -308,15 +266,34 @@ def run_episode(unit: Unit, episode: int, p: Params, arena: Arena, world: World,
         b.drop()
     final = robot.pose()
     lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
-    row = {**keys, "coordinator": p.coordinator, "k": p.k, "light": p.light, "arena": arena.name, "home": p.home,
-           "episode": episode, "success": success, "finish": finish, "time_s": t_reach,
-           "duration_s": world.t_s - t0, "collisions": contacts.onsets, "iterations": it,
-           "reward_avoid": rewards["avoid"], "reward_search": rewards["search"] if use_light else math.nan,
-           "reward": rewards["avoid"] + rewards["search"], "updates_avoid": updates["avoid"],
-           "updates_search": updates["search"], "coverage": cover.fraction, "path_length_m": path,
-           "min_feet_on_ground": min_feet, "final_x_m": final.x_m, "final_y_m": final.y_m,
-           "final_distance_m": math.hypot(final.x_m - lx, final.y_m - ly),
-           "start_x_m": start.x_m, "start_y_m": start.y_m, "start_yaw_rad": start.yaw_rad}
+    row = {
+        "coordinator": p.coordinator,
+        "k": p.k,
+        "light": p.light,
+        "arena": arena.name,
+        "home": p.home,
+        "episode": episode,
+        "success": success,
+        "finish": finish,
+        "time_s": t_reach,
+        "duration_s": world.t_s - t0,
+        "collisions": contacts.onsets,
+        "iterations": it,
+        "reward_avoid": rewards["avoid"],
+        "reward_search": rewards["search"] if use_light else math.nan,
+        "reward": rewards["avoid"] + rewards["search"],
+        "updates_avoid": updates["avoid"],
+        "updates_search": updates["search"],
+        "coverage": cover.fraction,
+        "path_length_m": path,
+        "min_feet_on_ground": min_feet,
+        "final_x_m": final.x_m,
+        "final_y_m": final.y_m,
+        "final_distance_m": math.hypot(final.x_m - lx, final.y_m - ly),
+        "start_x_m": start.x_m,
+        "start_y_m": start.y_m,
+        "start_yaw_rad": start.yaw_rad,
+    }
     return row, steps
 
 

@@ -5,24 +5,49 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from legbots_cli.behaviors.seastar import (OA_ACTIONS, TS_ACTIONS, FQLBehavior, OASettings, SeaResponse,
-                                          SeaWanderSettings, StopSettings, TSSettings, coordinate, oa_activation,
-                                          oa_partitions, oa_reward, stop, ts_activation, ts_partitions, ts_reward,
-                                          wander)
+from legbots_cli.behaviors.seastar import (
+    OA_ACTIONS,
+    TS_ACTIONS,
+    FQLBehavior,
+    OASettings,
+    SeaResponse,
+    SeaWanderSettings,
+    StopSettings,
+    TSSettings,
+    coordinate,
+    oa_activation,
+    oa_partitions,
+    oa_reward,
+    stop,
+    ts_activation,
+    ts_partitions,
+    ts_reward,
+    wander,
+)
 from legbots_cli.behaviors.wander import WanderState
 from legbots_cli.coordination.hybrid import hierarchy, hierarchy_vector, hybrid_node_vector
 from legbots_cli.coordination.types import Response
 
 
-@pytest.mark.parametrize(("d_s", "collided", "r"), [
-    (0.0, False, 1.0), (300.0, False, 1.0), (300.5, False, 0.0), (1000.0, False, 0.0), (1000.5, False, -1.0),
-    (1024.0, False, -1.0), (10.0, True, -1.0)])
+@pytest.mark.parametrize(
+    ("d_s", "collided", "r"),
+    [
+        (0.0, False, 1.0),
+        (300.0, False, 1.0),
+        (300.5, False, 0.0),
+        (1000.0, False, 0.0),
+        (1000.5, False, -1.0),
+        (1024.0, False, -1.0),
+        (10.0, True, -1.0),
+    ],
+)
 def test_oa_reward_eq8_as_printed(d_s: float, collided: bool, r: float) -> None:
     assert oa_reward(d_s, collided) == r
 
 
-@pytest.mark.parametrize(("d_s", "r"), [(0.0, -1.0), (299.9, -1.0), (300.0, 0.0), (799.9, 0.0), (800.0, 1.0),
-                                        (1024.0, 1.0)])
+@pytest.mark.parametrize(
+    ("d_s", "r"), [(0.0, -1.0), (299.9, -1.0), (300.0, 0.0), (799.9, 0.0), (800.0, 1.0), (1024.0, 1.0)]
+)
 def test_ts_reward_eq9_as_printed(d_s: float, r: float) -> None:
     assert ts_reward(d_s) == r
 
@@ -65,10 +90,12 @@ def test_vector_node_matches_the_2d_node() -> None:
 
 
 def _hand_made() -> list[tuple[str, SeaResponse]]:
-    return [("stop", SeaResponse((0.0, 0.0, 0.0), 0.0)),
-            ("avoid", SeaResponse((0.2, 0.0, -1.0), 0.4)),
-            ("search", SeaResponse((1.0, 0.0, 0.0), 0.5)),
-            ("wander", SeaResponse((0.8, 0.0, 0.3), 1.0))]
+    return [
+        ("stop", SeaResponse((0.0, 0.0, 0.0), 0.0)),
+        ("avoid", SeaResponse((0.2, 0.0, -1.0), 0.4)),
+        ("search", SeaResponse((1.0, 0.0, 0.0), 0.5)),
+        ("wander", SeaResponse((0.8, 0.0, 0.3), 1.0)),
+    ]
 
 
 def test_competitive_highest_priority_active_wins() -> None:

@@ -15,8 +15,14 @@ def test_memberships_match_scikit_fuzzy() -> None:
     """The strong triangular partition equals skfuzzy trapmf (shoulders) / trimf (inner sets) at every x."""
     c = np.array([0.0, 300.0, 1000.0])
     xs = np.linspace(-50.0, 1100.0, 237)
-    ref = np.stack([fuzz.trapmf(xs, [-1e9, -1e9, c[0], c[1]]), fuzz.trimf(xs, [c[0], c[1], c[2]]),
-                    fuzz.trapmf(xs, [c[1], c[2], 1e9, 1e9])], axis=1)
+    ref = np.stack(
+        [
+            fuzz.trapmf(xs, [-1e9, -1e9, c[0], c[1]]),
+            fuzz.trimf(xs, [c[0], c[1], c[2]]),
+            fuzz.trapmf(xs, [c[1], c[2], 1e9, 1e9]),
+        ],
+        axis=1,
+    )
     ours = np.stack([triangular_memberships(float(x), c) for x in xs])
     np.testing.assert_allclose(ours, ref, atol=1e-9)
     assert np.allclose(ours.sum(axis=1), 1.0)
@@ -83,8 +89,7 @@ def test_one_dimensional_toy_converges_to_known_optimum() -> None:
     """Continuous 1-D toy: x ~ U[0, 1], reward -(A(x) - x)^2, one step. With centres = candidate actions = {0, .25,
     .5, .75, 1} the optimum is rule i choosing action i, whose inferred action A(x) = x exactly; FQL finds it."""
     centres = (0.0, 0.25, 0.5, 0.75, 1.0)
-    sys_ = FQLSystem.create([Partition("x", centres)], np.array(centres)[:, None], alpha=0.1, gamma=0.0,
-                            epsilon=0.3)
+    sys_ = FQLSystem.create([Partition("x", centres)], np.array(centres)[:, None], alpha=0.1, gamma=0.0, epsilon=0.3)
     rng = np.random.default_rng(3)
     for _ in range(6000):
         x = float(rng.uniform())

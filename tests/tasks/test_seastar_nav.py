@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from legbots_cli.config.arena import load_arena
+from legbots_cli.contracts import Unit, UnitContext
 from legbots_cli.sim.light_path import light_position
 from legbots_cli.tasks import seastar_nav as nav
-from legbots_cli.tasks.base import Unit, UnitContext
 
 
 def _run(**kw: object) -> tuple:

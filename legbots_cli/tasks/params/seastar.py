@@ -1,0 +1,124 @@
+"""Parameters of the sea-star tasks (seastar_walk; seastar_nav's below): pydantic models, no physics imports."""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+
+from legbots_cli.behaviors.seastar import OA_ACTIONS, TS_ACTIONS, SeaAction
+from legbots_cli.config.arena import load_arena
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.contracts import TaskParams
+
+Motion = Literal["forward", "backward", "shift_left", "shift_right", "rotate_left", "rotate_right", "arc_left"]
+
+
+class SeastarWalkParams(TaskParams):
+    """Knobs of one walking episode (defaults: the robot's geometry.yaml gait; start jitter where the paper is
+    silent)."""
+
+    motion: Motion = "forward"
+    magnitude: float = Field(default=1.0, gt=0.0, le=1.0)  # scales the motion's unit command
+    n_cycles: int = Field(default=5, ge=1, le=200)  # gait cycles walked (geometry.yaml gait.period_s each)
+    settle_s: float = Field(default=0.5, ge=0.0, le=10.0)  # standing time before walking, s
+    jitter_xy_m: float = Field(default=0.01, ge=0.0, le=0.5)  # uniform +- start position jitter, m
+    jitter_yaw_rad: float = Field(default=0.2, ge=0.0, le=math.pi)  # uniform +- start heading jitter, rad
+    jitter_phase: float = Field(default=0.0, ge=0.0, le=1.0)  # uniform [0, x) start phase of the gait cycle
+    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.01)  # physics time step, s
+    solver_iterations: int = Field(default=50, ge=1, le=500)  # PyBullet constraint-solver iterations per step
+
+
+class ActionSpec(BaseModel):
+    """One candidate action of an FQL behaviour (normalised body command)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    name: str = Field(min_length=1, max_length=40)
+    forward: float = Field(ge=-1.0, le=1.0)
+    lateral: float = Field(ge=-1.0, le=1.0)  # > 0 shifts left
+    turn: float = Field(ge=-1.0, le=1.0)  # > 0 turns left
+
+    def action(self) -> SeaAction:
+        return SeaAction(self.name, self.forward, self.lateral, self.turn)
+
+
+def _specs(actions: tuple[SeaAction, ...]) -> tuple[ActionSpec, ...]:
+    return tuple(ActionSpec(name=a.name, forward=a.forward, lateral=a.lateral, turn=a.turn) for a in actions)
+
+
+class SeastarNavParams(TaskParams):
+    """Knobs of the sea-star navigation task; see experiments/seastar_*.yaml."""
+
+    arena: str = "cluttered"
+    home: str = "home1"
+    light: Literal["none", "static", "moving"] = "static"  # none: wander only (Fig. 9); moving: arena.light_path
+    coordinator: Literal["hybrid", "competitive"] = "hybrid"
+    k: int = Field(default=1, ge=1, le=20)  # Carreras node exponent (hybrid only)
+    learn: bool = True  # FQL updates on (off: the q-tables stay at q_init)
+    n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over
+    timeout_s: float = Field(default=120.0, gt=0.0, le=36_000.0)  # an episode ends unfinished after this, s
+    iteration_s: float = Field(default=1.0, gt=0.0, le=10.0)  # one FQL iteration: one command held this long, s
+    samples_per_iteration: int = Field(default=4, ge=1, le=100)  # sensor reads while the command runs
+    alpha: float = Field(default=0.2, gt=0.0, le=1.0)  # FQL learning rate
+    gamma: float = Field(default=0.9, ge=0.0, lt=1.0)  # discount
+    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # per-rule exploration probability
+    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)
+    trace_lambda: float = Field(default=0.0, ge=0.0, le=1.0)  # eligibility traces (Jouffe 1998); 0 = off
+    d_k: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (8) threshold, IR counts
+    d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
+    light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
+    light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
+    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: target reached at this light reading
+    ir_on: float = Field(default=150.0, ge=0.0, le=1024.0)  # OA activation 0 below this IR reading (~0.3 m)
+    ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
+    light_on: float = Field(default=170.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient + noise)
+    light_full: float = Field(default=400.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading
+    wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
+    wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
+    wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)
+    pose_jitter_xy_m: float = Field(default=0.02, ge=0.0, le=0.5)  # hand placement at home, std, m
+    pose_jitter_yaw_rad: float = Field(default=0.05, ge=0.0, le=1.0)  # std, rad
+    coverage_cell_m: float = Field(default=0.1, gt=0.0, le=2.0)  # grid cell of the coverage measure, m
+    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.05)  # physics step, s
+    oa_actions: tuple[ActionSpec, ...] = Field(default=_specs(OA_ACTIONS), min_length=1, max_length=20)
+    ts_actions: tuple[ActionSpec, ...] = Field(default=_specs(TS_ACTIONS), min_length=1, max_length=20)
+
+    @field_validator("arena")
+    @classmethod
+    def _known_arena(cls, v: str) -> str:
+        try:
+            load_arena(v)  # a broken arena file raises ConfigError naming that file's line
+        except ConfigError as e:
+            if e.file is None or e.message == "no such arena file":  # unknown name: point at this field
+                raise ValueError(e.message) from None
+            raise
+        return v
+
+    @field_validator("home")
+    @classmethod
+    def _known_home(cls, v: str, info: ValidationInfo) -> str:
+        name = info.data.get("arena")
+        if name is not None:
+            arena = load_arena(name)
+            if v not in arena.homes:
+                raise ValueError(f"unknown home {v!r} in arena {arena.name!r}; known: {', '.join(arena.homes)}")
+        return v
+
+    @model_validator(mode="after")
+    def _consistent(self) -> SeastarNavParams:
+        if self.light == "moving" and load_arena(self.arena).light_path is None:
+            raise ValueError(f"light: moving needs an arena with a light_path; {self.arena!r} has none")
+        if not self.ir_on < self.ir_full:
+            raise ValueError("need ir_on < ir_full")
+        if not self.light_on < self.light_full:
+            raise ValueError("need light_on < light_full")
+        if not self.light_low < self.light_high:
+            raise ValueError("need light_low < light_high")
+        if not self.d_k < self.d_collide:
+            raise ValueError("need d_k < d_collide")
+        for key in ("oa_actions", "ts_actions"):
+            names = [a.name for a in getattr(self, key)]
+            if len(set(names)) != len(names):
+                raise ValueError(f"{key}: action names must be unique")
+        return self
