@@ -54,4 +54,28 @@ HEXAPOD = Plugin(
     },
 )
 
-BUILTIN: dict[str, Plugin] = {"nxt": NXT, "hexapod": HEXAPOD}  # what pyproject.toml's entry points name
+# Prihastono et al. 2012 (seed 000): the five-legged sea-star
+SEASTAR = Plugin(
+    tasks={
+        "seastar_walk": TaskEntry(
+            "legbots_cli.tasks.seastar_walk",
+            "legbots_cli.tasks.params.seastar:SeastarWalkParams",
+            "legbots_cli.report.seastar_gait",
+        ),
+        "seastar_nav": TaskEntry(
+            "legbots_cli.tasks.seastar_nav",
+            "legbots_cli.tasks.params.seastar:SeastarNavParams",
+            "legbots_cli.report.seastar_nav",
+        ),
+    },
+    benches={
+        "seastar": BenchEntry("legbots_cli.bench.seastar:bench_seastar", quick=True),
+        "seastar_fql": BenchEntry("legbots_cli.bench.seastar_fql:bench_fql"),
+    },
+)
+
+BUILTIN: dict[str, Plugin] = {
+    "nxt": NXT,
+    "hexapod": HEXAPOD,
+    "seastar": SEASTAR,
+}  # what pyproject.toml's entry points name

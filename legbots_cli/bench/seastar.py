@@ -1,4 +1,4 @@
-"""Benchmark of the sea-star: physics steps/s and real-time factor walking by the legs; FQL updates/s (fql_rows)."""
+"""Benchmark of the sea-star walking by its legs: physics steps/s and real-time factor (wall clock and CPU time)."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ def _walk_rate(cmd: SeaStarCommand, sim_s: float, settings: WorldSettings) -> di
     stepSimulation, by wall clock and by this process's CPU time (what one core costs, whatever else runs on the
     machine), and the measured speed or turn rate, over sim_s s of walking after a one-cycle warm-up."""
     with World(settings) as world:
-        world.p.loadURDF("plane.urdf")
+        world.load_urdf("plane.urdf")
         robot = SeaStar(world, Pose2D(0.0, 0.0, 0.0))
         robot.command(cmd)
         robot.advance(robot.geom.gait.period_s)  # warm-up cycle from standing
@@ -43,8 +43,13 @@ def _walk_rate(cmd: SeaStarCommand, sim_s: float, settings: WorldSettings) -> di
         world.step(n_steps)
         bare_wall, bare_cpu = time.perf_counter() - t0, time.process_time() - c0
     sim = n_updates * robot.control_dt_s
-    return {"walking": n_steps / wall, "walking_cpu": n_steps / cpu, "bare": n_steps / bare_wall,
-            "bare_cpu": n_steps / bare_cpu, "rate": moved / sim}
+    return {
+        "walking": n_steps / wall,
+        "walking_cpu": n_steps / cpu,
+        "bare": n_steps / bare_wall,
+        "bare_cpu": n_steps / bare_cpu,
+        "rate": moved / sim,
+    }
 
 
 def walking_rows(sim_s: float = 12.0) -> list[dict]:
@@ -56,13 +61,22 @@ def walking_rows(sim_s: float = 12.0) -> list[dict]:
         rate = r["rate"]
         rows += [
             {"metric": f"seastar_physics_steps_per_s_walking_{name}", "value": round(r["walking"], 1), "unit": "1/s"},
-            {"metric": f"seastar_real_time_factor_walking_{name}", "value": round(r["walking"] * settings.dt_s, 2),
-             "unit": "x"},
-            {"metric": f"seastar_real_time_factor_walking_{name}_cpu_time",
-             "value": round(r["walking_cpu"] * settings.dt_s, 2), "unit": "x"},
+            {
+                "metric": f"seastar_real_time_factor_walking_{name}",
+                "value": round(r["walking"] * settings.dt_s, 2),
+                "unit": "x",
+            },
+            {
+                "metric": f"seastar_real_time_factor_walking_{name}_cpu_time",
+                "value": round(r["walking_cpu"] * settings.dt_s, 2),
+                "unit": "x",
+            },
             {"metric": f"seastar_physics_steps_per_s_bare_{name}", "value": round(r["bare"], 1), "unit": "1/s"},
-            {"metric": f"seastar_physics_steps_per_s_bare_{name}_cpu_time", "value": round(r["bare_cpu"], 1),
-             "unit": "1/s"},
+            {
+                "metric": f"seastar_physics_steps_per_s_bare_{name}_cpu_time",
+                "value": round(r["bare_cpu"], 1),
+                "unit": "1/s",
+            },
         ]
         if cmd.turn:
             rows.append({"metric": "seastar_max_turn_rate_measured", "value": round(rate, 4), "unit": "rad/s"})
@@ -71,11 +85,6 @@ def walking_rows(sim_s: float = 12.0) -> list[dict]:
     return rows
 
 
-def fql_rows() -> list[dict]:
-    """Rows (metric, value, unit) of fuzzy Q-learning speed: the learning side's part of this benchmark."""
-    return []
-
-
 def bench_seastar(sim_s: float = 12.0) -> pd.DataFrame:
-    """Rows (metric, value, unit): walking physics (walking_rows) and fuzzy Q-learning updates (fql_rows)."""
-    return pd.DataFrame(walking_rows(sim_s) + fql_rows())
+    """Rows (metric, value, unit) of walking physics (FQL updates/s: `legbots bench seastar_fql`)."""
+    return pd.DataFrame(walking_rows(sim_s))

@@ -58,13 +58,14 @@ def _representative(eps: pd.DataFrame, motion: str) -> pd.Series:
     return g.sort_values(["magnitude", "replicate"], ascending=[False, True]).iloc[0]
 
 
-def gait_diagram(steps: pd.DataFrame, eps: pd.DataFrame, names: tuple[str, ...], path: Path,
-                 cycles: float = 2.0) -> list[str]:
+def gait_diagram(
+    steps: pd.DataFrame, eps: pd.DataFrame, names: tuple[str, ...], path: Path, cycles: float = 2.0
+) -> list[str]:
     """Measured foot contacts of one unit per motion over its last `cycles` cycles: stance black, swing white."""
     motions = list(dict.fromkeys(eps.motion))
     fig, axes = plt.subplots(len(motions), 1, figsize=(8, 1.5 + 1.1 * len(motions)), squeeze=False)
     shown = []
-    for ax, motion in zip(axes[:, 0], motions):
+    for ax, motion in zip(axes[:, 0], motions, strict=True):
         ep = _representative(eps, motion)
         s = steps[steps.unit_id == ep.unit_id]
         t = s.time_s.to_numpy()
@@ -97,14 +98,17 @@ def schedule_figure(names: tuple[str, ...], path: Path) -> None:
     swing, _ = schedule(phase, geom)
     fig, (ax, bx) = plt.subplots(2, 1, figsize=(8, 3.4), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
     d = float(phase[1] - phase[0])
-    for i, name in enumerate(names):
+    for i in range(len(names)):
         y = len(names) - 1 - i
         ax.broken_barh([(0.0, 1.0)], (y - 0.4, 0.8), facecolor="white", edgecolor="0.5", lw=0.5)
         ax.broken_barh([(float(x), d) for x in phase[~swing[:, i]]], (y - 0.4, 0.8), color="black")
     ax.set_yticks(range(len(names)))
     ax.set_yticklabels(list(reversed(names)), fontsize=7)
-    ax.set_title(f"Planned ripple: swing {geom.gait.swing_fraction:.0%} of the cycle, order "
-                 f"{', '.join(geom.gait.swing_order)} (black = stance, white = swing)", fontsize=8)
+    ax.set_title(
+        f"Planned ripple: swing {geom.gait.swing_fraction:.0%} of the cycle, order "
+        f"{', '.join(geom.gait.swing_order)} (black = stance, white = swing)",
+        fontsize=8,
+    )
     bx.step(phase, (~swing).sum(axis=1), where="post", color="k", lw=1)
     bx.axhline(MIN_FEET, color="red", ls="--", lw=0.8)
     bx.set_ylim(2, N_LEGS + 0.5)
@@ -159,20 +163,24 @@ def motion_table(eps: pd.DataFrame) -> pd.DataFrame:
     """Per motion and magnitude: command, measured median [95 % CI], ratio, feet and stability, falls."""
     rows = []
     for (motion, mag), g in eps.groupby(["motion", "magnitude"], sort=True):
-        rows.append({
-            "motion": motion, "magnitude": f"{mag:g}", "n": len(g),
-            "commanded speed (m/s)": f"{g.commanded_speed_m_s.iloc[0]:.4f}",
-            "measured speed (m/s)": fmt_ci(*median_ci(g.speed_m_s), digits=4),
-            "speed ratio": fmt_ci(*median_ci(g.speed_ratio), digits=2) if g.speed_ratio.notna().all() else "-",
-            "commanded turn (rad/s)": f"{g.commanded_turn_rate_rad_s.iloc[0]:.3f}",
-            "measured turn (rad/s)": fmt_ci(*median_ci(g.turn_rate_rad_s), digits=3),
-            "turn ratio": fmt_ci(*median_ci(g.turn_ratio), digits=2) if g.turn_ratio.notna().all() else "-",
-            "min feet on ground": int(g.min_feet_on_ground.min()),
-            "COM-in-support share": f"{g.com_in_support_share.min():.3f} (min)",
-            "falls": f"{int(g.fallen.sum())}/{len(g)}",
-            "servo-updates saturated": f"{g.servo_saturated_share.median():.3f}",
-            "max tracking error (deg)": f"{np.rad2deg(g.max_tracking_error_rad.max()):.1f}",
-        })
+        rows.append(
+            {
+                "motion": motion,
+                "magnitude": f"{mag:g}",
+                "n": len(g),
+                "commanded speed (m/s)": f"{g.commanded_speed_m_s.iloc[0]:.4f}",
+                "measured speed (m/s)": fmt_ci(*median_ci(g.speed_m_s), digits=4),
+                "speed ratio": fmt_ci(*median_ci(g.speed_ratio), digits=2) if g.speed_ratio.notna().all() else "-",
+                "commanded turn (rad/s)": f"{g.commanded_turn_rate_rad_s.iloc[0]:.3f}",
+                "measured turn (rad/s)": fmt_ci(*median_ci(g.turn_rate_rad_s), digits=3),
+                "turn ratio": fmt_ci(*median_ci(g.turn_ratio), digits=2) if g.turn_ratio.notna().all() else "-",
+                "min feet on ground": int(g.min_feet_on_ground.min()),
+                "COM-in-support share": f"{g.com_in_support_share.min():.3f} (min)",
+                "falls": f"{int(g.fallen.sum())}/{len(g)}",
+                "servo-updates saturated": f"{g.servo_saturated_share.median():.3f}",
+                "max tracking error (deg)": f"{np.rad2deg(g.max_tracking_error_rad.max()):.1f}",
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -180,28 +188,41 @@ def findings(eps: pd.DataFrame) -> list[Finding]:
     """The paper's stability rule, static stability, and each motion done by the legs."""
     out = []
     fewest = int(eps.min_feet_on_ground.min())
-    out.append(Finding(
-        claim="At least 3 feet are on the ground at every time step (the paper's stability rule)",
-        source=f"{SEED}, Introduction and 'Mechanical Design'", held=fewest >= MIN_FEET,
-        evidence=f"fewest feet on the ground at any servo update of {len(eps)} walks: {fewest} (mean "
-                 f"{eps.mean_feet_on_ground.mean():.2f}); planned gait: {int(eps.planned_min_stance_feet.min())}"))
+    out.append(
+        Finding(
+            claim="At least 3 feet are on the ground at every time step (the paper's stability rule)",
+            source=f"{SEED}, Introduction and 'Mechanical Design'",
+            held=fewest >= MIN_FEET,
+            evidence=f"fewest feet on the ground at any servo update of {len(eps)} walks: {fewest} (mean "
+            f"{eps.mean_feet_on_ground.mean():.2f}); planned gait: {int(eps.planned_min_stance_feet.min())}",
+        )
+    )
     share = float(eps.com_in_support_share.min())
-    out.append(Finding(
-        claim="With 3 contact points the robot is stable: the centre of mass stays inside the support polygon",
-        source=f"{SEED}, 'Mechanical Design'", held=share >= 0.99 and not bool(eps.fallen.any()),
-        evidence=f"lowest per-walk share of servo updates with the COM inside the polygon of the feet on the ground: "
-                 f"{share:.3f} (bar >= 0.99); falls {int(eps.fallen.sum())}/{len(eps)}"))
+    out.append(
+        Finding(
+            claim="With 3 contact points the robot is stable: the centre of mass stays inside the support polygon",
+            source=f"{SEED}, 'Mechanical Design'",
+            held=share >= 0.99 and not bool(eps.fallen.any()),
+            evidence=f"lowest per-walk share of servo updates with the COM inside the polygon of the feet on the ground: "
+            f"{share:.3f} (bar >= 0.99); falls {int(eps.fallen.sum())}/{len(eps)}",
+        )
+    )
     parts, ok = [], True
     for motion, g in eps.groupby("motion", sort=True):
         ratio = g.turn_ratio if motion in ROTATIONS else g.speed_ratio
         med = float(np.median(ratio))
         ok = ok and med >= SPEED_BAR and not bool(g.fallen.any())
         parts.append(f"{motion} {med:.2f}")
-    out.append(Finding(
-        claim="The legs alone move the robot forward, backward, sideways ('shift') and round on the spot ('rotate')",
-        source=f"{SEED}, 'Searching target' action list (rotate, shift-right, shift-left, backward)", held=ok,
-        evidence="median measured / commanded speed (turn rate for rotations): " + "; ".join(parts)
-                 + f" (bar >= {SPEED_BAR}); no force, velocity or pose is ever applied to the body"))
+    out.append(
+        Finding(
+            claim="The legs alone move the robot forward, backward, sideways ('shift') and round on the spot ('rotate')",
+            source=f"{SEED}, 'Searching target' action list (rotate, shift-right, shift-left, backward)",
+            held=ok,
+            evidence="median measured / commanded speed (turn rate for rotations): "
+            + "; ".join(parts)
+            + f" (bar >= {SPEED_BAR}); no force, velocity or pose is ever applied to the body",
+        )
+    )
     return out
 
 
@@ -212,16 +233,18 @@ def build(run: RunData, out: Path) -> Section:
     eps = run.table("episodes") if run.has_table("episodes") else pd.DataFrame()
     md = [f"Data: {run.provenance()}.\n"]
     beta = duty_factor(geom)
-    md.append("## The gait\n\n"
-              f"The paper counts the possible gaits of a k-legged walker as N = (2k-1)!: for k = 5, "
-              f"**N = 9! = {gait_count(5)}**. It names none; this reproduction uses **one**, a five-leg ripple: "
-              f"each leg swings {geom.gait.swing_fraction:.0%} of a {geom.gait.period_s:g} s cycle (duty factor "
-              f"β = {beta:.2f}), swings start 1/5 cycle apart in the order {', '.join(geom.gait.swing_order)}, so at "
-              "most two legs are in the air and never two neighbours. Forward, backward, shift and rotate are the "
-              "same phase schedule with different foot placements (the gait generator maps a body command "
-              "(forward, lateral, turn) to foot trajectories; the IK to joint targets of 15 position servos). "
-              f"A command of 1 is {max_speed_m_s(geom):.4f} m/s or {max_turn_rad_s(geom):.3f} rad/s planned.\n\n"
-              "![planned gait schedule](gait_schedule.png)\n")
+    md.append(
+        "## The gait\n\n"
+        f"The paper counts the possible gaits of a k-legged walker as N = (2k-1)!: for k = 5, "
+        f"**N = 9! = {gait_count(5)}**. It names none; this reproduction uses **one**, a five-leg ripple: "
+        f"each leg swings {geom.gait.swing_fraction:.0%} of a {geom.gait.period_s:g} s cycle (duty factor "
+        f"β = {beta:.2f}), swings start 1/5 cycle apart in the order {', '.join(geom.gait.swing_order)}, so at "
+        "most two legs are in the air and never two neighbours. Forward, backward, shift and rotate are the "
+        "same phase schedule with different foot placements (the gait generator maps a body command "
+        "(forward, lateral, turn) to foot trajectories; the IK to joint targets of 15 position servos). "
+        f"A command of 1 is {max_speed_m_s(geom):.4f} m/s or {max_turn_rad_s(geom):.3f} rad/s planned.\n\n"
+        "![planned gait schedule](gait_schedule.png)\n"
+    )
     schedule_figure(names, out / "gait_schedule.png")
     findings_list: list[Finding] = []
     if len(eps):
@@ -229,27 +252,42 @@ def build(run: RunData, out: Path) -> Section:
         if steps is not None:
             shown = gait_diagram(steps, eps, names, out / "gait_diagram.png")
             contact_count_figure(steps, eps, out / "feet_on_ground.png")
-            md.append("## Gait diagram and foot contacts (measured in PyBullet)\n\n"
-                      "A foot is on the ground when its sphere is within 1 mm of the floor. Representative units: "
-                      + "; ".join(shown) + ".\n\n![gait diagram](gait_diagram.png)\n\n"
-                      "![feet on the ground](feet_on_ground.png)\n")
+            md.append(
+                "## Gait diagram and foot contacts (measured in PyBullet)\n\n"
+                "A foot is on the ground when its sphere is within 1 mm of the floor. Representative units: "
+                + "; ".join(shown)
+                + ".\n\n![gait diagram](gait_diagram.png)\n\n"
+                "![feet on the ground](feet_on_ground.png)\n"
+            )
         command_figure(eps, out / "speed_vs_command.png")
-        md.append("## Speed and turn rate against the command\n\n"
-                  "Measured over the steady cycles (the first cycle starts from standing), in the start frame; "
-                  "median [95 % bootstrap interval] over replicates. 'Saturated' is the median share of servo "
-                  "updates x joints at >= 99 % of the HS-422's 0.324 N·m stall torque; the tracking error is the "
-                  "largest gap between a joint and its set-point.\n\n![speed vs command](speed_vs_command.png)\n\n"
-                  + _md_table(motion_table(eps)))
+        md.append(
+            "## Speed and turn rate against the command\n\n"
+            "Measured over the steady cycles (the first cycle starts from standing), in the start frame; "
+            "median [95 % bootstrap interval] over replicates. 'Saturated' is the median share of servo "
+            "updates x joints at >= 99 % of the HS-422's 0.324 N·m stall torque; the tracking error is the "
+            "largest gap between a joint and its set-point.\n\n![speed vs command](speed_vs_command.png)\n\n"
+            + _md_table(motion_table(eps))
+        )
         findings_list = findings(eps)
     p = run.config.get("params", {})
     assumptions = geometry_assumptions() + [
-        ("Gait: the paper names none (only N = (2k-1)!); the ripple above, with the cosine swing of thesis 003 "
-        "(3.21)-(3.23) and stance feet carried by the exact SE(2) flow of the commanded twist."),
-        ("Servos: PyBullet POSITION_CONTROL, force = HS-422 stall torque at 4.8 V, set-points slewed at the no-load "
-        "speed, updated at 60 Hz (hobby-servo PWM is 50 Hz)."),
-        (f"Replicates differ by a start jitter of ±{p.get('jitter_xy_m', 0.01)} m and ±{p.get('jitter_yaw_rad', 0.2)} "
-        "rad heading; flat floor, friction 0.9 x 1.0 (plane)."),
+        (
+            "Gait: the paper names none (only N = (2k-1)!); the ripple above, with the cosine swing of thesis 003 "
+            "(3.21)-(3.23) and stance feet carried by the exact SE(2) flow of the commanded twist."
+        ),
+        (
+            "Servos: PyBullet POSITION_CONTROL, force = HS-422 stall torque at 4.8 V, set-points slewed at the no-load "
+            "speed, updated at 60 Hz (hobby-servo PWM is 50 Hz)."
+        ),
+        (
+            f"Replicates differ by a start jitter of ±{p.get('jitter_xy_m', 0.01)} m and ±{p.get('jitter_yaw_rad', 0.2)} "
+            "rad heading; flat floor, friction 0.9 x 1.0 (plane)."
+        ),
         "A walk 'fell' when the body tilted beyond 45° or its belly came within 2 mm of the floor.",
     ]
-    return Section(title="Sea-star walking: ripple gait, >= 3 feet on the ground, speed vs command",
-                   markdown="\n".join(md), assumptions=assumptions, findings=findings_list)
+    return Section(
+        title="Sea-star walking: ripple gait, >= 3 feet on the ground, speed vs command",
+        markdown="\n".join(md),
+        assumptions=assumptions,
+        findings=findings_list,
+    )

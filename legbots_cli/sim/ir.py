@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from legbots_cli.robots.nxt import Mount, Pose2D
+from legbots_cli.sim.geometry import Mount, Pose2D, mount_in_world
 from legbots_cli.sim.sensors import LightModel, light_level
 from legbots_cli.sim.world import World
 
@@ -58,14 +58,6 @@ def ir_distance_m(counts: np.ndarray | float, model: IRModel | None = None) -> n
         return np.where(c > 0.0, 1.0 / (c * (1.0 / m.offset_m - far) + far) - m.offset_m, np.inf)
 
 
-def mount_world(pose: Pose2D, mount: Mount) -> tuple[np.ndarray, float]:
-    """A mount's position (x, y, z) in the world and its axis heading (rad) for a robot at `pose`."""
-    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
-    x = pose.x_m + c * mount.x_m - s * mount.y_m
-    y = pose.y_m + s * mount.x_m + c * mount.y_m
-    return np.array([x, y, mount.z_m]), pose.yaw_rad + mount.yaw_rad
-
-
 def _offsets(model: IRModel) -> np.ndarray:
     if model.n_rays == 1:
         return np.zeros(1)
@@ -76,24 +68,26 @@ def ir_distances(world: World, pose: Pose2D, mounts: Sequence[Mount], model: IRM
     """Nearest hit (m, inf when nothing within range) of each IR sensor's cone, one batched ray cast."""
     starts, ends = [], []
     for mount in mounts:
-        origin, yaw = mount_world(pose, mount)
+        origin, yaw = mount_in_world(pose, mount)
         for off in _offsets(model):
             a = yaw + off
             starts.append(origin.tolist())
-            ends.append([origin[0] + model.max_range_m * math.cos(a), origin[1] + model.max_range_m * math.sin(a),
-                         origin[2]])
-    hits = world.p.rayTestBatch(starts, ends, collisionFilterMask=RAY_MASK)
+            ends.append(
+                [origin[0] + model.max_range_m * math.cos(a), origin[1] + model.max_range_m * math.sin(a), origin[2]]
+            )
+    hits = world.ray_batch(starts, ends, collision_mask=RAY_MASK)
     n = model.n_rays
     out = np.full(len(mounts), np.inf)
     for i in range(len(mounts)):
-        fr = [h[2] for h in hits[i * n:(i + 1) * n] if h[0] >= 0]
+        fr = [h[2] for h in hits[i * n : (i + 1) * n] if h[0] >= 0]
         if fr:
             out[i] = min(fr) * model.max_range_m
     return out
 
 
-def read_ir(world: World, pose: Pose2D, mounts: Sequence[Mount], model: IRModel | None,
-            rng: np.random.Generator) -> np.ndarray:
+def read_ir(
+    world: World, pose: Pose2D, mounts: Sequence[Mount], model: IRModel | None, rng: np.random.Generator
+) -> np.ndarray:
     """IR readings (counts, 0..1024, integers as floats), one per mount; always len(mounts) noise draws."""
     m = model or IRModel()
     clean = ir_counts(ir_distances(world, pose, mounts, m), m)
@@ -101,19 +95,26 @@ def read_ir(world: World, pose: Pose2D, mounts: Sequence[Mount], model: IRModel 
     return np.clip(np.round(clean + noise), 0.0, IR_FULL_SCALE)
 
 
-def read_light(world: World, pose: Pose2D, mounts: Sequence[Mount], source_xyz: Sequence[float],
-               light_at_1m: float, ambient: float, rng: np.random.Generator, model: LightModel | None = None,
-               source_body: int | None = None) -> np.ndarray:
+def read_light(
+    world: World,
+    pose: Pose2D,
+    mounts: Sequence[Mount],
+    source_xyz: Sequence[float],
+    light_at_1m: float,
+    ambient: float,
+    rng: np.random.Generator,
+    model: LightModel | None = None,
+    source_body: int | None = None,
+) -> np.ndarray:
     """Light readings (counts, 0..1024), one per mount: ambient plus the source unless a body blocks the ray to it
     (the source's own body, `source_body`, does not block); always len(mounts) noise draws."""
     lm = model or LightModel()
     src = np.asarray(source_xyz, dtype=float)
-    origins = [mount_world(pose, mount) for mount in mounts]
-    hits = world.p.rayTestBatch([o.tolist() for o, _ in origins], [src.tolist()] * len(origins),
-                                collisionFilterMask=RAY_MASK)
+    origins = [mount_in_world(pose, mount) for mount in mounts]
+    hits = world.ray_batch([o.tolist() for o, _ in origins], [src.tolist()] * len(origins), collision_mask=RAY_MASK)
     noise = rng.normal(0.0, 1.0, len(mounts)) * lm.noise
     out = np.empty(len(mounts))
-    for i, ((origin, yaw), hit) in enumerate(zip(origins, hits)):
+    for i, ((origin, yaw), hit) in enumerate(zip(origins, hits, strict=True)):
         visible = hit[0] < 0 or (source_body is not None and hit[0] == source_body)
         level = light_level(origin, yaw, src, light_at_1m, ambient, lm.cos_power, visible) + noise[i]
         out[i] = min(LIGHT_FULL_SCALE, max(0.0, round(level)))

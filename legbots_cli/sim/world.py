@@ -232,10 +232,43 @@ class World:
             kw["maxVelocity"] = max_velocity_rad_s
         self.client.setJointMotorControl2(body, joint, self.client.POSITION_CONTROL, **kw)
 
+    def position_servos(
+        self,
+        body: int,
+        joints: list[int],
+        targets_rad: list[float],
+        forces_n_m: list[float],
+        position_gains: list[float],
+        velocity_gains: list[float],
+    ) -> None:
+        """Position servos on several joints at once: targets (rad), torque limits (N*m), PD gains."""
+        self.client.setJointMotorControlArray(
+            body,
+            joints,
+            self.client.POSITION_CONTROL,
+            targetPositions=targets_rad,
+            forces=forces_n_m,
+            positionGains=position_gains,
+            velocityGains=velocity_gains,
+        )
+
+    def joint_torques(self, body: int, joints: list[int]) -> list[float]:
+        """Motor torque (N*m) each of the given joints applied in the last step."""
+        return [float(s[3]) for s in self.client.getJointStates(body, joints)]
+
+    def set_collision_group(self, body: int, link: int, group: int, mask: int) -> None:
+        """A link's collision-filter group and mask bits (who it collides with; what masked rays see)."""
+        self.client.setCollisionFilterGroupMask(body, link, group, mask)
+
     # ---- queries ------------------------------------------------------------------------------------------------
-    def ray_batch(self, starts: list[list[float]], ends: list[list[float]]) -> list[tuple[Any, ...]]:
-        """One batched ray cast: per ray (hit body id or -1, link, hit fraction, position, normal)."""
-        return list(self.client.rayTestBatch(starts, ends))
+    def ray_batch(
+        self, starts: list[list[float]], ends: list[list[float]], collision_mask: int | None = None
+    ) -> list[tuple[Any, ...]]:
+        """One batched ray cast: per ray (hit body id or -1, link, hit fraction, position, normal); with
+        collision_mask, rays only hit links whose collision-filter group shares a bit with it."""
+        if collision_mask is None:
+            return list(self.client.rayTestBatch(starts, ends))
+        return list(self.client.rayTestBatch(starts, ends, collisionFilterMask=collision_mask))
 
     def contact_bodies(self, body: int) -> list[int]:
         """Ids of the bodies in contact with `body` after the last step (one entry per contact point)."""

@@ -5,47 +5,32 @@ fewest feet on the ground, measured speed and turn rate against the command, and
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields
-from typing import Literal
+from dataclasses import dataclass
 
 import numpy as np
-import pandas as pd
-from pydantic import Field
 
+from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
 from legbots_cli.robots.hexapod.metrics import com_in_support
 from legbots_cli.robots.seastar.gait import command_twist, gait_count
 from legbots_cli.robots.seastar.geometry import N_LEGS, load_geometry
-from legbots_cli.robots.seastar.mounts import Pose2D
 from legbots_cli.robots.seastar.robot import SeaStar, SeaStarCommand
+from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.tasks.base import TaskParams, Unit, UnitContext, UnitOutput
+from legbots_cli.tasks.params.seastar import SeastarWalkParams as Params
 
-Motion = Literal["forward", "backward", "shift_left", "shift_right", "rotate_left", "rotate_right", "arc_left"]
 # unit body commands (forward, lateral, turn) of each named motion; the paper's "shift" and "rotate" are among
 # TS-FQL's actions, "backward" too; arc_left (forward while turning left) is the mix the learned behaviours use
 MOTIONS: dict[str, tuple[float, float, float]] = {
-    "forward": (1.0, 0.0, 0.0), "backward": (-1.0, 0.0, 0.0),
-    "shift_left": (0.0, 1.0, 0.0), "shift_right": (0.0, -1.0, 0.0),
-    "rotate_left": (0.0, 0.0, 1.0), "rotate_right": (0.0, 0.0, -1.0),
+    "forward": (1.0, 0.0, 0.0),
+    "backward": (-1.0, 0.0, 0.0),
+    "shift_left": (0.0, 1.0, 0.0),
+    "shift_right": (0.0, -1.0, 0.0),
+    "rotate_left": (0.0, 0.0, 1.0),
+    "rotate_right": (0.0, 0.0, -1.0),
     "arc_left": (1.0, 0.0, 0.5),
 }
 PAPER_K: int = 5  # legs of the sea-star
 SATURATED_SHARE: float = 0.99  # a servo at >= 99 % of its stall torque counts as saturated
-
-
-class Params(TaskParams):
-    """Knobs of one walking episode (defaults: the robot's geometry.yaml gait; start jitter where the paper is
-    silent)."""
-
-    motion: Motion = "forward"
-    magnitude: float = Field(default=1.0, gt=0.0, le=1.0)  # scales the motion's unit command
-    n_cycles: int = Field(default=5, ge=1, le=200)  # gait cycles walked (geometry.yaml gait.period_s each)
-    settle_s: float = Field(default=0.5, ge=0.0, le=10.0)  # standing time before walking, s
-    jitter_xy_m: float = Field(default=0.01, ge=0.0, le=0.5)  # uniform +- start position jitter, m
-    jitter_yaw_rad: float = Field(default=0.2, ge=0.0, le=math.pi)  # uniform +- start heading jitter, rad
-    jitter_phase: float = Field(default=0.0, ge=0.0, le=1.0)  # uniform [0, x) start phase of the gait cycle
-    dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.01)  # physics time step, s
-    solver_iterations: int = Field(default=50, ge=1, le=500)  # PyBullet constraint-solver iterations per step
 
 
 def episodes(params: Params) -> int:
@@ -132,11 +117,6 @@ class EpisodeRow:
     start_phase: float
 
 
-def _frame(rows: list, row_type: type) -> pd.DataFrame:
-    """Dataclass rows as a table, one column per field in order."""
-    return pd.DataFrame([asdict(r) for r in rows], columns=[f.name for f in fields(row_type)])
-
-
 def _in_start_frame(p0: Pose2D, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     c, s = math.cos(p0.yaw_rad), math.sin(p0.yaw_rad)
     dx, dy = x - p0.x_m, y - p0.y_m
@@ -154,13 +134,26 @@ def _step_row(robot: SeaStar, k: int, phase0: float, names: tuple[str, ...]) -> 
     legs = {f"contact_{n}": bool(on[i]) for i, n in enumerate(names)}
     legs.update({f"swing_planned_{n}": bool(robot.gait.swing[i]) for i, n in enumerate(names)})
     return StepRow(
-        episode=0, step=k, time_s=t, phase=round(float(np.mod(phase0 + t / g.gait.period_s, 1.0)), 9),
-        x_m=float(pose[0]), y_m=float(pose[1]), z_m=float(pose[2]), roll_rad=float(pose[3]),
-        pitch_rad=float(pose[4]), yaw_rad=float(pose[5]), feet_on_ground=int(on.sum()),
-        com_in_support=com_in_support(com[:2], feet[on, :2]), com_x_m=float(com[0]), com_y_m=float(com[1]),
-        fallen=robot.fallen(), max_servo_torque_n_m=float(torque.max()),
+        episode=0,
+        step=k,
+        time_s=t,
+        phase=round(float(np.mod(phase0 + t / g.gait.period_s, 1.0)), 9),
+        x_m=float(pose[0]),
+        y_m=float(pose[1]),
+        z_m=float(pose[2]),
+        roll_rad=float(pose[3]),
+        pitch_rad=float(pose[4]),
+        yaw_rad=float(pose[5]),
+        feet_on_ground=int(on.sum()),
+        com_in_support=com_in_support(com[:2], feet[on, :2]),
+        com_x_m=float(com[0]),
+        com_y_m=float(com[1]),
+        fallen=robot.fallen(),
+        max_servo_torque_n_m=float(torque.max()),
         max_tracking_error_rad=float(np.abs(robot.tracking_error_rad()).max()),
-        servo_saturated_share=float((torque >= SATURATED_SHARE * g.servo.torque_n_m).mean()), **legs)
+        servo_saturated_share=float((torque >= SATURATED_SHARE * g.servo.torque_n_m).mean()),
+        **legs,
+    )
 
 
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
@@ -178,21 +171,16 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     rows: list[StepRow] = []
     settings = WorldSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations)
     with World(settings) as world:
-        world.p.loadURDF("plane.urdf")
-        robot = SeaStar(world, Pose2D(float(xy[0]), float(xy[1]), yaw0), geom, settle_s=params.settle_s,
-                        phase=phase0)
+        world.load_urdf("plane.urdf")
+        robot = SeaStar(world, Pose2D(float(xy[0]), float(xy[1]), yaw0), geom, settle_s=params.settle_s, phase=phase0)
         robot.command(SeaStarCommand(f, lat, turn))
         n = round(params.n_cycles * period / robot.control_dt_s)
         for k in range(n + 1):
             if k > 0:
                 robot.advance(robot.control_dt_s)
             rows.append(_step_row(robot, k, phase0, names))
-    steps = _frame(rows, StepRow)
-    base = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
-    for key, value in unit.condition.items():
-        base[str(key)] = value if np.isscalar(value) else str(value)
-    for i, (key, value) in enumerate((k, v) for k, v in base.items() if k not in steps.columns):
-        steps.insert(i, key, value)
+    steps = table(rows, StepRow)
+    # the unit's identity columns (experiment, unit_id, replicate, seed, grid knobs) are added by the run writer
 
     t = steps.time_s.to_numpy()
     p0 = Pose2D(float(steps.x_m.iloc[0]), float(steps.y_m.iloc[0]), float(steps.yaw_rad.iloc[0]))
@@ -214,28 +202,45 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     swings = steps[[f"swing_planned_{n}" for n in names]].to_numpy(dtype=bool)
     tilt = np.arccos(np.clip(np.cos(steps.roll_rad) * np.cos(steps.pitch_rad), -1.0, 1.0))
     ep = EpisodeRow(
-        episode=0, motion=params.motion, magnitude=params.magnitude,
-        command_forward=f, command_lateral=lat, command_turn=turn,
-        commanded_vx_m_s=twist.vx_m_s, commanded_vy_m_s=twist.vy_m_s,
-        commanded_speed_m_s=planned_speed, commanded_turn_rate_rad_s=twist.wz_rad_s,
-        speed_m_s=speed, cross_speed_m_s=cross, forward_speed_m_s=speed_fwd, lateral_speed_m_s=speed_lat,
+        episode=0,
+        motion=params.motion,
+        magnitude=params.magnitude,
+        command_forward=f,
+        command_lateral=lat,
+        command_turn=turn,
+        commanded_vx_m_s=twist.vx_m_s,
+        commanded_vy_m_s=twist.vy_m_s,
+        commanded_speed_m_s=planned_speed,
+        commanded_turn_rate_rad_s=twist.wz_rad_s,
+        speed_m_s=speed,
+        cross_speed_m_s=cross,
+        forward_speed_m_s=speed_fwd,
+        lateral_speed_m_s=speed_lat,
         turn_rate_rad_s=turn_rate,
         speed_ratio=speed / planned_speed if planned_speed > 0 else float("nan"),
         turn_ratio=turn_rate / twist.wz_rad_s if abs(twist.wz_rad_s) > 0 else float("nan"),
-        distance_m=float(math.hypot(along[-1], side[-1])), yaw_change_rad=float(yaw[-1] - yaw[0]),
-        duration_s=float(t[-1]), n_cycles=params.n_cycles, period_s=period,
+        distance_m=float(math.hypot(along[-1], side[-1])),
+        yaw_change_rad=float(yaw[-1] - yaw[0]),
+        duration_s=float(t[-1]),
+        n_cycles=params.n_cycles,
+        period_s=period,
         min_feet_on_ground=int(steps.feet_on_ground.min()),
         mean_feet_on_ground=float(steps.feet_on_ground.mean()),
-        com_in_support_share=float(steps.com_in_support.mean()), fallen=bool(steps.fallen.any()),
-        max_tilt_rad=float(np.max(tilt)), mean_height_m=float(steps.z_m.mean()),
+        com_in_support_share=float(steps.com_in_support.mean()),
+        fallen=bool(steps.fallen.any()),
+        max_tilt_rad=float(np.max(tilt)),
+        mean_height_m=float(steps.z_m.mean()),
         max_servo_torque_share=float(steps.max_servo_torque_n_m.max() / geom.servo.torque_n_m),
         servo_saturated_share=float(steps.servo_saturated_share.iloc[1:].mean()) if len(steps) > 1 else 0.0,
         max_tracking_error_rad=float(steps.max_tracking_error_rad.max()),
         planned_min_stance_feet=int((~swings).sum(axis=1).min()),
-        gait="ripple5", gait_count_formula=gait_count(PAPER_K), n_legs=N_LEGS,
-        start_x_m=float(xy[0]), start_y_m=float(xy[1]), start_yaw_rad=yaw0, start_phase=phase0)
-    episodes_df = _frame([ep], EpisodeRow)
-    for i, (key, value) in enumerate((k, v) for k, v in base.items() if k not in episodes_df.columns):
-        episodes_df.insert(i, key, value)
+        gait="ripple5",
+        gait_count_formula=gait_count(PAPER_K),
+        n_legs=N_LEGS,
+        start_x_m=float(xy[0]),
+        start_y_m=float(xy[1]),
+        start_yaw_rad=yaw0,
+        start_phase=phase0,
+    )
     ctx.progress(1)
-    return UnitOutput(tables={"episodes": episodes_df, "steps": steps})
+    return UnitOutput(tables={"episodes": table([ep], EpisodeRow), "steps": steps})

@@ -6,11 +6,12 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
+from legbots_cli.contracts import Unit, UnitContext
 from legbots_cli.execution.runner import run_experiment
-from legbots_cli.report.base import REPORTERS, RunData
+from legbots_cli.registry import load_task, tasks
 from legbots_cli.report.seastar_gait import build, geometry_assumptions
+from legbots_cli.results.run import RunData
 from legbots_cli.tasks import seastar_walk as sw
-from legbots_cli.tasks.base import Unit, UnitContext, load_task
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -21,7 +22,7 @@ def _unit(params: sw.Params, seed: int = 21) -> Unit:
 
 def test_registered_and_params_validate():
     assert load_task("seastar_walk") is sw
-    assert REPORTERS["seastar_walk"] == "legbots_cli.report.seastar_gait"
+    assert tasks()["seastar_walk"].reporter == "legbots_cli.report.seastar_gait"
     for bad in ({"motion": "gallop"}, {"magnitude": 0.0}, {"magnitude": 1.5}, {"n_cycles": 0}, {"colour": 1}):
         with pytest.raises(ValidationError):
             sw.Params(**bad)
@@ -38,8 +39,19 @@ def test_seeded_short_walk_moves_forward_on_three_feet_and_is_deterministic():
     assert e.min_feet_on_ground >= 3 and steps.feet_on_ground.min() >= 3
     assert not e.fallen and e.com_in_support_share > 0.99
     assert e.gait_count_formula == 362880
-    for col in ("experiment", "unit_id", "seed", "replicate", "episode", "step", "time_s", "x_m", "y_m", "yaw_rad",
-                "feet_on_ground", "com_in_support", "fallen", "contact_FC", "contact_FL"):
+    for col in (
+        "episode",
+        "step",
+        "time_s",
+        "x_m",
+        "y_m",
+        "yaw_rad",
+        "feet_on_ground",
+        "com_in_support",
+        "fallen",
+        "contact_FC",
+        "contact_FL",
+    ):
         assert col in steps.columns, col
     again = sw.run(_unit(p), UnitContext(rng=np.random.default_rng(21)))
     assert eps.equals(again.tables["episodes"]) and steps.equals(again.tables["steps"])
@@ -48,9 +60,16 @@ def test_seeded_short_walk_moves_forward_on_three_feet_and_is_deterministic():
 
 
 def test_gait_report_from_a_tiny_run(tmp_path: Path):
-    outcome = run_experiment(ROOT / "experiments" / "seastar_gait.yaml", tmp_path / "runs", profile="quick",
-                             replicates=1, overrides=["motion=[forward,rotate_left]", "n_cycles=2"])
+    outcome = run_experiment(
+        ROOT / "experiments" / "seastar_gait.yaml",
+        tmp_path / "runs",
+        profile="quick",
+        replicates=1,
+        overrides=["motion=[forward,rotate_left]", "n_cycles=2"],
+    )
     run = RunData(outcome.path)
+    steps = run.table("steps")
+    assert {"experiment", "unit_id", "seed", "replicate", "motion", "feet_on_ground"} <= set(steps.columns)
     out = tmp_path / "rep"
     out.mkdir()
     sec = build(run, out)

@@ -166,8 +166,9 @@ class RippleGait:
         return feet.copy(), swing.copy()
 
 
-def plan(geom: Geometry, twist: Twist, duration_s: float, dt_s: float, phase0: float = 0.0
-         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def plan(
+    geom: Geometry, twist: Twist, duration_s: float, dt_s: float, phase0: float = 0.0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Run a RippleGait open loop: times (N,), foot targets (N, 5, 3), swing flags (N, 5); sample 0 is the start."""
     gait = RippleGait(geom, phase0)
     n = round(duration_s / dt_s)

@@ -27,8 +27,9 @@ class UnreachableError(ValueError):
         self.target = np.asarray(target, dtype=float)
         self.reason = reason
         x, y, z = self.target
-        super().__init__(f"leg {leg}: foot target ({x:.4f}, {y:.4f}, {z:.4f}) m in the leg frame is unreachable: "
-                         f"{reason}")
+        super().__init__(
+            f"leg {leg}: foot target ({x:.4f}, {y:.4f}, {z:.4f}) m in the leg frame is unreachable: {reason}"
+        )
 
 
 def _rot_z(a: np.ndarray) -> np.ndarray:
@@ -100,8 +101,10 @@ def leg_ik(p: np.ndarray, geom: Geometry, check: bool = True) -> np.ndarray:
             else:
                 j = int(np.argwhere(out_lim[idx])[0][0])
                 lo, hi = np.rad2deg(lim[j])
-                why = (f"{JOINT_NAMES[j]} angle {np.rad2deg(q[idx][j]):.1f} deg is outside its range "
-                       f"[{lo:.0f}, {hi:.0f}] deg")
+                why = (
+                    f"{JOINT_NAMES[j]} angle {np.rad2deg(q[idx][j]):.1f} deg is outside its range "
+                    f"[{lo:.0f}, {hi:.0f}] deg"
+                )
             raise UnreachableError(leg, p[idx], why)
     return q
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import math
 
-from legbots_cli.robots.nxt import Mount, Pose2D
 from legbots_cli.robots.seastar.geometry import Geometry, load_geometry
+from legbots_cli.sim.geometry import Mount, Pose2D
 
 IR_NAMES: tuple[str, str, str] = ("ir_left", "ir_front", "ir_right")
 LIGHT_NAMES: tuple[str, str] = ("light_left", "light_right")

@@ -26,8 +26,9 @@ from legbots_cli.robots.seastar.gait import (
 )
 from legbots_cli.robots.seastar.geometry import N_LEGS, Geometry, load_geometry
 from legbots_cli.robots.seastar.kinematics import body_ik, rest_angles
-from legbots_cli.robots.seastar.mounts import IR_MOUNTS, LIGHT_MOUNTS, Mount, Pose2D
+from legbots_cli.robots.seastar.mounts import IR_MOUNTS, LIGHT_MOUNTS
 from legbots_cli.robots.seastar.urdf import URDF_PATH
+from legbots_cli.sim.geometry import Mount, Pose2D
 from legbots_cli.sim.ir import ROBOT_RAY_GROUP, IRModel, read_ir, read_light
 from legbots_cli.sim.sensors import LightModel
 from legbots_cli.sim.world import World
@@ -63,23 +64,27 @@ class AdvanceStats:
 class SeaStar:
     """One five-legged sea-star in a World, walking by its legs."""
 
-    def __init__(self, world: World, start: Pose2D = ORIGIN, geometry: Geometry | None = None,
-                 urdf_path: Path = URDF_PATH, settle_s: float = SETTLE_S, phase: float = 0.0) -> None:
+    def __init__(
+        self,
+        world: World,
+        start: Pose2D = ORIGIN,
+        geometry: Geometry | None = None,
+        urdf_path: Path = URDF_PATH,
+        settle_s: float = SETTLE_S,
+        phase: float = 0.0,
+    ) -> None:
         self.world = world
         self.geom = g = geometry or load_geometry()
-        p = world.p
-        self._p: Any = p
-        orn = p.getQuaternionFromEuler((0.0, 0.0, start.yaw_rad))
-        self.body = p.loadURDF(str(urdf_path), basePosition=(start.x_m, start.y_m, 0.5), baseOrientation=orn,
-                               flags=p.URDF_USE_INERTIA_FROM_FILE)
-        names = {p.getJointInfo(self.body, j)[1].decode(): j for j in range(p.getNumJoints(self.body))}
+        orn = world.quaternion_from_yaw(start.yaw_rad)
+        self.body = world.load_urdf(str(urdf_path), (start.x_m, start.y_m, 0.5), orn, inertia_from_file=True)
+        names = world.joint_indices(self.body)
         self.joint_ids = [names[f"{k}_{n}"] for n in g.legs.names for k in ("hip", "femur", "knee")]
         self.foot_links = [names[f"foot_{n}"] for n in g.legs.names]
-        n_links = p.getNumJoints(self.body)
+        n_links = world.num_joints(self.body)
         for link in range(-1, n_links):  # sensor rays skip the robot's own links
-            p.setCollisionFilterGroupMask(self.body, link, ROBOT_RAY_GROUP, 0xFFFF)
-        self._base_inertial = np.array(p.getDynamicsInfo(self.body, -1)[3])
-        self._masses = np.array([p.getDynamicsInfo(self.body, j)[0] for j in range(-1, n_links)])
+            world.set_collision_group(self.body, link, ROBOT_RAY_GROUP, 0xFFFF)
+        self._base_inertial = np.array(world.inertial_frame(self.body, -1)[0])
+        self._masses = np.array([world.mass(self.body, j) for j in range(-1, n_links)])
         self._links = list(range(n_links))
         self.gait = RippleGait(g, phase)
         self.twist = Twist()
@@ -97,23 +102,21 @@ class SeaStar:
     # ---- set-up -------------------------------------------------------------------------------------------------
     def _place(self, q: np.ndarray, start: Pose2D) -> None:
         """Set-up only (before walking): level at start, joints at q, feet just above the floor, servos holding q."""
-        p = self._p
+        w = self.world
         flat = np.asarray(q, dtype=float).reshape(-1)
-        for jid, v in zip(self.joint_ids, flat):
-            p.resetJointState(self.body, jid, float(v), 0.0)
-        orn = p.getQuaternionFromEuler((0.0, 0.0, start.yaw_rad))
-        r = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        for jid, v in zip(self.joint_ids, flat, strict=True):
+            w.reset_joint(self.body, jid, float(v), 0.0)
+        orn = w.quaternion_from_yaw(start.yaw_rad)
+        r = np.array(w.rotation_matrix(orn)).reshape(3, 3)
         z = self.geom.stance_z_m + PLACE_CLEARANCE_M
         com = np.array([start.x_m, start.y_m, z]) + r @ self._base_inertial
-        p.resetBasePositionAndOrientation(self.body, com.tolist(), orn)
-        p.resetBaseVelocity(self.body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        w.reset_base(self.body, (float(com[0]), float(com[1]), float(com[2])), orn)
+        w.reset_base_velocity(self.body)
         self._q_set = flat.copy()
         self._send(self._q_set)
 
     def _send(self, q: np.ndarray) -> None:
-        p = self._p
-        p.setJointMotorControlArray(self.body, self.joint_ids, p.POSITION_CONTROL, targetPositions=q.tolist(),
-                                    forces=self._forces, positionGains=self._kp, velocityGains=self._kd)
+        self.world.position_servos(self.body, self.joint_ids, q.tolist(), self._forces, self._kp, self._kd)
 
     # ---- walking ------------------------------------------------------------------------------------------------
     def command(self, cmd: SeaStarCommand) -> None:
@@ -143,15 +146,15 @@ class SeaStar:
 
     # ---- state --------------------------------------------------------------------------------------------------
     def _frame(self) -> tuple[np.ndarray, np.ndarray]:
-        pos, orn = self._p.getBasePositionAndOrientation(self.body)
-        r = np.array(self._p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        pos, orn = self.world.base_pose(self.body)
+        r = np.array(self.world.rotation_matrix(orn)).reshape(3, 3)
         return np.array(pos) - r @ self._base_inertial, r
 
     def pose3d(self) -> np.ndarray:
         """(x, y, z, roll, pitch, yaw) of the body frame (hip-plane centre), m and rad."""
         origin, _ = self._frame()
-        orn = self._p.getBasePositionAndOrientation(self.body)[1]
-        return np.concatenate([origin, self._p.getEulerFromQuaternion(orn)])
+        orn = self.world.base_pose(self.body)[1]
+        return np.concatenate([origin, self.world.euler_from_quaternion(orn)])
 
     def pose(self) -> Pose2D:
         """Body pose on the floor plane: hip-plane centre (x, y) and heading of the FC leg's direction."""
@@ -165,7 +168,7 @@ class SeaStar:
 
     def foot_positions(self) -> np.ndarray:
         """Foot-sphere centres in the world, m, (5, 3)."""
-        st = self._p.getLinkStates(self.body, self.foot_links)
+        st = self.world.link_states(self.body, self.foot_links)
         return np.array([s[4] for s in st])
 
     def foot_contacts(self) -> np.ndarray:
@@ -180,9 +183,8 @@ class SeaStar:
 
     def com(self) -> np.ndarray:
         """Whole-robot centre of mass in the world, m, (3,)."""
-        p = self._p
-        base = np.array(p.getBasePositionAndOrientation(self.body)[0])
-        links = np.array([s[0] for s in p.getLinkStates(self.body, self._links)])
+        base = np.array(self.world.base_pose(self.body)[0])
+        links = np.array([s[0] for s in self.world.link_states(self.body, self._links)])
         pts = np.vstack([base, links])
         return (self._masses[:, None] * pts).sum(axis=0) / self._masses.sum()
 
@@ -195,8 +197,12 @@ class SeaStar:
     def belly_height_m(self) -> float:
         """Height of the body's lowest plate above the floor, m."""
         origin, r = self._frame()
-        return float(origin[2] + r[2, 2] * self.geom.body.bottom_z_m - abs(r[2, 0]) * self.geom.body.radius_m
-                     - abs(r[2, 1]) * self.geom.body.radius_m)
+        return float(
+            origin[2]
+            + r[2, 2] * self.geom.body.bottom_z_m
+            - abs(r[2, 0]) * self.geom.body.radius_m
+            - abs(r[2, 1]) * self.geom.body.radius_m
+        )
 
     def fallen(self) -> bool:
         """Tilted beyond 45 deg, or the belly on the floor (legs collapsed)."""
@@ -204,13 +210,11 @@ class SeaStar:
 
     def joint_angles(self) -> np.ndarray:
         """Measured joint angles (5 legs, 3 joints: hip yaw, femur, knee), rad."""
-        st = self._p.getJointStates(self.body, self.joint_ids)
-        return np.array([s[0] for s in st]).reshape(N_LEGS, 3)
+        return np.array(self.world.joint_states(self.body, self.joint_ids)[0]).reshape(N_LEGS, 3)
 
     def joint_torques(self) -> np.ndarray:
         """Torque each servo applied in the last physics step (5 legs, 3 joints), N*m."""
-        st = self._p.getJointStates(self.body, self.joint_ids)
-        return np.array([s[3] for s in st]).reshape(N_LEGS, 3)
+        return np.array(self.world.joint_torques(self.body, self.joint_ids)).reshape(N_LEGS, 3)
 
     def tracking_error_rad(self) -> np.ndarray:
         """Measured joint angle minus the servo set-point (5, 3), rad."""
@@ -218,19 +222,38 @@ class SeaStar:
 
     def touching(self, bodies: tuple[int, ...] | list[int]) -> bool:
         """Whether any part of the robot touches one of `bodies` (e.g. an arena's walls and obstacles)."""
-        return any(self._p.getContactPoints(self.body, int(b)) for b in bodies)
+        wanted = {int(b) for b in bodies}
+        return any(b in wanted for b in self.world.contact_bodies(self.body))
 
     # ---- sensors ------------------------------------------------------------------------------------------------
-    def ir_readings(self, arena: Any, rng: np.random.Generator, mounts: tuple[Mount, ...] = IR_MOUNTS,
-                    model: IRModel | None = None) -> np.ndarray:
+    def ir_readings(
+        self, arena: Any, rng: np.random.Generator, mounts: tuple[Mount, ...] = IR_MOUNTS, model: IRModel | None = None
+    ) -> np.ndarray:
         """[ir_left, ir_front, ir_right], counts 0..1024 (0 far, 1024 touching); `arena` unused (rays see all)."""
         return read_ir(self.world, self.pose(), mounts, model, rng)
 
-    def light_readings(self, arena: Any, rng: np.random.Generator, mounts: tuple[Mount, ...] = LIGHT_MOUNTS,
-                       model: LightModel | None = None, source_xyz: tuple[float, float, float] | None = None
-                       ) -> np.ndarray:
+    def light_readings(
+        self,
+        arena: Any,
+        rng: np.random.Generator,
+        mounts: tuple[Mount, ...] = LIGHT_MOUNTS,
+        model: LightModel | None = None,
+        source_xyz: tuple[float, float, float] | None = None,
+    ) -> np.ndarray:
         """[light_left, light_right], counts 0..1024: the arena's ambient light plus its light source (the candle,
         or `source_xyz` for a moving light) unless an obstacle blocks the line of sight."""
         src = arena.flame_xyz if source_xyz is None else source_xyz
-        return read_light(self.world, self.pose(), mounts, src, arena.light_at_1m, arena.ambient_light, rng, model,
-                          source_body=getattr(arena, "candle", None))
+        return read_light(
+            self.world,
+            self.pose(),
+            mounts,
+            src,
+            arena.light_at_1m,
+            arena.ambient_light,
+            rng,
+            model,
+            source_body=getattr(arena, "candle", None),
+        )
+
+
+__all__ = ["AdvanceStats", "Pose2D", "SeaStar", "SeaStarCommand"]

@@ -71,7 +71,7 @@ def test_plan_keeps_stance_feet_fixed_on_the_ground_and_reachable(cmd):
     poses = []
     x = np.zeros(2)
     yaw = 0.0
-    for k in range(t.size):
+    for _ in range(t.size):
         poses.append((x.copy(), yaw))
         d, th = se2_step(xi, DT)
         c, s = np.cos(yaw), np.sin(yaw)

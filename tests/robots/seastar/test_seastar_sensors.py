@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from legbots_cli.robots.seastar.mounts import IR_MOUNTS, LIGHT_MOUNTS, Pose2D
+from legbots_cli.robots.seastar.mounts import IR_MOUNTS, LIGHT_MOUNTS
+from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.ir import IRModel, ir_counts, ir_distance_m, read_ir, read_light
 from legbots_cli.sim.sensors import LightModel, light_level
 from legbots_cli.sim.world import World
@@ -25,8 +26,7 @@ def test_ir_scale_end_points_and_monotone():
 
 
 def _box(w, x, y, half=(0.05, 0.3, 0.15)):
-    p = w.p
-    return p.createMultiBody(0.0, p.createCollisionShape(p.GEOM_BOX, halfExtents=half), -1, (x, y, half[2]))
+    return w.static_box(half, (x, y, half[2]), 0.0, (0.5, 0.5, 0.5, 1.0))
 
 
 def test_ir_sees_a_wall_ahead_at_its_distance_and_nothing_else():
@@ -67,7 +67,7 @@ def test_robot_does_not_see_its_own_legs():
     from legbots_cli.robots.seastar.robot import SeaStar, SeaStarCommand
 
     with World() as w:
-        w.p.loadURDF("plane.urdf")
+        w.load_urdf("plane.urdf")
         robot = SeaStar(w)
         robot.command(SeaStarCommand(forward=1.0))
         rng = np.random.default_rng(0)

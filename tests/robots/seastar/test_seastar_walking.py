@@ -4,16 +4,19 @@ import math
 
 import pytest
 
-from legbots_cli.robots.seastar.mounts import Pose2D
 from legbots_cli.robots.seastar.robot import SeaStar, SeaStarCommand
+from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.world import World
 
 CYCLES = 3
 
 
-def _walk(cmd: SeaStarCommand, start: Pose2D = Pose2D(0.0, 0.0, 0.0)):
+ORIGIN = Pose2D(0.0, 0.0, 0.0)
+
+
+def _walk(cmd: SeaStarCommand, start: Pose2D = ORIGIN):
     with World() as w:
-        w.p.loadURDF("plane.urdf")
+        w.load_urdf("plane.urdf")
         robot = SeaStar(w, start)
         p0 = robot.pose()
         robot.command(cmd)
