@@ -26,7 +26,8 @@ candle:
   radius_m: 0.03            # a small lamp, m
   height_m: 0.10
   flame_above_m: 0.02       # bulb centre 0.12 m above the floor, near the light sensors' height
-  light_at_1m: 120.0        # counts added on axis at 1 m (falls off as 1/d^2): 800 counts within ~0.4 m
+  light_at_1m: 400.0         # counts added on axis at 1 m (falls off as 1/d^2): a desk lamp; both side sensors (60 deg off
+                            # axis) read 950 facing it from ~0.5 m, and it is seen (above ambient + noise) across the arena
 homes:
   home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 2.2 m from the light)
   home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x towards box_mid

@@ -18,7 +18,7 @@ params:
   k: 1
   n_episodes: 12            # per robot; 10 robots x 2 coordinators x 12 x <= 120 s fits the 30-minute budget
   timeout_s: 120            # the straight line home3 -> light is 1.6 m, at the 0.064 m/s top speed 25 s
-  iteration_s: 1.0
+  iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1
   params: {n_episodes: 2, timeout_s: 40}   # timing and plumbing only: too short to reach the light

@@ -18,7 +18,7 @@ params:
   k: 1
   n_episodes: 5
   timeout_s: 150
-  iteration_s: 1.0
+  iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1
   params: {n_episodes: 1, timeout_s: 60}

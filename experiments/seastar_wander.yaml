@@ -17,7 +17,7 @@ params:
   k: 1
   n_episodes: 3
   timeout_s: 120            # each episode walks this long, s
-  iteration_s: 1.0          # one FQL iteration = one gait cycle, s
+  iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1
   params: {n_episodes: 1, timeout_s: 60}

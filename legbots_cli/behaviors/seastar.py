@@ -134,14 +134,15 @@ def ramp(x: float, lo: float, hi: float) -> float:
 
 @dataclass(frozen=True)
 class StopSettings:
-    """Stop: the target counts as reached when the brighter light sensor reads at least this (counts)."""
+    """Stop: the target counts as reached when both light sensors read at least this (counts)."""
 
     light_stop: float = 950.0
 
 
 def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
-    """Stop (highest priority): zero command, fully active once the target is reached, otherwise inactive."""
-    return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.max(light)) >= s.light_stop else 0.0)
+    """Stop (highest priority): zero command, fully active once the target is reached (BOTH light sensors at or
+    above light_stop: the robot is close and facing the light), otherwise inactive."""
+    return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.min(light)) >= s.light_stop else 0.0)
 
 
 @dataclass(frozen=True)
@@ -204,6 +205,7 @@ class FQLBehavior:
     system: FQLSystem
     action_names: tuple[str, ...]
     pending: Proposal | None = field(default=None, init=False)
+    pending_weight: float = field(default=1.0, init=False)
 
     @classmethod
     def create(
@@ -233,16 +235,20 @@ class FQLBehavior:
         v = np.clip(self.system.inferred_action(phi, chosen), -1.0, 1.0)
         return Proposal(phi, chosen, SeaResponse((float(v[0]), float(v[1]), float(v[2])), float(activation)))
 
-    def commit(self, proposal: Proposal) -> None:
-        """The coordinator applied (part of) this response: learn from its outcome at the next observe."""
+    def commit(self, proposal: Proposal, weight: float = 1.0) -> None:
+        """The coordinator applied (part of) this response: learn from its outcome at the next observe, with the
+        step scaled by `weight`, the response's share of the executed command (its contribution, clipped to 1)."""
         self.pending = proposal
+        self.pending_weight = min(1.0, max(0.0, float(weight)))
 
     def observe(self, reward: float, x_next: Sequence[float] | np.ndarray, terminal: bool = False) -> float | None:
         """One FQL update of the pending transition; returns the TD error, None when nothing was pending."""
         if self.pending is None:
             return None
         p, self.pending = self.pending, None
-        return self.system.learner.update(p.phi, p.chosen, reward, self.system.firing(x_next), terminal)
+        return self.system.learner.update(
+            p.phi, p.chosen, reward, self.system.firing(x_next), terminal, weight=self.pending_weight
+        )
 
     def drop(self) -> None:
         """Forget the pending transition (episode cut off before its outcome was seen)."""

@@ -135,20 +135,30 @@ class FuzzyQ:
         return np.argmax(self.q, axis=1)
 
     def update(
-        self, phi: np.ndarray, chosen: np.ndarray, reward: float, phi_next: np.ndarray | None, terminal: bool = False
+        self,
+        phi: np.ndarray,
+        chosen: np.ndarray,
+        reward: float,
+        phi_next: np.ndarray | None,
+        terminal: bool = False,
+        weight: float = 1.0,
     ) -> float:
-        """One TD update of the q's chosen at x (firing phi) after reward r and next firing phi_next; returns dQ."""
+        """One TD update of the q's chosen at x (firing phi) after reward r and next firing phi_next; returns dQ.
+
+        `weight` in [0, 1] scales the step (alpha * weight): the share of the executed command that this system's
+        action made up when a coordinator blended it with others (1: it acted alone)."""
         bootstrap = 0.0 if terminal or phi_next is None else self.value(phi_next)
         td = float(reward) + self.gamma * bootstrap - self.q_value(phi, chosen)
         idx = np.flatnonzero(chosen >= 0)
+        step = self.alpha * float(weight)
         if self.trace_lambda > 0.0:
             self.traces *= self.gamma * self.trace_lambda
             self.traces[idx, chosen[idx]] += phi[idx]
-            self.q += self.alpha * td * self.traces
+            self.q += step * td * self.traces
             if terminal:
                 self.traces[:] = 0.0
         else:
-            self.q[idx, chosen[idx]] += self.alpha * td * phi[idx]
+            self.q[idx, chosen[idx]] += step * td * phi[idx]
         self.updates += 1
         return td
 

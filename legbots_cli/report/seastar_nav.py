@@ -316,13 +316,13 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"thresholds {p.get('light_low')} and {p.get('light_high')}.",
         f"Activations: OA rises linearly from 0 at IR {p.get('ir_on')} to 1 at {p.get('ir_full')} (\"proportional "
         f"to the distance\" read as growing with nearness); TS from 0 at light {p.get('light_on')} to 1 at "
-        f"{p.get('light_full')}; stop is 1 when a light reading reaches {p.get('light_stop')} (the target is reached) "
+        f"{p.get('light_full')}; stop is 1 when both light readings reach {p.get('light_stop')} (the target is reached) "
         f"else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
         f"+/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s.",
         f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
-        f"sampled {p.get('samples_per_iteration')} times during it. A behaviour learns from an iteration when its "
-        "contribution to the coordinated command was above zero (competitive: it won; hybrid: its node weight), "
-        "the same rule for both coordinators.",
+        f"sampled {p.get('samples_per_iteration')} times during it. A behaviour learns from an iteration in proportion "
+        "to its contribution to the executed command (learning rate alpha x c, c its coefficient in the coordinated "
+        "command: competitive 1 for the winner, 0 otherwise; hybrid its node weight), the same rule for both.",
         f"FQL: alpha {p.get('alpha')}, gamma {p.get('gamma')}, per-rule epsilon-greedy {p.get('epsilon')}, q "
         f"initialised to {p.get('q_init')}, eligibility traces lambda {p.get('trace_lambda')} (0 = off); the "
         "q-tables are kept across the episodes of a robot; reaching the target is terminal.",

@@ -7,8 +7,9 @@ Behaviours, highest priority first: stop > obstacle avoidance (OA-FQL) > target 
 One FQL iteration = one coordinated command held for `iteration_s` (default one gait cycle of the robot) while
 the sensors are sampled `samples_per_iteration` times; d_s of eqs. (8)-(9) is the largest IR / light reading over
 those samples, and a collision is a new contact of the robot with a wall or obstacle during the iteration.  An FQL
-behaviour learns from an iteration when the coordinator gave its response a non-zero contribution (competitive:
-it won; hybrid: its node weight was above zero); the same rule under both coordinators.  The q-tables carry over
+behaviour learns from an iteration in proportion to its share c of the executed command (learning rate alpha c;
+competitive: c = 1 for the winner, 0 for the others; hybrid: c = its coefficient in the node hierarchy's output);
+the same rule under both coordinators, as FQL itself credits each rule in proportion to its firing strength.  The q-tables carry over
 from episode to episode within a unit; each episode restarts from the (jittered) home pose, the robot put down by
 hand.  An episode ends when stop fires (the target is reached: success), the robot falls, or at `timeout_s`.
 An episode's reward is the sum of the eq. (8) and (9) rewards over all its iterations, learned from or not (a
@@ -191,7 +192,7 @@ def run_episode(
         if p.learn:
             for name, b in fql.items():
                 if out.contributions[name] > 0.0:
-                    b.commit(props[name])
+                    b.commit(props[name], out.contributions[name])
         timer("fql", time.perf_counter() - tic)
         robot.command(
             SeaStarCommand(forward=float(out.command[0]), lateral=float(out.command[1]), turn=float(out.command[2]))

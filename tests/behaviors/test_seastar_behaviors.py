@@ -72,7 +72,8 @@ def test_activations_grow_with_nearness_and_light() -> None:
     t = TSSettings(light_on=250.0, light_full=450.0)
     assert ts_activation(np.array([100.0, 350.0]), t) == pytest.approx(0.5)
     assert stop(np.array([949.0, 100.0]), StopSettings(950.0)).activation == 0.0
-    halt = stop(np.array([10.0, 960.0]), StopSettings(950.0))
+    assert stop(np.array([10.0, 960.0]), StopSettings(950.0)).activation == 0.0  # one side bright: not facing it
+    halt = stop(np.array([955.0, 960.0]), StopSettings(950.0))
     assert halt.activation == 1.0 and halt.command == (0.0, 0.0, 0.0)
     w = wander(WanderState(turn=0.3, drawn_at_s=0.0), SeaWanderSettings(speed=0.8))
     assert w.command == (0.8, 0.0, 0.3) and w.activation == 1.0
@@ -136,6 +137,10 @@ def test_fql_behaviour_propose_commit_observe() -> None:
     assert np.count_nonzero(p.chosen >= 0) == 2 and set(p.chosen[p.chosen >= 0]) == {0}
     assert p.response.command == pytest.approx(OA_ACTIONS[0].vector) and p.response.activation == 0.6
     assert b.observe(1.0, [0.0, 0.0, 0.0]) is None  # nothing committed yet
+    before = b.system.learner.q.copy()
+    b.commit(p, weight=0.0)  # contributed nothing to the executed command: no change
+    b.observe(-1.0, [0.0, 0.0, 0.0])
+    np.testing.assert_array_equal(b.system.learner.q, before)
     b.commit(p)
     td = b.observe(-1.0, [0.0, 0.0, 0.0])
     assert td == pytest.approx(-1.0 + 0.9 * 1.0 - 1.0)

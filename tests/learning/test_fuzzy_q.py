@@ -103,6 +103,15 @@ def test_one_dimensional_toy_converges_to_known_optimum() -> None:
     assert err < 1e-9
 
 
+def test_weight_scales_the_step() -> None:
+    """weight w gives the update of learning rate alpha * w (a coordinator's share of the executed command)."""
+    a, b = FuzzyQ(2, 2, alpha=0.5, gamma=0.0), FuzzyQ(2, 2, alpha=0.25, gamma=0.0)
+    phi, c = np.array([0.6, 0.4]), np.array([1, 0])
+    a.update(phi, c, 1.0, None, terminal=True, weight=0.5)
+    b.update(phi, c, 1.0, None, terminal=True)
+    np.testing.assert_allclose(a.q, b.q)
+
+
 def test_traces_off_by_default_and_lambda_zero_is_plain_update() -> None:
     """lambda = 0 with traces gives the same q's as no traces; lambda > 0 also credits the previous choice."""
     a = FuzzyQ(3, 2, alpha=0.5, gamma=0.9)

@@ -58,7 +58,7 @@ class SeastarNavParams(TaskParams):
     learn: bool = True  # FQL updates on (off: the q-tables stay at q_init)
     n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over
     timeout_s: float = Field(default=120.0, gt=0.0, le=36_000.0)  # an episode ends unfinished after this, s
-    iteration_s: float = Field(default=1.0, gt=0.0, le=10.0)  # one FQL iteration: one command held this long, s
+    iteration_s: float = Field(default=1.2, gt=0.0, le=10.0)  # one FQL iteration: one command held (1 gait cycle), s
     samples_per_iteration: int = Field(default=4, ge=1, le=100)  # sensor reads while the command runs
     alpha: float = Field(default=0.2, gt=0.0, le=1.0)  # FQL learning rate
     gamma: float = Field(default=0.9, ge=0.0, lt=1.0)  # discount
@@ -69,11 +69,11 @@ class SeastarNavParams(TaskParams):
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
-    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: target reached at this light reading
+    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: both light sensors at least this (reached)
     ir_on: float = Field(default=150.0, ge=0.0, le=1024.0)  # OA activation 0 below this IR reading (~0.3 m)
     ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
-    light_on: float = Field(default=170.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient + noise)
-    light_full: float = Field(default=400.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading
+    light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)
+    light_full: float = Field(default=300.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading (eq. 9's 300)
     wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
     wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
     wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)
