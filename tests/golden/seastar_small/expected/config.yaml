@@ -16,7 +16,7 @@ params:
   light: static
   n_episodes: 3
   timeout_s: 6
-  iteration_s: 1.0
+  iteration_s: 1.2
 file: /work/wt/seastar/tests/golden/seastar_small/experiment.yaml
 resolved_params:
 - arena: cluttered
@@ -27,7 +27,7 @@ resolved_params:
   learn: true
   n_episodes: 3
   timeout_s: 6.0
-  iteration_s: 1.0
+  iteration_s: 1.2
   samples_per_iteration: 4
   alpha: 0.2
   gamma: 0.9
@@ -41,8 +41,8 @@ resolved_params:
   light_stop: 950.0
   ir_on: 150.0
   ir_full: 600.0
-  light_on: 170.0
-  light_full: 400.0
+  light_on: 160.0
+  light_full: 300.0
   wander_speed: 0.8
   wander_turn_max: 0.5
   wander_period_s: 4.0
@@ -120,7 +120,7 @@ resolved_params:
   learn: true
   n_episodes: 3
   timeout_s: 6.0
-  iteration_s: 1.0
+  iteration_s: 1.2
   samples_per_iteration: 4
   alpha: 0.2
   gamma: 0.9
@@ -134,8 +134,8 @@ resolved_params:
   light_stop: 950.0
   ir_on: 150.0
   ir_full: 600.0
-  light_on: 170.0
-  light_full: 400.0
+  light_on: 160.0
+  light_full: 300.0
   wander_speed: 0.8
   wander_turn_max: 0.5
   wander_period_s: 4.0

@@ -12,4 +12,4 @@ params:
   light: static
   n_episodes: 3
   timeout_s: 6              # short episodes keep the whole run under 20 s
-  iteration_s: 1.0
+  iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
