@@ -38,7 +38,7 @@ def test_env_hooks_add_a_task_and_its_reporter(monkeypatch: pytest.MonkeyPatch) 
 
 def test_benches_have_a_quick_default_set() -> None:
     quick = [n for n, b in registry.benches().items() if b.quick]
-    assert sorted(quick) == ["hexapod", "learning", "qlearning", "rewards", "sim"]
+    assert sorted(quick) == ["hexapod", "learning", "qlearning", "rewards", "seastar", "sim"]
 
 
 def test_reading_the_registry_imports_no_task() -> None:
