@@ -226,6 +226,25 @@ def findings(eps: pd.DataFrame) -> list[Finding]:
     return out
 
 
+def gait_count_table(swing_fraction: float, beta: float, order: tuple[str, ...]) -> pd.DataFrame:
+    """The paper's gait count beside the gait used."""
+    return pd.DataFrame(
+        [
+            {
+                "legs k": 5,
+                "paper: possible gaits N = (2k-1)!": gait_count(5),
+                "gaits used here": 1,
+                "gait": "five-leg ripple",
+                "swing order": ", ".join(order),
+                "swing share": f"{swing_fraction:.2f}",
+                "duty factor β": f"{beta:.2f}",
+                "legs in the air": "1-2, never neighbours",
+                "planned feet down": "3-4",
+            }
+        ]
+    )
+
+
 def build(run: RunData, out: Path) -> Section:
     """The sea-star gait report section (figures written into `out`)."""
     geom = load_geometry()
@@ -245,6 +264,7 @@ def build(run: RunData, out: Path) -> Section:
         f"A command of 1 is {max_speed_m_s(geom):.4f} m/s or {max_turn_rad_s(geom):.3f} rad/s planned.\n\n"
         "![planned gait schedule](gait_schedule.png)\n"
     )
+    md.append(_md_table(gait_count_table(geom.gait.swing_fraction, beta, tuple(geom.gait.swing_order))))
     schedule_figure(names, out / "gait_schedule.png")
     findings_list: list[Finding] = []
     if len(eps):
