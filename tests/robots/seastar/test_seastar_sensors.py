@@ -74,3 +74,41 @@ def test_robot_does_not_see_its_own_legs():
         for _ in range(6):
             robot.advance(0.2)
             assert np.all(robot.ir_readings(None, rng, model=QUIET) == 0.0)
+
+
+def test_walking_into_a_wall_touches_it_and_the_ir_rises():
+    from legbots_cli.robots.seastar.robot import SeaStar, SeaStarCommand
+
+    with World() as w:
+        w.load_urdf("plane.urdf")
+        wall = _box(w, 0.45, 0.0, half=(0.05, 0.5, 0.15))  # face at x = 0.40 m
+        robot = SeaStar(w)
+        rng = np.random.default_rng(1)
+        first = robot.ir_readings(None, rng, model=QUIET)[1]
+        assert not robot.touching([wall])
+        robot.command(SeaStarCommand(forward=1.0))
+        touched = False
+        for _ in range(40):
+            robot.advance(0.2)
+            if robot.touching([wall]):
+                touched = True
+                break
+        assert touched
+        assert robot.ir_readings(None, rng, model=QUIET)[1] > first + 200
+
+
+def test_light_readings_follow_a_moved_source():
+    from types import SimpleNamespace
+
+    from legbots_cli.robots.seastar.robot import SeaStar
+
+    arena = SimpleNamespace(flame_xyz=(1.0, 0.0, 0.1), light_at_1m=60.0, ambient_light=200.0, candle=None)
+    with World() as w:
+        w.load_urdf("plane.urdf")
+        robot = SeaStar(w, settle_s=0.1)
+        lm = LightModel(noise=0.0)
+        ahead = robot.light_readings(arena, np.random.default_rng(0), model=lm)
+        behind = robot.light_readings(arena, np.random.default_rng(0), model=lm, source_xyz=(-1.0, 0.0, 0.1))
+        left = robot.light_readings(arena, np.random.default_rng(0), model=lm, source_xyz=(0.0, 0.5, 0.1))
+        assert np.all(ahead > 200.0) and np.all(behind == 200.0)  # both sensors face forward of the sides
+        assert left[0] > left[1]  # the light on the left reads higher on the left sensor
