@@ -5,7 +5,7 @@
 # are seen by the IR and they hide the light. The light is a candle-like source in the far corner; `light_path`
 # scripts the paper's "moving light source, displaced manually" for the moving-light condition.
 name: cluttered
-description: "Reconstructed Figs. 9-10 arena: 2.4 x 2.0 m, six obstacles, light top right, three homes"
+description: "Reconstructed Figs. 9-10 arena: 2.4 x 2.0 m, six obstacles, light upper right, three homes"
 size_x_m: 2.4
 size_y_m: 2.0
 wall_height_m: 0.3          # hardboard arena wall, m
@@ -18,24 +18,25 @@ boxes:                      # every obstacle wider than the 0.23 m gap between t
   - {name: box_top, x_m: 0.80, y_m: 1.55, size_x_m: 0.40, size_y_m: 0.30, height_m: 0.25}
 cylinders:
   - {name: cyl_a, x_m: 0.70, y_m: 0.95, radius_m: 0.15, height_m: 0.25}
-  - {name: cyl_b, x_m: 1.55, y_m: 1.65, radius_m: 0.13, height_m: 0.25}
-  - {name: cyl_c, x_m: 2.05, y_m: 1.10, radius_m: 0.13, height_m: 0.25}
-candle:
-  x_m: 2.10
-  y_m: 1.70
+  - {name: cyl_b, x_m: 1.40, y_m: 1.75, radius_m: 0.13, height_m: 0.25}
+  - {name: cyl_c, x_m: 2.10, y_m: 0.90, radius_m: 0.13, height_m: 0.25}
+candle:                     # the light stands 0.45-0.55 m from the walls: the robot can face it without the IR
+                            # seeing a wall (the first layout's corner light kept obstacle avoidance active there)
+  x_m: 1.90
+  y_m: 1.45
   radius_m: 0.03            # a small lamp, m
   height_m: 0.10
   flame_above_m: 0.02       # bulb centre 0.12 m above the floor, near the light sensors' height
-  light_at_1m: 400.0         # counts added on axis at 1 m (falls off as 1/d^2): a desk lamp; both side sensors (60 deg off
+  light_at_1m: 400.0        # counts added on axis at 1 m (falls off as 1/d^2): a desk lamp; both side sensors (60 deg off
                             # axis) read 950 facing it from ~0.5 m, and it is seen (above ambient + noise) across the arena
 homes:
-  home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 2.2 m from the light)
+  home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 1.9 m from the light)
   home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x towards box_mid
-  home3: {x_m: 1.00, y_m: 0.45, heading_rad: 0.85}   # bottom middle, facing the light 1.6 m away with box_mid half in the way
-light_path:                 # moving light: carried from the corner down the right side, inwards past box_mid and back, slower than the robot
+  home3: {x_m: 1.00, y_m: 0.45, heading_rad: 0.84}   # bottom middle, facing the light 1.35 m away with box_mid half in the way
+light_path:                 # moving light: carried right, down towards cyl_c, inwards above box_mid and back, slower than the robot
   waypoints:
-    - {x_m: 2.20, y_m: 1.30}
-    - {x_m: 1.60, y_m: 1.30}
+    - {x_m: 2.15, y_m: 1.25}
+    - {x_m: 1.70, y_m: 1.30}
   speed_m_s: 0.01           # a slow hand, m/s (the robot walks several times faster)
   start_s: 10.0             # the light stays put for the first 10 s
   loop: true

@@ -149,8 +149,8 @@ def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
 class OASettings:
     """Activation ramp of obstacle avoidance over the largest IR reading (counts)."""
 
-    ir_on: float = 50.0  # below this nothing is seen: activation 0
-    ir_full: float = D_COLLIDE  # at and above this fully active
+    ir_on: float = D_K  # below this (eq. 8's 'far') activation 0
+    ir_full: float = 600.0  # at and above this fully active (the sea-star's feet touch at about 570 counts)
 
 
 def oa_activation(ir: np.ndarray, s: OASettings) -> float:
@@ -162,8 +162,8 @@ def oa_activation(ir: np.ndarray, s: OASettings) -> float:
 class TSSettings:
     """Activation ramp of target search over the largest light reading (counts)."""
 
-    light_on: float = 250.0  # the light is not seen below this (ambient): activation 0
-    light_full: float = 450.0  # fully active above this
+    light_on: float = 160.0  # the light is not seen below this (ambient 150 + noise): activation 0
+    light_full: float = LIGHT_LOW  # fully active above this
 
 
 def ts_activation(light: np.ndarray, s: TSSettings) -> float:

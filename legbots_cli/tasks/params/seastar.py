@@ -70,7 +70,7 @@ class SeastarNavParams(TaskParams):
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
     light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: both light sensors at least this (reached)
-    ir_on: float = Field(default=150.0, ge=0.0, le=1024.0)  # OA activation 0 below this IR reading (~0.3 m)
+    ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m)
     ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
     light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)
     light_full: float = Field(default=300.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading (eq. 9's 300)

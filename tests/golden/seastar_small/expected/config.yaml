@@ -39,7 +39,7 @@ resolved_params:
   light_low: 300.0
   light_high: 800.0
   light_stop: 950.0
-  ir_on: 150.0
+  ir_on: 300.0
   ir_full: 600.0
   light_on: 160.0
   light_full: 300.0
@@ -132,7 +132,7 @@ resolved_params:
   light_low: 300.0
   light_high: 800.0
   light_stop: 950.0
-  ir_on: 150.0
+  ir_on: 300.0
   ir_full: 600.0
   light_on: 160.0
   light_full: 300.0
