@@ -14,16 +14,21 @@ from legbots_cli.behaviors import (
     WanderSettings,
     WanderState,
     avoid,
+    avoid_vector,
     seek,
+    seek_vector,
     stop,
     wander,
     wander_update,
+    wander_vector,
 )
+from legbots_cli.behaviors.readings import RangeLatch
 from legbots_cli.config.arena import load_arena
 from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
-from legbots_cli.coordination.motor_schema import motor_schema
+from legbots_cli.coordination.motor_schema import SchemaDrive, motor_schema
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
+from legbots_cli.robots.nxt import NXT_MOUNTS
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start, open_scene
@@ -84,14 +89,20 @@ def episodes(params: Params) -> int:
 
 
 def _decide(params: Params, r: Readings, wstate: WanderState) -> Decision:
-    a = avoid(r, AvoidSettings(params.us_near_cm, params.us_very_near_cm, params.avoid_speed, params.avoid_turn))
+    av = AvoidSettings(
+        params.us_near_cm, params.us_very_near_cm, params.avoid_speed, params.avoid_turn, NXT_MOUNTS.us_left.yaw_rad
+    )
+    sk = SeekSettings(params.light_near, params.cruise_speed, params.seek_turn_gain, NXT_MOUNTS.light_left.yaw_rad)
+    wa = WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s)
     s = stop(r, StopSettings(params.light_stop))
-    k = seek(r, SeekSettings(params.light_near, params.cruise_speed, params.seek_turn_gain))
-    w = wander(wstate, WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s))
     if params.coordinator == "subsumption":
-        return subsumption(a, s, k, w)
-    gains = {"avoid": params.gain_avoid, "stop": 1.0, "seek": params.gain_seek, "wander": params.gain_wander}
-    return motor_schema(a, s, k, w, gains)
+        return subsumption(avoid(r, av), s, seek(r, sk), wander(wstate, wa))
+    vectors = {
+        "avoid": avoid_vector(r, av, params.gain_avoid),
+        "seek": seek_vector(r, sk, params.gain_seek),
+        "wander": wander_vector(wstate, wa, params.gain_wander),
+    }
+    return motor_schema(vectors, s.active, SchemaDrive(params.cruise_speed, params.schema_turn_gain))
 
 
 def _clearance(world: World, robot: int, solids: tuple[int, ...]) -> float:
@@ -116,7 +127,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             world,
             arena,
             start,
-            UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm),
+            UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm, params.us_min_range_cm),
             LightModel(params.light_cos_power, params.light_noise),
         )
         robot, sensors, solids = scene.robot, scene.sensors, scene.built.solid
@@ -139,11 +150,13 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         ever_seen = False
         success = False
         t_hit = float("nan")
+        latch = RangeLatch(params.us_near_cm)
         pose = robot.pose()
         k = 0
         for k in range(max_steps + 1):
             t = world.t_s - t0
-            readings = sensors.read(pose, rng)
+            contacts.update(world, robot.body)
+            readings = latch.apply(sensors.read(pose, rng), *contacts.sides(pose))
             wstate = wander_update(
                 wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s), rng
             )
@@ -152,7 +165,6 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             seen += int(in_sight)
             ever_seen = ever_seen or in_sight
             lost_steps += int(ever_seen and not in_sight)
-            contacts.update(world, robot.body)
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
             if k % log_every == 0 or d.stop or k == max_steps:
                 w = {b: float(d.weights.get(b, 0.0)) for b in BEHAVIORS}
