@@ -351,7 +351,7 @@ def build(run: RunData, out: Path) -> Section:
     group = (
         "coordinator" if len(grid.get("coordinator", [])) > 1 else ("light" if len(grid.get("light", [])) > 1 else None)
     )
-    if group and not steps.empty:
+    if group and not steps.empty and group not in steps.columns:  # the run writer adds grid knobs to every table
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
     md = [
         f"Reproduced from {run.provenance()}.\n",

@@ -2,11 +2,24 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
 
-from legbots_cli.report.seastar_nav import episodes_to_criterion, min_one_sided_p, verdict
+from legbots_cli.execution.runner import run_experiment
+from legbots_cli.report.seastar_nav import build, episodes_to_criterion, min_one_sided_p, verdict
+from legbots_cli.results.run import RunData
+
+TINY = """name: seastar_tiny
+task: seastar_nav
+seed: 3
+replicates: 1
+grid:
+  coordinator: [hybrid, competitive]
+params: {arena: cluttered, home: home3, light: moving, n_episodes: 2, timeout_s: 2.4}
+"""
 
 
 def _unit(success: list[bool], collisions: list[int]) -> pd.DataFrame:
@@ -40,3 +53,17 @@ def test_verdicts() -> None:
     never = np.full(5, n + 1)
     fb = verdict({"hybrid": never, "competitive": never}, {"hybrid": few, "competitive": many}, n)
     assert fb.held is True and "fallback" in fb.evidence
+
+
+def test_build_on_a_tiny_run(tmp_path: Path) -> None:
+    """A real two-unit run (moving light, 2 episodes of 2 iterations) turns into a report with every section."""
+    exp = tmp_path / "seastar_tiny.yaml"
+    exp.write_text(TINY)
+    out = run_experiment(exp, tmp_path / "runs", workers=1)
+    assert out.status == "complete"
+    section = build(RunData(out.path), tmp_path / "report")
+    for png in ("trajectories.png", "learning_curves.png", "rules_avoid.png", "rules_search.png"):
+        assert (tmp_path / "report" / png).is_file()
+    claim = [f for f in section.findings if f.claim.startswith("Hybrid coordination")]
+    assert len(claim) == 1 and claim[0].held is None and "not testable" in claim[0].evidence
+    assert any("turn_left" in a for a in section.assumptions)
