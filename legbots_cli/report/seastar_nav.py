@@ -22,7 +22,7 @@ from legbots_cli.behaviors.seastar import oa_partitions, ts_partitions  # noqa: 
 from legbots_cli.config.arena import load_arena  # noqa: E402
 from legbots_cli.learning.fuzzy_q import FQLSystem  # noqa: E402
 from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.coordination import draw_arena  # noqa: E402
+from legbots_cli.report.figures import draw_arena  # noqa: E402
 from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
 
 PNG_META = {"Software": None}  # no version string in the PNGs, so rebuilt reports diff cleanly

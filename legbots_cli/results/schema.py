@@ -50,6 +50,19 @@ COLUMNS: dict[str, Column] = {
     "selection": Column("", "gait-learning action selection: random, egreedy_<eps>, softmax, ucb"),
     "reward_kind": Column("", "gait-learning reward: functional (5.6), fuzzy6 or fuzzy_lambda (5.7)"),
     "iterations": Column("", "learning iterations: of the trial (Q-navigation episodes), of the unit (gait learning)"),
+    # sea-star navigation (issue 9)
+    "k": Column("", "Carreras hybrid-node exponent k (hybrid coordinator only)"),
+    "light": Column("", "light source of the sea-star arena: none, static or moving"),
+    "episode": Column("", "episode number of a unit, from 1"),
+    "reward_search": Column(
+        "",
+        "sum of the target-search FQL rewards (eq. 9) in the episode",
+        "NaN = no light in this condition (no target search)",
+    ),
+    "updates_avoid": Column("", "fuzzy Q-learning updates of the obstacle-avoidance module in the episode"),
+    "updates_search": Column("", "fuzzy Q-learning updates of the target-search module in the episode"),
+    "coverage": Column("", "fraction of the arena's grid cells the robot visited in the episode"),
+    "min_feet_on_ground": Column("", "fewest feet on the ground at any step of the episode"),
     # reach-target and Q-navigation episodes
     "success": Column("", "the episode reached its goal (candle: stop fired; obstacle task: goal line or stop)"),
     "time_to_target_s": Column(

@@ -17,7 +17,7 @@ params:
   n_episodes: 3
   timeout_s: 6
   iteration_s: 1.2
-file: /work/wt/seastar/tests/golden/seastar_small/experiment.yaml
+file: /work/wt/h11/tests/golden/seastar_small/experiment.yaml
 resolved_params:
 - arena: cluttered
   home: home1
