@@ -14,6 +14,7 @@ from legbots_cli.commands.run import do_run
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
+from legbots_cli.execution.pool import WorkerPool
 
 
 @guarded
@@ -34,12 +35,20 @@ def reproduce(
         missing = set(only) - {f.stem for f in files}
         if missing:
             raise ConfigError(f"unknown experiment(s): {', '.join(sorted(missing))}", field="--only")
-    for f in files:  # validate all first: a bad file stops everything before any run starts
-        load_experiment(f, profile=profile)  # type: ignore[arg-type]
+    # validate all first: a bad file stops everything before any run starts
+    tasks = [load_experiment(f, profile=profile).task for f in files]  # type: ignore[arg-type]
     runs = []
-    for f in files:
-        console.note(f"== {f.stem} ({profile} profile)")
-        runs.append(do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False))
+    pool = WorkerPool(workers, tasks) if workers > 1 else None  # one warm pool for every experiment
+    try:
+        for f in files:
+            console.note(f"== {f.stem} ({profile} profile)")
+            runs.append(do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False, pool=pool))
+    except BaseException:
+        if pool is not None:
+            pool.kill()
+        raise
+    if pool is not None:
+        pool.close()
     if bench:
         from legbots_cli.commands.bench import run_bench
 

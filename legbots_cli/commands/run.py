@@ -59,15 +59,16 @@ def _terminate_as_interrupt(signum: int, frame: object) -> None:
 
 
 def do_run(experiment: str, out: Path, profile: str, seed: int | None, replicates: int | None, sets: list[str],
-           workers: int, executor: str, ray_address: str | None, resume: Path | None, quiet: bool) -> Path:
-    """Run one experiment and print its run directory; exit 3 if a unit failed."""
+           workers: int, executor: str, ray_address: str | None, resume: Path | None, quiet: bool,
+           pool: runner.WorkerPool | None = None) -> Path:
+    """Run one experiment (on `pool` if given) and print its run directory; exit 3 if a unit failed."""
     label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate_as_interrupt)
     outcome = runner.run_experiment(experiment, out, profile=profile, overrides=sets, seed=seed,  # type: ignore[arg-type]
                                     replicates=replicates, workers=workers, executor=executor,  # type: ignore[arg-type]
                                     ray_address=ray_address, resume=resume,
-                                    progress=RichProgress(label, enabled=not quiet))
+                                    progress=RichProgress(label, enabled=not quiet), pool=pool)
     if outcome.status != "complete":
         console.error(f"{len(outcome.failed)} of {outcome.n_units} units failed; see {outcome.path}/manifest.json; "
                       f"rerun them with: legbots run --resume {outcome.path}")

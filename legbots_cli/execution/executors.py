@@ -1,15 +1,13 @@
-"""Executors: in-process (one worker), a spawn-based process pool (default), or Ray on a cluster."""
+"""Executors: in-process (one worker), a warm process pool (default, execution/pool.py), or Ray on a cluster."""
 
 from __future__ import annotations
 
-import multiprocessing as mp
-import queue as queue_mod
 from collections.abc import Callable, Iterator
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any
 
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.execution.worker import execute_unit, execute_unit_pooled
+from legbots_cli.execution.pool import WorkerPool
+from legbots_cli.execution.worker import execute_unit
 from legbots_cli.tasks.base import Unit
 
 OnEpisodes = Callable[[int], None]
@@ -23,35 +21,13 @@ def run_in_process(task: str, units: list[Unit], run_path: str, cache_dir: str |
 
 
 def run_in_pool(task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes,
-                workers: int) -> Iterator[dict[str, Any]]:
-    """Run units over a pool of spawned processes; each builds its own physics world."""
-    ctx = mp.get_context("spawn")
-    with ctx.Manager() as manager:
-        q = manager.Queue()
-        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            pending = {pool.submit(execute_unit_pooled, task, u, run_path, cache_dir, q) for u in units}
-            try:
-                while pending:
-                    done, pending = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)
-                    _drain(q, on_episodes)
-                    for f in done:
-                        yield f.result()
-                _drain(q, on_episodes)
-            except BaseException:  # Ctrl-C / SIGTERM: stop the workers now; their units in flight are lost
-                for p in list((getattr(pool, "_processes", None) or {}).values()):
-                    p.terminate()
-                pool.shutdown(wait=False, cancel_futures=True)
-                raise
-
-
-def _drain(q: Any, on_episodes: OnEpisodes) -> None:
-    while True:
-        try:
-            on_episodes(q.get_nowait())
-        except queue_mod.Empty:
-            return
-        except (EOFError, OSError):
-            return
+                workers: int, pool: WorkerPool | None = None) -> Iterator[dict[str, Any]]:
+    """Run units over a warm worker pool (the caller's, or one started for these units and closed after)."""
+    if pool is not None:
+        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes)
+        return
+    with WorkerPool(workers, [task]) as own:
+        yield from own.run_units(task, units, run_path, cache_dir, on_episodes)
 
 
 def run_on_ray(task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes,

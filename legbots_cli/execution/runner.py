@@ -11,6 +11,7 @@ from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.config.paths import project_root
 from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
+from legbots_cli.execution.pool import WorkerPool
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
@@ -55,8 +56,12 @@ def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[
 def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "quick"] = "paper",
                    overrides: list[str] | None = None, seed: int | None = None, replicates: int | None = None,
                    workers: int = 1, executor: Executor = "auto", ray_address: str | None = None,
-                   resume: Path | None = None, progress: Progress | None = None) -> RunOutcome:
-    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists."""
+                   resume: Path | None = None, progress: Progress | None = None,
+                   pool: WorkerPool | None = None) -> RunOutcome:
+    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
+
+    `pool`: a warm WorkerPool to run the units on (reused across runs, e.g. by `reproduce`); without one, a run
+    that needs a pool starts its own and joins its workers before returning."""
     progress = progress or Progress()
     if resume is not None:
         exp, rd = _reopen(resume, workers)
@@ -80,6 +85,9 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
                           "start a new run", file=str(rd.path / "manifest.json"))
     rd.clean_temp()
     todo = [u for u in units if not rd.is_done(u.unit_id)]
+    own_pool = None
+    if pool is None and _uses_pool(executor, workers, len(todo)):
+        own_pool = pool = WorkerPool(workers, [exp.task])  # before the progress bar's thread starts
     eps = {u.unit_id: task.episodes(u.params) for u in units}
     progress.start(len(units), sum(eps.values()), len(units) - len(todo),
                    sum(eps[u.unit_id] for u in units if rd.is_done(u.unit_id)))
@@ -97,7 +105,8 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     n_run = 0
     status = "complete"
     try:
-        stream = _stream(exp.task, todo, str(rd.path), cache_dir, progress, workers, executor, ray_address, eps)
+        stream = _stream(exp.task, todo, str(rd.path), cache_dir, progress, workers, executor, ray_address, eps,
+                         pool)
         for rec in stream:
             n_run += 1
             entry = by_id[rec["unit_id"]]
@@ -116,6 +125,8 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
         raise
     finally:
         progress.stop()
+        if own_pool is not None:
+            own_pool.close() if status == "complete" else own_pool.kill()
     if status != "interrupted" and failed:
         status = "failed"
     if status == "complete":
@@ -128,16 +139,21 @@ def run_experiment(path: str | Path, out: Path, *, profile: Literal["paper", "qu
     return RunOutcome(path=rd.path, status=status, n_units=len(units), n_run=n_run, failed=failed)
 
 
+def _uses_pool(executor: Executor, workers: int, n_todo: int) -> bool:
+    """Whether these units run on a process pool (not in-process, not on Ray)."""
+    return executor == "pool" or (executor == "auto" and workers > 1 and n_todo > 1)
+
+
 def _stream(task: str, todo: list[Unit], run_path: str, cache_dir: str, progress: Progress, workers: int,
-            executor: Executor, ray_address: str | None, eps: dict[str, int]):
+            executor: Executor, ray_address: str | None, eps: dict[str, int], pool: WorkerPool | None):
     if executor == "ray":
         for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
             progress.episodes(eps[rec["unit_id"]])
             yield rec
-    elif executor == "process" or (executor == "auto" and (workers <= 1 or len(todo) <= 1)):
+    elif not _uses_pool(executor, workers, len(todo)):
         yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes)
     else:
-        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, max(1, workers))
+        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, max(1, workers), pool)
 
 
 def _reopen(run_dir: Path, workers: int) -> tuple[Experiment, RunDir]:

@@ -32,19 +32,3 @@ def execute_unit(task_name: str, unit: Unit, run_path: str, cache_dir: str | Non
         return {"unit_id": unit.unit_id, "index": unit.index, "status": "failed",
                 "error": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc(limit=8),
                 "wall_s": round(time.perf_counter() - t0, 3)}
-
-
-class _QueueProgress:
-    """Picklable progress hook that forwards episode counts to the parent through a queue."""
-
-    def __init__(self, queue: Any) -> None:
-        self.queue = queue
-
-    def __call__(self, n: int) -> None:
-        self.queue.put(n)
-
-
-def execute_unit_pooled(task_name: str, unit: Unit, run_path: str, cache_dir: str | None,
-                        queue: Any) -> dict[str, Any]:
-    """Entry point for process-pool workers: progress goes through a manager queue."""
-    return execute_unit(task_name, unit, run_path, cache_dir, _QueueProgress(queue) if queue is not None else None)

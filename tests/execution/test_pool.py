@@ -1,0 +1,80 @@
+"""The warm worker pool: no process outlives a finished or killed `legbots run --workers 2`; longest units first."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from legbots_cli.execution.pool import WorkerPool, unit_cost
+from legbots_cli.execution.runner import run_experiment
+
+ROOT = Path(__file__).resolve().parents[2]
+TOY = ROOT / "tests" / "fixtures" / "toy.yaml"
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def _start(tmp_path: Path, *extra: str) -> subprocess.Popen:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    cmd = [sys.executable, "-m", "legbots_cli", "run", str(TOY), "--out", str(tmp_path), "-q", "--workers", "2",
+           *extra]
+    return subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)  # its own process group, which must be empty at its exit
+
+
+def test_finished_run_leaves_no_process_in_its_group(tmp_path: Path) -> None:
+    proc = _start(tmp_path)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    assert not _group_alive(proc.pid)
+
+
+def test_killed_run_reaps_its_workers_before_it_returns(tmp_path: Path) -> None:
+    proc = _start(tmp_path, "--set", "delay_s=0.5", "--replicates", "8")
+    units = tmp_path / "toy"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and len(list(units.glob("*/units/*/unit.json"))) < 2:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert not _group_alive(proc.pid)
+
+
+def test_pool_is_reused_across_runs_and_gives_identical_tables(tmp_path: Path) -> None:
+    import pandas as pd
+
+    with WorkerPool(2, ["toy"]) as pool:
+        pids = pool.pids()
+        a = run_experiment(TOY, tmp_path / "a", workers=2, pool=pool)
+        b = run_experiment(TOY, tmp_path / "b", workers=2, pool=pool, overrides=["n=7"])
+        assert sorted(pool.pids()) == sorted(pids)  # the same two warm workers ran both
+    one = run_experiment(TOY, tmp_path / "c", workers=1, overrides=["n=7"])
+    assert a.status == b.status == "complete"
+    pd.testing.assert_frame_equal(pd.read_parquet(b.path / "episodes.parquet"),
+                                  pd.read_parquet(one.path / "episodes.parquet"))
+    assert not any(_pid_alive(p) for p in pids)
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def test_cost_defaults_to_episodes() -> None:
+    from legbots_cli.config.experiment import load_experiment
+    from legbots_cli.execution.units import expand_units
+
+    costs = {unit_cost("toy", expand_units(load_experiment(TOY, overrides=[f"n={n}"]))[0]) for n in (3, 9)}
+    assert costs == {3.0, 9.0}
