@@ -14,6 +14,7 @@ from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.provenance import git_commit, host, package_versions
+from legbots_cli.results.rundir import utc_now
 from legbots_cli.config.paths import project_root
 
 BENCHES: dict[str, tuple[str, str, dict]] = {
@@ -27,6 +28,8 @@ BENCHES: dict[str, tuple[str, str, dict]] = {
     "table2": ("legbots_cli.bench.experiments", "bench_experiment",
                {"name": "table2_learning_rate", "replicates": 10}),
     "gait": ("legbots_cli.bench.experiments", "bench_experiment", {"name": "hexapod_gait_learning"}),
+    "gait-physics": ("legbots_cli.bench.gait_physics", "bench_gait_physics", {}),
+    "scaling": ("legbots_cli.bench.scaling", "bench_scaling", {}),
 }
 QUICK = ("sim", "learning", "qlearning", "hexapod", "rewards")
 
@@ -39,6 +42,8 @@ def run_bench(name: str, out: Path) -> pd.DataFrame:
     df.insert(0, "benchmark", name)
     h, g = host(), git_commit(project_root())
     df["cpus"] = h["cpus"]
+    df["cpu_model"] = h["cpu_model"]
+    df["date_utc"] = utc_now()
     df["commit"] = str(g["git_commit"] or "")[:10]
     df["pybullet"] = package_versions().get("pybullet")
     write_text(out / f"{name}.csv", df.to_csv(index=False))
@@ -59,7 +64,7 @@ def bench(
         console.note(f"bench {n} ...")
         df = run_bench(n, out)
         t = Table(title=f"bench {n} -> {out / (n + '.csv')}")
-        cols = [c for c in df.columns if c not in ("benchmark", "cpus", "commit", "pybullet")]
+        cols = [c for c in df.columns if c not in ("benchmark", "cpus", "cpu_model", "date_utc", "commit", "pybullet")]
         for c in cols:
             t.add_column(c)
         for r in df[cols].itertuples(index=False):

@@ -39,4 +39,16 @@ def host() -> dict[str, object]:
     """The machine a run ran on."""
     import os
 
-    return {"hostname": platform.node(), "platform": platform.platform(), "cpus": os.cpu_count()}
+    return {"hostname": platform.node(), "platform": platform.platform(), "cpus": os.cpu_count(),
+            "cpu_model": cpu_model()}
+
+
+def cpu_model() -> str:
+    """The CPU's model name (from /proc/cpuinfo on Linux, else platform.processor())."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8", errors="replace").splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
