@@ -6,6 +6,15 @@ part files, one row per (s, a). Every write is a new part file made atomically (
 processes sharing a key never overwrite each other; readers pick up parts they have not read yet. A change of
 geometry or settings changes the key: a fresh, empty folder.
 
+Lazy filling is shared too: a process that misses (s, a) claims the pair (an exclusive `pairs/<s>-<a>.claim`
+file naming its host and pid), simulates it and publishes it at once as `pairs/<s>-<a>.bin` (8 float64, written
+atomically) before it drops the claim; a process that finds the pair claimed waits for the published result (or
+takes the claim over if its owner died). So units running at the same time never simulate a pair twice, and since
+a transition is a pure function of (s, a) and the key (a fresh world state per start state, restored per move;
+tested), what a unit reads does not depend on which process simulated it or in what order. `flush` moves the
+published pairs into a Parquet part and removes their .bin files (claim first, then read the parts, then the .bin:
+a pair is always found in one of them).
+
 `fill_all` computes the whole feasible set cooperatively: the 729 start states are cut into chunks, a process
 claims a chunk by creating its lock file exclusively, simulates it and writes it as a part; other processes
 (units running in parallel) take other chunks, then wait for the chunks in flight.
@@ -16,6 +25,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import socket
 import tempfile
 import time
 from collections.abc import Callable
@@ -44,6 +54,37 @@ class Transition:
 
 
 COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(Transition))
+CLAIM_POLL_S: float = 0.002  # how often a process waiting for a claimed pair looks for its result, s
+CLAIM_STALE_S: float = 600.0  # a claim this old from another host is taken over, s
+
+
+def _pack(t: Transition) -> bytes:
+    return np.array([getattr(t, c) for c in COLUMNS], dtype=np.float64).tobytes()
+
+
+def _unpack(b: bytes) -> Transition:
+    v = np.frombuffer(b, dtype=np.float64)
+    return Transition(float(v[0]), float(v[1]), float(v[2]), float(v[3]), float(v[4]), float(v[5]), int(v[6]),
+                      bool(v[7]))
+
+
+def _owner_dead(claim: Path) -> bool:
+    """Whether a claim file's owner is gone: a dead pid on this host, or an old claim from another host."""
+    try:
+        text = claim.read_text(encoding="utf-8")
+        age = time.time() - claim.stat().st_mtime
+    except (FileNotFoundError, UnicodeDecodeError):
+        return False  # released meanwhile (or half-written this instant): look again
+    hostname, _, pid = text.partition(" ")
+    if hostname != socket.gethostname() or not pid.strip().isdigit():
+        return age > CLAIM_STALE_S
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:
+        return False
+    return False
 
 
 def cache_key(**parts: Any) -> str:
@@ -76,6 +117,16 @@ def _write_atomic(df: pd.DataFrame, path: Path) -> None:
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
+
+
+def _write_bytes_atomic(data: bytes, path: Path) -> None:
+    """Write bytes via a temp file in the same folder and os.replace (readers see all or nothing)."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".", suffix=".tmp")
+    try:
+        os.write(fd, data)
+    finally:
+        os.close(fd)
+    os.replace(tmp, path)
 
 
 def _frame(items: list[tuple[tuple[int, int], Transition]]) -> pd.DataFrame:
@@ -122,23 +173,62 @@ class TransitionCache:
         return sa in self._data
 
     def get(self, s: int, a: int, simulate: Callable[[int, int], Transition]) -> Transition:
-        """The cached transition of (s, a), simulating (and remembering) it on a miss."""
+        """The cached transition of (s, a); on a miss read another process's result, or claim and simulate it."""
         k = (int(s), int(a))
         t = self._data.get(k)
         if t is not None:
             self.hits += 1
             return t
-        self.reload()  # another process may have it by now
-        t = self._data.get(k)
-        if t is not None:
-            self.hits += 1
+        if self.folder is None:
+            t = simulate(*k)
+            self._data[k] = t
+            self.simulated += 1
             return t
-        t = simulate(k[0], k[1])
+        pairs = self.folder / "pairs"
+        result, claim = pairs / f"{k[0]}-{k[1]}.bin", pairs / f"{k[0]}-{k[1]}.claim"
+        while True:
+            t = self._published(k, result)
+            if t is not None:
+                return t
+            pairs.mkdir(parents=True, exist_ok=True)
+            try:
+                fd = os.open(claim, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+            except FileExistsError:  # another process simulates it now: wait for its result
+                while claim.exists() and not result.exists():
+                    if _owner_dead(claim):
+                        claim.unlink(missing_ok=True)
+                        break
+                    time.sleep(CLAIM_POLL_S)
+                continue
+            try:
+                os.write(fd, f"{socket.gethostname()} {os.getpid()}".encode())
+                os.close(fd)
+                t = self._published(k, result)  # published (or flushed into a part) before we claimed
+                if t is not None:
+                    return t
+                t = simulate(*k)
+                self._data[k] = t
+                self.simulated += 1
+                self._pending.append(k)
+                _write_bytes_atomic(_pack(t), result)
+            finally:
+                claim.unlink(missing_ok=True)
+            if len(self._pending) >= self.flush_every:
+                self.flush()
+            return t
+
+    def _published(self, k: tuple[int, int], result: Path) -> Transition | None:
+        """(s, a) as another process published it (a .bin file, else a part file), remembered; None if absent."""
+        t = None
+        try:
+            t = _unpack(result.read_bytes())
+        except FileNotFoundError:
+            self.reload()
+            t = self._data.get(k)
+            if t is None:
+                return None
         self._data[k] = t
-        self.simulated += 1
-        self._pending.append(k)
-        if len(self._pending) >= self.flush_every:
-            self.flush()
+        self.hits += 1
         return t
 
     def frame(self) -> pd.DataFrame:
@@ -154,6 +244,8 @@ class TransitionCache:
         name = f"lazy-{os.getpid()}-{time.monotonic_ns()}-{self._parts}.parquet"  # unique; content is what counts
         _write_atomic(_frame([(k, self._data[k]) for k in pending]), self.folder / name)
         self._read.add(name)
+        for s, a in pending:  # now in a part: their published copies go
+            (self.folder / "pairs" / f"{s}-{a}.bin").unlink(missing_ok=True)
 
     def fill_all(self, feasible: Callable[[int], np.ndarray], simulate: Callable[[int, int], Transition],
                  states_per_chunk: int = 9, poll_s: float = 0.5, stale_s: float = 900.0,

@@ -66,3 +66,49 @@ def test_task_key_follows_geometry_file() -> None:
     assert G.transition_key(p) == G.transition_key(G.Params(iterations=99))
     assert G.transition_key(p) != G.transition_key(G.Params(iterations=10, faults=[2]))
     assert G.transition_key(p) != G.transition_key(G.Params(iterations=10, dt_s=1 / 240))
+
+
+def _share_worker(folder: str, key: str, pairs: list, out) -> None:
+    import time as _time
+
+    def slow(s: int, a: int) -> Transition:
+        _time.sleep(0.003)
+        return CountingSim()(s, a)
+
+    cache = TransitionCache(folder, key)
+    got = [cache.get(s, a, slow) for s, a in pairs]
+    cache.flush()
+    out.put((cache.simulated, got))
+
+
+def test_concurrent_units_never_simulate_a_pair_twice(tmp_path: Path) -> None:
+    import multiprocessing as mp
+
+    key = cache_key(geometry={"femur_m": 0.074})
+    pairs = [(s, a) for s in range(12) for a in range(8)]
+    ctx = mp.get_context("fork")
+    q = ctx.Queue()
+    orders = [pairs, pairs[::-1], pairs[1::2] + pairs[::2]]
+    procs = [ctx.Process(target=_share_worker, args=(str(tmp_path), key, o, q)) for o in orders]
+    for p in procs:
+        p.start()
+    results = [q.get(timeout=60) for _ in procs]
+    for p in procs:
+        p.join(10)
+    assert sum(n for n, _ in results) == len(pairs)  # each pair simulated by exactly one process
+    expected = {sa: CountingSim()(*sa) for sa in pairs}
+    for (_, got), order in zip(results, orders):
+        assert got == [expected[sa] for sa in order]
+    assert not list((tmp_path / "gait_transitions" / key / "pairs").glob("*.claim"))
+    assert len(TransitionCache(tmp_path, key)) == len(pairs)  # all flushed into parts
+
+
+def test_claim_of_a_dead_process_is_taken_over(tmp_path: Path) -> None:
+    import socket
+
+    key = cache_key(geometry={"femur_m": 0.074})
+    pairs = tmp_path / "gait_transitions" / key / "pairs"
+    pairs.mkdir(parents=True)
+    (pairs / "3-4.claim").write_text(f"{socket.gethostname()} 999999999")  # no such pid
+    sim = CountingSim()
+    assert TransitionCache(tmp_path, key).get(3, 4, sim) == CountingSim()(3, 4) and sim.calls == [(3, 4)]

@@ -44,3 +44,19 @@ def test_limp_leg_does_not_follow_target() -> None:
         assert legs[0] == 1 and legs[2] == 1
     finally:
         s.close()
+
+
+def test_transitions_do_not_depend_on_fill_order() -> None:
+    """Two fresh simulators, the same pairs in two orders: bit-identical transitions (so a shared cache filled in
+    any order by any process gives the same learned tables)."""
+    from legbots_cli.gait.feasible import feasible_actions
+
+    pairs = [(s, int(a)) for s in (0, STAND, BACK, 100, 500) for a in feasible_actions(s)[:3]]
+    out = []
+    for order in (pairs, pairs[::-1]):
+        sim = TransitionSimulator(SimSettings())
+        try:
+            out.append({sa: sim(*sa) for sa in order})
+        finally:
+            sim.close()
+    assert out[0] == out[1]

@@ -55,6 +55,28 @@ def test_second_run_simulates_nothing(outputs) -> None:
     assert len(rows) == a.tables["episodes"]["pairs_simulated"].iloc[0]
 
 
+def test_learned_tables_do_not_depend_on_cache_fill_order(outputs, tmp_path: Path) -> None:
+    """The pairs the first run simulated, simulated again in reverse order by another simulator into a fresh
+    cache: the unit run on that cache learns bit-identical tables (what fills the shared cache does not matter)."""
+    from legbots_cli.gait.cache import TransitionCache
+    from legbots_cli.gait.transition import TransitionSimulator
+
+    a, _, cache = outputs
+    rows = pd.concat([pd.read_parquet(f) for f in Path(cache, "gait_transitions").glob("*/*.parquet")])
+    p = G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)
+    other = TransitionCache(tmp_path, G.transition_key(p))
+    sim = TransitionSimulator(G.sim_settings(p))
+    try:
+        for s, act in list(zip(rows["s"], rows["a"]))[::-1]:
+            other.get(int(s), int(act), sim)
+    finally:
+        sim.close()
+    other.flush()
+    c = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(tmp_path)))
+    assert c.tables["learning"].equals(a.tables["learning"])
+    assert all(c.blobs[k] == a.blobs[k] for k in a.blobs)
+
+
 def test_params_validation() -> None:
     with pytest.raises(ValueError):
         G.Params(faults=[7])
