@@ -1,4 +1,4 @@
-"""Table 5.2 of thesis 003: time per reward evaluation, scikit-fuzzy simulation and vectorised evaluator side by side."""
+"""Table 5.2 of thesis 003: time per reward evaluation; scikit-fuzzy, the numpy and the compiled evaluators side by side."""
 
 from __future__ import annotations
 
@@ -8,7 +8,14 @@ import warnings
 import numpy as np
 import pandas as pd
 
-from legbots_cli.fuzzy.rewards import RewardScales, fuzzy6_spec, functional_reward, lambda_of, lambda_spec
+from legbots_cli.fuzzy.compiled import CompiledFis
+from legbots_cli.fuzzy.rewards import (
+    RewardScales,
+    functional_reward,
+    fuzzy6_spec,
+    lambda_of,
+    lambda_spec,
+)
 from legbots_cli.fuzzy.spec import skfuzzy_evaluate, skfuzzy_simulation
 from legbots_cli.fuzzy.vectorised import VectorisedFis
 
@@ -29,19 +36,12 @@ def _inputs(rng: np.random.Generator, n: int, s: RewardScales) -> dict[str, np.n
             "tz": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n)}
 
 
-def _per_eval_s(fn, n: int, repeats: int = 3) -> float:
-    """Best of `repeats` timings of fn() (n evaluations each), per evaluation: the least disturbed by other load."""
-    best = float("inf")
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best / n
-
-
-def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0) -> pd.DataFrame:
-    """One row per (reward, implementation): ms per evaluation (best of 3), the thesis's two readings, speed-up vs
-    scikit-fuzzy (one evaluation per compute(), as the thesis evaluated) for the batched vectorised evaluator."""
+def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rounds: int = 5) -> pd.DataFrame:
+    """One row per (reward, implementation, batch size): ms per evaluation and the speed-up against scikit-fuzzy
+    (one evaluation per compute(), as the thesis evaluated). Every implementation is timed in each of `rounds`
+    interleaved rounds and its best round kept, so slow moments of a shared machine hit all of them alike.
+    Single-evaluation rows call the evaluator once per input (a batch of one): the like-for-like comparison with
+    the thesis's per-call figure; batched rows evaluate `n_batch` inputs in one call."""
     rng = np.random.default_rng(seed)
     s = RewardScales()
     x1 = _inputs(rng, n_single, s)
@@ -49,31 +49,44 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0) -> 
     k6 = ("dx", "dy", "dz", "tx", "ty", "tz")
     lam1 = {"dx": x1["dx"], "lam": lambda_of(*(x1[k] for k in k6[1:]))}
     lamb = {"dx": xb["dx"], "lam": lambda_of(*(xb[k] for k in k6[1:]))}
-    rows = []
-
-    def add(reward: str, impl: str, sec: float, batch: int) -> None:
-        per1000, single = PAPER_MS_PER_EVAL[reward]
-        rows.append({"reward": reward, "implementation": impl, "batch_size": batch, "ms_per_eval": sec * 1e3,
-                     "paper_ms_per_eval_from_per_1000": per1000, "paper_ms_per_eval_single": single})
-
-    add("functional", "python_scalar",
-        _per_eval_s(lambda: [functional_reward(*(float(x1[k][i]) for k in k6)) for i in range(n_single)],
-                    n_single), 1)
-    add("functional", "numpy_batched", _per_eval_s(lambda: functional_reward(*(xb[k] for k in k6)), n_batch),
-        n_batch)
+    cases: list[tuple[str, str, int, object]] = [  # (reward, implementation, evaluations per timing, callable)
+        ("functional", "python_scalar", n_single,
+         lambda: [functional_reward(*(float(x1[k][i]) for k in k6)) for i in range(n_single)]),
+        ("functional", "numpy_batched", n_batch, lambda: functional_reward(*(xb[k] for k in k6))),
+    ]
+    for name, spec, ins1, insb in (("fuzzy6", fuzzy6_spec(s), x1, xb), ("fuzzy_lambda", lambda_spec(s), lam1, lamb)):
+        sim = skfuzzy_simulation(spec)
+        names = spec.input_names()
+        vec, comp = VectorisedFis(spec), CompiledFis(spec)
+        comp(**{k: insb[k][:10] for k in names})  # compile (or load the compiled kernel) before timing
+        vec(**{k: insb[k][:100] for k in names})
+        cases += [
+            (name, "skfuzzy_ControlSystemSimulation", n_single,
+             lambda sim=sim, spec=spec, names=names, ins1=ins1: [
+                 skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names}) for i in range(n_single)]),
+            (name, "numpy_vectorised_batched", n_batch,
+             lambda vec=vec, names=names, insb=insb: vec(**{k: insb[k] for k in names})),
+            (name, "compiled_batched", n_batch, lambda comp=comp, names=names, insb=insb: comp(**{k: insb[k] for k in names})),
+            (name, "compiled_single", n_single, lambda comp=comp, names=names, ins1=ins1: [
+                comp(**{k: ins1[k][i] for k in names}) for i in range(n_single)]),
+        ]
+    best = [float("inf")] * len(cases)
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)  # scikit-fuzzy 0.5 calls np.maximum with 3 positionals
-        for name, spec, ins1, insb in (("fuzzy6", fuzzy6_spec(s), x1, xb), ("fuzzy_lambda", lambda_spec(s), lam1, lamb)):
-            sim = skfuzzy_simulation(spec)
-            names = spec.input_names()
-            sk = _per_eval_s(lambda: [skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names})
-                                      for i in range(n_single)], n_single)
-            add(name, "skfuzzy_ControlSystemSimulation", sk, 1)
-            fis = VectorisedFis(spec)
-            fis(**{k: insb[k][:100] for k in names})  # warm-up
-            vec = _per_eval_s(lambda: fis(**{k: insb[k] for k in names}), n_batch)
-            add(name, "vectorised_batched", vec, n_batch)
-            rows[-1]["speedup_vs_skfuzzy"] = sk / vec
+        warnings.simplefilter("ignore", DeprecationWarning)  # scikit-fuzzy 0.5 calls np.maximum with three positionals
+        for _ in range(rounds):
+            for i, (_, _, n, fn) in enumerate(cases):
+                t0 = time.perf_counter()
+                fn()  # type: ignore[operator]
+                best[i] = min(best[i], (time.perf_counter() - t0) / n)
+    rows = []
+    sk = {c[0]: b for c, b in zip(cases, best) if c[1].startswith("skfuzzy")}
+    for (reward, impl, n, _), sec in zip(cases, best):
+        per1000, single = PAPER_MS_PER_EVAL[reward]
+        batch = n if "batched" in impl else 1
+        rows.append({"reward": reward, "implementation": impl, "batch_size": batch, "ms_per_eval": sec * 1e3,
+                     "paper_ms_per_eval_from_per_1000": per1000, "paper_ms_per_eval_single": single,
+                     "speedup_vs_skfuzzy": (sk[reward] / sec) if reward in sk and not impl.startswith("skfuzzy")
+                     else float("nan"), "rounds": rounds})
     return pd.DataFrame(rows)
 
 

@@ -30,6 +30,7 @@ BENCHES: dict[str, tuple[str, str, dict]] = {
     "gait": ("legbots_cli.bench.experiments", "bench_experiment", {"name": "hexapod_gait_learning"}),
     "gait-physics": ("legbots_cli.bench.gait_physics", "bench_gait_physics", {}),
     "scaling": ("legbots_cli.bench.scaling", "bench_scaling", {}),
+    "reproduce": ("legbots_cli.bench.scaling", "bench_reproduce", {"profile": "quick"}),
 }
 QUICK = ("sim", "learning", "qlearning", "hexapod", "rewards")
 

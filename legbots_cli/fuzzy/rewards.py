@@ -27,7 +27,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from legbots_cli.fuzzy.spec import FisSpec, FuzzyVar, Rule
-from legbots_cli.fuzzy.vectorised import VectorisedFis
+from legbots_cli.fuzzy.compiled import CompiledFis
 
 REWARDS: tuple[str, ...] = ("functional", "fuzzy6", "fuzzy_lambda")
 UNDESIRED: tuple[str, ...] = ("dy", "dz", "tx", "ty", "tz")
@@ -117,8 +117,8 @@ def lambda_spec(s: RewardScales = RewardScales()) -> FisSpec:
 
 
 @lru_cache(maxsize=16)
-def _evaluators(s: RewardScales) -> tuple[VectorisedFis, VectorisedFis]:
-    return VectorisedFis(fuzzy6_spec(s)), VectorisedFis(lambda_spec(s))
+def _evaluators(s: RewardScales) -> tuple[CompiledFis, CompiledFis]:
+    return CompiledFis(fuzzy6_spec(s)), CompiledFis(lambda_spec(s))
 
 
 def reward(kind: str, dx, dy, dz, tx, ty, tz, scales: RewardScales = RewardScales()) -> np.ndarray:

@@ -1,0 +1,80 @@
+"""Parallel scaling: wall and CPU time of whole `legbots run` commands at 1, 2 and N workers (issue 14).
+
+Each measurement runs the command as a child process (`python -m legbots_cli run ... -q`) into a fresh folder (so
+the gait grid starts from an empty transition cache) and takes its wall time and the CPU time (user + system) of
+the child and everything it waited for (resource.RUSAGE_CHILDREN). Speed-up = wall(1 worker) / wall(k workers);
+CPU overhead = CPU(k workers) / CPU(1 worker). The best of `repeats` runs is kept (the least disturbed by other
+load on a shared machine). `bench_reproduce` times `legbots reproduce --profile quick` the same way.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from legbots_cli.config.paths import data_dir
+
+# name -> (experiment, extra arguments)
+CASES: dict[str, tuple[str, list[str]]] = {
+    "table1_quick": ("table1_coordination", ["--profile", "quick"]),
+    # a small gait-learning grid: the six selection settings, 1000 iterations, short walks, empty cache
+    "gait_small_grid": ("hexapod_gait_learning", ["--profile", "quick", "--set", "iterations=1000",
+                                                  "--set", "rollout_steps=6"]),
+}
+
+
+def _timed(cmd: list[str]) -> tuple[float, float]:
+    """Wall and CPU seconds of a child command (which must succeed)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited {proc.returncode}: {proc.stderr.strip()[-400:]}")
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def worker_counts() -> list[int]:
+    """1, 2 and the machine's core count (when larger)."""
+    n = os.cpu_count() or 1
+    return sorted({1, 2, n})
+
+
+def bench_scaling(repeats: int = 2, cases: tuple[str, ...] = tuple(CASES)) -> pd.DataFrame:
+    """One row per (case, workers): wall s, CPU s, speed-up and CPU overhead against 1 worker."""
+    rows = []
+    for case in cases:
+        name, extra = CASES[case]
+        path = str(data_dir("experiments") / f"{name}.yaml")
+        base: tuple[float, float] | None = None
+        for k in worker_counts():
+            best_wall, best_cpu = float("inf"), float("inf")
+            for _ in range(repeats):
+                with tempfile.TemporaryDirectory(prefix="legbots-scaling-") as tmp:
+                    wall, cpu = _timed([sys.executable, "-m", "legbots_cli", "run", path, "--workers", str(k),
+                                        "--out", str(Path(tmp) / "runs"), "-q", *extra])
+                best_wall, best_cpu = min(best_wall, wall), min(best_cpu, cpu)
+            if base is None:
+                base = (best_wall, best_cpu)
+            rows.append({"case": case, "command": f"legbots run {name} {' '.join(extra)} --workers {k}",
+                         "workers": k, "wall_s": round(best_wall, 2), "cpu_s": round(best_cpu, 2),
+                         "speedup": round(base[0] / best_wall, 3), "cpu_overhead": round(best_cpu / base[1], 3),
+                         "repeats": repeats})
+    return pd.DataFrame(rows)
+
+
+def bench_reproduce(profile: str = "quick") -> pd.DataFrame:
+    """Wall and CPU time of `legbots reproduce --profile quick` (all experiments, report included) from scratch."""
+    with tempfile.TemporaryDirectory(prefix="legbots-reproduce-") as tmp:
+        wall, cpu = _timed([sys.executable, "-m", "legbots_cli", "reproduce", "--profile", profile,
+                            "--out", str(Path(tmp) / "runs"), "--reports", str(Path(tmp) / "reports")])
+    return pd.DataFrame([{"command": f"legbots reproduce --profile {profile}", "workers": os.cpu_count(),
+                          "wall_s": round(wall, 1), "cpu_s": round(cpu, 1)}])
