@@ -88,9 +88,10 @@ def passes(row: dict[str, float]) -> bool:
     return row["s_next_agree"] >= AGREE_MIN and row["dx_err_p99_mm"] <= DX_TOL_M * 1e3
 
 
-def bench_gait_physics(seed: int = 14, current: SimSettings = SimSettings()) -> pd.DataFrame:
+def bench_gait_physics(seed: int = 14, current: SimSettings | None = None) -> pd.DataFrame:
     """Run the study; one row per setting tried (role: reference; floor = the reference with half its time step,
     i.e. how well the reference itself is converged; current = the settings in use; sweep; combined; chosen)."""
+    current = current or SimSettings()
     pairs = sample_pairs(seed)
     ref, ref_settle_ms, ref_move_ms = simulate_sample(REFERENCE, pairs)
     n_states = len({s for s, _ in pairs})
@@ -117,16 +118,18 @@ def bench_gait_physics(seed: int = 14, current: SimSettings = SimSettings()) -> 
     measure(replace(REFERENCE, dt_s=REFERENCE.dt_s / 2.0), "floor")  # the reference against a finer one
     measure(current, "current")
     best: dict[str, float] = {}
-    for knob, values in KNOBS.items():  # one knob at a time, the others as in use
-        best[knob] = getattr(current, knob)
+    for knob, values in KNOBS.items():  # one knob at a time, the others as in use; every value is measured
+        c = getattr(current, knob)
+        best[knob] = c
+        ok_so_far = bool(results[current]["passes"])
         for v in values:
-            if v == getattr(current, knob):
+            if v == c:
                 continue
             ok = measure(replace(current, **{knob: v}), "sweep", knob)["passes"]
-            if _coarser(knob, v, getattr(current, knob)):
-                if not ok:
-                    break  # the coarsest passing value is the one before the first failure
-                best[knob] = v
+            if _coarser(knob, v, c):
+                ok_so_far = ok_so_far and ok  # the chosen value: coarsest with every value up to it passing
+                if ok_so_far:
+                    best[knob] = v
     chosen = replace(current, **best)  # type: ignore[arg-type]
     while chosen != current:
         row = measure(chosen, "combined")
@@ -135,7 +138,10 @@ def bench_gait_physics(seed: int = 14, current: SimSettings = SimSettings()) -> 
         chosen = _back_off(chosen, current)  # one knob one notch finer
     final = results.get(chosen) or measure(chosen, "combined")
     rows.append({**final, "role": "chosen", "knob": ""})
-    return pd.DataFrame(rows)
+    df = pd.DataFrame(rows)
+    df["criterion"] = f"s_next_agree >= {AGREE_MIN} and dx_err_p99_mm <= {DX_TOL_M * 1e3:g}"
+    df["chosen_is_current"] = chosen == current
+    return df
 
 
 def _coarser(knob: str, v: float, than: float) -> bool:

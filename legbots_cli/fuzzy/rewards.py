@@ -26,8 +26,8 @@ from functools import lru_cache
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from legbots_cli.fuzzy.spec import FisSpec, FuzzyVar, Rule
 from legbots_cli.fuzzy.compiled import CompiledFis
+from legbots_cli.fuzzy.spec import FisSpec, FuzzyVar, Rule
 
 REWARDS: tuple[str, ...] = ("functional", "fuzzy6", "fuzzy_lambda")
 UNDESIRED: tuple[str, ...] = ("dy", "dz", "tx", "ty", "tz")
