@@ -39,7 +39,9 @@ def _preload(tasks: Iterable[str]) -> None:
     import pyarrow.parquet  # noqa: F401  (units write Parquet)
 
     for t in tasks:
-        load_task(t)
+        warm = getattr(load_task(t), "warm_up", None)  # optional task hook, e.g. load compiled kernels
+        if warm is not None:
+            warm()
 
 
 def _init_worker(q: Any, tasks: tuple[str, ...]) -> None:

@@ -11,6 +11,7 @@ Tables: `learning` (per iteration, thinned by `log_every`), `gait_rollout` (per 
 from __future__ import annotations
 
 import hashlib
+import os
 from collections.abc import Callable
 from typing import Literal
 
@@ -59,6 +60,14 @@ class Params(TaskParams):
         if any(not 1 <= x <= 6 for x in v) or len(set(v)) != len(v):
             raise ValueError("faults are distinct leg numbers 1..6")
         return sorted(v)
+
+
+def warm_up() -> None:
+    """Load (compiling on first use) the fuzzy reward kernels once, before the worker pool forks."""
+    from legbots_cli.fuzzy.rewards import reward
+
+    for kind in ("fuzzy6", "fuzzy_lambda"):
+        reward(kind, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 def _precomputes(params: Params) -> bool:
@@ -131,18 +140,28 @@ def _fill(cache: TransitionCache, params: Params, settings: SimSettings, simulat
 
 
 
+_SIMULATORS: dict[tuple[SimSettings, tuple[int, ...]], TransitionSimulator] = {}
+os.register_at_fork(after_in_child=_SIMULATORS.clear)  # a forked worker builds its own worlds
+
+
+def _simulator(settings: SimSettings, faults: tuple[int, ...]) -> TransitionSimulator:
+    """This process's simulator for these settings and faults, kept for its next units (a warm pool worker runs
+    many): the start states it settled are reused. Sim(s, a) does not depend on what it simulated before (each
+    start state is settled from the clean world and restored per move; tests/gait/test_transition.py)."""
+    key = (settings, faults)
+    if key not in _SIMULATORS:
+        _SIMULATORS[key] = TransitionSimulator(settings, faults)
+    return _SIMULATORS[key]
+
+
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     params: Params = unit.params  # type: ignore[assignment]
     kind, eps = _selection(params)
     settings = sim_settings(params)
     cache = TransitionCache(ctx.cache_dir, transition_key(params))
-    simulator: TransitionSimulator | None = None
 
     def simulate(s: int, a: int):
-        nonlocal simulator
-        if simulator is None:
-            simulator = TransitionSimulator(settings, tuple(params.faults))
-        return simulator(s, a)
+        return _simulator(settings, tuple(params.faults))(s, a)
 
     def sim(s: int, a: int):
         return cache.get(s, a, simulate)
@@ -156,8 +175,6 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
     finally:
         cache.flush()
-        if simulator is not None:
-            simulator.close()
 
     ids = {"unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
     knobs = {"selection": params.selection, "reward_kind": params.reward,

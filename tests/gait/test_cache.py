@@ -68,7 +68,7 @@ def test_task_key_follows_geometry_file() -> None:
     assert G.transition_key(p) != G.transition_key(G.Params(iterations=10, dt_s=1 / 240))
 
 
-def _share_worker(folder: str, key: str, pairs: list, out) -> None:
+def _share_worker(idx: int, folder: str, key: str, pairs: list, out) -> None:
     import time as _time
 
     def slow(s: int, a: int) -> Transition:
@@ -78,7 +78,7 @@ def _share_worker(folder: str, key: str, pairs: list, out) -> None:
     cache = TransitionCache(folder, key)
     got = [cache.get(s, a, slow) for s, a in pairs]
     cache.flush()
-    out.put((cache.simulated, got))
+    out.put((idx, cache.simulated, got))
 
 
 def test_concurrent_units_never_simulate_a_pair_twice(tmp_path: Path) -> None:
@@ -89,15 +89,15 @@ def test_concurrent_units_never_simulate_a_pair_twice(tmp_path: Path) -> None:
     ctx = mp.get_context("fork")
     q = ctx.Queue()
     orders = [pairs, pairs[::-1], pairs[1::2] + pairs[::2]]
-    procs = [ctx.Process(target=_share_worker, args=(str(tmp_path), key, o, q)) for o in orders]
+    procs = [ctx.Process(target=_share_worker, args=(i, str(tmp_path), key, o, q)) for i, o in enumerate(orders)]
     for p in procs:
         p.start()
-    results = [q.get(timeout=60) for _ in procs]
+    results = sorted(q.get(timeout=60) for _ in procs)
     for p in procs:
         p.join(10)
-    assert sum(n for n, _ in results) == len(pairs)  # each pair simulated by exactly one process
+    assert sum(n for _, n, _ in results) == len(pairs)  # each pair simulated by exactly one process
     expected = {sa: CountingSim()(*sa) for sa in pairs}
-    for (_, got), order in zip(results, orders):
+    for (_, _, got), order in zip(results, orders):
         assert got == [expected[sa] for sa in order]
     assert not list((tmp_path / "gait_transitions" / key / "pairs").glob("*.claim"))
     assert len(TransitionCache(tmp_path, key)) == len(pairs)  # all flushed into parts
