@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from scipy.stats import mannwhitneyu
 
 from legbots_cli.report.base import RunData
 
@@ -31,6 +30,8 @@ def _p_value(a: np.ndarray, b: np.ndarray) -> float:
     if np.array_equal(np.sort(a), np.sort(b)):
         return 1.0
     try:
+        from scipy.stats import mannwhitneyu  # imported on use: scipy.stats costs every CLI start ~1 s
+
         return float(mannwhitneyu(a, b, alternative="two-sided").pvalue)
     except ValueError:
         return float("nan")
