@@ -69,11 +69,19 @@ def simulate_sample(settings: SimSettings, pairs: list[tuple[int, int]]) -> tupl
 
 def compare(ref: pd.DataFrame, got: pd.DataFrame) -> dict[str, float]:
     """Agreement of `got` with the reference: s' and fall shares, mm / mrad error quantiles."""
-    out: dict[str, float] = {"s_next_agree": float((ref.s_next == got.s_next).mean()),
-                             "fell_agree": float((ref.fell == got.fell).mean()),
-                             "dx_within_tol": float((np.abs(got.dx_m - ref.dx_m) <= DX_TOL_M).mean())}
-    for c, scale, unit in (("dx_m", 1e3, "mm"), ("dy_m", 1e3, "mm"), ("dz_m", 1e3, "mm"),
-                           ("tx_rad", 1e3, "mrad"), ("ty_rad", 1e3, "mrad"), ("tz_rad", 1e3, "mrad")):
+    out: dict[str, float] = {
+        "s_next_agree": float((ref.s_next == got.s_next).mean()),
+        "fell_agree": float((ref.fell == got.fell).mean()),
+        "dx_within_tol": float((np.abs(got.dx_m - ref.dx_m) <= DX_TOL_M).mean()),
+    }
+    for c, scale, unit in (
+        ("dx_m", 1e3, "mm"),
+        ("dy_m", 1e3, "mm"),
+        ("dz_m", 1e3, "mm"),
+        ("tx_rad", 1e3, "mrad"),
+        ("ty_rad", 1e3, "mrad"),
+        ("tz_rad", 1e3, "mrad"),
+    ):
         err = np.abs(got[c].to_numpy() - ref[c].to_numpy()) * scale
         name = c.rsplit("_", 1)[0]
         out[f"{name}_err_mean_{unit}"] = float(err.mean())
@@ -103,18 +111,36 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None) -> pd
             row = {**results[st], "role": role, "knob": knob}
         else:
             got, settle_ms, move_ms = simulate_sample(st, pairs)
-            row = {"role": role, "knob": knob, **asdict(st), "n_pairs": len(pairs), "n_start_states": n_states,
-                   **compare(ref, got), "ms_per_settle": settle_ms, "ms_per_move": move_ms,
-                   "grid_estimate_s": (729 * settle_ms + feasible_count() * move_ms) / 1e3}
+            row = {
+                "role": role,
+                "knob": knob,
+                **asdict(st),
+                "n_pairs": len(pairs),
+                "n_start_states": n_states,
+                **compare(ref, got),
+                "ms_per_settle": settle_ms,
+                "ms_per_move": move_ms,
+                "grid_estimate_s": (729 * settle_ms + feasible_count() * move_ms) / 1e3,
+            }
             row["passes"] = passes(row)
             results[st] = row
         rows.append(row)
         return row
 
-    rows.append({"role": "reference", "knob": "", **asdict(REFERENCE), "n_pairs": len(pairs),
-                 "n_start_states": n_states, **compare(ref, ref), "ms_per_settle": ref_settle_ms,
-                 "ms_per_move": ref_move_ms,
-                 "grid_estimate_s": (729 * ref_settle_ms + feasible_count() * ref_move_ms) / 1e3, "passes": True})
+    rows.append(
+        {
+            "role": "reference",
+            "knob": "",
+            **asdict(REFERENCE),
+            "n_pairs": len(pairs),
+            "n_start_states": n_states,
+            **compare(ref, ref),
+            "ms_per_settle": ref_settle_ms,
+            "ms_per_move": ref_move_ms,
+            "grid_estimate_s": (729 * ref_settle_ms + feasible_count() * ref_move_ms) / 1e3,
+            "passes": True,
+        }
+    )
     measure(replace(REFERENCE, dt_s=REFERENCE.dt_s / 2.0), "floor")  # the reference against a finer one
     measure(current, "current")
     best: dict[str, float] = {}
@@ -125,7 +151,7 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None) -> pd
         for v in values:
             if v == c:
                 continue
-            ok = measure(replace(current, **{knob: v}), "sweep", knob)["passes"]
+            ok = measure(replace(current, **{knob: v}), "sweep", knob)["passes"]  # type: ignore[arg-type]
             if _coarser(knob, v, c):
                 ok_so_far = ok_so_far and ok  # the chosen value: coarsest with every value up to it passing
                 if ok_so_far:
@@ -158,5 +184,5 @@ def _back_off(st: SimSettings, current: SimSettings) -> SimSettings:
             continue
         i = values.index(v)
         nv = values[i - 1] if i > 0 else c
-        return replace(st, **{knob: nv if _coarser(knob, nv, c) else c})
+        return replace(st, **{knob: nv if _coarser(knob, nv, c) else c})  # type: ignore[arg-type]
     return current

@@ -29,11 +29,14 @@ PAPER_MS_PER_EVAL: dict[str, tuple[float, float]] = {  # (from the "per 1000" co
 
 def _inputs(rng: np.random.Generator, n: int, s: RewardScales) -> dict[str, np.ndarray]:
     """Trunk-motion inputs spread over the reward universes."""
-    return {"dx": rng.uniform(-2 * s.forward_m, 2 * s.forward_m, n),
-            "dy": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n), "dz": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n),
-            "tx": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
-            "ty": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
-            "tz": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n)}
+    return {
+        "dx": rng.uniform(-2 * s.forward_m, 2 * s.forward_m, n),
+        "dy": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n),
+        "dz": rng.uniform(-2 * s.drift_m, 2 * s.drift_m, n),
+        "tx": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
+        "ty": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
+        "tz": rng.uniform(-2 * s.tilt_rad, 2 * s.tilt_rad, n),
+    }
 
 
 def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rounds: int = 5) -> pd.DataFrame:
@@ -50,9 +53,18 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
     lam1 = {"dx": x1["dx"], "lam": lambda_of(*(x1[k] for k in k6[1:]))}
     lamb = {"dx": xb["dx"], "lam": lambda_of(*(xb[k] for k in k6[1:]))}
     cases: list[tuple[str, str, int, object]] = [  # (reward, implementation, evaluations per timing, callable)
-        ("functional", "python_scalar", n_single,
-         lambda: [functional_reward(*(float(x1[k][i]) for k in k6)) for i in range(n_single)]),
-        ("functional", "numpy_batched", n_batch, lambda: functional_reward(*(xb[k] for k in k6))),
+        (
+            "functional",
+            "python_scalar",
+            n_single,
+            lambda: [functional_reward(*(float(x1[k][i]) for k in k6)) for i in range(n_single)],
+        ),
+        (
+            "functional",
+            "numpy_batched",
+            n_batch,
+            lambda: functional_reward(xb["dx"], xb["dy"], xb["dz"], xb["tx"], xb["ty"], xb["tz"]),
+        ),
     ]
     for name, spec, ins1, insb in (("fuzzy6", fuzzy6_spec(s), x1, xb), ("fuzzy_lambda", lambda_spec(s), lam1, lamb)):
         sim = skfuzzy_simulation(spec)
@@ -61,14 +73,34 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
         comp(**{k: insb[k][:10] for k in names})  # compile (or load the compiled kernel) before timing
         vec(**{k: insb[k][:100] for k in names})
         cases += [
-            (name, "skfuzzy_ControlSystemSimulation", n_single,
-             lambda sim=sim, spec=spec, names=names, ins1=ins1: [
-                 skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names}) for i in range(n_single)]),
-            (name, "numpy_vectorised_batched", n_batch,
-             lambda vec=vec, names=names, insb=insb: vec(**{k: insb[k] for k in names})),
-            (name, "compiled_batched", n_batch, lambda comp=comp, names=names, insb=insb: comp(**{k: insb[k] for k in names})),
-            (name, "compiled_single", n_single, lambda comp=comp, names=names, ins1=ins1: [
-                comp(**{k: ins1[k][i] for k in names}) for i in range(n_single)]),
+            (
+                name,
+                "skfuzzy_ControlSystemSimulation",
+                n_single,
+                lambda sim=sim, spec=spec, names=names, ins1=ins1: [
+                    skfuzzy_evaluate(sim, spec, {k: ins1[k][i] for k in names}) for i in range(n_single)
+                ],
+            ),
+            (
+                name,
+                "numpy_vectorised_batched",
+                n_batch,
+                lambda vec=vec, names=names, insb=insb: vec(**{k: insb[k] for k in names}),
+            ),
+            (
+                name,
+                "compiled_batched",
+                n_batch,
+                lambda comp=comp, names=names, insb=insb: comp(**{k: insb[k] for k in names}),
+            ),
+            (
+                name,
+                "compiled_single",
+                n_single,
+                lambda comp=comp, names=names, ins1=ins1: [
+                    comp(**{k: ins1[k][i] for k in names}) for i in range(n_single)
+                ],
+            ),
         ]
     best = [float("inf")] * len(cases)
     with warnings.catch_warnings():
@@ -79,14 +111,24 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
                 fn()  # type: ignore[operator]
                 best[i] = min(best[i], (time.perf_counter() - t0) / n)
     rows = []
-    sk = {c[0]: b for c, b in zip(cases, best) if c[1].startswith("skfuzzy")}
-    for (reward, impl, n, _), sec in zip(cases, best):
+    sk = {c[0]: b for c, b in zip(cases, best, strict=True) if c[1].startswith("skfuzzy")}
+    for (reward, impl, n, _), sec in zip(cases, best, strict=True):
         per1000, single = PAPER_MS_PER_EVAL[reward]
         batch = n if "batched" in impl else 1
-        rows.append({"reward": reward, "implementation": impl, "batch_size": batch, "ms_per_eval": sec * 1e3,
-                     "paper_ms_per_eval_from_per_1000": per1000, "paper_ms_per_eval_single": single,
-                     "speedup_vs_skfuzzy": (sk[reward] / sec) if reward in sk and not impl.startswith("skfuzzy")
-                     else float("nan"), "rounds": rounds})
+        rows.append(
+            {
+                "reward": reward,
+                "implementation": impl,
+                "batch_size": batch,
+                "ms_per_eval": sec * 1e3,
+                "paper_ms_per_eval_from_per_1000": per1000,
+                "paper_ms_per_eval_single": single,
+                "speedup_vs_skfuzzy": (sk[reward] / sec)
+                if reward in sk and not impl.startswith("skfuzzy")
+                else float("nan"),
+                "rounds": rounds,
+            }
+        )
     return pd.DataFrame(rows)
 
 

@@ -25,8 +25,10 @@ from legbots_cli.config.paths import data_dir
 CASES: dict[str, tuple[str, list[str]]] = {
     "table1_quick": ("table1_coordination", ["--profile", "quick"]),
     # a small gait-learning grid: the six selection settings, 1000 iterations, short walks, empty cache
-    "gait_small_grid": ("hexapod_gait_learning", ["--profile", "quick", "--set", "iterations=1000",
-                                                  "--set", "rollout_steps=6"]),
+    "gait_small_grid": (
+        "hexapod_gait_learning",
+        ["--profile", "quick", "--set", "iterations=1000", "--set", "rollout_steps=6"],
+    ),
 }
 
 
@@ -59,22 +61,63 @@ def bench_scaling(repeats: int = 2, cases: tuple[str, ...] = tuple(CASES)) -> pd
             best_wall, best_cpu = float("inf"), float("inf")
             for _ in range(repeats):
                 with tempfile.TemporaryDirectory(prefix="legbots-scaling-") as tmp:
-                    wall, cpu = _timed([sys.executable, "-m", "legbots_cli", "run", path, "--workers", str(k),
-                                        "--out", str(Path(tmp) / "runs"), "-q", *extra])
+                    wall, cpu = _timed(
+                        [
+                            sys.executable,
+                            "-m",
+                            "legbots_cli",
+                            "run",
+                            path,
+                            "--workers",
+                            str(k),
+                            "--out",
+                            str(Path(tmp) / "runs"),
+                            "-q",
+                            *extra,
+                        ]
+                    )
                 best_wall, best_cpu = min(best_wall, wall), min(best_cpu, cpu)
             if base is None:
                 base = (best_wall, best_cpu)
-            rows.append({"case": case, "command": f"legbots run {name} {' '.join(extra)} --workers {k}",
-                         "workers": k, "wall_s": round(best_wall, 2), "cpu_s": round(best_cpu, 2),
-                         "speedup": round(base[0] / best_wall, 3), "cpu_overhead": round(best_cpu / base[1], 3),
-                         "repeats": repeats})
+            rows.append(
+                {
+                    "case": case,
+                    "command": f"legbots run {name} {' '.join(extra)} --workers {k}",
+                    "workers": k,
+                    "wall_s": round(best_wall, 2),
+                    "cpu_s": round(best_cpu, 2),
+                    "speedup": round(base[0] / best_wall, 3),
+                    "cpu_overhead": round(best_cpu / base[1], 3),
+                    "repeats": repeats,
+                }
+            )
     return pd.DataFrame(rows)
 
 
 def bench_reproduce(profile: str = "quick") -> pd.DataFrame:
     """Wall and CPU time of `legbots reproduce --profile quick` (all experiments, report included) from scratch."""
     with tempfile.TemporaryDirectory(prefix="legbots-reproduce-") as tmp:
-        wall, cpu = _timed([sys.executable, "-m", "legbots_cli", "reproduce", "--profile", profile,
-                            "--out", str(Path(tmp) / "runs"), "--reports", str(Path(tmp) / "reports")])
-    return pd.DataFrame([{"command": f"legbots reproduce --profile {profile}", "workers": os.cpu_count(),
-                          "wall_s": round(wall, 1), "cpu_s": round(cpu, 1)}])
+        wall, cpu = _timed(
+            [
+                sys.executable,
+                "-m",
+                "legbots_cli",
+                "reproduce",
+                "--profile",
+                profile,
+                "--out",
+                str(Path(tmp) / "runs"),
+                "--reports",
+                str(Path(tmp) / "reports"),
+            ]
+        )
+    return pd.DataFrame(
+        [
+            {
+                "command": f"legbots reproduce --profile {profile}",
+                "workers": os.cpu_count(),
+                "wall_s": round(wall, 1),
+                "cpu_s": round(cpu, 1),
+            }
+        ]
+    )

@@ -6,32 +6,42 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.contracts import Unit
 from legbots_cli.execution.pool import WorkerPool
 from legbots_cli.execution.worker import execute_unit
-from legbots_cli.tasks.base import Unit
 
 OnEpisodes = Callable[[int], None]
 
 
-def run_in_process(task: str, units: list[Unit], run_path: str, cache_dir: str | None,
-                   on_episodes: OnEpisodes) -> Iterator[dict[str, Any]]:
-    """Run units one after another in this process."""
+def run_in_process(
+    task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes, unit_workers: int = 1
+) -> Iterator[dict[str, Any]]:
+    """Run units one after another in this process (each may use `unit_workers` processes)."""
     for u in units:
-        yield execute_unit(task, u, run_path, cache_dir, on_episodes)
+        yield execute_unit(task, u, run_path, cache_dir, on_episodes, unit_workers)
 
 
-def run_in_pool(task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes,
-                workers: int, pool: WorkerPool | None = None) -> Iterator[dict[str, Any]]:
+def run_in_pool(
+    task: str,
+    units: list[Unit],
+    run_path: str,
+    cache_dir: str | None,
+    on_episodes: OnEpisodes,
+    workers: int,
+    unit_workers: int = 1,
+    pool: WorkerPool | None = None,
+) -> Iterator[dict[str, Any]]:
     """Run units over a warm worker pool (the caller's, or one started for these units and closed after)."""
     if pool is not None:
-        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes)
+        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers)
         return
     with WorkerPool(workers, [task]) as own:
-        yield from own.run_units(task, units, run_path, cache_dir, on_episodes)
+        yield from own.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers)
 
 
-def run_on_ray(task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes,
-               address: str | None) -> Iterator[dict[str, Any]]:
+def run_on_ray(
+    task: str, units: list[Unit], run_path: str, cache_dir: str | None, on_episodes: OnEpisodes, address: str | None
+) -> Iterator[dict[str, Any]]:
     """Run units as Ray tasks (`--executor ray`, `--ray-address`); the run folder must be on shared storage."""
     try:
         import ray

@@ -20,7 +20,8 @@ from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from typing import Any
 
-from legbots_cli.tasks.base import Unit, load_task
+from legbots_cli.contracts import Unit
+from legbots_cli.registry import load_task
 
 OnEpisodes = Callable[[int], None]
 PROGRESS_EVERY_S: float = 0.2  # a worker forwards its episode count at most this often, s
@@ -79,12 +80,12 @@ class _BatchedProgress:
             self.n = 0
 
 
-def _run_unit(task: str, unit: Unit, run_path: str, cache_dir: str | None) -> dict[str, Any]:
+def _run_unit(task: str, unit: Unit, run_path: str, cache_dir: str | None, unit_workers: int) -> dict[str, Any]:
     from legbots_cli.execution.worker import execute_unit
 
     prog = _BatchedProgress(_progress_queue)
     try:
-        return execute_unit(task, unit, run_path, cache_dir, prog)
+        return execute_unit(task, unit, run_path, cache_dir, prog, unit_workers)
     finally:
         prog.flush()
 
@@ -106,8 +107,9 @@ class WorkerPool:
         if ctx.get_start_method() == "fork":
             _preload(self.tasks)
         self._queue = ctx.Queue()
-        self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx, initializer=_init_worker,
-                                         initargs=(self._queue, self.tasks))
+        self._pool = ProcessPoolExecutor(
+            max_workers=self.workers, mp_context=ctx, initializer=_init_worker, initargs=(self._queue, self.tasks)
+        )
         self._closed = False
         wait([self._pool.submit(_ready) for _ in range(self.workers)])  # start them all now (before any thread)
 
@@ -127,13 +129,21 @@ class WorkerPool:
     def _processes(self) -> list[Any]:
         return list((getattr(self._pool, "_processes", None) or {}).values())
 
-    def run_units(self, task: str, units: list[Unit], run_path: str, cache_dir: str | None,
-                  on_episodes: OnEpisodes) -> Iterator[dict[str, Any]]:
-        """Run units longest first; yield each unit's status record as soon as it finishes."""
+    def run_units(
+        self,
+        task: str,
+        units: list[Unit],
+        run_path: str,
+        cache_dir: str | None,
+        on_episodes: OnEpisodes,
+        unit_workers: int = 1,
+    ) -> Iterator[dict[str, Any]]:
+        """Run units longest first (each may use `unit_workers` processes, execution.runner.plan_workers); yield
+        each unit's status record as soon as it finishes."""
         if self._closed:
             raise RuntimeError("the worker pool is closed")
         order = sorted(units, key=lambda u: -unit_cost(task, u))  # stable: ties keep grid order
-        pending: set[Future] = {self._pool.submit(_run_unit, task, u, run_path, cache_dir) for u in order}
+        pending: set[Future] = {self._pool.submit(_run_unit, task, u, run_path, cache_dir, unit_workers) for u in order}
         try:
             while pending:
                 done, pending = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)

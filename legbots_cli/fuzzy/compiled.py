@@ -41,9 +41,18 @@ def _interp(x: float, xp: np.ndarray, fp: np.ndarray, n: int) -> float:
 
 
 @numba.njit(cache=True)
-def _evaluate(xin: np.ndarray, in_u: np.ndarray, in_len: np.ndarray, in_mf: np.ndarray, rule_var: np.ndarray,
-              rule_term: np.ndarray, rule_out: np.ndarray, xo: np.ndarray, mfo: np.ndarray,
-              scan: np.ndarray) -> np.ndarray:
+def _evaluate(
+    xin: np.ndarray,
+    in_u: np.ndarray,
+    in_len: np.ndarray,
+    in_mf: np.ndarray,
+    rule_var: np.ndarray,
+    rule_term: np.ndarray,
+    rule_out: np.ndarray,
+    xo: np.ndarray,
+    mfo: np.ndarray,
+    scan: np.ndarray,
+) -> np.ndarray:
     """Crisp outputs of the rows of xin (n, V); see the module docstring for the steps. scan[k] = the first and
     one-past-last universe segment where output term k can cross a level (its support and the segment before)."""
     n, n_vars = xin.shape
@@ -180,8 +189,18 @@ class CompiledFis:
 
     def rows(self, xin: np.ndarray) -> np.ndarray:
         """Outputs for an (n, inputs) float64 array, columns in `in_names` order (no argument checks)."""
-        return _evaluate(xin, self.in_u, self.in_len, self.in_mf, self.rule_var, self.rule_term, self.rule_out,
-                         self.xo, self.mfo, self.scan)
+        return _evaluate(
+            xin,
+            self.in_u,
+            self.in_len,
+            self.in_mf,
+            self.rule_var,
+            self.rule_term,
+            self.rule_out,
+            self.xo,
+            self.mfo,
+            self.scan,
+        )
 
     def __call__(self, **inputs: np.ndarray) -> np.ndarray:
         arrays = np.broadcast_arrays(*[np.asarray(inputs[k], dtype=np.float64) for k in self.in_names])

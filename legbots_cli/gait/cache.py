@@ -64,8 +64,9 @@ def _pack(t: Transition) -> bytes:
 
 def _unpack(b: bytes) -> Transition:
     v = np.frombuffer(b, dtype=np.float64)
-    return Transition(float(v[0]), float(v[1]), float(v[2]), float(v[3]), float(v[4]), float(v[5]), int(v[6]),
-                      bool(v[7]))
+    return Transition(
+        float(v[0]), float(v[1]), float(v[2]), float(v[3]), float(v[4]), float(v[5]), int(v[6]), bool(v[7])
+    )
 
 
 def _owner_dead(claim: Path) -> bool:
@@ -131,8 +132,9 @@ def _write_bytes_atomic(data: bytes, path: Path) -> None:
 
 def _frame(items: list[tuple[tuple[int, int], Transition]]) -> pd.DataFrame:
     items = sorted(items)
-    return pd.DataFrame([(s, a, *(getattr(t, c) for c in COLUMNS)) for (s, a), t in items],
-                        columns=["s", "a", *COLUMNS])
+    return pd.DataFrame(
+        [(s, a, *(getattr(t, c) for c in COLUMNS)) for (s, a), t in items], columns=["s", "a", *COLUMNS]
+    )
 
 
 class TransitionCache:
@@ -160,11 +162,12 @@ class TransitionCache:
             self._read.add(f.name)
             df = pd.read_parquet(f)
             cols = [df[c].to_numpy() for c in ("s", "a", *COLUMNS)]
-            for s, a, dx, dy, dz, tx, ty, tz, sn, fell in zip(*cols):
+            for s, a, dx, dy, dz, tx, ty, tz, sn, fell in zip(*cols, strict=True):
                 k = (int(s), int(a))
                 if k not in self._data:
-                    self._data[k] = Transition(float(dx), float(dy), float(dz), float(tx), float(ty), float(tz),
-                                               int(sn), bool(fell))
+                    self._data[k] = Transition(
+                        float(dx), float(dy), float(dz), float(tx), float(ty), float(tz), int(sn), bool(fell)
+                    )
 
     def __len__(self) -> int:
         return len(self._data)
@@ -247,9 +250,15 @@ class TransitionCache:
         for s, a in pending:  # now in a part: their published copies go
             (self.folder / "pairs" / f"{s}-{a}.bin").unlink(missing_ok=True)
 
-    def fill_all(self, feasible: Callable[[int], np.ndarray], simulate: Callable[[int, int], Transition],
-                 states_per_chunk: int = 9, poll_s: float = 0.5, stale_s: float = 900.0,
-                 on_pairs: Callable[[int], None] = lambda n: None) -> None:
+    def fill_all(
+        self,
+        feasible: Callable[[int], np.ndarray],
+        simulate: Callable[[int, int], Transition],
+        states_per_chunk: int = 9,
+        poll_s: float = 0.5,
+        stale_s: float = 900.0,
+        on_pairs: Callable[[int], None] = lambda n: None,
+    ) -> None:
         """Make every feasible pair cached, sharing the work with other processes on the same key."""
         if self.folder is None:
             for s in range(729):

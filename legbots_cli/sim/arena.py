@@ -31,28 +31,26 @@ class BuiltArena:
         return self.walls + tuple(self.obstacles.values())
 
 
-def _static_box(world: World, half: tuple[float, float, float], pos: tuple[float, float, float],
-                yaw: float, rgba: tuple[float, float, float, float]) -> int:
-    p = world.p
-    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half)
-    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba)
-    return p.createMultiBody(0.0, col, vis, pos, p.getQuaternionFromEuler((0.0, 0.0, yaw)))
+def _static_box(
+    world: World,
+    half: tuple[float, float, float],
+    pos: tuple[float, float, float],
+    yaw: float,
+    rgba: tuple[float, float, float, float],
+) -> int:
+    return world.static_box(half, pos, yaw, rgba)
 
 
-def _static_cylinder(world: World, radius: float, height: float, pos: tuple[float, float, float],
-                     rgba: tuple[float, float, float, float]) -> int:
-    p = world.p
-    col = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=height)
-    vis = p.createVisualShape(p.GEOM_CYLINDER, radius=radius, length=height, rgbaColor=rgba)
-    return p.createMultiBody(0.0, col, vis, pos)
+def _static_cylinder(
+    world: World, radius: float, height: float, pos: tuple[float, float, float], rgba: tuple[float, float, float, float]
+) -> int:
+    return world.static_cylinder(radius, height, pos, rgba)
 
 
 def build_arena(world: World, arena: Arena) -> BuiltArena:
     """Create every static body of `arena` in `world` (in file order, so body ids are deterministic)."""
-    p = world.p
-    floor_col = p.createCollisionShape(p.GEOM_PLANE)
-    floor = p.createMultiBody(0.0, floor_col, -1, (0.0, 0.0, 0.0))
-    p.changeDynamics(floor, -1, lateralFriction=FLOOR_FRICTION)
+    floor = world.static_plane()
+    world.set_friction(floor, -1, FLOOR_FRICTION)
 
     sx, sy, h, t = arena.size_x_m, arena.size_y_m, arena.wall_height_m, arena.wall_thickness_m
     walls = (
@@ -63,13 +61,26 @@ def build_arena(world: World, arena: Arena) -> BuiltArena:
     )
     obstacles: dict[str, int] = {}
     for b in arena.boxes:
-        obstacles[b.name] = _static_box(world, (b.size_x_m / 2, b.size_y_m / 2, b.height_m / 2),
-                                        (b.x_m, b.y_m, b.height_m / 2), b.yaw_rad, OBSTACLE_RGBA)
+        obstacles[b.name] = _static_box(
+            world,
+            (b.size_x_m / 2, b.size_y_m / 2, b.height_m / 2),
+            (b.x_m, b.y_m, b.height_m / 2),
+            b.yaw_rad,
+            OBSTACLE_RGBA,
+        )
     for c in arena.cylinders:
-        obstacles[c.name] = _static_cylinder(world, c.radius_m, c.height_m, (c.x_m, c.y_m, c.height_m / 2),
-                                             OBSTACLE_RGBA)
+        obstacles[c.name] = _static_cylinder(
+            world, c.radius_m, c.height_m, (c.x_m, c.y_m, c.height_m / 2), OBSTACLE_RGBA
+        )
     k = arena.candle
     candle = _static_cylinder(world, k.radius_m, k.height_m, (k.x_m, k.y_m, k.height_m / 2), CANDLE_RGBA)
     flame = (k.x_m, k.y_m, k.height_m + k.flame_above_m)
-    return BuiltArena(floor=floor, walls=walls, obstacles=obstacles, candle=candle, flame_xyz=flame,
-                      light_at_1m=k.light_at_1m, ambient_light=arena.ambient_light)
+    return BuiltArena(
+        floor=floor,
+        walls=walls,
+        obstacles=obstacles,
+        candle=candle,
+        flame_xyz=flame,
+        light_at_1m=k.light_at_1m,
+        ambient_light=arena.ambient_light,
+    )

@@ -24,10 +24,10 @@ def _group_alive(pgid: int) -> bool:
 
 def _start(tmp_path: Path, *extra: str) -> subprocess.Popen:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "legbots_cli", "run", str(TOY), "--out", str(tmp_path), "-q", "--workers", "2",
-           *extra]
-    return subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)  # its own process group, which must be empty at its exit
+    cmd = [sys.executable, "-m", "legbots_cli", "run", str(TOY), "--out", str(tmp_path), "-q", "--workers", "2", *extra]
+    return subprocess.Popen(
+        cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )  # its own process group, which must be empty at its exit
 
 
 def test_finished_run_leaves_no_process_in_its_group(tmp_path: Path) -> None:
@@ -59,8 +59,9 @@ def test_pool_is_reused_across_runs_and_gives_identical_tables(tmp_path: Path) -
         assert sorted(pool.pids()) == sorted(pids)  # the same two warm workers ran both
     one = run_experiment(TOY, tmp_path / "c", workers=1, overrides=["n=7"])
     assert a.status == b.status == "complete"
-    pd.testing.assert_frame_equal(pd.read_parquet(b.path / "episodes.parquet"),
-                                  pd.read_parquet(one.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(b.path / "episodes.parquet"), pd.read_parquet(one.path / "episodes.parquet")
+    )
     assert not any(_pid_alive(p) for p in pids)
 
 

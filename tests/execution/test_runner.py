@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution.runner import run_experiment
 from tests.helpers import cli
 
@@ -14,7 +15,7 @@ TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
 
 def test_run_writes_manifest_config_and_tables(tmp_path: Path) -> None:
     r = cli("run", str(TOY), "--out", str(tmp_path), "-q")
-    assert r.code == 0, r.err
+    assert r.code == ExitStatus.OK, r.err
     run_dir = Path(r.out.strip().splitlines()[-1])
     m = json.loads((run_dir / "manifest.json").read_text())
     assert m["status"] == "complete" and m["root_seed"] == 7 and m["n_units"] == 6
@@ -28,20 +29,21 @@ def test_run_writes_manifest_config_and_tables(tmp_path: Path) -> None:
 def test_same_tables_with_one_or_two_workers(tmp_path: Path) -> None:
     one = run_experiment(TOY, tmp_path / "a", workers=1)
     two = run_experiment(TOY, tmp_path / "b", workers=2)
-    pd.testing.assert_frame_equal(pd.read_parquet(one.path / "episodes.parquet"),
-                                  pd.read_parquet(two.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(one.path / "episodes.parquet"), pd.read_parquet(two.path / "episodes.parquet")
+    )
 
 
 def test_failed_unit_exit_3_then_resume_completes(tmp_path: Path, monkeypatch) -> None:
     r = cli("run", str(TOY), "--out", str(tmp_path), "-q", "--set", "fail_replicate=1")
-    assert r.code == 3
+    assert r.code == ExitStatus.UNIT_FAILED
     run_dir = Path(r.out.strip().splitlines()[-1])
     m = json.loads((run_dir / "manifest.json").read_text())
     assert m["status"] == "failed" and sum(u["status"] == "failed" for u in m["units"]) == 2
     assert not (run_dir / "episodes.parquet").exists()
     monkeypatch.setenv("TOY_NO_FAIL", "1")
     r2 = cli("run", "--resume", str(run_dir), "-q")
-    assert r2.code == 0, r2.err
+    assert r2.code == ExitStatus.OK, r2.err
     m2 = json.loads((run_dir / "manifest.json").read_text())
     assert m2["status"] == "complete" and len(m2["resumed_utc"]) == 1
 
@@ -60,5 +62,6 @@ def test_resume_runs_only_missing_units_and_matches_full_run(tmp_path: Path) -> 
     assert out.status == "complete" and out.n_run == 2
     assert {u.name: u.stat().st_mtime_ns for u in units[2:]} == before
     assert not list((killed.path / "units").glob(".tmp-*"))
-    pd.testing.assert_frame_equal(pd.read_parquet(full.path / "episodes.parquet"),
-                                  pd.read_parquet(killed.path / "episodes.parquet"))
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(full.path / "episodes.parquet"), pd.read_parquet(killed.path / "episodes.parquet")
+    )

@@ -97,7 +97,7 @@ def test_concurrent_units_never_simulate_a_pair_twice(tmp_path: Path) -> None:
         p.join(10)
     assert sum(n for _, n, _ in results) == len(pairs)  # each pair simulated by exactly one process
     expected = {sa: CountingSim()(*sa) for sa in pairs}
-    for (_, _, got), order in zip(results, orders):
+    for (_, _, got), order in zip(results, orders, strict=True):
         assert got == [expected[sa] for sa in order]
     assert not list((tmp_path / "gait_transitions" / key / "pairs").glob("*.claim"))
     assert len(TransitionCache(tmp_path, key)) == len(pairs)  # all flushed into parts

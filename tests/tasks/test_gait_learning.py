@@ -7,13 +7,21 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from legbots_cli.contracts import Unit, UnitContext
 from legbots_cli.tasks import gait_learning as G
-from legbots_cli.tasks.base import Unit, UnitContext
+from tests.helpers import written
 
 
 def _unit(params: G.Params, seed: int = 5) -> Unit:
-    return Unit(experiment="t", unit_id="u1", index=0, replicate=0, seed=seed,
-                condition={"selection": params.selection}, params=params)
+    return Unit(
+        experiment="t",
+        unit_id="u1",
+        index=0,
+        replicate=0,
+        seed=seed,
+        condition={"selection": params.selection},
+        params=params,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -35,10 +43,22 @@ def test_short_run_is_deterministic(outputs) -> None:
 
 def test_tables_and_blobs(outputs) -> None:
     a, _, _ = outputs
+    a = written(_unit(G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)), a, G.CONDITION_COLUMNS)
     learn = a.tables["learning"]
     assert len(learn) == 300 and learn["iteration"].iloc[-1] == 300
-    for col in ("iteration", "s", "a", "reward", "s_next", "td_change", "explored_fraction", "unit_id",
-                "replicate", "seed", "selection"):
+    for col in (
+        "iteration",
+        "s",
+        "a",
+        "reward",
+        "s_next",
+        "td_change",
+        "explored_fraction",
+        "unit_id",
+        "replicate",
+        "seed",
+        "selection",
+    ):
         assert col in learn.columns
     assert set(a.tables["episodes"]["gait"]) == {"learned", "tripod"}
     assert {"q_0.npy", "q_10.npy", "q_100.npy", "q_300.npy", "explored_300.npy"} <= set(a.blobs)
@@ -67,7 +87,7 @@ def test_learned_tables_do_not_depend_on_cache_fill_order(outputs, tmp_path: Pat
     other = TransitionCache(tmp_path, G.transition_key(p))
     sim = TransitionSimulator(G.sim_settings(p))
     try:
-        for s, act in list(zip(rows["s"], rows["a"]))[::-1]:
+        for s, act in list(zip(rows["s"], rows["a"], strict=True))[::-1]:
             other.get(int(s), int(act), sim)
     finally:
         sim.close()
