@@ -47,6 +47,17 @@ def episodes(params: Params) -> int:
     return params.iterations + (feasible_count() if _precomputes(params) else 0)
 
 
+def cost(params: Params) -> float:
+    """Expected relative cost, for scheduling only (the pool starts the longest units first): about the number of
+    distinct pairs a unit simulates. An epsilon-greedy learner keeps revisiting its greedy pairs, so it simulates
+    fewer (on the quick grid, 3000 iterations: random, softmax, ucb 2900-3000 pairs; epsilon 0.1 / 0.2 / 0.5:
+    1500 / 1700 / 2250)."""
+    kind, eps = _selection(params)
+    share = min(1.0, 0.45 + eps) if kind == "egreedy" else 1.0
+    fill = feasible_count() if _precomputes(params) else 0
+    return float(fill + params.iterations * share + 2 * params.rollout_steps)  # two walks of rollout_steps moves
+
+
 def _selection(params: Params) -> tuple[str, float]:
     if params.selection.startswith("egreedy_"):
         return "egreedy", float(params.selection.split("_", 1)[1])

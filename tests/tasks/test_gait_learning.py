@@ -104,3 +104,9 @@ def test_params_validation() -> None:
         G.Params(selection="greedy")
     assert G._selection(G.Params(selection="egreedy_0.5")) == ("egreedy", 0.5)
     assert G.episodes(G.Params(iterations=42)) == 42
+
+
+def test_cost_puts_exploring_units_first() -> None:
+    """Scheduling estimate only: random explores more pairs than epsilon-greedy 0.1, a whole fill costs most."""
+    short = G.cost(G.Params(iterations=3000, selection="egreedy_0.1"))
+    assert short < G.cost(G.Params(iterations=3000, selection="random")) < G.cost(G.Params(precompute="all"))
