@@ -18,10 +18,15 @@ from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import utc_now
 
 
-def run_bench(name: str, out: Path) -> pd.DataFrame:
+def csv_name(name: str) -> str:
+    """The file a benchmark writes: `gait-physics` -> gait_physics.csv."""
+    return name.replace("-", "_") + ".csv"
+
+
+def run_bench(name: str, out: Path, **kwargs: object) -> pd.DataFrame:
     """Run one benchmark and write reports/bench/<name>.csv (with host and commit columns)."""
     entry = benches()[name]
-    df = load_object(entry.target)(**entry.kwargs)
+    df = load_object(entry.target)(**{**entry.kwargs, **kwargs})
     df = df.copy()
     df.insert(0, "benchmark", name)
     h, g = host(), git_commit(project_root())
@@ -30,7 +35,7 @@ def run_bench(name: str, out: Path) -> pd.DataFrame:
     df["date_utc"] = utc_now()
     df["commit"] = str(g["git_commit"] or "")[:10]
     df["pybullet"] = package_versions().get("pybullet")
-    write_text(out / f"{name}.csv", df.to_csv(index=False))
+    write_text(out / csv_name(name), df.to_csv(index=False))
     return df
 
 
@@ -48,7 +53,7 @@ def bench(
     for n in chosen:
         console.note(f"bench {n} ...")
         df = run_bench(n, out)
-        t = Table(title=f"bench {n} -> {out / (n + '.csv')}")
+        t = Table(title=f"bench {n} -> {out / csv_name(n)}")
         cols = [c for c in df.columns if c not in ("benchmark", "cpus", "cpu_model", "date_utc", "commit", "pybullet")]
         for c in cols:
             t.add_column(c)
