@@ -7,9 +7,10 @@ import itertools
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from legbots_cli.config import strict_yaml
+from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
@@ -23,7 +24,7 @@ class QuickProfile(BaseModel):
     """What the quick profile shortens: fewer replicates and/or cheaper parameters."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
-    replicates: int | None = Field(default=None, ge=1, le=10_000)
+    replicates: int | None = Field(default=None, ge=1, le=10_000, strict=True)  # strict: `true` is not 1
     params: dict[str, Any] = Field(default_factory=dict)
     grid: dict[str, list[Any]] = Field(default_factory=dict)
 
@@ -37,8 +38,8 @@ class ExperimentFile(BaseModel):
     source: str = ""  # seed file, table/figure the experiment reproduces
     description: str = ""
     task: str
-    seed: int = Field(default=0, ge=0, le=2**63 - 1)
-    replicates: int = Field(default=1, ge=1, le=10_000)
+    seed: int = Field(default=0, ge=0, le=2**63 - 1, strict=True)
+    replicates: int = Field(default=1, ge=1, le=10_000, strict=True)  # strict: `true` is not 1
     grid: dict[str, list[Any]] = Field(default_factory=dict)
     params: dict[str, Any] = Field(default_factory=dict)
     quick: QuickProfile = Field(default_factory=QuickProfile)
@@ -100,7 +101,7 @@ def resolve_experiment_path(name_or_path: str | Path) -> Path:
     p = Path(name_or_path)
     if p.suffix in (".yaml", ".yml") or p.exists():
         return p
-    cand = data_dir("experiments") / f"{name_or_path}.yaml"
+    cand = confined(data_dir("experiments"), f"{name_or_path}.yaml", field="EXPERIMENT", what="experiment")
     if cand.is_file():
         return cand
     known = sorted(x.stem for x in data_dir("experiments").glob("*.yaml"))
@@ -116,9 +117,9 @@ def parse_set(item: str) -> tuple[str, Any]:
     if not key:
         raise ConfigError(f"--set {item!r}: empty key")
     try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
-    except yaml.YAMLError:
-        value = raw
+        value = strict_yaml.parse_value(raw) if raw.strip() else ""
+    except ValueError as e:
+        raise ConfigError(f"--set {key}: {e}") from None
     return key, value
 
 
@@ -147,6 +148,8 @@ def _apply_overrides(data: dict[str, Any], overrides: list[tuple[str, Any]]) -> 
         target = params
         for p in parts[:-1]:
             target = target.setdefault(p, {})
+            if not isinstance(target, dict):  # `--set arena.x=1` where arena is a name, not a mapping
+                raise ConfigError(f"--set {key}: {p!r} is a single value, not a group of parameters")
         target[parts[-1]] = value
 
 
@@ -193,7 +196,7 @@ def load_experiment(
     except ValidationError as e:
         first = e.errors()[0]
         raise ConfigError(first["msg"], file=str(path), field=".".join(str(x) for x in first["loc"])) from None
-    params_model = load_params(ef2.task)  # the Params model alone: no physics imported
+    params_model = _params_model(ef2.task)  # the Params model alone: no physics imported
     keys = list(ef2.grid)
     conditions = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
     set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
@@ -218,6 +221,22 @@ def load_experiment(
         conditions=conditions,
         condition_params=condition_params,
     )
+
+
+def _params_model(task: str) -> type[TaskParams]:
+    """The task's Params model; a registered module that is not there (a LEGBOTS_TASKS typo) is a ConfigError."""
+    target = tasks()[task].params
+    module = target.partition(":")[0]
+    try:
+        return load_params(task)
+    except ImportError as e:
+        if e.name and (module + ".").startswith(e.name + "."):  # the registered module itself is missing
+            raise ConfigError(f"task {task!r}: no module {module!r} (check LEGBOTS_TASKS)", field="task") from None
+        raise
+    except AttributeError:
+        raise ConfigError(
+            f"task {task!r}: {target!r} does not exist (a task module needs Params)", field="task"
+        ) from None
 
 
 def _raise_param_error(

@@ -241,6 +241,13 @@ class World:
         """Ids of the bodies in contact with `body` after the last step (one entry per contact point)."""
         return [int(c[2]) for c in self.client.getContactPoints(bodyA=body)]
 
+    def contact_points(self, body: int) -> list[tuple[int, Vec3]]:
+        """(other body id, world position on `body`) of each contact point after the last step."""
+        return [
+            (int(c[2]), (float(c[5][0]), float(c[5][1]), float(c[5][2])))
+            for c in self.client.getContactPoints(bodyA=body)
+        ]
+
     def closest_points(
         self, body_a: int, body_b: int, max_distance_m: float, link_a: int | None = None
     ) -> list[tuple[float, Vec3]]:

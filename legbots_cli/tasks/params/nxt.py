@@ -29,6 +29,7 @@ class NxtSceneParams(TaskParams):
     us_noise_cm: float = Field(default=1.0, ge=0.0, le=50.0)  # ultrasonic noise std, cm
     us_rays: int = Field(default=7, ge=1, le=64)  # rays per ultrasonic cone
     us_cone_rad: float = Field(default=math.radians(30.0), gt=0.0, le=math.pi)  # ultrasonic cone width, rad
+    us_min_range_cm: float = Field(default=6.0, ge=0.0, le=50.0)  # NXT 9846: no echo from nearer surfaces, cm
     light_noise: float = Field(default=2.0, ge=0.0, le=100.0)  # light sensor noise std, raw counts
     light_cos_power: float = Field(default=1.0, ge=0.0, le=10.0)  # exponent of the light sensor's cosine gain
     cruise_speed: float = Field(default=0.5, ge=0.0, le=1.0)  # forward command of seek and wander
@@ -44,6 +45,7 @@ class NxtSceneParams(TaskParams):
     gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid
     gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek
     gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor-schema gain of wander
+    schema_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # motor schema: turn command at >= 90 deg error
     sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
 
     @model_validator(mode="after")
@@ -128,6 +130,10 @@ class QNavigationParams(NxtSceneParams):
     )  # ... or when pushing against a solid this long (0: never), s
     stall_m: float = Field(default=0.02, ge=0.0, le=1.0)  # "stuck": the axle moved less than this over stall_s, m
     control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
+    iteration_s: float = Field(default=0.5, gt=0.0, le=10.0)  # a learning iteration holds its action until the
+    #   state changes or this long: 10 cm at the 0.2 m/s forward action, so very near is 1-2 iterations from near, s
+    scope: Literal["alone", "layer"] = "alone"  # alone: the learner acts in all 4 states (secs. 4.4-4.6);
+    #   layer: a Fig. 7 subsumption layer, released in states 1-3, learning Q(0, .) from the lower layers (sec. 4.7)
     log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
     us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
     us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
@@ -145,6 +151,10 @@ class QNavigationParams(NxtSceneParams):
     def _learning_consistent(self) -> QNavigationParams:
         if self.policy not in POLICIES:
             raise ValueError(f"unknown policy {self.policy!r}; one of {', '.join(POLICIES)}")
+        if self.learn == "both" and self.scope == "alone":
+            raise ValueError("learn: both needs scope: layer (two learners cannot both act in every state)")
+        if self.iteration_s < self.control_period_s:
+            raise ValueError("iteration_s must be at least control_period_s")
         if not self.light_near < self.light_very_near < self.light_stop:
             raise ValueError("need light_near < light_very_near < light_stop")
         for key in ("avoid_actions", "search_actions"):
