@@ -12,7 +12,6 @@ or interrupted command leaves no process behind in its process group.
 from __future__ import annotations
 
 import multiprocessing as mp
-import queue as queue_mod
 import signal
 import sys
 import time
@@ -106,7 +105,7 @@ class WorkerPool:
         ctx = mp.get_context(start_method())
         if ctx.get_start_method() == "fork":
             _preload(self.tasks)
-        self._queue = ctx.Queue()
+        self._queue = ctx.SimpleQueue()  # put() writes to the pipe before it returns: nothing lags behind a result
         self._pool = ProcessPoolExecutor(
             max_workers=self.workers, mp_context=ctx, initializer=_init_worker, initargs=(self._queue, self.tasks)
         )
@@ -156,13 +155,11 @@ class WorkerPool:
             raise
 
     def _drain(self, on_episodes: OnEpisodes) -> None:
-        while True:
-            try:
-                on_episodes(self._queue.get_nowait())
-            except queue_mod.Empty:
-                return
-            except (EOFError, OSError, ValueError):
-                return
+        try:
+            while not self._queue.empty():
+                on_episodes(self._queue.get())
+        except (EOFError, OSError, ValueError):
+            return
 
     def close(self) -> None:
         """Let the workers finish and join them."""
@@ -191,4 +188,3 @@ class WorkerPool:
 
     def _close_queue(self) -> None:
         self._queue.close()
-        self._queue.join_thread()

@@ -79,3 +79,17 @@ def test_cost_defaults_to_episodes() -> None:
 
     costs = {unit_cost("toy", expand_units(load_experiment(TOY, overrides=[f"n={n}"]))[0]) for n in (3, 9)}
     assert costs == {3.0, 9.0}
+
+
+def test_progress_from_the_workers_adds_up(tmp_path: Path) -> None:
+    from legbots_cli.execution.runner import Progress
+
+    class Count(Progress):
+        n = 0
+
+        def episodes(self, n: int) -> None:
+            self.n += n
+
+    seen = Count()
+    out = run_experiment(TOY, tmp_path, workers=2, progress=seen)  # 2 x 3 units of 4 episodes
+    assert out.status == "complete" and seen.n == 24
