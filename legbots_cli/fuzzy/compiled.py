@@ -203,6 +203,11 @@ class CompiledFis:
         )
 
     def __call__(self, **inputs: np.ndarray) -> np.ndarray:
+        values = [inputs[k] for k in self.in_names]
+        if all(
+            isinstance(v, float | int | np.floating | np.integer) for v in values
+        ):  # one evaluation: no broadcasting
+            return self.rows(np.array([values], dtype=np.float64)).reshape(())
         arrays = np.broadcast_arrays(*[np.asarray(inputs[k], dtype=np.float64) for k in self.in_names])
         shape = arrays[0].shape
         xin = np.stack([a.ravel() for a in arrays], axis=1)
