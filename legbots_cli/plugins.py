@@ -27,6 +27,8 @@ NXT = Plugin(
         "table1": BenchEntry(
             "legbots_cli.bench.experiments:bench_experiment", {"name": "table1_coordination", "replicates": 10}
         ),
+        "scaling": BenchEntry("legbots_cli.bench.scaling:bench_scaling"),
+        "reproduce": BenchEntry("legbots_cli.bench.scaling:bench_reproduce", {"profile": "quick"}),
         "table2": BenchEntry(
             "legbots_cli.bench.experiments:bench_experiment", {"name": "table2_learning_rate", "replicates": 10}
         ),
@@ -51,6 +53,7 @@ HEXAPOD = Plugin(
         "hexapod": BenchEntry("legbots_cli.bench.hexapod:bench_hexapod", quick=True),
         "rewards": BenchEntry("legbots_cli.bench.rewards:bench_rewards", quick=True),
         "gait": BenchEntry("legbots_cli.bench.experiments:bench_experiment", {"name": "hexapod_gait_learning"}),
+        "gait-physics": BenchEntry("legbots_cli.bench.gait_physics:bench_gait_physics"),
     },
 )
 

@@ -14,6 +14,7 @@ from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.config.paths import project_root
 from legbots_cli.contracts import Unit
 from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
+from legbots_cli.execution.pool import WorkerPool
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.registry import load_task
 from legbots_cli.results.lock import RunLock
@@ -88,12 +89,16 @@ def run_experiment(
     ray_address: str | None = None,
     resume: Path | None = None,
     progress: Progress | None = None,
+    pool: WorkerPool | None = None,
 ) -> RunOutcome:
     """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
 
     The run directory is created with an atomic mkdir (a unique id even for identical runs started in the same
     second) and locked (results/lock.py) for as long as this call writes it; `resume` takes the lock first, so a
-    run another live process is writing is refused before its manifest is touched."""
+    run another live process is writing is refused before its manifest is touched.
+
+    `pool`: a warm WorkerPool to run the units on (reused across runs, e.g. by `reproduce`); without one, a run
+    whose plan needs a pool starts its own and joins its workers before returning."""
     progress = progress or Progress()
     with ExitStack() as held:  # the run lock, released however this call ends
         if resume is not None:
@@ -118,6 +123,7 @@ def run_experiment(
             resume,
             progress,
             held,
+            pool,
         )
 
 
@@ -136,6 +142,7 @@ def _run(
     resume: Path | None,
     progress: Progress,
     held: ExitStack,
+    pool: WorkerPool | None,
 ) -> RunOutcome:
     units = expand_units(exp)
     task = load_task(exp.task)
@@ -165,6 +172,10 @@ def _run(
         )
     rd.clean_temp()
     todo = [u for u in units if not rd.is_done(u.unit_id)]
+    own_pool = None
+    plan = plan_workers(workers, len(todo), executor)
+    if pool is None and plan.executor == "pool":
+        own_pool = pool = WorkerPool(plan.pool_size, [exp.task])  # before the progress bar's thread starts
     eps = {u.unit_id: task.episodes(u.params) for u in units}
     progress.start(
         len(units),
@@ -187,7 +198,7 @@ def _run(
     n_run = 0
     status = "complete"
     try:
-        stream = _stream(exp.task, todo, str(rd.path), cache_dir, progress, workers, executor, ray_address, eps)
+        stream = _stream(exp.task, todo, str(rd.path), cache_dir, progress, plan, ray_address, eps, pool)
         for rec in stream:
             n_run += 1
             entry = by_id[rec["unit_id"]]
@@ -206,6 +217,8 @@ def _run(
         raise
     finally:
         progress.stop()
+        if own_pool is not None:
+            own_pool.close() if status == "complete" else own_pool.kill()
     if status != "interrupted" and failed:
         status = "failed"
     if status == "complete":
@@ -244,12 +257,11 @@ def _stream(
     run_path: str,
     cache_dir: str,
     progress: Progress,
-    workers: int,
-    executor: Executor,
+    plan: WorkerPlan,
     ray_address: str | None,
     eps: dict[str, int],
+    pool: WorkerPool | None,
 ):
-    plan = plan_workers(workers, len(todo), executor)
     if plan.executor == "ray":
         for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
             progress.episodes(eps[rec["unit_id"]])
@@ -257,7 +269,9 @@ def _stream(
     elif plan.executor == "process":
         yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes, plan.unit_workers)
     else:
-        yield from run_in_pool(task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers)
+        yield from run_in_pool(
+            task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers, pool
+        )
 
 
 def resolve_resume(arg: Path, out: Path) -> Path:
