@@ -10,7 +10,7 @@ from typing import Any, TypeVar
 import typer
 
 from legbots_cli import console
-from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.errors import ConfigError, error_lines
 
 F = TypeVar("F", bound=Callable[..., Any])
 DEBUG = {"on": False}
@@ -26,7 +26,8 @@ def guarded(fn: F) -> F:
         except typer.Exit:
             raise
         except ConfigError as e:
-            console.error(str(e))
+            for line in error_lines(e):
+                console.error(line)
             raise typer.Exit(console.EXIT_BAD_INPUT) from None
         except KeyboardInterrupt as e:
             where = f"; resume with: legbots run --resume {e}" if str(e) else ""

@@ -85,13 +85,16 @@ def run(
     seed: int | None = typer.Option(None, "--seed", help="Root seed (overrides the file's)."),
     replicates: int | None = typer.Option(None, "--replicates", min=1, help="Replicates per condition."),
     sets: list[str] = typer.Option([], "--set", help="Override a knob: key=value (YAML value; a list forms a grid)."),
-    workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1,
-                                help="Worker processes (default: one per core; 1 runs in-process)."),
+    workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, show_default="one per core",
+                                help="Worker processes (1 runs in-process)."),
     profile: str = typer.Option("paper", "--profile", help="paper or quick."),
     executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
     resume: Path | None = typer.Option(None, "--resume", help="Run only the missing units of this run directory."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    dry_run: bool = typer.Option(False, "--dry-run", help="Print the units it would run and exit; write nothing."),
+    gui: bool = typer.Option(False, "--gui", help="Watch the first unit in PyBullet's window (needs a display); "
+                                                  "writes nothing."),
 ) -> None:
     """Simulate an experiment; write Parquet results under runs/<experiment>/<run-id>/."""
     from legbots_cli.config.errors import ConfigError
@@ -102,4 +105,39 @@ def run(
         raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
     if not experiment and resume is None:
         raise ConfigError("give an experiment file or --resume RUN_DIR", field="EXPERIMENT")
+    if dry_run:
+        dry_run_units(experiment, profile, seed, replicates, sets, resume)
+        return
+    if gui:
+        from legbots_cli.render.gui import watch
+
+        watch(experiment, profile, seed, replicates, sets)
+        return
     do_run(experiment, out, profile, seed, replicates, sets, workers, executor, ray_address, resume, quiet)
+
+
+def dry_run_units(experiment: str, profile: str, seed: int | None, replicates: int | None, sets: list[str],
+                  resume: Path | None) -> None:
+    """Print the units a run would execute (with --resume: the ones not yet complete); writes nothing."""
+    from rich.table import Table
+
+    from legbots_cli.config.experiment import load_experiment
+    from legbots_cli.execution.units import expand_units
+    from legbots_cli.results.rundir import RunDir
+
+    if resume is not None:
+        exp, rd = runner._reopen(resume, 1)
+        units = [u for u in expand_units(exp) if not rd.is_done(u.unit_id)]
+    else:
+        exp = load_experiment(experiment, profile=profile, overrides=sets, seed=seed,  # type: ignore[arg-type]
+                              replicates=replicates)
+        units = expand_units(exp)
+    table = Table(show_header=True, box=None)
+    for col in ("index", "unit_id", "replicate", "seed", "condition"):
+        table.add_column(col)
+    for u in units:
+        cond = ", ".join(f"{k}={v}" for k, v in u.condition.items())
+        table.add_row(str(u.index), u.unit_id, str(u.replicate), str(u.seed), cond)
+    console.out.print(table)
+    console.note(f"{exp.name}: {len(units)} units would run (profile {exp.profile}, root seed {exp.seed}); "
+                 "dry run, nothing written")

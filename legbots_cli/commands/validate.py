@@ -6,7 +6,7 @@ import typer
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
-from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.errors import ConfigError, error_lines
 from legbots_cli.config.experiment import load_experiment
 
 
@@ -22,7 +22,8 @@ def validate(
         try:
             exp = load_experiment(f, profile=profile, overrides=sets)  # type: ignore[arg-type]
         except ConfigError as e:
-            console.error(str(e))
+            for line in error_lines(e):
+                console.error(line)
             bad += 1
             continue
         n = len(exp.conditions) * exp.replicates

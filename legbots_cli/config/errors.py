@@ -19,3 +19,30 @@ class ConfigError(Exception):
             where = f"{self.file}:{self.line}: " if self.line else f"{self.file}: "
         fld = f"{self.field}: " if self.field else ""
         return f"{where}{fld}{self.message}"
+
+
+class ConfigErrors(ConfigError):
+    """Several problems found in one pass (e.g. every invalid field of a file); one `file:line: field: what` each."""
+
+    def __init__(self, errors: list[ConfigError]):
+        if not errors:
+            raise ValueError("ConfigErrors needs at least one error")
+        self.errors = list(errors)
+        first = self.errors[0]
+        super().__init__(first.message, first.file, first.line, first.field)
+
+    def __str__(self) -> str:
+        return "\n".join(ConfigError.__str__(e) for e in self.errors)
+
+
+def error_lines(e: ConfigError) -> list[str]:
+    """The one-line messages of a ConfigError (several for ConfigErrors)."""
+    return [ConfigError.__str__(x) for x in getattr(e, "errors", [e])]
+
+
+def raise_all(errors: list[ConfigError]) -> None:
+    """Raise nothing, the one error, or all of them as ConfigErrors."""
+    if len(errors) == 1:
+        raise errors[0]
+    if errors:
+        raise ConfigErrors(errors)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import difflib
 import itertools
 from pathlib import Path
 from typing import Any, Literal
@@ -10,7 +11,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.errors import ConfigError, raise_all
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
 from legbots_cli.tasks.base import TASKS, TaskParams, load_task
@@ -178,19 +179,23 @@ def load_experiment(
     try:
         ef2 = ExperimentFile.model_validate({k: data[k] for k in ExperimentFile.model_fields if k in data})
     except ValidationError as e:
-        first = e.errors()[0]
-        raise ConfigError(first["msg"], file=str(path), field=".".join(str(x) for x in first["loc"])) from None
+        raise_all([ConfigError(one["msg"].removeprefix("Value error, "), file=str(path),
+                               field=".".join(str(x) for x in one["loc"])) for one in e.errors()])
+        raise
     task = load_task(ef2.task)
     keys = list(ef2.grid)
     conditions = [dict(zip(keys, combo)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
     set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
     condition_params: list[TaskParams] = []
+    problems: dict[str, ConfigError] = {}  # every distinct problem of every condition, in order
     for cond in conditions:
         merged = {**copy.deepcopy(ef2.params), **cond}
         try:
             condition_params.append(task.Params.model_validate(merged, context={"experiment_file": str(path)}))
         except ValidationError as e:
-            _raise_param_error(e, doc, path, cond, set_keys, profile)
+            for err in _param_errors(e, doc, path, cond, set_keys, profile, valid_keys(task.Params)):
+                problems.setdefault(str(err), err)
+    raise_all(list(problems.values()))
     return Experiment(
         name=ef2.name, title=ef2.title, source=ef2.source, task=ef2.task, seed=ef2.seed,
         replicates=ef2.replicates, profile=profile, grid=ef2.grid, params=ef2.params, path=str(path),
@@ -198,28 +203,45 @@ def load_experiment(
     )
 
 
-def _raise_param_error(e: ValidationError, doc: Located, path: Path, cond: dict[str, Any],
-                       set_keys: set[str], profile: Profile) -> None:
-    """Locate a task-parameter error in the file (grid, quick.params or params) and raise it."""
-    first = e.errors()[0]
-    loc = tuple(first["loc"])
-    name = loc[0] if loc else None
-    field_path = ".".join(str(x) for x in loc)
-    msg = "unknown parameter" if first["type"] == "extra_forbidden" else first["msg"].removeprefix("Value error, ")
-    if first["type"] not in ("extra_forbidden", "missing") and "input" in first:
-        msg = f"{msg} (got {first['input']!r})"
-    if name in set_keys:
-        raise ConfigError(msg, field=f"--set {field_path}")
-    if name in cond:
-        section: tuple = ("grid", name)
-        vals = (doc.data.get("grid") or {}).get(name) or []
-        if cond[name] in vals:
-            section = ("grid", name, vals.index(cond[name]))
-        if profile == "quick" and name in ((doc.data.get("quick") or {}).get("grid") or {}):
-            section = ("quick", "grid", name)
-    elif profile == "quick" and name in ((doc.data.get("quick") or {}).get("params") or {}):
-        section = ("quick", "params") + loc
-    else:
-        section = ("params",) + loc
-    line = doc.line_of(section)
-    raise ConfigError(msg, file=str(path), line=line, field=".".join(str(x) for x in section))
+def valid_keys(model: type[BaseModel]) -> list[str]:
+    """What `--set` accepts: the top-level keys and the task's parameters."""
+    return [*TOP_LEVEL_SETTABLE, *model.model_fields]
+
+
+def unknown_key_message(name: str, valid: list[str]) -> str:
+    """'unknown parameter 'x'; did you mean 'y'? valid: ...' (nearest match by difflib)."""
+    near = difflib.get_close_matches(name, valid, n=1, cutoff=0.5)
+    hint = f"; did you mean {near[0]!r}?" if near else ""
+    return f"unknown parameter {name!r}{hint} valid: {', '.join(valid)}"
+
+
+def _param_errors(e: ValidationError, doc: Located, path: Path, cond: dict[str, Any], set_keys: set[str],
+                  profile: Profile, valid: list[str]) -> list[ConfigError]:
+    """Locate each task-parameter error in the file (grid, quick.params or params) or in `--set`."""
+    out: list[ConfigError] = []
+    for one in e.errors():
+        loc = tuple(one["loc"])
+        name = loc[0] if loc else None
+        field_path = ".".join(str(x) for x in loc)
+        if one["type"] == "extra_forbidden":
+            msg = unknown_key_message(str(name), valid) if len(loc) == 1 else "unknown parameter"
+        else:
+            msg = one["msg"].removeprefix("Value error, ")
+        if one["type"] not in ("extra_forbidden", "missing") and "input" in one:
+            msg = f"{msg} (got {one['input']!r})"
+        if name in set_keys:
+            out.append(ConfigError(msg, field=f"--set {field_path}"))
+            continue
+        if name in cond:
+            section: tuple = ("grid", name)
+            vals = (doc.data.get("grid") or {}).get(name) or []
+            if cond[name] in vals:
+                section = ("grid", name, vals.index(cond[name]))
+            if profile == "quick" and name in ((doc.data.get("quick") or {}).get("grid") or {}):
+                section = ("quick", "grid", name)
+        elif profile == "quick" and name in ((doc.data.get("quick") or {}).get("params") or {}):
+            section = ("quick", "params") + loc
+        else:
+            section = ("params",) + loc
+        out.append(ConfigError(msg, file=str(path), line=doc.line_of(section), field=".".join(str(x) for x in section)))
+    return out

@@ -8,7 +8,7 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.errors import ConfigError, raise_all
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -69,16 +69,21 @@ def load_yaml(path: str | Path) -> Located:
 
 
 def raise_validation(err: ValidationError, doc: Located, prefix: tuple = ()) -> None:
-    """Turn the first pydantic error into a ConfigError naming file:line and the dotted field."""
-    first = err.errors()[0]
-    loc = prefix + tuple(first["loc"])
-    field = ".".join(str(x) for x in loc) or None
-    msg = first["msg"].removeprefix("Value error, ")
-    if first["type"] == "extra_forbidden":
-        msg = "unknown field"
-    elif "input" in first and first["type"] not in ("missing",):
-        msg = f"{msg} (got {first['input']!r})"
-    raise ConfigError(msg, file=str(doc.path), line=doc.line_of(loc), field=field) from None
+    """Turn every pydantic error into a ConfigError naming file:line and the dotted field (several: ConfigErrors)."""
+    found: list[ConfigError] = []
+    for one in err.errors():
+        loc = prefix + tuple(one["loc"])
+        field = ".".join(str(x) for x in loc) or None
+        msg = one["msg"].removeprefix("Value error, ")
+        if one["type"] == "extra_forbidden":
+            msg = "unknown field"
+        elif "input" in one and one["type"] not in ("missing",):
+            msg = f"{msg} (got {one['input']!r})"
+        found.append(ConfigError(msg, file=str(doc.path), line=doc.line_of(loc), field=field))
+    try:
+        raise_all(found)
+    except ConfigError as e:
+        raise e from None
 
 
 def load_model(path: str | Path, model: type[M], context: dict | None = None) -> M:

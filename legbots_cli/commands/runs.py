@@ -1,0 +1,69 @@
+"""`legbots runs`: the run directories under runs/ with status, units done / failed, profile, seed, commit and age."""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+from pathlib import Path
+from typing import Any
+
+import typer
+from rich.table import Table
+
+from legbots_cli import console
+from legbots_cli.commands.common import guarded
+from legbots_cli.results.rundir import UNIT_DONE, find_runs
+
+
+def age_text(started_utc: str | None, now: dt.datetime | None = None) -> str:
+    """'3 min', '5 h', '2 d' since an ISO UTC time stamp ('?' when missing)."""
+    if not started_utc:
+        return "?"
+    t = dt.datetime.strptime(started_utc, "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=dt.timezone.utc)
+    s = ((now or dt.datetime.now(dt.timezone.utc)) - t).total_seconds()
+    for unit, size in (("d", 86400), ("h", 3600), ("min", 60)):
+        if s >= size:
+            return f"{int(s // size)} {unit}"
+    return f"{int(max(s, 0))} s"
+
+
+def run_summary(run_dir: Path) -> dict[str, Any]:
+    """One row of `legbots runs`: read the manifest, count finished unit folders (a killed run's manifest lags)."""
+    m = json.loads((run_dir / "manifest.json").read_text())
+    units = m.get("units", [])
+    done = sum((run_dir / "units" / u["unit_id"] / UNIT_DONE).is_file() for u in units)
+    failed = sum(u.get("status") == "failed" for u in units)
+    commit = (m.get("git_commit") or "?")[:8] + ("+dirty" if m.get("git_dirty") else "")
+    return {"run": str(run_dir), "experiment": m.get("experiment", run_dir.parent.name),
+            "status": m.get("status", "?"), "done": done, "failed": failed, "n_units": len(units),
+            "profile": m.get("profile", "?"), "seed": m.get("root_seed", "?"), "commit": commit,
+            "age": age_text(m.get("started_utc"))}
+
+
+@guarded
+def runs(
+    experiment: str = typer.Argument("", help="Only this experiment's runs."),
+    out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories."),
+    incomplete: bool = typer.Option(False, "--incomplete", help="Only runs that --resume could finish."),
+) -> None:
+    """List run directories, oldest first; with --incomplete, the ones `legbots run --resume` can finish."""
+    rows = []
+    for d in find_runs(out, experiment or None, complete_only=False):
+        try:
+            rows.append(run_summary(d))
+        except (OSError, ValueError, KeyError):
+            console.note(f"skipped {d}: unreadable manifest")
+    if incomplete:
+        rows = [r for r in rows if r["status"] != "complete"]
+    if not rows:
+        console.note(f"no {'incomplete ' if incomplete else ''}runs under {out}")
+        return
+    table = Table(show_header=True, box=None)
+    for col in ("run", "status", "done", "failed", "profile", "seed", "commit", "age"):
+        table.add_column(col, overflow="fold")
+    for r in rows:
+        table.add_row(r["run"], r["status"], f"{r['done']}/{r['n_units']}", str(r["failed"]), r["profile"],
+                      str(r["seed"]), r["commit"], r["age"])
+    console.out.print(table)
+    if incomplete:
+        console.note("finish one with: legbots run --resume RUN_DIR")
