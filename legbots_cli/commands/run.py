@@ -123,7 +123,6 @@ def dry_run_units(experiment: str, profile: str, seed: int | None, replicates: i
 
     from legbots_cli.config.experiment import load_experiment
     from legbots_cli.execution.units import expand_units
-    from legbots_cli.results.rundir import RunDir
 
     if resume is not None:
         exp, rd = runner._reopen(resume, 1)

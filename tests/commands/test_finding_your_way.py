@@ -6,10 +6,17 @@ import json
 import re
 from pathlib import Path
 
+import pytest
+
 from tests.helpers import cli
 
 ROOT = Path(__file__).resolve().parents[2]
 TOY = ROOT / "tests" / "fixtures" / "toy.yaml"
+
+
+@pytest.fixture(autouse=True)
+def wide_terminal(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("COLUMNS", "250")  # rich tables fold long cells on a narrow terminal
 
 
 def test_version_prints_and_exits_0() -> None:
