@@ -1,0 +1,22 @@
+"""Gymnasium environments of the legbots robots, registered on import: `gymnasium.make("legbots/NxtCandle-v0")`.
+
+    import gymnasium as gym, legbots_cli.envs  # noqa: F401  (registers the ids below)
+    env = gym.make("legbots/HexapodGait-v0", reward="fuzzy_lambda", max_moves=50)
+
+Each environment builds its PyBullet world lazily, at the first `reset`, inside the process that steps it (so a
+vector env's subprocesses each own one world), and is reproducible under `reset(seed=...)`.
+"""
+
+from __future__ import annotations
+
+import gymnasium
+
+ENV_IDS: dict[str, str] = {
+    "legbots/NxtCandle-v0": "legbots_cli.envs.nxt_candle:NxtCandleEnv",
+    "legbots/HexapodGait-v0": "legbots_cli.envs.hexapod_gait:HexapodGaitEnv",
+    # the sea-star (issue 9): add "legbots/SeaStar...-v0" here once its task module exists
+}
+
+for _id, _entry in ENV_IDS.items():
+    if _id not in gymnasium.registry:
+        gymnasium.register(id=_id, entry_point=_entry)

@@ -1,0 +1,90 @@
+"""`legbots/HexapodGait-v0`: the hexapod's 729-state gait space of thesis 003 ch. 5 as a Gymnasium env.
+
+Observation and action: Discrete(729), the leg configuration (eq. 5.1) and the next configuration (eq. 5.3).
+`info["action_mask"]` (int8, 729) marks the feasible actions of §5.2 (positive leg cycling; pass it to
+`action_space.sample(mask=...)` or your own policy). A step runs Sim(s, a) in PyBullet (Algorithm 1 line 8),
+memoised in the same content-addressed transition cache as the `gait_learning` task (`cache_dir`, e.g.
+runs/cache, shares the runs' transitions), and pays the chosen reward of the move (`reward`: functional
+eq. 5.6, fuzzy6 or fuzzy_lambda of §5.3). The next observation is the configuration actually reached (a faulty
+leg may not follow). An infeasible action leaves the robot where it is and pays `infeasible_reward`. Episodes
+start at s0 = 000000 (all legs lifted, as in the thesis) and are truncated after `max_moves` moves; they never
+terminate (the thesis's learning has no terminal state).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from legbots_cli.fuzzy.rewards import reward as gait_reward
+from legbots_cli.gait.cache import Transition, TransitionCache
+from legbots_cli.gait.feasible import feasible_mask
+from legbots_cli.gait.states import N_ACTIONS, N_STATES
+from legbots_cli.tasks.gait_learning import Params, sim_settings, transition_key
+
+
+class HexapodGaitEnv(gym.Env):
+    """Leg-sequencing moves of the hexapod, one Sim(s, a) per step."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, reward: str = "fuzzy_lambda", max_moves: int = 100, faults: tuple[int, ...] = (),
+                 cache_dir: str | None = None, infeasible_reward: float = -1.0, s0: int = 0,
+                 **task_params: Any) -> None:
+        self.params = Params(reward=reward, faults=list(faults), **task_params)  # validated like the task's
+        if max_moves < 1 or not 0 <= s0 < N_STATES:
+            raise ValueError("max_moves >= 1 and 0 <= s0 < 729")
+        self.max_moves = int(max_moves)
+        self.infeasible_reward = float(infeasible_reward)
+        self.s0 = int(s0)
+        self.observation_space = gym.spaces.Discrete(N_STATES)
+        self.action_space = gym.spaces.Discrete(N_ACTIONS)
+        self._mask = feasible_mask()
+        self._cache = TransitionCache(cache_dir, transition_key(self.params))
+        self._sim: Any = None  # the PyBullet transition simulator, built at the first cache miss (in this process)
+        self._s = self.s0
+        self._moves = 0
+
+    def action_mask(self, s: int | None = None) -> np.ndarray:
+        """int8 (729,): 1 where an action is feasible in state s (default: the current state)."""
+        return self._mask[self._s if s is None else s].astype(np.int8)
+
+    def _simulate(self, s: int, a: int) -> Transition:
+        if self._sim is None:
+            from legbots_cli.gait.transition import TransitionSimulator
+
+            self._sim = TransitionSimulator(sim_settings(self.params), tuple(self.params.faults))
+        return self._sim(s, a)
+
+    def transition(self, s: int, a: int) -> Transition:
+        """Sim(s, a), from the cache or simulated once."""
+        return self._cache.get(s, a, self._simulate)
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[int, dict[str, Any]]:
+        super().reset(seed=seed)
+        self._s = self.s0
+        self._moves = 0
+        return self._s, {"action_mask": self.action_mask()}
+
+    def step(self, action: Any) -> tuple[int, float, bool, bool, dict[str, Any]]:
+        a = int(action)
+        s = self._s
+        self._moves += 1
+        truncated = self._moves >= self.max_moves
+        if not self._mask[s, a]:
+            return s, self.infeasible_reward, False, truncated, {"action_mask": self.action_mask(), "feasible": False}
+        t = self.transition(s, a)
+        p = self.params
+        r = float(gait_reward(p.reward, t.dx_m, t.dy_m, t.dz_m, t.tx_rad, t.ty_rad, t.tz_rad, p.reward_scales))
+        self._s = int(t.s_next)
+        info = {"action_mask": self.action_mask(), "feasible": True, "fell": bool(t.fell), "dx_m": t.dx_m,
+                "dy_m": t.dy_m, "yaw_change_rad": t.tz_rad}
+        return self._s, r, False, truncated, info
+
+    def close(self) -> None:
+        self._cache.flush()
+        if self._sim is not None:
+            self._sim.close()
+            self._sim = None
