@@ -5,7 +5,8 @@ from __future__ import annotations
 import typer
 
 from legbots_cli import __version__
-from legbots_cli.commands import bench, common, compare, describe, listing, report, reproduce, run, runs, style, validate
+from legbots_cli.commands import (bench, common, compare, describe, listing, render, report, reproduce, run, runs, style,
+                                  validate)
 
 app = typer.Typer(add_completion=True, no_args_is_help=True, pretty_exceptions_enable=False, cls=style.Group,
                   help="Reproduce robot coordination and learning papers in PyBullet.")
@@ -36,6 +37,7 @@ app.command("bench", cls=style.Command)(bench.bench)
 app.command("reproduce", cls=style.Command)(reproduce.reproduce)
 app.command("describe", cls=style.Command)(describe.describe)
 app.command("runs", cls=style.Command)(runs.runs)
+app.command("render", cls=style.Command)(render.render)
 
 if __name__ == "__main__":
     app()

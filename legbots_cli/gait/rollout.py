@@ -8,11 +8,12 @@ and reads the next state from the measured joints (so a faulty leg changes the p
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from legbots_cli.gait.states import N_LEGS, decode, encode
+from legbots_cli.gait.states import N_LEGS, decode, encode, label
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator, classify_legs
 
 
@@ -36,9 +37,27 @@ def tripod_policy() -> Callable[[int], int]:
     return pi
 
 
+FRAME_STEPS: int = 4  # physics steps between two on_step calls inside a move (replay only)
+
+
+def _advance(world: Any, n: int, on_frame: Callable[[], None] | None) -> None:
+    """Step the world n times; with a frame hook, in chunks of FRAME_STEPS (the same physics: World.step loops)."""
+    if on_frame is None:
+        world.step(n)
+        return
+    while n > 0:
+        k = min(FRAME_STEPS, n)
+        world.step(k)
+        n -= k
+        on_frame()
+
+
 def walk(policy: Callable[[int], int], steps: int, settings: SimSettings, faults: tuple[int, ...] = (),
-         s0: int = 0) -> pd.DataFrame:
-    """Execute `policy` for `steps` actions from s0 in one world; one row per step (pose after the step)."""
+         s0: int = 0, on_step: Callable[[Any, dict], None] | None = None, episode: int = 1,
+         name: str = "gait") -> pd.DataFrame:
+    """Execute `policy` for `steps` actions from s0 in one world; one row per step (pose after the step).
+
+    `on_step(world, info)` (replay only) is called every FRAME_STEPS physics steps, pose relative to the start."""
     sim = TransitionSimulator(settings, faults)
     try:
         robot, p = sim.robot, sim.world.p
@@ -47,10 +66,19 @@ def walk(policy: Callable[[int], int], steps: int, settings: SimSettings, faults
         pos0, _ = robot.trunk_pose()
         rows = []
         s = s0
+        t0 = sim.world.t_s
         for k in range(steps):
             a = policy(s)
             robot.set_joint_targets(sim.state_angles[np.arange(N_LEGS), list(decode(a))])
-            sim.world.step(sim.move_steps(s, a))
+            on_frame = None
+            if on_step is not None:
+                def on_frame(k: int = k, s: int = s, a: int = a) -> None:
+                    pos_k, quat_k = robot.trunk_pose()
+                    on_step(sim.world, {"episode": episode, "t_s": sim.world.t_s - t0, "x_m": pos_k[0] - pos0[0],
+                                        "y_m": pos_k[1] - pos0[1], "yaw_rad": p.getEulerFromQuaternion(quat_k)[2],
+                                        "step": k + 1, "label": f"{name}: move {k + 1}/{steps} "
+                                                                f"{label(s)} -> {label(a)}"})
+            _advance(sim.world, sim.move_steps(s, a), on_frame)
             pos, quat = robot.trunk_pose()
             roll, pitch, yaw = p.getEulerFromQuaternion(quat)
             s_next = encode(classify_legs(robot.joint_angles(), sim.state_angles))

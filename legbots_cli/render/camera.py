@@ -6,7 +6,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet
+
+import legbots_cli.sim  # noqa: F401  (imports pybullet without its build banner)
+import pybullet  # noqa: E402
 
 FOV_DEG: float = 50.0  # vertical field of view of the camera, degrees
 NEAR_M, FAR_M = 0.02, 50.0  # clipping planes, m

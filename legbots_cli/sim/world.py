@@ -49,10 +49,12 @@ class WorldSettings:
 class World:
     """A private PyBullet world (DIRECT mode) that owns its client; nothing else passes client ids around."""
 
+    connection_mode: int = pybullet.DIRECT  # render.gui.gui_worlds() switches it to GUI for `legbots run --gui`
+
     def __init__(self, settings: WorldSettings | None = None) -> None:
         self.settings = settings or WorldSettings()
         with _quiet_stdout():  # the C library prints "argv[0]=" on stdout, which is for results
-            self.client = bullet_client.BulletClient(connection_mode=pybullet.DIRECT)
+            self.client = bullet_client.BulletClient(connection_mode=self.connection_mode)
         self.reset()
 
     def reset(self) -> None:

@@ -30,13 +30,23 @@ class Unit:
     params: TaskParams  # resolved, validated task parameters (condition applied)
 
 
+StepHook = Callable[[Any, Mapping[str, Any]], None]
+"""`on_step(world, info)`: called by a task once per control step when a unit is replayed (legbots render, --gui).
+
+`world` is the task's sim.world.World, `info` a mapping with at least `episode` (int: the trial / walk number within
+the unit, from 1), `t_s` (time since that episode started, s), `x_m`, `y_m`, `yaw_rad` (the robot's pose, as in
+the steps table) and `label` (one line for the video overlay: behaviour, trial, learning iteration, ...).
+The hook must not touch the world's state or the unit's generator: a replay is the run, re-simulated."""
+
+
 @dataclass
 class UnitContext:
-    """What the runner hands a task besides its unit: the generator and a progress hook."""
+    """What the runner hands a task besides its unit: the generator, a progress hook, and a replay hook."""
 
     rng: np.random.Generator
     progress: Callable[[int], None] = lambda n: None  # call with episodes just finished
     cache_dir: str | None = None  # shared, content-addressed cache folder (e.g. gait transitions)
+    on_step: StepHook | None = None  # per-control-step frame hook when re-run for rendering (None in a run)
 
 
 @dataclass

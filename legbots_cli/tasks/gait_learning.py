@@ -174,8 +174,11 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     policy = greedy_policy(res.learner.q, ctx.rng)
     walks = []
     summaries = []
-    for gait, pi in (("learned", lambda s: int(policy[s])), ("tripod", tripod_policy())):
-        steps = walk(pi, params.rollout_steps, settings, tuple(params.faults))
+    names = {"learned": f"learned gait ({params.selection}, {params.reward}, {params.iterations} iterations)",
+             "tripod": "tripod baseline"}
+    for episode, (gait, pi) in enumerate((("learned", lambda s: int(policy[s])), ("tripod", tripod_policy())), 1):
+        steps = walk(pi, params.rollout_steps, settings, tuple(params.faults), on_step=ctx.on_step,
+                     episode=episode, name=names[gait])
         walks.append(steps.assign(gait=gait))
         summaries.append({"gait": gait, **summarise(steps)})
     rollout = pd.concat(walks, ignore_index=True).assign(**ids)

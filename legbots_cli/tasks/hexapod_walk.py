@@ -73,7 +73,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
                     n_cycles=params.n_cycles, swing_height_m=params.swing_height_m,
                     faults=parse_faults(params.faults), settle_s=params.settle_s, xy0_m=xy, yaw0_rad=yaw,
                     q_jitter_rad=qj)
-    rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s))
+    rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s), on_step=ctx.on_step)
     beta = GAITS[params.gait].duty_factor
     base = {"experiment": unit.experiment, "unit_id": unit.unit_id, "replicate": unit.replicate, "seed": unit.seed}
     for key, value in unit.condition.items():

@@ -28,7 +28,7 @@ from legbots_cli.robots.nxt import Pose2D
 from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks import reach_target
-from legbots_cli.tasks.base import Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.tasks.base import StepHook, Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.tasks.nxt_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
 
 STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
@@ -158,7 +158,8 @@ def _unit_keys(unit: Unit) -> dict:
 
 
 def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learners: dict[str, QBehavior],
-           tally: _Tally, rng: np.random.Generator) -> tuple[dict, list[dict], list[dict]]:
+           tally: _Tally, rng: np.random.Generator, on_step: StepHook | None = None
+           ) -> tuple[dict, list[dict], list[dict]]:
     """Run one trial from the (jittered) home pose; returns its episode row, step rows and learning rows."""
     dz = _Designs(p)
     home = arena.homes[p.home]
@@ -226,6 +227,11 @@ def _trial(unit: Unit, trial: int, p: Params, arena: Arena, world: World, learne
             if math.hypot(pose.x_m - old.x_m, pose.y_m - old.y_m) < p.stall_m and turned < STALL_YAW_RAD:
                 how = "stalled"
         done = success or how == "stalled" or k == max_steps
+        if on_step is not None:
+            it = ", ".join(f"{layer} {tally.iterations[layer]}" for layer in learners) or "none"
+            on_step(world, {"episode": trial, "t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
+                            "yaw_rad": pose.yaw_rad, "behavior": d.behavior,
+                            "label": f"trial {trial}/{p.n_trials}: {d.behavior}; learning iterations: {it}"})
         if k % log_every == 0 or done:
             act = proposals[d.behavior][0] if d.behavior in learners else -1
             steps.append({"unit_id": unit.unit_id, "trial": trial, "t_s": round(t, 9), "x_m": pose.x_m,
@@ -270,7 +276,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     world = World(WorldSettings(dt_s=p.dt_s))
     try:
         for trial in range(1, p.n_trials + 1):
-            e, s, lr = _trial(unit, trial, p, arena, world, learners, tally, ctx.rng)
+            e, s, lr = _trial(unit, trial, p, arena, world, learners, tally, ctx.rng, ctx.on_step)
             eps.append(e)
             steps.extend(s)
             learning.extend(lr)

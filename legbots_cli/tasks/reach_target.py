@@ -160,6 +160,10 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             lost_steps += int(ever_seen and not in_sight)
             contacts.update(world, robot.body)
             min_clear = min(min_clear, _clearance(world, robot.body, solids))
+            if ctx.on_step is not None:
+                ctx.on_step(world, {"episode": 1, "t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
+                                    "yaw_rad": pose.yaw_rad, "behavior": d.behavior,
+                                    "label": f"{params.coordinator}: {d.behavior}"})
             if k % log_every == 0 or d.stop or k == max_steps:
                 row = {"unit_id": unit.unit_id, "t_s": round(t, 9), "x_m": pose.x_m, "y_m": pose.y_m,
                        "yaw_rad": pose.yaw_rad, "us_left_cm": readings.us_left_cm,

@@ -6,6 +6,7 @@ The robot moves only by its own servos: nothing pushes the trunk and nothing is 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,8 +53,9 @@ class WalkRecord:
     summary: dict[str, float | bool]
 
 
-def walk(spec: WalkSpec, geom: Geometry | None = None, settings: WorldSettings | None = None) -> WalkRecord:
-    """Run one walking episode in a fresh World and measure it."""
+def walk(spec: WalkSpec, geom: Geometry | None = None, settings: WorldSettings | None = None,
+         on_step: Callable[[World, dict], None] | None = None) -> WalkRecord:
+    """Run one walking episode in a fresh World and measure it; `on_step(world, info)` after each servo update."""
     geom = geom or load_geometry()
     gait = GAITS[spec.gait]
     with World(settings) as world:
@@ -88,6 +90,11 @@ def walk(spec: WalkSpec, geom: Geometry | None = None, settings: WorldSettings |
             com[k] = robot.com()
             supported[k] = com_in_support(com[k, :2], pts[:, :2])
             margin[k] = stability_margin(com[k, :2], pts[:, :2])
+            if on_step is not None:
+                on_step(world, {"episode": 1, "t_s": float(np.round(plan.t_s[k], 9)), "x_m": float(pose[k, 0]),
+                                "y_m": float(pose[k, 1]), "yaw_rad": float(pose[k, 5]),
+                                "label": f"{spec.gait} gait, cycle {int(plan.t_s[k] // spec.period_s) + 1}/"
+                                         f"{spec.n_cycles}" + (f", faults {spec.faults}" if spec.faults else "")})
     summary = summarise(plan, pose, supported)
     return WalkRecord(plan, plan.t_s.copy(), pose, q, plan.q.copy(), contacts, com, supported, margin, summary)
 

@@ -1,0 +1,120 @@
+"""Re-simulate a stored unit from its run directory (resolved config + seed, nothing new drawn) with a frame hook."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import pandas as pd
+
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.render.camera import Camera
+from legbots_cli.tasks.base import StepHook, Unit, UnitContext, UnitOutput, load_task
+
+CameraMode = Literal["top", "follow"]
+HEXAPOD_SPAN_M: float = 1.2  # side of the floor square a top view of a robot without arena shows, m
+
+
+def load_unit(run_dir: Path, unit_id: str | None = None) -> tuple[str, Unit]:
+    """The task name and the Unit (params, seed) of a stored run's unit; default: its first unit."""
+    from legbots_cli.execution.runner import _reopen
+    from legbots_cli.execution.units import expand_units
+
+    exp, _ = _reopen(run_dir, 1)
+    units = expand_units(exp)
+    if unit_id is None:
+        return exp.task, units[0]
+    for u in units:
+        if u.unit_id == unit_id or str(u.index) == unit_id:
+            return exp.task, u
+    raise ConfigError(f"no unit {unit_id!r} in this run; units: {', '.join(u.unit_id for u in units[:12])}"
+                      + (" ..." if len(units) > 12 else ""), file=str(run_dir), field="--unit")
+
+
+def replay(run_dir: Path, task_name: str, unit: Unit, on_step: StepHook | None) -> UnitOutput:
+    """Run the unit's task again exactly as the run did (same seed, same cache folder), calling on_step."""
+    task = load_task(task_name)
+    ctx = UnitContext(rng=np.random.default_rng(unit.seed), cache_dir=str(run_dir.parents[1] / "cache"),
+                      on_step=on_step)
+    return task.run(unit, ctx)
+
+
+def differs_from_stored(run_dir: Path, unit: Unit, out: UnitOutput) -> list[str]:
+    """Tables whose replayed rows differ from the stored unit's (empty: the replay is the run)."""
+    folder = run_dir / "units" / unit.unit_id
+    bad = []
+    for name, df in out.tables.items():
+        path = folder / f"{name}.parquet"
+        if not path.is_file():
+            continue
+        stored = pd.read_parquet(path)
+        cols = [c for c in df.columns if c in stored.columns]
+        a = df[cols].reset_index(drop=True)
+        b = stored[cols].reset_index(drop=True)
+        if len(a) != len(b) or not a.astype(object).equals(b.astype(object)):
+            bad.append(name)
+    return bad
+
+
+@dataclass
+class Recorder:
+    """The frame hook: keeps every pose of the chosen episode and renders one frame every 1/fps s of sim time."""
+
+    episode: int = 1
+    fps: float = 10.0
+    camera: CameraMode = "top"
+    arena_size_m: tuple[float, float] | None = None  # (x, y) of a walled arena; None: a top view follows the robot
+    width: int = 480
+    height: int = 360
+    title: str = ""
+    render: bool = True
+    frames: list[np.ndarray] = field(default_factory=list)
+    poses: list[dict[str, Any]] = field(default_factory=list)
+    episodes_seen: set[int] = field(default_factory=set)
+    _next_t: float = 0.0
+    _top: Camera | None = None
+
+    def _camera(self, info: Any) -> Camera:
+        x, y, yaw = float(info["x_m"]), float(info["y_m"]), float(info["yaw_rad"])
+        if self.camera == "follow":
+            far = self.arena_size_m is None  # the hexapod is bigger than the NXT
+            return Camera.follow(x, y, yaw, distance_m=1.0 if far else 0.6, height_m=0.6 if far else 0.45,
+                                 width=self.width, height=self.height)
+        if self.arena_size_m is not None:
+            if self._top is None:
+                self._top = Camera.top(*self.arena_size_m, width=self.width, height=self.height)
+            return self._top
+        return Camera.around(x, y, HEXAPOD_SPAN_M, self.width, self.height)
+
+    def __call__(self, world: Any, info: Any) -> None:
+        ep = int(info["episode"])
+        self.episodes_seen.add(ep)
+        if ep != self.episode:
+            return
+        self.poses.append({k: v for k, v in info.items() if k != "label"})
+        if not self.render or float(info["t_s"]) + 1e-9 < self._next_t:
+            return
+        self._next_t += 1.0 / self.fps
+        from legbots_cli.render.overlay import overlay
+
+        frame = self._camera(info).frame(world)
+        lines = [self.title, str(info.get("label", "")), f"t = {float(info['t_s']):6.2f} s"]
+        self.frames.append(overlay(frame, [line for line in lines if line]))
+
+
+def arena_size(params: Any) -> tuple[float, float] | None:
+    """The (x, y) size of the unit's arena, when its task has one."""
+    name = getattr(params, "arena", None)
+    if not isinstance(name, str):
+        return None
+    from legbots_cli.config.arena import load_arena
+
+    a = load_arena(name)
+    return (a.size_x_m, a.size_y_m)
+
+
+def nearly(a: float, b: float) -> bool:
+    return math.isclose(a, b, rel_tol=0.0, abs_tol=1e-9)
