@@ -23,6 +23,14 @@ def test_nxt_candle_passes_check_env(kwargs: dict) -> None:
     env.close()
 
 
+def test_nxt_candle_renders_rgb_frames() -> None:
+    env = gym.make("legbots/NxtCandle-v0", render_mode="rgb_array")
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (360, 480, 3) and frame.dtype == np.uint8 and frame.std() > 10
+    env.close()
+
+
 def test_hexapod_gait_passes_check_env() -> None:
     env = gym.make("legbots/HexapodGait-v0", max_moves=5)
     check_env(env.unwrapped)
