@@ -78,6 +78,10 @@ def write_index(out_root: Path) -> Path:
     for d in sorted(p for p in out_root.iterdir() if p.is_dir() and (p / "index.md").is_file()):
         summary = (d / "SUMMARY.txt").read_text().strip() if (d / "SUMMARY.txt").is_file() else ""
         lines.append(f"- [{d.name}]({d.name}/index.md) — {summary}")
+    lines.append("\n## Watching a unit\n\nEvery unit of a run can be replayed headless as a video (its saved config "
+                 "and seed, nothing new drawn): `legbots render runs/<experiment>/<run-id> --unit <id> --out "
+                 "clip.mp4` (`--episode N` for a trial of a learning unit, `--camera follow`; MP4 needs "
+                 "`pip install 'legbots[video]'`, GIF needs nothing more).")
     bench = out_root / "bench"
     if bench.is_dir() and any(bench.glob("*.csv")):
         lines.append("\n## Benchmarks (`legbots bench`)\n")
