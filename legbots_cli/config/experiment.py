@@ -13,7 +13,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from legbots_cli.config.errors import ConfigError, raise_all
 from legbots_cli.config.paths import data_dir
-from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
+from legbots_cli.config.yamlio import Located, load_yaml, validation_errors
 from legbots_cli.tasks.base import TASKS, TaskParams, load_task
 
 Profile = Literal["paper", "quick"]
@@ -158,7 +158,7 @@ def load_experiment(
     try:
         ef = ExperimentFile.model_validate(doc.data)
     except ValidationError as e:
-        raise_validation(e, doc)
+        raise_all(validation_errors(e, doc) + _raw_param_errors(doc, path, profile))
         raise
     if check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
         raise ConfigError(f"name {ef.name!r} must equal the file name {path.stem!r}", file=str(path),
@@ -201,6 +201,28 @@ def load_experiment(
         replicates=ef2.replicates, profile=profile, grid=ef2.grid, params=ef2.params, path=str(path),
         conditions=conditions, condition_params=condition_params,
     )
+
+
+def _raw_param_errors(doc: Located, path: Path, profile: Profile) -> list[ConfigError]:
+    """Best effort, when the top level is invalid: the task-parameter errors of the file as written too."""
+    d = doc.data
+    grid, params = d.get("grid") or {}, d.get("params") or {}
+    if d.get("task") not in TASKS or not isinstance(grid, dict) or not isinstance(params, dict):
+        return []
+    if not all(isinstance(v, list) and v for v in grid.values()):
+        return []
+    model = load_task(d["task"]).Params
+    out: dict[str, ConfigError] = {}
+    for combo in itertools.product(*grid.values()):
+        cond = dict(zip(grid, combo))
+        try:
+            model.model_validate({**params, **cond}, context={"experiment_file": str(path)})
+        except ValidationError as e:
+            for err in _param_errors(e, doc, path, cond, set(), "paper", valid_keys(model)):
+                out.setdefault(str(err), err)
+        except ConfigError as e:  # e.g. a broken arena file
+            out.setdefault(str(e), e)
+    return list(out.values())
 
 
 def valid_keys(model: type[BaseModel]) -> list[str]:

@@ -68,8 +68,8 @@ def load_yaml(path: str | Path) -> Located:
     return Located(path, data if data is not None else {}, lines)
 
 
-def raise_validation(err: ValidationError, doc: Located, prefix: tuple = ()) -> None:
-    """Turn every pydantic error into a ConfigError naming file:line and the dotted field (several: ConfigErrors)."""
+def validation_errors(err: ValidationError, doc: Located, prefix: tuple = ()) -> list[ConfigError]:
+    """Every pydantic error as a ConfigError naming file:line and the dotted field."""
     found: list[ConfigError] = []
     for one in err.errors():
         loc = prefix + tuple(one["loc"])
@@ -80,8 +80,13 @@ def raise_validation(err: ValidationError, doc: Located, prefix: tuple = ()) -> 
         elif "input" in one and one["type"] not in ("missing",):
             msg = f"{msg} (got {one['input']!r})"
         found.append(ConfigError(msg, file=str(doc.path), line=doc.line_of(loc), field=field))
+    return found
+
+
+def raise_validation(err: ValidationError, doc: Located, prefix: tuple = ()) -> None:
+    """Raise every pydantic error as ConfigError (several: ConfigErrors, one line each)."""
     try:
-        raise_all(found)
+        raise_all(validation_errors(err, doc, prefix))
     except ConfigError as e:
         raise e from None
 

@@ -58,12 +58,13 @@ def test_unknown_set_key_names_valid_keys_and_nearest_match(tmp_path: Path) -> N
 
 def test_a_file_with_several_errors_reports_each_on_its_line(tmp_path: Path) -> None:
     f = tmp_path / "bad.yaml"
-    f.write_text("name: bad\ntask: toy\ngrid:\n  mu: [0.0, 99.0]\nparams:\n  n: 0\n  nn: 3\n")
+    f.write_text("name: bad\ntask: toy\nreplicates: 0\ngrid:\n  mu: [0.0, 99.0]\nparams:\n  n: 0\n  nn: 3\n")
     r = cli("validate", str(f))
     assert r.code == 2
     lines = [x for x in r.err.splitlines() if x.strip()]
-    assert len(lines) == 3, r.err
-    for line, (ln, field) in zip(sorted(lines), [(4, "grid.mu.1"), (6, "params.n"), (7, "params.nn")]):
+    assert len(lines) == 4, r.err
+    expected = [(3, "replicates"), (5, "grid.mu.1"), (7, "params.n"), (8, "params.nn")]
+    for line, (ln, field) in zip(sorted(lines), expected):
         assert line.startswith(f"error: {f}:{ln}: {field}: "), line
     assert "did you mean 'n'?" in r.err
 
