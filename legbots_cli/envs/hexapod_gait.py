@@ -33,7 +33,7 @@ class HexapodGaitEnv(gym.Env):
     def __init__(self, reward: str = "fuzzy_lambda", max_moves: int = 100, faults: tuple[int, ...] = (),
                  cache_dir: str | None = None, infeasible_reward: float = -1.0, s0: int = 0,
                  **task_params: Any) -> None:
-        self.params = Params(reward=reward, faults=list(faults), **task_params)  # validated like the task's
+        self.params = Params(reward=reward, faults=list(faults), **task_params)  # type: ignore[arg-type]  # validated like the task's
         if max_moves < 1 or not 0 <= s0 < N_STATES:
             raise ValueError("max_moves >= 1 and 0 <= s0 < 729")
         self.max_moves = int(max_moves)

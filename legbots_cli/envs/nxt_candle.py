@@ -104,7 +104,7 @@ class NxtCandleEnv(gym.Env):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Drive the wheels for one control period, then sense; reward from the new readings (sec. 3.1)."""
-        if self._scene is None:
+        if self._scene is None or self._contacts is None:
             raise RuntimeError("call reset() before step()")
         left, right = self.wheels(action)
         self._scene.robot.set_wheels(left, right)

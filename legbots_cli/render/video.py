@@ -13,7 +13,7 @@ def mp4_available() -> bool:
     """Whether imageio and its ffmpeg plugin are installed (`pip install 'legbots[video]'`)."""
     try:
         import imageio.v2  # noqa: F401
-        import imageio_ffmpeg  # noqa: F401
+        import imageio_ffmpeg  # type: ignore[import-untyped]  # noqa: F401
     except ImportError:
         return False
     return True
@@ -40,7 +40,7 @@ def write_video(frames: list[np.ndarray], path: Path, fps: float) -> Path:
         with imageio.get_writer(tmp, fps=fps, codec="libx264", quality=7, macro_block_size=8,
                                 ffmpeg_log_level="error") as w:
             for f in frames:
-                w.append_data(f)
+                w.append_data(f)  # type: ignore[attr-defined]
     else:
         raise ConfigError(f"unknown video format {suffix!r}; use .mp4 or .gif", file=str(path), field="--out")
     tmp.replace(path)
