@@ -13,14 +13,14 @@ from legbots_cli.config.errors import ConfigError
 
 @guarded
 def render(
-    run_dir: Path = typer.Argument(..., help="A run directory (runs/<experiment>/<run-id>)."),
+    run_dir: Path = typer.Argument(..., metavar="RUN_DIR", help="A run directory (runs/<experiment>/<run-id>)."),
     unit: str | None = typer.Option(None, "--unit", help="Unit id or index (default: the first unit)."),
     episode: int = typer.Option(1, "--episode", min=1,
                                 help="Which trial / walk of the unit (from 1; gait learning: 1 learned, 2 tripod)."),
-    out: Path | None = typer.Option(None, "--out", help="FILE.mp4 or FILE.gif (default: videos/<experiment>-"
+    out: Path | None = typer.Option(None, "--out", metavar="FILE", help="FILE.mp4 or FILE.gif (default: videos/<experiment>-"
                                                         "<unit>-ep<N>.mp4, .gif without the video extra)."),
     fps: float = typer.Option(10.0, "--fps", min=1.0, max=60.0, help="Frames per second of simulated time."),
-    camera: str = typer.Option("top", "--camera", help="top (the whole arena, or above the robot) or follow."),
+    camera: str = typer.Option("top", "--camera", metavar="top|follow", help="top (the whole arena, or above the robot) or follow."),
     width: int = typer.Option(480, "--width", min=64, max=1920, help="Frame width, px."),
     height: int = typer.Option(360, "--height", min=64, max=1080, help="Frame height, px."),
 ) -> None:
