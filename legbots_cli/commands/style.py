@@ -30,8 +30,9 @@ def _label(param: Any, shown: str) -> str | None:
 def tidy(params: list[Any]) -> None:
     """Replace Typer's `<type>` labels of these parameters by short metavars (Typer >= 0.20 shows the types)."""
     for p in params:
-        if not hasattr(p, "display_type_rich") or getattr(p, "metavar", None) or getattr(p, "_legbots_tidy", False):
-            continue  # an older Typer (plain click help) or an explicit metavar
+        explicit = getattr(p, "metavar", None) and getattr(p, "param_type_name", "") == "option"
+        if not hasattr(p, "display_type_rich") or explicit or getattr(p, "_legbots_tidy", False):
+            continue  # an older Typer (plain click help), an option's own metavar, or done already
 
         def label(ctx: Any, _p: Any = p, _orig: Any = p.display_type_rich) -> str | None:
             return _label(_p, str(_orig(ctx)))
