@@ -95,14 +95,17 @@ class Recorder:
         if ep != self.episode:
             return
         self.poses.append({k: v for k, v in info.items() if k != "label"})
-        if not self.render or float(info["t_s"]) + 1e-9 < self._next_t:
+        t = float(info["t_s"])
+        if not self.render or t + 1e-9 < self._next_t:
             return
-        self._next_t += 1.0 / self.fps
         from legbots_cli.render.overlay import overlay
 
         frame = self._camera(info).frame(world)
-        lines = [self.title, str(info.get("label", "")), f"t = {float(info['t_s']):6.2f} s"]
-        self.frames.append(overlay(frame, [line for line in lines if line]))
+        lines = [self.title, str(info.get("label", "")), f"t = {t:6.2f} s"]
+        shown = overlay(frame, [line for line in lines if line])
+        while self._next_t <= t + 1e-9:  # control steps longer than 1/fps: hold the frame (playback stays real time)
+            self.frames.append(shown)
+            self._next_t += 1.0 / self.fps
 
 
 def arena_size(params: Any) -> tuple[float, float] | None:
