@@ -5,11 +5,28 @@ from __future__ import annotations
 import typer
 
 from legbots_cli import __version__
-from legbots_cli.commands import (bench, common, compare, describe, listing, render, report, reproduce, run, runs, style,
-                                  validate)
+from legbots_cli.commands import (
+    bench,
+    common,
+    compare,
+    describe,
+    listing,
+    render,
+    report,
+    reproduce,
+    run,
+    runs,
+    style,
+    validate,
+)
 
-app = typer.Typer(add_completion=True, no_args_is_help=True, pretty_exceptions_enable=False, cls=style.Group,
-                  help="Reproduce robot coordination and learning papers in PyBullet.")
+app = typer.Typer(
+    add_completion=True,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    cls=style.Group,
+    help="Reproduce robot coordination and learning papers in PyBullet.",
+)
 
 
 def _print_version(value: bool) -> None:
@@ -21,8 +38,9 @@ def _print_version(value: bool) -> None:
 @app.callback()
 def _root(
     debug: bool = typer.Option(False, "--debug", help="Show tracebacks on errors."),
-    version: bool = typer.Option(False, "--version", callback=_print_version, is_eager=True,
-                                 help="Print the version and exit."),
+    version: bool = typer.Option(
+        False, "--version", callback=_print_version, is_eager=True, help="Print the version and exit."
+    ),
 ) -> None:
     """legbots: YAML experiments -> PyBullet runs -> Parquet results -> reports."""
     common.DEBUG["on"] = debug

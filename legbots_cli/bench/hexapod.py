@@ -14,7 +14,7 @@ from legbots_cli.robots.hexapod.robot import Hexapod, add_ground
 from legbots_cli.robots.hexapod.states import rest_leg_vectors
 from legbots_cli.sim.world import World, WorldSettings
 
-CONTROL_STEPS: int = 2  # physics steps per servo update, as in walk.py
+CONTROL_STEPS: int = 2  # physics steps per servo update, as in tasks/hexapod_episode.py
 
 
 def _physics_rate(n_steps: int) -> tuple[float, float]:
@@ -62,11 +62,16 @@ def bench_hexapod(n_steps: int = 4800, n_poses: int = 200_000, repeats: int = 3,
     """Rows (metric, value, unit)."""
     walking, bare = _physics_rate(n_steps)
     leg, whole = _ik_rate(n_poses, repeats, seed)
-    return pd.DataFrame([
-        {"metric": "hexapod_physics_steps_per_s_walking", "value": round(walking, 1), "unit": "1/s"},
-        {"metric": "hexapod_physics_steps_per_s_bare", "value": round(bare, 1), "unit": "1/s"},
-        {"metric": "hexapod_real_time_factor_walking", "value": round(walking * WorldSettings().dt_s, 2),
-         "unit": "x"},
-        {"metric": "ik_leg_solutions_per_s", "value": round(leg, 0), "unit": "1/s"},
-        {"metric": "ik_leg_solutions_per_s_with_trunk_transform", "value": round(whole, 0), "unit": "1/s"},
-    ])
+    return pd.DataFrame(
+        [
+            {"metric": "hexapod_physics_steps_per_s_walking", "value": round(walking, 1), "unit": "1/s"},
+            {"metric": "hexapod_physics_steps_per_s_bare", "value": round(bare, 1), "unit": "1/s"},
+            {
+                "metric": "hexapod_real_time_factor_walking",
+                "value": round(walking * WorldSettings().dt_s, 2),
+                "unit": "x",
+            },
+            {"metric": "ik_leg_solutions_per_s", "value": round(leg, 0), "unit": "1/s"},
+            {"metric": "ik_leg_solutions_per_s_with_trunk_transform", "value": round(whole, 0), "unit": "1/s"},
+        ]
+    )

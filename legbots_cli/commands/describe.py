@@ -15,7 +15,7 @@ from rich.table import Table
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.experiment import Experiment, load_experiment
-from legbots_cli.tasks.base import TASKS
+from legbots_cli.registry import load_params, tasks
 
 
 def type_name(annotation: Any) -> str:
@@ -74,15 +74,13 @@ def describe(
     """Print an experiment's task, grid, parameters (type, range, default, value, quick) and unit count."""
     paper = load_experiment(experiment, profile="paper", overrides=sets)
     quick = load_experiment(experiment, profile="quick", overrides=sets)
-    from legbots_cli.tasks.base import load_task
-
-    task = load_task(paper.task)
+    params_model = load_params(paper.task)  # the model alone: no physics imported
     out = console.out
     out.print(f"[bold]{paper.name}[/bold]: {paper.title}")
     if paper.source:
         out.print(f"source: {paper.source}")
     out.print(f"file: {paper.path}")
-    out.print(f"task: {paper.task} ({TASKS[paper.task]}); root seed {paper.seed}")
+    out.print(f"task: {paper.task} ({tasks()[paper.task].module}); root seed {paper.seed}")
     out.print(f"units: paper {units_text(paper)}; quick {units_text(quick)}")
     grid = Table(title="grid (the cartesian product of these knobs is the set of conditions)")
     for col in ("knob", "paper values", "quick values"):
@@ -94,10 +92,16 @@ def describe(
     table = Table(title=f"parameters of task {paper.task} (--set NAME=VALUE)")
     for col in ("name", "type", "range", "default", "value (paper)", "quick changes to"):
         table.add_column(col, overflow="fold")
-    for name, field in task.Params.model_fields.items():
+    for name, field in params_model.model_fields.items():
         value, qvalue = _value(paper, name), _value(quick, name)
-        table.add_row(name, type_name(field.annotation), range_text(field), _show(_default(field)), value,
-                      qvalue if qvalue != value else "")
+        table.add_row(
+            name,
+            type_name(field.annotation),
+            range_text(field),
+            _show(_default(field)),
+            value,
+            qvalue if qvalue != value else "",
+        )
     out.print(table)
     if quick.replicates != paper.replicates:
         out.print(f"quick profile: replicates {paper.replicates} -> {quick.replicates}")

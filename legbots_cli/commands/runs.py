@@ -19,8 +19,8 @@ def age_text(started_utc: str | None, now: dt.datetime | None = None) -> str:
     """'3 min', '5 h', '2 d' since an ISO UTC time stamp ('?' when missing)."""
     if not started_utc:
         return "?"
-    t = dt.datetime.strptime(started_utc, "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=dt.timezone.utc)
-    s = ((now or dt.datetime.now(dt.timezone.utc)) - t).total_seconds()
+    t = dt.datetime.strptime(started_utc, "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=dt.UTC)
+    s = ((now or dt.datetime.now(dt.UTC)) - t).total_seconds()
     for unit, size in (("d", 86400), ("h", 3600), ("min", 60)):
         if s >= size:
             return f"{int(s // size)} {unit}"
@@ -34,10 +34,18 @@ def run_summary(run_dir: Path) -> dict[str, Any]:
     done = sum((run_dir / "units" / u["unit_id"] / UNIT_DONE).is_file() for u in units)
     failed = sum(u.get("status") == "failed" for u in units)
     commit = (m.get("git_commit") or "?")[:8] + ("+dirty" if m.get("git_dirty") else "")
-    return {"run": str(run_dir), "experiment": m.get("experiment", run_dir.parent.name),
-            "status": m.get("status", "?"), "done": done, "failed": failed, "n_units": len(units),
-            "profile": m.get("profile", "?"), "seed": m.get("root_seed", "?"), "commit": commit,
-            "age": age_text(m.get("started_utc"))}
+    return {
+        "run": str(run_dir),
+        "experiment": m.get("experiment", run_dir.parent.name),
+        "status": m.get("status", "?"),
+        "done": done,
+        "failed": failed,
+        "n_units": len(units),
+        "profile": m.get("profile", "?"),
+        "seed": m.get("root_seed", "?"),
+        "commit": commit,
+        "age": age_text(m.get("started_utc")),
+    }
 
 
 @guarded
@@ -62,8 +70,16 @@ def runs(
     for col in ("run", "status", "done", "failed", "profile", "seed", "commit", "age"):
         table.add_column(col, overflow="fold")
     for r in rows:
-        table.add_row(r["run"], r["status"], f"{r['done']}/{r['n_units']}", str(r["failed"]), r["profile"],
-                      str(r["seed"]), r["commit"], r["age"])
+        table.add_row(
+            r["run"],
+            r["status"],
+            f"{r['done']}/{r['n_units']}",
+            str(r["failed"]),
+            r["profile"],
+            str(r["seed"]),
+            r["commit"],
+            r["age"],
+        )
     console.out.print(table)
     if incomplete:
         console.note("finish one with: legbots run --resume RUN_DIR")

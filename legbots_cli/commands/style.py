@@ -7,11 +7,28 @@ from typing import Any
 from typer.core import TyperCommand, TyperGroup
 
 METAVARS: dict[str, str] = {  # option name -> what its value looks like
-    "sets": "KEY=VALUE", "out": "DIR", "runs": "DIR", "resume": "RUN_DIR", "unit": "ID", "seed": "N",
-    "replicates": "N", "workers": "N", "episode": "N", "fps": "N", "profile": "paper|quick",
+    "sets": "KEY=VALUE",
+    "out": "DIR",
+    "runs": "DIR",
+    "resume": "RUN_DIR",
+    "unit": "ID",
+    "seed": "N",
+    "replicates": "N",
+    "workers": "N",
+    "episode": "N",
+    "fps": "N",
+    "profile": "paper|quick",
 }
-TYPE_WORDS: dict[str, str] = {"int": "N", "int range": "N", "float": "X", "float range": "X", "str": "TEXT",
-                              "path": "PATH", "file": "FILE", "directory": "DIR"}
+TYPE_WORDS: dict[str, str] = {
+    "int": "N",
+    "int range": "N",
+    "float": "X",
+    "float range": "X",
+    "str": "TEXT",
+    "path": "PATH",
+    "file": "FILE",
+    "directory": "DIR",
+}
 
 
 def _label(param: Any, shown: str) -> str | None:

@@ -14,7 +14,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from legbots_cli.config.errors import ConfigError, raise_all
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, validation_errors
-from legbots_cli.tasks.base import TASKS, TaskParams, load_task
+from legbots_cli.contracts import TaskParams
+from legbots_cli.registry import load_params, tasks
 
 Profile = Literal["paper", "quick"]
 
@@ -47,8 +48,9 @@ class ExperimentFile(BaseModel):
     @field_validator("task")
     @classmethod
     def _known_task(cls, v: str) -> str:
-        if v not in TASKS:
-            raise ValueError(f"unknown task {v!r}; known: {', '.join(sorted(TASKS))}")
+        known = tasks()
+        if v not in known:
+            raise ValueError(f"unknown task {v!r}; known: {', '.join(sorted(known))}")
         return v
 
     @field_validator("grid")
@@ -80,9 +82,16 @@ class Experiment(BaseModel):
     def resolved_dict(self) -> dict[str, Any]:
         """The resolved experiment as plain data (written to config.yaml and the manifest)."""
         return {
-            "name": self.name, "title": self.title, "source": self.source, "task": self.task,
-            "seed": self.seed, "replicates": self.replicates, "profile": self.profile,
-            "grid": self.grid, "params": self.params, "file": self.path,
+            "name": self.name,
+            "title": self.title,
+            "source": self.source,
+            "task": self.task,
+            "seed": self.seed,
+            "replicates": self.replicates,
+            "profile": self.profile,
+            "grid": self.grid,
+            "params": self.params,
+            "file": self.path,
             "resolved_params": [p.model_dump(mode="json") for p in self.condition_params],
         }
 
@@ -161,8 +170,12 @@ def load_experiment(
         raise_all(validation_errors(e, doc) + _raw_param_errors(doc, path, profile))
         raise
     if check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
-        raise ConfigError(f"name {ef.name!r} must equal the file name {path.stem!r}", file=str(path),
-                          line=doc.line_of(("name",)), field="name")
+        raise ConfigError(
+            f"name {ef.name!r} must equal the file name {path.stem!r}",
+            file=str(path),
+            line=doc.line_of(("name",)),
+            field="name",
+        )
     data = copy.deepcopy(ef.model_dump())
     if profile == "quick":
         if ef.quick.replicates is not None:
@@ -179,27 +192,42 @@ def load_experiment(
     try:
         ef2 = ExperimentFile.model_validate({k: data[k] for k in ExperimentFile.model_fields if k in data})
     except ValidationError as e:
-        raise_all([ConfigError(one["msg"].removeprefix("Value error, "), file=str(path),
-                               field=".".join(str(x) for x in one["loc"])) for one in e.errors()])
+        raise_all(
+            [
+                ConfigError(
+                    one["msg"].removeprefix("Value error, "), file=str(path), field=".".join(str(x) for x in one["loc"])
+                )
+                for one in e.errors()
+            ]
+        )
         raise
-    task = load_task(ef2.task)
+    params_model = load_params(ef2.task)  # the Params model alone: no physics imported
     keys = list(ef2.grid)
-    conditions = [dict(zip(keys, combo)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
+    conditions = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
     set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
     condition_params: list[TaskParams] = []
     problems: dict[str, ConfigError] = {}  # every distinct problem of every condition, in order
     for cond in conditions:
         merged = {**copy.deepcopy(ef2.params), **cond}
         try:
-            condition_params.append(task.Params.model_validate(merged, context={"experiment_file": str(path)}))
+            condition_params.append(params_model.model_validate(merged, context={"experiment_file": str(path)}))
         except ValidationError as e:
-            for err in _param_errors(e, doc, path, cond, set_keys, profile, valid_keys(task.Params)):
+            for err in _param_errors(e, doc, path, cond, set_keys, profile, valid_keys(params_model)):
                 problems.setdefault(str(err), err)
     raise_all(list(problems.values()))
     return Experiment(
-        name=ef2.name, title=ef2.title, source=ef2.source, task=ef2.task, seed=ef2.seed,
-        replicates=ef2.replicates, profile=profile, grid=ef2.grid, params=ef2.params, path=str(path),
-        conditions=conditions, condition_params=condition_params,
+        name=ef2.name,
+        title=ef2.title,
+        source=ef2.source,
+        task=ef2.task,
+        seed=ef2.seed,
+        replicates=ef2.replicates,
+        profile=profile,
+        grid=ef2.grid,
+        params=ef2.params,
+        path=str(path),
+        conditions=conditions,
+        condition_params=condition_params,
     )
 
 
@@ -207,14 +235,14 @@ def _raw_param_errors(doc: Located, path: Path, profile: Profile) -> list[Config
     """Best effort, when the top level is invalid: the task-parameter errors of the file as written too."""
     d = doc.data
     grid, params = d.get("grid") or {}, d.get("params") or {}
-    if d.get("task") not in TASKS or not isinstance(grid, dict) or not isinstance(params, dict):
+    if d.get("task") not in tasks() or not isinstance(grid, dict) or not isinstance(params, dict):
         return []
     if not all(isinstance(v, list) and v for v in grid.values()):
         return []
-    model = load_task(d["task"]).Params
+    model = load_params(d["task"])
     out: dict[str, ConfigError] = {}
     for combo in itertools.product(*grid.values()):
-        cond = dict(zip(grid, combo))
+        cond = dict(zip(grid, combo, strict=True))
         try:
             model.model_validate({**params, **cond}, context={"experiment_file": str(path)})
         except ValidationError as e:
@@ -237,8 +265,15 @@ def unknown_key_message(name: str, valid: list[str]) -> str:
     return f"unknown parameter {name!r}{hint} valid: {', '.join(valid)}"
 
 
-def _param_errors(e: ValidationError, doc: Located, path: Path, cond: dict[str, Any], set_keys: set[str],
-                  profile: Profile, valid: list[str]) -> list[ConfigError]:
+def _param_errors(
+    e: ValidationError,
+    doc: Located,
+    path: Path,
+    cond: dict[str, Any],
+    set_keys: set[str],
+    profile: Profile,
+    valid: list[str],
+) -> list[ConfigError]:
     """Locate each task-parameter error in the file (grid, quick.params or params) or in `--set`."""
     out: list[ConfigError] = []
     for one in e.errors():

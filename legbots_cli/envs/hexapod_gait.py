@@ -30,10 +30,17 @@ class HexapodGaitEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, reward: str = "fuzzy_lambda", max_moves: int = 100, faults: tuple[int, ...] = (),
-                 cache_dir: str | None = None, infeasible_reward: float = -1.0, s0: int = 0,
-                 **task_params: Any) -> None:
-        self.params = Params(reward=reward, faults=list(faults), **task_params)  # type: ignore[arg-type]  # validated like the task's
+    def __init__(
+        self,
+        reward: str = "fuzzy_lambda",
+        max_moves: int = 100,
+        faults: tuple[int, ...] = (),
+        cache_dir: str | None = None,
+        infeasible_reward: float = -1.0,
+        s0: int = 0,
+        **task_params: Any,
+    ) -> None:
+        self.params = Params(reward=reward, faults=list(faults), **task_params)  # validated like the task's
         if max_moves < 1 or not 0 <= s0 < N_STATES:
             raise ValueError("max_moves >= 1 and 0 <= s0 < 729")
         self.max_moves = int(max_moves)
@@ -79,8 +86,14 @@ class HexapodGaitEnv(gym.Env):
         p = self.params
         r = float(gait_reward(p.reward, t.dx_m, t.dy_m, t.dz_m, t.tx_rad, t.ty_rad, t.tz_rad, p.reward_scales))
         self._s = int(t.s_next)
-        info = {"action_mask": self.action_mask(), "feasible": True, "fell": bool(t.fell), "dx_m": t.dx_m,
-                "dy_m": t.dy_m, "yaw_change_rad": t.tz_rad}
+        info = {
+            "action_mask": self.action_mask(),
+            "feasible": True,
+            "fell": bool(t.fell),
+            "dx_m": t.dx_m,
+            "dy_m": t.dy_m,
+            "yaw_change_rad": t.tz_rad,
+        }
         return self._s, r, False, truncated, info
 
     def close(self) -> None:

@@ -24,8 +24,8 @@ from legbots_cli.behaviors.q_behaviors import AvoidDesign, SearchDesign
 from legbots_cli.config.arena import load_arena
 from legbots_cli.coordination.types import wheel_commands
 from legbots_cli.sim.sensors import LIGHT_MAX, US_MAX_CM, LightModel, UltrasonicModel
-from legbots_cli.tasks.q_navigation import Params
 from legbots_cli.tasks.nxt_scene import ContactCounter, Scene, jittered_start, open_scene
+from legbots_cli.tasks.params.nxt import QNavigationParams as Params
 
 OBS_NAMES: tuple[str, ...] = ("us_left_cm", "us_right_cm", "light_left", "light_right")
 
@@ -35,9 +35,14 @@ class NxtCandleEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, actions: Literal["avoid", "search", "continuous"] = "avoid",
-                 reward: Literal["avoid", "search"] = "avoid", max_steps: int = 200,
-                 render_mode: str | None = None, **task_params: Any) -> None:
+    def __init__(
+        self,
+        actions: Literal["avoid", "search", "continuous"] = "avoid",
+        reward: Literal["avoid", "search"] = "avoid",
+        max_steps: int = 200,
+        render_mode: str | None = None,
+        **task_params: Any,
+    ) -> None:
         self.params = Params(**task_params)  # validated like an experiment file's params
         if actions not in ("avoid", "search", "continuous") or reward not in ("avoid", "search"):
             raise ValueError("actions: avoid | search | continuous; reward: avoid | search")
@@ -55,10 +60,15 @@ class NxtCandleEnv(gym.Env):
             self.action_space = gym.spaces.Discrete(len(self.action_specs))
         self.observation_space = gym.spaces.Box(
             low=np.zeros(4, dtype=np.float32),
-            high=np.array([US_MAX_CM, US_MAX_CM, LIGHT_MAX, LIGHT_MAX], dtype=np.float32), dtype=np.float32)
+            high=np.array([US_MAX_CM, US_MAX_CM, LIGHT_MAX, LIGHT_MAX], dtype=np.float32),
+            dtype=np.float32,
+        )
         self.arena = load_arena(p.arena)
-        self._design: AvoidDesign | SearchDesign = (AvoidDesign(p.us_near_cm, p.us_very_near_cm) if reward == "avoid"
-                                                    else SearchDesign(p.light_near, p.light_very_near))
+        self._design: AvoidDesign | SearchDesign = (
+            AvoidDesign(p.us_near_cm, p.us_very_near_cm)
+            if reward == "avoid"
+            else SearchDesign(p.light_near, p.light_very_near)
+        )
         self._stop = StopSettings(p.light_stop)
         self._n_sub = max(1, round(p.control_period_s / p.dt_s))
         self._world: Any = None  # built at the first reset, in the process that steps the env
@@ -72,12 +82,18 @@ class NxtCandleEnv(gym.Env):
 
     def _info(self, r: Readings, collided: int = 0) -> dict[str, Any]:
         pose = self._scene.robot.pose() if self._scene else None
-        return {**{k: float(v) for k, v in zip(OBS_NAMES, self._obs(r))}, "collisions": collided,
-                "x_m": pose.x_m if pose else math.nan, "y_m": pose.y_m if pose else math.nan,
-                "yaw_rad": pose.yaw_rad if pose else math.nan, "time_s": self._steps * self._n_sub * self.params.dt_s}
+        return {
+            **{k: float(v) for k, v in zip(OBS_NAMES, self._obs(r), strict=True)},
+            "collisions": collided,
+            "x_m": pose.x_m if pose else math.nan,
+            "y_m": pose.y_m if pose else math.nan,
+            "yaw_rad": pose.yaw_rad if pose else math.nan,
+            "time_s": self._steps * self._n_sub * self.params.dt_s,
+        }
 
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
-              ) -> tuple[np.ndarray, dict[str, Any]]:
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
         """Put the robot at its jittered home (draws from the env's generator) and read the sensors."""
         super().reset(seed=seed)
         from legbots_cli.sim.world import World, WorldSettings
@@ -86,9 +102,13 @@ class NxtCandleEnv(gym.Env):
         if self._world is None:
             self._world = World(WorldSettings(dt_s=p.dt_s))
         start = jittered_start(self.arena.homes[p.home], p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, self.np_random)
-        self._scene = open_scene(self._world, self.arena, start,
-                                 UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm),
-                                 LightModel(p.light_cos_power, p.light_noise))
+        self._scene = open_scene(
+            self._world,
+            self.arena,
+            start,
+            UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm),
+            LightModel(p.light_cos_power, p.light_noise),
+        )
         self._contacts = ContactCounter(self._scene.built.solid)
         self._steps = 0
         self._readings = self._scene.sensors.read(self._scene.robot.pose(), self.np_random)
@@ -121,7 +141,7 @@ class NxtCandleEnv(gym.Env):
         """An RGB frame (H, W, 3) from PyBullet's software renderer, looking down on the arena."""
         if self.render_mode != "rgb_array" or self._world is None:
             return None
-        from legbots_cli.render.camera import Camera
+        from legbots_cli.sim.camera import Camera
 
         if self._camera is None:
             self._camera = Camera.top(self.arena.size_x_m, self.arena.size_y_m)

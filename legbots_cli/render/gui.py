@@ -25,12 +25,10 @@ def display_available() -> bool:
 @contextlib.contextmanager
 def gui_worlds() -> Iterator[None]:
     """Worlds created inside open PyBullet's GUI instead of DIRECT."""
-    import pybullet
-
     from legbots_cli.sim.world import World
 
     saved = World.connection_mode
-    World.connection_mode = pybullet.GUI
+    World.connection_mode = World.GUI
     try:
         yield
     finally:
@@ -55,14 +53,23 @@ class RealTime:
 def watch(experiment: str, profile: str, seed: int | None, replicates: int | None, sets: list[str]) -> None:
     """Open the GUI on the experiment's first unit; a headless machine gets one line and exit 2."""
     if not display_available():
-        raise ConfigError("no display ($DISPLAY is not set): --gui needs a window; on a headless machine record "
-                          "a video instead: legbots render RUN_DIR", field="--gui")
+        raise ConfigError(
+            "no display ($DISPLAY is not set): --gui needs a window; on a headless machine record "
+            "a video instead: legbots render RUN_DIR",
+            field="--gui",
+        )
     from legbots_cli.config.experiment import load_experiment
+    from legbots_cli.contracts import UnitContext
     from legbots_cli.execution.units import expand_units
-    from legbots_cli.tasks.base import UnitContext, load_task
+    from legbots_cli.registry import load_task
 
-    exp = load_experiment(experiment, profile=profile, overrides=sets, seed=seed,  # type: ignore[arg-type]
-                          replicates=replicates)
+    exp = load_experiment(
+        experiment,
+        profile=profile,  # type: ignore[arg-type]
+        overrides=sets,
+        seed=seed,
+        replicates=replicates,
+    )
     unit = expand_units(exp)[0]
     console.note(f"watching unit {unit.unit_id} of {exp.name} ({dict(unit.condition)}); nothing is written")
     with gui_worlds():

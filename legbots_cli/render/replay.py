@@ -11,8 +11,9 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.render.camera import Camera
-from legbots_cli.tasks.base import StepHook, Unit, UnitContext, UnitOutput, load_task
+from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput
+from legbots_cli.registry import load_task
+from legbots_cli.sim.camera import Camera
 
 CameraMode = Literal["top", "follow"]
 HEXAPOD_SPAN_M: float = 1.2  # side of the floor square a top view of a robot without arena shows, m
@@ -23,22 +24,27 @@ def load_unit(run_dir: Path, unit_id: str | None = None) -> tuple[str, Unit]:
     from legbots_cli.execution.runner import _reopen
     from legbots_cli.execution.units import expand_units
 
-    exp, _ = _reopen(run_dir, 1)
+    exp, _ = _reopen(run_dir)
     units = expand_units(exp)
     if unit_id is None:
         return exp.task, units[0]
     for u in units:
         if u.unit_id == unit_id or str(u.index) == unit_id:
             return exp.task, u
-    raise ConfigError(f"no unit {unit_id!r} in this run; units: {', '.join(u.unit_id for u in units[:12])}"
-                      + (" ..." if len(units) > 12 else ""), file=str(run_dir), field="--unit")
+    raise ConfigError(
+        f"no unit {unit_id!r} in this run; units: {', '.join(u.unit_id for u in units[:12])}"
+        + (" ..." if len(units) > 12 else ""),
+        file=str(run_dir),
+        field="--unit",
+    )
 
 
 def replay(run_dir: Path, task_name: str, unit: Unit, on_step: StepHook | None) -> UnitOutput:
     """Run the unit's task again exactly as the run did (same seed, same cache folder), calling on_step."""
     task = load_task(task_name)
-    ctx = UnitContext(rng=np.random.default_rng(unit.seed), cache_dir=str(run_dir.parents[1] / "cache"),
-                      on_step=on_step)
+    ctx = UnitContext(
+        rng=np.random.default_rng(unit.seed), cache_dir=str(run_dir.parents[1] / "cache"), on_step=on_step
+    )
     return task.run(unit, ctx)
 
 
@@ -81,8 +87,15 @@ class Recorder:
         x, y, yaw = float(info["x_m"]), float(info["y_m"]), float(info["yaw_rad"])
         if self.camera == "follow":
             far = self.arena_size_m is None  # the hexapod is bigger than the NXT
-            return Camera.follow(x, y, yaw, distance_m=1.0 if far else 0.6, height_m=0.6 if far else 0.45,
-                                 width=self.width, height=self.height)
+            return Camera.follow(
+                x,
+                y,
+                yaw,
+                distance_m=1.0 if far else 0.6,
+                height_m=0.6 if far else 0.45,
+                width=self.width,
+                height=self.height,
+            )
         if self.arena_size_m is not None:
             if self._top is None:
                 self._top = Camera.top(*self.arena_size_m, width=self.width, height=self.height)

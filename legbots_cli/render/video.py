@@ -33,12 +33,14 @@ def write_video(frames: list[np.ndarray], path: Path, fps: float) -> Path:
         images[0].save(tmp, save_all=True, append_images=images[1:], duration=round(1000.0 / fps), loop=0)
     elif suffix == ".mp4":
         if not mp4_available():
-            raise ConfigError("MP4 needs the video extra: pip install 'legbots[video]' (or write --out FILE.gif)",
-                              field="--out")
+            raise ConfigError(
+                "MP4 needs the video extra: pip install 'legbots[video]' (or write --out FILE.gif)", field="--out"
+            )
         import imageio.v2 as imageio
 
-        with imageio.get_writer(tmp, fps=fps, codec="libx264", quality=7, macro_block_size=8,
-                                ffmpeg_log_level="error") as w:
+        with imageio.get_writer(
+            tmp, fps=fps, codec="libx264", quality=7, macro_block_size=8, ffmpeg_log_level="error"
+        ) as w:
             for f in frames:
                 w.append_data(f)  # type: ignore[attr-defined]
     else:

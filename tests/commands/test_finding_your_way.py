@@ -64,7 +64,7 @@ def test_a_file_with_several_errors_reports_each_on_its_line(tmp_path: Path) -> 
     lines = [x for x in r.err.splitlines() if x.strip()]
     assert len(lines) == 4, r.err
     expected = [(3, "replicates"), (5, "grid.mu.1"), (7, "params.n"), (8, "params.nn")]
-    for line, (ln, field) in zip(sorted(lines), expected):
+    for line, (ln, field) in zip(sorted(lines), expected, strict=True):
         assert line.startswith(f"error: {f}:{ln}: {field}: "), line
     assert "did you mean 'n'?" in r.err
 
@@ -77,7 +77,9 @@ def test_runs_lists_status_units_profile_seed_and_incomplete(tmp_path: Path) -> 
     assert listing.code == 0, listing.err
     rows = [line.split() for line in listing.out.splitlines()[1:] if line.strip()]
     assert [(row[1], row[2], row[3], row[4], row[5]) for row in rows] == [
-        ("complete", "4/4", "0", "quick", "7"), ("failed", "4/6", "2", "paper", "7")]
+        ("complete", "4/4", "0", "quick", "7"),
+        ("failed", "4/6", "2", "paper", "7"),
+    ]
     incomplete = cli("runs", "toy", "--out", str(tmp_path), "--incomplete")
     assert incomplete.code == 0 and len([x for x in incomplete.out.splitlines()[1:] if x.strip()]) == 1
     failed_dir = Path(rows[1][0])
@@ -86,8 +88,18 @@ def test_runs_lists_status_units_profile_seed_and_incomplete(tmp_path: Path) -> 
 
 
 def test_help_texts_have_no_type_noise_and_workers_reads_one_per_core() -> None:
-    for cmd in ([], ["run"], ["validate"], ["report"], ["compare"], ["list"], ["bench"], ["reproduce"],
-                ["describe"], ["runs"]):
+    for cmd in (
+        [],
+        ["run"],
+        ["validate"],
+        ["report"],
+        ["compare"],
+        ["list"],
+        ["bench"],
+        ["reproduce"],
+        ["describe"],
+        ["runs"],
+    ):
         r = cli(*cmd, "--help")
         assert r.code == 0
         assert "<bool>" not in r.out and "<list[" not in r.out and "<str>" not in r.out, (cmd, r.out)

@@ -15,8 +15,10 @@ from legbots_cli.learning import policies
 from legbots_cli.learning.q_learning import QLearner
 
 
-@pytest.mark.parametrize("kwargs", [{"actions": "avoid", "reward": "avoid"},
-                                    {"actions": "continuous", "reward": "search", "home": "home_left"}])
+@pytest.mark.parametrize(
+    "kwargs",
+    [{"actions": "avoid", "reward": "avoid"}, {"actions": "continuous", "reward": "search", "home": "home_left"}],
+)
 def test_nxt_candle_passes_check_env(kwargs: dict) -> None:
     env = gym.make("legbots/NxtCandle-v0", **kwargs)
     check_env(env.unwrapped, skip_render_check=True)

@@ -14,10 +14,14 @@ from tests.helpers import cli
 CASES = {
     "reach_target": ("table1_coordination", ["home=home2", "coordinator=motor_schema", "timeout_s=4"]),
     "q_navigation": ("qlearning_navigation", ["learn=avoid", "home=home1", "n_trials=2", "timeout_s=3"]),
-    "hexapod_walk": ("hexapod_gaits", ["gait=tripod", "step_length_m=0.08", "period_s=2.0", "faults=none",
-                                       "n_cycles=1", "settle_s=0.2"]),
-    "gait_learning": ("hexapod_gait_learning", ["selection=egreedy_0.2", "iterations=40", "rollout_steps=3",
-                                                "precompute=lazy"]),
+    "hexapod_walk": (
+        "hexapod_gaits",
+        ["gait=tripod", "step_length_m=0.08", "period_s=2.0", "faults=none", "n_cycles=1", "settle_s=0.2"],
+    ),
+    "gait_learning": (
+        "hexapod_gait_learning",
+        ["selection=egreedy_0.2", "iterations=40", "rollout_steps=3", "precompute=lazy"],
+    ),
 }
 
 
@@ -67,15 +71,39 @@ def test_render_writes_gif_and_mp4_headless(runs: dict[str, Path], tmp_path: Pat
     from PIL import Image
 
     gif = tmp_path / "walk.gif"
-    r = cli("render", str(runs["hexapod_walk"]), "--out", str(gif), "--fps", "5", "--width", "160",
-            "--height", "120", "--camera", "follow")
+    r = cli(
+        "render",
+        str(runs["hexapod_walk"]),
+        "--out",
+        str(gif),
+        "--fps",
+        "5",
+        "--width",
+        "160",
+        "--height",
+        "120",
+        "--camera",
+        "follow",
+    )
     assert r.code == 0, r.err
     assert r.out.strip().splitlines()[-1] == str(gif)
     img = Image.open(gif)
     assert img.size == (160, 120) and img.n_frames == 11  # 2 s walk at 5 frames per simulated second
     mp4 = tmp_path / "nxt.mp4"
-    r = cli("render", str(runs["q_navigation"]), "--episode", "2", "--out", str(mp4), "--fps", "5",
-            "--width", "160", "--height", "120")
+    r = cli(
+        "render",
+        str(runs["q_navigation"]),
+        "--episode",
+        "2",
+        "--out",
+        str(mp4),
+        "--fps",
+        "5",
+        "--width",
+        "160",
+        "--height",
+        "120",
+    )
     assert r.code == 0, r.err
     import imageio.v2 as imageio
 

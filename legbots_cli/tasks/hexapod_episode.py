@@ -53,8 +53,12 @@ class WalkRecord:
     summary: dict[str, float | bool]
 
 
-def walk(spec: WalkSpec, geom: Geometry | None = None, settings: WorldSettings | None = None,
-         on_step: Callable[[World, dict], None] | None = None) -> WalkRecord:
+def walk(
+    spec: WalkSpec,
+    geom: Geometry | None = None,
+    settings: WorldSettings | None = None,
+    on_step: Callable[[World, dict], None] | None = None,
+) -> WalkRecord:
     """Run one walking episode in a fresh World and measure it; `on_step(world, info)` after each servo update."""
     geom = geom or load_geometry()
     gait = GAITS[spec.gait]
@@ -91,10 +95,18 @@ def walk(spec: WalkSpec, geom: Geometry | None = None, settings: WorldSettings |
             supported[k] = com_in_support(com[k, :2], pts[:, :2])
             margin[k] = stability_margin(com[k, :2], pts[:, :2])
             if on_step is not None:
-                on_step(world, {"episode": 1, "t_s": float(np.round(plan.t_s[k], 9)), "x_m": float(pose[k, 0]),
-                                "y_m": float(pose[k, 1]), "yaw_rad": float(pose[k, 5]),
-                                "label": f"{spec.gait} gait, cycle {int(plan.t_s[k] // spec.period_s) + 1}/"
-                                         f"{spec.n_cycles}" + (f", faults {spec.faults}" if spec.faults else "")})
+                on_step(
+                    world,
+                    {
+                        "episode": 1,
+                        "t_s": float(np.round(plan.t_s[k], 9)),
+                        "x_m": float(pose[k, 0]),
+                        "y_m": float(pose[k, 1]),
+                        "yaw_rad": float(pose[k, 5]),
+                        "label": f"{spec.gait} gait, cycle {int(plan.t_s[k] // spec.period_s) + 1}/"
+                        f"{spec.n_cycles}" + (f", faults {spec.faults}" if spec.faults else ""),
+                    },
+                )
     summary = summarise(plan, pose, supported)
     return WalkRecord(plan, plan.t_s.copy(), pose, q, plan.q.copy(), contacts, com, supported, margin, summary)
 
