@@ -53,7 +53,7 @@ def render(
         arena_size_m=arena_size(u.params),
         width=width,
         height=height,
-        title=f"{u.experiment} {u.unit_id}: {' '.join(f'{k}={v}' for k, v in u.condition.items())}",
+        title=" ".join([u.experiment, u.unit_id, *(f"{k}={v}" for k, v in u.condition.items())]),
     )
     console.note(f"re-simulating unit {u.unit_id} of {run_dir} (task {task}) ...")
     result = replay(run_dir, task, u, rec)

@@ -16,7 +16,7 @@ from legbots_cli.registry import load_task
 from legbots_cli.sim.camera import Camera
 
 CameraMode = Literal["top", "follow"]
-HEXAPOD_SPAN_M: float = 1.2  # side of the floor square a top view of a robot without arena shows, m
+HEXAPOD_SPAN_M: float = 0.8  # side of the floor square a top view of a robot without arena shows, m
 
 
 def load_unit(run_dir: Path, unit_id: str | None = None) -> tuple[str, Unit]:

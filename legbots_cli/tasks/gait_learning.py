@@ -154,7 +154,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     walks = []
     summaries = []
     names = {
-        "learned": f"learned gait ({params.selection}, {params.reward}, {params.iterations} iterations)",
+        "learned": f"learned gait ({params.selection}, {params.iterations} it.)",
         "tripod": "tripod baseline",
     }
     for episode, (gait, pi) in enumerate((("learned", lambda s: int(policy[s])), ("tripod", tripod_policy())), 1):
