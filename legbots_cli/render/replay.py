@@ -24,6 +24,8 @@ def load_unit(run_dir: Path, unit_id: str | None = None) -> tuple[str, Unit]:
     from legbots_cli.execution.runner import _reopen
     from legbots_cli.execution.units import expand_units
 
+    if not (run_dir / "manifest.json").is_file():
+        raise ConfigError("not a run directory (no manifest.json)", file=str(run_dir), field="RUN_DIR")
     exp, _ = _reopen(run_dir)
     units = expand_units(exp)
     if unit_id is None:
