@@ -3,7 +3,8 @@
     import gymnasium as gym, legbots_cli.envs  # noqa: F401  (registers the ids below)
     env = gym.make("legbots/HexapodGait-v0", reward="fuzzy_lambda", max_moves=50)
 
-Each environment builds its PyBullet world lazily, at the first `reset`, inside the process that steps it (so a
+In a subprocess (gymnasium.vector.AsyncVectorEnv) use "legbots_cli.envs:legbots/NxtCandle-v0": the prefix makes
+gymnasium import this module there first. Each environment builds its PyBullet world lazily, at the first `reset`, inside the process that steps it (so a
 vector env's subprocesses each own one world), and is reproducible under `reset(seed=...)`.
 """
 

@@ -107,3 +107,27 @@ def test_tabular_q_learner_through_the_gait_env_raises_the_return() -> None:
     assert greedy_return > random_return + 0.3
     assert greedy_return > float(np.mean(training[:10])) + 0.3
     env.close()
+
+
+def test_nxt_candle_in_subprocesses_builds_its_world_there_and_matches_one_process() -> None:
+    """AsyncVectorEnv pickles the unbuilt env into each worker; each builds its own World at reset."""
+    make = lambda: gym.make("legbots_cli.envs:legbots/NxtCandle-v0")  # noqa: E731  (the prefix imports the module)
+    vec = gym.vector.AsyncVectorEnv([make, make], context="spawn")
+    try:
+        obs, _ = vec.reset(seed=[11, 12])
+        actions = [np.array([0, 1]), np.array([2, 2]), np.array([1, 0])]
+        seen = [obs.tolist()]
+        for a in actions:
+            obs, *_ = vec.step(a)
+            seen.append(obs.tolist())
+    finally:
+        vec.close()
+    for i, seed in enumerate((11, 12)):
+        env = gym.make("legbots/NxtCandle-v0")
+        o, _ = env.reset(seed=seed)
+        mine = [o.tolist()]
+        for a in actions:
+            o, *_ = env.step(int(a[i]))
+            mine.append(o.tolist())
+        env.close()
+        assert mine == [row[i] for row in seen]
