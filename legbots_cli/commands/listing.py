@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import typer
-import yaml
 from rich.table import Table
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir
+from legbots_cli.config.yamlio import load_yaml
 from legbots_cli.registry import benches, tasks
 
 KINDS = ("experiments", "arenas", "robots", "tasks", "benchmarks")
@@ -16,9 +17,9 @@ KINDS = ("experiments", "arenas", "robots", "tasks", "benchmarks")
 
 def _first_line(path) -> str:
     try:
-        d = yaml.safe_load(path.read_text()) or {}
+        d = load_yaml(path).data  # the strict reader: a hostile file in the folder cannot hang `list`
         return str(d.get("title") or d.get("description") or "").splitlines()[0] if isinstance(d, dict) else ""
-    except (yaml.YAMLError, IndexError, OSError):
+    except (ConfigError, IndexError):
         return ""
 
 
@@ -28,8 +29,6 @@ def list_(what: str = typer.Argument("all", help="experiments, arenas, robots, t
     kinds = list(KINDS) if what == "all" else [what]
     for kind in kinds:
         if kind not in KINDS:
-            from legbots_cli.config.errors import ConfigError
-
             raise ConfigError(f"unknown kind {kind!r}; use {', '.join(KINDS)} or all", field="WHAT")
         table = Table(title=kind, show_header=True)
         table.add_column("name")

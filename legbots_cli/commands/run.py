@@ -126,7 +126,9 @@ def run(
     profile: str = typer.Option("paper", "--profile", help="paper or quick."),
     executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
-    resume: Path | None = typer.Option(None, "--resume", help="Run only the missing units of this run directory."),
+    resume: Path | None = typer.Option(
+        None, "--resume", help="Run only the missing units of this run directory (or run id)."
+    ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
     dry_run: bool = typer.Option(False, "--dry-run", help="Print the units it would run and exit; write nothing."),
     gui: bool = typer.Option(
@@ -142,6 +144,11 @@ def run(
         raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
     if not experiment and resume is None:
         raise ConfigError("give an experiment file or --resume RUN_DIR", field="EXPERIMENT")
+    if resume is not None and (experiment or sets or seed is not None or replicates is not None):
+        raise ConfigError(
+            "a resumed run keeps its experiment and settings; drop EXPERIMENT, --set, --seed and --replicates",
+            field="--resume",
+        )
     if dry_run:
         dry_run_units(experiment, profile, seed, replicates, sets, resume)
         return
@@ -163,7 +170,10 @@ def dry_run_units(
     from legbots_cli.execution.units import expand_units
 
     if resume is not None:
-        exp, rd = runner._reopen(resume)
+        from legbots_cli.render.replay import stored_experiment
+        from legbots_cli.results.rundir import RunDir
+
+        exp, rd = stored_experiment(resume), RunDir(resume)  # read only: a dry run takes no lock
         units = [u for u in expand_units(exp) if not rd.is_done(u.unit_id)]
     else:
         exp = load_experiment(

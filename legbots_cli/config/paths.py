@@ -23,8 +23,9 @@ def data_dir(name: str) -> Path:
     """A data folder of the project: 'experiments', 'arenas' or 'robots'.
 
     Lookup rule: $LEGBOTS_HOME/<name> if LEGBOTS_HOME is set; else <checkout>/<name> when the package runs from
-    a source checkout (editable install); else the copy a wheel or `pip install .` ships in
-    legbots_cli/_data/<name> (setup.py maps the top-level folders there); else ./<name>.
+    a source checkout (editable install); else ./<name> if the working folder has one (an installed package run
+    inside a checkout uses its files); else the copy a wheel or `pip install .` ships in legbots_cli/_data/<name>
+    (setup.py maps the top-level folders there).
     """
     root = project_root()
     if os.environ.get("LEGBOTS_HOME") or (root / name).is_dir() or not (PACKAGED_DATA / name).is_dir():

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.experiment import Experiment
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput
 from legbots_cli.registry import load_task
 from legbots_cli.sim.camera import Camera
@@ -19,14 +20,32 @@ CameraMode = Literal["top", "follow"]
 HEXAPOD_SPAN_M: float = 0.8  # side of the floor square a top view of a robot without arena shows, m
 
 
+def stored_experiment(run_dir: Path) -> Experiment:
+    """A run's experiment re-resolved from its saved experiment.yaml and invocation, read only (no lock taken)."""
+    from legbots_cli.config.experiment import load_experiment
+    from legbots_cli.results.rundir import RunDir
+
+    saved = run_dir / "experiment.yaml"
+    if not (run_dir / "manifest.json").is_file() or not saved.is_file():
+        raise ConfigError(
+            "not a run directory (no manifest.json / experiment.yaml)", file=str(run_dir), field="RUN_DIR"
+        )
+    inv = RunDir(run_dir).read_manifest().get("invocation", {})
+    return load_experiment(
+        saved,
+        profile=inv.get("profile", "paper"),
+        overrides=inv.get("overrides"),
+        seed=inv.get("seed"),
+        replicates=inv.get("replicates"),
+        check_name=False,
+    )
+
+
 def load_unit(run_dir: Path, unit_id: str | None = None) -> tuple[str, Unit]:
     """The task name and the Unit (params, seed) of a stored run's unit; default: its first unit."""
-    from legbots_cli.execution.runner import _reopen
     from legbots_cli.execution.units import expand_units
 
-    if not (run_dir / "manifest.json").is_file():
-        raise ConfigError("not a run directory (no manifest.json)", file=str(run_dir), field="RUN_DIR")
-    exp, _ = _reopen(run_dir)
+    exp = stored_experiment(run_dir)
     units = expand_units(exp)
     if unit_id is None:
         return exp.task, units[0]

@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
-import yaml
+
+from legbots_cli.config.confine import confined
+from legbots_cli.results.manifest import load_config, load_manifest, read_table
 
 
 @dataclass
@@ -20,12 +21,13 @@ class RunData:
 
     @cached_property
     def manifest(self) -> dict[str, Any]:
-        return json.loads((self.path / "manifest.json").read_text())
+        """manifest.json, checked (results/manifest.py): a corrupt one is a ConfigError naming it."""
+        return load_manifest(self.path)
 
     @cached_property
     def config(self) -> dict[str, Any]:
         """The resolved experiment (as written to config.yaml)."""
-        return yaml.safe_load((self.path / "config.yaml").read_text())
+        return load_config(self.path)
 
     @property
     def experiment(self) -> str:
@@ -40,11 +42,11 @@ class RunData:
 
     def table(self, name: str) -> pd.DataFrame:
         """A run-level table (episodes, steps, learning, ...), rows ordered by unit index."""
-        return pd.read_parquet(self.path / f"{name}.parquet")
+        return read_table(self.path / f"{name}.parquet")
 
     def blob_path(self, unit_id: str, name: str) -> Path:
         """Path of a unit's binary artefact (e.g. a Q-table .npy)."""
-        return self.path / "units" / unit_id / name
+        return confined(self.path / "units", f"{unit_id}/{name}", what="unit blob")
 
     def provenance(self) -> str:
         """One line naming the run: experiment/run-id, root seed, commit."""

@@ -103,5 +103,5 @@ def test_help_texts_have_no_type_noise_and_workers_reads_one_per_core() -> None:
         r = cli(*cmd, "--help")
         assert r.code == 0
         assert "<bool>" not in r.out and "<list[" not in r.out and "<str>" not in r.out, (cmd, r.out)
-    assert "one per core" in cli("run", "--help").out
+    assert "one per core" in " ".join(cli("run", "--help").out.split())  # however the help wraps
     assert "--install-completion" in cli("--help").out
