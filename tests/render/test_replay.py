@@ -18,6 +18,8 @@ CASES = {
         "hexapod_gaits",
         ["gait=tripod", "step_length_m=0.08", "period_s=2.0", "faults=none", "n_cycles=1", "settle_s=0.2"],
     ),
+    "seastar_walk": ("seastar_gait", ["motion=arc_left", "magnitude=1.0", "n_cycles=1", "settle_s=0.2"]),
+    "seastar_nav": ("seastar_learning", ["coordinator=hybrid", "n_episodes=2", "timeout_s=5"]),
     "gait_learning": (
         "hexapod_gait_learning",
         ["selection=egreedy_0.2", "iterations=40", "rollout_steps=3", "precompute=lazy"],
@@ -126,3 +128,24 @@ def test_gui_without_display_is_one_line_and_exit_2(monkeypatch: pytest.MonkeyPa
     r = cli("run", "table1_coordination", "--gui")
     assert r.code == 2
     assert len(r.err.strip().splitlines()) == 1 and "no display" in r.err
+
+
+def test_replayed_seastar_walk_equals_the_stored_steps(runs: dict[str, Path]) -> None:
+    poses, _, differs = _replayed(runs["seastar_walk"], 1)
+    assert differs == []
+    steps = pd.read_parquet(runs["seastar_walk"] / "steps.parquet")
+    assert len(poses) == len(steps) > 3
+    for c in ("x_m", "y_m", "yaw_rad"):
+        assert (poses[c].to_numpy() == steps[c].to_numpy()).all(), c
+    assert (poses["t_s"].to_numpy() == steps["time_s"].to_numpy()).all()
+
+
+def test_replayed_seastar_navigation_episode_equals_the_stored_steps(runs: dict[str, Path]) -> None:
+    poses, rec, differs = _replayed(runs["seastar_nav"], 2)
+    assert differs == [] and rec.episodes_seen == {1, 2}
+    steps = pd.read_parquet(runs["seastar_nav"] / "steps.parquet")
+    steps = steps[steps["episode"] == 2].reset_index(drop=True)
+    ends = poses.groupby("step").last().reset_index()  # the pose at the end of each FQL iteration
+    assert len(ends) == len(steps) > 3
+    for c in ("x_m", "y_m", "yaw_rad"):
+        assert (ends[c].to_numpy() == steps[c].to_numpy()).all(), c
