@@ -79,8 +79,9 @@ def do_run(
     ray_address: str | None,
     resume: Path | None,
     quiet: bool,
+    pool: runner.WorkerPool | None = None,
 ) -> Path:
-    """Run one experiment and print its run directory; exit 3 if a unit failed."""
+    """Run one experiment (on `pool` if given) and print its run directory; exit 3 if a unit failed."""
     label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate_as_interrupt)
@@ -96,6 +97,7 @@ def do_run(
         ray_address=ray_address,
         resume=resume,
         progress=RichProgress(label, enabled=not quiet),
+        pool=pool,
     )
     if outcome.status != "complete":
         console.error(
