@@ -7,10 +7,22 @@ from collections.abc import Sequence
 from typing import Any
 
 import typer
-from typer.core import TyperGroup
 
 from legbots_cli import __version__
-from legbots_cli.commands import bench, common, compare, listing, report, reproduce, run, validate
+from legbots_cli.commands import (
+    bench,
+    common,
+    compare,
+    describe,
+    listing,
+    render,
+    report,
+    reproduce,
+    run,
+    runs,
+    style,
+    validate,
+)
 from legbots_cli.contracts import ExitStatus
 
 try:  # typer >= 0.20 vendors click
@@ -19,7 +31,7 @@ except ImportError:  # pragma: no cover - older typer uses click itself
     from click import exceptions as _click_errors  # type: ignore[no-redef,import-not-found,unused-ignore]
 
 
-class _Group(TyperGroup):
+class _Group(style.Group):
     """The root command group, with usage errors in one line (not rich's boxed panel) and exit code 2."""
 
     def main(
@@ -68,7 +80,7 @@ class _Group(TyperGroup):
 app = typer.Typer(
     name="legbots",
     cls=_Group,
-    add_completion=False,
+    add_completion=True,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     rich_markup_mode=None,
@@ -85,20 +97,23 @@ def _root(
     """legbots: YAML experiments -> PyBullet runs -> Parquet results -> reports."""
     common.DEBUG["on"] = debug
     if version:
-        typer.echo(__version__)
+        typer.echo(f"legbots {__version__}")
         raise typer.Exit(ExitStatus.OK)
     if ctx.invoked_subcommand is None:
         sys.stderr.write("error: give a command (see: legbots --help)\n")
         raise typer.Exit(ExitStatus.BAD_INPUT)
 
 
-app.command("run")(run.run)
-app.command("validate")(validate.validate)
-app.command("report")(report.report)
-app.command("compare")(compare.compare)
-app.command("list")(listing.list_)
-app.command("bench")(bench.bench)
-app.command("reproduce")(reproduce.reproduce)
+app.command("run", cls=style.Command)(run.run)
+app.command("validate", cls=style.Command)(validate.validate)
+app.command("report", cls=style.Command)(report.report)
+app.command("compare", cls=style.Command)(compare.compare)
+app.command("list", cls=style.Command)(listing.list_)
+app.command("bench", cls=style.Command)(bench.bench)
+app.command("reproduce", cls=style.Command)(reproduce.reproduce)
+app.command("describe", cls=style.Command)(describe.describe)
+app.command("runs", cls=style.Command)(runs.runs)
+app.command("render", cls=style.Command)(render.render)
 
 if __name__ == "__main__":
     app()

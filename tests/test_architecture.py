@@ -20,6 +20,7 @@ LAYERS: list[tuple[str, ...]] = [
     ("commands",),
     ("bench",),
     ("report",),
+    ("render", "envs"),
     ("execution",),
     ("tasks",),
     ("gait",),

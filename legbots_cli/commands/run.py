@@ -119,7 +119,11 @@ def run(
     replicates: int | None = typer.Option(None, "--replicates", min=1, help="Replicates per condition."),
     sets: list[str] = typer.Option([], "--set", help="Override a knob: key=value (YAML value; a list forms a grid)."),
     workers: int = typer.Option(
-        os.cpu_count() or 1, "--workers", min=1, help="Worker processes (default: one per core; 1 runs in-process)."
+        os.cpu_count() or 1,
+        "--workers",
+        min=1,
+        show_default="one per core",
+        help="Worker processes (1 runs in-process).",
     ),
     profile: str = typer.Option("paper", "--profile", help="paper or quick."),
     executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
@@ -128,6 +132,10 @@ def run(
         None, "--resume", help="Run only the missing units of this run directory (or run id)."
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    dry_run: bool = typer.Option(False, "--dry-run", help="Print the units it would run and exit; write nothing."),
+    gui: bool = typer.Option(
+        False, "--gui", help="Watch the first unit in PyBullet's window (needs a display); writes nothing."
+    ),
 ) -> None:
     """Simulate an experiment; write Parquet results under runs/<experiment>/<run-id>/."""
     from legbots_cli.config.errors import ConfigError
@@ -143,4 +151,49 @@ def run(
             "a resumed run keeps its experiment and settings; drop EXPERIMENT, --set, --seed and --replicates",
             field="--resume",
         )
+    if dry_run:
+        dry_run_units(experiment, profile, seed, replicates, sets, resume)
+        return
+    if gui:
+        from legbots_cli.render.gui import watch
+
+        watch(experiment, profile, seed, replicates, sets)
+        return
     do_run(experiment, out, profile, seed, replicates, sets, workers, executor, ray_address, resume, quiet)
+
+
+def dry_run_units(
+    experiment: str, profile: str, seed: int | None, replicates: int | None, sets: list[str], resume: Path | None
+) -> None:
+    """Print the units a run would execute (with --resume: the ones not yet complete); writes nothing."""
+    from rich.table import Table
+
+    from legbots_cli.config.experiment import load_experiment
+    from legbots_cli.execution.units import expand_units
+
+    if resume is not None:
+        from legbots_cli.render.replay import stored_experiment
+        from legbots_cli.results.rundir import RunDir
+
+        exp, rd = stored_experiment(resume), RunDir(resume)  # read only: a dry run takes no lock
+        units = [u for u in expand_units(exp) if not rd.is_done(u.unit_id)]
+    else:
+        exp = load_experiment(
+            experiment,
+            profile=profile,  # type: ignore[arg-type]
+            overrides=sets,
+            seed=seed,
+            replicates=replicates,
+        )
+        units = expand_units(exp)
+    table = Table(show_header=True, box=None)
+    for col in ("index", "unit_id", "replicate", "seed", "condition"):
+        table.add_column(col)
+    for u in units:
+        cond = ", ".join(f"{k}={v}" for k, v in u.condition.items())
+        table.add_row(str(u.index), u.unit_id, str(u.replicate), str(u.seed), cond)
+    console.out.print(table)
+    console.note(
+        f"{exp.name}: {len(units)} units would run (profile {exp.profile}, root seed {exp.seed}); "
+        "dry run, nothing written"
+    )

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import difflib
 import itertools
 from pathlib import Path
 from typing import Any, Literal
@@ -11,9 +12,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from legbots_cli.config import strict_yaml
 from legbots_cli.config.confine import confined
-from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.errors import ConfigError, raise_all
 from legbots_cli.config.paths import data_dir
-from legbots_cli.config.yamlio import Located, load_yaml, raise_validation
+from legbots_cli.config.yamlio import Located, load_yaml, validation_errors
 from legbots_cli.contracts import TaskParams
 from legbots_cli.registry import load_params, tasks
 
@@ -169,7 +170,7 @@ def load_experiment(
     try:
         ef = ExperimentFile.model_validate(doc.data)
     except ValidationError as e:
-        raise_validation(e, doc)
+        raise_all(validation_errors(e, doc) + _raw_param_errors(doc, path, profile))
         raise
     if check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
         raise ConfigError(
@@ -194,19 +195,29 @@ def load_experiment(
     try:
         ef2 = ExperimentFile.model_validate({k: data[k] for k in ExperimentFile.model_fields if k in data})
     except ValidationError as e:
-        first = e.errors()[0]
-        raise ConfigError(first["msg"], file=str(path), field=".".join(str(x) for x in first["loc"])) from None
+        raise_all(
+            [
+                ConfigError(
+                    one["msg"].removeprefix("Value error, "), file=str(path), field=".".join(str(x) for x in one["loc"])
+                )
+                for one in e.errors()
+            ]
+        )
+        raise
     params_model = _params_model(ef2.task)  # the Params model alone: no physics imported
     keys = list(ef2.grid)
     conditions = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*(ef2.grid[k] for k in keys))]
     set_keys = {k.split(".")[-1] if k.startswith(("params.", "grid.")) else k.split(".")[0] for k, _ in parsed}
     condition_params: list[TaskParams] = []
+    problems: dict[str, ConfigError] = {}  # every distinct problem of every condition, in order
     for cond in conditions:
         merged = {**copy.deepcopy(ef2.params), **cond}
         try:
             condition_params.append(params_model.model_validate(merged, context={"experiment_file": str(path)}))
         except ValidationError as e:
-            _raise_param_error(e, doc, path, cond, set_keys, profile)
+            for err in _param_errors(e, doc, path, cond, set_keys, profile, valid_keys(params_model)):
+                problems.setdefault(str(err), err)
+    raise_all(list(problems.values()))
     return Experiment(
         name=ef2.name,
         title=ef2.title,
@@ -223,6 +234,82 @@ def load_experiment(
     )
 
 
+def _raw_param_errors(doc: Located, path: Path, profile: Profile) -> list[ConfigError]:
+    """Best effort, when the top level is invalid: the task-parameter errors of the file as written too."""
+    d = doc.data
+    grid, params = d.get("grid") or {}, d.get("params") or {}
+    if d.get("task") not in tasks() or not isinstance(grid, dict) or not isinstance(params, dict):
+        return []
+    if not all(isinstance(v, list) and v for v in grid.values()):
+        return []
+    try:
+        model = _params_model(d["task"])
+    except ConfigError:
+        return []
+    out: dict[str, ConfigError] = {}
+    for combo in itertools.product(*grid.values()):
+        cond = dict(zip(grid, combo, strict=True))
+        try:
+            model.model_validate({**params, **cond}, context={"experiment_file": str(path)})
+        except ValidationError as e:
+            for err in _param_errors(e, doc, path, cond, set(), "paper", valid_keys(model)):
+                out.setdefault(str(err), err)
+        except ConfigError as e:  # e.g. a broken arena file
+            out.setdefault(str(e), e)
+    return list(out.values())
+
+
+def valid_keys(model: type[BaseModel]) -> list[str]:
+    """What `--set` accepts: the top-level keys and the task's parameters."""
+    return [*TOP_LEVEL_SETTABLE, *model.model_fields]
+
+
+def unknown_key_message(name: str, valid: list[str]) -> str:
+    """'unknown parameter 'x'; did you mean 'y'? valid: ...' (nearest match by difflib)."""
+    near = difflib.get_close_matches(name, valid, n=1, cutoff=0.5)
+    hint = f"; did you mean {near[0]!r}?" if near else ""
+    return f"unknown parameter {name!r}{hint} valid: {', '.join(valid)}"
+
+
+def _param_errors(
+    e: ValidationError,
+    doc: Located,
+    path: Path,
+    cond: dict[str, Any],
+    set_keys: set[str],
+    profile: Profile,
+    valid: list[str],
+) -> list[ConfigError]:
+    """Locate each task-parameter error in the file (grid, quick.params or params) or in `--set`."""
+    out: list[ConfigError] = []
+    for one in e.errors():
+        loc = tuple(one["loc"])
+        name = loc[0] if loc else None
+        field_path = ".".join(str(x) for x in loc)
+        if one["type"] == "extra_forbidden":
+            msg = unknown_key_message(str(name), valid) if len(loc) == 1 else "unknown parameter"
+        else:
+            msg = one["msg"].removeprefix("Value error, ")
+        if one["type"] not in ("extra_forbidden", "missing") and "input" in one:
+            msg = f"{msg} (got {one['input']!r})"
+        if name in set_keys:
+            out.append(ConfigError(msg, field=f"--set {field_path}"))
+            continue
+        if name in cond:
+            section: tuple = ("grid", name)
+            vals = (doc.data.get("grid") or {}).get(name) or []
+            if cond[name] in vals:
+                section = ("grid", name, vals.index(cond[name]))
+            if profile == "quick" and name in ((doc.data.get("quick") or {}).get("grid") or {}):
+                section = ("quick", "grid", name)
+        elif profile == "quick" and name in ((doc.data.get("quick") or {}).get("params") or {}):
+            section = ("quick", "params") + loc
+        else:
+            section = ("params",) + loc
+        out.append(ConfigError(msg, file=str(path), line=doc.line_of(section), field=".".join(str(x) for x in section)))
+    return out
+
+
 def _params_model(task: str) -> type[TaskParams]:
     """The task's Params model; a registered module that is not there (a LEGBOTS_TASKS typo) is a ConfigError."""
     target = tasks()[task].params
@@ -237,31 +324,3 @@ def _params_model(task: str) -> type[TaskParams]:
         raise ConfigError(
             f"task {task!r}: {target!r} does not exist (a task module needs Params)", field="task"
         ) from None
-
-
-def _raise_param_error(
-    e: ValidationError, doc: Located, path: Path, cond: dict[str, Any], set_keys: set[str], profile: Profile
-) -> None:
-    """Locate a task-parameter error in the file (grid, quick.params or params) and raise it."""
-    first = e.errors()[0]
-    loc = tuple(first["loc"])
-    name = loc[0] if loc else None
-    field_path = ".".join(str(x) for x in loc)
-    msg = "unknown parameter" if first["type"] == "extra_forbidden" else first["msg"].removeprefix("Value error, ")
-    if first["type"] not in ("extra_forbidden", "missing") and "input" in first:
-        msg = f"{msg} (got {first['input']!r})"
-    if name in set_keys:
-        raise ConfigError(msg, field=f"--set {field_path}")
-    if name in cond:
-        section: tuple = ("grid", name)
-        vals = (doc.data.get("grid") or {}).get(name) or []
-        if cond[name] in vals:
-            section = ("grid", name, vals.index(cond[name]))
-        if profile == "quick" and name in ((doc.data.get("quick") or {}).get("grid") or {}):
-            section = ("quick", "grid", name)
-    elif profile == "quick" and name in ((doc.data.get("quick") or {}).get("params") or {}):
-        section = ("quick", "params") + loc
-    else:
-        section = ("params",) + loc
-    line = doc.line_of(section)
-    raise ConfigError(msg, file=str(path), line=line, field=".".join(str(x) for x in section))

@@ -201,8 +201,22 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         ("tripod", 0, tripod_policy()),
     ]
     gaits += [("random", k + 1, random_feasible_policy(ctx.rng)) for k in range(params.control_walks)]
-    for gait, walk_no, pi in gaits:
-        steps = walk(pi, params.rollout_steps, settings, tuple(params.faults))
+    names = {
+        "learned": f"learned gait ({params.selection}, {params.iterations} it.)",
+        "tripod": "tripod baseline",
+        "random": "random feasible policy (control)",
+    }
+    # render episodes: 1 the learned gait, 2 the tripod baseline, 3.. the random feasible controls
+    for episode, (gait, walk_no, pi) in enumerate(gaits, 1):
+        steps = walk(
+            pi,
+            params.rollout_steps,
+            settings,
+            tuple(params.faults),
+            on_step=ctx.on_step,
+            episode=episode,
+            name=names[gait] + (f" {walk_no}" if walk_no else ""),
+        )
         walks.append(steps.assign(gait=gait, walk=walk_no))
         summaries.append({"gait": gait, "walk": walk_no, **summarise(steps)})
     rollout = pd.concat(walks, ignore_index=True).assign(**ids)

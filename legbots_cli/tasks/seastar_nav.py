@@ -47,7 +47,7 @@ from legbots_cli.behaviors.seastar import (
 )
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_update
 from legbots_cli.config.arena import Arena, load_arena
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.sim.arena import BuiltArena, build_arena
 from legbots_cli.sim.light_path import light_position, make_light_carried, place_light
 from legbots_cli.sim.world import World, WorldSettings
@@ -132,6 +132,7 @@ def run_episode(
     fql: dict[str, FQLBehavior],
     rng: np.random.Generator,
     timer: Timer = _no_timer,
+    on_step: StepHook | None = None,
 ) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """One episode from the jittered home pose; returns its episode row and one step row per FQL iteration."""
     SeaStar, SeaStarCommand, Pose2D = _robot_api()
@@ -207,6 +208,20 @@ def run_episode(
             path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
             pose = new
             cover.add(pose.x_m, pose.y_m)
+            if on_step is not None:  # replay only (legbots render, --gui)
+                on_step(
+                    world,
+                    {
+                        "episode": episode,
+                        "t_s": round(world.t_s - t0, 9),
+                        "x_m": pose.x_m,
+                        "y_m": pose.y_m,
+                        "yaw_rad": pose.yaw_rad,
+                        "step": it,
+                        "label": f"episode {episode}/{p.n_episodes}: {out.leader} ({p.coordinator}); FQL updates "
+                        + ", ".join(f"{k} {v}" for k, v in updates.items()),
+                    },
+                )
         feet = int(robot.feet_on_ground())
         min_feet = min(min_feet, feet)
         tic = time.perf_counter()
@@ -310,7 +325,7 @@ def run(unit: Unit, ctx: UnitContext, timer: Timer = _no_timer) -> UnitOutput:
     world = World(WorldSettings(dt_s=p.dt_s))
     try:
         for e in range(1, p.n_episodes + 1):
-            row, s = run_episode(unit, e, p, arena, world, fql, ctx.rng, timer)
+            row, s = run_episode(unit, e, p, arena, world, fql, ctx.rng, timer, ctx.on_step)
             eps.append(row)
             steps.extend(s)
             ctx.progress(1)
