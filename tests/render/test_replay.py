@@ -22,7 +22,7 @@ CASES = {
     "seastar_nav": ("seastar_learning", ["coordinator=hybrid", "n_episodes=2", "timeout_s=5"]),
     "gait_learning": (
         "hexapod_gait_learning",
-        ["selection=egreedy_0.2", "iterations=40", "rollout_steps=3", "precompute=lazy"],
+        ["selection=egreedy_0.2", "iterations=40", "rollout_steps=3", "precompute=lazy", "control_walks=1"],
     ),
 }
 
@@ -52,7 +52,7 @@ def test_replayed_poses_equal_the_stored_steps_table(runs: dict[str, Path], task
     steps = pd.read_parquet(runs[task] / "steps.parquet")
     if "trial" in steps.columns:
         steps = steps[steps["trial"] == episode]
-    merged = steps.merge(poses, on="t_s", suffixes=("", "_replay"), how="left")
+    merged = steps.merge(poses.rename(columns={"t_s": "time_s"}), on="time_s", suffixes=("", "_replay"), how="left")
     assert len(merged) == len(steps) > 3
     for c in ("x_m", "y_m", "yaw_rad"):
         assert (merged[c] == merged[f"{c}_replay"]).all(), c  # bit for bit: no new randomness
@@ -60,7 +60,7 @@ def test_replayed_poses_equal_the_stored_steps_table(runs: dict[str, Path], task
 
 def test_replayed_learned_gait_walk_equals_the_stored_rollout(runs: dict[str, Path]) -> None:
     poses, rec, differs = _replayed(runs["gait_learning"], 1)
-    assert differs == [] and rec.episodes_seen == {1, 2}  # the learned gait, then the tripod baseline
+    assert differs == [] and rec.episodes_seen == {1, 2, 3}  # the learned gait, the tripod, one random control
     roll = pd.read_parquet(runs["gait_learning"] / "gait_rollout.parquet")
     learned = roll[roll["gait"] == "learned"].reset_index(drop=True)
     ends = poses.groupby("step").last().reset_index()  # the pose at the end of each move
