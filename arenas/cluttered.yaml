@@ -5,21 +5,21 @@
 # are seen by the IR and they hide the light. The light is a candle-like source in the far corner; `light_path`
 # scripts the paper's "moving light source, displaced manually" for the moving-light condition.
 name: cluttered
-description: "Reconstructed Figs. 9-10 arena: 2.4 x 2.0 m, six obstacles, light upper right, three homes"
+description: "Reconstructed Figs. 9-10 arena: 2.4 x 2.0 m, four obstacles (gaps >= 0.45 m), light upper right, three homes"
 size_x_m: 2.4
 size_y_m: 2.0
 wall_height_m: 0.3          # hardboard arena wall, m
 wall_thickness_m: 0.02
 ambient_light: 150.0        # light-sensor counts with the light hidden (dim room), 0..1024 scale; below eq. (9)'s 300
-boxes:                      # every obstacle wider than the 0.23 m gap between two neighbouring feet, so the robot
-                            # cannot straddle one (a 0.2 m cylinder wedges between two legs against the body rim)
-  - {name: box_mid, x_m: 1.30, y_m: 1.00, size_x_m: 0.30, size_y_m: 0.30, height_m: 0.25}   # hides the light from home1
-  - {name: box_low, x_m: 1.90, y_m: 0.45, size_x_m: 0.30, size_y_m: 0.50, height_m: 0.25, yaw_rad: 0.3}
-  - {name: box_top, x_m: 0.80, y_m: 1.55, size_x_m: 0.40, size_y_m: 0.30, height_m: 0.25}
+boxes:                      # every obstacle either stands against a wall (no gap) or keeps >= 0.45 m to every wall and
+                            # other obstacle (9c): the walking robot is 0.34 m across its feet (r = 0.17 m), so a
+                            # narrower gap is a trap it presses into, not a passage (the first layouts had 0.23-0.30 m
+                            # gaps on every route from home3 to the light: the light was unreachable)
+  - {name: box_mid, x_m: 1.35, y_m: 0.95, size_x_m: 0.30, size_y_m: 0.30, height_m: 0.25}   # hides the light from home1/home3
+  - {name: box_top, x_m: 0.95, y_m: 1.875, size_x_m: 0.40, size_y_m: 0.25, height_m: 0.25}  # against the top wall
+  - {name: box_low, x_m: 1.80, y_m: 0.125, size_x_m: 0.40, size_y_m: 0.25, height_m: 0.25}  # against the bottom wall
 cylinders:
-  - {name: cyl_a, x_m: 0.70, y_m: 0.95, radius_m: 0.15, height_m: 0.25}
-  - {name: cyl_b, x_m: 1.40, y_m: 1.75, radius_m: 0.13, height_m: 0.25}
-  - {name: cyl_c, x_m: 2.10, y_m: 0.90, radius_m: 0.13, height_m: 0.25}
+  - {name: cyl_a, x_m: 0.62, y_m: 0.85, radius_m: 0.10, height_m: 0.25}   # 0.52 m from the left wall, 0.48 m from box_mid
 candle:                     # the light stands 0.45-0.55 m from the walls: the robot can face it without the IR
                             # seeing a wall (the first layout's corner light kept obstacle avoidance active there)
   x_m: 1.90
@@ -27,16 +27,19 @@ candle:                     # the light stands 0.45-0.55 m from the walls: the r
   radius_m: 0.03            # a small lamp, m
   height_m: 0.10
   flame_above_m: 0.02       # bulb centre 0.12 m above the floor, near the light sensors' height
-  light_at_1m: 400.0        # counts added on axis at 1 m (falls off as 1/d^2): a desk lamp; both side sensors (60 deg off
-                            # axis) read 950 facing it from ~0.5 m, and it is seen (above ambient + noise) across the arena
+  light_at_1m: 100.0        # counts added on axis at 1 m (falls off as 1/d^2; 9c: was 400, which saturates a sensor
+                            # facing it from 0.68 m, so no reading could tell "reached"). With 100: the brighter side
+                            # sensor reads >= 950 (stop) only within 0.35 m of the lamp on axis (0.25 m at 60 deg off
+                            # axis), eq. (9)'s 800 within 0.39 m, 300 within 0.82 m; seen above ambient + 5 sd
+                            # (160) up to ~2.2 m at 60 deg off axis
 homes:
   home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 1.9 m from the light)
   home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x towards box_mid
   home3: {x_m: 1.00, y_m: 0.45, heading_rad: 0.84}   # bottom middle, facing the light 1.35 m away with box_mid half in the way
-light_path:                 # moving light: carried right, down towards cyl_c, inwards above box_mid and back, slower than the robot
-  waypoints:
-    - {x_m: 2.15, y_m: 1.25}
-    - {x_m: 1.70, y_m: 1.30}
+light_path:                 # moving light: carried down beside box_mid, up-left and back to the start, slower than the robot
+  waypoints:                # (9c) stays >= 0.45 m from walls and obstacles so the robot can reach it anywhere on the path
+    - {x_m: 1.95, y_m: 1.05}
+    - {x_m: 1.70, y_m: 1.55}
   speed_m_s: 0.01           # a slow hand, m/s (the robot walks several times faster)
   start_s: 10.0             # the light stays put for the first 10 s
   loop: true

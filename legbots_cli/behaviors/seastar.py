@@ -71,14 +71,17 @@ class SeaAction:
 # Reconstructed fifth: turn-left.  The printed four are the mirror-symmetric set {turn-right, little turn-right,
 # move-forward, little turn-left, ...} minus its left end; the three IR sensors are mounted symmetrically, so a set
 # without turn-left could clear an obstacle on the right only slowly, and five = 2 x 2 turns + forward.
-# Magnitudes (assumed): a turn keeps a little forward motion so that an arc, not a spin, is the difference between
-# "turn" and the search set's "rotate"; a little turn is a gentle arc at most of the forward speed.
+# Magnitudes (assumed, 9c): OA acts when the feet are near or touching (the feet reach 6.5 cm past the rim sensors),
+# so its turns must not push the legs further in: "turn" rotates while stepping back (forward -0.3), so a leg that
+# presses a corner is pulled off it while the body swings round; "little turn" is a slow arc (forward 0.4) that
+# turns away at 60 % of the full turn rate.  (Before 9c both kept a forward component and the robot pressed into
+# obstacle corners with OA fully active.)
 OA_ACTIONS: tuple[SeaAction, ...] = (
-    SeaAction("turn_right", 0.2, 0.0, -1.0),
-    SeaAction("little_turn_right", 0.7, 0.0, -0.4),
+    SeaAction("turn_right", -0.3, 0.0, -1.0),
+    SeaAction("little_turn_right", 0.4, 0.0, -0.6),
     SeaAction("move_forward", 1.0, 0.0, 0.0),
-    SeaAction("little_turn_left", 0.7, 0.0, 0.4),
-    SeaAction("turn_left", 0.2, 0.0, 1.0),
+    SeaAction("little_turn_left", 0.4, 0.0, 0.6),
+    SeaAction("turn_left", -0.3, 0.0, 1.0),
 )
 
 # Target search (seed 000: "ten actions: {turn-right, little turn-right, little turn-right, rotate, shift-right,
@@ -134,15 +137,18 @@ def ramp(x: float, lo: float, hi: float) -> float:
 
 @dataclass(frozen=True)
 class StopSettings:
-    """Stop: the target counts as reached when both light sensors read at least this (counts)."""
+    """Stop: the target counts as reached when the brighter light sensor reads at least this (counts)."""
 
     light_stop: float = 950.0
 
 
 def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
-    """Stop (highest priority): zero command, fully active once the target is reached (BOTH light sensors at or
-    above light_stop: the robot is close and facing the light), otherwise inactive."""
-    return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.min(light)) >= s.light_stop else 0.0)
+    """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once the BRIGHTER
+    light sensor reads at least light_stop, otherwise inactive.  With the arena's lamp (ambient + I1 cos(theta) / d^2)
+    a reading >= light_stop needs d <= sqrt(I1 / (light_stop - ambient)) from that sensor to the lamp, whatever the
+    heading: the threshold is a distance (cluttered arena: 0.35 m on axis).  Both sensors (the pre-9c rule) asked
+    the robot to face the lamp squarely from close by, which it reached 0 times in 24 episodes."""
+    return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.max(light)) >= s.light_stop else 0.0)
 
 
 @dataclass(frozen=True)
@@ -162,8 +168,8 @@ def oa_activation(ir: np.ndarray, s: OASettings) -> float:
 class TSSettings:
     """Activation ramp of target search over the largest light reading (counts)."""
 
-    light_on: float = 160.0  # the light is not seen below this (ambient 150 + noise): activation 0
-    light_full: float = LIGHT_LOW  # fully active above this
+    light_on: float = 160.0  # the light is not seen below this (ambient 150 + 5 noise sd): activation 0
+    light_full: float = 200.0  # fully active above this (ambient + 25 sd: the light clearly in view; 9c, was 300)
 
 
 def ts_activation(light: np.ndarray, s: TSSettings) -> float:

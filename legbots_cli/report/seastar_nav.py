@@ -283,7 +283,7 @@ def _share_table(steps: pd.DataFrame, group: str | None) -> str:
     for key, g in steps.groupby(keys, sort=True) if keys else [((), steps)]:
         key = key if isinstance(key, tuple) else (key,)
         row = dict(zip(keys, key, strict=True))
-        for b in ("stop", "avoid", "search", "wander"):
+        for b in ("stop", "avoid", "search", "wander", "escape"):
             row[f"{b} leads"] = f"{(g['behavior'] == b).mean():.0%}"
         row["avoid learns"] = f"{g['learned_avoid'].mean():.0%}"
         row["search learns"] = f"{g['learned_search'].mean():.0%}"
@@ -316,8 +316,9 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"thresholds {p.get('light_low')} and {p.get('light_high')}.",
         f"Activations: OA rises linearly from 0 at IR {p.get('ir_on')} to 1 at {p.get('ir_full')} (\"proportional "
         f"to the distance\" read as growing with nearness); TS from 0 at light {p.get('light_on')} to 1 at "
-        f"{p.get('light_full')}; stop is 1 when both light readings reach {p.get('light_stop')} (the target is reached) "
-        f"else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
+        f"{p.get('light_full')}; stop is 1 when the brighter light reading reaches {p.get('light_stop')} (the target "
+        "is reached: with the lamp's ambient + I1 cos(theta) / d^2 model that reading needs the sensor within "
+        "sqrt(I1 / (light_stop - ambient)) of the lamp, 0.35 m in the cluttered arena) else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
         f"+/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s.",
         f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
         f"sampled {p.get('samples_per_iteration')} times during it. A behaviour learns from an iteration in proportion "
@@ -326,6 +327,11 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"FQL: alpha {p.get('alpha')}, gamma {p.get('gamma')}, per-rule epsilon-greedy {p.get('epsilon')}, q "
         f"initialised to {p.get('q_init')}, eligibility traces lambda {p.get('trace_lambda')} (0 = off); the "
         "q-tables are kept across the episodes of a robot; reaching the target is terminal.",
+        f"Stall rule (ours; the paper does not say its robot gets stuck): when the body moved less than "
+        f"{p.get('stall_min_m')} m over {p.get('stall_iterations')} iterations while OA was active or the robot "
+        f"touched a wall or obstacle, a scripted escape runs for {p.get('escape_iterations')} iterations (forward "
+        f"{p.get('escape_forward')}, turn {p.get('escape_turn')} away from the side whose IR reads more); no behaviour "
+        "learns from an escape iteration (behavior `escape` in the steps table); episodes count escapes.",
         f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.get('k')}; competitive: "
         "the highest-priority behaviour with activation above 0 drives alone.",
         f"Learning criterion: the first episode starting {WINDOW} consecutive episodes that reach the target "

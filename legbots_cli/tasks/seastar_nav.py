@@ -12,6 +12,11 @@ competitive: c = 1 for the winner, 0 for the others; hybrid: c = its coefficient
 the same rule under both coordinators, as FQL itself credits each rule in proportion to its firing strength.  The q-tables carry over
 from episode to episode within a unit; each episode restarts from the (jittered) home pose, the robot put down by
 hand.  An episode ends when stop fires (the target is reached: success), the robot falls, or at `timeout_s`.
+Stall rule (ours, 9c; the paper's Webots robot is not said to get stuck): when the body centre moved less than
+`stall_min_m` over the last `stall_iterations` iterations while obstacle avoidance was active or the robot touched a
+wall/obstacle, the robot runs a scripted escape for `escape_iterations` iterations (backward at `escape_forward`,
+turning away from the side whose IR reads more at `escape_turn`); no behaviour is credited for an escape iteration
+(logged as behavior `escape`), and the stall window restarts after it.
 An episode's reward is the sum of the eq. (8) and (9) rewards over all its iterations, learned from or not (a
 performance measure that does not depend on how often the coordinator let a behaviour learn).  A collision is a
 contact onset: a wall or obstacle touching the robot that did not touch it at the previous sensor sample.
@@ -29,6 +34,7 @@ import pandas as pd
 
 from legbots_cli.behaviors.seastar import (
     SEA_INACTIVE,
+    Coordinated,
     FQLBehavior,
     OASettings,
     SeaResponse,
@@ -163,6 +169,8 @@ def run_episode(
         return ir, light, b
 
     ir, light, cur = read(0.0)
+    history: list[tuple[float, float]] = []  # body (x, y) at the end of each iteration, for the stall rule
+    escape_left, escape_turn, escapes = 0, 0.0, 0
     steps: list[dict[str, Any]] = []
     rewards = {"avoid": 0.0, "search": 0.0}
     updates = {"avoid": 0, "search": 0}
@@ -189,7 +197,13 @@ def run_episode(
             ("wander", wander(wstate, wander_s)),
         ]
         out = coordinate(p.coordinator, ordered, p.k)
-        if p.learn:
+        leader = out.leader
+        if escape_left > 0:  # the stall rule's scripted escape overrides the coordinator; nobody learns from it
+            escape_left -= 1
+            cmd = (p.escape_forward, 0.0, escape_turn)
+            out = Coordinated(np.asarray(cmd, dtype=np.float64), 1.0, {n: 0.0 for n in BEHAVIORS})
+            leader = "escape"
+        elif p.learn:
             for name, b in fql.items():
                 if out.contributions[name] > 0.0:
                     b.commit(props[name], out.contributions[name])
@@ -237,7 +251,7 @@ def run_episode(
                 "light_right": float(light[1]),
                 "light_x_m": lx,
                 "light_y_m": ly,
-                "behavior": out.leader,
+                "behavior": leader,
                 "action_avoid": fql["avoid"].dominant_action(props["avoid"]),
                 "action_search": fql["search"].dominant_action(props["search"]) if "search" in fql else -1,
                 "w_stop": out.contributions["stop"],
@@ -263,6 +277,15 @@ def run_episode(
         if robot.fallen():
             finish = "fallen"
             break
+        history.append((pose.x_m, pose.y_m))
+        n = p.stall_iterations
+        if n > 0 and escape_left == 0 and leader != "escape" and len(history) > n:
+            moved = math.dist(history[-1], history[-1 - n])
+            pressed = oa_activation(ir, oa_s) > 0.0 or bool(contacts.touching)
+            if moved < p.stall_min_m and pressed:
+                escape_left, escapes = p.escape_iterations, escapes + 1
+                escape_turn = -p.escape_turn if ir[0] >= ir[2] else p.escape_turn  # away from the nearer side
+                history.clear()
     for b in fql.values():
         b.drop()
     final = robot.pose()
@@ -279,6 +302,7 @@ def run_episode(
         "time_s": t_reach,
         "duration_s": world.t_s - t0,
         "collisions": contacts.onsets,
+        "escapes": escapes,
         "iterations": it,
         "reward_avoid": rewards["avoid"],
         "reward_search": rewards["search"] if use_light else math.nan,

@@ -72,9 +72,27 @@ def test_activations_grow_with_nearness_and_light() -> None:
     t = TSSettings(light_on=250.0, light_full=450.0)
     assert ts_activation(np.array([100.0, 350.0]), t) == pytest.approx(0.5)
     assert stop(np.array([949.0, 100.0]), StopSettings(950.0)).activation == 0.0
-    assert stop(np.array([10.0, 960.0]), StopSettings(950.0)).activation == 0.0  # one side bright: not facing it
-    halt = stop(np.array([955.0, 960.0]), StopSettings(950.0))
+    assert stop(np.array([10.0, 960.0]), StopSettings(950.0)).activation == 1.0  # the brighter side decides
+    assert stop(np.array([949.0, 949.0]), StopSettings(950.0)).activation == 0.0
+    halt = stop(np.array([955.0, 160.0]), StopSettings(950.0))
     assert halt.activation == 1.0 and halt.command == (0.0, 0.0, 0.0)
+
+
+def test_stop_threshold_is_a_distance_in_the_arena_light_model() -> None:
+    """The brighter sensor reaches light_stop only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.35 m in
+    the cluttered arena (the stated 'reached' distance), while eq. (9)'s 800 counts are met farther out."""
+    from legbots_cli.config.arena import load_arena
+    from legbots_cli.sim.sensors import light_level
+
+    a = load_arena("cluttered")
+    reach = float(np.sqrt(a.candle.light_at_1m / (950.0 - a.ambient_light)))
+    assert reach == pytest.approx(0.354, abs=0.005)
+    src = np.zeros(3)
+    on_axis = [
+        light_level(np.array([-d, 0.0, 0.0]), 0.0, src, a.candle.light_at_1m, a.ambient_light, 1.0, True)
+        for d in (0.34, 0.37)
+    ]
+    assert on_axis[0] >= 950.0 > on_axis[1]
     w = wander(WanderState(turn=0.3, drawn_at_s=0.0), SeaWanderSettings(speed=0.8))
     assert w.command == (0.8, 0.0, 0.3) and w.activation == 1.0
 

@@ -69,11 +69,21 @@ class SeastarNavParams(TaskParams):
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
-    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: both light sensors at least this (reached)
+    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: the brighter light sensor at least this
+    # (reached: with the cluttered arena's lamp, within 0.35 m of it on axis; see behaviors.seastar.stop)
     ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m)
     ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
     light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)
-    light_full: float = Field(default=300.0, ge=0.0, le=1024.0)  # TS activation 1 at this light reading (eq. 9's 300)
+    light_full: float = Field(
+        default=200.0, ge=0.0, le=1024.0
+    )  # TS activation 1 at this light reading (ambient + 25 sd)
+    stall_iterations: int = Field(default=4, ge=0, le=100)  # stall window, FQL iterations (0: no stall rule)
+    stall_min_m: float = Field(
+        default=0.04, ge=0.0, le=1.0
+    )  # less body displacement than this over the window = stuck, m
+    escape_iterations: int = Field(default=2, ge=1, le=20)  # a stuck robot backs off and turns this many iterations
+    escape_forward: float = Field(default=-1.0, ge=-1.0, le=1.0)  # escape command: full speed backward
+    escape_turn: float = Field(default=0.6, ge=0.0, le=1.0)  # ... turning away from the brighter IR side
     wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
     wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
     wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)
