@@ -16,8 +16,11 @@ params:
   home: home3               # 1.6 m from the light, box_mid half in the way
   light: static
   k: 1
-  n_episodes: 12            # per robot; 10 robots x 2 coordinators x 12 x <= 120 s fits the 30-minute budget
-  timeout_s: 120            # the straight line home3 -> light is 1.6 m, at the 0.064 m/s top speed 25 s
+  n_episodes: 10            # per robot (9c: was 12 x 120 s); 20 robots x 10 x <= 80 s = 16 000 simulated s, about
+                            # 11 min on 2 idle cores at the ~12x real time of one walking worker; still 10 robots per
+                            # arm and 10 episodes each, enough for the 3-in-a-row criterion and the Mann-Whitney test
+  timeout_s: 80             # the straight line home3 -> light is 1.35 m, 21 s at the 0.064 m/s top speed: 80 s
+                            # leaves ~4x that for the detour round box_mid
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1

@@ -107,7 +107,11 @@ TS_ACTIONS: tuple[SeaAction, ...] = (
 # thresholds of the behaviour's own reward, so each rule's region matches one reward case.
 IR_CENTRES: tuple[float, ...] = (0.0, D_K, D_COLLIDE)  # far / near / very near, IR counts
 IR_LABELS: tuple[str, ...] = ("far", "near", "very_near")
-LIGHT_CENTRES: tuple[float, ...] = (0.0, LIGHT_LOW, LIGHT_HIGH)  # dark / dim / bright, light counts
+LIGHT_AMBIENT: float = 150.0  # the cluttered arena's ambient light (arenas/cluttered.yaml), counts
+# 9c: "dark" is centred at the ambient reading, not at 0: a light sensor never reads below ambient, so with a set at 0
+# every reading far from the lamp fired dark and dim in the same ratio on both sides and the 9 rules could hardly
+# tell "lamp to the left" from "lamp to the right".
+LIGHT_CENTRES: tuple[float, ...] = (LIGHT_AMBIENT, LIGHT_LOW, LIGHT_HIGH)  # dark / dim / bright, light counts
 LIGHT_LABELS: tuple[str, ...] = ("dark", "dim", "bright")
 
 

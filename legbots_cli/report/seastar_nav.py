@@ -309,7 +309,7 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"pairs): {acts('ts_actions')}.",
         "Fuzzy partitions (the paper gives none): three triangular sets per sensor, centred at the reward "
         f"thresholds: IR 0 / {p.get('d_k')} / {p.get('d_collide')} (far / near / very near; 27 OA rules), light "
-        f"0 / {p.get('light_low')} / {p.get('light_high')} (dark / dim / bright; 9 TS rules); product t-norm.",
+        f"150 (the ambient) / {p.get('light_low')} / {p.get('light_high')} (dark / dim / bright; 9 TS rules); product t-norm.",
         f"Rewards as printed: eq. (8) with d_s = the largest IR reading over the iteration (the text's \"shortest "
         f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.get('d_k')}, collision = a new contact with a "
         f"wall or obstacle or a reading above {p.get('d_collide')}; eq. (9) with d_s = the largest light reading, "

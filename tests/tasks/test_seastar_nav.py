@@ -80,12 +80,12 @@ def test_bad_params_are_rejected() -> None:
 def test_stall_rule_runs_a_scripted_escape_nobody_learns_from() -> None:
     """Home3 faces box_mid; with a window of one iteration and 1 m as 'little displacement' the robot counts as
     stuck as soon as OA is active, backs off at full speed for escape_iterations, and no FQL update follows."""
-    kw = {"home": "home3", "timeout_s": 7.2, "stall_iterations": 1, "stall_min_m": 1.0, "ir_on": 100.0}
+    kw = {"home": "home3", "timeout_s": 9.6, "stall_iterations": 1, "stall_min_m": 1.0, "ir_on": 100.0}
     eps, steps, _ = _run(**kw)
     esc = steps[steps["behavior"] == "escape"]
     n_esc = int(eps.iloc[0]["escapes"])
-    assert n_esc >= 1 and n_esc <= len(esc) <= 2 * n_esc  # the last escape may be cut off by the timeout
-    assert (esc["forward_cmd"] == -1.0).all() and (esc["turn_cmd"].abs() == 0.6).all()
+    assert n_esc >= 1 and n_esc <= len(esc) <= 3 * n_esc  # the last escape may be cut off by the timeout
+    assert (esc["forward_cmd"] == -1.0).all() and (esc["turn_cmd"].abs() == 1.0).all()
     assert not esc["learned_avoid"].any() and not esc["learned_search"].any()
     off = _run(**{**kw, "stall_iterations": 0})[1]
     assert "escape" not in set(off["behavior"])  # stall_iterations 0 switches the rule off

@@ -81,9 +81,9 @@ class SeastarNavParams(TaskParams):
     stall_min_m: float = Field(
         default=0.04, ge=0.0, le=1.0
     )  # less body displacement than this over the window = stuck, m
-    escape_iterations: int = Field(default=2, ge=1, le=20)  # a stuck robot backs off and turns this many iterations
+    escape_iterations: int = Field(default=3, ge=1, le=20)  # a stuck robot backs off and turns this many iterations
     escape_forward: float = Field(default=-1.0, ge=-1.0, le=1.0)  # escape command: full speed backward
-    escape_turn: float = Field(default=0.6, ge=0.0, le=1.0)  # ... turning away from the brighter IR side
+    escape_turn: float = Field(default=1.0, ge=0.0, le=1.0)  # ... turning away from the brighter IR side
     wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
     wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
     wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)
