@@ -42,7 +42,12 @@ resolved_params:
   ir_on: 300.0
   ir_full: 600.0
   light_on: 160.0
-  light_full: 300.0
+  light_full: 200.0
+  stall_iterations: 4
+  stall_min_m: 0.04
+  escape_iterations: 3
+  escape_forward: -1.0
+  escape_turn: 1.0
   wander_speed: 0.8
   wander_turn_max: 0.5
   wander_period_s: 4.0
@@ -52,23 +57,23 @@ resolved_params:
   dt_s: 0.004166666666666667
   oa_actions:
   - name: turn_right
-    forward: 0.2
+    forward: -0.3
     lateral: 0.0
     turn: -1.0
   - name: little_turn_right
-    forward: 0.7
+    forward: 0.4
     lateral: 0.0
-    turn: -0.4
+    turn: -0.6
   - name: move_forward
     forward: 1.0
     lateral: 0.0
     turn: 0.0
   - name: little_turn_left
-    forward: 0.7
+    forward: 0.4
     lateral: 0.0
-    turn: 0.4
+    turn: 0.6
   - name: turn_left
-    forward: 0.2
+    forward: -0.3
     lateral: 0.0
     turn: 1.0
   ts_actions:
@@ -135,7 +140,12 @@ resolved_params:
   ir_on: 300.0
   ir_full: 600.0
   light_on: 160.0
-  light_full: 300.0
+  light_full: 200.0
+  stall_iterations: 4
+  stall_min_m: 0.04
+  escape_iterations: 3
+  escape_forward: -1.0
+  escape_turn: 1.0
   wander_speed: 0.8
   wander_turn_max: 0.5
   wander_period_s: 4.0
@@ -145,23 +155,23 @@ resolved_params:
   dt_s: 0.004166666666666667
   oa_actions:
   - name: turn_right
-    forward: 0.2
+    forward: -0.3
     lateral: 0.0
     turn: -1.0
   - name: little_turn_right
-    forward: 0.7
+    forward: 0.4
     lateral: 0.0
-    turn: -0.4
+    turn: -0.6
   - name: move_forward
     forward: 1.0
     lateral: 0.0
     turn: 0.0
   - name: little_turn_left
-    forward: 0.7
+    forward: 0.4
     lateral: 0.0
-    turn: 0.4
+    turn: 0.6
   - name: turn_left
-    forward: 0.2
+    forward: -0.3
     lateral: 0.0
     turn: 1.0
   ts_actions:
