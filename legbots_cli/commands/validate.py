@@ -6,7 +6,7 @@ import typer
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
-from legbots_cli.config.errors import ConfigError
+from legbots_cli.config.errors import ConfigError, error_lines
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.contracts import ExitStatus
 
@@ -30,7 +30,8 @@ def validate(
             try:
                 exps.append(load_experiment(f, profile=p, overrides=sets))  # type: ignore[arg-type]
             except ConfigError as e:
-                console.error(f"{e} ({p} profile)" if exps else str(e))  # the profile, if only it fails
+                for line in error_lines(e):  # every problem; the profile named if only it fails
+                    console.error(f"{line} ({p} profile)" if exps else line)
                 break
         if len(exps) < len(profiles):
             bad += 1

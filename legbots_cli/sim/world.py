@@ -10,6 +10,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 import pybullet
 import pybullet_data
 from pybullet_utils import bullet_client
@@ -54,10 +55,14 @@ class WorldSettings:
 class World:
     """A private PyBullet world (DIRECT mode) that owns its client; nothing else passes client ids around."""
 
+    DIRECT: int = pybullet.DIRECT
+    GUI: int = pybullet.GUI
+    connection_mode: int = pybullet.DIRECT  # render.gui.gui_worlds() switches it to GUI for `legbots run --gui`
+
     def __init__(self, settings: WorldSettings | None = None) -> None:
         self.settings = settings or WorldSettings()
         with _quiet_stdout():  # the C library prints "argv[0]=" on stdout, which is for results
-            self.client = bullet_client.BulletClient(connection_mode=pybullet.DIRECT)
+            self.client = bullet_client.BulletClient(connection_mode=self.connection_mode)
         self.reset()
 
     def reset(self) -> None:
@@ -292,6 +297,18 @@ class World:
             else p.getClosestPoints(body_a, body_b, max_distance_m, linkIndexA=link_a)
         )
         return [(float(c[8]), tuple(c[6])) for c in pts]
+
+    # ---- camera -------------------------------------------------------------------------------------------------
+    def camera_image(
+        self, eye: Vec3, target: Vec3, up: Vec3, fov_deg: float, width: int, height: int, near_m: float, far_m: float
+    ) -> np.ndarray:
+        """An (height, width, 3) uint8 RGB image from PyBullet's software renderer (ER_TINY_RENDERER: works in
+        DIRECT mode, headless). Rendering reads the scene only; it does not change the simulation."""
+        p = self.client
+        view = p.computeViewMatrix(eye, target, up)
+        proj = p.computeProjectionMatrixFOV(fov_deg, width / height, near_m, far_m)
+        _, _, rgba, _, _ = p.getCameraImage(width, height, view, proj, renderer=pybullet.ER_TINY_RENDERER)
+        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
 
     # ---- transforms (pure functions of the client's math) ------------------------------------------------------
     def quaternion_from_yaw(self, yaw_rad: float) -> Quat:

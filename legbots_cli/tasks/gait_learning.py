@@ -11,6 +11,8 @@ Tables: `learning` (per iteration, thinned by `log_every`), `gait_rollout` (per 
 from __future__ import annotations
 
 import hashlib
+import os
+import sys
 from collections.abc import Callable
 
 import numpy as np
@@ -27,6 +29,14 @@ from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 CONDITION_COLUMNS: dict[str, str] = {"reward": "reward_kind"}  # grid knob -> its column (`reward` is a number)
 
 
+def warm_up() -> None:
+    """Load (compiling on first use) the fuzzy reward kernels once, before the worker pool forks."""
+    from legbots_cli.fuzzy.rewards import reward
+
+    for kind in ("fuzzy6", "fuzzy_lambda"):
+        reward(kind, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
 def _precomputes(params: Params) -> bool:
     """Whether the unit fills the whole feasible set before learning."""
     return params.precompute == "all" or (params.precompute == "auto" and params.iterations >= 20_000)
@@ -35,6 +45,17 @@ def _precomputes(params: Params) -> bool:
 def episodes(params: Params) -> int:
     """Progress is counted in learning iterations, plus the feasible pairs of an up-front fill."""
     return params.iterations + (feasible_count() if _precomputes(params) else 0)
+
+
+def cost(params: Params) -> float:
+    """Expected relative cost, for scheduling only (the pool starts the longest units first): about the number of
+    distinct pairs a unit simulates. An epsilon-greedy learner keeps revisiting its greedy pairs, so it simulates
+    fewer (on the quick grid, 3000 iterations: random, softmax, ucb 2900-3000 pairs; epsilon 0.1 / 0.2 / 0.5:
+    1500 / 1700 / 2250)."""
+    kind, eps = _selection(params)
+    share = min(1.0, 0.45 + eps) if kind == "egreedy" else 1.0
+    fill = feasible_count() if _precomputes(params) else 0
+    return float(fill + params.iterations * share + 2 * params.rollout_steps)  # two walks of rollout_steps moves
 
 
 def _selection(params: Params) -> tuple[str, float]:
@@ -82,10 +103,12 @@ def _fill(
     """Simulate every feasible pair into the cache, with `workers - 1` helper processes (the runner's UnitContext
     .workers: the one place that decides how many processes a unit may use)."""
     helpers = []
+    pool = None
     if workers > 1 and cache.folder is not None:
         import multiprocessing as mp
 
-        ctx = mp.get_context("spawn")
+        # forked on Linux (no imports to pay; a spawned pool would also start a resource tracker that outlives us)
+        ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
         pool = ctx.Pool(workers - 1)
         args = (str(cache.folder.parents[1]), cache.key, settings, tuple(params.faults))
         helpers = [pool.apply_async(_fill_helper, args) for _ in range(workers - 1)]
@@ -99,10 +122,30 @@ def _fill(
 
     try:
         cache.fill_all(feasible_actions, simulate, on_pairs=on_pairs)
-    finally:
         for h in helpers:
             h.get()
+    except BaseException:  # Ctrl-C / SIGTERM / a failed helper: stop the helpers now
+        if pool is not None:
+            pool.terminate()
+        raise
+    finally:
+        if pool is not None:
+            pool.join()  # every helper reaped before the unit returns
     progress(feasible_count() - reported)  # chunks other processes simulated
+
+
+_SIMULATORS: dict[tuple[SimSettings, tuple[int, ...]], TransitionSimulator] = {}
+os.register_at_fork(after_in_child=_SIMULATORS.clear)  # a forked worker builds its own worlds
+
+
+def _simulator(settings: SimSettings, faults: tuple[int, ...]) -> TransitionSimulator:
+    """This process's simulator for these settings and faults, kept for its next units (a warm pool worker runs
+    many): the start states it settled are reused. Sim(s, a) does not depend on what it simulated before (each
+    start state is settled from the clean world and restored per move; tests/gait/test_transition.py)."""
+    key = (settings, faults)
+    if key not in _SIMULATORS:
+        _SIMULATORS[key] = TransitionSimulator(settings, faults)
+    return _SIMULATORS[key]
 
 
 def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
@@ -110,13 +153,9 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     kind, eps = _selection(params)
     settings = sim_settings(params)
     cache = TransitionCache(ctx.cache_dir, transition_key(params))
-    simulator: TransitionSimulator | None = None
 
     def simulate(s: int, a: int):
-        nonlocal simulator
-        if simulator is None:
-            simulator = TransitionSimulator(settings, tuple(params.faults))
-        return simulator(s, a)
+        return _simulator(settings, tuple(params.faults))(s, a)
 
     def sim(s: int, a: int):
         return cache.get(s, a, simulate)
@@ -138,8 +177,6 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
     finally:
         cache.flush()
-        if simulator is not None:
-            simulator.close()
 
     # the knobs in the form the report reads (whether or not they are grid knobs); the run writer adds the
     # unit's identity columns and its other grid knobs (CONDITION_COLUMNS names the renamed one)
@@ -153,8 +190,20 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     policy = greedy_policy(res.learner.q, ctx.rng)
     walks = []
     summaries = []
-    for gait, pi in (("learned", lambda s: int(policy[s])), ("tripod", tripod_policy())):
-        steps = walk(pi, params.rollout_steps, settings, tuple(params.faults))
+    names = {
+        "learned": f"learned gait ({params.selection}, {params.iterations} it.)",
+        "tripod": "tripod baseline",
+    }
+    for episode, (gait, pi) in enumerate((("learned", lambda s: int(policy[s])), ("tripod", tripod_policy())), 1):
+        steps = walk(
+            pi,
+            params.rollout_steps,
+            settings,
+            tuple(params.faults),
+            on_step=ctx.on_step,
+            episode=episode,
+            name=names[gait],
+        )
         walks.append(steps.assign(gait=gait))
         summaries.append({"gait": gait, **summarise(steps)})
     rollout = pd.concat(walks, ignore_index=True).assign(**ids)

@@ -69,7 +69,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         yaw0_rad=yaw,
         q_jitter_rad=qj,
     )
-    rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s))
+    rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s), on_step=ctx.on_step)
     beta = GAITS[params.gait].duty_factor
     s = rec.summary
     episode = EpisodeRow(

@@ -41,7 +41,7 @@ from legbots_cli.behaviors import (
 from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign
 from legbots_cli.behaviors.readings import RangeLatch
 from legbots_cli.config.arena import Arena, load_arena
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import INACTIVE, Response
 from legbots_cli.sim.geometry import Pose2D
@@ -126,6 +126,7 @@ def _trial(
     learners: dict[str, QBehavior],
     tally: _Tally,
     rng: np.random.Generator,
+    on_step: StepHook | None = None,
 ) -> tuple[dict, list[dict], list[dict]]:
     """Run one trial from the (jittered) home pose; returns its episode row, step rows and learning rows."""
     dz = _Designs(p)
@@ -249,6 +250,20 @@ def _trial(
         for it in iteration.values():
             if it.action < 0 and not it.name:
                 it.name = d.behavior  # who drove the hand-off iteration (its first step)
+        if on_step is not None:
+            iters = ", ".join(f"{layer} {tally.iterations[layer]}" for layer in learners) or "none"
+            on_step(
+                world,
+                {
+                    "episode": trial,
+                    "t_s": round(t, 9),
+                    "x_m": pose.x_m,
+                    "y_m": pose.y_m,
+                    "yaw_rad": pose.yaw_rad,
+                    "behavior": d.behavior,
+                    "label": f"trial {trial}/{p.n_trials}: {d.behavior}; learning iterations: {iters}",
+                },
+            )
         if k % log_every == 0 or done:
             act = held[d.behavior][0] if d.behavior in held else -1
             steps.append(
@@ -325,7 +340,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     world = World(WorldSettings(dt_s=p.dt_s))
     try:
         for trial in range(1, p.n_trials + 1):
-            e, s, lr = _trial(unit, trial, p, arena, world, learners, tally, ctx.rng)
+            e, s, lr = _trial(unit, trial, p, arena, world, learners, tally, ctx.rng, ctx.on_step)
             eps.append(e)
             steps.extend(s)
             learning.extend(lr)

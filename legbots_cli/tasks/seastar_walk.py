@@ -179,6 +179,19 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             if k > 0:
                 robot.advance(robot.control_dt_s)
             rows.append(_step_row(robot, k, phase0, names))
+            if ctx.on_step is not None:  # replay only (legbots render, --gui)
+                row = rows[-1]
+                ctx.on_step(
+                    world,
+                    {
+                        "episode": 1,
+                        "t_s": row.time_s,
+                        "x_m": row.x_m,
+                        "y_m": row.y_m,
+                        "yaw_rad": row.yaw_rad,
+                        "label": f"{params.motion} x {params.magnitude}, feet on the ground {row.feet_on_ground}",
+                    },
+                )
     steps = table(rows, StepRow)
     # the unit's identity columns (experiment, unit_id, replicate, seed, grid knobs) are added by the run writer
 
