@@ -63,6 +63,7 @@ COLUMNS: dict[str, Column] = {
     "updates_search": Column("", "fuzzy Q-learning updates of the target-search module in the episode"),
     "coverage": Column("", "fraction of the arena's grid cells the robot visited in the episode"),
     "min_feet_on_ground": Column("", "fewest feet on the ground at any step of the episode"),
+    "escapes": Column("", "escape manoeuvres (full-turn iterations when stuck) the sea-star robot made in the episode"),
     # reach-target and Q-navigation episodes
     "success": Column("", "the episode reached its goal (candle: stop fired; obstacle task: goal line or stop)"),
     "time_to_target_s": Column(
