@@ -140,13 +140,14 @@ def test_two_live_resumes_race_and_one_is_refused(tmp_path: Path) -> None:
         env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
+        start_new_session=True,  # its own process group, so its pool workers die with it
     )
     try:
         _wait_for(lambda: json.loads((run / "manifest.json").read_text()).get("resumed_utc"), "the first resume")
         r = cli("run", "--resume", str(run), "--quiet")
         alive = first.poll() is None
     finally:
-        first.kill()
+        os.killpg(first.pid, signal.SIGKILL)  # kill -9 of the run and its workers: no orphan outlives the test
         first.wait()
     if alive:  # the first was still writing when the second asked (the usual case: ~10 units of 0.3 s remain)
         assert r.code == 2 and "being written by process" in r.err, r.out + r.err
