@@ -193,9 +193,9 @@ class World:
         """Set-up only: put a body's base at a pose (no dynamics)."""
         self.client.resetBasePositionAndOrientation(body, position, orientation)
 
-    def reset_base_velocity(self, body: int, linear: Vec3 = (0.0, 0.0, 0.0), angular: Vec3 = (0.0, 0.0, 0.0)) -> None:
-        """Set-up only: set a body's base velocity."""
-        self.client.resetBaseVelocity(body, list(linear), list(angular))
+    def zero_base_velocity(self, body: int) -> None:
+        """Set-up only: bring a just-placed body's base to rest (a walking body is never given a velocity)."""
+        self.client.resetBaseVelocity(body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
 
     def save_state(self) -> int:
         """Snapshot the whole world in memory; returns the state id for restore_state."""

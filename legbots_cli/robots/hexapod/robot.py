@@ -211,7 +211,7 @@ class Hexapod:
         low = w.aabb_min_z(self.body)
         com[2] -= low - PLACE_CLEARANCE_M
         w.reset_base(self.body, com.tolist(), orn)
-        w.reset_base_velocity(self.body)
+        w.zero_base_velocity(self.body)
         self.set_joint_targets(np.asarray(q, dtype=float))
 
     def settle(self, duration_s: float) -> None:

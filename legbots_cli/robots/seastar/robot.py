@@ -111,7 +111,7 @@ class SeaStar:
         z = self.geom.stance_z_m + PLACE_CLEARANCE_M
         com = np.array([start.x_m, start.y_m, z]) + r @ self._base_inertial
         w.reset_base(self.body, (float(com[0]), float(com[1]), float(com[2])), orn)
-        w.reset_base_velocity(self.body)
+        w.zero_base_velocity(self.body)
         self._q_set = flat.copy()
         self._send(self._q_set)
 
