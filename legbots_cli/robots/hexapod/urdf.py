@@ -13,35 +13,21 @@ from pathlib import Path
 
 from legbots_cli.config.paths import data_dir
 from legbots_cli.robots.hexapod.geometry import N_LEGS, Geometry, load_geometry
+from legbots_cli.robots.urdf_xml import box, box_inertial, num, revolute_joint
 
 URDF_PATH: Path = data_dir("robots") / "hexapod" / "hexapod.urdf"
 
 
 def _f(v: float) -> str:
-    """Fixed formatting so the generated file is byte-stable."""
-    s = f"{v:.6f}".rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def _box_inertia(m: float, sx: float, sy: float, sz: float) -> str:
-    ixx, iyy, izz = m * (sy**2 + sz**2) / 12, m * (sx**2 + sz**2) / 12, m * (sx**2 + sy**2) / 12
-    return f'<inertia ixx="{ixx:.4e}" ixy="0" ixz="0" iyy="{iyy:.4e}" iyz="0" izz="{izz:.4e}"/>'
+    return num(v)
 
 
 def _inertial(m: float, com: tuple[float, float, float], size: tuple[float, float, float]) -> str:
-    return (
-        f'    <inertial><origin xyz="{" ".join(_f(c) for c in com)}" rpy="0 0 0"/><mass value="{_f(m)}"/>'
-        f"{_box_inertia(m, *size)}</inertial>"
-    )
+    return box_inertial(m, com, size)
 
 
 def _box(center: tuple[float, float, float], size: tuple[float, float, float], collide: bool) -> str:
-    geo = f'<geometry><box size="{" ".join(_f(s) for s in size)}"/></geometry>'
-    org = f'<origin xyz="{" ".join(_f(c) for c in center)}" rpy="0 0 0"/>'
-    out = f"    <visual>{org}{geo}</visual>"
-    if collide:
-        out += f"\n    <collision>{org}{geo}</collision>"
-    return out
+    return box(center, size, collide)
 
 
 def _joint(
@@ -54,12 +40,8 @@ def _joint(
     lim: tuple[float, float],
     g: Geometry,
 ) -> str:
-    return (
-        f'  <joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
-        f'<origin xyz="{" ".join(_f(c) for c in xyz)}" rpy="0 0 {_f(yaw)}"/><axis xyz="{axis}"/>'
-        f'<limit lower="{_f(lim[0])}" upper="{_f(lim[1])}" effort="{_f(g.servo.torque_n_m)}" '
-        f'velocity="{_f(g.servo.speed_rad_s)}"/><dynamics damping="{_f(g.joints.damping_n_m_s)}" '
-        f'friction="0"/></joint>'
+    return revolute_joint(
+        name, parent, child, xyz, yaw, axis, lim, g.servo.torque_n_m, g.servo.speed_rad_s, g.joints.damping_n_m_s
     )
 
 

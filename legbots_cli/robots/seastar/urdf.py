@@ -13,56 +13,50 @@ from pathlib import Path
 
 from legbots_cli.config.paths import data_dir
 from legbots_cli.robots.seastar.geometry import Geometry, load_geometry
+from legbots_cli.robots.urdf_xml import box, box_inertial, num, revolute_joint, xyz
 
 URDF_PATH: Path = data_dir("robots") / "seastar" / "seastar.urdf"
 PLATE_THICKNESS_M: float = 0.004  # bracket plate thickness drawn for femur and tibia, m (assumption)
 
 
 def _f(v: float) -> str:
-    """Fixed formatting so the generated file is byte-stable."""
-    s = f"{v:.6f}".rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
+    return num(v)
 
 
 def _xyz(v: tuple[float, float, float]) -> str:
-    return " ".join(_f(c) for c in v)
+    return xyz(v)
 
 
 def _box_inertial(m: float, com: tuple[float, float, float], size: tuple[float, float, float]) -> str:
-    sx, sy, sz = size
-    ixx, iyy, izz = m * (sy**2 + sz**2) / 12, m * (sx**2 + sz**2) / 12, m * (sx**2 + sy**2) / 12
-    return (
-        f'    <inertial><origin xyz="{_xyz(com)}" rpy="0 0 0"/><mass value="{_f(m)}"/>'
-        f'<inertia ixx="{ixx:.4e}" ixy="0" ixz="0" iyy="{iyy:.4e}" iyz="0" izz="{izz:.4e}"/></inertial>'
-    )
+    return box_inertial(m, com, size)
 
 
 def _box(center: tuple[float, float, float], size: tuple[float, float, float], collide: bool) -> str:
-    geo = f'<geometry><box size="{_xyz(size)}"/></geometry>'
-    org = f'<origin xyz="{_xyz(center)}" rpy="0 0 0"/>'
-    out = f"    <visual>{org}{geo}</visual>"
-    if collide:
-        out += f"\n    <collision>{org}{geo}</collision>"
-    return out
+    return box(center, size, collide)
 
 
 def _joint(
     name: str,
     parent: str,
     child: str,
-    xyz: tuple[float, float, float],
+    origin: tuple[float, float, float],
     yaw: float,
     axis: str,
     lim_deg: tuple[float, float],
     g: Geometry,
 ) -> str:
     lo, hi = (math.radians(v) for v in lim_deg)
-    return (
-        f'  <joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
-        f'<origin xyz="{_xyz(xyz)}" rpy="0 0 {_f(yaw)}"/><axis xyz="{axis}"/>'
-        f'<limit lower="{_f(lo)}" upper="{_f(hi)}" effort="{_f(g.servo.torque_n_m)}" '
-        f'velocity="{_f(g.servo.speed_rad_s)}"/><dynamics damping="{_f(g.joints.damping_n_m_s)}" '
-        f'friction="0"/></joint>'
+    return revolute_joint(
+        name,
+        parent,
+        child,
+        origin,
+        yaw,
+        axis,
+        (lo, hi),
+        g.servo.torque_n_m,
+        g.servo.speed_rad_s,
+        g.joints.damping_n_m_s,
     )
 
 
