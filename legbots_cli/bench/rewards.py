@@ -15,6 +15,7 @@ from legbots_cli.fuzzy.rewards import (
     fuzzy6_spec,
     lambda_of,
     lambda_spec,
+    reward_one,
 )
 from legbots_cli.fuzzy.spec import skfuzzy_evaluate, skfuzzy_simulation
 from legbots_cli.fuzzy.vectorised import VectorisedFis
@@ -43,8 +44,10 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
     """One row per (reward, implementation, batch size): ms per evaluation and the speed-up against scikit-fuzzy
     (one evaluation per compute(), as the thesis evaluated). Every implementation is timed in each of `rounds`
     interleaved rounds and its best round kept, so slow moments of a shared machine hit all of them alike.
-    Single-evaluation rows call the evaluator once per input (a batch of one): the like-for-like comparison with
-    the thesis's per-call figure; batched rows evaluate `n_batch` inputs in one call."""
+    Single-evaluation rows call the evaluator once per input: `compiled_single` is `fuzzy.rewards.reward_one`, the
+    call the learning makes once per new pair (six Python floats in, one float out; for Lambda it also computes
+    eq. 5.7's Lambda, which scikit-fuzzy is given ready), the like-for-like comparison with the thesis's per-call
+    figure; batched rows evaluate `n_batch` inputs in one call."""
     rng = np.random.default_rng(seed)
     s = RewardScales()
     x1 = _inputs(rng, n_single, s)
@@ -52,6 +55,7 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
     k6 = ("dx", "dy", "dz", "tx", "ty", "tz")
     lam1 = {"dx": x1["dx"], "lam": lambda_of(*(x1[k] for k in k6[1:]))}
     lamb = {"dx": xb["dx"], "lam": lambda_of(*(xb[k] for k in k6[1:]))}
+    rows1 = [tuple(float(x1[k][i]) for k in k6) for i in range(n_single)]  # one move's six floats, as learning has
     cases: list[tuple[str, str, int, object]] = [  # (reward, implementation, evaluations per timing, callable)
         (
             "functional",
@@ -70,7 +74,8 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
         sim = skfuzzy_simulation(spec)
         names = spec.input_names()
         vec, comp = VectorisedFis(spec), CompiledFis(spec)
-        comp(**{k: insb[k][:10] for k in names})  # compile (or load the compiled kernel) before timing
+        comp(**{k: insb[k][:10] for k in names})  # compile (or load the compiled kernels) before timing
+        reward_one(name, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         vec(**{k: insb[k][:100] for k in names})
         cases += [
             (
@@ -97,9 +102,7 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
                 name,
                 "compiled_single",
                 n_single,
-                lambda comp=comp, names=names, ins1=ins1: [
-                    comp(**{k: ins1[k][i] for k in names}) for i in range(n_single)
-                ],
+                lambda name=name: [reward_one(name, dx, dy, dz, tx, ty, tz) for dx, dy, dz, tx, ty, tz in rows1],
             ),
         ]
     best = [float("inf")] * len(cases)

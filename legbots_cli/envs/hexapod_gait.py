@@ -18,7 +18,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from legbots_cli.fuzzy.rewards import reward as gait_reward
+from legbots_cli.fuzzy.rewards import reward_one as gait_reward
 from legbots_cli.gait.cache import Transition, TransitionCache
 from legbots_cli.gait.feasible import feasible_mask
 from legbots_cli.gait.states import N_ACTIONS, N_STATES
@@ -84,7 +84,7 @@ class HexapodGaitEnv(gym.Env):
             return s, self.infeasible_reward, False, truncated, {"action_mask": self.action_mask(), "feasible": False}
         t = self.transition(s, a)
         p = self.params
-        r = float(gait_reward(p.reward, t.dx_m, t.dy_m, t.dz_m, t.tx_rad, t.ty_rad, t.tz_rad, p.reward_scales))
+        r = gait_reward(p.reward, t.dx_m, t.dy_m, t.dz_m, t.tx_rad, t.ty_rad, t.tz_rad, p.reward_scales)
         self._s = int(t.s_next)
         info = {
             "action_mask": self.action_mask(),

@@ -26,7 +26,7 @@ from functools import lru_cache
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from legbots_cli.fuzzy.compiled import CompiledFis
+from legbots_cli.fuzzy.compiled import CompiledFis, evaluate_one, evaluate_one_norm
 from legbots_cli.fuzzy.spec import FisSpec, FuzzyVar, Rule
 
 REWARDS: tuple[str, ...] = ("functional", "fuzzy6", "fuzzy_lambda")
@@ -148,6 +148,29 @@ def lambda_spec(s: RewardScales = RewardScales()) -> FisSpec:
 @lru_cache(maxsize=16)
 def _evaluators(s: RewardScales) -> tuple[CompiledFis, CompiledFis]:
     return CompiledFis(fuzzy6_spec(s)), CompiledFis(lambda_spec(s))
+
+
+_DEFAULT_SCALES = RewardScales()
+_last: list = [None, None]  # [scales, (fuzzy6, lambda) evaluators]: the scales of the last call, by identity
+
+
+def reward_one(
+    kind: str, dx: float, dy: float, dz: float, tx: float, ty: float, tz: float, scales: RewardScales = _DEFAULT_SCALES
+) -> float:
+    """Reward of the given kind (one of REWARDS) for one move (Python floats): one compiled call, the tables built
+    once per scales. Equal to `float(reward(kind, ...))` bit for bit; this is what the learning calls."""
+    if scales is _last[0]:
+        f6, fl = _last[1]
+    else:
+        f6, fl = _last[1] = _evaluators(scales)
+        _last[0] = scales
+    if kind == "fuzzy_lambda":
+        return evaluate_one_norm(dx, dy, dz, tx, ty, tz, fl.F, fl.I, fl.W)  # (dx, Lambda of eq. 5.7)
+    if kind == "fuzzy6":
+        return evaluate_one(dx, dy, dz, tx, ty, tz, f6.F, f6.I, f6.W)
+    if kind == "functional":
+        return float(functional_reward(dx, dy, dz, tx, ty, tz, scales.functional_floor))
+    raise ValueError(f"unknown reward {kind!r}; one of {REWARDS}")
 
 
 def reward(kind: str, dx, dy, dz, tx, ty, tz, scales: RewardScales = RewardScales()) -> np.ndarray:

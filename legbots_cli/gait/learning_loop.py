@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from legbots_cli.fuzzy.rewards import RewardScales, reward
+from legbots_cli.fuzzy.rewards import RewardScales, reward_one
 from legbots_cli.gait.cache import Transition
 from legbots_cli.gait.feasible import feasible_mask
 from legbots_cli.gait.states import N_ACTIONS, N_STATES
@@ -115,7 +115,7 @@ def run_learning(
         a = _select(st, learner, s, rng, mask[s], i + 1, r_sum, (r_lo, r_hi))
         if next_table[s, a] < 0:
             t = sim(s, a)
-            r_table[s, a] = float(reward(st.reward, t.dx_m, t.dy_m, t.dz_m, t.tx_rad, t.ty_rad, t.tz_rad, st.scales))
+            r_table[s, a] = reward_one(st.reward, t.dx_m, t.dy_m, t.dz_m, t.tx_rad, t.ty_rad, t.tz_rad, st.scales)
             next_table[s, a] = t.s_next
         r, s_next = r_table[s, a], int(next_table[s, a])
         if st.selection == "ucb":

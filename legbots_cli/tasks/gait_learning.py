@@ -37,10 +37,11 @@ def fault_name(faults: list[int] | tuple[int, ...]) -> str:
 
 def warm_up() -> None:
     """Load (compiling on first use) the fuzzy reward kernels once, before the worker pool forks."""
-    from legbots_cli.fuzzy.rewards import reward
+    from legbots_cli.fuzzy.rewards import reward, reward_one
 
     for kind in ("fuzzy6", "fuzzy_lambda"):
         reward(kind, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        reward_one(kind, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 def _precomputes(params: Params) -> bool:

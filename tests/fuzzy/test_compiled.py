@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from legbots_cli.fuzzy.compiled import CompiledFis
-from legbots_cli.fuzzy.rewards import RewardScales, fuzzy6_spec, lambda_spec
+from legbots_cli.fuzzy.rewards import RewardScales, fuzzy6_spec, lambda_of, lambda_spec, reward, reward_one
 from legbots_cli.fuzzy.spec import FisSpec, FuzzyVar, Rule, skfuzzy_evaluate, skfuzzy_simulation
 from legbots_cli.fuzzy.vectorised import VectorisedFis
 from tests.fuzzy.test_vectorised import _random_inputs
@@ -55,7 +55,9 @@ def test_any_shapes_plateaus_and_unordered_overlapping_terms() -> None:
         ),
     )
     ins = _random_inputs(spec, np.random.default_rng(3), 120)
-    np.testing.assert_allclose(CompiledFis(spec)(**ins), _skfuzzy(spec, ins, 120), atol=1e-12, rtol=0)
+    fis = CompiledFis(spec)
+    np.testing.assert_allclose(fis(**ins), _skfuzzy(spec, ins, 120), atol=1e-12, rtol=0)
+    assert np.array_equal(fis(**ins), [fis.one(ins["a"][i], ins["b"][i]) for i in range(120)])
 
 
 def test_scalar_and_shape() -> None:
@@ -63,3 +65,34 @@ def test_scalar_and_shape() -> None:
     out = fis(dx=np.zeros((2, 3)), lam=np.zeros((2, 3)))
     assert out.shape == (2, 3) and np.allclose(out, out.flat[0])
     assert fis(dx=0.01, lam=0.0).shape == ()
+
+
+@pytest.mark.parametrize("scales", [RewardScales(), RewardScales(forward_m=0.011, tilt_rad=0.3, lambda_full=0.05)])
+def test_reward_one_is_the_batched_reward_and_skfuzzy(scales: RewardScales) -> None:
+    """The single-call entry the learning uses equals the vectorised reward bit for bit, and scikit-fuzzy to 1e-12."""
+    rng = np.random.default_rng(5)
+    k6 = ("dx", "dy", "dz", "tx", "ty", "tz")
+    span = {"dx": 3 * scales.forward_m, "dy": 3 * scales.drift_m, "dz": 3 * scales.drift_m}
+    x = {k: rng.uniform(-span.get(k, 3 * scales.tilt_rad), span.get(k, 3 * scales.tilt_rad), 120) for k in k6}
+    x["dx"][:12] = 0.0  # on grid points and at zero cuts
+    x["dy"][:6] = x["dz"][:6] = x["tx"][:6] = x["ty"][:6] = x["tz"][:6] = 0.0
+    for kind, spec in (("fuzzy6", fuzzy6_spec(scales)), ("fuzzy_lambda", lambda_spec(scales))):
+        one = np.array([reward_one(kind, *(float(x[k][i]) for k in k6), scales) for i in range(120)])
+        assert isinstance(reward_one(kind, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0, scales), float)
+        assert np.array_equal(one, reward(kind, *(x[k] for k in k6), scales=scales))
+        ins = x if kind == "fuzzy6" else {"dx": x["dx"], "lam": lambda_of(*(x[k] for k in k6[1:]))}
+        np.testing.assert_allclose(
+            one, _skfuzzy(spec, {k: ins[k] for k in spec.input_names()}, 120), atol=1e-12, rtol=0
+        )
+    assert reward_one("functional", 0.03, 0.01, 0.0, 0.0, 0.02, 0.0, scales) == float(
+        reward("functional", 0.03, 0.01, 0.0, 0.0, 0.02, 0.0, scales)
+    )
+    with pytest.raises(ValueError):
+        reward_one("nope", 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def test_one_equals_rows_bit_for_bit() -> None:
+    fis = CompiledFis(lambda_spec())
+    ins = _random_inputs(fis.spec, np.random.default_rng(8), 200)
+    rows = fis(**ins)
+    assert np.array_equal(rows, [fis.one(ins["dx"][i], ins["lam"][i]) for i in range(200)])
