@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import signal
+import threading
 from pathlib import Path
 
 import typer
@@ -10,11 +12,45 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.commands.report import do_report
-from legbots_cli.commands.run import do_run
+from legbots_cli.commands.run import RichProgress, do_run, terminate_as_interrupt
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
+from legbots_cli.contracts import ExitStatus
+from legbots_cli.execution import runner
 from legbots_cli.execution.pool import WorkerPool
+
+
+def _run_all_on_one_pool(files: list[Path], out: Path, profile: str, workers: int, tasks: list[str]) -> list[Path]:
+    """Every experiment's units as one stream on one warm pool (runner.run_experiments); exit 3 after all of them
+    ran if a unit failed."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, terminate_as_interrupt)
+
+    def done(o: runner.RunOutcome) -> None:
+        console.note(f"{o.path.parent.name}: {o.n_units} units ({o.n_run} run now) -> {o.path}")
+        console.out.print(str(o.path))
+
+    names = ", ".join(f.stem for f in files)
+    console.note(f"== {len(files)} experiments ({profile} profile), units queued in this order: {names}")
+    with WorkerPool(workers, tasks) as pool:  # one warm pool for every experiment; killed on any exception
+        outcomes = runner.run_experiments(
+            [str(f) for f in files],
+            out,
+            pool,
+            profile=profile,  # type: ignore[arg-type]
+            progress=RichProgress("reproduce"),
+            on_done=done,
+        )
+    failed = [o for o in outcomes if o.status != "complete"]
+    for o in failed:
+        console.error(
+            f"{len(o.failed)} of {o.n_units} units failed; see {o.path}/manifest.json; "
+            f"rerun them with: legbots run --resume {o.path}"
+        )
+    if failed:
+        raise typer.Exit(ExitStatus.UNIT_FAILED)
+    return [o.path for o in outcomes]
 
 
 @guarded
@@ -46,17 +82,12 @@ def reproduce(
 
     reports = reports if reports is not None else default_out(profile)
     runs = []
-    pool = WorkerPool(workers, tasks) if workers > 1 else None  # one warm pool for every experiment
-    try:
+    if workers > 1:
+        runs = _run_all_on_one_pool(files, out, profile, workers, tasks)
+    else:
         for f in files:
             console.note(f"== {f.stem} ({profile} profile)")
-            runs.append(do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False, pool=pool))
-    except BaseException:
-        if pool is not None:
-            pool.kill()
-        raise
-    if pool is not None:
-        pool.close()
+            runs.append(do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False))
     if bench:
         from legbots_cli.commands.bench import run_bench
 

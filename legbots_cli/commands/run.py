@@ -62,7 +62,7 @@ class RichProgress(runner.Progress):
             self.bar.stop()
 
 
-def _terminate_as_interrupt(signum: int, frame: object) -> None:
+def terminate_as_interrupt(signum: int, frame: object) -> None:
     """SIGTERM (a scheduler or `kill`) ends a run like Ctrl-C: finished units are kept, the run is resumable."""
     raise KeyboardInterrupt
 
@@ -84,7 +84,7 @@ def do_run(
     """Run one experiment (on `pool` if given) and print its run directory; exit 3 if a unit failed."""
     label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
     if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, _terminate_as_interrupt)
+        signal.signal(signal.SIGTERM, terminate_as_interrupt)
     outcome = runner.run_experiment(
         experiment,
         out,

@@ -163,9 +163,26 @@ def _load_quietly(path: Path) -> Arena:
         raise ConfigError(msg, file=str(path), line=doc.line_of(loc), field=field) from None
 
 
+_LOADED: dict[tuple[str, int, int, int, int], Arena] = {}  # (path, inode, mtime, ctime, size) -> arena
+_LOADED_MAX: int = 32  # arenas kept per process
+
+
 def load_arena(name_or_path: str | Path) -> Arena:
-    """Load and validate an arena by name (a file in arenas/) or by path; errors are ConfigError with file:line."""
+    """Load and validate an arena by name (a file in arenas/) or by path; errors are ConfigError with file:line.
+
+    Memoised per process by the file's resolved path, inode, change times and size (a changed file is read again):
+    validating an experiment loads its arena once per condition and every unit loads it again, ~10 ms each. The
+    arena is shared between callers (a frozen model: treat its lists and dicts as read-only). A worker forked
+    after the manager validated the experiment inherits the entry."""
     path = arena_path(name_or_path)
-    if _is_shipped(path):
-        return load_model(path, Arena)
-    return _load_quietly(path)
+    resolved = path.resolve()
+    st = resolved.stat()
+    key = (str(resolved), st.st_ino, st.st_mtime_ns, st.st_ctime_ns, st.st_size)
+    hit = _LOADED.get(key)
+    if hit is not None:
+        return hit
+    arena = load_model(path, Arena) if _is_shipped(path) else _load_quietly(path)
+    if len(_LOADED) >= _LOADED_MAX:
+        _LOADED.clear()
+    _LOADED[key] = arena
+    return arena

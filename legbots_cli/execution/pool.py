@@ -17,6 +17,7 @@ import sys
 import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass
 from typing import Any
 
 from legbots_cli.contracts import Unit
@@ -96,6 +97,23 @@ def unit_cost(task: str, unit: Unit) -> float:
     return float(fn(unit.params) if fn is not None else mod.episodes(unit.params))
 
 
+def longest_first(task: str, units: list[Unit]) -> list[Unit]:
+    """Units in the order to queue them: by `unit_cost`, largest first (stable: ties keep grid order)."""
+    return sorted(units, key=lambda u: -unit_cost(task, u))
+
+
+@dataclass(frozen=True)
+class Job:
+    """One unit to run on the pool: its task, run folder, cache folder, processes it may use, and a caller's tag."""
+
+    task: str
+    unit: Unit
+    run_path: str
+    cache_dir: str | None
+    unit_workers: int
+    tag: Any
+
+
 class WorkerPool:
     """`workers` processes kept warm for the lifetime of a command (a context manager)."""
 
@@ -139,16 +157,24 @@ class WorkerPool:
     ) -> Iterator[dict[str, Any]]:
         """Run units longest first (each may use `unit_workers` processes, execution.runner.plan_workers); yield
         each unit's status record as soon as it finishes."""
+        jobs = [Job(task, u, run_path, cache_dir, unit_workers, None) for u in longest_first(task, units)]
+        for _, rec in self.run_jobs(jobs, on_episodes):
+            yield rec
+
+    def run_jobs(self, jobs: list[Job], on_episodes: OnEpisodes) -> Iterator[tuple[Any, dict[str, Any]]]:
+        """Queue every job in the given order (units of several runs may be mixed; `runner.run_experiments`);
+        yield (job.tag, status record) as each finishes."""
         if self._closed:
             raise RuntimeError("the worker pool is closed")
-        order = sorted(units, key=lambda u: -unit_cost(task, u))  # stable: ties keep grid order
-        pending: set[Future] = {self._pool.submit(_run_unit, task, u, run_path, cache_dir, unit_workers) for u in order}
+        pending: dict[Future, Any] = {
+            self._pool.submit(_run_unit, j.task, j.unit, j.run_path, j.cache_dir, j.unit_workers): j.tag for j in jobs
+        }
         try:
             while pending:
-                done, pending = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)
+                done, _ = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)
                 self._drain(on_episodes)
                 for f in done:
-                    yield f.result()
+                    yield pending.pop(f), f.result()
             self._drain(on_episodes)
         except BaseException:  # Ctrl-C / SIGTERM / a broken worker: stop and reap the workers now
             self.kill()

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import socket
+from collections.abc import Callable
 from contextlib import ExitStack
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
@@ -14,7 +15,7 @@ from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.config.paths import project_root
 from legbots_cli.contracts import Unit
 from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
-from legbots_cli.execution.pool import WorkerPool
+from legbots_cli.execution.pool import Job, WorkerPool, longest_first
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.registry import load_task
 from legbots_cli.results.lock import RunLock
@@ -127,7 +128,24 @@ def run_experiment(
         )
 
 
-def _run(
+@dataclass
+class _Active:
+    """One experiment's run between its set-up (`_begin`) and its seal (`_end`)."""
+
+    exp: Experiment
+    rd: RunDir
+    units: list[Unit]
+    todo: list[Unit]
+    manifest: dict[str, Any]
+    by_id: dict[str, dict[str, Any]]
+    eps: dict[str, int]
+    cache_dir: str
+    plan: WorkerPlan
+    failed: list[dict[str, Any]] = field(default_factory=list)
+    n_run: int = 0
+
+
+def _begin(
     exp: Experiment,
     rd: RunDir | None,
     path: str | Path,
@@ -138,12 +156,10 @@ def _run(
     replicates: int | None,
     workers: int,
     executor: Executor,
-    ray_address: str | None,
     resume: Path | None,
-    progress: Progress,
     held: ExitStack,
-    pool: WorkerPool | None,
-) -> RunOutcome:
+) -> _Active:
+    """Create (or reopen) the run directory, lock it, check its units and mark it running."""
     units = expand_units(exp)
     task = load_task(exp.task)
     if rd is None:
@@ -172,17 +188,8 @@ def _run(
         )
     rd.clean_temp()
     todo = [u for u in units if not rd.is_done(u.unit_id)]
-    own_pool = None
     plan = plan_workers(workers, len(todo), executor)
-    if pool is None and plan.executor == "pool":
-        own_pool = pool = WorkerPool(plan.pool_size, [exp.task])  # before the progress bar's thread starts
     eps = {u.unit_id: task.episodes(u.params) for u in units}
-    progress.start(
-        len(units),
-        sum(eps.values()),
-        len(units) - len(todo),
-        sum(eps[u.unit_id] for u in units if rd.is_done(u.unit_id)),
-    )
     manifest["status"] = "running"
     manifest.setdefault("resumed_utc", [])
     if resume is not None:
@@ -194,41 +201,141 @@ def _run(
         if rd.is_done(u.unit_id):
             by_id[u.unit_id]["status"] = "complete"
     cache_dir = str(out / "cache") if resume is None else str(rd.path.resolve().parents[1] / "cache")
-    failed: list[dict[str, Any]] = []
-    n_run = 0
+    return _Active(exp, rd, units, todo, manifest, by_id, eps, cache_dir, plan)
+
+
+def _record(a: _Active, rec: dict[str, Any], progress: Progress) -> None:
+    """Note one finished unit in its run's manifest."""
+    a.n_run += 1
+    entry = a.by_id[rec["unit_id"]]
+    entry["status"] = rec["status"]
+    entry["wall_s"] = rec.get("wall_s")
+    if rec["status"] != "complete":
+        entry["error"] = rec.get("error")
+        a.failed.append(rec)
+    progress.unit_done(rec)
+    a.rd.write_manifest(a.manifest)
+
+
+def _fail(a: _Active) -> None:
+    a.manifest["status"], a.manifest["ended_utc"] = "failed", utc_now()
+    a.rd.write_manifest(a.manifest)
+
+
+def _end(a: _Active, status: str) -> RunOutcome:
+    """Seal a run: merge its tables (when complete) and write its final manifest."""
+    if status != "interrupted" and a.failed:
+        status = "failed"
+    if status == "complete":
+        a.manifest["tables"] = a.rd.merge_tables([u.unit_id for u in a.units])
+    a.manifest["status"] = status
+    a.manifest["ended_utc"] = utc_now()
+    a.rd.write_manifest(a.manifest)
+    return RunOutcome(path=a.rd.path, status=status, n_units=len(a.units), n_run=a.n_run, failed=a.failed)
+
+
+def _run(
+    exp: Experiment,
+    rd: RunDir | None,
+    path: str | Path,
+    out: Path,
+    profile: str,
+    overrides: list[str] | None,
+    seed: int | None,
+    replicates: int | None,
+    workers: int,
+    executor: Executor,
+    ray_address: str | None,
+    resume: Path | None,
+    progress: Progress,
+    held: ExitStack,
+    pool: WorkerPool | None,
+) -> RunOutcome:
+    a = _begin(exp, rd, path, out, profile, overrides, seed, replicates, workers, executor, resume, held)
+    own_pool = None
+    if pool is None and a.plan.executor == "pool":
+        own_pool = pool = WorkerPool(a.plan.pool_size, [exp.task])  # before the progress bar's thread starts
+    done = [u for u in a.units if a.rd.is_done(u.unit_id)]
+    progress.start(len(a.units), sum(a.eps.values()), len(done), sum(a.eps[u.unit_id] for u in done))
     status = "complete"
     try:
-        stream = _stream(exp.task, todo, str(rd.path), cache_dir, progress, plan, ray_address, eps, pool)
+        stream = _stream(exp.task, a.todo, str(a.rd.path), a.cache_dir, progress, a.plan, ray_address, a.eps, pool)
         for rec in stream:
-            n_run += 1
-            entry = by_id[rec["unit_id"]]
-            entry["status"] = rec["status"]
-            entry["wall_s"] = rec.get("wall_s")
-            if rec["status"] != "complete":
-                entry["error"] = rec.get("error")
-                failed.append(rec)
-            progress.unit_done(rec)
-            rd.write_manifest(manifest)
+            _record(a, rec, progress)
     except KeyboardInterrupt:
         status = "interrupted"
     except BaseException:
-        manifest["status"], manifest["ended_utc"] = "failed", utc_now()
-        rd.write_manifest(manifest)
+        _fail(a)
         raise
     finally:
         progress.stop()
         if own_pool is not None:
             own_pool.close() if status == "complete" else own_pool.kill()
-    if status != "interrupted" and failed:
-        status = "failed"
-    if status == "complete":
-        manifest["tables"] = rd.merge_tables([u.unit_id for u in units])
-    manifest["status"] = status
-    manifest["ended_utc"] = utc_now()
-    rd.write_manifest(manifest)
+    outcome = _end(a, status)
     if status == "interrupted":
-        raise KeyboardInterrupt(str(rd.path))
-    return RunOutcome(path=rd.path, status=status, n_units=len(units), n_run=n_run, failed=failed)
+        raise KeyboardInterrupt(str(a.rd.path))
+    return outcome
+
+
+def run_experiments(
+    paths: list[str | Path],
+    out: Path,
+    pool: WorkerPool,
+    *,
+    profile: Literal["paper", "quick"] = "paper",
+    progress: Progress | None = None,
+    on_done: Callable[[RunOutcome], None] = lambda outcome: None,
+) -> list[RunOutcome]:
+    """Run several experiments as one stream of units on a warm pool (`legbots reproduce`): every experiment's
+    run directory is created first, then all their units are queued, experiment after experiment (each one's
+    longest first), so a core that finishes an experiment's last unit starts the next experiment's units instead
+    of waiting for the slowest. Each run is sealed (tables merged in unit order, manifest) as soon as its own last
+    unit is in, and `on_done` is called with its outcome: every run directory is exactly what `run_experiment`
+    writes. A unit runs single-process here (`UnitContext.workers` = 1): the pool keeps the cores busy.
+
+    Ctrl-C / SIGTERM: the workers are stopped and every run not yet sealed is marked interrupted (resumable with
+    `legbots run --resume`), then KeyboardInterrupt is raised; any other error marks them failed and is raised."""
+    progress = progress or Progress()
+    with ExitStack() as held:  # every run's lock until this call ends
+        actives: list[_Active] = []
+        for p in paths:
+            exp = load_experiment(p, profile=profile)
+            check_writable(out)
+            actives.append(_begin(exp, None, p, out, profile, None, None, None, pool.workers, "pool", None, held))
+        progress.start(sum(len(a.units) for a in actives), sum(sum(a.eps.values()) for a in actives), 0, 0)
+        outcomes: dict[int, RunOutcome] = {}
+        status = "complete"
+        try:
+            for i, a in enumerate(actives):
+                if not a.todo:
+                    outcomes[i] = _end(a, "complete")
+                    on_done(outcomes[i])
+            jobs = [
+                Job(a.exp.task, u, str(a.rd.path), a.cache_dir, 1, i)
+                for i, a in enumerate(actives)
+                for u in longest_first(a.exp.task, a.todo)
+            ]
+            for i, rec in pool.run_jobs(jobs, progress.episodes):
+                a = actives[i]
+                _record(a, rec, progress)
+                if a.n_run == len(a.todo):
+                    outcomes[i] = _end(a, "complete")
+                    on_done(outcomes[i])
+        except KeyboardInterrupt:
+            status = "interrupted"
+        except BaseException:
+            for i, a in enumerate(actives):
+                if i not in outcomes:
+                    _fail(a)
+            raise
+        finally:
+            progress.stop()
+        if status == "interrupted":
+            for i, a in enumerate(actives):
+                if i not in outcomes:
+                    outcomes[i] = _end(a, "interrupted")
+            raise KeyboardInterrupt(", ".join(str(a.rd.path) for a in actives))
+        return [outcomes[i] for i in range(len(actives))]
 
 
 @dataclass(frozen=True)

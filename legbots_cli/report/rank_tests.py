@@ -10,7 +10,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import fisher_exact, mannwhitneyu, spearmanr, wilcoxon
+
+# scipy.stats is imported inside the tests, not here: it costs ~1 s, and every CLI start imports this module
 
 
 @dataclass(frozen=True)
@@ -68,6 +69,8 @@ def _finite_ranks(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 
 def less(a: np.ndarray, b: np.ndarray) -> TestResult:
     """One-sided Mann-Whitney U test of 'a tends to be smaller than b' (+inf allowed, NaNs dropped)."""
+    from scipy.stats import mannwhitneyu
+
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     a, b = a[~np.isnan(a)], b[~np.isnan(b)]
     p_min = min_p_mann_whitney(a.size, b.size)
@@ -82,6 +85,8 @@ def less(a: np.ndarray, b: np.ndarray) -> TestResult:
 
 def paired_less(a: np.ndarray, b: np.ndarray) -> TestResult:
     """Paired one-sided Wilcoxon signed-rank test of 'a < b' (zero differences dropped, +inf allowed)."""
+    from scipy.stats import wilcoxon
+
     a, b = np.asarray(a, float), np.asarray(b, float)
     ra, rb = _finite_ranks(a, b)
     d = ra - rb
@@ -98,6 +103,8 @@ def paired_less(a: np.ndarray, b: np.ndarray) -> TestResult:
 
 def more_often(hits_a: np.ndarray, hits_b: np.ndarray) -> TestResult:
     """One-sided Fisher exact test of 'a succeeds more often than b' (boolean arrays)."""
+    from scipy.stats import fisher_exact
+
     a, b = np.asarray(hits_a, bool), np.asarray(hits_b, bool)
     p_min = min_p_fisher(a.size, b.size)
     n = f"{a.size} vs {b.size}"
@@ -109,6 +116,8 @@ def more_often(hits_a: np.ndarray, hits_b: np.ndarray) -> TestResult:
 
 def trend(x: np.ndarray, y: np.ndarray, direction: int) -> tuple[float, TestResult]:
     """Spearman rho of y on x and the one-sided p for its sign being `direction` (+1 or -1)."""
+    from scipy.stats import spearmanr
+
     x, y = np.asarray(x, float), np.asarray(y, float)
     ry = _finite_ranks(y, np.array([]))[0]
     p_min = min_p_spearman(x)

@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pandas as pd
-from scipy.stats import binom
 
 CI_TEXT = (
     "95 % distribution-free interval of the median (order statistics, binomial coverage >= 95 %; none below 6 values)"
@@ -40,6 +39,8 @@ def _mid(a: float, b: float) -> float:
 
 def interval_rank(n: int, level: float = 0.95) -> int:
     """Largest k with P(x_(k) <= median <= x_(n-k+1)) >= level for n continuous values (0: no such k)."""
+    from scipy.stats import binom  # here, not at the top: every CLI start would pay ~1 s for scipy.stats
+
     best = 0
     for k in range(1, n // 2 + 1):
         coverage = 1.0 - 2.0 * float(binom.cdf(k - 1, n, 0.5))
