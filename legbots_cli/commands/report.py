@@ -22,8 +22,10 @@ def do_report(
     out: Path | None,
     reports_root: Path = Path("reports"),
     readme: Path | None = None,
+    built: dict[Path, Path] | None = None,
 ) -> list[Path]:
-    """Build one report per run (default: the latest complete run of each experiment) and the index.
+    """Build one report per run (default: the latest complete run of each experiment) and the index; `built`:
+    runs whose report was already written (by `reproduce`, as each run finished) -> that report.
 
     With `out` None, paper-profile runs go to `reports_root` and every other profile to `reports_root`/quick, so
     a quick run never overwrites the committed paper reports; when paper reports are written into `reports_root`,
@@ -51,8 +53,9 @@ def do_report(
     written = []
     try:
         for r in runs:
-            path = build_one(r, targets[r.path])
-            console.note(f"report {path}")
+            path = (built or {}).get(r.path) or build_one(r, targets[r.path])
+            if r.path not in (built or {}):
+                console.note(f"report {path}")
             written.append(path)
     except BaseException:
         for t in created:  # leave no empty folder behind a refused report

@@ -21,15 +21,32 @@ from legbots_cli.execution import runner
 from legbots_cli.execution.pool import WorkerPool
 
 
-def _run_all_on_one_pool(files: list[Path], out: Path, profile: str, workers: int, tasks: list[str]) -> list[Path]:
-    """Every experiment's units as one stream on one warm pool (runner.run_experiments); exit 3 after all of them
-    ran if a unit failed."""
+def _run_all_on_one_pool(
+    files: list[Path], out: Path, profile: str, workers: int, tasks: list[str], reports: Path, built: dict[Path, Path]
+) -> list[Path]:
+    """Every experiment's units as one stream on one warm pool (runner.run_experiments); each run's report is
+    built in this process as soon as the run is sealed, while the workers go on with the next units (`built`:
+    run -> report; a report that fails here is left to do_report, which raises its error). Exit 3 after all the
+    experiments ran if a unit failed."""
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, terminate_as_interrupt)
+    import matplotlib
+
+    from legbots_cli.report.builder import build_one
+    from legbots_cli.results.run import RunData
+
+    matplotlib.use("Agg")
 
     def done(o: runner.RunOutcome) -> None:
         console.note(f"{o.path.parent.name}: {o.n_units} units ({o.n_run} run now) -> {o.path}")
         console.out.print(str(o.path))
+        if o.status != "complete":
+            return
+        try:
+            built[o.path] = build_one(RunData(o.path), reports)
+        except Exception:  # noqa: BLE001 - built again by do_report, which reports the error
+            return
+        console.note(f"report {built[o.path]}")
 
     names = ", ".join(f.stem for f in files)
     console.note(f"== {len(files)} experiments ({profile} profile), units queued in this order: {names}")
@@ -66,8 +83,10 @@ def reproduce(
     only: list[str] = typer.Option([], "--only", help="Run only these experiments (names)."),
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
 ) -> None:
-    """Reproduce the papers' results: every experiment, then `legbots report` (paper profile: reports/ and the
-    README's results block; quick profile: reports/quick/, the committed reports untouched)."""
+    """Reproduce the papers' results: the reward benchmark, every experiment, then `legbots report` (paper
+    profile: reports/ and the README's results block; quick profile: reports/quick/, the committed reports
+    untouched). With several workers the experiments' units run as one stream on one warm pool, and each report is
+    built as soon as its run is complete."""
     if profile not in ("paper", "quick"):
         raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
     files = sorted(data_dir("experiments").glob("*.yaml"))
@@ -81,18 +100,19 @@ def reproduce(
     from legbots_cli.report.builder import default_out
 
     reports = reports if reports is not None else default_out(profile)
+    if bench:  # first, on a machine nothing else of this command loads (its timings), and before the reports
+        from legbots_cli.commands.bench import run_bench
+
+        try:  # the quick profile keeps the best of 3 interleaved rounds (`legbots bench rewards`: 5)
+            run_bench("rewards", reports / "bench", **({"rounds": 3} if profile == "quick" else {}))
+        except ModuleNotFoundError as e:
+            console.note(f"reward benchmark unavailable: {e}")
     runs = []
+    built: dict[Path, Path] = {}
     if workers > 1:
-        runs = _run_all_on_one_pool(files, out, profile, workers, tasks)
+        runs = _run_all_on_one_pool(files, out, profile, workers, tasks, reports, built)
     else:
         for f in files:
             console.note(f"== {f.stem} ({profile} profile)")
             runs.append(do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False))
-    if bench:
-        from legbots_cli.commands.bench import run_bench
-
-        try:
-            run_bench("rewards", reports / "bench")
-        except ModuleNotFoundError as e:
-            console.note(f"reward benchmark unavailable: {e}")
-    do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"))
+    do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"), built=built)

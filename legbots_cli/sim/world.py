@@ -43,6 +43,17 @@ def _quiet_stdout() -> Iterator[None]:
         os.close(devnull)
 
 
+class _Client(bullet_client.BulletClient):
+    """A BulletClient that builds each bound pybullet function once: the base class's __getattr__ makes a new
+    functools.partial on every call (~1.5 us; a Table 1 unit makes ~26 000 calls). Same calls, same results."""
+
+    def __getattr__(self, name: str) -> Any:
+        attribute = super().__getattr__(name)
+        if name != "disconnect":  # the base class marks the client disconnected when it hands out disconnect
+            self.__dict__[name] = attribute
+        return attribute
+
+
 @dataclass(frozen=True)
 class WorldSettings:
     """Fixed-step physics settings of a world."""
@@ -62,7 +73,7 @@ class World:
     def __init__(self, settings: WorldSettings | None = None) -> None:
         self.settings = settings or WorldSettings()
         with _quiet_stdout():  # the C library prints "argv[0]=" on stdout, which is for results
-            self.client = bullet_client.BulletClient(connection_mode=self.connection_mode)
+            self.client = _Client(connection_mode=self.connection_mode)
         self.reset()
 
     def reset(self) -> None:
