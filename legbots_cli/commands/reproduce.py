@@ -103,8 +103,8 @@ def reproduce(
     if bench:  # first, on a machine nothing else of this command loads (its timings), and before the reports
         from legbots_cli.commands.bench import run_bench
 
-        try:  # the quick profile keeps the best of 3 interleaved rounds (`legbots bench rewards`: 5)
-            run_bench("rewards", reports / "bench", **({"rounds": 3} if profile == "quick" else {}))
+        try:  # quick: best of 3 interleaved rounds of 100 single calls (`legbots bench rewards`: 5 of 200)
+            run_bench("rewards", reports / "bench", **({"rounds": 3, "n_single": 100} if profile == "quick" else {}))
         except ModuleNotFoundError as e:
             console.note(f"reward benchmark unavailable: {e}")
     runs = []
