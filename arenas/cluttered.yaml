@@ -27,14 +27,17 @@ candle:                     # the light stands 0.45-0.55 m from the walls: the r
   radius_m: 0.03            # a small lamp, m
   height_m: 0.10
   flame_above_m: 0.02       # bulb centre 0.12 m above the floor, near the light sensors' height
-  light_at_1m: 100.0        # counts added on axis at 1 m (falls off as 1/d^2; 9c: was 400, which saturates a sensor
-                            # facing it from 0.68 m, so no reading could tell "reached"). With 100: the brighter side
-                            # sensor reads >= 950 (stop) only within 0.35 m of the lamp on axis (0.25 m at 60 deg off
-                            # axis), eq. (9)'s 800 within 0.39 m, 300 within 0.82 m; seen above ambient + 5 sd
-                            # (160) up to ~2.2 m at 60 deg off axis
+  light_at_1m: 200.0         # counts added on axis at 1 m (falls off as 1/d^2). Chosen so eq. (9)'s bands lie in the arena:
+                            # a sensor facing the lamp (20 deg off its axis) reads >= 300 (reward 0, not -1) within 1.1 m,
+                            # >= 800 (+1) within 0.54 m, and stop (the brighter sensor >= 1000) fires within 0.47 m of that
+                            # sensor, i.e. with the body centre about 0.55 m from the lamp and the front feet ~0.35 m from it.
+                            # (9c had 100: eq. (9) gave -1 everywhere beyond 0.82 m and the robot reached the lamp in a
+                            # minority of episodes; 400 saturates a facing sensor from 0.68 m, so no reading tells "reached".)
+                            # Seen above ambient + 5 sd (160) up to ~4 m at 20 deg off axis
 homes:
   home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 1.9 m from the light)
-  home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x towards box_mid
+  home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x; the light 1.56 m away in view past box_mid's top
+                                                     # corner, box_top and cyl_a to either side of the way
   home3: {x_m: 1.00, y_m: 0.45, heading_rad: 0.84}   # bottom middle, facing the light 1.35 m away with box_mid half in the way
 light_path:                 # moving light: carried down beside box_mid, up-left and back to the start, slower than the robot
   waypoints:                # (9c) stays >= 0.45 m from walls and obstacles so the robot can reach it anywhere on the path

@@ -13,14 +13,17 @@ grid:
   coordinator: [hybrid, competitive]
 params:
   arena: cluttered
-  home: home3               # 1.6 m from the light, box_mid half in the way
+  home: home2               # 1.56 m from the light, in view past box_mid's top corner (from home3, box_mid hides the
+                            # light and stands 0.35 m ahead: the robot spent most episodes against it, never seeing
+                            # the light; the paper's Fig. 10 start is an image we do not have)
   light: static
   k: 1
-  n_episodes: 10            # per robot (9c: was 12 x 120 s); 20 robots x 10 x <= 80 s = 16 000 simulated s, about
-                            # 11 min on 2 idle cores at the ~12x real time of one walking worker; still 10 robots per
-                            # arm and 10 episodes each, enough for the 3-in-a-row criterion and the Mann-Whitney test
-  timeout_s: 80             # the straight line home3 -> light is 1.35 m, 21 s at the 0.064 m/s top speed: 80 s
-                            # leaves ~4x that for the detour round box_mid
+  n_episodes: 10            # per robot; 20 robots x 10 x <= 120 s = 24 000 simulated s, at most ~17 min on 2 idle
+                            # cores at the ~12x real time of one walking worker; 10 robots per arm and 10 episodes
+                            # each, enough for the 3-in-a-row criterion and the Mann-Whitney test
+  timeout_s: 120            # the straight line home2 -> light is 1.56 m, 24 s at the 0.064 m/s top speed: 120 s
+                            # leaves 5x that for detours (at 80 s most successful episodes ended at 68-75 s: the
+                            # timeout, not the policy, decided many of them)
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1

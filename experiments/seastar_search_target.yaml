@@ -13,7 +13,9 @@ grid:
   light: [static, moving]
 params:
   arena: cluttered
-  home: home3               # 1.6 m from the light, box_mid half in the way
+  home: home2               # 1.56 m from the light, in view past box_mid's top corner (from home3, box_mid hides the
+                            # light and stands 0.35 m ahead: the robot spent most episodes against it, never seeing
+                            # the light; the paper's Fig. 10 start is an image we do not have)
   coordinator: hybrid
   k: 1
   n_episodes: 5

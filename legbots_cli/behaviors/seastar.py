@@ -143,15 +143,14 @@ def ramp(x: float, lo: float, hi: float) -> float:
 class StopSettings:
     """Stop: the target counts as reached when the brighter light sensor reads at least this (counts)."""
 
-    light_stop: float = 950.0
+    light_stop: float = 1000.0
 
 
 def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
     """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once the BRIGHTER
     light sensor reads at least light_stop, otherwise inactive.  With the arena's lamp (ambient + I1 cos(theta) / d^2)
-    a reading >= light_stop needs d <= sqrt(I1 / (light_stop - ambient)) from that sensor to the lamp, whatever the
-    heading: the threshold is a distance (cluttered arena: 0.35 m on axis).  Both sensors (the pre-9c rule) asked
-    the robot to face the lamp squarely from close by, which it reached 0 times in 24 episodes."""
+    a reading >= light_stop needs d <= sqrt(I1 cos(theta) / (light_stop - ambient)) from that sensor to the lamp: the
+    threshold is a distance (cluttered arena: 0.47 m with the lamp straight ahead, 20 deg off the sensor's axis)."""
     return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.max(light)) >= s.light_stop else 0.0)
 
 

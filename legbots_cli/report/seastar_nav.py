@@ -302,6 +302,12 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"Arena `{p.get('arena')}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
         "moving light follows a scripted path at a constant speed (the paper: \"displaced manually\"); the carried "
         "light collides with nothing.",
+        "Light sensors (the paper: two, \"on different sides of the robot\", 0..1024): on the body rim 60 deg either "
+        "side of ahead, their optical axes splayed 20 deg either side of ahead (robots/seastar/geometry.yaml), so "
+        "eq. (9)'s largest reading peaks when the robot faces the light, as the text says the reward does (\"rewarded "
+        "when it is faced toward the light source\"); the lamp (arenas/cluttered.yaml, 200 counts at 1 m over an "
+        "ambient 150) puts eq. (9)'s 0 band within 1.1 m of the lamp and its +1 band within 0.54 m for a robot "
+        "facing it. Start pose: the arena's `" + str(p.get("home")) + "` (see the arena file).",
         "OA-FQL actions (forward, lateral, turn), fifth reconstructed as turn_left by mirror symmetry of the printed "
         f"four: {acts('oa_actions')}.",
         "TS-FQL actions, ten reconstructed from the seven printed (the repeated little turn-right read as little "
@@ -318,7 +324,7 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"to the distance\" read as growing with nearness); TS from 0 at light {p.get('light_on')} to 1 at "
         f"{p.get('light_full')}; stop is 1 when the brighter light reading reaches {p.get('light_stop')} (the target "
         "is reached: with the lamp's ambient + I1 cos(theta) / d^2 model that reading needs the sensor within "
-        "sqrt(I1 / (light_stop - ambient)) of the lamp, 0.35 m in the cluttered arena) else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
+        "sqrt(I1 cos(theta) / (light_stop - ambient)) of the lamp, 0.47 m in the cluttered arena with the lamp ahead) else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
         f"+/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s.",
         f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
         f"sampled {p.get('samples_per_iteration')} times during it. A behaviour learns from an iteration in proportion "

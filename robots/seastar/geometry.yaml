@@ -57,4 +57,9 @@ sensors:                # paper: three IR range finders (obstacle avoidance) and
   rim_radius_m: 0.105   # assumption: sensors on the body plate's rim
   height_m: 0.100       # assumption: sensor axis height above the floor when standing (top plate, above the swinging femurs)
   ir_angles_deg: [45.0, 0.0, -45.0]   # assumption: ir_left, ir_front, ir_right on the front half, 45 deg apart
-  light_angles_deg: [60.0, -60.0]     # assumption: light_left, light_right, on either side, facing 60 deg outward of ahead
+  light_angles_deg: [60.0, -60.0]     # assumption: light_left, light_right on the rim "on different sides" of the robot, 60 deg either side of ahead
+  light_axes_deg: [20.0, -20.0]       # assumption: their optical axes, splayed 20 deg either side of ahead. The paper rewards TS-FQL
+                                      # "when it is faced toward the light source" through eq. (9)'s largest reading, so the largest
+                                      # reading must peak when the robot faces the light; the splay lets the left-right difference tell
+                                      # the side. (Axes along the rim radius, +-60 deg, made the reward peak with the light 60 deg off
+                                      # the heading: the robot was rewarded for walking past the light, not towards it.)

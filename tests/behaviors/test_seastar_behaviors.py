@@ -79,20 +79,22 @@ def test_activations_grow_with_nearness_and_light() -> None:
 
 
 def test_stop_threshold_is_a_distance_in_the_arena_light_model() -> None:
-    """The brighter sensor reaches light_stop only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.35 m in
-    the cluttered arena (the stated 'reached' distance), while eq. (9)'s 800 counts are met farther out."""
+    """The brighter sensor reaches light_stop (1000) only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.485 m
+    on axis in the cluttered arena (the stated 'reached' distance), while eq. (9)'s 800 counts are met farther out."""
     from legbots_cli.config.arena import load_arena
     from legbots_cli.sim.sensors import light_level
 
     a = load_arena("cluttered")
-    reach = float(np.sqrt(a.candle.light_at_1m / (950.0 - a.ambient_light)))
-    assert reach == pytest.approx(0.354, abs=0.005)
+    assert StopSettings().light_stop == 1000.0
+    reach = float(np.sqrt(a.candle.light_at_1m / (1000.0 - a.ambient_light)))
+    assert reach == pytest.approx(0.485, abs=0.005)
     src = np.zeros(3)
     on_axis = [
         light_level(np.array([-d, 0.0, 0.0]), 0.0, src, a.candle.light_at_1m, a.ambient_light, 1.0, True)
-        for d in (0.34, 0.37)
+        for d in (0.47, 0.50, 0.54, 0.56)
     ]
-    assert on_axis[0] >= 950.0 > on_axis[1]
+    assert on_axis[0] >= 1000.0 > on_axis[1]
+    assert on_axis[2] >= 800.0 > on_axis[3]  # eq. (9)'s +1 band ends 0.55 m out on axis
     w = wander(WanderState(turn=0.3, drawn_at_s=0.0), SeaWanderSettings(speed=0.8))
     assert w.command == (0.8, 0.0, 0.3) and w.activation == 1.0
 

@@ -79,7 +79,8 @@ class Sensors(_Frozen):
     rim_radius_m: float = Field(gt=0)
     height_m: float = Field(gt=0)
     ir_angles_deg: tuple[float, float, float]
-    light_angles_deg: tuple[float, float]
+    light_angles_deg: tuple[float, float]  # where on the rim (angle from ahead), deg
+    light_axes_deg: tuple[float, float]  # where each light sensor looks (angle of its axis from ahead), deg
 
 
 class Servo(_Frozen):

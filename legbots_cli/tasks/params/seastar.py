@@ -69,8 +69,8 @@ class SeastarNavParams(TaskParams):
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
-    light_stop: float = Field(default=950.0, ge=0.0, le=1024.0)  # stop: the brighter light sensor at least this
-    # (reached: with the cluttered arena's lamp, within 0.35 m of it on axis; see behaviors.seastar.stop)
+    light_stop: float = Field(default=1000.0, ge=0.0, le=1024.0)  # stop: the brighter light sensor at least this
+    # (reached: with the cluttered arena's lamp ahead, that sensor within 0.47 m of it; see behaviors.seastar.stop)
     ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m)
     ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
     light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)
