@@ -281,6 +281,28 @@ def ts_partitions() -> tuple[Partition, ...]:
     return tuple(Partition(n, LIGHT_CENTRES, LIGHT_LABELS) for n in ("light_left", "light_right"))
 
 
+def monolithic_partitions() -> tuple[Partition, ...]:
+    """One FQL over all five inputs [ir_left, ir_front, ir_right, light_left, light_right]: 3^5 = 243 rules, the same
+    sets as OA-FQL's and TS-FQL's (the comparison the paper's introduction makes: one learner over every input
+    meets the curse of dimensionality that behaviour decomposition avoids)."""
+    return oa_partitions() + ts_partitions()
+
+
+def monolithic_actions(oa: Sequence[SeaAction], ts: Sequence[SeaAction]) -> tuple[SeaAction, ...]:
+    """The union of the two behaviours' action sets, named oa_* / ts_*; a TS action whose command equals an OA one
+    (move_forward) is kept once, so nothing is offered twice (14 actions with the default sets)."""
+    seen = {a.vector for a in oa}
+    out = [SeaAction("oa_" + a.name, *a.vector) for a in oa]
+    out += [SeaAction("ts_" + a.name, *a.vector) for a in ts if a.vector not in seen]
+    return tuple(out)
+
+
+def monolithic_reward(r_oa: float, r_ts: float) -> float:
+    """The monolithic learner's reward: eq. (8) + eq. (9) of the same iteration (each behaviour's own signal,
+    summed, so it is told everything the two behaviours are told together)."""
+    return r_oa + r_ts
+
+
 @dataclass(frozen=True)
 class Coordinated:
     """A coordinator's output: the command, its activation and each behaviour's contribution coefficient."""

@@ -36,6 +36,7 @@ CLAIM_SOURCE = (
 COLOURS = {
     "hybrid": "tab:blue",
     "competitive": "tab:orange",
+    "monolithic": "tab:red",
     "static": "tab:green",
     "moving": "tab:purple",
     "none": "tab:gray",
@@ -82,32 +83,45 @@ def mw_less(a: np.ndarray, b: np.ndarray) -> float:
     return float(mannwhitneyu(a, b, alternative="less").pvalue)
 
 
-def verdict(etc: dict[str, np.ndarray], auc: dict[str, np.ndarray], n_episodes: int) -> Finding:
-    """'held' / 'not reproduced' / 'not testable at this n' for the claim.
+CLAIM_MONOLITHIC = (
+    "Two FQL behaviours under hybrid coordination learn faster than one monolithic FQL over all five inputs"
+)
+CLAIM_MONOLITHIC_SOURCE = (
+    "seed 000, Introduction (\"Q-learning can not be directly used ... due to the problems of the curse of "
+    "dimensionality\"; \"it is necessary to uses more than one learning module\") and Conclusion"
+)
+
+
+def verdict(
+    etc: dict[str, np.ndarray], auc: dict[str, np.ndarray], n_episodes: int, other: str = "competitive"
+) -> Finding:
+    """'held' / 'not reproduced' / 'not testable at this n' for hybrid against `other` (competitive: the paper's
+    claim; monolithic: the single-learner comparison its introduction argues).
 
     Primary outcome: episodes to criterion (hybrid fewer, one-sided Mann-Whitney).  Stated in advance: when no robot
     of either group meets the criterion the primary outcome carries no information, and the test is on the
     secondary outcome, the collisions summed over a robot's episodes (area under its collision curve)."""
-    h, c = etc.get("hybrid", np.array([])), etc.get("competitive", np.array([]))
+    claim, source = (CLAIM, CLAIM_SOURCE) if other == "competitive" else (CLAIM_MONOLITHIC, CLAIM_MONOLITHIC_SOURCE)
+    h, c = etc.get("hybrid", np.array([])), etc.get(other, np.array([]))
     if h.size == 0 or c.size == 0:
-        return Finding(CLAIM, CLAIM_SOURCE, None, "the run has no hybrid-vs-competitive comparison")
+        return Finding(claim, source, None, f"the run has no hybrid-vs-{other} comparison")
     p_min = min_one_sided_p(h.size, c.size)
     p = mw_less(h, c)
-    p_auc = mw_less(auc["hybrid"], auc["competitive"])
+    p_auc = mw_less(auc["hybrid"], auc[other])
     mh, mc = fmt_ci(*median_ci(h), digits=1), fmt_ci(*median_ci(c), digits=1)
-    ah, ac = fmt_ci(*median_ci(auc["hybrid"]), digits=1), fmt_ci(*median_ci(auc["competitive"]), digits=1)
+    ah, ac = fmt_ci(*median_ci(auc["hybrid"]), digits=1), fmt_ci(*median_ci(auc[other]), digits=1)
     met = int((h <= n_episodes).sum() + (c <= n_episodes).sum())
     primary = met > 0
     text = (
         f"episodes to criterion ({WINDOW} consecutive clean successes; never = {n_episodes + 1}): hybrid {mh}, "
-        f"competitive {mc} (median [95 % CI], {h.size} vs {c.size} robots, {met} met it), one-sided "
+        f"{other} {mc} (median [95 % CI], {h.size} vs {c.size} robots, {met} met it), one-sided "
         f"Mann-Whitney p = {p:.3f}; collisions summed over the {n_episodes} episodes: hybrid {ah}, "
-        f"competitive {ac}, p = {p_auc:.3f}"
+        f"{other} {ac}, p = {p_auc:.3f}"
     )
     if p_min >= ALPHA:
         return Finding(
-            CLAIM,
-            CLAIM_SOURCE,
+            claim,
+            source,
             None,
             f"**not testable at this n**: the smallest p reachable with "
             f"{h.size} vs {c.size} robots is {p_min:.3f} >= {ALPHA}. " + text,
@@ -118,7 +132,7 @@ def verdict(etc: dict[str, np.ndarray], auc: dict[str, np.ndarray], n_episodes: 
         else (p_auc, "summed collisions (no robot met the criterion, so the stated fallback)")
     )
     held = bool(np.isfinite(used) and used < ALPHA)
-    return Finding(CLAIM, CLAIM_SOURCE, held, text + f". Tested on {name}: held if p < {ALPHA}")
+    return Finding(claim, source, held, text + f". Tested on {name}: held if p < {ALPHA}")
 
 
 # --- figures -------------------------------------------------------------------------------------------------------
@@ -283,10 +297,13 @@ def _share_table(steps: pd.DataFrame, group: str | None) -> str:
     for key, g in steps.groupby(keys, sort=True) if keys else [((), steps)]:
         key = key if isinstance(key, tuple) else (key,)
         row = dict(zip(keys, key, strict=True))
-        for b in ("stop", "avoid", "search", "wander", "escape"):
+        mono = "learned_fql" in steps.columns and bool(steps["learned_fql"].any())
+        for b in ("stop", "avoid", "search", "wander", "escape") + (("fql",) if mono else ()):
             row[f"{b} leads"] = f"{(g['behavior'] == b).mean():.0%}"
         row["avoid learns"] = f"{g['learned_avoid'].mean():.0%}"
         row["search learns"] = f"{g['learned_search'].mean():.0%}"
+        if mono:
+            row["fql (monolithic) learns"] = f"{g['learned_fql'].mean():.0%}"
         rows.append(row)
     return (
         "Share of FQL iterations in which each behaviour had the largest contribution, and in which each FQL "
@@ -308,6 +325,10 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "when it is faced toward the light source\"); the lamp (arenas/cluttered.yaml, 200 counts at 1 m over an "
         "ambient 150) puts eq. (9)'s 0 band within 1.1 m of the lamp and its +1 band within 0.54 m for a robot "
         "facing it. Start pose: the arena's `" + str(p.get("home")) + "` (see the arena file).",
+        "Monolithic arm (coordinator: monolithic, the issue's optional third arm): one FQL over all five inputs "
+        "(the same 3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, "
+        "move_forward once: 14), rewarded with eq. (8) + eq. (9) of the same iteration, always fully active under "
+        "stop; same sensors, iteration, stall rule, alpha, gamma, epsilon and episodes as the two other arms.",
         "OA-FQL actions (forward, lateral, turn), fifth reconstructed as turn_left by mirror symmetry of the printed "
         f"four: {acts('oa_actions')}.",
         "TS-FQL actions, ten reconstructed from the seven printed (the repeated little turn-right read as little "
@@ -407,11 +428,13 @@ def build(run: RunData, out: Path) -> Section:
             for k, v in etc.items()
         ]
         md.append(
-            f"## Hybrid vs competitive: episodes to criterion\n\nCriterion: {WINDOW} consecutive episodes "
+            f"## Coordinators compared: episodes to criterion\n\nCriterion: {WINDOW} consecutive episodes "
             "that reach the target without a collision; a robot that never meets it counts as "
             "n_episodes + 1.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
         )
         findings.append(verdict(etc, auc, int(eps["episode"].max())))
+        if "monolithic" in etc:
+            findings.append(verdict(etc, auc, int(eps["episode"].max()), other="monolithic"))
     if p.get("light") != "none" or group == "light":
         last = eps[eps["episode"] == eps["episode"].max()]
         for key, g in last.groupby("light", sort=True):

@@ -3,6 +3,10 @@ and learn OA-FQL and TS-FQL under hybrid (Carreras node hierarchy) or competitiv
 
 Behaviours, highest priority first: stop > obstacle avoidance (OA-FQL) > target search (TS-FQL) > wander
 (legbots_cli.behaviors.seastar).  With `light: none` (Fig. 9, wandering) stop and target search are left out.
+`coordinator: monolithic` replaces the two FQL behaviours by one FQL over all five inputs (3 IR + 2 light, 243
+rules), offered the union of both action sets and rewarded with eq. (8) + eq. (9); stop still overrides it, and it
+is always fully active (so wander never drives).  Everything else (sensors, iteration, stall rule, alpha, gamma,
+epsilon, episodes) is the same, so it is the third arm of the learning comparison.
 
 One FQL iteration = one coordinated command held for `iteration_s` (default one gait cycle of the robot) while
 the sensors are sampled `samples_per_iteration` times; d_s of eqs. (8)-(9) is the largest IR / light reading over
@@ -42,6 +46,9 @@ from legbots_cli.behaviors.seastar import (
     StopSettings,
     TSSettings,
     coordinate,
+    monolithic_actions,
+    monolithic_partitions,
+    monolithic_reward,
     oa_activation,
     oa_partitions,
     oa_reward,
@@ -61,6 +68,7 @@ from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start
 from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
 BEHAVIORS: tuple[str, ...] = ("stop", "avoid", "search", "wander")  # priority order, highest first
+MONOLITHIC: str = "fql"  # the monolithic learner's name (coordinator: monolithic)
 
 
 def episodes(params: Params) -> int:
@@ -69,7 +77,15 @@ def episodes(params: Params) -> int:
 
 
 def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
-    """Fresh OA-FQL (27 rules x its actions) and TS-FQL (9 rules x its actions) systems, all q at q_init."""
+    """Fresh OA-FQL (27 rules x its actions) and TS-FQL (9 rules x its actions) systems, all q at q_init; for the
+    monolithic coordinator one FQL over all five inputs (243 rules x the union of both action sets) instead."""
+    if p.coordinator == "monolithic":
+        acts = monolithic_actions([a.action() for a in p.oa_actions], [a.action() for a in p.ts_actions])
+        return {
+            MONOLITHIC: FQLBehavior.create(
+                MONOLITHIC, monolithic_partitions(), acts, p.alpha, p.gamma, p.epsilon, p.q_init, p.trace_lambda
+            )
+        }
     out = {
         "avoid": FQLBehavior.create(
             "avoid",
@@ -174,7 +190,8 @@ def run_episode(
     escape_left, escape_turn, escapes = 0, 0.0, 0
     steps: list[dict[str, Any]] = []
     rewards = {"avoid": 0.0, "search": 0.0}
-    updates = {"avoid": 0, "search": 0}
+    updates = {"avoid": 0, "search": 0, MONOLITHIC: 0}
+    mono = MONOLITHIC in fql
     success, finish, t_reach, path, min_feet = False, "timeout", math.nan, 0.0, 5
     pose = robot.pose()
     cover.add(pose.x_m, pose.y_m)
@@ -188,21 +205,30 @@ def run_episode(
             timer("fql", time.perf_counter() - tic)
             break
         wstate = wander_update(wstate, t, WanderSettings(wander_s.speed, wander_s.turn_max, wander_s.period_s), rng)
-        props = {"avoid": fql["avoid"].propose(ir, oa_activation(ir, oa_s), rng)}
-        if "search" in fql:
-            props["search"] = fql["search"].propose(light, ts_activation(light, ts_s), rng)
-        ordered: list[tuple[str, SeaResponse]] = [
-            ("stop", stop_r),
-            ("avoid", props["avoid"].response),
-            ("search", props["search"].response if "search" in props else SEA_INACTIVE),
-            ("wander", wander(wstate, wander_s)),
-        ]
-        out = coordinate(p.coordinator, ordered, p.k)
+        if mono:  # stop > the one learner (always fully active); wander never gets a share under it
+            props = {MONOLITHIC: fql[MONOLITHIC].propose(np.concatenate([ir, light]), 1.0, rng)}
+            ordered: list[tuple[str, SeaResponse]] = [
+                ("stop", stop_r),
+                (MONOLITHIC, props[MONOLITHIC].response),
+                ("wander", wander(wstate, wander_s)),
+            ]
+            out = coordinate("competitive", ordered)
+        else:
+            props = {"avoid": fql["avoid"].propose(ir, oa_activation(ir, oa_s), rng)}
+            if "search" in fql:
+                props["search"] = fql["search"].propose(light, ts_activation(light, ts_s), rng)
+            ordered = [
+                ("stop", stop_r),
+                ("avoid", props["avoid"].response),
+                ("search", props["search"].response if "search" in props else SEA_INACTIVE),
+                ("wander", wander(wstate, wander_s)),
+            ]
+            out = coordinate(p.coordinator, ordered, p.k)
         leader = out.leader
         if escape_left > 0:  # the stall rule's scripted escape overrides the coordinator; nobody learns from it
             escape_left -= 1
             cmd = (p.escape_forward, 0.0, escape_turn)
-            out = Coordinated(np.asarray(cmd, dtype=np.float64), 1.0, {n: 0.0 for n in BEHAVIORS})
+            out = Coordinated(np.asarray(cmd, dtype=np.float64), 1.0, {n: 0.0 for n, _ in ordered})
             leader = "escape"
         elif p.learn:
             for name, b in fql.items():
@@ -242,12 +268,15 @@ def run_episode(
         r_oa = oa_reward(max_ir, collided, p.d_k, p.d_collide)
         r_ts = ts_reward(max_light, p.light_low, p.light_high)
         reached = use_light and stop(light, stop_s).activation >= 1.0
+        rewards["avoid"] += r_oa  # every iteration's rewards, learned from or not: a performance measure
+        rewards["search"] += r_ts
         td: dict[str, float | None] = {}
         for name, b in fql.items():
-            x_next = ir if name == "avoid" else light
-            r = r_oa if name == "avoid" else r_ts
+            if name == MONOLITHIC:
+                x_next, r = np.concatenate([ir, light]), monolithic_reward(r_oa, r_ts)
+            else:
+                x_next, r = (ir, r_oa) if name == "avoid" else (light, r_ts)
             td[name] = b.observe(r, x_next, terminal=reached)
-            rewards[name] += r  # every iteration's reward, learned from or not: a performance measure
             updates[name] += td[name] is not None
         timer("fql", time.perf_counter() - tic)
         lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
@@ -267,11 +296,13 @@ def run_episode(
                 "light_x_m": lx,
                 "light_y_m": ly,
                 "behavior": leader,
-                "action_avoid": fql["avoid"].dominant_action(props["avoid"]),
+                "action_avoid": fql["avoid"].dominant_action(props["avoid"]) if "avoid" in fql else -1,
                 "action_search": fql["search"].dominant_action(props["search"]) if "search" in fql else -1,
+                "action_fql": fql[MONOLITHIC].dominant_action(props[MONOLITHIC]) if mono else -1,
                 "w_stop": out.contributions["stop"],
-                "w_avoid": out.contributions["avoid"],
-                "w_search": out.contributions["search"],
+                "w_avoid": out.contributions.get("avoid", 0.0),
+                "w_search": out.contributions.get("search", 0.0),
+                "w_fql": out.contributions.get(MONOLITHIC, 0.0),
                 "w_wander": out.contributions["wander"],
                 "forward_cmd": float(out.command[0]),
                 "lateral_cmd": float(out.command[1]),
@@ -280,8 +311,9 @@ def run_episode(
                 "d_s_light": max_light,
                 "reward_avoid": r_oa,
                 "reward_search": r_ts if use_light else math.nan,
-                "learned_avoid": td["avoid"] is not None,
+                "learned_avoid": td.get("avoid") is not None,
                 "learned_search": td.get("search") is not None,
+                "learned_fql": td.get(MONOLITHIC) is not None,
                 "collision": collided,
                 "feet_on_ground": feet,
             }
@@ -324,6 +356,7 @@ def run_episode(
         "reward": rewards["avoid"] + rewards["search"],
         "updates_avoid": updates["avoid"],
         "updates_search": updates["search"],
+        "updates_fql": updates[MONOLITHIC],
         "coverage": cover.fraction,
         "path_length_m": path,
         "min_feet_on_ground": min_feet,

@@ -168,3 +168,40 @@ def test_fql_behaviour_propose_commit_observe() -> None:
     assert b.dominant_action(p) == 0
     ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, 0.5, 0.9, 0.1)
     assert ts.system.learner.q.shape == (9, 10)
+
+
+def test_monolithic_union_of_actions_and_all_five_inputs() -> None:
+    from legbots_cli.behaviors.seastar import monolithic_actions, monolithic_partitions, monolithic_reward
+
+    acts = monolithic_actions(OA_ACTIONS, TS_ACTIONS)
+    assert len(acts) == 14  # 5 + 10, move_forward (1, 0, 0) offered once
+    assert len({a.vector for a in acts}) == len(acts) and len({a.name for a in acts}) == len(acts)
+    assert {a.vector for a in acts} == {a.vector for a in OA_ACTIONS} | {a.vector for a in TS_ACTIONS}
+    assert [p.name for p in monolithic_partitions()] == ["ir_left", "ir_front", "ir_right", "light_left", "light_right"]
+    assert monolithic_reward(-1.0, 1.0) == 0.0 and monolithic_reward(1.0, 1.0) == 2.0
+
+
+def test_largest_light_reading_peaks_when_the_robot_faces_the_light() -> None:
+    """Eq. (9) rewards the robot 'when it is faced toward the light source' through the largest reading: with the
+    mounts of geometry.yaml that reading is larger facing the lamp than with the lamp 60 deg to either side."""
+    import math
+
+    from legbots_cli.config.arena import load_arena
+    from legbots_cli.robots.seastar.mounts import LIGHT_MOUNTS
+    from legbots_cli.sim.geometry import Pose2D, mount_in_world
+    from legbots_cli.sim.sensors import light_level
+
+    a = load_arena("cluttered")
+    src = np.array([1.0, 0.0, 0.1])
+
+    def largest(heading: float) -> float:
+        pose = Pose2D(0.0, 0.0, heading)
+        levels = []
+        for m in LIGHT_MOUNTS:
+            xyz, yaw = mount_in_world(pose, m)
+            levels.append(light_level(np.asarray(xyz), yaw, src, a.candle.light_at_1m, a.ambient_light, 1.0, True))
+        return max(levels)
+
+    facing = largest(0.0)
+    assert facing > largest(math.radians(60.0)) and facing > largest(math.radians(-60.0))
+    assert facing > largest(math.radians(120.0)) and largest(math.pi) == a.ambient_light

@@ -53,6 +53,11 @@ def test_verdicts() -> None:
     never = np.full(5, n + 1)
     fb = verdict({"hybrid": never, "competitive": never}, {"hybrid": few, "competitive": many}, n)
     assert fb.held is True and "fallback" in fb.evidence
+    # the monolithic arm: the same test against the third group, under its own claim
+    three = {"hybrid": fast, "competitive": fast, "monolithic": slow}
+    mono = verdict(three, {"hybrid": few, "competitive": few, "monolithic": many}, n, other="monolithic")
+    assert mono.held is True and "monolithic" in mono.claim and "monolithic" in mono.evidence
+    assert verdict(three, {"hybrid": few, "competitive": few, "monolithic": many}, n).held is False
 
 
 def test_build_on_a_tiny_run(tmp_path: Path) -> None:

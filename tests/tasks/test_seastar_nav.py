@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import io
+
 import numpy as np
 import pytest
 
@@ -38,6 +40,22 @@ def test_competitive_gives_one_behaviour_everything() -> None:
     _, steps, _ = _run(coordinator="competitive")
     w = steps[["w_stop", "w_avoid", "w_search", "w_wander"]].to_numpy()
     assert np.all(np.isin(w, [0.0, 1.0])) and np.all(w.sum(axis=1) == 1.0)
+
+
+def test_monolithic_is_one_learner_over_five_inputs_rewarded_with_both_equations() -> None:
+    eps, steps, blobs = _run(coordinator="monolithic")
+    assert set(blobs) == {"q_final_fql.npy"}
+    q = np.load(io.BytesIO(blobs["q_final_fql.npy"]), allow_pickle=False)
+    assert q.shape == (3**5, 14)  # 243 rules x the union of the 5 OA and 10 TS actions (move_forward once)
+    assert (steps["w_avoid"] == 0).all() and (steps["w_search"] == 0).all() and (steps["w_wander"] == 0).all()
+    assert (steps["w_fql"] == 1.0).all() and set(steps["behavior"]) <= {"fql", "escape"}
+    e = eps.iloc[0]
+    assert int(e["updates_fql"]) == int(steps["learned_fql"].sum()) > 0
+    assert int(e["updates_avoid"]) == 0 and int(e["updates_search"]) == 0
+    # the episode's rewards are the same two measures as for the other arms
+    assert e["reward"] == steps["reward_avoid"].sum() + steps["reward_search"].sum()
+    with pytest.raises(ValueError, match="monolithic needs a light"):
+        nav.Params(coordinator="monolithic", light="none")
 
 
 def test_wander_mode_has_no_search_and_moving_light_moves() -> None:

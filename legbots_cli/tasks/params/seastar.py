@@ -53,7 +53,9 @@ class SeastarNavParams(TaskParams):
     arena: str = "cluttered"
     home: str = "home1"
     light: Literal["none", "static", "moving"] = "static"  # none: wander only (Fig. 9); moving: arena.light_path
-    coordinator: Literal["hybrid", "competitive"] = "hybrid"
+    # hybrid: stop > OA-FQL > TS-FQL > wander through Carreras nodes; competitive: the highest active one drives;
+    # monolithic: stop > one FQL over all five inputs (3 IR + 2 light; the union of both action sets, reward (8) + (9))
+    coordinator: Literal["hybrid", "competitive", "monolithic"] = "hybrid"
     k: int = Field(default=1, ge=1, le=20)  # Carreras node exponent (hybrid only)
     learn: bool = True  # FQL updates on (off: the q-tables stay at q_init)
     n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over
@@ -117,6 +119,8 @@ class SeastarNavParams(TaskParams):
 
     @model_validator(mode="after")
     def _consistent(self) -> SeastarNavParams:
+        if self.coordinator == "monolithic" and self.light == "none":
+            raise ValueError("coordinator: monolithic needs a light (its FQL reads the light sensors too)")
         if self.light == "moving" and load_arena(self.arena).light_path is None:
             raise ValueError(f"light: moving needs an arena with a light_path; {self.arena!r} has none")
         if not self.ir_on < self.ir_full:
