@@ -36,7 +36,9 @@ COLUMNS: dict[str, Column] = {
     # conditions
     "arena": Column("", "arena name (arenas/<name>.yaml)"),
     "home": Column("", "start pose name in the arena"),
-    "coordinator": Column("", "behaviour coordination: subsumption or motor_schema"),
+    "coordinator": Column(
+        "", "behaviour coordination: subsumption or motor_schema (NXT); hybrid, competitive or monolithic (sea-star)"
+    ),
     "alpha": Column("", "Q-learning rate"),
     "gamma": Column("", "Q-learning discount factor"),
     "policy": Column("", "action selection of the NXT Q-learner (greedy, egreedy, ...)"),
@@ -61,6 +63,7 @@ COLUMNS: dict[str, Column] = {
     ),
     "updates_avoid": Column("", "fuzzy Q-learning updates of the obstacle-avoidance module in the episode"),
     "updates_search": Column("", "fuzzy Q-learning updates of the target-search module in the episode"),
+    "updates_fql": Column("", "fuzzy Q-learning updates of the monolithic learner in the episode (0 for the others)"),
     "coverage": Column("", "fraction of the arena's grid cells the robot visited in the episode"),
     "min_feet_on_ground": Column("", "fewest feet on the ground at any step of the episode"),
     "escapes": Column("", "escape manoeuvres (full-turn iterations when stuck) the sea-star robot made in the episode"),
