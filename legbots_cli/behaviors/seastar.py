@@ -143,15 +143,14 @@ def ramp(x: float, lo: float, hi: float) -> float:
 class StopSettings:
     """Stop: the target counts as reached when the brighter light sensor reads at least this (counts)."""
 
-    light_stop: float = 950.0
+    light_stop: float = 1000.0
 
 
 def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
     """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once the BRIGHTER
     light sensor reads at least light_stop, otherwise inactive.  With the arena's lamp (ambient + I1 cos(theta) / d^2)
-    a reading >= light_stop needs d <= sqrt(I1 / (light_stop - ambient)) from that sensor to the lamp, whatever the
-    heading: the threshold is a distance (cluttered arena: 0.35 m on axis).  Both sensors (the pre-9c rule) asked
-    the robot to face the lamp squarely from close by, which it reached 0 times in 24 episodes."""
+    a reading >= light_stop needs d <= sqrt(I1 cos(theta) / (light_stop - ambient)) from that sensor to the lamp: the
+    threshold is a distance (cluttered arena: 0.47 m with the lamp straight ahead, 20 deg off the sensor's axis)."""
     return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.max(light)) >= s.light_stop else 0.0)
 
 
@@ -280,6 +279,28 @@ def oa_partitions() -> tuple[Partition, ...]:
 def ts_partitions() -> tuple[Partition, ...]:
     """TS-FQL inputs: the two light sensors [light_left, light_right], 3 sets each (9 rules)."""
     return tuple(Partition(n, LIGHT_CENTRES, LIGHT_LABELS) for n in ("light_left", "light_right"))
+
+
+def monolithic_partitions() -> tuple[Partition, ...]:
+    """One FQL over all five inputs [ir_left, ir_front, ir_right, light_left, light_right]: 3^5 = 243 rules, the same
+    sets as OA-FQL's and TS-FQL's (the comparison the paper's introduction makes: one learner over every input
+    meets the curse of dimensionality that behaviour decomposition avoids)."""
+    return oa_partitions() + ts_partitions()
+
+
+def monolithic_actions(oa: Sequence[SeaAction], ts: Sequence[SeaAction]) -> tuple[SeaAction, ...]:
+    """The union of the two behaviours' action sets, named oa_* / ts_*; a TS action whose command equals an OA one
+    (move_forward) is kept once, so nothing is offered twice (14 actions with the default sets)."""
+    seen = {a.vector for a in oa}
+    out = [SeaAction("oa_" + a.name, *a.vector) for a in oa]
+    out += [SeaAction("ts_" + a.name, *a.vector) for a in ts if a.vector not in seen]
+    return tuple(out)
+
+
+def monolithic_reward(r_oa: float, r_ts: float) -> float:
+    """The monolithic learner's reward: eq. (8) + eq. (9) of the same iteration (each behaviour's own signal,
+    summed, so it is told everything the two behaviours are told together)."""
+    return r_oa + r_ts
 
 
 @dataclass(frozen=True)

@@ -79,20 +79,22 @@ def test_activations_grow_with_nearness_and_light() -> None:
 
 
 def test_stop_threshold_is_a_distance_in_the_arena_light_model() -> None:
-    """The brighter sensor reaches light_stop only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.35 m in
-    the cluttered arena (the stated 'reached' distance), while eq. (9)'s 800 counts are met farther out."""
+    """The brighter sensor reaches light_stop (1000) only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.485 m
+    on axis in the cluttered arena (the stated 'reached' distance), while eq. (9)'s 800 counts are met farther out."""
     from legbots_cli.config.arena import load_arena
     from legbots_cli.sim.sensors import light_level
 
     a = load_arena("cluttered")
-    reach = float(np.sqrt(a.candle.light_at_1m / (950.0 - a.ambient_light)))
-    assert reach == pytest.approx(0.354, abs=0.005)
+    assert StopSettings().light_stop == 1000.0
+    reach = float(np.sqrt(a.candle.light_at_1m / (1000.0 - a.ambient_light)))
+    assert reach == pytest.approx(0.485, abs=0.005)
     src = np.zeros(3)
     on_axis = [
         light_level(np.array([-d, 0.0, 0.0]), 0.0, src, a.candle.light_at_1m, a.ambient_light, 1.0, True)
-        for d in (0.34, 0.37)
+        for d in (0.47, 0.50, 0.54, 0.56)
     ]
-    assert on_axis[0] >= 950.0 > on_axis[1]
+    assert on_axis[0] >= 1000.0 > on_axis[1]
+    assert on_axis[2] >= 800.0 > on_axis[3]  # eq. (9)'s +1 band ends 0.55 m out on axis
     w = wander(WanderState(turn=0.3, drawn_at_s=0.0), SeaWanderSettings(speed=0.8))
     assert w.command == (0.8, 0.0, 0.3) and w.activation == 1.0
 
@@ -166,3 +168,40 @@ def test_fql_behaviour_propose_commit_observe() -> None:
     assert b.dominant_action(p) == 0
     ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, 0.5, 0.9, 0.1)
     assert ts.system.learner.q.shape == (9, 10)
+
+
+def test_monolithic_union_of_actions_and_all_five_inputs() -> None:
+    from legbots_cli.behaviors.seastar import monolithic_actions, monolithic_partitions, monolithic_reward
+
+    acts = monolithic_actions(OA_ACTIONS, TS_ACTIONS)
+    assert len(acts) == 14  # 5 + 10, move_forward (1, 0, 0) offered once
+    assert len({a.vector for a in acts}) == len(acts) and len({a.name for a in acts}) == len(acts)
+    assert {a.vector for a in acts} == {a.vector for a in OA_ACTIONS} | {a.vector for a in TS_ACTIONS}
+    assert [p.name for p in monolithic_partitions()] == ["ir_left", "ir_front", "ir_right", "light_left", "light_right"]
+    assert monolithic_reward(-1.0, 1.0) == 0.0 and monolithic_reward(1.0, 1.0) == 2.0
+
+
+def test_largest_light_reading_peaks_when_the_robot_faces_the_light() -> None:
+    """Eq. (9) rewards the robot 'when it is faced toward the light source' through the largest reading: with the
+    mounts of geometry.yaml that reading is larger facing the lamp than with the lamp 60 deg to either side."""
+    import math
+
+    from legbots_cli.config.arena import load_arena
+    from legbots_cli.robots.seastar.mounts import LIGHT_MOUNTS
+    from legbots_cli.sim.geometry import Pose2D, mount_in_world
+    from legbots_cli.sim.sensors import light_level
+
+    a = load_arena("cluttered")
+    src = np.array([1.0, 0.0, 0.1])
+
+    def largest(heading: float) -> float:
+        pose = Pose2D(0.0, 0.0, heading)
+        levels = []
+        for m in LIGHT_MOUNTS:
+            xyz, yaw = mount_in_world(pose, m)
+            levels.append(light_level(np.asarray(xyz), yaw, src, a.candle.light_at_1m, a.ambient_light, 1.0, True))
+        return max(levels)
+
+    facing = largest(0.0)
+    assert facing > largest(math.radians(60.0)) and facing > largest(math.radians(-60.0))
+    assert facing > largest(math.radians(120.0)) and largest(math.pi) == a.ambient_light
