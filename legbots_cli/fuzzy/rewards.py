@@ -151,7 +151,7 @@ def _evaluators(s: RewardScales) -> tuple[CompiledFis, CompiledFis]:
 
 
 _DEFAULT_SCALES = RewardScales()
-_last: list = [None, None]  # [scales, (fuzzy6, lambda) evaluators]: the scales of the last call, by identity
+_last: list = [None, (), ()]  # [scales of the last call (by identity), its fuzzy6 tables, its Lambda tables]
 
 
 def reward_one(
@@ -159,15 +159,15 @@ def reward_one(
 ) -> float:
     """Reward of the given kind (one of REWARDS) for one move (Python floats): one compiled call, the tables built
     once per scales. Equal to `float(reward(kind, ...))` bit for bit; this is what the learning calls."""
-    if scales is _last[0]:
-        f6, fl = _last[1]
-    else:
-        f6, fl = _last[1] = _evaluators(scales)
-        _last[0] = scales
+    if scales is not _last[0]:
+        f6, fl = _evaluators(scales)
+        _last[:] = [scales, f6.tables, fl.tables]
     if kind == "fuzzy_lambda":
-        return evaluate_one_norm(dx, dy, dz, tx, ty, tz, fl.F, fl.I, fl.W)  # (dx, Lambda of eq. 5.7)
+        F, I, W = _last[2]  # noqa: E741
+        return evaluate_one_norm(dx, dy, dz, tx, ty, tz, F, I, W)  # (dx, Lambda of eq. 5.7)
     if kind == "fuzzy6":
-        return evaluate_one(dx, dy, dz, tx, ty, tz, f6.F, f6.I, f6.W)
+        F, I, W = _last[1]  # noqa: E741
+        return evaluate_one(dx, dy, dz, tx, ty, tz, F, I, W)
     if kind == "functional":
         return float(functional_reward(dx, dy, dz, tx, ty, tz, scales.functional_floor))
     raise ValueError(f"unknown reward {kind!r}; one of {REWARDS}")
