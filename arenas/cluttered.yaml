@@ -27,13 +27,13 @@ candle:                     # the light stands 0.45-0.55 m from the walls: the r
   radius_m: 0.03            # a small lamp, m
   height_m: 0.10
   flame_above_m: 0.02       # bulb centre 0.12 m above the floor, near the light sensors' height
-  light_at_1m: 200.0         # counts added on axis at 1 m (falls off as 1/d^2). Chosen so eq. (9)'s bands lie in the arena:
-                            # a sensor facing the lamp (20 deg off its axis) reads >= 300 (reward 0, not -1) within 1.1 m,
-                            # >= 800 (+1) within 0.54 m, and stop (the brighter sensor >= 1000) fires within 0.47 m of that
-                            # sensor, i.e. with the body centre about 0.55 m from the lamp and the front feet ~0.35 m from it.
-                            # (9c had 100: eq. (9) gave -1 everywhere beyond 0.82 m and the robot reached the lamp in a
-                            # minority of episodes; 400 saturates a facing sensor from 0.68 m, so no reading tells "reached".)
-                            # Seen above ambient + 5 sd (160) up to ~4 m at 20 deg off axis
+  light_at_1m: 450.0         # counts added on axis at 1 m, times the sea-star sensor's cos^4 gain, over 1/d^2. Chosen so
+                            # eq. (9) tells facing from turning away where the robot starts: facing the lamp (20 deg off
+                            # each sensor's axis) it reads >= 300 (reward 0) out to 1.5 m, while with the lamp 60 deg to
+                            # one side it reads < 300 (-1) beyond 1.0 m; >= 800 (+1) within 0.73 m facing; stop (the
+                            # brighter sensor >= 1000) fires within 0.64-0.73 m of that sensor, i.e. with the body centre
+                            # about 0.75 m from the lamp. (9c had 100 with a bare cos gain and 9d 200: eq. (9) gave -1
+                            # for every action beyond 0.8-1.1 m, so target search had nothing to learn from there.)
 homes:
   home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 1.9 m from the light)
   home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x; the light 1.56 m away in view past box_mid's top

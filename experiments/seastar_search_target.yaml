@@ -5,7 +5,7 @@ description: >
   The full hierarchy stop > OA-FQL > TS-FQL > wander of hybrid coordination nodes, both FQL behaviours learning
   online and keeping their q-tables across a robot's episodes. The light is static (the candle of the arena) or
   moving along the arena's scripted light_path ("a moving light source, displaced manually"). Success = the stop
-  behaviour fires (the brighter light reading reaches light_stop: within 0.35 m of the lamp, see the arena file).
+  behaviour fires (the brighter light reading reaches light_stop: within about 0.7 m of the lamp, see the arena file).
 task: seastar_nav
 seed: 9002
 replicates: 5

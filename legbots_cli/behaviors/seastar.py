@@ -149,8 +149,8 @@ class StopSettings:
 def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
     """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once the BRIGHTER
     light sensor reads at least light_stop, otherwise inactive.  With the arena's lamp (ambient + I1 cos(theta) / d^2)
-    a reading >= light_stop needs d <= sqrt(I1 cos(theta) / (light_stop - ambient)) from that sensor to the lamp: the
-    threshold is a distance (cluttered arena: 0.47 m with the lamp straight ahead, 20 deg off the sensor's axis)."""
+    a reading >= light_stop needs d <= sqrt(I1 g / (light_stop - ambient)) from that sensor to the lamp, g its
+    directional gain: the threshold is a distance (cluttered arena: 0.64 m facing the lamp, 0.73 m on a sensor's axis)."""
     return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.max(light)) >= s.light_stop else 0.0)
 
 

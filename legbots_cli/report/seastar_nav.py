@@ -320,11 +320,12 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "moving light follows a scripted path at a constant speed (the paper: \"displaced manually\"); the carried "
         "light collides with nothing.",
         "Light sensors (the paper: two, \"on different sides of the robot\", 0..1024): on the body rim 60 deg either "
-        "side of ahead, their optical axes splayed 20 deg either side of ahead (robots/seastar/geometry.yaml), so "
-        "eq. (9)'s largest reading peaks when the robot faces the light, as the text says the reward does (\"rewarded "
-        "when it is faced toward the light source\"); the lamp (arenas/cluttered.yaml, 200 counts at 1 m over an "
-        "ambient 150) puts eq. (9)'s 0 band within 1.1 m of the lamp and its +1 band within 0.54 m for a robot "
-        "facing it. Start pose: the arena's `" + str(p.get("home")) + "` (see the arena file).",
+        "side of ahead, their optical axes splayed 20 deg either side of ahead, gain cos^4 of the angle off the axis "
+        "(robots/seastar/geometry.yaml), so eq. (9)'s largest reading peaks when the robot faces the light, as the "
+        "text says the reward does (\"rewarded when it is faced toward the light source\"). The lamp "
+        "(arenas/cluttered.yaml: 450 counts at 1 m over an ambient 150) is chosen so eq. (9) tells facing from turning "
+        "away where the robot starts: facing it reads >= 300 (0) out to 1.5 m, with the lamp 60 deg to one side < 300 "
+        "(-1) beyond 1.0 m, and >= 800 (+1) within 0.73 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
         "Monolithic arm (coordinator: monolithic, the issue's optional third arm): one FQL over all five inputs "
         "(the same 3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, "
         "move_forward once: 14), rewarded with eq. (8) + eq. (9) of the same iteration, always fully active under "
@@ -345,7 +346,7 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"to the distance\" read as growing with nearness); TS from 0 at light {p.get('light_on')} to 1 at "
         f"{p.get('light_full')}; stop is 1 when the brighter light reading reaches {p.get('light_stop')} (the target "
         "is reached: with the lamp's ambient + I1 cos(theta) / d^2 model that reading needs the sensor within "
-        "sqrt(I1 cos(theta) / (light_stop - ambient)) of the lamp, 0.47 m in the cluttered arena with the lamp ahead) else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
+        "sqrt(I1 g / (light_stop - ambient)) of the lamp, g the sensor's directional gain: 0.64-0.73 m in the cluttered arena) else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
         f"+/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s.",
         f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
         f"sampled {p.get('samples_per_iteration')} times during it. A behaviour learns from an iteration in proportion "

@@ -63,3 +63,7 @@ sensors:                # paper: three IR range finders (obstacle avoidance) and
                                       # reading must peak when the robot faces the light; the splay lets the left-right difference tell
                                       # the side. (Axes along the rim radius, +-60 deg, made the reward peak with the light 60 deg off
                                       # the heading: the robot was rewarded for walking past the light, not towards it.)
+  light_cos_power: 4.0                # assumption: directional gain cos^k(angle off the axis), k = 4 (half power 33 deg off axis:
+                                      # a photocell in a short tube). With the cosine of a bare cell (k = 1) a reading hardly
+                                      # depends on the heading at 1-2 m, so eq. (9) could not tell "faced toward the light" from
+                                      # "turned away" there and target search learned nothing in 10 episodes

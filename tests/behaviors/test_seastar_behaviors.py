@@ -79,7 +79,7 @@ def test_activations_grow_with_nearness_and_light() -> None:
 
 
 def test_stop_threshold_is_a_distance_in_the_arena_light_model() -> None:
-    """The brighter sensor reaches light_stop (1000) only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.485 m
+    """The brighter sensor reaches light_stop (1000) only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.73 m
     on axis in the cluttered arena (the stated 'reached' distance), while eq. (9)'s 800 counts are met farther out."""
     from legbots_cli.config.arena import load_arena
     from legbots_cli.sim.sensors import light_level
@@ -87,14 +87,14 @@ def test_stop_threshold_is_a_distance_in_the_arena_light_model() -> None:
     a = load_arena("cluttered")
     assert StopSettings().light_stop == 1000.0
     reach = float(np.sqrt(a.candle.light_at_1m / (1000.0 - a.ambient_light)))
-    assert reach == pytest.approx(0.485, abs=0.005)
+    assert reach == pytest.approx(0.728, abs=0.005)
     src = np.zeros(3)
     on_axis = [
         light_level(np.array([-d, 0.0, 0.0]), 0.0, src, a.candle.light_at_1m, a.ambient_light, 1.0, True)
-        for d in (0.47, 0.50, 0.54, 0.56)
+        for d in (0.72, 0.74, 0.82, 0.85)
     ]
     assert on_axis[0] >= 1000.0 > on_axis[1]
-    assert on_axis[2] >= 800.0 > on_axis[3]  # eq. (9)'s +1 band ends 0.55 m out on axis
+    assert on_axis[2] >= 800.0 > on_axis[3]  # eq. (9)'s +1 band ends 0.83 m out on axis
     w = wander(WanderState(turn=0.3, drawn_at_s=0.0), SeaWanderSettings(speed=0.8))
     assert w.command == (0.8, 0.0, 0.3) and w.activation == 1.0
 
@@ -194,14 +194,22 @@ def test_largest_light_reading_peaks_when_the_robot_faces_the_light() -> None:
     a = load_arena("cluttered")
     src = np.array([1.0, 0.0, 0.1])
 
-    def largest(heading: float) -> float:
-        pose = Pose2D(0.0, 0.0, heading)
+    from legbots_cli.robots.seastar.robot import LIGHT_MODEL
+
+    def largest(heading: float, at: float = 0.0) -> float:
+        pose = Pose2D(at, 0.0, heading)
         levels = []
         for m in LIGHT_MOUNTS:
             xyz, yaw = mount_in_world(pose, m)
-            levels.append(light_level(np.asarray(xyz), yaw, src, a.candle.light_at_1m, a.ambient_light, 1.0, True))
+            levels.append(
+                light_level(
+                    np.asarray(xyz), yaw, src, a.candle.light_at_1m, a.ambient_light, LIGHT_MODEL.cos_power, True
+                )
+            )
         return max(levels)
 
     facing = largest(0.0)
     assert facing > largest(math.radians(60.0)) and facing > largest(math.radians(-60.0))
     assert facing > largest(math.radians(120.0)) and largest(math.pi) == a.ambient_light
+    # from 1.5 m eq. (9) tells facing (0) from the lamp 60 deg to a side (-1): a reward the action changes
+    assert ts_reward(largest(0.0, at=-0.5)) == 0.0 and ts_reward(largest(math.radians(60.0), at=-0.5)) == -1.0

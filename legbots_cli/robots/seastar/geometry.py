@@ -81,6 +81,7 @@ class Sensors(_Frozen):
     ir_angles_deg: tuple[float, float, float]
     light_angles_deg: tuple[float, float]  # where on the rim (angle from ahead), deg
     light_axes_deg: tuple[float, float]  # where each light sensor looks (angle of its axis from ahead), deg
+    light_cos_power: float = Field(gt=0)  # directional gain cos^k of the light sensors
 
 
 class Servo(_Frozen):

@@ -40,6 +40,7 @@ FALL_TILT_RAD: float = math.pi / 4  # a body tilted beyond 45 deg has fallen
 BELLY_TOL_M: float = 0.002  # a belly this close to the floor means the legs collapsed: counted as fallen, m
 SETTLE_S: float = 0.5  # standing time after loading, s
 ORIGIN: Pose2D = Pose2D(0.0, 0.0, 0.0)
+LIGHT_MODEL: LightModel = LightModel(cos_power=load_geometry().sensors.light_cos_power)  # geometry.yaml's gain
 
 
 @dataclass(frozen=True)
@@ -251,7 +252,7 @@ class SeaStar:
             arena.light_at_1m,
             arena.ambient_light,
             rng,
-            model,
+            model or LIGHT_MODEL,
             source_body=getattr(arena, "candle", None),
         )
 

@@ -72,7 +72,7 @@ class SeastarNavParams(TaskParams):
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
     light_stop: float = Field(default=1000.0, ge=0.0, le=1024.0)  # stop: the brighter light sensor at least this
-    # (reached: with the cluttered arena's lamp ahead, that sensor within 0.47 m of it; see behaviors.seastar.stop)
+    # (reached: with the cluttered arena's lamp, that sensor within 0.64-0.73 m of it; see behaviors.seastar.stop)
     ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m)
     ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
     light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)
