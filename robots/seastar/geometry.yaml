@@ -58,12 +58,11 @@ sensors:                # paper: three IR range finders (obstacle avoidance) and
   height_m: 0.100       # assumption: sensor axis height above the floor when standing (top plate, above the swinging femurs)
   ir_angles_deg: [45.0, 0.0, -45.0]   # assumption: ir_left, ir_front, ir_right on the front half, 45 deg apart
   light_angles_deg: [60.0, -60.0]     # assumption: light_left, light_right on the rim "on different sides" of the robot, 60 deg either side of ahead
-  light_axes_deg: [20.0, -20.0]       # assumption: their optical axes, splayed 20 deg either side of ahead. The paper rewards TS-FQL
-                                      # "when it is faced toward the light source" through eq. (9)'s largest reading, so the largest
-                                      # reading must peak when the robot faces the light; the splay lets the left-right difference tell
-                                      # the side. (Axes along the rim radius, +-60 deg, made the reward peak with the light 60 deg off
-                                      # the heading: the robot was rewarded for walking past the light, not towards it.)
-  light_cos_power: 4.0                # assumption: directional gain cos^k(angle off the axis), k = 4 (half power 33 deg off axis:
-                                      # a photocell in a short tube). With the cosine of a bare cell (k = 1) a reading hardly
-                                      # depends on the heading at 1-2 m, so eq. (9) could not tell "faced toward the light" from
-                                      # "turned away" there and target search learned nothing in 10 episodes
+  light_axes_deg: [20.0, -20.0]       # assumption: optical axes splayed 20 deg either side of ahead, so eq. (9)'s largest reading peaks facing the light
+                                      # (the paper rewards TS-FQL "when it is faced toward the light source"); the splay lets the
+                                      # left-right difference tell the side. Axes along the rim radius (+-60 deg) made the reward
+                                      # peak with the light 60 deg off the heading: the robot was rewarded for walking past it.
+  light_cos_power: 4.0                # assumption: directional gain cos^4 of the angle off the axis (half power 33 deg off axis: a photocell in a tube)
+                                      # With a bare cell's cos (k = 1) a reading hardly depends on the heading at 1-2 m, so
+                                      # eq. (9) could not tell "faced toward the light" from "turned away" there and target
+                                      # search learned nothing in 10 episodes
