@@ -5,18 +5,12 @@ the gait grid starts from an empty transition cache) and takes its wall time and
 the child and everything it waited for (resource.RUSAGE_CHILDREN). Speed-up = wall(1 worker) / wall(k workers);
 CPU overhead = CPU(k workers) / CPU(1 worker). The best of `repeats` runs is kept (the least disturbed by other
 load on a shared machine). `bench_reproduce` times `legbots reproduce --profile quick` the same way.
-
-Rows with `schedule = rerun` (2 and more workers) time a second run into a folder that already holds one run of
-the same experiment (made at 1 worker, untimed): the units are then queued longest first by their measured wall
-times (execution.pool.longest_first); the transition cache is deleted before the timed run, so only the order
-differs from the cold row. `schedule = cold` is a first run, queued by the task's cost estimate.
 """
 
 from __future__ import annotations
 
 import os
 import resource
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -56,43 +50,47 @@ def worker_counts() -> list[int]:
     return sorted({1, 2, n})
 
 
-def _run_cmd(path: str, k: int, out: Path, extra: list[str]) -> list[str]:
-    return [sys.executable, "-m", "legbots_cli", "run", path, "--workers", str(k), "--out", str(out), "-q", *extra]
-
-
 def bench_scaling(repeats: int = 2, cases: tuple[str, ...] = tuple(CASES)) -> pd.DataFrame:
-    """One row per (case, workers, schedule): wall s, CPU s, speed-up and CPU overhead against 1 worker (cold)."""
+    """One row per (case, workers): wall s, CPU s, speed-up and CPU overhead against 1 worker."""
     rows = []
     for case in cases:
         name, extra = CASES[case]
         path = str(data_dir("experiments") / f"{name}.yaml")
         base: tuple[float, float] | None = None
         for k in worker_counts():
-            for schedule in ("cold",) if k == 1 else ("cold", "rerun"):
-                best_wall, best_cpu = float("inf"), float("inf")
-                for _ in range(repeats):
-                    with tempfile.TemporaryDirectory(prefix="legbots-scaling-") as tmp:
-                        out = Path(tmp) / "runs"
-                        if schedule == "rerun":  # an earlier run to schedule by; its cache is not reused
-                            _timed(_run_cmd(path, 1, out, extra))
-                            shutil.rmtree(out / "cache", ignore_errors=True)
-                        wall, cpu = _timed(_run_cmd(path, k, out, extra))
-                    best_wall, best_cpu = min(best_wall, wall), min(best_cpu, cpu)
-                if base is None:
-                    base = (best_wall, best_cpu)
-                rows.append(
-                    {
-                        "case": case,
-                        "command": f"legbots run {name} {' '.join(extra)} --workers {k}",
-                        "workers": k,
-                        "schedule": schedule,
-                        "wall_s": round(best_wall, 2),
-                        "cpu_s": round(best_cpu, 2),
-                        "speedup": round(base[0] / best_wall, 3),
-                        "cpu_overhead": round(best_cpu / base[1], 3),
-                        "repeats": repeats,
-                    }
-                )
+            best_wall, best_cpu = float("inf"), float("inf")
+            for _ in range(repeats):
+                with tempfile.TemporaryDirectory(prefix="legbots-scaling-") as tmp:
+                    wall, cpu = _timed(
+                        [
+                            sys.executable,
+                            "-m",
+                            "legbots_cli",
+                            "run",
+                            path,
+                            "--workers",
+                            str(k),
+                            "--out",
+                            str(Path(tmp) / "runs"),
+                            "-q",
+                            *extra,
+                        ]
+                    )
+                best_wall, best_cpu = min(best_wall, wall), min(best_cpu, cpu)
+            if base is None:
+                base = (best_wall, best_cpu)
+            rows.append(
+                {
+                    "case": case,
+                    "command": f"legbots run {name} {' '.join(extra)} --workers {k}",
+                    "workers": k,
+                    "wall_s": round(best_wall, 2),
+                    "cpu_s": round(best_cpu, 2),
+                    "speedup": round(base[0] / best_wall, 3),
+                    "cpu_overhead": round(best_cpu / base[1], 3),
+                    "repeats": repeats,
+                }
+            )
     return pd.DataFrame(rows)
 
 

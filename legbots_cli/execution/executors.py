@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator
 from typing import Any
 
 from legbots_cli.config.errors import ConfigError
@@ -30,15 +30,13 @@ def run_in_pool(
     workers: int,
     unit_workers: int = 1,
     pool: WorkerPool | None = None,
-    history: Mapping[str, float] | None = None,
 ) -> Iterator[dict[str, Any]]:
-    """Run units over a warm worker pool (the caller's, or one started for these units and closed after), longest
-    first (`history`: wall seconds per unit id from an earlier run, see pool.longest_first)."""
+    """Run units over a warm worker pool (the caller's, or one started for these units and closed after)."""
     if pool is not None:
-        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers, history)
+        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers)
         return
     with WorkerPool(workers, [task]) as own:
-        yield from own.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers, history)
+        yield from own.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers)
 
 
 def run_on_ray(

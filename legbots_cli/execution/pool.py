@@ -15,7 +15,7 @@ import multiprocessing as mp
 import signal
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from typing import Any
@@ -97,12 +97,8 @@ def unit_cost(task: str, unit: Unit) -> float:
     return float(fn(unit.params) if fn is not None else mod.episodes(unit.params))
 
 
-def longest_first(task: str, units: list[Unit], history: Mapping[str, float] | None = None) -> list[Unit]:
-    """Units in the order to queue them, largest first (stable: ties keep grid order): by the wall seconds each
-    took in an earlier run of the same experiment when `history` knows every one of them (a rerun schedules on
-    measured times), else by `unit_cost`."""
-    if history and all(u.unit_id in history for u in units):
-        return sorted(units, key=lambda u: -history[u.unit_id])
+def longest_first(task: str, units: list[Unit]) -> list[Unit]:
+    """Units in the order to queue them: by `unit_cost`, largest first (stable: ties keep grid order)."""
     return sorted(units, key=lambda u: -unit_cost(task, u))
 
 
@@ -158,11 +154,10 @@ class WorkerPool:
         cache_dir: str | None,
         on_episodes: OnEpisodes,
         unit_workers: int = 1,
-        history: Mapping[str, float] | None = None,
     ) -> Iterator[dict[str, Any]]:
-        """Run units longest first (`longest_first`; each may use `unit_workers` processes,
-        execution.runner.plan_workers); yield each unit's status record as soon as it finishes."""
-        jobs = [Job(task, u, run_path, cache_dir, unit_workers, None) for u in longest_first(task, units, history)]
+        """Run units longest first (each may use `unit_workers` processes, execution.runner.plan_workers); yield
+        each unit's status record as soon as it finishes."""
+        jobs = [Job(task, u, run_path, cache_dir, unit_workers, None) for u in longest_first(task, units)]
         for _, rec in self.run_jobs(jobs, on_episodes):
             yield rec
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import socket
 from collections.abc import Callable
 from contextlib import ExitStack
@@ -142,7 +141,6 @@ class _Active:
     eps: dict[str, int]
     cache_dir: str
     plan: WorkerPlan
-    history: dict[str, float] = field(default_factory=dict)  # unit id -> wall s in an earlier run (scheduling)
     failed: list[dict[str, Any]] = field(default_factory=list)
     n_run: int = 0
 
@@ -203,26 +201,7 @@ def _begin(
         if rd.is_done(u.unit_id):
             by_id[u.unit_id]["status"] = "complete"
     cache_dir = str(out / "cache") if resume is None else str(rd.path.resolve().parents[1] / "cache")
-    history = unit_history(rd.path.parent, exclude=rd.path.name)
-    return _Active(exp, rd, units, todo, manifest, by_id, eps, cache_dir, plan, history)
-
-
-def unit_history(experiment_dir: Path, exclude: str | None = None) -> dict[str, float]:
-    """Wall seconds per unit id from the earlier runs of one experiment (`<out>/<experiment>/*/manifest.json`; the
-    newest time wins), for scheduling a rerun longest first. Unreadable manifests are skipped: this is a hint only,
-    it never changes what a unit computes."""
-    times: dict[str, float] = {}
-    for m in sorted(experiment_dir.glob("*/manifest.json")):  # run ids sort by time: later runs overwrite
-        if m.parent.name == exclude:
-            continue
-        try:
-            units = json.loads(m.read_text(encoding="utf-8")).get("units", [])
-            for u in units:
-                if u.get("status") == "complete" and isinstance(u.get("wall_s"), int | float):
-                    times[str(u["unit_id"])] = float(u["wall_s"])
-        except (OSError, ValueError, AttributeError, TypeError):
-            continue
-    return times
+    return _Active(exp, rd, units, todo, manifest, by_id, eps, cache_dir, plan)
 
 
 def _record(a: _Active, rec: dict[str, Any], progress: Progress) -> None:
@@ -280,9 +259,7 @@ def _run(
     progress.start(len(a.units), sum(a.eps.values()), len(done), sum(a.eps[u.unit_id] for u in done))
     status = "complete"
     try:
-        stream = _stream(
-            exp.task, a.todo, str(a.rd.path), a.cache_dir, progress, a.plan, ray_address, a.eps, pool, a.history
-        )
+        stream = _stream(exp.task, a.todo, str(a.rd.path), a.cache_dir, progress, a.plan, ray_address, a.eps, pool)
         for rec in stream:
             _record(a, rec, progress)
     except KeyboardInterrupt:
@@ -336,7 +313,7 @@ def run_experiments(
             jobs = [
                 Job(a.exp.task, u, str(a.rd.path), a.cache_dir, 1, i)
                 for i, a in enumerate(actives)
-                for u in longest_first(a.exp.task, a.todo, a.history)
+                for u in longest_first(a.exp.task, a.todo)
             ]
             for i, rec in pool.run_jobs(jobs, progress.episodes):
                 a = actives[i]
@@ -391,7 +368,6 @@ def _stream(
     ray_address: str | None,
     eps: dict[str, int],
     pool: WorkerPool | None,
-    history: dict[str, float] | None = None,
 ):
     if plan.executor == "ray":
         for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
@@ -401,7 +377,7 @@ def _stream(
         yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes, plan.unit_workers)
     else:
         yield from run_in_pool(
-            task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers, pool, history
+            task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers, pool
         )
 
 
