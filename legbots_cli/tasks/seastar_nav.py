@@ -269,7 +269,8 @@ def run_episode(
         r_ts = ts_reward(max_light, p.light_low, p.light_high)
         reached = use_light and stop(light, stop_s).activation >= 1.0
         rewards["avoid"] += r_oa  # every iteration's rewards, learned from or not: a performance measure
-        rewards["search"] += r_ts
+        if use_light:  # no target search without a light (wander): eq. (9) is not part of the episode's reward
+            rewards["search"] += r_ts
         td: dict[str, float | None] = {}
         for name, b in fql.items():
             if name == MONOLITHIC:

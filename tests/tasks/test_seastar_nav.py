@@ -62,6 +62,7 @@ def test_wander_mode_has_no_search_and_moving_light_moves() -> None:
     eps, steps, blobs = _run(light="none")
     assert "q_final_search.npy" not in blobs and (steps["w_search"] == 0).all()
     assert np.isnan(eps["reward_search"].iloc[0])
+    assert eps["reward"].iloc[0] == eps["reward_avoid"].iloc[0] == steps["reward_avoid"].sum()  # eq. (8) only
     _, steps_m, _ = _run(light="moving", timeout_s=3.0)
     arena = load_arena("cluttered")
     assert arena.light_path is not None
