@@ -67,7 +67,6 @@ from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start
 from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
-BEHAVIORS: tuple[str, ...] = ("stop", "avoid", "search", "wander")  # priority order, highest first
 MONOLITHIC: str = "fql"  # the monolithic learner's name (coordinator: monolithic)
 
 

@@ -6,27 +6,24 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import load_model
+from legbots_cli.robots.leg_parts import Frozen, Links, Servo
 
 N_LEGS: int = 6
 GEOMETRY_PATH: Path = data_dir("robots") / "hexapod" / "geometry.yaml"
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Legs(_Frozen):
+class Legs(Frozen):
     mount_angles_deg: tuple[float, float, float, float, float, float]
     coxa_m: float = Field(gt=0)
     femur_m: float = Field(gt=0)
     tibia_m: float = Field(gt=0)
 
 
-class Stance(_Frozen):
+class Stance(Frozen):
     height_m: float = Field(gt=0)
     foot_reach_m: float = Field(gt=0)
     step_length_m: float = Field(ge=0)
@@ -34,39 +31,21 @@ class Stance(_Frozen):
     lifted_z_m: float
 
 
-class Trunk(_Frozen):
+class Trunk(Frozen):
     corner_radius_m: float = Field(gt=0)
     bottom_z_m: float = Field(lt=0)
     top_z_m: float = Field(gt=0)
     mass_kg: float = Field(gt=0)
 
 
-class Links(_Frozen):
-    coxa_mass_kg: float = Field(gt=0)
-    femur_mass_kg: float = Field(gt=0)
-    femur_com_fraction: float = Field(ge=0, le=1)
-    tibia_mass_kg: float = Field(gt=0)
-    link_width_m: float = Field(gt=0)
-    foot_radius_m: float = Field(gt=0)
-    foot_mass_kg: float = Field(gt=0)
-    foot_friction: float = Field(ge=0)
-
-
-class Joints(_Frozen):
+class Joints(Frozen):
     coxa_range_rad: tuple[float, float]
     femur_range_rad: tuple[float, float]
     tibia_range_rad: tuple[float, float]
     damping_n_m_s: float = Field(ge=0)
 
 
-class Servo(_Frozen):
-    torque_n_m: float = Field(gt=0)
-    speed_rad_s: float = Field(gt=0)
-    position_gain: float = Field(gt=0)
-    velocity_gain: float = Field(gt=0)
-
-
-class Geometry(_Frozen):
+class Geometry(Frozen):
     """All dimensions of the robot (SI units); see robots/hexapod/geometry.yaml for the sources of each value."""
 
     legs: Legs

@@ -6,21 +6,18 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import load_model
+from legbots_cli.robots.leg_parts import Frozen, Links, Servo
 
 N_LEGS: int = 5
 LEG_NAMES: tuple[str, ...] = ("FC", "FR", "BR", "BL", "FL")
 GEOMETRY_PATH: Path = data_dir("robots") / "seastar" / "geometry.yaml"
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Legs(_Frozen):
+class Legs(Frozen):
     names: tuple[str, str, str, str, str]
     mount_angles_deg: tuple[float, float, float, float, float]
     hip_radius_m: float = Field(gt=0)
@@ -29,32 +26,21 @@ class Legs(_Frozen):
     tibia_m: float = Field(gt=0)
 
 
-class Stance(_Frozen):
+class Stance(Frozen):
     height_m: float = Field(gt=0)
     reach_m: float = Field(gt=0)
     swing_height_m: float = Field(ge=0)
     max_stride_m: float = Field(gt=0)
 
 
-class Body(_Frozen):
+class Body(Frozen):
     radius_m: float = Field(gt=0)
     bottom_z_m: float = Field(lt=0)
     top_z_m: float = Field(gt=0)
     mass_kg: float = Field(gt=0)
 
 
-class Links(_Frozen):
-    coxa_mass_kg: float = Field(gt=0)
-    femur_mass_kg: float = Field(gt=0)
-    femur_com_fraction: float = Field(ge=0, le=1)
-    tibia_mass_kg: float = Field(gt=0)
-    link_width_m: float = Field(gt=0)
-    foot_radius_m: float = Field(gt=0)
-    foot_mass_kg: float = Field(gt=0)
-    foot_friction: float = Field(ge=0)
-
-
-class Joints(_Frozen):
+class Joints(Frozen):
     hip_range_deg: tuple[float, float]
     femur_range_deg: tuple[float, float]
     knee_range_deg: tuple[float, float]
@@ -69,13 +55,13 @@ class Joints(_Frozen):
         return self
 
 
-class GaitSpec(_Frozen):
+class GaitSpec(Frozen):
     period_s: float = Field(gt=0)
     swing_fraction: float = Field(gt=0, lt=0.4)  # >= 0.4 would leave fewer than 3 feet on the ground
     swing_order: tuple[str, str, str, str, str]
 
 
-class Sensors(_Frozen):
+class Sensors(Frozen):
     rim_radius_m: float = Field(gt=0)
     height_m: float = Field(gt=0)
     ir_angles_deg: tuple[float, float, float]
@@ -84,14 +70,7 @@ class Sensors(_Frozen):
     light_cos_power: float = Field(gt=0)  # directional gain cos^k of the light sensors
 
 
-class Servo(_Frozen):
-    torque_n_m: float = Field(gt=0)
-    speed_rad_s: float = Field(gt=0)
-    position_gain: float = Field(gt=0)
-    velocity_gain: float = Field(gt=0)
-
-
-class Geometry(_Frozen):
+class Geometry(Frozen):
     """All dimensions of the sea-star (SI units); see robots/seastar/geometry.yaml for the source of each value."""
 
     legs: Legs
