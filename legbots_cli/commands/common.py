@@ -12,13 +12,15 @@ import typer
 from legbots_cli import console
 from legbots_cli.config.errors import ConfigError, error_lines
 from legbots_cli.contracts import ExitStatus
+from legbots_cli.execution.faults import RunFailed
 
 F = TypeVar("F", bound=Callable[..., Any])
 DEBUG = {"on": False}
 
 
 def guarded(fn: F) -> F:
-    """Run a command; ConfigError -> one line + exit 2, Ctrl-C -> exit 130, anything else -> exit 3."""
+    """Run a command; ConfigError -> one line + exit 2, Ctrl-C -> exit 130, RunFailed (one line) and anything
+    else -> exit 3."""
 
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
@@ -30,6 +32,9 @@ def guarded(fn: F) -> F:
             for line in error_lines(e):
                 console.error(line)
             raise typer.Exit(ExitStatus.BAD_INPUT) from None
+        except RunFailed as e:  # disk full, output unwritable, unreadable tables: the line says what to do
+            console.error(str(e))
+            raise typer.Exit(ExitStatus.UNIT_FAILED) from None
         except KeyboardInterrupt as e:
             where = f"; resume with: legbots run --resume {e}" if str(e) else ""
             console.error(f"interrupted{where}")

@@ -12,7 +12,7 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.commands.report import do_report
-from legbots_cli.commands.run import RichProgress, do_run, terminate_as_interrupt
+from legbots_cli.commands.run import MAX_MEMORY, RichProgress, do_run, failed_line, terminate_as_interrupt
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
@@ -22,7 +22,14 @@ from legbots_cli.execution.pool import WorkerPool
 
 
 def _run_all_on_one_pool(
-    files: list[Path], out: Path, profile: str, workers: int, tasks: list[str], reports: Path, built: dict[Path, Path]
+    files: list[Path],
+    out: Path,
+    profile: str,
+    workers: int,
+    tasks: list[str],
+    reports: Path,
+    built: dict[Path, Path],
+    max_memory: float | None = None,
 ) -> list[Path]:
     """Every experiment's units as one stream on one warm pool (runner.run_experiments); each run's report is
     built in this process as soon as the run is sealed, while the workers go on with the next units (`built`:
@@ -50,7 +57,7 @@ def _run_all_on_one_pool(
 
     names = ", ".join(f.stem for f in files)
     console.note(f"== {len(files)} experiments ({profile} profile), units queued in this order: {names}")
-    with WorkerPool(workers, tasks) as pool:  # one warm pool for every experiment; killed on any exception
+    with WorkerPool(workers, tasks, max_memory_mb=max_memory) as pool:  # one warm pool; killed on any exception
         outcomes = runner.run_experiments(
             [str(f) for f in files],
             out,
@@ -61,10 +68,7 @@ def _run_all_on_one_pool(
         )
     failed = [o for o in outcomes if o.status != "complete"]
     for o in failed:
-        console.error(
-            f"{len(o.failed)} of {o.n_units} units failed; see {o.path}/manifest.json; "
-            f"rerun them with: legbots run --resume {o.path}"
-        )
+        console.error(failed_line(o))
     if failed:
         raise typer.Exit(ExitStatus.UNIT_FAILED)
     return [o.path for o in outcomes]
@@ -82,6 +86,7 @@ def reproduce(
     ),
     only: list[str] = typer.Option([], "--only", help="Run only these experiments (names)."),
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
+    max_memory: float | None = MAX_MEMORY,
 ) -> None:
     """Reproduce the papers' results: the reward benchmark, every experiment, then `legbots report` (paper
     profile: reports/ and the README's results block; quick profile: reports/quick/, the committed reports
@@ -89,6 +94,13 @@ def reproduce(
     built as soon as its run is complete."""
     if profile not in ("paper", "quick"):
         raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
+    if max_memory is not None:
+        from legbots_cli.execution.memory import check_cap
+
+        try:
+            check_cap(max_memory)
+        except ValueError as e:
+            raise ConfigError(str(e), field="--max-memory") from None
     files = sorted(data_dir("experiments").glob("*.yaml"))
     if only:
         files = [f for f in files if f.stem in only]
@@ -110,9 +122,11 @@ def reproduce(
     runs = []
     built: dict[Path, Path] = {}
     if workers > 1:
-        runs = _run_all_on_one_pool(files, out, profile, workers, tasks, reports, built)
+        runs = _run_all_on_one_pool(files, out, profile, workers, tasks, reports, built, max_memory)
     else:
         for f in files:
             console.note(f"== {f.stem} ({profile} profile)")
-            runs.append(do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False))
+            runs.append(
+                do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False, None, max_memory)
+            )
     do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"), built=built)

@@ -15,6 +15,7 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
+from legbots_cli.execution.memory import ENV_CAP
 
 
 class RichProgress(runner.Progress):
@@ -57,9 +58,33 @@ class RichProgress(runner.Progress):
         if self.bar:
             self.bar.update(self.task, description=self._desc())
 
+    def note(self, message: str) -> None:
+        console.note(message)
+
     def stop(self) -> None:
         if self.bar:
             self.bar.stop()
+
+
+def failed_line(outcome: runner.RunOutcome) -> str:
+    """The one line a run with failed units ends with: the first failed unit and its error, how many, and the
+    command that runs them again."""
+    first = outcome.failed[0] if outcome.failed else {}
+    more = f" (and {len(outcome.failed) - 1} more)" if len(outcome.failed) > 1 else ""
+    return (
+        f"unit {first.get('unit_id')} failed: {first.get('error')}{more}; {len(outcome.failed)} of "
+        f"{outcome.n_units} units failed (see {outcome.path}/manifest.json); rerun them with: "
+        f"legbots run --resume {outcome.path}"
+    )
+
+
+MAX_MEMORY = typer.Option(
+    None,
+    "--max-memory",
+    envvar=ENV_CAP,
+    show_envvar=True,
+    help="Cap on each worker's resident memory, MB: a unit over it fails alone (exit 3), the machine is spared.",
+)
 
 
 def terminate_as_interrupt(signum: int, frame: object) -> None:
@@ -80,6 +105,7 @@ def do_run(
     resume: Path | None,
     quiet: bool,
     pool: runner.WorkerPool | None = None,
+    max_memory: float | None = None,
 ) -> Path:
     """Run one experiment (on `pool` if given) and print its run directory; exit 3 if a unit failed."""
     label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
@@ -98,12 +124,10 @@ def do_run(
         resume=resume,
         progress=RichProgress(label, enabled=not quiet),
         pool=pool,
+        max_memory_mb=max_memory,
     )
     if outcome.status != "complete":
-        console.error(
-            f"{len(outcome.failed)} of {outcome.n_units} units failed; see {outcome.path}/manifest.json; "
-            f"rerun them with: legbots run --resume {outcome.path}"
-        )
+        console.error(failed_line(outcome))
         console.out.print(str(outcome.path))
         raise typer.Exit(ExitStatus.UNIT_FAILED)
     console.note(f"{outcome.n_units} units ({outcome.n_run} run now) -> {outcome.path}")
@@ -132,6 +156,7 @@ def run(
         None, "--resume", help="Run only the missing units of this run directory (or run id)."
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    max_memory: float | None = MAX_MEMORY,
     dry_run: bool = typer.Option(False, "--dry-run", help="Print the units it would run and exit; write nothing."),
     gui: bool = typer.Option(
         False, "--gui", help="Watch the first unit in PyBullet's window (needs a display); writes nothing."
@@ -159,7 +184,21 @@ def run(
 
         watch(experiment, profile, seed, replicates, sets)
         return
-    do_run(experiment, out, profile, seed, replicates, sets, workers, executor, ray_address, resume, quiet)
+    do_run(
+        experiment,
+        out,
+        profile,
+        seed,
+        replicates,
+        sets,
+        workers,
+        executor,
+        ray_address,
+        resume,
+        quiet,
+        None,
+        max_memory,
+    )
 
 
 def dry_run_units(

@@ -30,13 +30,15 @@ def run_in_pool(
     workers: int,
     unit_workers: int = 1,
     pool: WorkerPool | None = None,
+    on_note: Callable[[str], None] = lambda msg: None,
 ) -> Iterator[dict[str, Any]]:
-    """Run units over a warm worker pool (the caller's, or one started for these units and closed after)."""
+    """Run units over a warm worker pool (the caller's, or one started for these units and closed after); a
+    worker that dies costs a retry of its unit (execution/pool.py), told to `on_note`."""
     if pool is not None:
-        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers)
+        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers, on_note)
         return
     with WorkerPool(workers, [task]) as own:
-        yield from own.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers)
+        yield from own.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers, on_note)
 
 
 def run_on_ray(

@@ -2,32 +2,65 @@
 
 On Linux the workers are forked from the manager once it has imported what the units need (the task modules,
 pybullet, numpy, pandas, pyarrow), so no worker imports anything and the pool's start costs milliseconds; other
-platforms spawn them (each imports the task modules once, in its initializer). `legbots reproduce` keeps one pool
-for all its experiments. Units are submitted longest first (by the task's `cost(params)`, else its episode
-count) so a long unit never starts last, and their records are handed back as they finish. Progress comes back
-through one queue, batched per worker. `close()` and `kill()` join every worker before they return, so a finished
-or interrupted command leaves no process behind in its process group.
+platforms spawn them (each imports the task modules once). `legbots reproduce` keeps one pool for all its
+experiments. Units are submitted longest first (by the task's `cost(params)`, else its episode count) so a long unit
+never starts last, and their records are handed back as they finish. Each worker talks to the manager over its own
+pipe (a unit to run; episode counts, batched; the unit's record).
+
+A worker that dies (SIGKILL from the OOM killer, a segfault in PyBullet) costs only its unit: the manager sees its
+process end, removes the unit's half-written folder, starts a new worker in its place and runs the unit again, once,
+with the same seed (the same result). If the unit's second worker dies too, the unit is failed with the signal
+named; every other unit goes on. A replacement is forked while the manager has one thread, spawned once it has more
+(a progress bar's), since forking a threaded process can deadlock the child. `close()` and `kill()` join every
+worker before they return, so a finished or interrupted command leaves no process behind in its process group.
 """
 
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
+import shutil
 import signal
 import sys
+import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
+from multiprocessing.connection import Connection
+from multiprocessing.connection import wait as wait_any
+from pathlib import Path
 from typing import Any
 
 from legbots_cli.contracts import Unit
+from legbots_cli.execution.memory import capped
 from legbots_cli.registry import load_task
 
 OnEpisodes = Callable[[int], None]
+OnNote = Callable[[str], None]
 PROGRESS_EVERY_S: float = 0.2  # a worker forwards its episode count at most this often, s
 JOIN_TIMEOUT_S: float = 10.0  # how long close/kill wait for one worker to exit, s
+POLL_S: float = 0.25  # the manager's longest wait between looks at its workers, s
+START_TIMEOUT_S: float = 120.0  # how long a new worker may take to say it is ready (a spawned one imports), s
+ATTEMPTS: int = 2  # runs of a unit whose worker died: the first and one retry
+MAX_IDLE_DEATHS: int = 20  # workers dying with no unit (e.g. at start) before the pool gives up
 
-_progress_queue: Any = None  # set in each worker by _init_worker
+
+_MANAGER_ENDS: set[Connection] = set()  # the manager's ends of its workers' pipes
+
+
+def _drop_manager_ends() -> None:
+    """In a forked child: close the inherited manager ends of other workers' pipes, so that a worker sees its
+    pipe close (and leaves) when the manager dies, however it dies."""
+    for c in list(_MANAGER_ENDS):
+        try:
+            os.close(c.fileno())
+        except OSError:
+            pass
+    _MANAGER_ENDS.clear()
+
+
+os.register_at_fork(after_in_child=_drop_manager_ends)
 
 
 def start_method() -> str:
@@ -45,27 +78,21 @@ def _preload(tasks: Iterable[str]) -> None:
             warm()
 
 
-def _init_worker(q: Any, tasks: tuple[str, ...]) -> None:
-    """Worker start: the manager alone handles Ctrl-C and SIGTERM (it stops the workers)."""
-    global _progress_queue
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    _progress_queue = q
-    if start_method() != "fork":
-        _preload(tasks)
+def signal_name(exitcode: int | None) -> str:
+    """How a worker process ended: `SIGKILL` for -9, `exit code 1` for 1."""
+    if exitcode is not None and exitcode < 0:
+        try:
+            return signal.Signals(-exitcode).name
+        except ValueError:
+            return f"signal {-exitcode}"
+    return f"exit code {exitcode}"
 
 
-def _ready() -> int:
-    import os
+class _PipeProgress:
+    """Sums a unit's episode counts and sends them to the manager at most every PROGRESS_EVERY_S (and at the end)."""
 
-    return os.getpid()
-
-
-class _BatchedProgress:
-    """Sums a unit's episode counts and forwards them at most every PROGRESS_EVERY_S (and at the end)."""
-
-    def __init__(self, q: Any) -> None:
-        self.q, self.n, self.last = q, 0, time.monotonic()
+    def __init__(self, conn: Connection) -> None:
+        self.conn, self.n, self.last = conn, 0, time.monotonic()
 
     def __call__(self, n: int) -> None:
         self.n += n
@@ -76,18 +103,57 @@ class _BatchedProgress:
 
     def flush(self) -> None:
         if self.n:
-            self.q.put(self.n)
+            self.conn.send(("eps", self.n))
             self.n = 0
 
 
-def _run_unit(task: str, unit: Unit, run_path: str, cache_dir: str | None, unit_workers: int) -> dict[str, Any]:
-    from legbots_cli.execution.worker import execute_unit
+def _worker_main(conn: Connection, tasks: tuple[str, ...], spawned: bool, max_memory_mb: float | None) -> None:
+    """A worker: run the units the manager sends until it sends None (or its pipe closes). The manager alone
+    handles Ctrl-C and SIGTERM (it stops the workers). A unit that went over the memory cap ends the worker after
+    its record is sent, so the memory goes back to the system; the manager starts a fresh one."""
+    from legbots_cli.execution.worker import execute_unit, failed_record
 
-    prog = _BatchedProgress(_progress_queue)
-    try:
-        return execute_unit(task, unit, run_path, cache_dir, prog, unit_workers)
-    finally:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    if spawned:
+        _preload(tasks)
+    conn.send(("ready", os.getpid()))
+    while True:
+        try:
+            msg = conn.recv()
+        except (EOFError, OSError):
+            return
+        if msg is None:
+            return
+        jid, task, unit, run_path, cache_dir, unit_workers = msg
+        prog = _PipeProgress(conn)
+        t0 = time.perf_counter()
+        try:
+            with capped(max_memory_mb) as mem:
+                rec = execute_unit(task, unit, run_path, cache_dir, prog, unit_workers)
+        except MemoryError as e:  # the watchdog fired outside the unit's own error handling
+            rec = failed_record(unit, e, t0)
         prog.flush()
+        over = bool(mem["over_cap"]) or str(rec.get("error", "")).startswith(("MemoryError", "MemoryCapExceeded"))
+        if rec["status"] != "complete" and over and max_memory_mb is not None:
+            rec["error"] = f"{rec['error']} (--max-memory {max_memory_mb:g} MB)"
+            rec["kind"] = "memory"
+        rec["pid"] = os.getpid()
+        if mem.get("peak_rss_mb") is not None:
+            rec["peak_rss_mb"] = round(float(mem["peak_rss_mb"]), 1)
+        conn.send(("done", jid, rec))
+        if over:
+            return
+
+
+@dataclass
+class _Worker:
+    """One worker process, its end of the pipe, and the job it runs (None: idle)."""
+
+    proc: Any
+    conn: Connection
+    job: int | None = None
+    pid: int | None = None
 
 
 def unit_cost(task: str, unit: Unit) -> float:
@@ -115,20 +181,28 @@ class Job:
 
 
 class WorkerPool:
-    """`workers` processes kept warm for the lifetime of a command (a context manager)."""
+    """`workers` processes kept warm for the lifetime of a command (a context manager).
 
-    def __init__(self, workers: int, tasks: Iterable[str] = ()) -> None:
+    `max_memory_mb`: the cap on each worker's resident memory (execution/memory.py); a unit over it fails cleanly."""
+
+    def __init__(self, workers: int, tasks: Iterable[str] = (), max_memory_mb: float | None = None) -> None:
         self.workers = max(1, int(workers))
         self.tasks = tuple(dict.fromkeys(tasks))
-        ctx = mp.get_context(start_method())
-        if ctx.get_start_method() == "fork":
+        self.max_memory_mb = max_memory_mb
+        self._ctx = mp.get_context(start_method())
+        if self._ctx.get_start_method() == "fork":
             _preload(self.tasks)
-        self._queue = ctx.SimpleQueue()  # put() writes to the pipe before it returns: nothing lags behind a result
-        self._pool = ProcessPoolExecutor(
-            max_workers=self.workers, mp_context=ctx, initializer=_init_worker, initargs=(self._queue, self.tasks)
-        )
         self._closed = False
-        wait([self._pool.submit(_ready) for _ in range(self.workers)])  # start them all now (before any thread)
+        self._idle_deaths = 0
+        self._live: list[_Worker] = []
+        try:
+            for _ in range(self.workers):  # start them all now (before any thread)
+                self._live.append(self._start_worker())
+            for w in self._live:
+                self._await_ready(w)
+        except BaseException:
+            self.kill()
+            raise
 
     def __enter__(self) -> WorkerPool:
         return self
@@ -141,10 +215,28 @@ class WorkerPool:
 
     def pids(self) -> list[int]:
         """Process ids of the live workers."""
-        return [p.pid for p in self._processes() if p.pid is not None]
+        return [w.proc.pid for w in self._live if w.proc.pid is not None]
 
-    def _processes(self) -> list[Any]:
-        return list((getattr(self._pool, "_processes", None) or {}).values())
+    def _start_worker(self) -> _Worker:
+        """Fork a worker (spawn one if this process has threads: a fork would copy their held locks)."""
+        ctx = self._ctx
+        if ctx.get_start_method() == "fork" and threading.active_count() > 1:
+            ctx = mp.get_context("spawn")
+        spawned = ctx.get_start_method() != "fork"
+        mine, theirs = ctx.Pipe(duplex=True)
+        _MANAGER_ENDS.add(mine)
+        proc = ctx.Process(  # type: ignore[attr-defined]
+            target=_worker_main, args=(theirs, self.tasks, spawned, self.max_memory_mb), daemon=True
+        )
+        proc.start()
+        theirs.close()
+        return _Worker(proc, mine)
+
+    def _await_ready(self, w: _Worker) -> None:
+        if not w.conn.poll(START_TIMEOUT_S):
+            raise RuntimeError(f"a pool worker did not start within {START_TIMEOUT_S:g} s")
+        kind, pid = w.conn.recv()
+        w.pid = pid
 
     def run_units(
         self,
@@ -154,63 +246,140 @@ class WorkerPool:
         cache_dir: str | None,
         on_episodes: OnEpisodes,
         unit_workers: int = 1,
+        on_note: OnNote = lambda msg: None,
     ) -> Iterator[dict[str, Any]]:
         """Run units longest first (each may use `unit_workers` processes, execution.runner.plan_workers); yield
         each unit's status record as soon as it finishes."""
         jobs = [Job(task, u, run_path, cache_dir, unit_workers, None) for u in longest_first(task, units)]
-        for _, rec in self.run_jobs(jobs, on_episodes):
+        for _, rec in self.run_jobs(jobs, on_episodes, on_note):
             yield rec
 
-    def run_jobs(self, jobs: list[Job], on_episodes: OnEpisodes) -> Iterator[tuple[Any, dict[str, Any]]]:
+    def run_jobs(
+        self, jobs: list[Job], on_episodes: OnEpisodes, on_note: OnNote = lambda msg: None
+    ) -> Iterator[tuple[Any, dict[str, Any]]]:
         """Queue every job in the given order (units of several runs may be mixed; `runner.run_experiments`);
-        yield (job.tag, status record) as each finishes."""
+        yield (job.tag, status record) as each finishes. A job whose worker died is run again once, first in the
+        queue; `on_note` hears of it. A record of a retried unit carries `worker_deaths` (the signals)."""
         if self._closed:
             raise RuntimeError("the worker pool is closed")
-        pending: dict[Future, Any] = {
-            self._pool.submit(_run_unit, j.task, j.unit, j.run_path, j.cache_dir, j.unit_workers): j.tag for j in jobs
-        }
+        queue: deque[int] = deque(range(len(jobs)))
+        deaths: dict[int, list[str]] = {}
         try:
-            while pending:
-                done, _ = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)
-                self._drain(on_episodes)
-                for f in done:
-                    yield pending.pop(f), f.result()
-            self._drain(on_episodes)
-        except BaseException:  # Ctrl-C / SIGTERM / a broken worker: stop and reap the workers now
+            while queue or any(w.job is not None for w in self._live):
+                for w in self._live:
+                    if w.job is None and queue:
+                        w.job = queue.popleft()
+                        j = jobs[w.job]
+                        w.conn.send((w.job, j.task, j.unit, j.run_path, j.cache_dir, j.unit_workers))
+                wait_any([w.conn for w in self._live] + [w.proc.sentinel for w in self._live], POLL_S)
+                finished: list[tuple[int, dict[str, Any]]] = []
+                for w in list(self._live):
+                    finished += self._read(w, on_episodes)
+                    if w.proc.is_alive():
+                        continue
+                    finished += self._read(w, on_episodes)  # a record sent just before it ended counts
+                    pid, how = w.pid, signal_name(w.proc.exitcode)
+                    lost = self._bury(w)
+                    if lost is None:
+                        continue
+                    j = jobs[lost]
+                    _remove_partial(j, pid)
+                    deaths.setdefault(lost, []).append(how)
+                    if len(deaths[lost]) < ATTEMPTS:
+                        queue.appendleft(lost)
+                        on_note(
+                            f"worker {pid} died ({how}) running unit {j.unit.unit_id}; "
+                            "a new worker runs it again (same seed)"
+                        )
+                    else:
+                        finished.append((lost, _died_record(j.unit, deaths[lost])))
+                for jid, rec in finished:
+                    if jid in deaths:
+                        rec["worker_deaths"] = list(deaths[jid])
+                    yield jobs[jid].tag, rec
+        except BaseException:  # Ctrl-C / SIGTERM / an error: stop and reap the workers now
             self.kill()
             raise
 
-    def _drain(self, on_episodes: OnEpisodes) -> None:
+    def _read(self, w: _Worker, on_episodes: OnEpisodes) -> list[tuple[int, dict[str, Any]]]:
+        """Every message waiting on a worker's pipe: episode counts go to `on_episodes`; its finished record."""
+        out: list[tuple[int, dict[str, Any]]] = []
         try:
-            while not self._queue.empty():
-                on_episodes(self._queue.get())
-        except (EOFError, OSError, ValueError):
-            return
+            while w.conn.poll():
+                msg = w.conn.recv()
+                if msg[0] == "eps":
+                    on_episodes(msg[1])
+                elif msg[0] == "done":
+                    out.append((msg[1], msg[2]))
+                    if w.job == msg[1]:
+                        w.job = None
+        except (EOFError, OSError):
+            pass
+        return out
+
+    def _bury(self, w: _Worker) -> int | None:
+        """Join a dead worker, put a new one in its place; the job it had not finished (None if idle)."""
+        w.proc.join(JOIN_TIMEOUT_S)
+        _close(w.conn)
+        lost, w.job = w.job, None
+        if lost is None and w.proc.exitcode != 0:  # 0: it left on purpose (over the memory cap)
+            self._idle_deaths += 1
+            if self._idle_deaths > MAX_IDLE_DEATHS:
+                raise RuntimeError(f"pool workers keep dying ({signal_name(w.proc.exitcode)})")
+        fresh = self._start_worker()
+        self._live[self._live.index(w)] = fresh
+        self._await_ready(fresh)
+        return lost
 
     def close(self) -> None:
         """Let the workers finish and join them."""
         if self._closed:
             return
         self._closed = True
-        self._pool.shutdown(wait=True)
-        self._close_queue()
+        for w in self._live:
+            try:
+                w.conn.send(None)
+            except OSError:
+                pass
+        for w in self._live:
+            w.proc.join(JOIN_TIMEOUT_S)
+        self.kill(force=True)
 
-    def kill(self) -> None:
+    def kill(self, force: bool = False) -> None:
         """Terminate the workers (their units in flight are lost) and join them before returning."""
-        if self._closed:
+        if self._closed and not force:
             return
         self._closed = True
-        procs = self._processes()
-        for p in procs:
-            if p.is_alive():
-                p.terminate()
-        self._pool.shutdown(wait=False, cancel_futures=True)
-        for p in procs:
-            p.join(JOIN_TIMEOUT_S)
-            if p.is_alive():
-                p.kill()
-                p.join(JOIN_TIMEOUT_S)
-        self._close_queue()
+        for w in self._live:
+            if w.proc.is_alive():
+                w.proc.terminate()
+        for w in self._live:
+            w.proc.join(JOIN_TIMEOUT_S)
+            if w.proc.is_alive():
+                w.proc.kill()
+                w.proc.join(JOIN_TIMEOUT_S)
+            _close(w.conn)
 
-    def _close_queue(self) -> None:
-        self._queue.close()
+
+def _close(conn: Connection) -> None:
+    _MANAGER_ENDS.discard(conn)
+    conn.close()
+
+
+def _remove_partial(job: Job, pid: int | None) -> None:
+    """The half-written folder a dead worker left for its unit (results/rundir.py names it .tmp-<unit>-<pid>)."""
+    if pid is not None:
+        shutil.rmtree(Path(job.run_path) / "units" / f".tmp-{job.unit.unit_id}-{pid}", ignore_errors=True)
+
+
+def _died_record(unit: Unit, deaths: list[str]) -> dict[str, Any]:
+    """The failed record of a unit whose every worker died."""
+    return {
+        "unit_id": unit.unit_id,
+        "index": unit.index,
+        "status": "failed",
+        "error": f"its worker died twice ({' then '.join(deaths)}); retried once with the same seed",
+        "kind": "worker died",
+        "worker_deaths": list(deaths),
+        "wall_s": None,
+    }

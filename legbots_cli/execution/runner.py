@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 import socket
 from collections.abc import Callable
 from contextlib import ExitStack
@@ -15,6 +16,8 @@ from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.config.paths import project_root
 from legbots_cli.contracts import Unit
 from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_ray
+from legbots_cli.execution.faults import RunFailed, is_output_error, output_error, output_message, reserve_bytes
+from legbots_cli.execution.memory import check_cap
 from legbots_cli.execution.pool import Job, WorkerPool, longest_first
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.registry import load_task
@@ -42,6 +45,7 @@ class Progress:
     def start(self, total_units: int, total_episodes: int, done_units: int, done_episodes: int) -> None: ...
     def episodes(self, n: int) -> None: ...
     def unit_done(self, record: dict[str, Any]) -> None: ...
+    def note(self, message: str) -> None: ...
     def stop(self) -> None: ...
 
 
@@ -91,6 +95,7 @@ def run_experiment(
     resume: Path | None = None,
     progress: Progress | None = None,
     pool: WorkerPool | None = None,
+    max_memory_mb: float | None = None,
 ) -> RunOutcome:
     """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
 
@@ -99,8 +104,25 @@ def run_experiment(
     run another live process is writing is refused before its manifest is touched.
 
     `pool`: a warm WorkerPool to run the units on (reused across runs, e.g. by `reproduce`); without one, a run
-    whose plan needs a pool starts its own and joins its workers before returning."""
+    whose plan needs a pool starts its own and joins its workers before returning. `max_memory_mb`: the cap on
+    each worker's resident memory (execution/memory.py); it runs the units in worker processes even with one
+    worker, so that a unit over it fails alone.
+
+    A full disk or an output folder that cannot be written stops the run: its workers are stopped, temp folders
+    removed, the manifest marked failed (resumable) and RunFailed raised with one line naming the folder (and the
+    space the rest of the run needs)."""
     progress = progress or Progress()
+    if max_memory_mb is not None:
+        try:
+            check_cap(max_memory_mb)
+        except ValueError as e:
+            raise ConfigError(str(e), field="--max-memory") from None
+        if executor in ("process", "ray"):
+            raise ConfigError(
+                f"--max-memory needs the pool executor (units in worker processes), not {executor}",
+                field="--max-memory",
+            )
+        executor = "pool"
     with ExitStack() as held:  # the run lock, released however this call ends
         if resume is not None:
             exp, rd, lock = _reopen(resolve_resume(resume, out))  # goes on with this call's workers (plan_workers)
@@ -125,6 +147,7 @@ def run_experiment(
             progress,
             held,
             pool,
+            max_memory_mb,
         )
 
 
@@ -143,6 +166,7 @@ class _Active:
     plan: WorkerPlan
     failed: list[dict[str, Any]] = field(default_factory=list)
     n_run: int = 0
+    notes: list[str] = field(default_factory=list)  # what resume repaired, for the caller to show
 
 
 def _begin(
@@ -173,12 +197,19 @@ def _begin(
             "seed": seed,
             "replicates": replicates,
         }
-        rd = RunDir.create(
-            run_path,
-            _manifest(exp, run_path.name, units, invocation),
-            exp.resolved_dict(),
-            Path(exp.path).read_text(encoding="utf-8"),
-        )
+        try:
+            rd = RunDir.create(
+                run_path,
+                _manifest(exp, run_path.name, units, invocation),
+                exp.resolved_dict(),
+                Path(exp.path).read_text(encoding="utf-8"),
+            )
+            rd.reserve(reserve_bytes((rd.path / "manifest.json").stat().st_size))
+        except OSError as e:  # nothing to resume: the half-made folder goes
+            shutil.rmtree(run_path, ignore_errors=True)
+            if is_output_error(e):
+                raise RunFailed(output_message(e, run_path.parent, None)) from None
+            raise
     manifest = rd.read_manifest()
     known = [u["unit_id"] for u in manifest["units"]]
     if known != [u.unit_id for u in units]:
@@ -186,11 +217,25 @@ def _begin(
             "the run's units no longer match its experiment (code or file changed); start a new run",
             file=str(rd.path / "manifest.json"),
         )
-    rd.clean_temp()
+    notes = []
+    if resume is not None:
+        stale = rd.clean_temp()
+        if stale:
+            notes.append(f"removed {len(stale)} temp file(s) a killed run left")
+        damaged = rd.repair([u.unit_id for u in units])
+        for uid, why in damaged.items():
+            notes.append(f"unit {uid} runs again: {why}")
+        try:
+            rd.reserve(reserve_bytes((rd.path / "manifest.json").stat().st_size))
+        except OSError as e:
+            if is_output_error(e):
+                raise RunFailed(output_message(e, rd.path, rd.path)) from None
+            raise
     todo = [u for u in units if not rd.is_done(u.unit_id)]
     plan = plan_workers(workers, len(todo), executor)
     eps = {u.unit_id: task.episodes(u.params) for u in units}
     manifest["status"] = "running"
+    manifest.pop("error", None)  # a full disk's line, from the run this one resumes
     manifest.setdefault("resumed_utc", [])
     if resume is not None:
         manifest["resumed_utc"].append(utc_now())
@@ -198,10 +243,11 @@ def _begin(
     rd.write_manifest(manifest)
     by_id = {u["unit_id"]: u for u in manifest["units"]}
     for u in units:
-        if rd.is_done(u.unit_id):
-            by_id[u.unit_id]["status"] = "complete"
+        by_id[u.unit_id]["status"] = "complete" if rd.is_done(u.unit_id) else by_id[u.unit_id]["status"]
+        if by_id[u.unit_id]["status"] == "complete" and not rd.is_done(u.unit_id):  # repaired: to run again
+            by_id[u.unit_id]["status"] = "pending"
     cache_dir = str(out / "cache") if resume is None else str(rd.path.resolve().parents[1] / "cache")
-    return _Active(exp, rd, units, todo, manifest, by_id, eps, cache_dir, plan)
+    return _Active(exp, rd, units, todo, manifest, by_id, eps, cache_dir, plan, notes=notes)
 
 
 def _record(a: _Active, rec: dict[str, Any], progress: Progress) -> None:
@@ -210,6 +256,9 @@ def _record(a: _Active, rec: dict[str, Any], progress: Progress) -> None:
     entry = a.by_id[rec["unit_id"]]
     entry["status"] = rec["status"]
     entry["wall_s"] = rec.get("wall_s")
+    for key in ("peak_rss_mb", "worker_deaths"):  # provenance: the worker's peak memory, the signals it survived
+        if rec.get(key) is not None:
+            entry[key] = rec[key]
     if rec["status"] != "complete":
         entry["error"] = rec.get("error")
         a.failed.append(rec)
@@ -217,17 +266,55 @@ def _record(a: _Active, rec: dict[str, Any], progress: Progress) -> None:
     a.rd.write_manifest(a.manifest)
 
 
-def _fail(a: _Active) -> None:
+def _fail(a: _Active, error: BaseException | None = None) -> BaseException | None:
+    """Mark a run failed after `error` (its workers already stopped): remove its temp folders, write the manifest
+    (a full disk first gives back the space reserved for this). Returns what to raise: RunFailed with one line
+    for an output error, else `error` itself."""
+    try:
+        a.rd.clean_temp()
+    except OSError:
+        pass
+    message = None
+    if isinstance(error, OSError) and is_output_error(error):
+        a.rd.release_reserve()
+        message = output_message(error, a.rd.path, a.rd.path, _space_needed(a))
+    elif isinstance(error, RunFailed):
+        message = str(error)
     a.manifest["status"], a.manifest["ended_utc"] = "failed", utc_now()
-    a.rd.write_manifest(a.manifest)
+    if message is not None:
+        a.manifest["error"] = message
+    try:
+        a.rd.write_manifest(a.manifest)
+    except OSError:
+        if message is not None:
+            message += " (the manifest could not be updated: it still says running; resume works the same)"
+    return RunFailed(message) if message is not None else error
+
+
+def _space_needed(a: _Active) -> int | None:
+    """Bytes the rest of a run needs, from its finished units: the folders of the units left, their tables once
+    more in the merged tables, and the reserve. None before any unit finished."""
+    done = [u.unit_id for u in a.units if a.rd.is_done(u.unit_id)]
+    if not done:
+        return None
+    sizes = [a.rd.unit_bytes(uid) for uid in done]
+    per_unit, tables = sum(s for s, _ in sizes) / len(done), sum(t for _, t in sizes) / len(done)
+    manifest = (a.rd.path / "manifest.json").stat().st_size if (a.rd.path / "manifest.json").exists() else 0
+    return int(per_unit * (len(a.units) - len(done)) + tables * len(a.units) + reserve_bytes(manifest))
 
 
 def _end(a: _Active, status: str) -> RunOutcome:
-    """Seal a run: merge its tables (when complete) and write its final manifest."""
+    """Seal a run: merge its tables (when complete) and write its final manifest. A unit table that no longer
+    reads back is RunFailed (the manifest marked failed; `--resume` runs the unit again)."""
     if status != "interrupted" and a.failed:
         status = "failed"
     if status == "complete":
-        a.manifest["tables"] = a.rd.merge_tables([u.unit_id for u in a.units])
+        try:
+            a.manifest["tables"] = a.rd.merge_tables([u.unit_id for u in a.units])
+        except ConfigError as e:
+            raise RunFailed(
+                f"{e.file}: {e.message}; resume to run its unit again: legbots run --resume {a.rd.path}"
+            ) from None
     a.manifest["status"] = status
     a.manifest["ended_utc"] = utc_now()
     a.rd.write_manifest(a.manifest)
@@ -250,29 +337,37 @@ def _run(
     progress: Progress,
     held: ExitStack,
     pool: WorkerPool | None,
+    max_memory_mb: float | None = None,
 ) -> RunOutcome:
     a = _begin(exp, rd, path, out, profile, overrides, seed, replicates, workers, executor, resume, held)
+    for n in a.notes:
+        progress.note(n)
     own_pool = None
-    if pool is None and a.plan.executor == "pool":
-        own_pool = pool = WorkerPool(a.plan.pool_size, [exp.task])  # before the progress bar's thread starts
+    if pool is None and a.plan.executor == "pool":  # before the progress bar's thread starts
+        own_pool = pool = WorkerPool(a.plan.pool_size, [exp.task], max_memory_mb=max_memory_mb)
     done = [u for u in a.units if a.rd.is_done(u.unit_id)]
     progress.start(len(a.units), sum(a.eps.values()), len(done), sum(a.eps[u.unit_id] for u in done))
     status = "complete"
     try:
         stream = _stream(exp.task, a.todo, str(a.rd.path), a.cache_dir, progress, a.plan, ray_address, a.eps, pool)
         for rec in stream:
+            if rec.get("kind") == "output":  # a full disk or an unwritable folder: stop here
+                raise output_error(rec)
             _record(a, rec, progress)
+        outcome = _end(a, status)
     except KeyboardInterrupt:
         status = "interrupted"
-    except BaseException:
-        _fail(a)
-        raise
+    except BaseException as e:
+        status = "failed"
+        if pool is not None:
+            pool.kill()  # no worker writes into the run while it is marked failed
+        raise (_fail(a, e) or e) from None
     finally:
         progress.stop()
         if own_pool is not None:
             own_pool.close() if status == "complete" else own_pool.kill()
-    outcome = _end(a, status)
     if status == "interrupted":
+        _end(a, status)
         raise KeyboardInterrupt(str(a.rd.path))
     return outcome
 
@@ -305,6 +400,7 @@ def run_experiments(
         progress.start(sum(len(a.units) for a in actives), sum(sum(a.eps.values()) for a in actives), 0, 0)
         outcomes: dict[int, RunOutcome] = {}
         status = "complete"
+        where = 0  # the run whose unit came in last
         try:
             for i, a in enumerate(actives):
                 if not a.todo:
@@ -315,19 +411,26 @@ def run_experiments(
                 for i, a in enumerate(actives)
                 for u in longest_first(a.exp.task, a.todo)
             ]
-            for i, rec in pool.run_jobs(jobs, progress.episodes):
-                a = actives[i]
+            for i, rec in pool.run_jobs(jobs, progress.episodes, progress.note):
+                a, where = actives[i], i
+                if rec.get("kind") == "output":  # a full disk or an unwritable folder: stop every run here
+                    raise output_error(rec)
                 _record(a, rec, progress)
                 if a.n_run == len(a.todo):
                     outcomes[i] = _end(a, "complete")
                     on_done(outcomes[i])
         except KeyboardInterrupt:
             status = "interrupted"
-        except BaseException:
-            for i, a in enumerate(actives):
-                if i not in outcomes:
-                    _fail(a)
-            raise
+        except BaseException as e:
+            pool.kill()  # no worker writes into a run while it is marked failed
+            unsealed = sorted((i for i in range(len(actives)) if i not in outcomes), key=lambda i: i != where)
+            raised: BaseException = e
+            for k, i in enumerate(unsealed):  # the run it happened in first: the message names it
+                r = _fail(actives[i], e if k == 0 else raised)
+                raised = (r or e) if k == 0 else raised
+            if isinstance(raised, RunFailed) and len(unsealed) > 1:
+                raised = RunFailed(f"{raised} (and {len(unsealed) - 1} more unsealed runs under {out}/)")
+            raise raised from None
         finally:
             progress.stop()
         if status == "interrupted":
@@ -377,7 +480,7 @@ def _stream(
         yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes, plan.unit_workers)
     else:
         yield from run_in_pool(
-            task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers, pool
+            task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers, pool, progress.note
         )
 
 

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.execution.faults import DISK_FULL, UNWRITABLE
 from legbots_cli.registry import load_task
 from legbots_cli.results.rundir import RunDir
 
@@ -40,20 +41,33 @@ def execute_unit(
             "status": "complete",
             "rows": {k: int(len(v)) for k, v in out.tables.items()},
         }
-        RunDir(Path(run_path)).write_unit(
-            unit,
-            out,
-            {**meta, "replicate": unit.replicate, "seed": unit.seed, "condition": dict(unit.condition)},
-            renames=getattr(task, "CONDITION_COLUMNS", None),
-        )
+        try:
+            RunDir(Path(run_path)).write_unit(
+                unit,
+                out,
+                {**meta, "replicate": unit.replicate, "seed": unit.seed, "condition": dict(unit.condition)},
+                renames=getattr(task, "CONDITION_COLUMNS", None),
+            )
+        except OSError as e:
+            return failed_record(unit, e, t0, writing=True)
         meta["wall_s"] = round(time.perf_counter() - t0, 3)
         return meta
     except Exception as e:  # a failed unit is recorded, the run goes on
-        return {
-            "unit_id": unit.unit_id,
-            "index": unit.index,
-            "status": "failed",
-            "error": f"{type(e).__name__}: {e}",
-            "traceback": traceback.format_exc(limit=8),
-            "wall_s": round(time.perf_counter() - t0, 3),
-        }
+        return failed_record(unit, e, t0)
+
+
+def failed_record(unit: Unit, e: BaseException, t0: float, writing: bool = False) -> dict[str, Any]:
+    """The status record of a unit that raised `e`. An output error is marked `kind: output` with its errno and
+    file, so the runner stops the run instead of failing unit after unit: a full disk (or quota) wherever it
+    happened, an unwritable folder (`writing`: while the unit's folder was written)."""
+    rec: dict[str, Any] = {
+        "unit_id": unit.unit_id,
+        "index": unit.index,
+        "status": "failed",
+        "error": f"{type(e).__name__}: {e}",
+        "traceback": traceback.format_exc(limit=8),
+        "wall_s": round(time.perf_counter() - t0, 3),
+    }
+    if isinstance(e, OSError) and (e.errno in DISK_FULL or (writing and e.errno in UNWRITABLE)):
+        rec.update(kind="output", errno=e.errno, strerror=e.strerror, filename=str(e.filename or ""))
+    return rec

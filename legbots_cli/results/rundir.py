@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import datetime as dt
+import hashlib
+import json
 import os
 import shutil
 from collections.abc import Mapping
@@ -20,6 +22,11 @@ from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, w
 from legbots_cli.results.manifest import load_manifest, read_table
 
 UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means the unit is complete
+RESERVE = ".reserve"  # space set aside in a run folder to record a full disk in the manifest
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
 
 
 def identity_columns(unit: Unit, renames: Mapping[str, str] | None = None) -> dict[str, Any]:
@@ -132,29 +139,101 @@ class RunDir:
         self, unit: Unit, out: UnitOutput, meta: dict[str, Any], renames: Mapping[str, str] | None = None
     ) -> None:
         """Write a unit's tables (identity columns added here, once for every task) and blobs into a temp folder,
-        then rename it into place. `renames`: the task's CONDITION_COLUMNS (grid knob -> column name)."""
+        then rename it into place; `unit.json` (written last) holds each file's SHA-256, so that a resume can tell
+        a unit whose files no longer read back (`damage`). A write that fails (a full disk) removes its temp folder
+        and raises. `renames`: the task's CONDITION_COLUMNS (grid knob -> column name)."""
         ids = identity_columns(unit, renames)
         final = self.unit_dir(unit.unit_id)
         tmp = self.units_dir / f".tmp-{unit.unit_id}-{os.getpid()}"
         if tmp.exists():
             shutil.rmtree(tmp)
         tmp.mkdir()
-        for name, df in sorted(out.tables.items()):
-            df = with_identity(df, ids)
-            if "seed" in df.columns:  # the unit's seed, whoever wrote it: uint64 (int64/uint64 frames merge as float)
-                df["seed"] = np.full(len(df), np.uint64(unit.seed), dtype=np.uint64)
-            write_parquet(tmp / f"{name}.parquet", df)
-        for name, data in sorted(out.blobs.items()):
-            write_bytes(tmp / name, data)
-        write_json(tmp / UNIT_DONE, meta)
-        if final.exists():  # a stale incomplete folder from a killed run
-            shutil.rmtree(final)
-        os.replace(tmp, final)
+        try:
+            files: dict[str, str] = {}
+            for name, df in sorted(out.tables.items()):
+                df = with_identity(df, ids)
+                if (
+                    "seed" in df.columns
+                ):  # the unit's seed, whoever wrote it: uint64 (int64/uint64 frames merge as float)
+                    df["seed"] = np.full(len(df), np.uint64(unit.seed), dtype=np.uint64)
+                write_parquet(tmp / f"{name}.parquet", df)
+                files[f"{name}.parquet"] = _sha256((tmp / f"{name}.parquet").read_bytes())
+            for name, data in sorted(out.blobs.items()):
+                write_bytes(tmp / name, data)
+                files[name] = _sha256(data)
+            write_json(tmp / UNIT_DONE, {**meta, "files": files})
+            if final.exists():  # a stale incomplete folder from a killed run
+                shutil.rmtree(final)
+            os.replace(tmp, final)
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
 
-    def clean_temp(self) -> None:
-        """Remove the temp folders that killed workers left behind."""
-        for p in self.units_dir.glob(".tmp-*"):
-            shutil.rmtree(p, ignore_errors=True)
+    def damage(self, unit_id: str) -> str | None:
+        """Why a complete unit's files do not read back (None: they do): unit.json unreadable, a file missing,
+        or its bytes not the ones written (SHA-256 in unit.json). A unit written before the hashes were recorded
+        is checked by reading each table back and counting its rows."""
+        d = self.unit_dir(unit_id)
+        try:
+            meta = json.loads((d / UNIT_DONE).read_text(encoding="utf-8"))
+            if not isinstance(meta, dict):
+                raise ValueError
+        except (OSError, ValueError):
+            return f"{UNIT_DONE} does not read back"
+        files = meta.get("files")
+        if isinstance(files, dict):
+            for name, digest in files.items():
+                try:
+                    data = (d / str(name)).read_bytes()
+                except OSError:
+                    return f"{name} is missing"
+                if _sha256(data) != digest:
+                    return f"{name} is not the file written (truncated or corrupt)"
+            return None
+        for name, rows in (meta.get("rows") or {}).items():
+            try:
+                n = len(read_table(d / f"{name}.parquet"))
+            except ConfigError:
+                return f"{name}.parquet does not read back (missing, truncated or corrupt)"
+            if n != rows:
+                return f"{name}.parquet has {n} rows, not {rows}"
+        return None
+
+    def repair(self, unit_ids: list[str]) -> dict[str, str]:
+        """Remove the folders of complete units whose files do not read back (they run again); unit -> why."""
+        bad = {}
+        for uid in unit_ids:
+            if self.is_done(uid):
+                why = self.damage(uid)
+                if why is not None:
+                    shutil.rmtree(self.unit_dir(uid), ignore_errors=True)
+                    bad[uid] = why
+        return bad
+
+    def clean_temp(self) -> list[Path]:
+        """Remove what killed writers left behind: unit temp folders (.tmp-*) and atomic-write temp files
+        (.<name>.<random>.tmp) in the run and units folders; the paths removed."""
+        gone = []
+        for p in [*self.units_dir.glob(".tmp-*"), *self.path.glob(".*.tmp"), *self.units_dir.glob(".*.tmp")]:
+            if p.is_dir() and not p.is_symlink():
+                shutil.rmtree(p, ignore_errors=True)
+            else:
+                p.unlink(missing_ok=True)
+            gone.append(p)
+        return gone
+
+    def unit_bytes(self, unit_id: str) -> tuple[int, int]:
+        """Bytes a unit's folder takes: all its files, and its tables alone."""
+        files = [f for f in self.unit_dir(unit_id).iterdir() if f.is_file()]
+        return sum(f.stat().st_size for f in files), sum(f.stat().st_size for f in files if f.suffix == ".parquet")
+
+    def reserve(self, nbytes: int) -> None:
+        """Set aside `nbytes` in the run folder (RESERVE), so that a full disk still leaves room to mark the
+        manifest failed (`release_reserve` first). OSError if the disk has not that much."""
+        write_bytes(self.path / RESERVE, b"\0" * nbytes)
+
+    def release_reserve(self) -> None:
+        (self.path / RESERVE).unlink(missing_ok=True)
 
     def merge_tables(self, unit_ids_in_order: list[str]) -> list[str]:
         """Concatenate every unit's tables, in unit order, into run-level Parquet files."""
