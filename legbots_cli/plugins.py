@@ -29,6 +29,7 @@ NXT = Plugin(
         ),
         "scaling": BenchEntry("legbots_cli.bench.scaling:bench_scaling"),
         "reproduce": BenchEntry("legbots_cli.bench.scaling:bench_reproduce", {"profile": "quick"}),
+        "memory": BenchEntry("legbots_cli.bench.memory:bench_memory", {"profile": "quick", "workers": 2}),
         "table2": BenchEntry(
             "legbots_cli.bench.experiments:bench_experiment", {"name": "table2_learning_rate", "replicates": 10}
         ),

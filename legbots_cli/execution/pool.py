@@ -226,7 +226,7 @@ class WorkerPool:
         mine, theirs = ctx.Pipe(duplex=True)
         _MANAGER_ENDS.add(mine)
         proc = ctx.Process(  # type: ignore[attr-defined]
-            target=_worker_main, args=(theirs, self.tasks, spawned, self.max_memory_mb), daemon=True
+            target=_worker_main, args=(theirs, self.tasks, spawned, self.max_memory_mb)
         )
         proc.start()
         theirs.close()

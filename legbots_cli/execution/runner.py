@@ -317,6 +317,7 @@ def _end(a: _Active, status: str) -> RunOutcome:
             ) from None
     a.manifest["status"] = status
     a.manifest["ended_utc"] = utc_now()
+    a.rd.release_reserve()  # its space was for this last write (a resume sets it aside again)
     a.rd.write_manifest(a.manifest)
     return RunOutcome(path=a.rd.path, status=status, n_units=len(a.units), n_run=a.n_run, failed=a.failed)
 

@@ -223,9 +223,9 @@ class RunDir:
         return gone
 
     def unit_bytes(self, unit_id: str) -> tuple[int, int]:
-        """Bytes a unit's folder takes: all its files, and its tables alone."""
-        files = [f for f in self.unit_dir(unit_id).iterdir() if f.is_file()]
-        return sum(f.stat().st_size for f in files), sum(f.stat().st_size for f in files if f.suffix == ".parquet")
+        """Bytes a unit's folder takes on disk (its files' blocks, or sizes if larger): all of it, its tables."""
+        sizes = {f: max(f.stat().st_size, f.stat().st_blocks * 512) for f in self.unit_dir(unit_id).iterdir()}
+        return sum(sizes.values()), sum(n for f, n in sizes.items() if f.suffix == ".parquet")
 
     def reserve(self, nbytes: int) -> None:
         """Set aside `nbytes` in the run folder (RESERVE), so that a full disk still leaves room to mark the

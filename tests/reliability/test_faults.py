@@ -139,9 +139,11 @@ def test_reproduce_stream_survives_a_killed_worker(tmp_path: Path) -> None:
         outs = run_experiments(files, tmp_path / "s", pool, progress=Notes())
     t.join()
     assert [o.status for o in outs] == ["complete", "complete"]
-    (uid, pid), = killed
+    ((uid, pid),) = killed
     assert any(f"worker {pid} died (SIGKILL) running unit {uid}" in n for n in notes)
-    deaths = [u for o in outs for u in json.loads((o.path / "manifest.json").read_text())["units"] if "worker_deaths" in u]
+    deaths = [
+        u for o in outs for u in json.loads((o.path / "manifest.json").read_text())["units"] if "worker_deaths" in u
+    ]
     assert [u["unit_id"] for u in deaths] == [uid]
     for f, o in zip(files, outs, strict=True):
         one = run_experiment(f, tmp_path / "one", workers=1)
