@@ -136,12 +136,14 @@ def _worker_main(conn: Connection, tasks: tuple[str, ...], spawned: bool, max_me
         prog.flush()
         over = bool(mem["over_cap"]) or str(rec.get("error", "")).startswith(("MemoryError", "MemoryCapExceeded"))
         if rec["status"] != "complete" and over and max_memory_mb is not None:
-            rec["error"] = f"{rec['error']} (--max-memory {max_memory_mb:g} MB)"
+            watchdog = str(rec.get("error", "")).startswith("MemoryCapExceeded")
+            why = "" if watchdog else "an allocation over the address-space backstop of "
+            rec["error"] = f"{rec['error']} ({why}--max-memory {max_memory_mb:g} MB)"
             rec["kind"] = "memory"
         rec["pid"] = os.getpid()
         if mem.get("peak_rss_mb") is not None:
             rec["peak_rss_mb"] = round(float(mem["peak_rss_mb"]), 1)
-        conn.send(("done", jid, rec))
+        conn.send(("done", jid, rec, over))  # over: it leaves now, and takes no more units
         if over:
             return
 
@@ -154,6 +156,7 @@ class _Worker:
     conn: Connection
     job: int | None = None
     pid: int | None = None
+    leaving: bool = False  # it said it leaves (over the memory cap): no more units for it
 
 
 def unit_cost(task: str, unit: Unit) -> float:
@@ -267,10 +270,13 @@ class WorkerPool:
         try:
             while queue or any(w.job is not None for w in self._live):
                 for w in self._live:
-                    if w.job is None and queue:
+                    if w.job is None and queue and not w.leaving:
                         w.job = queue.popleft()
                         j = jobs[w.job]
-                        w.conn.send((w.job, j.task, j.unit, j.run_path, j.cache_dir, j.unit_workers))
+                        try:
+                            w.conn.send((w.job, j.task, j.unit, j.run_path, j.cache_dir, j.unit_workers))
+                        except OSError:  # it died meanwhile: its death, below, gives the job back
+                            pass
                 wait_any([w.conn for w in self._live] + [w.proc.sentinel for w in self._live], POLL_S)
                 finished: list[tuple[int, dict[str, Any]]] = []
                 for w in list(self._live):
@@ -292,7 +298,7 @@ class WorkerPool:
                             "a new worker runs it again (same seed)"
                         )
                     else:
-                        finished.append((lost, _died_record(j.unit, deaths[lost])))
+                        finished.append((lost, _died_record(j.unit, deaths[lost], self.max_memory_mb)))
                 for jid, rec in finished:
                     if jid in deaths:
                         rec["worker_deaths"] = list(deaths[jid])
@@ -311,6 +317,7 @@ class WorkerPool:
                     on_episodes(msg[1])
                 elif msg[0] == "done":
                     out.append((msg[1], msg[2]))
+                    w.leaving = bool(msg[3])
                     if w.job == msg[1]:
                         w.job = None
         except (EOFError, OSError):
@@ -372,13 +379,14 @@ def _remove_partial(job: Job, pid: int | None) -> None:
         shutil.rmtree(Path(job.run_path) / "units" / f".tmp-{job.unit.unit_id}-{pid}", ignore_errors=True)
 
 
-def _died_record(unit: Unit, deaths: list[str]) -> dict[str, Any]:
+def _died_record(unit: Unit, deaths: list[str], cap_mb: float | None) -> dict[str, Any]:
     """The failed record of a unit whose every worker died."""
+    capped = f" (under --max-memory {cap_mb:g} MB: a C extension may abort on an allocation refused)" if cap_mb else ""
     return {
         "unit_id": unit.unit_id,
         "index": unit.index,
         "status": "failed",
-        "error": f"its worker died twice ({' then '.join(deaths)}); retried once with the same seed",
+        "error": f"its worker died twice ({' then '.join(deaths)}){capped}; retried once with the same seed",
         "kind": "worker died",
         "worker_deaths": list(deaths),
         "wall_s": None,

@@ -22,7 +22,8 @@ def test_a_tiny_cap_fails_every_unit_cleanly(tmp_path: Path) -> None:
     r = cli("run", str(TOY), "--out", str(tmp_path), "-q", "--workers", "2", "--max-memory", "1")
     assert r.code == ExitStatus.UNIT_FAILED, r.err
     last = [x for x in r.err.splitlines() if x.startswith("error:")][-1]
-    assert "over the cap of 1 MB" in last and "--max-memory 1 MB" in last and "legbots run --resume" in last
+    assert "MemoryError" in last or "MemoryCapExceeded" in last
+    assert "--max-memory 1 MB" in last and "legbots run --resume" in last
     (run,) = (tmp_path / "toy").iterdir()
     m = json.loads((run / "manifest.json").read_text())
     assert m["status"] == "failed" and {u["status"] for u in m["units"]} == {"failed"}
@@ -33,7 +34,7 @@ def test_the_cap_from_the_environment_and_one_worker(tmp_path: Path, monkeypatch
     """LEGBOTS_MAX_MEMORY_MB is --max-memory's default; with it even --workers 1 runs units in a worker."""
     monkeypatch.setenv("LEGBOTS_MAX_MEMORY_MB", "1")
     r = cli("run", str(TOY), "--out", str(tmp_path), "-q", "--workers", "1")
-    assert r.code == ExitStatus.UNIT_FAILED and "over the cap of 1 MB" in r.err
+    assert r.code == ExitStatus.UNIT_FAILED and "--max-memory 1 MB" in r.err
     assert cli("run", str(TOY), "--out", str(tmp_path), "-q", "--max-memory", "0").code == ExitStatus.BAD_INPUT
 
 
