@@ -1,8 +1,9 @@
 """A worker's memory: its resident set (RSS) now and at peak, and the cap that fails a unit cleanly (--max-memory).
 
 The cap is on the worker's RSS as the kernel counts it (/proc/self/status VmRSS; the pages a forked worker shares
-copy-on-write with its manager are included, so it over-counts, never under-counts). While a unit runs, a SIGALRM
-timer samples it every WATCHDOG_EVERY_S and raises MemoryError in the unit's own thread once it is over the cap;
+copy-on-write with its manager are included, so it over-counts, never under-counts). When a unit starts, and while
+it runs, a SIGALRM timer every WATCHDOG_EVERY_S, it is sampled; MemoryError is raised in the unit's own thread once
+it is over the cap (a unit shorter than one period can finish over it; its worker leaves all the same);
 the unit fails (execution/worker.py records it) and the worker leaves, so its memory goes back to the system. A
 single allocation too large for a sample to catch is stopped by a backstop: RLIMIT_AS (address space) at the
 worker's size when the unit starts plus BACKSTOP_FACTOR x the cap, so that allocation fails with MemoryError too.
@@ -87,8 +88,9 @@ def capped(cap_mb: float | None) -> Iterator[dict[str, Any]]:
             raise MemoryCapExceeded(f"worker resident memory {now:.0f} MB is over the cap of {cap_mb:g} MB")
 
     old_handler = signal.signal(signal.SIGALRM, check)
-    signal.setitimer(signal.ITIMER_REAL, WATCHDOG_EVERY_S, WATCHDOG_EVERY_S)
     try:
+        check(signal.SIGALRM, None)  # a worker already over the cap runs nothing
+        signal.setitimer(signal.ITIMER_REAL, WATCHDOG_EVERY_S, WATCHDOG_EVERY_S)
         yield info
     except MemoryError:
         info["over_cap"] = True

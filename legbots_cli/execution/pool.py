@@ -128,11 +128,13 @@ def _worker_main(conn: Connection, tasks: tuple[str, ...], spawned: bool, max_me
         jid, task, unit, run_path, cache_dir, unit_workers = msg
         prog = _PipeProgress(conn)
         t0 = time.perf_counter()
+        mem: dict[str, Any] = {"over_cap": False}
         try:
             with capped(max_memory_mb) as mem:
                 rec = execute_unit(task, unit, run_path, cache_dir, prog, unit_workers)
-        except MemoryError as e:  # the watchdog fired outside the unit's own error handling
+        except MemoryError as e:  # the watchdog fired outside the unit's own error handling (or at its start)
             rec = failed_record(unit, e, t0)
+            mem["over_cap"] = True
         prog.flush()
         over = bool(mem["over_cap"]) or str(rec.get("error", "")).startswith(("MemoryError", "MemoryCapExceeded"))
         if rec["status"] != "complete" and over and max_memory_mb is not None:

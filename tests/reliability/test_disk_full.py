@@ -167,3 +167,27 @@ def test_a_disk_full_on_the_manifest_write_uses_the_reserve(tmp_path: Path, monk
     _no_litter(run)
     monkeypatch.setattr(atomic, "write_bytes", real)
     assert run_experiment("", tmp_path / "runs", resume=run).status == "complete"
+
+
+def test_a_manifest_that_cannot_be_written_at_all_is_said_in_the_line(tmp_path: Path, monkeypatch) -> None:
+    exp = _toy(tmp_path / "exp")
+    real = atomic.write_bytes
+    calls = {"n": 0}
+
+    def write_bytes(path: Path, data: bytes) -> None:
+        if path.name == "manifest.json":
+            calls["n"] += 1
+            if calls["n"] > 3:  # the disk stays full, reserve or not
+                raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(path))
+        real(path, data)
+
+    monkeypatch.setattr(atomic, "write_bytes", write_bytes)
+    r = cli("run", str(exp), "--out", str(tmp_path / "runs"), "-q", "--workers", "1")
+    assert r.code == ExitStatus.UNIT_FAILED, r.err
+    (run,) = (tmp_path / "runs" / "toy").iterdir()
+    (line,) = _errors(r.err)
+    assert "the manifest could not be updated: it still says running; resume works the same" in line
+    assert _manifest(run)["status"] == "running"
+    _no_litter(run)
+    monkeypatch.setattr(atomic, "write_bytes", real)
+    assert run_experiment("", tmp_path / "runs", resume=run).status == "complete"

@@ -36,6 +36,9 @@ def test_the_cap_from_the_environment_and_one_worker(tmp_path: Path, monkeypatch
     r = cli("run", str(TOY), "--out", str(tmp_path), "-q", "--workers", "1")
     assert r.code == ExitStatus.UNIT_FAILED and "--max-memory 1 MB" in r.err
     assert cli("run", str(TOY), "--out", str(tmp_path), "-q", "--max-memory", "0").code == ExitStatus.BAD_INPUT
+    r = cli("run", str(TOY), "--out", str(tmp_path / "p"), "-q", "--max-memory", "500", "--executor", "process")
+    assert r.code == ExitStatus.BAD_INPUT and "needs the pool executor" in r.err
+    assert not (tmp_path / "p").exists()
 
 
 def test_only_the_unit_over_the_cap_fails_and_the_rest_is_measured(tmp_path: Path) -> None:
