@@ -238,10 +238,15 @@ class WorkerPool:
         return _Worker(proc, mine)
 
     def _await_ready(self, w: _Worker) -> None:
-        if not w.conn.poll(START_TIMEOUT_S):
-            raise RuntimeError(f"a pool worker did not start within {START_TIMEOUT_S:g} s")
-        kind, pid = w.conn.recv()
-        w.pid = pid
+        """Wait for a new worker's hello (RuntimeError if it does not come: it died or hangs at its start)."""
+        try:
+            if w.conn.poll(START_TIMEOUT_S):
+                _, w.pid = w.conn.recv()
+                return
+        except (EOFError, OSError):
+            pass
+        w.proc.join(1.0)
+        raise RuntimeError(f"a pool worker did not start ({signal_name(w.proc.exitcode)})")
 
     def run_units(
         self,
