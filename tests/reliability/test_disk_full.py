@@ -191,3 +191,45 @@ def test_a_manifest_that_cannot_be_written_at_all_is_said_in_the_line(tmp_path: 
     _no_litter(run)
     monkeypatch.setattr(atomic, "write_bytes", real)
     assert run_experiment("", tmp_path / "runs", resume=run).status == "complete"
+
+
+def test_a_full_disk_in_the_reproduce_stream_fails_every_unsealed_run_in_one_line(tmp_path: Path) -> None:
+    """runner.run_experiments (`legbots reproduce`): a worker's ENOSPC stops the stream; every run not yet sealed
+    is marked failed, no temp folder is left, and each resumes to complete. The disk is 'full' for unit writes
+    while a flag file exists (the workers are forked: they see the same file system)."""
+    from legbots_cli.execution.faults import RunFailed
+    from legbots_cli.execution.pool import WorkerPool
+    from legbots_cli.execution.runner import run_experiments
+
+    flag = tmp_path / "full"
+    files = []
+    for name in ("toy_a", "toy_b"):
+        f = tmp_path / "exp" / f"{name}.yaml"
+        f.parent.mkdir(exist_ok=True)
+        f.write_text(TOY.read_text().replace("name: toy", f"name: {name}").replace("n: 4", "n: 4\n  delay_s: 0.2"))
+        files.append(f)
+    real = pq.write_table
+
+    def write_table(table, where, *args, **kwargs):
+        if flag.exists() and "/units/" in str(where):
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(where))
+        return real(table, where, *args, **kwargs)
+
+    flag.touch()
+    mp = pytest.MonkeyPatch()
+    mp.setattr(pq, "write_table", write_table)
+    try:
+        with pytest.raises(RunFailed) as e, WorkerPool(2, ["toy"]) as pool:
+            run_experiments(files, tmp_path / "runs", pool)
+    finally:
+        mp.undo()
+    assert "no space left on device for" in str(e.value) and "legbots run --resume" in str(e.value)
+    assert "(and 1 more unsealed runs under" in str(e.value)
+    runs = sorted((tmp_path / "runs").glob("toy_*/*"))
+    assert len(runs) == 2
+    for run in runs:
+        assert _manifest(run)["status"] == "failed" and "no space left" in _manifest(run)["error"]
+        _no_litter(run)
+    flag.unlink()
+    for run in runs:
+        assert run_experiment("", tmp_path / "runs", resume=run, workers=2).status == "complete"
