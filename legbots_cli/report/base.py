@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from legbots_cli.report.verdicts import Verdict, finding_text
 from legbots_cli.results.run import RunData
 
 __all__ = ["Finding", "RunData", "Section"]
@@ -17,6 +18,11 @@ class Finding:
     source: str  # seed file, table/figure, page
     held: bool | None  # None: not testable at this n (no data of this size could pass the test)
     evidence: str  # the numbers behind the verdict
+    verdict: Verdict | None = None  # the four-way verdict; when given it decides what is printed, not `held`
+
+    def text(self) -> str:
+        """The verdict as printed in reports and the README."""
+        return finding_text(self.held, self.verdict)
 
 
 @dataclass

@@ -16,7 +16,7 @@ from legbots_cli.report.base import Section
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.report.paper import references_md
 from legbots_cli.report.tables import md_table
-from legbots_cli.report.verdicts import ALPHA, label
+from legbots_cli.report.verdicts import ALPHA
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.run import RunData
 
@@ -46,7 +46,7 @@ def _findings_md(section: Section) -> str:
         return ""
     rows = ["| paper finding | source | verdict | evidence |", "|---|---|---|---|"]
     for f in section.findings:
-        verdict = label(f.held)
+        verdict = f.text()
         rows.append(f"| {f.claim} | {f.source} | **{verdict}** | {f.evidence} |")
     return (
         "## Paper findings\n\n"
@@ -92,7 +92,7 @@ def summary_md(run: RunData, section: Section) -> str:
     if section.summary:
         parts.append(section.summary.rstrip() + "\n")
     if section.findings:
-        parts.append("\n".join(f"- {f.claim}: **{label(f.held)}**" for f in section.findings) + "\n")
+        parts.append("\n".join(f"- {f.claim}: **{f.text()}**" for f in section.findings) + "\n")
     return "\n".join(parts)
 
 
@@ -145,7 +145,7 @@ def build_one(run: RunData, out_root: Path) -> Path:
             "profile": run.manifest.get("profile"),
             "title": section.title,
             "replicates": run.manifest.get("replicates"),
-            "verdicts": [{"claim": f.claim, "verdict": label(f.held)} for f in section.findings],
+            "verdicts": [{"claim": f.claim, "verdict": f.text()} for f in section.findings],
         }
         write_text(tmp / "report.json", json.dumps(meta, indent=2) + "\n")
         write_text(tmp / "summary.md", summary_md(run, section))
