@@ -11,6 +11,7 @@ from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import project_root
 from legbots_cli.report.builder import PAPER_PROFILE, build_one, default_out, update_readme, write_index
+from legbots_cli.report.stability import is_perturbed
 from legbots_cli.results.manifest import load_config, load_manifest
 from legbots_cli.results.run import RunData
 from legbots_cli.results.rundir import check_writable, latest_runs
@@ -46,7 +47,10 @@ def do_report(
             )
         load_config(rd)
     runs = [RunData(rd) for rd in run_dirs]
-    targets = {r.path: (out if out is not None else default_out(r.manifest.get("profile"), reports_root)) for r in runs}
+    targets = {
+        r.path: (out if out is not None else default_out(r.manifest.get("profile"), reports_root, is_perturbed(r)))
+        for r in runs
+    }
     created = {t for t in set(targets.values()) if not t.exists()}
     for t in set(targets.values()):
         check_writable(t)
@@ -68,7 +72,8 @@ def do_report(
     # only the project's own reports/ feeds the project's README (never a file outside an arbitrary --out)
     own = paper_root.resolve() == (project_root() / "reports").resolve()
     if (own or readme is not None) and any(
-        r.manifest.get("profile") == PAPER_PROFILE and targets[r.path] == paper_root for r in runs
+        r.manifest.get("profile") == PAPER_PROFILE and not is_perturbed(r) and targets[r.path] == paper_root
+        for r in runs
     ):
         readme = readme or project_root() / "README.md"
         if update_readme(readme, paper_root):

@@ -21,6 +21,7 @@ from legbots_cli.registry import load_task
 from legbots_cli.results.lock import RunLock
 from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
+from legbots_cli.sim.perturbation import perturbation_m
 
 Executor = Literal["auto", "process", "pool", "ray"]
 
@@ -71,6 +72,7 @@ def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[
         "versions": package_versions(),
         **git_commit(project_root()),
         "host": {**host(), "fqdn": socket.getfqdn()},
+        **({"physics_perturbation_m": perturbation_m()} if perturbation_m() else {}),  # test-only knob, if set
         "started_utc": utc_now(),
         "ended_utc": None,
         "tables": [],

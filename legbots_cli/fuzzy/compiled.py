@@ -16,6 +16,12 @@ to the max). The sums run in the same order as a walk of the whole universe.
 A system's tables are packed once into one float64 and one int64 array (`CompiledFis.tables`), with a float64
 workspace, so one evaluation is a single compiled call with scalar inputs (`CompiledFis.one`, `evaluate_one`),
 allocating nothing; a batch (`CompiledFis.rows`) runs the same row kernel over its rows.
+
+Agreement, stated and tested (tests/fuzzy/test_compiled.py): one call and a batch run the same kernel, so they are
+equal bit for bit on one machine. Against the numpy implementation (`fuzzy/vectorised.py`) and scikit-fuzzy the
+compiled kernel agrees within `REFERENCE_ATOL`, not bit for bit: LLVM compiles it for the host CPU and numpy picks
+its SIMD kernels at run time, so the last bits depend on the CPU (seen: up to 3e-15 on 95 % of 4000 rewards on an
+AMD EPYC, identical on an Intel Xeon).
 """
 
 from __future__ import annotations
@@ -28,6 +34,7 @@ import numpy as np
 from legbots_cli.fuzzy.spec import FisSpec
 
 _EPS = float(np.finfo(float).eps)
+REFERENCE_ATOL: float = 1e-12  # |compiled - numpy or scikit-fuzzy| bound on any CPU, reward units
 MAX_INPUTS: int = 6  # inputs a single compiled call takes (the 6-input reward has the most)
 # the int64 header of the packed tables: sizes, then the offsets of each table in F, I and W (flat, row-major)
 N_VARS, N_U, N_T, N_RULES, WIDTH, K_OUT, M = 0, 1, 2, 3, 4, 5, 6
@@ -235,7 +242,8 @@ def evaluate_one_norm(
     W: np.ndarray,
 ) -> float:
     """One crisp output of a 2-input system for inputs (x0, sqrt(x1^2 + ... + x5^2)): the Lambda reward's inputs
-    (dx, Lambda of thesis 003 eq. 5.7), the norm computed as numpy computes it (same order, bit for bit). Kept in
+    (dx, Lambda of thesis 003 eq. 5.7), the norm in numpy's order of operations (equal to numpy's within
+    REFERENCE_ATOL, not bit for bit on every CPU). Kept in
     this file with the kernel it calls, so numba's on-disk cache is invalidated together with it."""
     W[0] = x0
     W[1] = np.sqrt(x1**2 + x2**2 + x3**2 + x4**2 + x5**2)

@@ -36,6 +36,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from legbots_cli.sim.perturbation import perturbation_m
+
 CACHE_VERSION: int = 3  # bump when the meaning of a stored transition changes
 
 
@@ -90,7 +92,9 @@ def _owner_dead(claim: Path) -> bool:
 
 def cache_key(**parts: Any) -> str:
     """Stable hex digest of the JSON of `parts` (sorted keys), e.g. geometry dict, settings, faults."""
-    blob = json.dumps({"version": CACHE_VERSION, **parts}, sort_keys=True, default=_jsonable)
+    d = perturbation_m()  # a perturbed world's transitions are other transitions: never mixed with unperturbed ones
+    extra = {"physics_perturbation_m": d} if d else {}
+    blob = json.dumps({"version": CACHE_VERSION, **parts, **extra}, sort_keys=True, default=_jsonable)
     return hashlib.sha256(blob.encode()).hexdigest()[:24]
 
 

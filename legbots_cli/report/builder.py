@@ -12,15 +12,17 @@ import pandas as pd
 
 from legbots_cli.config.confine import confined
 from legbots_cli.registry import reporter_module
-from legbots_cli.report.base import Section
+from legbots_cli.report.base import Finding, Section
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.report.paper import references_md
+from legbots_cli.report.stability import Twin, twin_of
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import ALPHA
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.run import RunData
 
 PAPER_PROFILE = "paper"
+PERTURBED_DIR = "perturbed"  # reports of runs made under the test-only physics perturbation
 QUICK_DIR = "quick"  # reports of any other profile go to reports/quick/, never over the committed paper reports
 README_BEGIN, README_END = "<!-- results:begin -->", "<!-- results:end -->"
 README_ORDER = (
@@ -36,21 +38,40 @@ README_ORDER = (
 )
 
 
-def default_out(profile: str | None, reports_root: Path = Path("reports")) -> Path:
-    """Where a run of this profile is reported: reports/ for the paper profile, reports/quick/ otherwise."""
+def default_out(profile: str | None, reports_root: Path = Path("reports"), perturbed: bool = False) -> Path:
+    """Where a run of this profile is reported: reports/ for the paper profile, reports/quick/ otherwise, and
+    reports/perturbed/ for a run made under the test-only physics perturbation (never over the committed reports)."""
+    if perturbed:
+        return reports_root / PERTURBED_DIR
     return reports_root if profile == PAPER_PROFILE else reports_root / QUICK_DIR
 
 
-def _findings_md(section: Section) -> str:
+def _findings_md(section: Section, twin: Twin | None = None) -> str:
     if not section.findings:
         return ""
-    rows = ["| paper finding | source | verdict | evidence |", "|---|---|---|---|"]
+    if twin is None:
+        rows = ["| paper finding | source | verdict | evidence |", "|---|---|---|---|"]
+    else:
+        rows = [
+            "| paper finding | source | verdict | under a last-digit perturbation | evidence |",
+            "|---|---|---|---|---|",
+        ]
     for f in section.findings:
         verdict = f.text()
-        rows.append(f"| {f.claim} | {f.source} | **{verdict}** | {f.evidence} |")
+        stable = "" if twin is None else f" {twin.note(f.claim, verdict)} |"
+        rows.append(f"| {f.claim} | {f.source} | **{verdict}** |{stable} {f.evidence} |")
+    note = ""
+    if twin is not None:
+        m = twin.run.manifest
+        note = (
+            f"Stability: the same experiment, seed and configuration rerun with every placed body shifted "
+            f"{twin.perturbation_m:g} m (`LEGBOTS_PHYSICS_PERTURBATION_M`, the stand-in for another CPU), run "
+            f"`runs/{m['experiment']}/{m['run_id']}`; a verdict that flips there is not a finding of this run alone.\n\n"
+        )
     return (
         "## Paper findings\n\n"
-        f"Verdicts: **held** (the test's one-sided p < {ALPHA}, or the stated criterion met), **not reproduced**, "
+        + note
+        + f"Verdicts: **held** (the test's one-sided p < {ALPHA}, or the stated criterion met), **not reproduced**, "
         "or **not testable at this n** (the smallest p the test can reach with this many replicates is not below "
         f"{ALPHA}, or there are too few values for an interval), whatever the data.\n\n" + "\n".join(rows) + "\n"
     )
@@ -81,7 +102,7 @@ def _provenance_md(run: RunData) -> str:
     )
 
 
-def summary_md(run: RunData, section: Section) -> str:
+def summary_md(run: RunData, section: Section, twin: Twin | None = None) -> str:
     """The report's entry in the README: title, the reporter's key table/figure, and every finding's verdict."""
     m = run.manifest
     parts = [
@@ -92,8 +113,16 @@ def summary_md(run: RunData, section: Section) -> str:
     if section.summary:
         parts.append(section.summary.rstrip() + "\n")
     if section.findings:
-        parts.append("\n".join(f"- {f.claim}: **{f.text()}**" for f in section.findings) + "\n")
+        parts.append("\n".join(f"- {f.claim}: **{f.text()}**{_flip(twin, f)}" for f in section.findings) + "\n")
     return "\n".join(parts)
+
+
+def _flip(twin: Twin | None, f: Finding) -> str:
+    """' (flips to X under a last-digit perturbation)' when the perturbed twin disagrees, else ''."""
+    if twin is None:
+        return ""
+    note = twin.note(f.claim, f.text())
+    return f" ({note} under a last-digit perturbation)" if note.startswith("flips") else ""
 
 
 def _builder(run: RunData):
@@ -118,9 +147,10 @@ def build_one(run: RunData, out_root: Path) -> Path:
     tmp.mkdir(parents=True)
     try:
         section = _builder(run)(run, tmp)
+        twin = twin_of(run, _builder(run))
         title = run.config.get("title") or exp
         source = run.config.get("source") or "n/a"
-        findings_md = _findings_md(section)
+        findings_md = _findings_md(section, twin)
         parts = [
             f"# {title}\n",
             _banner(run),
@@ -145,10 +175,14 @@ def build_one(run: RunData, out_root: Path) -> Path:
             "profile": run.manifest.get("profile"),
             "title": section.title,
             "replicates": run.manifest.get("replicates"),
-            "verdicts": [{"claim": f.claim, "verdict": f.text()} for f in section.findings],
+            "verdicts": [
+                {"claim": f.claim, "verdict": f.text(), **({"perturbed": twin.note(f.claim, f.text())} if twin else {})}
+                for f in section.findings
+            ],
+            **({"perturbed_twin": f"{twin.run.experiment}/{twin.run.run_id}"} if twin else {}),
         }
         write_text(tmp / "report.json", json.dumps(meta, indent=2) + "\n")
-        write_text(tmp / "summary.md", summary_md(run, section))
+        write_text(tmp / "summary.md", summary_md(run, section, twin))
         if final.exists():
             shutil.rmtree(final)
         tmp.rename(final)

@@ -192,8 +192,11 @@ def find_runs(root: Path, experiment: str | None = None, complete_only: bool = T
 
 
 def latest_runs(root: Path) -> list[Path]:
-    """The newest complete run of each experiment under `root`."""
+    """The newest complete run of each experiment under `root` (runs made under the test-only physics perturbation
+    are no experiment's latest run: they are read as the perturbed twin of one, report/stability.py)."""
     by_exp: dict[str, Path] = {}
     for r in find_runs(root):
+        if load_manifest(r).get("physics_perturbation_m"):
+            continue
         by_exp[r.parent.name] = r  # find_runs is sorted oldest first
     return [by_exp[k] for k in sorted(by_exp)]

@@ -15,6 +15,8 @@ import pybullet
 import pybullet_data
 from pybullet_utils import bullet_client
 
+from legbots_cli.sim.perturbation import shifted
+
 GRAVITY_M_S2: float = 9.81  # standard gravity, m/s^2
 
 Vec3 = tuple[float, ...]  # x, y, z
@@ -114,6 +116,7 @@ class World:
         inertia_from_file: bool = False,
     ) -> int:
         """Load a URDF (a path, or a pybullet_data name such as plane.urdf) at a pose; returns its body id."""
+        position = shifted(position)  # the test-only last-digit perturbation (sim/perturbation.py); none by default
         if inertia_from_file:
             return int(self.client.loadURDF(path, position, orientation, flags=self.client.URDF_USE_INERTIA_FROM_FILE))
         return int(self.client.loadURDF(path, position, orientation))
@@ -202,7 +205,7 @@ class World:
 
     def reset_base(self, body: int, position: Vec3, orientation: Quat) -> None:
         """Set-up only: put a body's base at a pose (no dynamics)."""
-        self.client.resetBasePositionAndOrientation(body, position, orientation)
+        self.client.resetBasePositionAndOrientation(body, shifted(position), orientation)
 
     def zero_base_velocity(self, body: int) -> None:
         """Set-up only: bring a just-placed body's base to rest (a walking body is never given a velocity)."""

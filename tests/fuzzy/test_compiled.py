@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from legbots_cli.fuzzy.compiled import CompiledFis
+from legbots_cli.fuzzy.compiled import REFERENCE_ATOL, CompiledFis
 from legbots_cli.fuzzy.rewards import RewardScales, fuzzy6_spec, lambda_of, lambda_spec, reward, reward_one
 from legbots_cli.fuzzy.spec import FisSpec, FuzzyVar, Rule, skfuzzy_evaluate, skfuzzy_simulation
 from legbots_cli.fuzzy.vectorised import VectorisedFis
@@ -22,8 +22,8 @@ def test_matches_skfuzzy_and_numpy(make) -> None:
     spec = make()
     ins = _random_inputs(spec, np.random.default_rng(99), 150)
     got = CompiledFis(spec)(**ins)
-    np.testing.assert_allclose(got, _skfuzzy(spec, ins, 150), atol=1e-12, rtol=0)
-    np.testing.assert_allclose(got, VectorisedFis(spec)(**ins), atol=1e-12, rtol=0)
+    np.testing.assert_allclose(got, _skfuzzy(spec, ins, 150), atol=REFERENCE_ATOL, rtol=0)
+    np.testing.assert_allclose(got, VectorisedFis(spec)(**ins), atol=REFERENCE_ATOL, rtol=0)
 
 
 def test_any_shapes_plateaus_and_unordered_overlapping_terms() -> None:
@@ -56,7 +56,7 @@ def test_any_shapes_plateaus_and_unordered_overlapping_terms() -> None:
     )
     ins = _random_inputs(spec, np.random.default_rng(3), 120)
     fis = CompiledFis(spec)
-    np.testing.assert_allclose(fis(**ins), _skfuzzy(spec, ins, 120), atol=1e-12, rtol=0)
+    np.testing.assert_allclose(fis(**ins), _skfuzzy(spec, ins, 120), atol=REFERENCE_ATOL, rtol=0)
     assert np.array_equal(fis(**ins), [fis.one(ins["a"][i], ins["b"][i]) for i in range(120)])
 
 
@@ -69,7 +69,8 @@ def test_scalar_and_shape() -> None:
 
 @pytest.mark.parametrize("scales", [RewardScales(), RewardScales(forward_m=0.011, tilt_rad=0.3, lambda_full=0.05)])
 def test_reward_one_is_the_batched_reward_and_skfuzzy(scales: RewardScales) -> None:
-    """The single-call entry the learning uses equals the vectorised reward bit for bit, and scikit-fuzzy to 1e-12."""
+    """The single-call entry the learning uses equals the batched compiled reward bit for bit (same kernel, same
+    machine), and scikit-fuzzy within REFERENCE_ATOL (the last bits depend on the CPU)."""
     rng = np.random.default_rng(5)
     k6 = ("dx", "dy", "dz", "tx", "ty", "tz")
     span = {"dx": 3 * scales.forward_m, "dy": 3 * scales.drift_m, "dz": 3 * scales.drift_m}
@@ -82,7 +83,7 @@ def test_reward_one_is_the_batched_reward_and_skfuzzy(scales: RewardScales) -> N
         assert np.array_equal(one, reward(kind, *(x[k] for k in k6), scales=scales))
         ins = x if kind == "fuzzy6" else {"dx": x["dx"], "lam": lambda_of(*(x[k] for k in k6[1:]))}
         np.testing.assert_allclose(
-            one, _skfuzzy(spec, {k: ins[k] for k in spec.input_names()}, 120), atol=1e-12, rtol=0
+            one, _skfuzzy(spec, {k: ins[k] for k in spec.input_names()}, 120), atol=REFERENCE_ATOL, rtol=0
         )
     assert reward_one("functional", 0.03, 0.01, 0.0, 0.0, 0.02, 0.0, scales) == float(
         reward("functional", 0.03, 0.01, 0.0, 0.0, 0.02, 0.0, scales)
@@ -96,3 +97,11 @@ def test_one_equals_rows_bit_for_bit() -> None:
     ins = _random_inputs(fis.spec, np.random.default_rng(8), 200)
     rows = fis(**ins)
     assert np.array_equal(rows, [fis.one(ins["dx"][i], ins["lam"][i]) for i in range(200)])
+
+
+def test_compiled_and_numpy_agree_within_the_stated_tolerance_not_bit_for_bit_claims() -> None:
+    """The numpy reference and the compiled kernel: within REFERENCE_ATOL on every CPU (bit for bit on some only)."""
+    for spec in (lambda_spec(), fuzzy6_spec()):
+        ins = _random_inputs(spec, np.random.default_rng(0), 2000)
+        diff = np.abs(CompiledFis(spec)(**ins) - VectorisedFis(spec)(**ins))
+        assert diff.max() <= REFERENCE_ATOL

@@ -1,4 +1,5 @@
-"""Regenerate a golden result set: `python tests/golden/make_golden.py NAME` (review the diff before committing)."""
+"""Regenerate a golden result set: `python tests/golden/make_golden.py NAME [NAME ...]` (review the diff before
+committing, and say why in the commit: tests/golden/README.md)."""
 
 from __future__ import annotations
 

@@ -3,7 +3,7 @@ title: "Golden check: hexapod gait Q-learning in small (random and epsilon-greed
 source: "003_0efb416e21d204ad.txt, chapter 5"
 task: gait_learning
 seed: 2013
-replicates: 1
+replicates: 2
 grid:
   selection: [random, egreedy_0.2]
 params:

@@ -3,7 +3,7 @@ title: "Golden: sea-star FQL learning, hybrid vs competitive, 1 robot each x 3 s
 source: "000_c9ea17c6a866ab49.txt, Conclusion (a miniature of experiments/seastar_learning.yaml)"
 task: seastar_nav
 seed: 4242
-replicates: 1
+replicates: 3
 grid:
   coordinator: [hybrid, competitive]
 params:

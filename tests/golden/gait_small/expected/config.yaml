@@ -4,7 +4,7 @@ title: 'Golden check: hexapod gait Q-learning in small (random and epsilon-greed
 source: 003_0efb416e21d204ad.txt, chapter 5
 task: gait_learning
 seed: 2013
-replicates: 1
+replicates: 2
 profile: paper
 grid:
   selection:
@@ -16,7 +16,7 @@ params:
   rollout_steps: 12
   precompute: lazy
   control_walks: 2
-file: /work/wt/h11/tests/golden/gait_small/experiment.yaml
+file: tests/golden/gait_small/experiment.yaml
 resolved_params:
 - iterations: 200
   selection: random
@@ -41,7 +41,6 @@ resolved_params:
   control_walks: 2
   log_every: 1
   precompute: lazy
-  fill_workers: 1
 - iterations: 200
   selection: egreedy_0.2
   epsilon: 0.1
@@ -65,4 +64,3 @@ resolved_params:
   control_walks: 2
   log_every: 1
   precompute: lazy
-  fill_workers: 1

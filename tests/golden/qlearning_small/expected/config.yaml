@@ -20,7 +20,7 @@ params:
   goal: line
   timeout_s: 6
   stall_s: 2.0
-file: /work/wt/h11/tests/golden/qlearning_small/experiment.yaml
+file: tests/golden/qlearning_small/experiment.yaml
 resolved_params:
 - arena: simple
   home: home_centre

@@ -4,7 +4,7 @@ title: 'Golden: sea-star FQL learning, hybrid vs competitive, 1 robot each x 3 s
 source: 000_c9ea17c6a866ab49.txt, Conclusion (a miniature of experiments/seastar_learning.yaml)
 task: seastar_nav
 seed: 4242
-replicates: 1
+replicates: 3
 profile: paper
 grid:
   coordinator:
@@ -17,7 +17,7 @@ params:
   n_episodes: 3
   timeout_s: 6
   iteration_s: 1.2
-file: /work/main/tests/golden/seastar_small/experiment.yaml
+file: tests/golden/seastar_small/experiment.yaml
 resolved_params:
 - arena: cluttered
   home: home1

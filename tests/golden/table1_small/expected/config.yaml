@@ -17,7 +17,7 @@ grid:
 params:
   arena: complete
   timeout_s: 30
-file: /work/wt/h11/tests/golden/table1_small/experiment.yaml
+file: tests/golden/table1_small/experiment.yaml
 resolved_params:
 - arena: complete
   home: home1
