@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from legbots_cli.report.verdicts import Verdict, finding_text
+from legbots_cli.report.verdicts import Verdict, finding_text, held_of
 from legbots_cli.results.run import RunData
 
 __all__ = ["Finding", "RunData", "Section"]
@@ -19,6 +19,12 @@ class Finding:
     held: bool | None  # None: not testable at this n (no data of this size could pass the test)
     evidence: str  # the numbers behind the verdict
     verdict: Verdict | None = None  # the four-way verdict; when given it decides what is printed, not `held`
+    figure: str = ""  # the key figure for the README line: effect with its interval, p, n (short)
+
+    @classmethod
+    def judged(cls, claim: str, source: str, verdict: Verdict, evidence: str, figure: str = "") -> Finding:
+        """A finding decided by a four-way verdict (`held` follows from it)."""
+        return cls(claim, source, held_of(verdict), evidence, verdict, figure)
 
     def text(self) -> str:
         """The verdict as printed in reports and the README."""

@@ -16,7 +16,7 @@ from legbots_cli.report.base import Section
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.report.paper import references_md
 from legbots_cli.report.tables import md_table
-from legbots_cli.report.verdicts import ALPHA
+from legbots_cli.report.verdicts import N_SIM, VERDICT_TEXT
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.run import RunData
 
@@ -50,9 +50,8 @@ def _findings_md(section: Section) -> str:
         rows.append(f"| {f.claim} | {f.source} | **{verdict}** | {f.evidence} |")
     return (
         "## Paper findings\n\n"
-        f"Verdicts: **held** (the test's one-sided p < {ALPHA}, or the stated criterion met), **not reproduced**, "
-        "or **not testable at this n** (the smallest p the test can reach with this many replicates is not below "
-        f"{ALPHA}, or there are too few values for an interval), whatever the data.\n\n" + "\n".join(rows) + "\n"
+        f"Verdicts: {VERDICT_TEXT}. Each directional test is run both ways; powers come from "
+        f"{N_SIM} bootstrap resamples.\n\n" + "\n".join(rows) + "\n"
     )
 
 

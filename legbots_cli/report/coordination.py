@@ -21,7 +21,7 @@ from legbots_cli.report.paper import paper_values as _paper_values
 from legbots_cli.report.stats import CI_TEXT, fmt_ci
 from legbots_cli.report.stats import median_ci as median_interval
 from legbots_cli.report.tables import md_table
-from legbots_cli.report.verdicts import ALPHA, all_of, by_test
+from legbots_cli.report.verdicts import ALPHA, NOT_TESTABLE, Verdict, combine, two_sample
 
 COORDINATORS = ("subsumption", "motor_schema")
 LABELS = {"subsumption": "Subsumption", "motor_schema": "Motor schema"}
@@ -116,17 +116,30 @@ def _by(eps: pd.DataFrame, col: str, coord: str, home: str | None = None) -> np.
     return _times(g) if col == "time" else g[col].to_numpy(float)
 
 
+def _paper_time(home: str, coord: str) -> float | None:
+    v = paper_values()["table1"]["time_to_target_s"].get(home, {}).get(coord)
+    return None if v is None else float(v)
+
+
 def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], paper_arena: bool) -> Finding:
-    """Table 1: motor schema reaches the candle sooner than subsumption from every home (MWU per home)."""
-    parts, verdicts = [], []
+    """Table 1: motor schema reaches the candle sooner than subsumption from every home (MWU per home, both ways;
+    power against Table 1's difference at that home)."""
+    parts, verdicts, figs = [], [], []
     for h in homes:
         ms, sa = _by(eps, "time", "motor_schema", h), _by(eps, "time", "subsumption", h)
-        t = rt.less(ms, sa)
-        verdicts.append(by_test(t))
-        parts.append(
-            f"{h}: motor schema {_secs(median_interval(ms)[0])} vs subsumption "
-            f"{_secs(median_interval(sa)[0])} ({t.text()})"
+        p_ms, p_sa = _paper_time(h, "motor_schema"), _paper_time(h, "subsumption")
+        shift = None if p_ms is None or p_sa is None else p_sa - p_ms
+        t, v = two_sample(
+            rt.less,
+            ms,
+            sa,
+            paper_shift=shift,
+            paper_effect=f"Table 1's {shift:g} s at {h}" if shift is not None else "",
         )
+        verdicts.append(v)
+        m_ms, m_sa = median_interval(ms)[0], median_interval(sa)[0]
+        parts.append(f"{h}: motor schema {_secs(m_ms)} vs subsumption {_secs(m_sa)} ({t.text()}; {v.text()})")
+        figs.append(f"{h} {_fmt(m_ms, 0)} vs {_fmt(m_sa, 0)} s, p = {rt._p(t.p_value)}")
     for h in homes:  # one checkable sentence where the motor-schema robot mostly fails to arrive (issue 10)
         e = eps[(eps["home"] == h) & (eps["coordinator"] == "motor_schema")]
         if len(e) and e["success"].mean() < 0.5 and {"collisions", "final_distance_m", "path_length_m"} <= set(e):
@@ -137,39 +150,65 @@ def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], 
                 "it circles near its home (see the trajectories), where the avoid vectors of the walls and boxes "
                 "around it cancel the wander vector"
             )
-    return Finding(
+    n = len(eps) // max(1, 2 * len(homes))
+    return Finding.judged(
         fnd["motor_schema_faster"]["claim"],
         fnd["motor_schema_faster"]["source"],
-        all_of(verdicts) if paper_arena else None,
-        "median time to target, held only if motor schema is faster at every home: "
-        + "; ".join(parts)
-        + ("" if paper_arena else " (not the paper's arena)"),
+        combine(verdicts) if paper_arena else Verdict(NOT_TESTABLE),
+        "median time to target, held only if motor schema is significantly faster at every home, contradicted if "
+        "it is significantly slower at any: " + "; ".join(parts) + ("" if paper_arena else " (not the paper's arena)"),
+        figure="motor schema vs subsumption median time: " + "; ".join(figs) + f" (n = {n} vs {n} per home)",
     )
 
 
 def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Finding:
-    """Table 1: home 2 is the slowest start for both coordinators (medians)."""
+    """Table 1: home 2 is the slowest start for both coordinators (MWU of home 2 against each other home, both ways;
+    power against Table 1's differences)."""
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     med = {(h, c): median_interval(_by(eps, "time", c, h))[0] for h in homes for c in coords}
     slowest = {c: max(homes, key=lambda h: med[(h, c)]) for c in coords}
-    return Finding(
+    verdicts, parts = [], []
+    for c in coords:
+        t2 = _by(eps, "time", c, "home2")
+        for h in homes:
+            if h == "home2":
+                continue
+            p2, ph = _paper_time("home2", c), _paper_time(h, c)
+            shift = None if p2 is None or ph is None else p2 - ph
+            t, v = two_sample(
+                rt.less,
+                _by(eps, "time", c, h),
+                t2,
+                paper_shift=shift,
+                paper_effect=f"Table 1's {shift:g} s" if shift is not None else "",
+            )
+            verdicts.append(v)
+            parts.append(f"{LABELS[c]} {h} < home2: {t.text()}, {v.text()}")
+    return Finding.judged(
         fnd["home2_slowest"]["claim"],
         fnd["home2_slowest"]["source"],
-        all(v == "home2" for v in slowest.values()),
-        "slowest median start (medians only): " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items()),
+        combine(verdicts),
+        "slowest median start: "
+        + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items())
+        + "; home 2 against each other home (one-sided Mann-Whitney, times of the other home smaller): "
+        + "; ".join(parts),
+        figure="slowest median start: " + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items()),
     )
 
 
 def finding_lower(eps: pd.DataFrame, fnd: dict, key: str, col: str, what: str, unit: str, digits: int) -> Finding:
-    """A claim that motor schema's `col` is lower than subsumption's (one-sided Mann-Whitney over all episodes)."""
+    """A claim that motor schema's `col` is lower than subsumption's (one-sided Mann-Whitney over all episodes, both
+    ways; the paper gives no number, so power against the observed or a minimal effect)."""
     ms, sa = _by(eps, col, "motor_schema"), _by(eps, col, "subsumption")
-    t = rt.less(ms, sa)
-    return Finding(
+    t, v = two_sample(rt.less, ms, sa, direction_ok=bool(np.median(ms) < np.median(sa)))
+    return Finding.judged(
         fnd[key]["claim"],
         fnd[key]["source"],
-        by_test(t, bool(np.median(ms) < np.median(sa))),
+        v,
         f"{what}, median [95 % interval]: motor schema {_fmt_ci(median_interval(ms), digits)} {unit}, "
-        f"subsumption {_fmt_ci(median_interval(sa), digits)} {unit}; {t.text()}",
+        f"subsumption {_fmt_ci(median_interval(sa), digits)} {unit}; {t.text()} (and the reverse test)",
+        figure=f"{what}: motor schema {_fmt_ci(median_interval(ms), digits)} vs subsumption "
+        f"{_fmt_ci(median_interval(sa), digits)} {unit}; {t.short()}",
     )
 
 
@@ -178,16 +217,19 @@ def finding_leaves_target(eps: pd.DataFrame, fnd: dict) -> Finding:
     ms, sa = _by(eps, "target_lost_s", "motor_schema"), _by(eps, "target_lost_s", "subsumption")
     s_ms = float(eps.loc[eps["coordinator"] == "motor_schema", "success"].astype(bool).mean())
     s_sa = float(eps.loc[eps["coordinator"] == "subsumption", "success"].astype(bool).mean())
-    t = rt.less(ms, sa)
+    t, v = two_sample(rt.less, ms, sa, direction_ok=s_sa <= s_ms)
     k = "tvo_subsumption_leaves_target"
-    return Finding(
+    return Finding.judged(
         fnd[k]["claim"],
         fnd[k]["source"],
-        by_test(t, s_sa <= s_ms),
+        v,
         f"candle lost after first sight: subsumption {_fmt_ci(median_interval(sa), 2)} s "
         f"({int((sa > 0).sum())}/{sa.size} episodes), motor schema {_fmt_ci(median_interval(ms), 2)} s "
         f"({int((ms > 0).sum())}/{ms.size} episodes), {t.text()} (held if p < {ALPHA} and subsumption "
-        f"succeeds no more often); success: subsumption {s_sa:.0%}, motor schema {s_ms:.0%}",
+        f"succeeds no more often, contradicted if the reverse test is significant); success: subsumption "
+        f"{s_sa:.0%}, motor schema {s_ms:.0%}",
+        figure=f"candle lost: subsumption {_fmt_ci(median_interval(sa), 2)} s vs motor schema "
+        f"{_fmt_ci(median_interval(ms), 2)} s; {t.short()}",
     )
 
 
@@ -308,6 +350,8 @@ def _table1(
                 f.source,
                 f.held,
                 f.evidence + "; sharp turns per metre: " + "; ".join(f"{LABELS[c]} {per_m[c]:.1f}" for c in coords),
+                f.verdict,
+                f.figure,
             )
         )
     summary = (

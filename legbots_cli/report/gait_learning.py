@@ -20,7 +20,7 @@ from legbots_cli.report.figures import save_png  # noqa: E402
 from legbots_cli.report.paper import paper_values as _paper_values  # noqa: E402
 from legbots_cli.report.stats import CI_TEXT, fmt_ci, median_ci  # noqa: E402
 from legbots_cli.report.tables import md_table  # noqa: E402
-from legbots_cli.report.verdicts import by_test  # noqa: E402
+from legbots_cli.report.verdicts import combine, exact, trend, two_sample  # noqa: E402
 
 SEED = "003_0efb416e21d204ad.txt"
 SNAPSHOTS = (0, 10, 100, 1000, 10000, 150000)
@@ -216,8 +216,12 @@ def _assumptions(run: RunData) -> list[str]:
 
 def finding_feasible(paper: dict) -> Finding:
     n_feas, fp = feasible_count(), paper["feasible_pairs"]
-    return Finding(
-        "feasible set has 45927 pairs (8.64 %)", fp["source"], n_feas == fp["value"], f"{n_feas} pairs from the rule"
+    return Finding.judged(
+        "feasible set has 45927 pairs (8.64 %)",
+        fp["source"],
+        exact(n_feas == fp["value"]),
+        f"{n_feas} pairs from the rule (an exact count)",
+        f"{n_feas} pairs",
     )
 
 
@@ -227,17 +231,19 @@ def finding_epsilon_wider(last: pd.DataFrame, paper: dict) -> Finding | None:
     if g["selection"].nunique() < 2:
         return None
     eps = g["selection"].str.split("_").str[1].astype(float).to_numpy()
-    rho, t = rt.trend(eps, g["explored_fraction"].to_numpy(float), +1)
+    rho, t, v = trend(eps, g["explored_fraction"].to_numpy(float), +1)
     meds = " / ".join(
         f"{100 * float(v.median()):.1f} %" for _, v in g.groupby("selection", sort=True)["explored_fraction"]
     )
     c = paper["claims"]["epsilon_wider"]
-    return Finding(
+    return Finding.judged(
         c["text"],
         c["source"],
-        by_test(t, bool(rho > 0)),
+        v,
         f"explored share of the feasible pairs at the end, median per epsilon "
-        f"{' / '.join(sorted(g['selection'].unique()))}: {meds}; Spearman rho = {rho:.2f}, {t.text()}",
+        f"{' / '.join(sorted(g['selection'].unique()))}: {meds}; Spearman rho = {rho:.2f}, {t.text()} (and the "
+        "reverse test)",
+        f"explored share {meds}; rho = {rho:.2f}, {t.short()}",
     )
 
 
@@ -249,23 +255,27 @@ def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Findin
     if learned.empty:
         return None
     ok = walks_straight(learned)
-    t = rt.less(control["distance_x_m"].to_numpy(float), learned["distance_x_m"].to_numpy(float))
     dl, dc = median_ci(learned["distance_x_m"]), median_ci(control["distance_x_m"])
-    if control.empty:
-        held = None
-    else:
-        held = by_test(t, bool(dl[0] > dc[0]))
-        held = held if held is None else bool(held and ok.mean() >= 0.5)
-    return Finding(
+    t, farther = two_sample(
+        rt.less,
+        control["distance_x_m"].to_numpy(float),
+        learned["distance_x_m"].to_numpy(float),
+        direction_ok=bool(dl[0] > dc[0]),
+    )
+    verdict = combine([farther, exact(bool(ok.mean() >= 0.5))])
+    return Finding.judged(
         claim["text"],
         claim["source"],
-        held,
+        verdict,
         f"distance in +x: learned {fmt_ci(*dl, digits=3)} m over {len(learned)} walks, random feasible "
         f"control {fmt_ci(*dc, digits=3)} m over {len(control)} walks ({t.text()}, learned farther); "
         f"{int(ok.sum())} of {len(ok)} learned walks walk straight (peak tilt "
         f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad; drift "
-        f"{', '.join(f'{v:+.2f}' for v in learned['drift_y_m'])} m); held if the test passes and at "
-        "least half walk straight",
+        f"{', '.join(f'{v:+.2f}' for v in learned['drift_y_m'])} m); held if the test passes (farther: "
+        f"{farther.text()}) and at least half of these walks walk straight (a count of the walks measured; "
+        "contradicted if fewer do)",
+        f"learned {fmt_ci(*dl, digits=2)} m vs random {fmt_ci(*dc, digits=2)} m; {t.short()}; "
+        f"{int(ok.sum())}/{len(ok)} straight",
     )
 
 
@@ -274,12 +284,13 @@ def finding_lambda_faster(bench: pd.DataFrame, paper: dict) -> Finding | None:
     if not {"fuzzy6", "fuzzy_lambda"} <= set(sk.index):
         return None
     c = paper["claims"]["lambda_faster"]
-    return Finding(
+    return Finding.judged(
         c["text"],
         c["source"],
-        bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"]),
+        exact(bool(sk["fuzzy_lambda"] < 0.5 * sk["fuzzy6"])),
         f"scikit-fuzzy: Lambda {sk['fuzzy_lambda']:.3f} ms vs 6-input {sk['fuzzy6']:.3f} ms per "
-        "evaluation (held if less than half)",
+        "evaluation (a benchmark measurement; held if less than half, contradicted otherwise)",
+        f"{sk['fuzzy_lambda']:.3f} vs {sk['fuzzy6']:.3f} ms per evaluation",
     )
 
 

@@ -20,7 +20,7 @@ from legbots_cli.report.figures import save_png  # noqa: E402
 from legbots_cli.report.paper import paper_values as _paper_values  # noqa: E402
 from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
 from legbots_cli.report.tables import md_table  # noqa: E402
-from legbots_cli.report.verdicts import all_of, by_test  # noqa: E402
+from legbots_cli.report.verdicts import combine, exact, interval, two_sample  # noqa: E402
 from legbots_cli.robots.hexapod.fit_table51 import FIT_FILE, load_fit, residual_table  # noqa: E402
 from legbots_cli.robots.hexapod.geometry import load_geometry  # noqa: E402
 from legbots_cli.robots.hexapod.kinematics import leg_fk, leg_to_world  # noqa: E402
@@ -82,12 +82,13 @@ def table51_section() -> tuple[str, Finding, list[str]]:
         "back = 'state 3'; the extraction's second 'θ63' row is θ62.\n",
         _md_table(pd.DataFrame(wide)),
     ]
-    finding = Finding(
+    finding = Finding.judged(
         claim="One leg geometry makes the thesis's IK give all 54 joint values of Table 5.1 (issue bar: < 1e-3 rad)",
         source=f"{SEED}, §5.2, Table 5.1",
-        held=worst < TABLE51_TOL_RAD,
+        verdict=exact(worst < TABLE51_TOL_RAD),
         evidence=f"max abs residual {worst:.1e} rad with l0/l1/l2 = {geom.legs.coxa_m:.4f}/{geom.legs.femur_m:.4f}/"
         f"{geom.legs.tibia_m:.4f} m, step {geom.stance.step_length_m:.3f} m",
+        figure=f"max abs residual {worst:.1e} rad over 54 entries",
     )
     assumptions = [
         f"Table 5.1 fixes only length ratios; the scale is set by a stance height of "
@@ -265,36 +266,52 @@ def gait_findings(eps: pd.DataFrame, servo_speed: float) -> list[Finding]:
     """Tripod faster than wave; static stability; speeds against eq. (1.1) in both forms."""
     out: list[Finding] = []
     ok = eps[eps.fault == "none"]
-    pairs, verdicts = [], []
+    pairs, verdicts, n_pairs = [], [], []
     for (L, T), g in ok.groupby(["step_length_m", "period_s"], sort=True):
-        tv = g[g.gait == "tripod"].forward_speed_m_s.to_numpy(float)
-        wv = g[g.gait == "wave"].forward_speed_m_s.to_numpy(float)
+        tri, wav = g[g.gait == "tripod"], g[g.gait == "wave"]
+        tv, wv = tri.forward_speed_m_s.to_numpy(float), wav.forward_speed_m_s.to_numpy(float)
         if len(tv) and len(wv):
-            t = rt.less(wv, tv)
-            verdicts.append(by_test(t, bool(np.median(tv) > np.median(wv))))
-            pairs.append(f"Ls {L:.2f}/T {T:g}: {np.median(tv):.3f} vs {np.median(wv):.3f} m/s ({t.text()})")
+            shift = float(tri.predicted_speed_printed_m_s.iloc[0] - wav.predicted_speed_printed_m_s.iloc[0])
+            t, v = two_sample(
+                rt.less,
+                wv,
+                tv,
+                direction_ok=bool(np.median(tv) > np.median(wv)),
+                paper_shift=shift,
+                paper_effect=f"eq. (1.1)'s {shift:.3f} m/s",
+            )
+            verdicts.append(v)
+            n_pairs.append(t.n)
+            pairs.append(f"Ls {L:.2f}/T {T:g}: {np.median(tv):.3f} vs {np.median(wv):.3f} m/s ({t.text()}; {v.text()})")
+    n_held = sum(v.label == "held" for v in verdicts)
     out.append(
-        Finding(
+        Finding.judged(
             claim="Tripod (β = 1/2) is faster than the wave gait, which moves one leg at a time",
             source=f"{SEED}, §1.3.3 and §3.3.1",
-            held=all_of(verdicts),
+            verdict=combine(verdicts),
             evidence=(
-                "tripod vs wave median speed, healthy, held if tripod is faster in every (Ls, T): " + "; ".join(pairs)
+                "tripod vs wave median speed, healthy, held if tripod is significantly faster in every (Ls, T), "
+                "contradicted if significantly slower in any: " + "; ".join(pairs)
             )
             if pairs
             else "no healthy pairs",
+            figure=f"tripod faster in {n_held} of {len(verdicts)} (Ls, T) at p < 0.05 (n = "
+            + ", ".join(sorted(set(n_pairs)))
+            + " each)",
         )
     )
     if len(ok):
         lo = float(ok.support_fraction.min())
         med = float(ok.support_fraction.median())
         out.append(
-            Finding(
+            Finding.judged(
                 claim="Both gaits are statically stable: the CoM stays inside the support polygon",
                 source=f"{SEED}, §1.3.1, §1.3.3",
-                held=lo >= 0.95,
+                verdict=exact(lo >= 0.95),
                 evidence=f"fraction of time the COM projection is inside the polygon of feet on the ground "
-                f"(gap <= 1 mm), healthy units: median {med:.3f}, min {lo:.3f} (bar: >= 0.95)",
+                f"(gap <= 1 mm), healthy units: median {med:.3f}, min {lo:.3f} (bar: every unit >= 0.95, a "
+                "measurement of each unit; contradicted if any unit is below)",
+                figure=f"COM inside the support polygon: min {lo:.3f} of the time over {len(ok)} units",
             )
         )
         r = ok.forward_speed_m_s / ok.predicted_speed_printed_m_s
@@ -305,24 +322,26 @@ def gait_findings(eps: pd.DataFrame, servo_speed: float) -> list[Finding]:
         )
         lagging = int((ok.planned_max_joint_speed_rad_s > servo_speed).sum())
         out.append(
-            Finding(
+            Finding.judged(
                 claim="Eq. (1.1) printed form V = Ls/(Tβ) predicts the walking speed",
                 source=f"{SEED}, §1.3.2, eq. (1.1)",
-                held=bool(abs(m - 1.0) <= SPEED_TOL),
+                verdict=interval(r.to_numpy(float), within=(1.0 - SPEED_TOL, 1.0 + SPEED_TOL)),
                 evidence=f"measured / predicted over {len(ok)} healthy units: median {m:.2f} [{a:.2f}, {b:.2f}] "
-                f"(per gait {per_gait}; bar: within {SPEED_TOL:.0%}); {lagging} of them plan joint rates "
-                f"above the servo's {servo_speed:.2f} rad/s",
+                f"(per gait {per_gait}; bar: the interval of the median within {SPEED_TOL:.0%} of 1, contradicted "
+                f"if wholly outside); {lagging} of them plan joint rates above the servo's {servo_speed:.2f} rad/s",
+                figure=f"measured / predicted {m:.2f} [{a:.2f}, {b:.2f}], n = {len(ok)}",
             )
         )
         r2 = ok.forward_speed_m_s / ok.predicted_speed_text_m_s
         m2, a2, b2 = median_ci(r2)
         out.append(
-            Finding(
+            Finding.judged(
                 claim="The text's numbers V = (Ls/T)(1-β)/β (0.33 / 1 / 1.6 Ls/T) predict the walking speed",
                 source=f"{SEED}, §1.3.2 (text after eq. 1.1)",
-                held=bool(abs(m2 - 1.0) <= SPEED_TOL),
+                verdict=interval(r2.to_numpy(float), within=(1.0 - SPEED_TOL, 1.0 + SPEED_TOL)),
                 evidence=f"measured / predicted median {m2:.2f} [{a2:.2f}, {b2:.2f}]; with Ls the stroke relative to "
                 "the trunk the stance-phase kinematics give Ls/(Tβ)",
+                figure=f"measured / predicted {m2:.2f} [{a2:.2f}, {b2:.2f}], n = {len(ok)}",
             )
         )
     return out

@@ -26,6 +26,10 @@ class TestResult:
     def text(self) -> str:
         return f"{self.name} p = {_p(self.p_value)} (n = {self.n}; smallest achievable p {_p(self.p_min)})"
 
+    def short(self) -> str:
+        """'p = 0.012, n = 10 vs 10': the test's part of a README key figure."""
+        return f"p = {_p(self.p_value)}, n = {self.n}"
+
 
 def _p(v: float) -> str:
     if not np.isfinite(v):

@@ -7,6 +7,7 @@ import numpy as np
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report import coordination
 from legbots_cli.results.run import RunData
+from tests.helpers import assert_four_verdicts
 
 
 def test_median_interval_keeps_not_reached_and_p_value_direction() -> None:
@@ -33,6 +34,7 @@ def test_table1_report_from_a_real_short_run(tmp_path: Path) -> None:
     assert all(f.held is None for f in section.findings if "Mann-Whitney" in f.evidence)  # 1 vs 1: untestable
     assert any("reconstruction" in a for a in section.assumptions)
     assert str(tmp_path) not in md
+    assert_four_verdicts(section)
     first = (out / "trajectories.png").read_bytes()
     coordination.build(run, out)
     assert (out / "trajectories.png").read_bytes() == first

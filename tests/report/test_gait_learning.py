@@ -7,6 +7,7 @@ import pandas as pd
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report import gait_learning as R
 from legbots_cli.results.run import RunData
+from tests.helpers import assert_four_verdicts
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -38,4 +39,5 @@ def test_report_from_tiny_run(tmp_path: Path) -> None:
     assert claims["feasible set has 45927 pairs (8.64 %)"] is True
     assert claims[R.paper_values()["claims"]["lambda_faster"]["text"]] is True
     assert str(tmp_path) not in sec.markdown
+    assert_four_verdicts(sec)
     assert sec.assumptions

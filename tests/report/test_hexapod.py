@@ -4,7 +4,9 @@ from pathlib import Path
 
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report.hexapod import build
+from legbots_cli.report.verdicts import NOT_TESTABLE
 from legbots_cli.results.run import RunData
+from tests.helpers import assert_four_verdicts
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -36,5 +38,8 @@ def test_report_from_a_tiny_run(tmp_path: Path) -> None:
     assert str(tmp_path) not in md
     verdicts = {f.claim.split(":")[0][:30]: f.held for f in sec.findings}
     assert sec.findings[0].held is True  # Table 5.1 reproduced
-    assert any(f.held is False for f in sec.findings)  # the text's speed numbers do not match the mechanism
+    text_numbers = next(f for f in sec.findings if f.claim.startswith("The text's numbers"))
+    # one replicate per condition: no interval of the median, so the speed claims cannot be decided at this n
+    assert text_numbers.verdict is not None and text_numbers.verdict.label == NOT_TESTABLE
+    assert_four_verdicts(sec)
     assert len(sec.assumptions) >= 8 and verdicts

@@ -7,6 +7,7 @@ import pytest
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report import qlearning
 from legbots_cli.results.run import RunData
+from tests.helpers import assert_four_verdicts
 
 
 def _tiny(name: str, tmp: Path, *extra: str) -> RunData:
@@ -33,6 +34,7 @@ def test_table2_report_prints_paper_values_findings_and_figures(tmp_path: Path) 
     assert all(f.evidence for f in section.findings)
     assert any("Action sets" in a for a in section.assumptions)
     assert str(tmp_path) not in md
+    assert_four_verdicts(section)
     first = (out / "q_tables.png").read_bytes()
     again = qlearning.build(run, out)
     assert again.markdown == md and (out / "q_tables.png").read_bytes() == first
@@ -47,6 +49,7 @@ def test_search_and_navigation_reports(tmp_path: Path, name: str, expect: str) -
     section = qlearning.build(run, tmp_path / "rep")
     assert expect in section.markdown
     assert section.findings and all(f.evidence for f in section.findings)
+    assert_four_verdicts(section)
 
 
 def test_fig21_counts_search_learning_iterations_not_control_steps() -> None:

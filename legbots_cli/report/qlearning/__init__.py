@@ -98,7 +98,7 @@ def table2(eps: pd.DataFrame, learning: pd.DataFrame, paper: dict) -> tuple[str,
         md_table(table),
     ]
     findings = _keep(
-        F.table2_after_faster(eps, fnd),
+        F.table2_after_faster(eps, fnd, t2),
         F.alpha_025_fails(eps, fnd),
         F.higher_alpha_faster(eps, fnd),
         F.higher_alpha_more_reward(learning, fnd),

@@ -11,7 +11,19 @@ import pandas as pd
 from legbots_cli.report import rank_tests as rt
 from legbots_cli.report.base import Finding
 from legbots_cli.report.stats import fmt_ci, median_ci
-from legbots_cli.report.verdicts import ALPHA, by_interval, by_test, testable
+from legbots_cli.report.verdicts import (
+    ALPHA,
+    CONTRADICTED,
+    HELD,
+    INCONCLUSIVE,
+    NOT_TESTABLE,
+    Verdict,
+    combine,
+    interval,
+    paired,
+    rates,
+    trend,
+)
 
 BIN: int = 10  # Fig. 16 averages the reward over every ten iterations
 BIG: float = 1e9  # rank stand-in for "not finished" (slower than any finished time)
@@ -64,8 +76,8 @@ def units(df: pd.DataFrame) -> list[pd.DataFrame]:
     return [g for _, g in df.sort_values([order, "iteration"]).groupby(order, sort=True)]
 
 
-def _f(fnd: dict[str, Any], key: str, held: bool | None, evidence: str) -> Finding:
-    return Finding(fnd[key]["claim"], fnd[key]["source"], held, evidence)
+def _f(fnd: dict[str, Any], key: str, verdict: Verdict, evidence: str, figure: str = "") -> Finding:
+    return Finding.judged(fnd[key]["claim"], fnd[key]["source"], verdict, evidence, figure)
 
 
 def avoid_reward_improves(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
@@ -77,125 +89,173 @@ def avoid_reward_improves(learning: pd.DataFrame, fnd: dict[str, Any]) -> Findin
             first.append(r[:BIN].mean())
             last.append(r[-BIN:].mean())
     f0, f1 = median_ci(np.array(first)), median_ci(np.array(last))
-    t = rt.paired_less(np.array(first), np.array(last))
+    t, v = paired(rt.paired_less, np.array(first), np.array(last), direction_ok=bool(f1[0] > f0[0]))
     return _f(
         fnd,
         "avoid_reward_improves",
-        by_test(t, bool(f1[0] > f0[0])),
+        v,
         f"mean reward of a robot's first {BIN} learning iterations {fmt_ci(*f0)}, of its last {BIN} "
-        f"{fmt_ci(*f1)} (median over {len(first)} robots); {t.text()}",
+        f"{fmt_ci(*f1)} (median over {len(first)} robots); {t.text()} (and the reverse test)",
+        f"reward per {BIN} iterations {fmt_ci(*f0)} -> {fmt_ci(*f1)}; {t.short()}",
     )
 
 
 def avoid_total_grows(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
     """Fig. 17: the accumulated reward at the end of the run is above zero (interval of the median above 0)."""
-    finals = [u["cumulative_reward"].iloc[-1] for u in units(learning[learning["behavior"] == "avoid"])]
-    fin = median_ci(np.array(finals))
+    finals = np.array([u["cumulative_reward"].iloc[-1] for u in units(learning[learning["behavior"] == "avoid"])])
+    fin = median_ci(finals)
     return _f(
         fnd,
         "avoid_total_grows",
-        by_interval(fin[1], fin[2], above=0.0),
+        interval(finals, above=0.0),
         f"accumulated reward at the end of the run {fmt_ci(*fin, digits=1)} over {len(finals)} robots "
-        "(held if the interval of the median lies above 0)",
+        "(held if the interval of the median lies above 0, contradicted if it lies at or below 0)",
+        f"final accumulated reward {fmt_ci(*fin, digits=1)}, n = {len(finals)}",
     )
 
 
 def learns_avoid(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
     """Sec. 4.5: clean finishes (no collision) are more frequent in the last third of the trials than in trial 1."""
     c_first, c_late = clean(eps[eps["trial"] == 1]), clean(late_trials(eps))
-    t = rt.more_often(c_late, c_first)
+    t, v = rates(c_late, c_first)
     return _f(
         fnd,
         "learns_avoid",
-        by_test(t),
+        v,
         f"trials finished without a collision: {c_first.mean():.0%} of {c_first.size} first trials, "
-        f"{c_late.mean():.0%} of {c_late.size} trials in the last third (all robots pooled); {t.text()}",
+        f"{c_late.mean():.0%} of {c_late.size} trials in the last third (all robots pooled); {t.text()} (and the "
+        "reverse test)",
+        f"clean finishes {c_first.mean():.0%} -> {c_late.mean():.0%}; {t.short()}",
     )
 
 
 def robots_differ(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Figs. 14-15: among robots that finished their last trial, some passed left and some right."""
+    """Figs. 14-15: among robots that finished their last trial, some passed left and some right. Both sides seen:
+    held; all k on one side: contradicted if that is unlikely for robots choosing either side with probability
+    1/2 (2 * 0.5^k < alpha), else inconclusive with the chance 1 - 2 * 0.5^k of seeing both sides."""
     n_last = int(eps["trial"].max())
     last = eps[(eps["trial"] == n_last) & eps["success"].astype(bool)]
     sides = np.sign(last["final_x_m"].to_numpy() - last["start_x_m"].to_numpy())
     n_left, n_right = int((sides < 0).sum()), int((sides > 0).sum())
-    held = None if len(last) < 2 else bool(n_left and n_right)
+    k = n_left + n_right
+    p_same = 2 * 0.5**k if k else 1.0
+    if k < 2:
+        v = Verdict(NOT_TESTABLE, n=f"{k}")
+    elif n_left and n_right:
+        v = Verdict(HELD, n=f"{k}")
+    elif p_same < ALPHA:
+        v = Verdict(CONTRADICTED, n=f"{k}")
+    else:
+        v = Verdict(INCONCLUSIVE, power=1 - p_same, effect="robots choosing either side with probability 1/2", n=f"{k}")
     return _f(
         fnd,
         "robots_differ",
-        held,
+        v,
         f"robots that finished their last trial: {n_left} passed the obstacle on the left, {n_right} on the "
-        f"right (of {int(eps['unit_id'].nunique())} robots; needs at least 2 finishers)",
+        f"right (of {int(eps['unit_id'].nunique())} robots; needs at least 2 finishers; all on one side "
+        f"contradicts the claim when 2 * 0.5^k < {ALPHA}: here {p_same:.3f})",
+        f"{n_left} left, {n_right} right of {k} finishers",
     )
 
 
-def table2_after_faster(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Table 2: for every paper alpha, the median robot finishes its last trial, no slower than its first."""
+def _by_unit(g: pd.DataFrame) -> pd.DataFrame:
+    return g.sort_values("unit_id")
+
+
+def table2_after_faster(eps: pd.DataFrame, fnd: dict[str, Any], paper: dict[str, Any] | None = None) -> Finding:
+    """Table 2: for every paper alpha, the robots finish their last trial sooner than their first (paired Wilcoxon
+    both ways, unfinished ranked last; power against Table 2's before - after). Where Table 2 shows no change
+    (alpha 1: 7 -> 7 s) only a significant slow-down counts (contradicted)."""
     last = int(eps["trial"].max())
-    parts, ok = [], []
+    table = (paper or {}).get("time_s", {})
+    parts, verdicts, figs = [], [], []
     for alpha, g in eps.groupby("alpha", sort=True):
         if float(alpha) not in (0.5, 0.75, 1.0):
             continue
-        mb = median_ci(ranked(g[g["trial"] == 1]))[0]
-        ma = median_ci(ranked(g[g["trial"] == last]))[0]
-        ok.append(bool(ma < BIG / 2 and ma <= mb))
-        parts.append(f"alpha {alpha}: before {fmt_time(mb)} s, after {fmt_time(ma)} s")
+        b, a = _by_unit(g[g["trial"] == 1]), _by_unit(g[g["trial"] == last])
+        rb, ra = ranked(b), ranked(a)
+        mb, ma = median_ci(rb)[0], median_ci(ra)[0]
+        pv = table.get(float(alpha)) or table.get(alpha) or {}
+        shift = float(pv["before"] - pv["after"]) if pv else None
+        t, v = paired(
+            rt.paired_less,
+            ra,
+            rb,
+            paper_shift=shift if shift else None,
+            paper_effect=f"Table 2's {pv.get('before')} -> {pv.get('after')} s" if pv else "",
+        )
+        if shift == 0.0 and v.label != CONTRADICTED:
+            note = "Table 2 shows no change: only a significant slow-down would contradict"
+            parts.append(f"alpha {alpha}: before {fmt_time(mb)} s, after {fmt_time(ma)} s ({t.text()}; {note})")
+        else:
+            verdicts.append(v)
+            parts.append(f"alpha {alpha}: before {fmt_time(mb)} s, after {fmt_time(ma)} s ({t.text()}; {v.text()})")
+        figs.append(f"alpha {alpha} {fmt_time(mb)} -> {fmt_time(ma)} s, p = {rt._p(t.p_value)}")
     return _f(
         fnd,
         "after_faster",
-        all(ok) if ok else None,
-        "; ".join(parts) + " (medians; held if, for every paper alpha, the median robot finishes after "
-        "learning and is no slower than before)",
+        combine(verdicts),
+        "; ".join(parts) + " (medians over the robots, unfinished ranked last; held if the last trial is "
+        "significantly faster for every alpha Table 2 shows speeding up, contradicted if any is significantly "
+        "slower)",
+        "median first -> last trial: " + "; ".join(figs),
     )
 
 
 def alpha_025_fails(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | None:
-    """Sec. 4.5: alpha 0.25 does not learn (Fisher p >= level) while 0.5, 0.75 and 1 do."""
-    tests = {}
-    for alpha, g in eps.groupby("alpha", sort=True):
-        tests[float(alpha)] = (
-            rt.more_often(clean(late_trials(g)), clean(g[g["trial"] == 1])),
-            clean(g[g["trial"] == 1]).mean(),
-            clean(late_trials(g)).mean(),
-        )
-    if 0.25 not in tests:
+    """Sec. 4.5: alpha 0.25 does not learn while 0.5, 0.75 and 1 do: the other alphas finish clean more often than
+    0.25 in the last third (Fisher both ways) and each of them learns (clean finishes late vs trial 1)."""
+    groups = {float(a): g for a, g in eps.groupby("alpha", sort=True)}
+    if 0.25 not in groups:
         return None
-    others = [a for a in tests if a in (0.5, 0.75, 1.0)]
-    if not testable(*(tests[a][0] for a in [0.25, *others])):
-        held = None
-    else:
-        held = bool(tests[0.25][0].p_value >= ALPHA and all(tests[a][0].p_value < ALPHA for a in others))
+    others = [a for a in groups if a in (0.5, 0.75, 1.0)]
+    parts, verdicts, figs = [], [], []
+    for a, g in groups.items():
+        c0, c1 = clean(g[g["trial"] == 1]), clean(late_trials(g))
+        t, v = rates(c1, c0)
+        if a in others:
+            verdicts.append(v)
+        figs.append(f"alpha {a} {c0.mean():.0%} -> {c1.mean():.0%}")
+        parts.append(f"alpha {a}: clean finish {c0.mean():.0%} -> {c1.mean():.0%}, {t.text()}, learns: {v.text()}")
+    if others:
+        late_others = np.concatenate([clean(late_trials(groups[a])) for a in others])
+        t, v = rates(late_others, clean(late_trials(groups[0.25])))
+        verdicts.insert(0, v)
+        parts.append(f"other alphas vs 0.25 in the last third: {t.text()}, {v.text()}")
     return _f(
         fnd,
         "alpha_025_fails",
-        held,
-        "; ".join(f"alpha {a}: clean finish {c0:.0%} -> {c1:.0%}, {t.text()}" for a, (t, c0, c1) in tests.items())
-        + f" (held if alpha 0.25 does not learn, p >= {ALPHA}, while 0.5, 0.75 and 1 do)",
+        combine(verdicts),
+        "; ".join(parts) + " (held if alpha 0.5, 0.75 and 1 each learn and finish clean significantly more often "
+        "than 0.25 after learning)",
+        "clean finishes, trial 1 -> last third: " + "; ".join(figs),
     )
 
 
 def higher_alpha_faster(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Table 2: trial-1 time falls with alpha (one-sided Spearman, unfinished ranked last)."""
+    """Table 2: trial-1 time falls with alpha (one-sided Spearman both ways, unfinished ranked last)."""
     b1 = eps[eps["trial"] == 1]
-    rho, t = rt.trend(b1["alpha"].astype(float).to_numpy(), ranked(b1), -1)
+    rho, t, v = trend(b1["alpha"].astype(float).to_numpy(), ranked(b1), -1)
     meds = ", ".join(f"{a}: {fmt_time(median_ci(ranked(g))[0])}" for a, g in b1.groupby("alpha", sort=True))
     return _f(
         fnd,
         "higher_alpha_faster",
-        by_test(t, bool(rho < 0)),
-        f"trial-1 time vs alpha: Spearman rho = {rho:.2f}, {t.text()}; medians {meds}",
+        v,
+        f"trial-1 time vs alpha: Spearman rho = {rho:.2f}, {t.text()} (and the reverse test); medians {meds}",
+        f"trial-1 median time by alpha {meds} s; rho = {rho:.2f}, {t.short()}",
     )
 
 
 def higher_alpha_more_reward(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Fig. 19: total reward per robot rises with alpha (one-sided Spearman)."""
+    """Fig. 19: total reward per robot rises with alpha (one-sided Spearman both ways)."""
     tot = learning.groupby("unit_id").agg(alpha=("alpha", "first"), total=("cumulative_reward", "last"))
-    rho, t = rt.trend(tot["alpha"].astype(float).to_numpy(), tot["total"].to_numpy(float), +1)
+    rho, t, v = trend(tot["alpha"].astype(float).to_numpy(), tot["total"].to_numpy(float), +1)
     return _f(
         fnd,
         "higher_alpha_more_reward",
-        by_test(t, bool(rho > 0)),
-        f"total reward per robot vs alpha: Spearman rho = {rho:.2f}, {t.text()}",
+        v,
+        f"total reward per robot vs alpha: Spearman rho = {rho:.2f}, {t.text()} (and the reverse test)",
+        f"rho = {rho:.2f}, {t.short()}",
     )
 
 
@@ -207,39 +267,44 @@ def search_negative(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
     return _f(
         fnd,
         "search_negative",
-        by_interval(m[1], m[2], above=0.5),
+        interval(share, above=0.5),
         f"share of a robot's search-target learning iterations rewarded negatively: {fmt_ci(*m)} (median over "
-        f"{share.size} robots, {len(seek)} iterations; held if the interval of the median lies above 0.5)",
+        f"{share.size} robots, {len(seek)} iterations; held if the interval of the median lies above 0.5, "
+        "contradicted if at or below it)",
+        f"negative share {fmt_ci(*m)}, n = {share.size}",
     )
 
 
 def search_faster_later(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Fig. 21: iterations to the candle fewer in the last trial than in trial 1 (paired Wilcoxon)."""
+    """Fig. 21: iterations to the candle fewer in the last trial than in trial 1 (paired Wilcoxon both ways)."""
     last = int(eps["trial"].max())
     b = eps[eps["trial"] == 1].sort_values("unit_id")
     a = eps[eps["trial"] == last].sort_values("unit_id")
     a, b = a.assign(search_iterations=search_iterations(a)), b.assign(search_iterations=search_iterations(b))
-    t = rt.paired_less(ranked(a, "search_iterations"), ranked(b, "search_iterations"))
+    ra, rb = ranked(a, "search_iterations"), ranked(b, "search_iterations")
+    t, v = paired(rt.paired_less, ra, rb)
     return _f(
         fnd,
         "search_faster_later",
-        by_test(t),
-        f"search-target learning iterations to the candle, trial 1 {fmt_rank_ci(ranked(b, 'search_iterations'), 0)}, "
-        f"trial {last} {fmt_rank_ci(ranked(a, 'search_iterations'), 0)} (median over {len(a)} robots, unfinished "
-        "ranked last); "
-        f"{t.text()}",
+        v,
+        f"search-target learning iterations to the candle, trial 1 {fmt_rank_ci(rb, 0)}, "
+        f"trial {last} {fmt_rank_ci(ra, 0)} (median over {len(a)} robots, unfinished ranked last); "
+        f"{t.text()} (and the reverse test)",
+        f"iterations {fmt_rank_ci(rb, 0)} -> {fmt_rank_ci(ra, 0)}; {t.short()}",
     )
 
 
 def navigation_succeeds(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | None:
-    """Sec. 4.7: learned robots succeed in their last trial (at least half) and collide no more than in trial 1."""
+    """Sec. 4.7: learned robots reach the target in their last trial (interval of the median success above 1/2: most
+    robots) and collide less than in trial 1 (paired Wilcoxon both ways)."""
     lr = eps[eps["learn"] != "none"]
     if lr.empty:
         return None
     last = int(eps["trial"].max())
-    a, b = lr[lr["trial"] == last], lr[lr["trial"] == 1]
+    a, b = _by_unit(lr[lr["trial"] == last]), _by_unit(lr[lr["trial"] == 1])
     fx = eps[(eps["learn"] == "none") & (eps["trial"] == last)]
-    ok = bool(a["success"].mean() >= 0.5 and a["collisions"].mean() <= b["collisions"].mean())
+    reach = interval(a["success"].astype(float).to_numpy(), above=0.5)
+    t, fewer = paired(rt.paired_less, a["collisions"].to_numpy(float), b["collisions"].to_numpy(float))
     fixed = (
         (f"; fixed robots, last trial: success {fx['success'].mean():.0%}, collisions {fx['collisions'].mean():.1f}")
         if len(fx)
@@ -248,10 +313,12 @@ def navigation_succeeds(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | Non
     return _f(
         fnd,
         "navigation_succeeds",
-        ok,
-        f"learned robots, last trial: success {a['success'].mean():.0%}, collisions (mean) "
-        f"{a['collisions'].mean():.1f} vs {b['collisions'].mean():.1f} in trial 1{fixed} (held if at least "
-        "half the learned robots succeed and collide no more than in trial 1)",
+        combine([reach, fewer]),
+        f"learned robots, last trial: success {a['success'].mean():.0%} of {len(a)} (reach: {reach.text()}; held "
+        f"if the interval of the median success lies above 1/2), collisions (mean) {a['collisions'].mean():.1f} vs "
+        f"{b['collisions'].mean():.1f} in trial 1 ({t.text()}; fewer: {fewer.text()}){fixed}",
+        f"last trial success {a['success'].mean():.0%} of {len(a)}, collisions {b['collisions'].mean():.1f} -> "
+        f"{a['collisions'].mean():.1f}; {t.short()}",
     )
 
 
