@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,6 +25,22 @@ class Tolerance:
     alpha: float = 0.05
 
 
+def min_p_two_sided(n1: int, n2: int) -> float:
+    """Smallest two-sided exact Mann-Whitney p for n1 vs n2 values: 2 / C(n1 + n2, n1) (twice the one-sided
+    report/rank_tests.min_p_mann_whitney; NaN without values)."""
+    if n1 < 1 or n2 < 1:
+        return math.nan
+    return min(1.0, 2.0 / math.comb(n1 + n2, n1))
+
+
+def different_experiments(a: RunData, b: RunData) -> str | None:
+    """Why two runs cannot be compared (they are runs of different experiments), or None."""
+    ea, eb = a.experiment, b.experiment
+    if ea != eb:
+        return f"runs of different experiments ({ea} vs {eb}): compare two runs of one experiment"
+    return None
+
+
 def _p_value(a: np.ndarray, b: np.ndarray) -> float:
     if a.size == 0 or b.size == 0:
         return float("nan")
@@ -38,7 +55,8 @@ def _p_value(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def compare_runs(a: Path, b: Path, tol: Tolerance, tables: list[str] | None = None) -> pd.DataFrame:
-    """One row per (table, condition, metric): n, medians, difference, Mann-Whitney p, pass."""
+    """One row per (table, condition, metric): n, medians, difference, Mann-Whitney p and the smallest p it can
+    reach at these n (`p_min`), pass."""
     ra, rb = RunData(a), RunData(b)
     names = tables or sorted({p.stem for p in a.glob("*.parquet")} & {p.stem for p in b.glob("*.parquet")} - {"steps"})
     keys = list(ra.config.get("grid", {}))
@@ -56,6 +74,7 @@ def compare_runs(a: Path, b: Path, tol: Tolerance, tables: list[str] | None = No
                     "median_b": np.nan,
                     "diff": np.nan,
                     "p_value": np.nan,
+                    "p_min": np.nan,
                     "ok": False,
                 }
             )
@@ -106,6 +125,7 @@ def compare_runs(a: Path, b: Path, tol: Tolerance, tables: list[str] | None = No
                         "median_b": mb,
                         "diff": ma - mb,
                         "p_value": p,
+                        "p_min": min_p_two_sided(fa.size, fb.size),
                         "ok": bool(ok),
                     }
                 )
