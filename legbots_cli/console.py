@@ -23,6 +23,11 @@ def error(message: str) -> None:
     err.print(Text.assemble(("error: ", "bold red"), message))
 
 
+def warn(message: str) -> None:
+    """Print a one-line warning on stderr."""
+    err.print(Text.assemble(("warning: ", "bold yellow"), message))
+
+
 def note(message: str) -> None:
     """Print an informational line on stderr."""
     err.print(Text(message, style="dim"))

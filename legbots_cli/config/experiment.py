@@ -5,11 +5,13 @@ from __future__ import annotations
 import copy
 import difflib
 import itertools
+import types
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, Union, get_args, get_origin
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from legbots_cli import console
 from legbots_cli.config import strict_yaml
 from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError, raise_all
@@ -34,7 +36,7 @@ class ExperimentFile(BaseModel):
     """The top level of an experiment YAML."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
-    name: str = Field(pattern=r"^[A-Za-z0-9_\-]+$")
+    name: str | None = Field(default=None, pattern=r"^[A-Za-z0-9_\-]+$")  # default: the file's stem
     title: str = ""
     source: str = ""  # seed file, table/figure the experiment reproduces
     description: str = ""
@@ -106,7 +108,9 @@ def resolve_experiment_path(name_or_path: str | Path) -> Path:
     if cand.is_file():
         return cand
     known = sorted(x.stem for x in data_dir("experiments").glob("*.yaml"))
-    raise ConfigError(f"unknown experiment {str(name_or_path)!r}; known: {', '.join(known)}")
+    near = difflib.get_close_matches(str(name_or_path), known, n=1, cutoff=0.5)
+    hint = f"; did you mean {near[0]!r}?" if near else ""
+    raise ConfigError(f"unknown experiment {str(name_or_path)!r}{hint} known: {', '.join(known)}")
 
 
 def parse_set(item: str) -> tuple[str, Any]:
@@ -127,8 +131,21 @@ def parse_set(item: str) -> tuple[str, Any]:
 TOP_LEVEL_SETTABLE = ("seed", "replicates", "title")
 
 
-def _apply_overrides(data: dict[str, Any], overrides: list[tuple[str, Any]]) -> None:
-    """Apply `--set` overrides: top-level keys, `params.x`/`grid.x`, or a bare task parameter name."""
+def list_fields(model: type[BaseModel]) -> set[str]:
+    """The parameters whose value may itself be a list (for `--set name=[a, b]` that is the value, not a grid)."""
+    out = set()
+    for name, f in model.model_fields.items():
+        ann = f.annotation
+        kinds = [ann, *get_args(ann)] if get_origin(ann) in (Union, types.UnionType) else [ann]
+        if any(get_origin(k) in (list, tuple, set, frozenset) or k in (list, tuple) for k in kinds):
+            out.add(name)
+    return out
+
+
+def _apply_overrides(data: dict[str, Any], overrides: list[tuple[str, Any]], list_valued: set[str]) -> None:
+    """Apply `--set` overrides: top-level keys, `params.x` (a value), `grid.x` (a grid knob), or a bare task
+    parameter name: a list makes it a grid knob (any parameter), unless the parameter itself takes a list and is
+    not a grid knob already (write `grid.x=[[a], [b]]` for a grid of lists)."""
     for key, value in overrides:
         parts = key.split(".")
         if parts[0] in TOP_LEVEL_SETTABLE and len(parts) == 1:
@@ -141,7 +158,10 @@ def _apply_overrides(data: dict[str, Any], overrides: list[tuple[str, Any]]) -> 
         name = parts[0]
         grid = data.setdefault("grid", {}) or {}
         params = data.setdefault("params", {}) or {}
-        if len(parts) == 1 and isinstance(value, list) and (name in grid or key.startswith("grid.")):
+        as_grid = key.startswith("grid.") or (
+            not key.startswith("params.") and (name in grid or name not in list_valued)
+        )
+        if len(parts) == 1 and isinstance(value, list) and as_grid:
             grid[name] = value
             params.pop(name, None)
             continue
@@ -170,16 +190,18 @@ def load_experiment(
     try:
         ef = ExperimentFile.model_validate(doc.data)
     except ValidationError as e:
-        raise_all(validation_errors(e, doc) + _raw_param_errors(doc, path, profile))
-        raise
-    if check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
-        raise ConfigError(
-            f"name {ef.name!r} must equal the file name {path.stem!r}",
-            file=str(path),
-            line=doc.line_of(("name",)),
-            field="name",
+        raise_all(
+            validation_errors(e, doc, known=list(ExperimentFile.model_fields)) + _raw_param_errors(doc, path, profile)
         )
+        raise
     data = copy.deepcopy(ef.model_dump())
+    if ef.name is None:
+        data["name"] = path.stem  # a copied file needs no name of its own
+    elif check_name and path.stem != "experiment" and ef.name != path.stem:  # experiment.yaml: a saved copy
+        _warn_once(
+            f"{path}:{doc.line_of(('name',))}: name {ef.name!r} differs from the file name {path.stem!r}; "
+            f"its runs go to runs/{ef.name}/"
+        )
     if profile == "quick":
         if ef.quick.replicates is not None:
             data["replicates"] = ef.quick.replicates
@@ -187,7 +209,7 @@ def load_experiment(
         for k, v in ef.quick.grid.items():
             data["grid"][k] = copy.deepcopy(v)
     parsed = [parse_set(s) for s in (overrides or [])]
-    _apply_overrides(data, parsed)
+    _apply_overrides(data, parsed, list_fields(_params_model(ef.task)) if parsed else set())
     if seed is not None:
         data["seed"] = seed
     if replicates is not None:
@@ -219,7 +241,7 @@ def load_experiment(
                 problems.setdefault(str(err), err)
     raise_all(list(problems.values()))
     return Experiment(
-        name=ef2.name,
+        name=ef2.name or path.stem,
         title=ef2.title,
         source=ef2.source,
         task=ef2.task,
@@ -232,6 +254,15 @@ def load_experiment(
         conditions=conditions,
         condition_params=condition_params,
     )
+
+
+_WARNED: set[str] = set()  # warnings already printed by this process (validate loads a file once per profile)
+
+
+def _warn_once(message: str) -> None:
+    if message not in _WARNED:
+        _WARNED.add(message)
+        console.warn(message)
 
 
 def _raw_param_errors(doc: Located, path: Path, profile: Profile) -> list[ConfigError]:

@@ -57,8 +57,13 @@ def load_yaml(path: str | Path) -> Located:
     return Located(path, data if data is not None else {}, lines)
 
 
-def validation_errors(err: ValidationError, doc: Located, prefix: tuple = ()) -> list[ConfigError]:
-    """Every pydantic error as a ConfigError naming file:line and the dotted field."""
+def validation_errors(
+    err: ValidationError, doc: Located, prefix: tuple = (), known: list[str] | None = None
+) -> list[ConfigError]:
+    """Every pydantic error as a ConfigError naming file:line and the dotted field; an unknown top-level field gets
+    the nearest of `known` as a did-you-mean."""
+    import difflib
+
     found: list[ConfigError] = []
     for one in err.errors():
         loc = prefix + tuple(one["loc"])
@@ -66,6 +71,9 @@ def validation_errors(err: ValidationError, doc: Located, prefix: tuple = ()) ->
         msg = one["msg"].removeprefix("Value error, ")
         if one["type"] == "extra_forbidden":
             msg = "unknown field"
+            near = difflib.get_close_matches(str(loc[-1]), known, n=1, cutoff=0.6) if known and len(loc) == 1 else []
+            if near:
+                msg += f"; did you mean {near[0]!r}?"
         elif "input" in one and one["type"] not in ("missing",):
             msg = f"{msg} (got {one['input']!r})"
         found.append(ConfigError(msg, file=str(doc.path), line=doc.line_of(loc), field=field))
