@@ -12,9 +12,9 @@ import pandas as pd
 
 from legbots_cli.config.confine import confined
 from legbots_cli.registry import reporter_module
-from legbots_cli.report.base import Section
+from legbots_cli.report.base import Finding, Section
 from legbots_cli.report.generic import build as generic_build
-from legbots_cli.report.paper import references_md
+from legbots_cli.report.paper import SEED_RE, references_md, sources
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import N_SIM, VERDICT_TEXT
 from legbots_cli.results.atomic import write_text
@@ -80,18 +80,91 @@ def _provenance_md(run: RunData) -> str:
     )
 
 
+MAX_README_ROWS: int = 4  # a reporter's summary table longer than this stays in the report, not the README
+NO_INTERVAL = " (n < 6: no interval)"  # report/stats.fmt_ci's cell suffix; one footnote in the README instead
+NO_INTERVAL_MARK = "†"
+REPORT_LINK = "([report](index.md))"  # summary.md links its report; readme_results re-points it into reports/
+
+
+def short_citation(seed_file: str) -> str:
+    """'H. Wicaksono et al. (2011)': a paper by authors and year (the thesis, whose author the extraction does
+    not name, by its kind and year); the bare file name if it is not a known paper."""
+    s = sources().get(seed_file)
+    if s is None:
+        return seed_file
+    who = str(s["authors"])
+    if who.startswith("author not named"):
+        who = str(s["venue"]).split(",")[0].split(" in ")[0]
+    return f"{who} ({s['year']})"
+
+
+def _papers(text: str) -> str:
+    """Every seed file name in `text` replaced by its paper's authors and year."""
+    return SEED_RE.sub(lambda m: short_citation(m.group(0)), text)
+
+
+def _table_blocks(lines: list[str]) -> list[tuple[int, int]]:
+    """(first, end) line ranges of the Markdown tables in `lines`."""
+    out, i = [], 0
+    while i < len(lines):
+        if lines[i].startswith("|"):
+            j = i
+            while j < len(lines) and lines[j].startswith("|"):
+                j += 1
+            out.append((i, j))
+            i = j
+        else:
+            i += 1
+    return out
+
+
+def compact_summary(text: str) -> str:
+    """A reporter's summary made scannable for the README: tables of more than MAX_README_ROWS rows and images
+    left to the report, '(n < 6: no interval)' cells marked once with a footnote, papers by authors and year."""
+    lines = text.rstrip().splitlines()
+    for first, end in reversed(_table_blocks(lines)):
+        rows = end - first - 2
+        if rows > MAX_README_ROWS:
+            cap = first - 1
+            while cap >= 0 and not lines[cap].strip():
+                cap -= 1
+            what = "Per-condition table"
+            if cap >= 0 and lines[cap].rstrip().endswith(":") and not lines[cap].startswith(("|", "-", "#")):
+                what, first = lines[cap].rstrip().rstrip(":"), cap
+            lines[first:end] = [f"{what}: a table of {rows} rows, in the report."]
+    lines = [ln for ln in lines if not re.fullmatch(r"\s*!\[[^\]]*\]\([^)]*\)\s*", ln)]
+    out = "\n".join(lines)
+    out = re.sub(r"\n{3,}", "\n\n", out).strip()
+    if NO_INTERVAL in out:
+        out = out.replace(NO_INTERVAL, NO_INTERVAL_MARK)
+        out += f"\n\n{NO_INTERVAL_MARK} fewer than 6 values: no 95 % interval of the median."
+    return _papers(out)
+
+
+def finding_line(f: Finding) -> str:
+    """One README line per claim: 'claim: **verdict** — key figure ([report](index.md))'."""
+    figure = f" — {_papers(f.figure)}" if f.figure else ""
+    return f"- {f.claim}: **{f.text()}**{figure} {REPORT_LINK}"
+
+
 def summary_md(run: RunData, section: Section) -> str:
-    """The report's entry in the README: title, the reporter's key table/figure, and every finding's verdict."""
+    """The report's entry in the README: title; paper (authors, year), profile and run; the reporter's key table
+    when short; one line per finding with its verdict, key figure and a link to the report."""
     m = run.manifest
+    seeds = list(dict.fromkeys(SEED_RE.findall(str(run.config.get("source") or ""))))
+    papers = ", ".join(short_citation(f"{s}.txt") for s in seeds)
     parts = [
         f"### {section.title}\n",
-        f"Profile `{m.get('profile')}`, {m.get('replicates')} replicate(s) per "
-        f"condition, run `{m['experiment']}/{m['run_id']}`.\n",
+        (f"{papers}; " if papers else "")
+        + f"profile `{m.get('profile')}`, {m.get('replicates')} replicate(s) per condition, run "
+        f"`{m['experiment']}/{m['run_id']}` {REPORT_LINK}.\n",
     ]
     if section.summary:
-        parts.append(section.summary.rstrip() + "\n")
+        short = compact_summary(section.summary)
+        if short:
+            parts.append(short + "\n")
     if section.findings:
-        parts.append("\n".join(f"- {f.claim}: **{f.text()}**" for f in section.findings) + "\n")
+        parts.append("\n".join(finding_line(f) for f in section.findings) + "\n")
     return "\n".join(parts)
 
 
@@ -222,7 +295,12 @@ def readme_results(reports_root: Path) -> str:
             continue
         text = (reports_root / n / "summary.md").read_text().rstrip()
         text = _IMG.sub(f"\\1{rel}/{n}/\\2)", text)
-        parts.append(f"{text}\n\n(Full report: [{rel}/{n}/index.md]({rel}/{n}/index.md), run `{meta['run_id']}`.)\n")
+        if REPORT_LINK in text:  # the summary links its report on every line
+            parts.append(text.replace("](index.md)", f"]({rel}/{n}/index.md)") + "\n")
+        else:  # a summary written before issue 21
+            parts.append(
+                f"{text}\n\n(Full report: [{rel}/{n}/index.md]({rel}/{n}/index.md), run `{meta['run_id']}`.)\n"
+            )
     if len(parts) == 1:
         parts.append("_No paper-profile reports yet: run `legbots reproduce --profile paper`._\n")
     return "\n".join(parts)

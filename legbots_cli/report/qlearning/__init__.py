@@ -173,10 +173,13 @@ def avoid_section(
         t2md, f2, table = table2(eps, learning, paper)
         md.append(t2md)
         findings.extend(f2)
-        cols = ["alpha", "paper before (s)", "before: trial 1 (s)", "paper after (s)", table.columns[5], "finished "]
+        last = int(eps["trial"].max())
+        short = table[["alpha", "paper before (s)", "paper after (s)"]].copy()
+        short.insert(2, "trial 1", [F.finished_cell(g[g["trial"] == 1]) for _, g in eps.groupby("alpha", sort=True)])
+        short[f"trial {last}"] = [F.finished_cell(g[g["trial"] == last]) for _, g in eps.groupby("alpha", sort=True)]
         summary = (
-            f"**Table 2** ({run.manifest.get('replicates')} robots x {int(eps['trial'].max())} trials per "
-            f"alpha): time to finish the obstacle task, median [95 % interval] (s).\n\n" + md_table(table[cols])
+            f"**Table 2** ({run.manifest.get('replicates')} robots x {last} trials per alpha): time to finish the "
+            "obstacle task, how many robots finished and the median over the finished ones.\n\n" + md_table(short)
         )
     else:
         md.append(trial_table(eps, None))

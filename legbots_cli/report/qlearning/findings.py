@@ -53,6 +53,15 @@ def fmt_rank_ci(values: np.ndarray, digits: int = 1) -> str:
     return f"{f(med)} [{f(lo)}, {f(hi)}]"
 
 
+def finished_cell(e: pd.DataFrame, col: str = "time_s") -> str:
+    """'5/10 finished, median 15.6 s': how many trials finished and the median over the finished ones (Table 2)."""
+    ok = e["success"].astype(bool)
+    head = f"{int(ok.sum())}/{len(e)} finished"
+    if not ok.any():
+        return head
+    return f"{head}, median {float(e.loc[ok, col].astype(float).median()):.1f} s"
+
+
 def search_iterations(eps: pd.DataFrame) -> pd.Series:
     """Fig. 21's count per trial: the search-target behaviour's learning iterations (not all control steps)."""
     col = "iterations_seek" if "iterations_seek" in eps.columns else "iterations"
