@@ -32,10 +32,84 @@ def _scalar_kinds(annotation: Any) -> set[Any]:
     return {a for a in (typing.get_args(annotation) if union else (annotation,)) if a is not type(None)}
 
 
+def field_comments(cls: type) -> dict[str, str]:
+    """The comment of each field of a class body as written in its source: the comments on the lines of
+    `name: type = ...` and its continuation comments (comment-only lines below it written `#   ...`), else the
+    comment-only lines just above it."""
+    import inspect
+    import textwrap
+    import tokenize
+
+    try:
+        src = textwrap.dedent(inspect.getsource(cls))
+    except (OSError, TypeError):
+        return {}
+    lines = src.splitlines()
+    comments: dict[int, str] = {}
+    raw: dict[int, str] = {}
+    code: set[int] = set()
+    ends: dict[int, int] = {}  # first line of a statement -> its last line
+    start: int | None = None
+    skip = (tokenize.NL, tokenize.NEWLINE, tokenize.INDENT, tokenize.DEDENT, tokenize.ENDMARKER, tokenize.COMMENT)
+    try:
+        for tok in tokenize.generate_tokens(io.StringIO(src).readline):
+            if tok.type == tokenize.COMMENT:
+                comments[tok.start[0]], raw[tok.start[0]] = tok.string.lstrip("#").strip(), tok.string
+            elif tok.type == tokenize.NEWLINE and start is not None:
+                ends[start], start = tok.start[0], None
+            elif tok.type not in skip:
+                code.update(range(tok.start[0], tok.end[0] + 1))
+                start = tok.start[0] if start is None else start
+    except (tokenize.TokenError, SyntaxError):
+        return {}
+
+    def indent(k: int) -> int:
+        return len(lines[k - 1]) - len(lines[k - 1].lstrip())
+
+    body = next((indent(k) for k in range(2, len(lines) + 1) if k in code), 0)
+    out: dict[str, str] = {}
+    for i in range(2, len(lines) + 1):
+        stripped = lines[i - 1].lstrip()
+        head = stripped.split(":", 1)[0]
+        if i not in code or indent(i) != body or ":" not in stripped or not head.isidentifier():
+            continue
+        if stripped.startswith(("def ", "class ", "@")) or head in ("model_config",):
+            continue
+        end = ends.get(i, i)
+        parts = [comments[k] for k in range(i, end + 1) if k in comments]
+        k = end + 1
+        while parts and k in comments and k not in code and raw[k].startswith("#  "):
+            parts.append(comments[k])
+            k += 1
+        if not parts:
+            k = i - 1
+            while k >= 1 and k in comments and k not in code and not raw[k].startswith("#  "):
+                parts.insert(0, comments[k])
+                k -= 1
+        if parts:
+            out[head] = " ".join(p for p in parts if p)
+    return out
+
+
 class TaskParams(BaseModel):
-    """Base of every task's parameter model: frozen, unknown keys rejected, YAML booleans and numbers kept apart."""
+    """Base of every task's parameter model: frozen, unknown keys rejected, YAML booleans and numbers kept apart.
+    A field without `description=` gets its source comment as its description (what `legbots describe` prints)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+    @classmethod
+    def __pydantic_init_subclass__(cls, **kwargs: Any) -> None:
+        super().__pydantic_init_subclass__(**kwargs)
+        found = field_comments(cls)
+        for name, f in cls.model_fields.items():
+            if f.description:
+                continue
+            inherited = [
+                b.model_fields[name].description
+                for b in cls.__mro__[1:]
+                if isinstance(b, type) and issubclass(b, BaseModel) and name in b.model_fields
+            ]
+            f.description = found.get(name) or next((d for d in inherited if d), None)
 
     @field_validator("*", mode="before")
     @classmethod

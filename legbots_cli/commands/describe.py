@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import textwrap
 import typing
 from typing import Any
 
@@ -10,6 +11,7 @@ import annotated_types as at
 import typer
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
+from rich import box
 from rich.table import Table
 
 from legbots_cli import console
@@ -48,6 +50,8 @@ def _show(value: Any) -> str:
         value = value.model_dump(mode="json")
     elif isinstance(value, (list, tuple)) and value and isinstance(value[0], BaseModel):
         value = [v.model_dump(mode="json") for v in value]
+    if isinstance(value, float):
+        return repr(value) if len(repr(value)) <= 10 else f"{value:.6g}"
     text = value if isinstance(value, str) else json.dumps(value, default=str)
     return text if len(text) <= 60 else text[:57] + "..."
 
@@ -76,32 +80,71 @@ def describe(
     quick = load_experiment(experiment, profile="quick", overrides=sets)
     params_model = load_params(paper.task)  # the model alone: no physics imported
     out = console.out
-    out.print(f"[bold]{paper.name}[/bold]: {paper.title}")
-    if paper.source:
-        out.print(f"source: {paper.source}")
-    out.print(f"file: {paper.path}")
-    out.print(f"task: {paper.task} ({tasks()[paper.task].module}); root seed {paper.seed}")
-    out.print(f"units: paper {units_text(paper)}; quick {units_text(quick)}")
-    grid = Table(title="grid (the cartesian product of these knobs is the set of conditions)")
+    head = [f"{paper.name}: {paper.title}"] + ([f"source: {paper.source}"] if paper.source else [])
+    head += [
+        f"file: {paper.path}",
+        f"task: {paper.task} ({tasks()[paper.task].module}); root seed {paper.seed}",
+        f"units: paper {units_text(paper)}",
+        f"units: quick {units_text(quick)}",
+    ]
+    for line in head:
+        out.print(_wrapped(line, "", "  "), markup=False, highlight=False)
+    grid = Table(title="grid (its cartesian product is the set of conditions)", box=box.SIMPLE_HEAD)
     for col in ("knob", "paper values", "quick values"):
-        grid.add_column(col)
+        grid.add_column(col, overflow="fold")
     for k in sorted(set(paper.grid) | set(quick.grid), key=lambda k: (k not in paper.grid, k)):
         grid.add_row(k, _show(paper.grid.get(k, "-")), _show(quick.grid.get(k, "-")))
     if paper.grid or quick.grid:
         out.print(grid)
-    table = Table(title=f"parameters of task {paper.task} (--set NAME=VALUE)")
-    for col in ("name", "type", "range", "default", "value (paper)", "quick changes to"):
-        table.add_column(col, overflow="fold")
+    out.print(
+        _wrapped(
+            f"parameters of task {paper.task} (--set NAME=VALUE): value in the paper profile and unit, the quick "
+            "profile's value where it differs, type and range, default; below, what it is",
+            "",
+            "",
+        ),
+        markup=False,
+    )
     for name, field in params_model.model_fields.items():
         value, qvalue = _value(paper, name), _value(quick, name)
-        table.add_row(
-            name,
-            type_name(field.annotation),
-            range_text(field),
-            _show(_default(field)),
-            value,
-            qvalue if qvalue != value else "",
-        )
-    out.print(table)
+        unit = unit_of(name, field.description or "")
+        line = f"{name} = {value}" + (f" {unit}" if unit and not value.startswith("grid") else "")
+        if qvalue != value:
+            line += f" (quick: {qvalue})"
+        rng = range_text(field)
+        facts = f"{type_name(field.annotation)}{', ' + rng if rng else ''}; default {_show(_default(field))}"
+        if unit and value.startswith("grid"):
+            facts += f"; unit {unit}"
+        out.print(_wrapped(f"{line} · {facts}", "  ", "      "), markup=False, highlight=False)
+        out.print(_wrapped(field.description or "(no description)", "      ", "      "), markup=False)
     if quick.replicates != paper.replicates:
         out.print(f"quick profile: replicates {paper.replicates} -> {quick.replicates}")
+
+
+WIDTH: int = 80  # describe fits an 80-column terminal
+SUFFIX_UNITS: tuple[tuple[str, str], ...] = (
+    ("_m_s", "m/s"),
+    ("_rad_s", "rad/s"),
+    ("_s", "s"),
+    ("_m", "m"),
+    ("_rad", "rad"),
+    ("_cm", "cm"),
+    ("_deg", "deg"),
+    ("_hz", "Hz"),
+    ("_kg", "kg"),
+)
+DESCRIPTION_UNITS = ("raw counts", "IR counts", "light counts", "counts", "N*m", "m/s", "rad/s", "s", "m", "rad", "cm")
+
+
+def unit_of(name: str, description: str) -> str:
+    """A parameter's unit: from its name's SI suffix (timeout_s: s), else the trailing ', unit' of its
+    description ('..., raw counts'), else '' (a plain number, a name or a choice)."""
+    for suffix, unit in SUFFIX_UNITS:
+        if name.endswith(suffix):
+            return unit
+    tail = description.rsplit(", ", 1)[-1].strip().rstrip(".") if ", " in description else ""
+    return tail if tail in DESCRIPTION_UNITS else ""
+
+
+def _wrapped(text: str, first: str, rest: str) -> str:
+    return "\n".join(textwrap.wrap(text, WIDTH, initial_indent=first, subsequent_indent=rest)) or first

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import typer
 from rich.table import Table
 
@@ -21,6 +24,27 @@ def _first_line(path) -> str:
         return str(d.get("title") or d.get("description") or "").splitlines()[0] if isinstance(d, dict) else ""
     except (ConfigError, IndexError):
         return ""
+
+
+MAX_TEXT: int = 4096  # bytes of a README or URDF read for a robot's description
+
+
+def robot_text(folder: Path) -> str:
+    """What a robot is: its README's title and first sentence, else its URDF's first comment line."""
+    readme = folder / "README.md"
+    if readme.is_file():
+        with readme.open(encoding="utf-8", errors="replace") as fh:
+            text = fh.read(MAX_TEXT)
+        paras = [p.strip() for p in text.split("\n\n") if p.strip()]
+        title = paras[0].lstrip("# ").strip() if paras else folder.name
+        first = " ".join(paras[1].split()).split(". ")[0].split("; ")[0].split(": ")[0] if len(paras) > 1 else ""
+        return f"{title}: {first}" if first else title
+    for urdf in sorted(folder.glob("*.urdf")):
+        with urdf.open(encoding="utf-8", errors="replace") as fh:
+            m = re.search(r"<!--\s*(.*?)\s*(?:\n|-->)", fh.read(MAX_TEXT))
+        if m:
+            return m.group(1).rstrip(":,").removesuffix(", plausible geometry")
+    return ""
 
 
 @guarded
@@ -46,7 +70,7 @@ def list_(what: str = typer.Argument("all", help="experiments, arenas, robots, t
         folder = data_dir(kind)
         if kind == "robots":
             for d in sorted(p for p in folder.iterdir() if p.is_dir()) if folder.is_dir() else []:
-                table.add_row(d.name, ", ".join(sorted(x.name for x in d.iterdir() if x.is_file())))
+                table.add_row(d.name, robot_text(d))
         else:
             for f in sorted(folder.glob("*.yaml")) if folder.is_dir() else []:
                 table.add_row(f.stem, _first_line(f))

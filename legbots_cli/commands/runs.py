@@ -33,7 +33,7 @@ def run_summary(run_dir: Path) -> dict[str, Any]:
     units = m.get("units", [])
     done = sum((run_dir / "units" / u["unit_id"] / UNIT_DONE).is_file() for u in units)
     failed = sum(u.get("status") == "failed" for u in units)
-    commit = (m.get("git_commit") or "?")[:8] + ("+dirty" if m.get("git_dirty") else "")
+    commit = (m.get("git_commit") or "?")[:7] + ("*" if m.get("git_dirty") else "")
     return {
         "run": str(run_dir),
         "experiment": m.get("experiment", run_dir.parent.name),
@@ -46,6 +46,14 @@ def run_summary(run_dir: Path) -> dict[str, Any]:
         "commit": commit,
         "age": age_text(m.get("started_utc")),
     }
+
+
+def _short(run_dir: Path, out: Path) -> str:
+    """experiment/run-id: the run directory relative to the runs folder (the folder is said once, above)."""
+    try:
+        return str(run_dir.relative_to(out))
+    except ValueError:
+        return str(run_dir)
 
 
 @guarded
@@ -66,20 +74,26 @@ def runs(
     if not rows:
         console.note(f"no {'incomplete ' if incomplete else ''}runs under {out}")
         return
-    table = Table(show_header=True, box=None)
-    for col in ("run", "status", "done", "failed", "profile", "seed", "commit", "age"):
-        table.add_column(col, overflow="fold")
+    table = Table(show_header=True, box=None, pad_edge=False)
+    for col in ("run", "status", "units", "profile", "seed", "commit", "age"):
+        table.add_column(
+            col,
+            overflow="fold",
+            no_wrap=col == "run",
+            justify="right" if col in ("units", "seed", "age") else "left",
+        )
     for r in rows:
         table.add_row(
-            r["run"],
+            _short(Path(r["run"]), out),
             r["status"],
-            f"{r['done']}/{r['n_units']}",
-            str(r["failed"]),
+            f"{r['done']}/{r['n_units']}" + (f" ({r['failed']} failed)" if r["failed"] else ""),
             r["profile"],
             str(r["seed"]),
             r["commit"],
             r["age"],
         )
+    console.out.print(f"runs under {out}/")
+    console.out.print("units: finished / all; commit *: with uncommitted changes")
     console.out.print(table)
     if incomplete:
-        console.note("finish one with: legbots run --resume RUN_DIR")
+        console.note(f"finish one with: legbots run --resume {out}/<run>")

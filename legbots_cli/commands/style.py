@@ -59,7 +59,14 @@ def tidy(params: list[Any]) -> None:
 
 
 class Command(TyperCommand):
-    """A Typer command whose help shows short metavars."""
+    """A Typer command whose help shows short metavars, and whose line in the command list is its whole first
+    sentence (wrapped by the help formatter, never cut off with '...')."""
+
+    def get_short_help_str(self, limit: int = 45) -> str:
+        if self.short_help:
+            return self.short_help
+        text = " ".join((self.help or "").split("\n\n")[0].split())
+        return text.split(". ")[0].rstrip(".")
 
     def get_params(self, ctx: Any) -> list[Any]:
         params = super().get_params(ctx)

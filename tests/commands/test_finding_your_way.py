@@ -28,11 +28,11 @@ def test_describe_lists_parameters_with_type_range_default_and_units() -> None:
     r = cli("describe", "table1_coordination")
     assert r.code == 0, r.err
     assert "task: reach_target" in r.out
-    assert "paper 6 conditions x 10 replicates = 60" in r.out
-    assert "quick 6 conditions x 3 replicates = 18" in r.out
+    assert "units: paper 6 conditions x 10 replicates = 60" in r.out
+    assert "units: quick 6 conditions x 3 replicates = 18" in r.out
     row = next(line for line in r.out.splitlines() if " timeout_s " in line)
     assert "float" in row and "> 0.0, <= 3600.0" in row and "120.0" in row and "90.0" in row  # quick's value
-    assert "subsumption | motor_schema" in r.out  # a Literal's choices
+    assert "subsumption | motor_schema" in " ".join(r.out.split())  # a Literal's choices (wrapped at 80 columns)
 
 
 def test_describe_unknown_experiment_is_exit_2() -> None:
@@ -75,16 +75,16 @@ def test_runs_lists_status_units_profile_seed_and_incomplete(tmp_path: Path) -> 
     assert r.code == 3
     listing = cli("runs", "--out", str(tmp_path))
     assert listing.code == 0, listing.err
-    rows = [line.split() for line in listing.out.splitlines()[1:] if line.strip()]
-    assert [(row[1], row[2], row[3], row[4], row[5]) for row in rows] == [
-        ("complete", "4/4", "0", "quick", "7"),
-        ("failed", "4/6", "2", "paper", "7"),
+    rows = [line.split() for line in listing.out.splitlines()[3:] if line.strip()]  # after the legend and header
+    assert [tuple(row[1:6]) for row in rows] == [
+        ("complete", "4/4", "quick", "7", rows[0][5]),
+        ("failed", "4/6", "(2", "failed)", "paper"),
     ]
     incomplete = cli("runs", "toy", "--out", str(tmp_path), "--incomplete")
-    assert incomplete.code == 0 and len([x for x in incomplete.out.splitlines()[1:] if x.strip()]) == 1
-    failed_dir = Path(rows[1][0])
+    assert incomplete.code == 0 and len([x for x in incomplete.out.splitlines()[3:] if x.strip()]) == 1
+    failed_dir = tmp_path / rows[1][0]  # runs are listed as experiment/run-id under --out
     assert json.loads((failed_dir / "manifest.json").read_text())["status"] == "failed"
-    assert str(failed_dir) in incomplete.out
+    assert rows[1][0] in incomplete.out
 
 
 def test_help_texts_have_no_type_noise_and_workers_reads_one_per_core() -> None:

@@ -32,10 +32,10 @@ def parse_faults(text: str) -> tuple[tuple[int, str], ...]:
 class HexapodWalkParams(TaskParams):
     """Knobs of one walking episode; defaults are plausible values where the thesis is silent (see the report)."""
 
-    gait: Literal["tripod", "wave"] = "tripod"
+    gait: Literal["tripod", "wave"] = "tripod"  # tripod (beta = 1/2) or wave (one leg at a time), thesis sec. 1.3.3
     step_length_m: float = Field(default=0.08, gt=0.0, le=0.12)  # foot stroke relative to the trunk (Table 5.1: 0.08)
     period_s: float = Field(default=2.0, gt=0.1, le=60.0)  # gait cycle time T, s
-    n_cycles: int = Field(default=3, ge=1, le=100)
+    n_cycles: int = Field(default=3, ge=1, le=100)  # gait cycles walked
     swing_height_m: float = Field(default=0.03, ge=0.0, le=0.06)  # h of eq. (3.23); thesis silent
     faults: str = "none"  # 'none' or e.g. 'leg2_limp', 'leg1_locked', 'leg2_limp+leg5_locked'
     settle_s: float = Field(default=0.5, ge=0.0, le=10.0)  # standing time before walking, s
@@ -58,22 +58,22 @@ Selection = Literal["random", "egreedy", "egreedy_0.1", "egreedy_0.2", "egreedy_
 class GaitLearningParams(TaskParams):
     """Knobs of a gait-learning unit; values the thesis does not give are marked in the experiment YAML."""
 
-    iterations: int = Field(150_000, ge=1)
+    iterations: int = Field(150_000, ge=1)  # Q-learning iterations (one action each), thesis sec. 5.4
     selection: Selection = "random"  # egreedy_<eps> is shorthand for selection egreedy with that epsilon
-    epsilon: float = Field(0.1, ge=0.0, le=1.0)
+    epsilon: float = Field(0.1, ge=0.0, le=1.0)  # exploration probability of egreedy
     softmax_beta: float = Field(5.0, gt=0.0)  # eq. 5.8 greediness beta (1 / temperature)
     # R of eq. 5.9; None: matched to the reward's range (2 for the fuzzy rewards in [-1, 1]; gait/learning_loop.ucb_R)
     ucb_reward_bound: float | None = Field(None, gt=0.0)
     reward: Literal["functional", "fuzzy6", "fuzzy_lambda"] = "fuzzy_lambda"  # Algorithm 1 line 9: Lambda FIS
-    alpha: float = Field(0.5, gt=0.0, le=1.0)
+    alpha: float = Field(0.5, gt=0.0, le=1.0)  # Q-learning rate
     gamma: float = Field(0.8, ge=0.0, lt=1.0)  # the thesis's lambda < 1
     faults: list[int] = Field(default_factory=list)  # disabled (limp) legs, 1..6
-    reward_scales: RewardScales = RewardScales()
-    dt_s: float = Field(1.0 / 120.0, gt=0.0, le=0.02)
-    solver_iterations: int = Field(30, ge=1)
-    settle_s: float = Field(1.0, gt=0.0)
-    margin_s: float = Field(0.15, ge=0.0)
-    rollout_steps: int = Field(60, ge=1)
+    reward_scales: RewardScales = RewardScales()  # input scales of the reward FIS (dx, dy, tilts)
+    dt_s: float = Field(1.0 / 120.0, gt=0.0, le=0.02)  # physics time step of Sim(s, a), s
+    solver_iterations: int = Field(30, ge=1)  # PyBullet constraint-solver iterations per step
+    settle_s: float = Field(1.0, gt=0.0)  # settling time of a start state before each move, s
+    margin_s: float = Field(0.15, ge=0.0)  # extra time after the slowest joint reaches its target, s
+    rollout_steps: int = Field(60, ge=1)  # actions per evaluation walk (learned, tripod, random)
     control_walks: int = Field(20, ge=0)  # uniformly random feasible policies walked as the learned gait's control
     log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
     # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,

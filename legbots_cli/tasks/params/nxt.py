@@ -19,7 +19,7 @@ class NxtSceneParams(TaskParams):
 
     arena: str = "complete"  # arena name (arenas/<name>.yaml) or path
     home: str = "home1"  # key of the arena's homes
-    coordinator: Literal["subsumption", "motor_schema"] = "subsumption"
+    coordinator: Literal["subsumption", "motor_schema"] = "subsumption"  # behaviour coordination (sec. 2)
     timeout_s: float = Field(default=120.0, gt=0.0, le=3600.0)  # episode ends unsuccessfully after this, s
     dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.02)  # physics time step, s
     control_period_s: float = Field(default=0.05, gt=0.0, le=1.0)  # sense-act cycle of the NXC loop, s
@@ -144,8 +144,10 @@ class QNavigationParams(NxtSceneParams):
     policy: str = "greedy"  # action selection (sec. 4.4: greedy); one of learning.policies.POLICIES
     epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # for policy egreedy
     softmax_beta: float = Field(default=1.0, gt=0.0, le=100.0)  # for policy softmax (1 / temperature)
-    avoid_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_AVOID_ACTIONS, min_length=1, max_length=16)
-    search_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_SEARCH_ACTIONS, min_length=1, max_length=16)
+    avoid_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_AVOID_ACTIONS, min_length=1, max_length=16)  # Q avoid
+    search_actions: tuple[ActionSpec, ...] = Field(
+        default=DEFAULT_SEARCH_ACTIONS, min_length=1, max_length=16
+    )  # Q seek
 
     @model_validator(mode="after")
     def _learning_consistent(self) -> QNavigationParams:

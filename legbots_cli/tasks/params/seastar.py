@@ -19,7 +19,7 @@ class SeastarWalkParams(TaskParams):
     """Knobs of one walking episode (defaults: the robot's geometry.yaml gait; start jitter where the paper is
     silent)."""
 
-    motion: Motion = "forward"
+    motion: Motion = "forward"  # the commanded motion (forward, backward, shift, rotate, ...)
     magnitude: float = Field(default=1.0, gt=0.0, le=1.0)  # scales the motion's unit command
     n_cycles: int = Field(default=5, ge=1, le=200)  # gait cycles walked (geometry.yaml gait.period_s each)
     settle_s: float = Field(default=0.5, ge=0.0, le=10.0)  # standing time before walking, s
@@ -50,8 +50,8 @@ def _specs(actions: tuple[SeaAction, ...]) -> tuple[ActionSpec, ...]:
 class SeastarNavParams(TaskParams):
     """Knobs of the sea-star navigation task; see experiments/seastar_*.yaml."""
 
-    arena: str = "cluttered"
-    home: str = "home1"
+    arena: str = "cluttered"  # arena name (arenas/<name>.yaml) or path
+    home: str = "home1"  # key of the arena's homes
     light: Literal["none", "static", "moving"] = "static"  # none: wander only (Fig. 9); moving: arena.light_path
     # hybrid: stop > OA-FQL > TS-FQL > wander through Carreras nodes; competitive: the highest active one drives;
     # monolithic: stop > one FQL over all five inputs (3 IR + 2 light; the union of both action sets, reward (8) + (9))
@@ -65,7 +65,7 @@ class SeastarNavParams(TaskParams):
     alpha: float = Field(default=0.2, gt=0.0, le=1.0)  # FQL learning rate
     gamma: float = Field(default=0.9, ge=0.0, lt=1.0)  # discount
     epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # per-rule exploration probability
-    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)
+    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial q-value of every rule and action
     trace_lambda: float = Field(default=0.0, ge=0.0, le=1.0)  # eligibility traces (Jouffe 1998); 0 = off
     d_k: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (8) threshold, IR counts
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
@@ -86,15 +86,15 @@ class SeastarNavParams(TaskParams):
     escape_iterations: int = Field(default=3, ge=1, le=20)  # a stuck robot backs off and turns this many iterations
     escape_forward: float = Field(default=-1.0, ge=-1.0, le=1.0)  # escape command: full speed backward
     escape_turn: float = Field(default=1.0, ge=0.0, le=1.0)  # ... turning away from the brighter IR side
-    wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)
-    wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)
-    wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)
+    wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)  # wander's forward command
+    wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)  # wander's random turn bound
+    wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)  # wander redraws its turn this often, s
     pose_jitter_xy_m: float = Field(default=0.02, ge=0.0, le=0.5)  # hand placement at home, std, m
     pose_jitter_yaw_rad: float = Field(default=0.05, ge=0.0, le=1.0)  # std, rad
     coverage_cell_m: float = Field(default=0.1, gt=0.0, le=2.0)  # grid cell of the coverage measure, m
     dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.05)  # physics step, s
-    oa_actions: tuple[ActionSpec, ...] = Field(default=_specs(OA_ACTIONS), min_length=1, max_length=20)
-    ts_actions: tuple[ActionSpec, ...] = Field(default=_specs(TS_ACTIONS), min_length=1, max_length=20)
+    oa_actions: tuple[ActionSpec, ...] = Field(default=_specs(OA_ACTIONS), min_length=1, max_length=20)  # OA-FQL
+    ts_actions: tuple[ActionSpec, ...] = Field(default=_specs(TS_ACTIONS), min_length=1, max_length=20)  # TS-FQL
 
     @field_validator("arena")
     @classmethod
