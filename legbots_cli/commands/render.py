@@ -33,7 +33,7 @@ def render(
 ) -> None:
     """Replay a stored unit headless (PyBullet's software renderer) with an overlay of behaviour and time."""
     from legbots_cli.render.replay import Recorder, arena_size, differs_from_stored, load_unit, replay
-    from legbots_cli.render.video import mp4_available, write_video
+    from legbots_cli.render.video import frames_in, mp4_available, write_video
 
     if camera not in ("top", "follow"):
         raise ConfigError(f"unknown camera {camera!r}; use top or follow", field="--camera")
@@ -66,5 +66,5 @@ def render(
     if bad:
         console.error(f"the replay differs from the stored tables {', '.join(bad)} (code changed since the run?)")
     write_video(rec.frames, out, fps)
-    console.note(f"{len(rec.frames)} frames, {len(rec.frames) / fps:.1f} s")
+    console.note(f"{frames_in(out, len(rec.frames))} frames in the file, {len(rec.frames) / fps:.1f} s")
     console.out.print(str(out))

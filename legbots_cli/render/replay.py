@@ -17,7 +17,7 @@ from legbots_cli.registry import load_task
 from legbots_cli.sim.camera import Camera
 
 CameraMode = Literal["top", "follow"]
-HEXAPOD_SPAN_M: float = 0.8  # side of the floor square a top view of a robot without arena shows, m
+HEXAPOD_SPAN_M: float = 0.6  # side of the floor square a top view of a robot without arena shows, m
 
 
 def stored_experiment(run_dir: Path) -> Experiment:
@@ -97,6 +97,7 @@ class Recorder:
     width: int = 480
     height: int = 360
     title: str = ""
+    span_m: float = HEXAPOD_SPAN_M  # the floor square a top view without arena shows, m
     render: bool = True
     frames: list[np.ndarray] = field(default_factory=list)
     poses: list[dict[str, Any]] = field(default_factory=list)
@@ -104,8 +105,14 @@ class Recorder:
     _next_t: float = 0.0
     _top: Camera | None = None
 
+    def _band(self) -> int:
+        from legbots_cli.render.overlay import band_height
+
+        return min(band_height(self.title, self.width), self.height // 2)
+
     def _camera(self, info: Any) -> Camera:
         x, y, yaw = float(info["x_m"]), float(info["y_m"]), float(info["yaw_rad"])
+        cam_h = self.height - self._band()  # the overlay band sits below the camera image, not over it
         if self.camera == "follow":
             far = self.arena_size_m is None  # the hexapod is bigger than the NXT
             return Camera.follow(
@@ -115,13 +122,13 @@ class Recorder:
                 distance_m=1.0 if far else 0.6,
                 height_m=0.6 if far else 0.45,
                 width=self.width,
-                height=self.height,
+                height=cam_h,
             )
         if self.arena_size_m is not None:
             if self._top is None:
-                self._top = Camera.top(*self.arena_size_m, width=self.width, height=self.height)
+                self._top = Camera.top(*self.arena_size_m, width=self.width, height=cam_h)
             return self._top
-        return Camera.around(x, y, HEXAPOD_SPAN_M, self.width, self.height)
+        return Camera.around(x, y, self.span_m, self.width, cam_h)
 
     def __call__(self, world: Any, info: Any) -> None:
         ep = int(info["episode"])
@@ -132,11 +139,13 @@ class Recorder:
         t = float(info["t_s"])
         if not self.render or t + 1e-9 < self._next_t:
             return
-        from legbots_cli.render.overlay import overlay
+        from legbots_cli.render.legs import draw_legs
+        from legbots_cli.render.overlay import with_band
 
-        frame = self._camera(info).frame(world)
-        lines = [self.title, str(info.get("label", "")), f"t = {t:6.2f} s"]
-        shown = overlay(frame, [line for line in lines if line])
+        cam = self._camera(info)
+        frame = draw_legs(cam.frame(world), world, cam)
+        label = " · ".join(x for x in (f"t = {t:6.2f} s", str(info.get("label", ""))) if x)
+        shown = with_band(frame, self.title, label, self.height - frame.shape[0])
         while self._next_t <= t + 1e-9:  # control steps longer than 1/fps: hold the frame (playback stays real time)
             self.frames.append(shown)
             self._next_t += 1.0 / self.fps

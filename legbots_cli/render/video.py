@@ -19,8 +19,31 @@ def mp4_available() -> bool:
     return True
 
 
+def frames_in(path: Path, written: int) -> int:
+    """How many frames the file at `path` holds: a GIF's own count (its writer merges identical consecutive
+    frames into one longer frame), else `written`."""
+    if path.suffix.lower() != ".gif":
+        return written
+    from PIL import Image
+
+    with Image.open(path) as im:
+        return int(getattr(im, "n_frames", 1))
+
+
+def _runs(frames: list[np.ndarray]) -> list[tuple[np.ndarray, int]]:
+    """Consecutive identical frames as (frame, count) runs."""
+    out: list[tuple[np.ndarray, int]] = []
+    for f in frames:
+        if out and np.array_equal(out[-1][0], f):
+            out[-1] = (out[-1][0], out[-1][1] + 1)
+        else:
+            out.append((f, 1))
+    return out
+
+
 def write_video(frames: list[np.ndarray], path: Path, fps: float) -> Path:
-    """Write the frames to `path` (.mp4 or .gif) atomically (a temp file renamed into place)."""
+    """Write the frames to `path` (.mp4 or .gif) atomically (a temp file renamed into place); a GIF holds each
+    run of identical frames once, shown for the run's duration (playback time unchanged)."""
     if not frames:
         raise ConfigError("no frames to write", file=str(path), field="--out")
     suffix = path.suffix.lower()
@@ -29,8 +52,10 @@ def write_video(frames: list[np.ndarray], path: Path, fps: float) -> Path:
     if suffix == ".gif":
         from PIL import Image
 
-        images = [Image.fromarray(f) for f in frames]
-        images[0].save(tmp, save_all=True, append_images=images[1:], duration=round(1000.0 / fps), loop=0)
+        runs = _runs(frames)
+        images = [Image.fromarray(f) for f, _ in runs]
+        durations = [round(1000.0 * n / fps) for _, n in runs]
+        images[0].save(tmp, save_all=True, append_images=images[1:], duration=durations, loop=0)
     elif suffix == ".mp4":
         if not mp4_available():
             raise ConfigError(

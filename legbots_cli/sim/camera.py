@@ -62,6 +62,22 @@ class Camera:
         eye = (x_m - distance_m * math.cos(yaw_rad), y_m - distance_m * math.sin(yaw_rad), height_m)
         return Camera(eye=eye, target=(x_m, y_m, 0.05), width=width, height=height)
 
+    def project(self, points: np.ndarray) -> np.ndarray:
+        """Pixel coordinates (u right, v down; NaN behind the camera) of world points (N, 3) in this camera's
+        image: the pinhole model of `frame` (vertical field of view FOV_DEG, square pixels)."""
+        eye, tgt, up = (np.asarray(v, float) for v in (self.eye, self.target, self.up))
+        f = (tgt - eye) / np.linalg.norm(tgt - eye)
+        s = np.cross(f, up)
+        s = s / np.linalg.norm(s)
+        u = np.cross(s, f)
+        d = np.asarray(points, float).reshape(-1, 3) - eye
+        xc, yc, zc = d @ s, d @ u, d @ f
+        focal = (self.height / 2.0) / math.tan(math.radians(FOV_DEG) / 2.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            px = np.where(zc > NEAR_M, self.width / 2.0 + focal * xc / zc, np.nan)
+            py = np.where(zc > NEAR_M, self.height / 2.0 - focal * yc / zc, np.nan)
+        return np.stack([px, py], axis=1)
+
     def frame(self, world: World) -> np.ndarray:
         """Render the world to an (H, W, 3) uint8 RGB array (software renderer, headless)."""
         return world.camera_image(self.eye, self.target, self.up, FOV_DEG, self.width, self.height, NEAR_M, FAR_M)

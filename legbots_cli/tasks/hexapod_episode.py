@@ -103,12 +103,18 @@ def walk(
                         "x_m": float(pose[k, 0]),
                         "y_m": float(pose[k, 1]),
                         "yaw_rad": float(pose[k, 5]),
-                        "label": f"{spec.gait} gait, cycle {int(plan.t_s[k] // spec.period_s) + 1}/"
+                        "label": f"{spec.gait} gait, cycle {cycle_number(float(plan.t_s[k]), spec)}/"
                         f"{spec.n_cycles}" + (f", faults {spec.faults}" if spec.faults else ""),
                     },
                 )
     summary = summarise(plan, pose, supported)
     return WalkRecord(plan, plan.t_s.copy(), pose, q, plan.q.copy(), contacts, com, supported, margin, summary)
+
+
+def cycle_number(t_s: float, spec: WalkSpec) -> int:
+    """The gait cycle (1..n_cycles) a time of the walk falls in; the walk's last instant, t = n_cycles * T, ends
+    the last cycle rather than starting cycle n_cycles + 1."""
+    return min(int(t_s // spec.period_s) + 1, spec.n_cycles)
 
 
 def summarise(plan: GaitPlan, pose: np.ndarray, supported: np.ndarray) -> dict[str, float | bool]:
