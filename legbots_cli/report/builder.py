@@ -154,8 +154,8 @@ def summary_md(run: RunData, section: Section) -> str:
     seeds = list(dict.fromkeys(SEED_RE.findall(str(run.config.get("source") or ""))))
     papers = ", ".join(short_citation(f"{s}.txt") for s in seeds)
     parts = [
-        f"### {section.title}\n",
-        (f"{papers}; " if papers else "")
+        f"### {section.title}\n"  # the paper line right under the title: the block stays short
+        + (f"{papers}; " if papers else "")
         + f"profile `{m.get('profile')}`, {m.get('replicates')} replicate(s) per condition, run "
         f"`{m['experiment']}/{m['run_id']}` {REPORT_LINK}.\n",
     ]
