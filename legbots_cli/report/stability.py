@@ -27,11 +27,12 @@ class Twin:
     verdicts: dict[str, str]
 
     def note(self, claim: str, verdict: str) -> str:
-        """'same' or 'flips to <verdict>' for one finding ('n/a' when the twin has no such claim)."""
+        """'same' or 'flips to <verdict>' for one finding ('n/a' when the twin has no such claim); verdicts are
+        compared by their label (an inconclusive verdict's power may move a little and is not a flip)."""
         other = self.verdicts.get(claim)
         if other is None:
             return "n/a"
-        return "same" if other == verdict else f"flips to {other}"
+        return "same" if other.split(" (")[0] == verdict.split(" (")[0] else f"flips to {other}"
 
 
 def is_perturbed(run: RunData) -> bool:
