@@ -2,8 +2,8 @@ name: qlearning_search_target
 title: "Q-learning search target from two homes either side of the candle (Figs. 20-21)"
 source: "001_35fba935060f4212.txt, section 4.6, Figs. 20-21 (states and rewards: section 3.1; reward signs: 002_8da5b2c7d04f2746.txt, section 3.1)"
 description: >
-  Search target is the learned behaviour; it acts in all four states (it replaces the fixed search target and
-  wander; the fixed avoid and stop keep their higher priority). One robot per replicate and home runs a sequence of trials in the simple arena; its
+  Search target is the learned behaviour (section 4.6) in the Fig. 7 subsumption robot; it acts only where the
+  candle is near (states 1-3), wander drives in state 0, and the fixed avoid and stop keep their higher priority. One robot per replicate and home runs a sequence of trials in the simple arena; its
   Q-table carries over. A trial is finished when the stop behaviour fires (a light sensor reads the candle very
   near); Fig. 21's measure is the number of search-target learning iterations to get there.
 task: q_search
@@ -23,8 +23,10 @@ params:
   timeout_s: 30             # twice the slowest obstacle-avoidance time of Table 2
   control_period_s: 0.1     # NXC loop period (two ultrasonic pings in turn)
   iteration_s: 0.5          # one learning iteration holds its action until the state changes or 0.5 s
-  scope: alone              # section 4.6 "Q learning is applied in search target behavior only": the learner acts
-                            # in all four states (it replaces search target and wander; fixed avoid and stop rank above)
+  scope: layer              # 001 sec. 3.1 Fig. 7 pseudo-code ("IF light sensors is near with candle light THEN
+                            # robot learns to move toward candle light ELSE Robot is wandering everywhere"):
+                            # the learner is released in states 1-3 (the candle near); in state 0 wander drives
+                            # and its iterations teach the learner V(0); fixed avoid and stop rank above
   us_near_cm: 25            # fixed avoid releaser of the Table 1 robot; at 30 cm the candle itself (an
                             # ultrasonic target) releases avoid before stop fires, and avoid subsumes stop
   us_very_near_cm: 10       # Table 1 robot (fixed avoid reverses below it)

@@ -2,9 +2,10 @@ name: table2_learning_rate
 title: "Table 2 - obstacle avoidance learning with alpha in {0.25, 0.5, 0.75, 1} (Figs. 18-19)"
 source: "001_35fba935060f4212.txt, section 4.5, Table 2, Figs. 18-19 (states and rewards: section 3.1; reward signs: 002_8da5b2c7d04f2746.txt)"
 description: >
-  One robot per replicate learns obstacle avoidance online; the learned behaviour is
-  the only one that drives (section 4.4: Q learning applied in the obstacle-avoidance behaviour only), in all four states in the simple arena, over a sequence of trials from the same
-  home; its Q-table carries over from trial to trial. A trial is finished when the robot has passed the
+  One robot per replicate learns obstacle avoidance online (section 4.4: Q learning applied in the
+  obstacle-avoidance behaviour only) as the top layer of the Fig. 7 subsumption robot: it acts only where an
+  obstacle is near (states 1-3); in state 0 the fixed stop, search target and wander drive. Simple arena, a
+  sequence of trials from the same home; the Q-table carries over from trial to trial. A trial is finished when the robot has passed the
   obstacle: its axle crosses a goal line 0.75 m ahead of home (0.19 m past the obstacle's far face) or the stop
   behaviour fires at the candle behind it; otherwise it ends unfinished at the timeout. Table 2: time to
   finish in the first trial (before learning) and in the last trial (after learning).
@@ -27,8 +28,10 @@ params:
   control_period_s: 0.1     # NXC loop: the two ultrasonic sensors pinged in turn (~40 ms each) + learning
   iteration_s: 0.5          # one learning iteration holds its action until the state changes or 0.5 s (10 cm
                             # at the 0.2 m/s forward action): very near is 1-2 iterations from near
-  scope: alone              # section 4.4 "Q learning is applied in obstacle avoidance behavior only": the learner
-                            # acts and learns in all four states, every iteration rewarded
+  scope: layer              # 001 sec. 3.1 Fig. 7 pseudo-code ("IF distance sensors is near the obstacle THEN
+                            # robot learns to avoid the obstacle ELSE ..."): the learner is released in states
+                            # 1-3 (an obstacle near); in state 0 the fixed layers below it drive (stop, search
+                            # target, wander) and their iterations teach the learner V(0)
   us_near_cm: 30            # state "near" and avoid releaser: 2.5 robot lengths of warning at 0.2 m/s
   us_very_near_cm: 15       # reward "very near": the front of the robot about 10 cm from the obstacle
 quick:

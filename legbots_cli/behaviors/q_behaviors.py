@@ -12,12 +12,14 @@ pseudocode; legbots_cli.learning.q_learning): Q(s,a) <- Q(s,a) + alpha [r + gamm
 applied online, one update per learning iteration (the task holds an action for one iteration).
 
 Where the behaviour acts:
-- alone (secs. 4.4-4.6, "Q learning is applied in obstacle avoidance behavior only"): released in all four states,
-  so it acts and learns in state 0 too and every iteration is its own, rewarded one.
-- as a layer of the Fig. 7 subsumption robot (sec. 4.7): released in states 1-3; in state 0 it hands control down
-  to the layers below.  It still learns the value of state 0: each iteration the lower layers drive in state 0 is a
-  "hand-off" transition (action -1) whose reward moves every entry of Q(0, .) towards r + gamma max Q(s', .) (a
-  TD(0) evaluation of the lower layers' policy), so the bootstrap max Q(0, .) is learned, never a frozen zero.
+- as a layer of the Fig. 7 subsumption robot (the paper's, sec. 3.1 pseudo-code after Fig. 7; 002 p. 477: "IF
+  distance sensors is near the obstacle THEN robot learns to avoid the obstacle ELSE ... Robot is wandering
+  everywhere"; used in secs. 4.4-4.7): released in states 1-3; in state 0 it hands control down to the layers
+  below.  It still learns the value of state 0: each iteration the lower layers drive in state 0 is a "hand-off"
+  transition (action -1) whose reward moves every entry of Q(0, .) towards r + gamma max Q(s', .) (a TD(0)
+  evaluation of the lower layers' policy), so the bootstrap max Q(0, .) is learned, never a frozen zero.
+- everywhere (`everywhere=True`, the task's `scope: alone`): NOT the paper's, kept only to compare: released in all
+  four states, so it acts and learns in state 0 too.
 """
 
 from __future__ import annotations
@@ -112,7 +114,7 @@ class QBehavior:
     policy: str = "greedy"  # one of legbots_cli.learning.policies.POLICIES
     epsilon: float = 0.1  # for epsilon-greedy
     beta: float = 1.0  # for softmax (1 / temperature)
-    everywhere: bool = False  # released in all four states (alone) rather than in states 1-3 (a Fig. 7 layer)
+    everywhere: bool = False  # released in all four states (not the paper's) rather than in states 1-3 (Fig. 7)
     pending: tuple[int, int] | None = field(default=None, init=False)
     t: int = field(default=0, init=False)  # updates applied so far (UCB's t)
 
@@ -143,7 +145,7 @@ class QBehavior:
         )
 
     def released(self, state: int) -> bool:
-        """Alone: in every state; as a Fig. 7 layer: in states 1-3 (something near on at least one side)."""
+        """As a Fig. 7 layer (the paper's): in states 1-3 (something near on one side at least); everywhere: all."""
         return self.everywhere or state != 0
 
     def observe(self, state: int, reward: float, terminal: bool = False) -> Transition | None:

@@ -10,9 +10,12 @@ unfinished at `timeout_s`, or earlier when it is stuck against a wall or obstacl
 
 One learning iteration (sec. 2.2: choose a, take it, observe r and s') holds the chosen action until the learner's
 state changes or for `iteration_s`, whichever comes first (sensing every `control_period_s`); the reward is that
-of the readings that close the iteration.  `scope: alone` (secs. 4.4-4.6) - the learner acts in all four states;
-`scope: layer` (sec. 4.7, Fig. 7) - it is released in states 1-3 and learns Q(0, .) from the iterations the lower
-layers drive in state 0 (legbots_cli.behaviors.q_behaviors).  The robot reads its ultrasonic sensors through a
+of the readings that close the iteration.  `scope: layer` (the paper's, in every Q experiment: the Fig. 7
+pseudo-code of 001 sec. 3.1 / 002 p. 477, "IF distance sensors is near the obstacle THEN robot learns to avoid the
+obstacle ELSE {... stop ... / IF light sensors is near with candle light THEN robot learns to move toward candle
+light / ELSE Robot is wandering everywhere}") - the learner is released in states 1-3 only and learns Q(0, .) from
+the iterations the lower layers (stop, search target, wander) drive in state 0 (legbots_cli.behaviors.q_behaviors).
+`scope: alone` is not the paper's (kept to compare): the learner acts in all four states.  The robot reads its ultrasonic sensors through a
 RangeLatch: an echo lost right after a near reading, or a side touching a solid, reads 0 cm, so a bump is very near
 (reward -1 or -2), never the +2 of "no echo".
 """

@@ -59,8 +59,8 @@ def test_tables_have_the_columns_and_one_episode_per_trial(short_run) -> None:
     assert list(ep["trial"]) == [1, 2, 3] and (ep["replicate"] == 2).all() and (ep["alpha"] == 0.7).all()
     assert len(lr) > 0 and set(lr["behavior"]) == {"avoid"}
     assert set(lr["state"]) <= {0, 1, 2, 3} and set(lr["reward"]) <= {2.0, -1.0, -2.0}
-    # alone (sec. 4.4) the learner acts and learns in state 0 too: every iteration is one of its actions
-    assert 0 in set(lr["state"]) and (lr["action"] >= 0).all()
+    # a Fig. 7 layer (the default, the paper's): its own actions only in states 1-3, state 0 handed off
+    assert (lr.loc[lr["action"] >= 0, "state"] != 0).all() and (lr.loc[lr["action"] < 0, "state"] == 0).all()
     assert (lr["duration_s"] <= qn.Params().iteration_s + 1e-9).all() and (lr["duration_s"] > 0).all()
     assert (ep["duration_s"] <= 6.0 + 1e-9).all()
     assert set(ep["finish"]) <= {"candle", "goal_line", "timeout", "stalled"}
@@ -98,8 +98,9 @@ FORWARD_ONLY = [{"name": "forward", "v": 0.4, "omega": 0.0}]
 
 @pytest.fixture(scope="module")
 def into_the_box():
-    """A robot whose only action is forward, from home_centre straight at the simple arena's box."""
-    return _run(5, n_trials=1, timeout_s=6.0, alpha=1.0, avoid_actions=FORWARD_ONLY)
+    """A robot whose only action is forward, from home_centre straight at the simple arena's box (scope alone, not
+    the paper's, so that it drives straight in state 0 too instead of wandering: this checks the reward chain)."""
+    return _run(5, n_trials=1, timeout_s=6.0, alpha=1.0, avoid_actions=FORWARD_ONLY, scope="alone")
 
 
 def test_a_bump_yields_a_negative_reward(into_the_box) -> None:
@@ -122,14 +123,14 @@ def test_penalty_reaches_the_action_that_caused_it_within_two_iterations(into_th
 
 
 def test_as_a_fig7_layer_state_0_is_learned_from_the_lower_layers() -> None:
-    out = _run(6, n_trials=1, timeout_s=6.0, scope="layer")
+    out = _run(6, n_trials=1, timeout_s=6.0)
     lr = out.tables["learning"]
     hand = lr[lr["action"] < 0]
     assert len(hand) > 0 and (hand["state"] == 0).all() and set(hand["action_name"]) <= {"wander", "seek", "stop"}
     assert (lr.loc[lr["action"] >= 0, "state"] != 0).all()  # the learner itself acts only in states 1-3
     q = np.load(io.BytesIO(out.blobs["q_final.npy"]))
     assert np.all(q[0] == q[0, 0]) and q[0, 0] > 0.0  # V(0) learned from the +2 iterations, not a frozen 0
-    p = qn.Params(n_trials=1, timeout_s=6.0, scope="layer")
+    p = qn.Params(n_trials=1, timeout_s=6.0)
     assert np.allclose(q, _replay(lr, p, reset_each_trial=False))
 
 
@@ -168,3 +169,4 @@ def test_params_are_checked() -> None:
     with pytest.raises(ValidationError):
         qn.Params(iteration_s=0.05, control_period_s=0.1)
     assert qn.episodes(qn.Params(n_trials=7)) == 7
+    assert qn.Params().scope == "layer"  # the paper's Fig. 7 release is the default; alone is not the paper's

@@ -135,8 +135,8 @@ def _common_figures(
             "## Learned Q-tables\n\nThe final Q-table of one robot per condition - the lowest replicate, "
             f"robot(s) {', '.join(f'`{u[:8]}`' for u in shown)}, the same robot as in the trajectories - "
             "not a median of tables, which would be no robot's policy (rows: the four sec. 3.1 states; "
-            "alone the behaviour acts in state 0 too; as a Fig. 7 layer its state-0 row is the value learned "
-            "while the lower layers drive).\n\n"
+            "as a Fig. 7 layer the behaviour acts only in states 1-3 and its state-0 row is the value learned "
+            "while the lower layers drive there).\n\n"
             "![Q-tables](q_tables.png)\n"
         )
     if steps is not None and len(steps):

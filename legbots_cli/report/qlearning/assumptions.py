@@ -40,9 +40,17 @@ def assumptions(run: RunData) -> list[str]:
         f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per learning "
         f"iteration, an action held until the state changes or {p.get('iteration_s')} s (sensing every "
         f"{p.get('control_period_s')} s, the NXC loop pinging both ultrasonic sensors in turn); scope "
-        f"{p.get('scope')}: alone = the learned behaviour acts in all four states (secs. 4.4-4.6), layer = released "
-        "in states 1-3, with Q(0, .) learned from the iterations the lower layers drive in state 0 (sec. 4.7); a "
-        "transition ending at the candle (stop) is terminal.",
+        f"{p.get('scope')}: "
+        + (
+            "layer = the learned behaviour is released only in states 1-3, as the Fig. 7 pseudo-code of sec. 3.1 "
+            "releases it (an obstacle near for avoid, the candle near for search); in state 0 the fixed layers "
+            "below it drive (stop, search target, wander; wander only below a learned search target), and Q(0, .) "
+            "is learned from those hand-off iterations (a TD(0) value of the lower layers' policy)"
+            if p.get("scope", "layer") == "layer"
+            else "alone = the learned behaviour acts in all four states, state 0 included (NOT the paper's: the "
+            "Fig. 7 pseudo-code releases it only in states 1-3)"
+        )
+        + "; a transition ending at the candle (stop) is terminal.",
         f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
         f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
         + (

@@ -132,8 +132,9 @@ class QNavigationParams(NxtSceneParams):
     control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
     iteration_s: float = Field(default=0.5, gt=0.0, le=10.0)  # a learning iteration holds its action until the
     #   state changes or this long: 10 cm at the 0.2 m/s forward action, so very near is 1-2 iterations from near, s
-    scope: Literal["alone", "layer"] = "alone"  # alone: the learner acts in all 4 states (secs. 4.4-4.6);
-    #   layer: a Fig. 7 subsumption layer, released in states 1-3, learning Q(0, .) from the lower layers (sec. 4.7)
+    scope: Literal["alone", "layer"] = "layer"  # layer (the paper's, 001 sec. 3.1 Fig. 7 pseudo-code, every
+    #   Q experiment): released in states 1-3, Q(0, .) learned from the iterations the lower layers drive in state 0;
+    #   alone: NOT the paper's (issue 10's reading, kept for comparison only): the learner acts in all 4 states
     log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
     us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
     us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
