@@ -20,7 +20,7 @@ params:
   goal: line
   timeout_s: 6
   stall_s: 2.0
-file: /work/wt/h11/tests/golden/qlearning_small/experiment.yaml
+file: /work/wt/i19nxt/tests/golden/qlearning_small/experiment.yaml
 resolved_params:
 - arena: simple
   home: home_centre
@@ -59,7 +59,7 @@ resolved_params:
   stall_s: 2.0
   stall_m: 0.02
   iteration_s: 0.5
-  scope: alone
+  scope: layer
   light_very_near: 330.0
   alpha: 0.5
   gamma: 0.7
@@ -136,7 +136,7 @@ resolved_params:
   stall_s: 2.0
   stall_m: 0.02
   iteration_s: 0.5
-  scope: alone
+  scope: layer
   light_very_near: 330.0
   alpha: 1.0
   gamma: 0.7
