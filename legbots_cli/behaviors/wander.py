@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from legbots_cli.coordination.motor_schema import SchemaVector
 from legbots_cli.coordination.types import Response
 
 
@@ -38,9 +36,3 @@ def wander_update(state: WanderState, t_s: float, s: WanderSettings, rng: np.ran
 def wander(state: WanderState, s: WanderSettings) -> Response:
     """Always released: forward at `speed` with the state's current random turn."""
     return Response(v=s.speed, omega=state.turn, activation=1.0)
-
-
-def wander_vector(state: WanderState, s: WanderSettings, gain: float) -> SchemaVector:
-    """Arkin's noise schema: length `gain` along the heading the wander motor vector steers to, atan2(turn, speed)."""
-    a = math.atan2(state.turn, max(s.speed, 1e-9))
-    return SchemaVector(gain * math.cos(a), gain * math.sin(a))

@@ -4,7 +4,8 @@ Each schema outputs a planar velocity vector in the robot frame (x forward, y le
 schema's gain).  Arkin (1987, "Motor schema based navigation for a mobile robot", sec. III): move-to-goal is a
 vector of fixed magnitude towards the goal; avoid-obstacle is zero outside the obstacle's sphere of influence,
 grows linearly towards the safety margin and is *infinite* inside it; noise (wander) is a vector of fixed
-magnitude in a random direction.  The vectors are summed, and the sum is turned into a motor command by steering
+magnitude in a direction drawn uniformly over all angles and held for a persistence time (Arkin 1989,
+legbots_cli.behaviors.noise).  The vectors are summed, and the sum is turned into a motor command by steering
 towards its direction: forward command = cruise x min(|V|, 1) x cos(phi) (negative: back away), turn command =
 turn_gain x clip(phi / 90 deg, -1, 1), phi the sum's direction.  An infinite avoid vector dominates every finite
 one, so inside the safety margin the robot moves along the avoid direction only.  The stop schema, once released

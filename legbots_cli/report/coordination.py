@@ -228,8 +228,15 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         f"Motor schema (Arkin 1987): planar vectors summed, then steered along (forward = cruise x min(|V|, 1) x "
         f"cos(phi), turn = {g('schema_turn_gain', 0.4)} x phi / 90 deg); gains avoid {g('gain_avoid', 1.0)} (zero "
         "beyond the near range, rising linearly to the very-near range, unbounded and dominant inside it), search "
-        f"{g('gain_seek', 0.7)} towards the light bearing, wander {g('gain_wander', 0.3)} along its random turn "
-        "(search + wander = 1 so free-space cruise equals subsumption's); the released stop schema brakes the sum.",
+        f"{g('gain_seek', 0.7)} towards the light bearing, and Arkin's (1989) noise schema as the wander "
+        f"contribution: a vector of gain {g('gain_wander', 0.3)} in a world-frame direction drawn uniformly over "
+        f"0-360 deg and held {g('noise_persistence_s', 4.0)} s before the next draw (heading from odometry, "
+        "drift-free in the simulation); the released stop schema brakes the sum. The papers give no noise "
+        "numbers. The gain is small against move-to-goal (at most 25 deg of deflection from the candle "
+        "bearing, never a reversal; sum length 0.4-1.0 while the candle is seen) so that it matters only where "
+        "goal and avoid balance. The persistence is the time to turn to the new direction (steering time constant "
+        "about 0.5 s) and then go one robot width (0.24 m) at the speed the noise vector alone commands (0.075 "
+        "m/s), so a robot held in a pocket is pushed out, not jittered in place.",
         f"Timing: physics step {g('dt_s', 1 / 240):.5f} s, control period {g('control_period_s', 0.05)} s, "
         f"timeout {g('timeout_s', 120.0)} s, start-pose jitter {g('pose_jitter_xy_m', 0.01)} m / "
         f"{g('pose_jitter_yaw_rad', 0.035)} rad (std).",

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 from legbots_cli.behaviors import (
     AvoidSettings,
+    NoiseSettings,
+    NoiseState,
     Readings,
     SeekSettings,
     StopSettings,
@@ -15,12 +17,13 @@ from legbots_cli.behaviors import (
     WanderState,
     avoid,
     avoid_vector,
+    noise_update,
+    noise_vector,
     seek,
     seek_vector,
     stop,
     wander,
     wander_update,
-    wander_vector,
 )
 from legbots_cli.behaviors.readings import RangeLatch
 from legbots_cli.config.arena import load_arena
@@ -88,7 +91,8 @@ def episodes(params: Params) -> int:
     return 1
 
 
-def _decide(params: Params, r: Readings, wstate: WanderState) -> Decision:
+def _decide(params: Params, r: Readings, wstate: WanderState, nstate: NoiseState, yaw_rad: float) -> Decision:
+    """Sec. 3.1: subsumption of avoid > stop > seek > wander, or the motor-schema sum of avoid, seek and noise."""
     av = AvoidSettings(
         params.us_near_cm, params.us_very_near_cm, params.avoid_speed, params.avoid_turn, NXT_MOUNTS.us_left.yaw_rad
     )
@@ -100,7 +104,7 @@ def _decide(params: Params, r: Readings, wstate: WanderState) -> Decision:
     vectors = {
         "avoid": avoid_vector(r, av, params.gain_avoid),
         "seek": seek_vector(r, sk, params.gain_seek),
-        "wander": wander_vector(wstate, wa, params.gain_wander),
+        "wander": noise_vector(nstate, yaw_rad, params.gain_wander),  # Arkin's noise schema = the wander contribution
     }
     return motor_schema(vectors, s.active, SchemaDrive(params.cruise_speed, params.schema_turn_gain))
 
@@ -139,6 +143,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         max_steps = int(math.ceil(params.timeout_s / period))
 
         wstate = WanderState()
+        nstate = NoiseState()
         rows: list[StepRow] = []
         min_clear = CLEARANCE_CAP_M
         path = 0.0
@@ -157,10 +162,13 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             t = world.t_s - t0
             contacts.update(world, robot.body)
             readings = latch.apply(sensors.read(pose, rng), *contacts.sides(pose))
-            wstate = wander_update(
-                wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s), rng
-            )
-            d = _decide(params, readings, wstate)
+            if params.coordinator == "subsumption":
+                wstate = wander_update(
+                    wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s), rng
+                )
+            else:
+                nstate = noise_update(nstate, t, NoiseSettings(params.noise_persistence_s), rng)
+            d = _decide(params, readings, wstate, nstate, pose.yaw_rad)
             in_sight = max(readings.light_left, readings.light_right) > params.light_near
             seen += int(in_sight)
             ever_seen = ever_seen or in_sight

@@ -6,17 +6,16 @@ import pytest
 
 from legbots_cli.behaviors import (
     AvoidSettings,
+    NoiseState,
     Readings,
     SeekSettings,
     StopSettings,
-    WanderSettings,
-    WanderState,
     avoid,
     avoid_vector,
+    noise_vector,
     seek,
     seek_vector,
     stop,
-    wander_vector,
 )
 from legbots_cli.coordination.motor_schema import (
     SchemaDrive,
@@ -58,12 +57,12 @@ def test_subsumption_priority_stop_then_seek_then_wander() -> None:
     assert d.behavior == "wander" and (d.left, d.right) == pytest.approx((0.4, 0.6))
 
 
-def _schema(rd: Readings, turn: float = 0.0):
+def _schema(rd: Readings, noise_rad: float = 0.0):
     av, sk = AvoidSettings(), SeekSettings()
     vectors = {
         "avoid": avoid_vector(rd, av, GAINS["avoid"]),
         "seek": seek_vector(rd, sk, GAINS["seek"]),
-        "wander": wander_vector(WanderState(turn=turn), WanderSettings(), GAINS["wander"]),
+        "wander": noise_vector(NoiseState(direction_rad=noise_rad), 0.0, GAINS["wander"]),
     }
     return motor_schema(vectors, stop(rd, StopSettings()).active, SchemaDrive())
 
@@ -92,7 +91,7 @@ def test_avoid_vector_arkin_magnitudes() -> None:
 def test_motor_schema_box_straight_ahead_candle_visible_behind_does_not_drive_on() -> None:
     """Inside the safety margin the unbounded avoid vector wins over seek + wander: no forward command."""
     rd = Readings(us_left_cm=9, us_right_cm=8, light_left=420, light_right=420)  # box ahead, candle bright behind
-    d = _schema(rd, turn=0.1)
+    d = _schema(rd, noise_rad=0.1)
     assert d.behavior == "avoid" and d.left + d.right <= 0.0
     # just outside the margin the robot still slows but seeks; farther out the obstacle has no say
     far = _schema(Readings(us_left_cm=60, us_right_cm=60, light_left=420, light_right=420))
