@@ -256,18 +256,27 @@ def navigation_succeeds(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | Non
 
 
 def why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
-    """One checkable sentence on why trials end unfinished: the sec. 3.1 reward does not pay for passing."""
+    """One checkable sentence on why trials end unfinished: who drove them, and what the sec. 3.1 reward pays."""
     avoid = learning[learning["behavior"] == "avoid"]
-    last = avoid[avoid["trial"] == avoid["trial"].max()] if len(avoid) else avoid
-    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
-    zero = float((last["state"] == 0).mean()) if len(last) else math.nan
-    n_to = int((eps["finish"] == "timeout").sum())
+    done = eps["success"].astype(bool)
+    n_to, n_st = int((eps["finish"] == "timeout").sum()), int((eps["finish"] == "stalled").sum())
+    if n_to + n_st == 0:
+        return f"All {len(eps)} trials finished.\n"
+    keys = ["unit_id", "trial"] if "unit_id" in eps.columns and "unit_id" in avoid.columns else ["trial"]
+    unfinished = eps.loc[~done, keys].drop_duplicates()
+    lr = avoid.merge(unfinished, on=keys) if len(avoid) else avoid
+    n = max(len(lr), 1)
+    hand = lr[lr["action"] < 0]
+    own = lr[lr["action"] >= 0]
+    by = {k: len(hand[hand["action_name"] == k]) / n for k in ("wander", "seek")}
+    neg = float((own["reward"] < 0).mean()) if len(own) else math.nan
     return (
-        "Why trials end unfinished: the sec. 3.1 reward pays +2 for every iteration that is not very near, "
-        "whether the robot passes the obstacle or stays clear of it, so in the last trial "
-        f"{neg:.1%} of the learning iterations were punished and {zero:.0%} were spent in state 0 (far on both "
-        f"sides), while {n_to} of {len(eps)} trials ended at the timeout (see the trajectories and the state-0 "
-        "row of the Q-tables).\n"
+        f"Why trials end unfinished: {n_to} of {len(eps)} trials timed out and {n_st} stalled. In those trials the "
+        f"lower layers drove {len(hand) / n:.0%} of the learning iterations (state 0, nothing near: wander "
+        f"{by['wander']:.0%}, search target {by['seek']:.0%}) and the learned layer {len(own) / n:.0%} (states 1-3, "
+        f"punished in {neg:.0%} of them). The learner is released only near an obstacle and the sec. 3.1 reward "
+        "pays +2 for every iteration that is not very near, so turning back from the obstacle earns as much as "
+        "passing it; between the learner's turns wander, which has no goal, drives (see the trajectories).\n"
     )
 
 
@@ -276,7 +285,7 @@ def why_navigation(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
     av = learning[learning["behavior"] == "avoid"]
     last = av[av["trial"] == av["trial"].max()]
     own = last[last["action"] >= 0]
-    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
+    neg = float((own["reward"] < 0).mean()) if len(own) else math.nan
     fwd = float((own["action_name"] == "forward").mean()) if len(own) else math.nan
     t_last = eps[eps["trial"] == eps["trial"].max()]
     to = {k: int((g["finish"] == "timeout").sum()) for k, g in t_last.groupby("learn")}
