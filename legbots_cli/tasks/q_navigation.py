@@ -15,9 +15,9 @@ pseudo-code of 001 sec. 3.1 / 002 p. 477, "IF distance sensors is near the obsta
 obstacle ELSE {... stop ... / IF light sensors is near with candle light THEN robot learns to move toward candle
 light / ELSE Robot is wandering everywhere}") - the learner is released in states 1-3 only and learns Q(0, .) from
 the iterations the lower layers (stop, search target, wander) drive in state 0 (legbots_cli.behaviors.q_behaviors).
-`scope: alone` is not the paper's (kept to compare): the learner acts in all four states.  The robot reads its ultrasonic sensors through a
-RangeLatch: an echo lost right after a near reading, or a side touching a solid, reads 0 cm, so a bump is very near
-(reward -1 or -2), never the +2 of "no echo".
+`scope: alone` is not the paper's (kept to compare): the learner acts in all four states.  The robot reads its
+ultrasonic sensors through a RangeLatch: an echo lost right after a near reading, or a side touching a solid, reads
+0 cm, so a bump is very near (reward -1 or -2), never the +2 of "no echo".
 """
 
 from __future__ import annotations

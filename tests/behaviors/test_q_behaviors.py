@@ -71,8 +71,8 @@ def _behaviour(alpha: float = 0.5, gamma: float = 0.5) -> QBehavior:
     return QBehavior.create("avoid", acts, alpha=alpha, gamma=gamma)
 
 
-def test_alone_the_learner_acts_and_learns_in_state_0() -> None:
-    """Secs. 4.4-4.6: the learned behaviour alone drives in all four states, state 0 included."""
+def test_everywhere_the_learner_acts_and_learns_in_state_0() -> None:
+    """everywhere=True (scope alone, not the paper's): the learned behaviour drives in all four states, state 0 too."""
     qb = QBehavior.create("avoid", _behaviour().actions, alpha=0.5, gamma=0.5, everywhere=True)
     rng = np.random.default_rng(0)
     a, resp = qb.propose(0, rng)
@@ -83,7 +83,7 @@ def test_alone_the_learner_acts_and_learns_in_state_0() -> None:
 
 
 def test_as_a_layer_state_0_is_handed_off_and_its_value_learned() -> None:
-    """Sec. 4.7 / Fig. 7: released in states 1-3; the lower layers' iterations in state 0 teach Q(0, .)."""
+    """Fig. 7 (the paper's, every Q experiment): released in states 1-3; the lower layers' state-0 iterations teach Q(0, .)."""
     qb = _behaviour(alpha=0.5, gamma=0.5)
     rng = np.random.default_rng(0)
     a, resp = qb.propose(0, rng)
