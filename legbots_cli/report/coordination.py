@@ -129,13 +129,18 @@ def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], 
         )
     for h in homes:  # one checkable sentence where the motor-schema robot mostly fails to arrive (issue 10)
         e = eps[(eps["home"] == h) & (eps["coordinator"] == "motor_schema")]
-        if len(e) and e["success"].mean() < 0.5 and {"collisions", "final_distance_m", "path_length_m"} <= set(e):
+        cols = {"collisions", "final_distance_m", "path_length_m", "target_seen_frac"}
+        if len(e) and e["success"].mean() < 0.5 and cols <= set(e):
+            hits = e["collisions"].mean()
+            touched = "without touching anything" if hits == 0 else f"with {hits:.1f} collisions on average"
             parts.append(
-                f"motor schema from {h} reached the candle in {int(e['success'].sum())}/{len(e)} runs without "
-                f"touching anything ({e['collisions'].mean():.1f} collisions), ending a median "
-                f"{e['final_distance_m'].median():.2f} m from it after {e['path_length_m'].median():.1f} m of path: "
-                "it circles near its home (see the trajectories), where the avoid vectors of the walls and boxes "
-                "around it cancel the wander vector"
+                f"motor schema from {h} reached the candle in {int(e['success'].sum())}/{len(e)} runs {touched}, "
+                f"ending a median {e['final_distance_m'].median():.2f} m from it after "
+                f"{e['path_length_m'].median():.1f} m of path, the candle in sight (a light sensor above the search "
+                f"threshold) in a median {e['target_seen_frac'].median():.1%} of its control steps: with no goal "
+                "vector it moves by the noise schema alone, a random walk (a new random direction each persistence "
+                "window) that the avoid vectors of the walls and boxes round its home hold near it (see the "
+                "trajectories)"
             )
     return Finding(
         fnd["motor_schema_faster"]["claim"],
