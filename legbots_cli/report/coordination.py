@@ -241,7 +241,8 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         "bearing, never a reversal; sum length 0.4-1.0 while the candle is seen) so that it matters only where "
         "goal and avoid balance. The persistence is the time to turn to the new direction (steering time constant "
         "about 0.5 s) and then go one robot width (0.24 m) at the speed the noise vector alone commands (0.075 "
-        "m/s), so a robot held in a pocket is pushed out, not jittered in place.",
+        "m/s): long enough for one draw to move the robot somewhere rather than jitter it in place (chosen "
+        "from the definition before the runs, not fitted to Table 1).",
         f"Timing: physics step {g('dt_s', 1 / 240):.5f} s, control period {g('control_period_s', 0.05)} s, "
         f"timeout {g('timeout_s', 120.0)} s, start-pose jitter {g('pose_jitter_xy_m', 0.01)} m / "
         f"{g('pose_jitter_yaw_rad', 0.035)} rad (std).",
