@@ -4,10 +4,10 @@ source: "001_35fba935060f4212.txt, section 4.4, Figs. 14-17 (states and rewards:
 description: >
   One robot per replicate learns obstacle avoidance online (section 4.4: Q learning applied in the
   obstacle-avoidance behaviour only) as the top layer of the Fig. 7 subsumption robot: it acts only where an
-  obstacle is near (states 1-3); in state 0 the fixed stop, search target and wander drive. Simple arena, a
-  sequence of trials from the same home; the Q-table carries over from trial to trial. A trial is finished when the robot has passed the
-  obstacle: its axle crosses a goal line 0.75 m ahead of home (0.19 m past the obstacle's far face) or the stop
-  behaviour fires at the candle behind it; otherwise it ends unfinished at the timeout.
+  obstacle is near (states 1-3); in state 0 only wander drives (the learned behaviour alone, no fixed stop or
+  search target). Simple arena, a sequence of trials from the same home; the Q-table carries over from trial to
+  trial. A trial is finished when the robot has passed the obstacle: its axle crosses a goal line 0.75 m ahead of
+  home (0.19 m past the obstacle's far face); otherwise it ends unfinished at the timeout or when stuck.
 task: q_avoid
 seed: 2044
 replicates: 10              # ten robots (the paper shows two, Figs. 14-15)
@@ -28,8 +28,11 @@ params:
                             # at the 0.2 m/s forward action): very near is 1-2 iterations from near
   scope: layer              # 001 sec. 3.1 Fig. 7 pseudo-code ("IF distance sensors is near the obstacle THEN
                             # robot learns to avoid the obstacle ELSE ..."): the learner is released in states
-                            # 1-3 (an obstacle near); in state 0 the fixed layers below it drive (stop, search
-                            # target, wander) and their iterations teach the learner V(0)
+                            # 1-3 (an obstacle near); in state 0 the layer below it drives and its iterations
+                            # teach the learner V(0)
+  lower_layers: wander      # sec. 4.4 "Q learning is applied in obstacle avoidance behavior only": below the
+                            # learner only wander ("Robot is wandering everywhere"); no fixed stop or search
+                            # target, so the trial ends at the obstacle task's own finish, the goal line
   us_near_cm: 30            # state "near" and avoid releaser: 2.5 robot lengths of warning at 0.2 m/s
   us_very_near_cm: 15       # reward "very near": the front of the robot about 10 cm from the obstacle
 quick:

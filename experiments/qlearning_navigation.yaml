@@ -25,6 +25,8 @@ params:
   iteration_s: 0.5          # one learning iteration holds its action until the state changes or 0.5 s
   scope: layer              # Fig. 7: the learner is the top subsumption layer, released in states 1-3; in state 0
                             # the lower layers drive and their iterations teach it the value of state 0
+  lower_layers: hierarchy   # sec. 4.7: the full Fig. 7 subsumption below the learner (stop, search target,
+                            # wander), the same fixed layers as the learn: none robot
   us_near_cm: 25            # the Table 1 robot's avoid releaser, also the learner's state "near"; at 30 cm
                             # the candle (an ultrasonic target) releases avoid before stop fires
   us_very_near_cm: 10       # Table 1 robot: reward "very near"; the fixed avoid reverses below it

@@ -3,10 +3,11 @@ of trials under subsumption with learned obstacle avoidance and/or learned searc
 
 The Q-tables carry over from trial to trial within a unit (the robot keeps its memory; a person puts it back at
 its home pose between trials).  Trial end: `goal: line` - the obstacle task is finished when the robot's axle
-midpoint has advanced `goal_distance_m` along the home heading (a goal line past the obstacle) or the stop
-behaviour fires at the candle beyond it; `goal: candle` - finished when stop fires.  Otherwise the trial ends
-unfinished at `timeout_s`, or earlier when it is stuck against a wall or obstacle (in contact for the last
-`stall_s` while its axle moved less than `stall_m`: the experimenter lifts a robot that keeps pushing).
+midpoint has advanced `goal_distance_m` along the home heading (a goal line past the obstacle), or (only with
+`lower_layers: hierarchy`) the stop behaviour fires at the candle beyond it; `goal: candle` - finished when stop
+fires (with `lower_layers: wander`, when a light sensor reads the stop level: the candle reached).  Otherwise the
+trial ends unfinished at `timeout_s`, or earlier when it is stuck against a wall or obstacle (in contact for the
+last `stall_s` while its axle moved less than `stall_m`: the experimenter lifts a robot that keeps pushing).
 
 One learning iteration (sec. 2.2: choose a, take it, observe r and s') holds the chosen action until the learner's
 state changes or for `iteration_s`, whichever comes first (sensing every `control_period_s`); the reward is that
@@ -14,7 +15,11 @@ of the readings that close the iteration.  `scope: layer` (the paper's, in every
 pseudo-code of 001 sec. 3.1 / 002 p. 477, "IF distance sensors is near the obstacle THEN robot learns to avoid the
 obstacle ELSE {... stop ... / IF light sensors is near with candle light THEN robot learns to move toward candle
 light / ELSE Robot is wandering everywhere}") - the learner is released in states 1-3 only and learns Q(0, .) from
-the iterations the lower layers (stop, search target, wander) drive in state 0 (legbots_cli.behaviors.q_behaviors).
+the iterations the lower layers drive in state 0 (legbots_cli.behaviors.q_behaviors).  Which lower layers:
+`lower_layers: wander` (secs. 4.4-4.6, one behaviour learned alone, "Q learning is applied in obstacle avoidance /
+search target behavior only") - wander alone, and no fixed avoid, stop or search target anywhere;
+`lower_layers: hierarchy` (sec. 4.7) - the full Fig. 7 subsumption (fixed avoid > stop > search target > wander
+wherever the layer is not the learned one).
 `scope: alone` is not the paper's (kept to compare): the learner acts in all four states.  The robot reads its
 ultrasonic sensors through a RangeLatch: an echo lost right after a near reading, or a side touching a solid, reads
 0 cm, so a bump is very near (reward -1 or -2), never the +2 of "no echo".
@@ -133,6 +138,7 @@ def _trial(
 ) -> tuple[dict, list[dict], list[dict]]:
     """Run one trial from the (jittered) home pose; returns its episode row, step rows and learning rows."""
     dz = _Designs(p)
+    single = p.lower_layers == "wander"  # one behaviour learned alone: only the learner and wander drive
     home = arena.homes[p.home]
     goal_ref = Pose2D(home.x_m, home.y_m, home.heading_rad)
     start = jittered_start(home, p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
@@ -168,12 +174,19 @@ def _trial(
         t = world.t_s - t0
         r: Readings = latch.apply(scene.sensors.read(pose, rng), *contacts.sides(pose))
         wstate = wander_update(wstate, t, dz.wander, rng)
-        stop_resp = stop(r, dz.stop)
+        stop_reading = stop(r, dz.stop)  # the candle read very near (stop's releaser)
+        stop_resp = INACTIVE if single else stop_reading
         states = {layer: dz.of(layer).state(r) for layer in learners}
-        # trial end, decided on this step's readings and pose: stop fires (and drives, or the learner is alone)
-        fixed_avoid = avoid(r, dz.avoid_fixed)
+        fixed_avoid = INACTIVE if single else avoid(r, dz.avoid_fixed)
         avoid_drives = learners["avoid"].released(states["avoid"]) if "avoid" in learners else fixed_avoid.active
-        at_candle = stop_resp.active and (not avoid_drives or ("avoid" in learners and learners["avoid"].everywhere))
+        # trial end, decided on this step's readings and pose. hierarchy: stop fires (and drives, or the learner is
+        # alone); wander below (single behaviour): only the experiment's own finish, the candle for goal: candle
+        if single:
+            at_candle = p.goal == "candle" and stop_reading.active
+        else:
+            at_candle = stop_resp.active and (
+                not avoid_drives or ("avoid" in learners and learners["avoid"].everywhere)
+            )
         if at_candle:
             success, how, t_finish = True, "candle", t
         elif p.goal == "line" and heading_progress_m(goal_ref, pose) >= p.goal_distance_m:
@@ -245,7 +258,7 @@ def _trial(
         if "seek" in learners:
             seek_resp = resp.get("seek", INACTIVE)
         else:
-            seek_resp = seek(r, dz.seek_fixed)
+            seek_resp = INACTIVE if single else seek(r, dz.seek_fixed)
         wander_resp = wander(wstate, dz.wander)
         if "seek" in learners and learners["seek"].everywhere:
             wander_resp = INACTIVE  # the learned search target acts in all states: nothing below it drives

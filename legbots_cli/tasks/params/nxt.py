@@ -137,6 +137,12 @@ class QNavigationParams(NxtSceneParams):
     scope: Literal["alone", "layer"] = "layer"  # layer (the paper's, 001 sec. 3.1 Fig. 7 pseudo-code, every
     #   Q experiment): released in states 1-3, Q(0, .) learned from the iterations the lower layers drive in state 0;
     #   alone: NOT the paper's (issue 10's reading, kept for comparison only): the learner acts in all 4 states
+    lower_layers: Literal["wander", "hierarchy"] = "hierarchy"  # what drives where the learner is not released:
+    #   wander (secs. 4.4-4.6, one behaviour learned alone: obstacle avoidance alone, search target alone): only the
+    #   learner (states 1-3) and wander (state 0) drive - no fixed avoid, stop or search target; a trial ends at the
+    #   experiment's own finish (`goal: line` the goal line, `goal: candle` the stop reading at the candle);
+    #   hierarchy (sec. 4.7, the default: valid for every `learn`, incl. none and both): the full Fig. 7
+    #   subsumption around the learner (fixed avoid > stop > search target > wander where not learned)
     log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
     us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
     us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
@@ -156,6 +162,8 @@ class QNavigationParams(NxtSceneParams):
             raise ValueError(f"unknown policy {self.policy!r}; one of {', '.join(POLICIES)}")
         if self.learn == "both" and self.scope == "alone":
             raise ValueError("learn: both needs scope: layer (two learners cannot both act in every state)")
+        if self.lower_layers == "wander" and self.learn not in ("avoid", "search"):
+            raise ValueError("lower_layers: wander is the single-behaviour set-up: needs learn avoid or search")
         if self.iteration_s < self.control_period_s:
             raise ValueError("iteration_s must be at least control_period_s")
         if not self.light_near < self.light_very_near < self.light_stop:
