@@ -265,3 +265,26 @@ def test_gait_lambda_finding() -> None:
 
     assert G.finding_lambda_faster(bench(0.8), GP).held is True
     assert G.finding_lambda_faster(bench(1.5), GP).held is False
+
+
+def test_where_trials_ended_and_what_the_stalled_ones_met() -> None:
+    """Known answer: finish counts in goal line / candle / timeout / stalled order; a stalled robot beside the box
+    counts as the obstacle, one at the wall as the wall; the last logged step names who drove."""
+    eps = pd.DataFrame(
+        {
+            "unit_id": ["u"] * 5,
+            "trial": [1, 2, 3, 4, 5],
+            "finish": ["stalled", "candle", "stalled", "timeout", "stalled"],
+            "final_x_m": [0.75, 0.7, 0.05, 0.5, 1.45],
+            "final_y_m": [0.62, 1.1, 0.7, 0.5, 0.3],
+        }
+    )
+    assert Q.where_ended(eps) == "Where the 5 trials ended: 1 at the candle, 1 timed out, 3 stalled."
+    box = {"x_m": 0.75, "y_m": 0.75, "size_x_m": 0.4, "size_y_m": 0.12}
+    steps = pd.DataFrame(
+        {"unit_id": ["u"] * 4, "trial": [1, 1, 3, 5], "time_s": [0.0, 1.0, 1.0, 1.0]}
+        | {"behavior": ["seek", "wander", "wander", "seek"]}
+    )
+    text = Q.why_search_unfinished(eps, (1.5, 1.5), [box], steps)
+    assert "1 ended nearer the obstacle box than a wall and 2 nearer a wall" in text
+    assert "driven by wander in 2, seek in 1" in text

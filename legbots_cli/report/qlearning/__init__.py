@@ -11,6 +11,7 @@ from typing import Any
 
 import pandas as pd
 
+from legbots_cli.config.arena import load_arena
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.paper import paper_values as _paper_values
 from legbots_cli.report.qlearning import findings as F
@@ -183,7 +184,7 @@ def avoid_section(
     av = learning[learning["behavior"] == "avoid"]
     names = reward_curves(av, group, out, "avoid", "Obstacle-avoidance learning", run.provenance())
     md.append(_rewards_md(names, "Figs. 16 and 17" if not multi else "Fig. 16 style and Fig. 19", p.get("iteration_s")))
-    md.append(F.why_unfinished(eps, learning))
+    md.append(F.why_unfinished(eps, learning, p.get("goal_distance_m") if p.get("goal") == "line" else None))
     fnd = paper["findings"]
     findings.extend(
         [
@@ -238,6 +239,12 @@ def search_section(
     seek = learning[learning["behavior"] == "seek"]
     names = reward_curves(seek, group, out, "search", "Search-target learning", run.provenance())
     md.append(_rewards_md(names, "search-target learning", p.get("iteration_s")))
+    arena = load_arena(p.get("arena", "simple"))
+    md.append(
+        F.why_search_unfinished(eps, (arena.size_x_m, arena.size_y_m), [b.model_dump() for b in arena.boxes], steps)
+        if p.get("lower_layers", "hierarchy") == "wander"
+        else F.where_ended(eps) + "\n"
+    )
     findings = [F.search_negative(learning, fnd), F.search_faster_later(eps, fnd)]
     md.append(
         _common_figures(

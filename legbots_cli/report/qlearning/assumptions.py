@@ -22,12 +22,20 @@ def assumptions(run: RunData) -> list[str]:
         return ", ".join(f"{a['name']} (v {a['v']}, omega {a['omega']})" for a in p.get(key, []))
 
     arena = load_arena(p.get("arena", "simple"))
+    single = p.get("lower_layers", "hierarchy") == "wander"
     return [
         f"Arena `{arena.name}` is a reconstruction (the paper's figure is an image): {arena.description}.",
         "States (sec. 3.1): near/far on the left and right sensor. Obstacle: ultrasonic range below "
         f"{p.get('us_near_cm')} cm is near; below {p.get('us_very_near_cm')} cm is very near (reward). Candle: light "
         f"reading above {p.get('light_near')} counts is near, above {p.get('light_very_near')} very near (reward); "
-        f"stop (success) at {p.get('light_stop')} counts. The paper gives no thresholds.",
+        + (
+            f"stop (success) at {p.get('light_stop')} counts"
+            if not single
+            else f"the candle reached (success) at {p.get('light_stop')} counts"
+            if p.get("goal") == "candle"
+            else f"(stop level {p.get('light_stop')} counts unused: no stop behaviour, and the goal is the line)"
+        )
+        + ". The paper gives no thresholds.",
         "Rewards from 002 sec. 3.1 (with the minus signs): avoid +2 / -1 / -2 for no / one / both sensors very near; "
         "search +4 / -1 / -2 for both / one / neither very near.",
         f"Action sets (the paper lists none): avoid = {acts('avoid_actions')}; search = {acts('search_actions')} "
@@ -43,21 +51,32 @@ def assumptions(run: RunData) -> list[str]:
         f"{p.get('scope')}: "
         + (
             "layer = the learned behaviour is released only in states 1-3, as the Fig. 7 pseudo-code of sec. 3.1 "
-            "releases it (an obstacle near for avoid, the candle near for search); in state 0 the fixed layers "
-            "below it drive (stop, search target, wander; wander only below a learned search target), and Q(0, .) "
-            "is learned from those hand-off iterations (a TD(0) value of the lower layers' policy)"
+            "releases it (an obstacle near for avoid, the candle near for search); in state 0 "
+            + (
+                "only wander drives (lower_layers wander: the behaviour learned alone, as secs. 4.4-4.6 'Q "
+                "learning is applied in ... behavior only'; no fixed avoid, stop or search target anywhere)"
+                if single
+                else "the fixed layers below it drive (lower_layers hierarchy, the full Fig. 7 robot of sec. 4.7: "
+                "stop, search target, wander; wander only below a learned search target)"
+            )
+            + ", and Q(0, .) is learned from those hand-off iterations (a TD(0) value of the lower layers' policy)"
             if p.get("scope", "layer") == "layer"
             else "alone = the learned behaviour acts in all four states, state 0 included (NOT the paper's: the "
             "Fig. 7 pseudo-code releases it only in states 1-3)"
         )
-        + "; a transition ending at the candle (stop) is terminal.",
+        + "; a transition ending at the candle (the stop reading) is terminal.",
         f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
         f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
         + (
             "Finishing the obstacle task = the axle crosses a goal line "
-            f"{p.get('goal_distance_m')} m ahead of home along the home heading, or the stop behaviour fires. "
+            f"{p.get('goal_distance_m')} m ahead of home along the home heading"
+            + (" (nothing else ends a trial as finished). " if single else ", or the stop behaviour fires. ")
             if p.get("goal") == "line"
-            else "A trial succeeds when the stop behaviour fires at the candle. "
+            else (
+                "A trial succeeds when a light sensor reads the stop level at the candle (no stop behaviour drives). "
+                if single
+                else "A trial succeeds when the stop behaviour fires at the candle. "
+            )
         )
         + f"A trial ends unfinished at {p.get('timeout_s')} s, or when the robot is stuck against a wall or obstacle "
         f"(in contact for {p.get('stall_s')} s while its axle moved less than {p.get('stall_m')} m and it turned less "
@@ -66,7 +85,13 @@ def assumptions(run: RunData) -> list[str]:
         "model has the NXT 9846's minimum range (no echo from a surface nearer than 6 cm, e.g. when pressed "
         "against it); the robot reads an echo lost right after a near reading, or a side in contact ahead of the "
         "axle, as 0 cm, so a bump is very near and punished (-1 / -2).",
-        f"Fixed behaviours (search target, stop, wander, and avoid for the baseline) as in the Table 1 robot: cruise "
-        f"{p.get('cruise_speed')}, avoid speed {p.get('avoid_speed')} / turn {p.get('avoid_turn')}, search turn gain "
-        f"{p.get('seek_turn_gain')}, wander turn +/-{p.get('wander_turn_max')} every {p.get('wander_period_s')} s.",
+        (
+            f"The one fixed behaviour, wander, as in the Table 1 robot: cruise {p.get('cruise_speed')}, turn "
+            f"+/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s."
+            if single
+            else f"Fixed behaviours (search target, stop, wander, and avoid for the baseline) as in the Table 1 "
+            f"robot: cruise {p.get('cruise_speed')}, avoid speed {p.get('avoid_speed')} / turn "
+            f"{p.get('avoid_turn')}, search turn gain {p.get('seek_turn_gain')}, wander turn "
+            f"+/-{p.get('wander_turn_max')} every {p.get('wander_period_s')} s."
+        ),
     ]

@@ -255,13 +255,27 @@ def navigation_succeeds(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | Non
     )
 
 
-def why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
-    """One checkable sentence on why trials end unfinished: who drove them, and what the sec. 3.1 reward pays."""
+FINISH_NAMES: dict[str, str] = {"goal_line": "at the goal line", "candle": "at the candle", "timeout": "timed out"}
+
+
+def where_ended(eps: pd.DataFrame) -> str:
+    """Where the trials ended: counts per finish (goal line, candle, timeout, stalled), in that order."""
+    counts = eps["finish"].value_counts()
+    order = [k for k in ("goal_line", "candle", "timeout", "stalled") if k in counts] + sorted(
+        k for k in counts.index if k not in ("goal_line", "candle", "timeout", "stalled")
+    )
+    parts = [f"{int(counts[k])} {FINISH_NAMES.get(k, k)}" for k in order]
+    return f"Where the {len(eps)} trials ended: " + ", ".join(parts) + "."
+
+
+def why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame, goal_m: float | None = None) -> str:
+    """One checkable sentence on why trials end unfinished: who drove them, and what the sec. 3.1 reward pays;
+    with a goal line `goal_m` ahead, how far along their start heading the unfinished trials ended."""
     avoid = learning[learning["behavior"] == "avoid"]
     done = eps["success"].astype(bool)
     n_to, n_st = int((eps["finish"] == "timeout").sum()), int((eps["finish"] == "stalled").sum())
     if n_to + n_st == 0:
-        return f"All {len(eps)} trials finished.\n"
+        return f"All {len(eps)} trials finished. {where_ended(eps)}\n"
     keys = ["unit_id", "trial"] if "unit_id" in eps.columns and "unit_id" in avoid.columns else ["trial"]
     unfinished = eps.loc[~done, keys].drop_duplicates()
     lr = avoid.merge(unfinished, on=keys) if len(avoid) else avoid
@@ -269,14 +283,26 @@ def why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
     hand = lr[lr["action"] < 0]
     own = lr[lr["action"] >= 0]
     by = {k: len(hand[hand["action_name"] == k]) / n for k in ("wander", "seek")}
+    below = f"wander {by['wander']:.0%}" + (f", search target {by['seek']:.0%}" if by["seek"] > 0 else "")
     neg = float((own["reward"] < 0).mean()) if len(own) else math.nan
+    reach = ""
+    if goal_m is not None and {"start_x_m", "start_y_m", "start_yaw_rad", "final_x_m", "final_y_m"} <= set(eps):
+        u = eps.loc[~done]
+        prog = (u["final_x_m"] - u["start_x_m"]) * np.cos(u["start_yaw_rad"]) + (
+            u["final_y_m"] - u["start_y_m"]
+        ) * np.sin(u["start_yaw_rad"])
+        reach = (
+            f" The unfinished trials ended {fmt_ci(*median_ci(prog.to_numpy(float)), digits=2)} m along their "
+            f"start heading (median [95 % interval]; the goal line is {goal_m} m ahead)."
+        )
     return (
-        f"Why trials end unfinished: {n_to} of {len(eps)} trials timed out and {n_st} stalled. In those trials the "
-        f"lower layers drove {len(hand) / n:.0%} of the learning iterations (state 0, nothing near: wander "
-        f"{by['wander']:.0%}, search target {by['seek']:.0%}) and the learned layer {len(own) / n:.0%} (states 1-3, "
+        f"{where_ended(eps)} Why trials end unfinished: {n_to} of {len(eps)} trials timed out and {n_st} stalled. "
+        f"In those trials the lower layers drove {len(hand) / n:.0%} of the learning iterations (state 0, nothing "
+        f"near: {below}) and the learned layer {len(own) / n:.0%} (states 1-3, "
         f"punished in {neg:.0%} of them). The learner is released only near an obstacle and the sec. 3.1 reward "
         "pays +2 for every iteration that is not very near, so turning back from the obstacle earns as much as "
-        "passing it; between the learner's turns wander, which has no goal, drives (see the trajectories).\n"
+        "passing it; between the learner's turns wander, which has no goal, drives (see the trajectories)."
+        f"{reach}\n"
     )
 
 
@@ -296,4 +322,37 @@ def why_navigation(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
         "sec. 3.1 reward pays +2 for staying clear whether or not the robot makes progress, so it turns away "
         f"from every obstacle and {to.get('avoid', 0)} of {n.get('avoid', 0)} learned last trials timed out "
         f"(fixed: {to.get('none', 0)} of {n.get('none', 0)}).\n"
+    )
+
+
+def _box_gap_m(x: float, y: float, box: dict[str, float]) -> float:
+    """Distance from a point to an axis-aligned box footprint (yaw ignored: the arenas' boxes are unrotated), m."""
+    dx = max(abs(x - box["x_m"]) - box["size_x_m"] / 2, 0.0)
+    dy = max(abs(y - box["y_m"]) - box["size_y_m"] / 2, 0.0)
+    return math.hypot(dx, dy)
+
+
+def why_search_unfinished(
+    eps: pd.DataFrame, size_m: tuple[float, float], boxes: list[dict[str, float]], steps: pd.DataFrame | None = None
+) -> str:
+    """Where the search trials ended and, for the stalled ones, against what (the nearer of a wall or an obstacle box
+    to the final axle position) and which behaviour drove their last step."""
+    st = eps[eps["finish"] == "stalled"]
+    if st.empty:
+        return where_ended(eps) + "\n"
+    n_box = 0
+    for x, y in zip(st["final_x_m"], st["final_y_m"], strict=True):
+        wall = min(x, y, size_m[0] - x, size_m[1] - y)
+        n_box += int(bool(boxes) and min(_box_gap_m(x, y, b) for b in boxes) < wall)
+    drove = ""
+    keys = ["unit_id", "trial"]
+    if steps is not None and set(keys) <= set(steps.columns) and set(keys) <= set(st.columns):
+        last = steps.sort_values("time_s").groupby(keys, sort=False).tail(1).merge(st[keys], on=keys)
+        by = last["behavior"].value_counts()
+        drove = " Their last step was driven by " + ", ".join(f"{k} in {int(v)}" for k, v in by.items()) + "."
+    return (
+        f"{where_ended(eps)} Why trials end unfinished: of the {len(st)} stalled trials (in contact, hardly moving), "
+        f"{n_box} ended nearer the obstacle box than a wall and {len(st) - n_box} nearer a wall (by the final axle "
+        f"position).{drove} No fixed avoid drives in this single-behaviour set-up (lower_layers wander), so the "
+        "robot pushes against whatever it meets until the experimenter lifts it.\n"
     )
