@@ -142,13 +142,18 @@ def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], 
         figs.append(f"{h} {_fmt(m_ms, 0)} vs {_fmt(m_sa, 0)} s, p = {rt._p(t.p_value)}")
     for h in homes:  # one checkable sentence where the motor-schema robot mostly fails to arrive (issue 10)
         e = eps[(eps["home"] == h) & (eps["coordinator"] == "motor_schema")]
-        if len(e) and e["success"].mean() < 0.5 and {"collisions", "final_distance_m", "path_length_m"} <= set(e):
+        cols = {"collisions", "final_distance_m", "path_length_m", "target_seen_frac"}
+        if len(e) and e["success"].mean() < 0.5 and cols <= set(e):
+            hits = e["collisions"].mean()
+            touched = "without touching anything" if hits == 0 else f"with {hits:.1f} collisions on average"
             parts.append(
-                f"motor schema from {h} reached the candle in {int(e['success'].sum())}/{len(e)} runs without "
-                f"touching anything ({e['collisions'].mean():.1f} collisions), ending a median "
-                f"{e['final_distance_m'].median():.2f} m from it after {e['path_length_m'].median():.1f} m of path: "
-                "it circles near its home (see the trajectories), where the avoid vectors of the walls and boxes "
-                "around it cancel the wander vector"
+                f"motor schema from {h} reached the candle in {int(e['success'].sum())}/{len(e)} runs {touched}, "
+                f"ending a median {e['final_distance_m'].median():.2f} m from it after "
+                f"{e['path_length_m'].median():.1f} m of path, the candle in sight (a light sensor above the search "
+                f"threshold) in a median {e['target_seen_frac'].median():.1%} of its control steps: with no goal "
+                "vector it moves by the noise schema alone, a random walk (a new random direction each persistence "
+                "window) that the avoid vectors of the walls and boxes round its home hold near it (see the "
+                "trajectories)"
             )
     n = len(eps) // max(1, 2 * len(homes))
     return Finding.judged(
@@ -270,8 +275,16 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         f"Motor schema (Arkin 1987): planar vectors summed, then steered along (forward = cruise x min(|V|, 1) x "
         f"cos(phi), turn = {g('schema_turn_gain', 0.4)} x phi / 90 deg); gains avoid {g('gain_avoid', 1.0)} (zero "
         "beyond the near range, rising linearly to the very-near range, unbounded and dominant inside it), search "
-        f"{g('gain_seek', 0.7)} towards the light bearing, wander {g('gain_wander', 0.3)} along its random turn "
-        "(search + wander = 1 so free-space cruise equals subsumption's); the released stop schema brakes the sum.",
+        f"{g('gain_seek', 0.7)} towards the light bearing, and Arkin's (1989) noise schema as the wander "
+        f"contribution: a vector of gain {g('gain_wander', 0.3)} in a world-frame direction drawn uniformly over "
+        f"0-360 deg and held {g('noise_persistence_s', 4.0)} s before the next draw (heading from odometry, "
+        "drift-free in the simulation); the released stop schema brakes the sum. The papers give no noise "
+        "numbers. The gain is small against move-to-goal (at most 25 deg of deflection from the candle "
+        "bearing, never a reversal; sum length 0.4-1.0 while the candle is seen) so that it matters only where "
+        "goal and avoid balance. The persistence is the time to turn to the new direction (steering time constant "
+        "about 0.5 s) and then go one robot width (0.24 m) at the speed the noise vector alone commands (0.075 "
+        "m/s): long enough for one draw to move the robot somewhere rather than jitter it in place (chosen "
+        "from the definition before the runs, not fitted to Table 1).",
         f"Timing: physics step {g('dt_s', 1 / 240):.5f} s, control period {g('control_period_s', 0.05)} s, "
         f"timeout {g('timeout_s', 120.0)} s, start-pose jitter {g('pose_jitter_xy_m', 0.01)} m / "
         f"{g('pose_jitter_yaw_rad', 0.035)} rad (std).",

@@ -11,6 +11,7 @@ from typing import Any
 
 import pandas as pd
 
+from legbots_cli.config.arena import load_arena
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.paper import paper_values as _paper_values
 from legbots_cli.report.qlearning import findings as F
@@ -135,8 +136,8 @@ def _common_figures(
             "## Learned Q-tables\n\nThe final Q-table of one robot per condition - the lowest replicate, "
             f"robot(s) {', '.join(f'`{u[:8]}`' for u in shown)}, the same robot as in the trajectories - "
             "not a median of tables, which would be no robot's policy (rows: the four sec. 3.1 states; "
-            "alone the behaviour acts in state 0 too; as a Fig. 7 layer its state-0 row is the value learned "
-            "while the lower layers drive).\n\n"
+            "as a Fig. 7 layer the behaviour acts only in states 1-3 and its state-0 row is the value learned "
+            "while the lower layers drive there).\n\n"
             "![Q-tables](q_tables.png)\n"
         )
     if steps is not None and len(steps):
@@ -186,7 +187,7 @@ def avoid_section(
     av = learning[learning["behavior"] == "avoid"]
     names = reward_curves(av, group, out, "avoid", "Obstacle-avoidance learning", run.provenance())
     md.append(_rewards_md(names, "Figs. 16 and 17" if not multi else "Fig. 16 style and Fig. 19", p.get("iteration_s")))
-    md.append(F.why_unfinished(eps, learning))
+    md.append(F.why_unfinished(eps, learning, p.get("goal_distance_m") if p.get("goal") == "line" else None))
     fnd = paper["findings"]
     findings.extend(
         [
@@ -241,6 +242,12 @@ def search_section(
     seek = learning[learning["behavior"] == "seek"]
     names = reward_curves(seek, group, out, "search", "Search-target learning", run.provenance())
     md.append(_rewards_md(names, "search-target learning", p.get("iteration_s")))
+    arena = load_arena(p.get("arena", "simple"))
+    md.append(
+        F.why_search_unfinished(eps, (arena.size_x_m, arena.size_y_m), [b.model_dump() for b in arena.boxes], steps)
+        if p.get("lower_layers", "hierarchy") == "wander"
+        else F.where_ended(eps) + "\n"
+    )
     findings = [F.search_negative(learning, fnd), F.search_faster_later(eps, fnd)]
     md.append(
         _common_figures(

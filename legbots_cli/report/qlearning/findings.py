@@ -331,19 +331,54 @@ def navigation_succeeds(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding | Non
     )
 
 
-def why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
-    """One checkable sentence on why trials end unfinished: the sec. 3.1 reward does not pay for passing."""
+FINISH_NAMES: dict[str, str] = {"goal_line": "at the goal line", "candle": "at the candle", "timeout": "timed out"}
+
+
+def where_ended(eps: pd.DataFrame) -> str:
+    """Where the trials ended: counts per finish (goal line, candle, timeout, stalled), in that order."""
+    counts = eps["finish"].value_counts()
+    order = [k for k in ("goal_line", "candle", "timeout", "stalled") if k in counts] + sorted(
+        k for k in counts.index if k not in ("goal_line", "candle", "timeout", "stalled")
+    )
+    parts = [f"{int(counts[k])} {FINISH_NAMES.get(k, k)}" for k in order]
+    return f"Where the {len(eps)} trials ended: " + ", ".join(parts) + "."
+
+
+def why_unfinished(eps: pd.DataFrame, learning: pd.DataFrame, goal_m: float | None = None) -> str:
+    """One checkable sentence on why trials end unfinished: who drove them, and what the sec. 3.1 reward pays;
+    with a goal line `goal_m` ahead, how far along their start heading the unfinished trials ended."""
     avoid = learning[learning["behavior"] == "avoid"]
-    last = avoid[avoid["trial"] == avoid["trial"].max()] if len(avoid) else avoid
-    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
-    zero = float((last["state"] == 0).mean()) if len(last) else math.nan
-    n_to = int((eps["finish"] == "timeout").sum())
+    done = eps["success"].astype(bool)
+    n_to, n_st = int((eps["finish"] == "timeout").sum()), int((eps["finish"] == "stalled").sum())
+    if n_to + n_st == 0:
+        return f"All {len(eps)} trials finished. {where_ended(eps)}\n"
+    keys = ["unit_id", "trial"] if "unit_id" in eps.columns and "unit_id" in avoid.columns else ["trial"]
+    unfinished = eps.loc[~done, keys].drop_duplicates()
+    lr = avoid.merge(unfinished, on=keys) if len(avoid) else avoid
+    n = max(len(lr), 1)
+    hand = lr[lr["action"] < 0]
+    own = lr[lr["action"] >= 0]
+    by = {k: len(hand[hand["action_name"] == k]) / n for k in ("wander", "seek")}
+    below = f"wander {by['wander']:.0%}" + (f", search target {by['seek']:.0%}" if by["seek"] > 0 else "")
+    neg = float((own["reward"] < 0).mean()) if len(own) else math.nan
+    reach = ""
+    if goal_m is not None and {"start_x_m", "start_y_m", "start_yaw_rad", "final_x_m", "final_y_m"} <= set(eps):
+        u = eps.loc[~done]
+        prog = (u["final_x_m"] - u["start_x_m"]) * np.cos(u["start_yaw_rad"]) + (
+            u["final_y_m"] - u["start_y_m"]
+        ) * np.sin(u["start_yaw_rad"])
+        reach = (
+            f" The unfinished trials ended {fmt_ci(*median_ci(prog.to_numpy(float)), digits=2)} m along their "
+            f"start heading (median [95 % interval]; the goal line is {goal_m} m ahead)."
+        )
     return (
-        "Why trials end unfinished: the sec. 3.1 reward pays +2 for every iteration that is not very near, "
-        "whether the robot passes the obstacle or stays clear of it, so in the last trial "
-        f"{neg:.1%} of the learning iterations were punished and {zero:.0%} were spent in state 0 (far on both "
-        f"sides), while {n_to} of {len(eps)} trials ended at the timeout (see the trajectories and the state-0 "
-        "row of the Q-tables).\n"
+        f"{where_ended(eps)} Why trials end unfinished: {n_to} of {len(eps)} trials timed out and {n_st} stalled. "
+        f"In those trials the lower layers drove {len(hand) / n:.0%} of the learning iterations (state 0, nothing "
+        f"near: {below}) and the learned layer {len(own) / n:.0%} (states 1-3, "
+        f"punished in {neg:.0%} of them). The learner is released only near an obstacle and the sec. 3.1 reward "
+        "pays +2 for every iteration that is not very near, so turning back from the obstacle earns as much as "
+        "passing it; between the learner's turns wander, which has no goal, drives (see the trajectories)."
+        f"{reach}\n"
     )
 
 
@@ -352,7 +387,7 @@ def why_navigation(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
     av = learning[learning["behavior"] == "avoid"]
     last = av[av["trial"] == av["trial"].max()]
     own = last[last["action"] >= 0]
-    neg = float((last["reward"] < 0).mean()) if len(last) else math.nan
+    neg = float((own["reward"] < 0).mean()) if len(own) else math.nan
     fwd = float((own["action_name"] == "forward").mean()) if len(own) else math.nan
     t_last = eps[eps["trial"] == eps["trial"].max()]
     to = {k: int((g["finish"] == "timeout").sum()) for k, g in t_last.groupby("learn")}
@@ -363,4 +398,37 @@ def why_navigation(eps: pd.DataFrame, learning: pd.DataFrame) -> str:
         "sec. 3.1 reward pays +2 for staying clear whether or not the robot makes progress, so it turns away "
         f"from every obstacle and {to.get('avoid', 0)} of {n.get('avoid', 0)} learned last trials timed out "
         f"(fixed: {to.get('none', 0)} of {n.get('none', 0)}).\n"
+    )
+
+
+def _box_gap_m(x: float, y: float, box: dict[str, float]) -> float:
+    """Distance from a point to an axis-aligned box footprint (yaw ignored: the arenas' boxes are unrotated), m."""
+    dx = max(abs(x - box["x_m"]) - box["size_x_m"] / 2, 0.0)
+    dy = max(abs(y - box["y_m"]) - box["size_y_m"] / 2, 0.0)
+    return math.hypot(dx, dy)
+
+
+def why_search_unfinished(
+    eps: pd.DataFrame, size_m: tuple[float, float], boxes: list[dict[str, float]], steps: pd.DataFrame | None = None
+) -> str:
+    """Where the search trials ended and, for the stalled ones, against what (the nearer of a wall or an obstacle box
+    to the final axle position) and which behaviour drove their last step."""
+    st = eps[eps["finish"] == "stalled"]
+    if st.empty:
+        return where_ended(eps) + "\n"
+    n_box = 0
+    for x, y in zip(st["final_x_m"], st["final_y_m"], strict=True):
+        wall = min(x, y, size_m[0] - x, size_m[1] - y)
+        n_box += int(bool(boxes) and min(_box_gap_m(x, y, b) for b in boxes) < wall)
+    drove = ""
+    keys = ["unit_id", "trial"]
+    if steps is not None and set(keys) <= set(steps.columns) and set(keys) <= set(st.columns):
+        last = steps.sort_values("time_s").groupby(keys, sort=False).tail(1).merge(st[keys], on=keys)
+        by = last["behavior"].value_counts()
+        drove = " Their last step was driven by " + ", ".join(f"{k} in {int(v)}" for k, v in by.items()) + "."
+    return (
+        f"{where_ended(eps)} Why trials end unfinished: of the {len(st)} stalled trials (in contact, hardly moving), "
+        f"{n_box} ended nearer the obstacle box than a wall and {len(st) - n_box} nearer a wall (by the final axle "
+        f"position).{drove} No fixed avoid drives in this single-behaviour set-up (lower_layers wander), so the "
+        "robot pushes against whatever it meets until the experimenter lifts it.\n"
     )

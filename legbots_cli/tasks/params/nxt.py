@@ -44,7 +44,9 @@ class NxtSceneParams(TaskParams):
     light_stop: float = Field(default=700.0, ge=0.0, le=1024.0)  # stop releaser: candle "very near", raw counts
     gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid
     gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek
-    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor-schema gain of wander
+    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor schema: gain of the noise (wander) schema
+    noise_persistence_s: float = Field(default=4.0, gt=0.0, le=600.0)  # motor schema: the noise schema holds its
+    #   random world-frame direction this long (Arkin 1989); about the time to turn to it and go one body width, s
     schema_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # motor schema: turn command at >= 90 deg error
     sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
 
@@ -132,8 +134,15 @@ class QNavigationParams(NxtSceneParams):
     control_period_s: float = Field(default=0.1, gt=0.0, le=1.0)  # NXC loop: two ultrasonic pings in turn, s
     iteration_s: float = Field(default=0.5, gt=0.0, le=10.0)  # a learning iteration holds its action until the
     #   state changes or this long: 10 cm at the 0.2 m/s forward action, so very near is 1-2 iterations from near, s
-    scope: Literal["alone", "layer"] = "alone"  # alone: the learner acts in all 4 states (secs. 4.4-4.6);
-    #   layer: a Fig. 7 subsumption layer, released in states 1-3, learning Q(0, .) from the lower layers (sec. 4.7)
+    scope: Literal["alone", "layer"] = "layer"  # layer (the paper's, 001 sec. 3.1 Fig. 7 pseudo-code, every
+    #   Q experiment): released in states 1-3, Q(0, .) learned from the iterations the lower layers drive in state 0;
+    #   alone: NOT the paper's (issue 10's reading, kept for comparison only): the learner acts in all 4 states
+    lower_layers: Literal["wander", "hierarchy"] = "hierarchy"  # what drives where the learner is not released:
+    #   wander (secs. 4.4-4.6, one behaviour learned alone: obstacle avoidance alone, search target alone): only the
+    #   learner (states 1-3) and wander (state 0) drive - no fixed avoid, stop or search target; a trial ends at the
+    #   experiment's own finish (`goal: line` the goal line, `goal: candle` the stop reading at the candle);
+    #   hierarchy (sec. 4.7, the default: valid for every `learn`, incl. none and both): the full Fig. 7
+    #   subsumption around the learner (fixed avoid > stop > search target > wander where not learned)
     log_period_s: float = Field(default=0.2, gt=0.0, le=10.0)  # thinning of the steps table, s
     us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
     us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
@@ -155,6 +164,8 @@ class QNavigationParams(NxtSceneParams):
             raise ValueError(f"unknown policy {self.policy!r}; one of {', '.join(POLICIES)}")
         if self.learn == "both" and self.scope == "alone":
             raise ValueError("learn: both needs scope: layer (two learners cannot both act in every state)")
+        if self.lower_layers == "wander" and self.learn not in ("avoid", "search"):
+            raise ValueError("lower_layers: wander is the single-behaviour set-up: needs learn avoid or search")
         if self.iteration_s < self.control_period_s:
             raise ValueError("iteration_s must be at least control_period_s")
         if not self.light_near < self.light_very_near < self.light_stop:
