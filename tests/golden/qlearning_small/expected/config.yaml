@@ -20,7 +20,7 @@ params:
   goal: line
   timeout_s: 6
   stall_s: 2.0
-file: tests/golden/qlearning_small/experiment.yaml
+file: /work/main/tests/golden/qlearning_small/experiment.yaml
 resolved_params:
 - arena: simple
   home: home_centre
@@ -50,6 +50,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
   learn: avoid
@@ -59,7 +60,8 @@ resolved_params:
   stall_s: 2.0
   stall_m: 0.02
   iteration_s: 0.5
-  scope: alone
+  scope: layer
+  lower_layers: hierarchy
   light_very_near: 330.0
   alpha: 0.5
   gamma: 0.7
@@ -127,6 +129,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
   learn: avoid
@@ -136,7 +139,8 @@ resolved_params:
   stall_s: 2.0
   stall_m: 0.02
   iteration_s: 0.5
-  scope: alone
+  scope: layer
+  lower_layers: hierarchy
   light_very_near: 330.0
   alpha: 1.0
   gamma: 0.7

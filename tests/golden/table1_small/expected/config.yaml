@@ -17,7 +17,7 @@ grid:
 params:
   arena: complete
   timeout_s: 30
-file: tests/golden/table1_small/experiment.yaml
+file: /work/main/tests/golden/table1_small/experiment.yaml
 resolved_params:
 - arena: complete
   home: home1
@@ -47,6 +47,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
@@ -77,6 +78,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
@@ -107,6 +109,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
@@ -137,6 +140,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
@@ -167,6 +171,7 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
 - arena: complete
@@ -197,5 +202,6 @@ resolved_params:
   gain_avoid: 1.0
   gain_seek: 0.7
   gain_wander: 0.3
+  noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
