@@ -1,8 +1,8 @@
 """A gait policy walked in PyBullet as one continuous run (no resets between steps): distance, drift, tilt, falls.
 
 Thesis 003 §5.6.3, Fig. 5.17: the greedy policy pi*(s) = argmax_a Q(s, a) (eq. 5.13) executed from s0 on the
-dynamic model. Each step drives the servos to the action's configuration for the same move time as Sim(s, a)
-and reads the next state from the measured joints (so a faulty leg changes the path, as in learning).
+dynamic model. Each step drives the servos from the state's to the action's configuration along the same trajectory as
+Sim(s, a) (`TransitionSimulator.drive`) and reads the next state from the measured joints (so a faulty leg changes the path, as in learning).
 """
 
 from __future__ import annotations
@@ -16,42 +16,40 @@ import pandas as pd
 from legbots_cli.gait.states import N_LEGS, decode, encode, label
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator, classify_legs
 
+TRIPOD_CYCLE: tuple[int, ...] = tuple(encode(c) for c in ([0, 2] * 3, [1, 2] * 3, [2, 0] * 3, [2, 1] * 3))
+
 
 def tripod_policy() -> Callable[[int], int]:
-    """The tripod gait in the thesis's 3-state language: legs {1,3,5} and {2,4,6} cycle a third of a cycle apart.
+    """The half-cycle tripod gait in the thesis's 3-state language: tripods A = {1,3,5} and B = {2,4,6} half a cycle
+    apart, four moves per cycle 020202 -> 121212 -> 202020 -> 212121 -> 020202 (A lands in front while B stays
+    back; A pushes while B lifts; B lands in front while A stays back; B pushes while A lifts), so one tripod is on
+    the ground through every move. Every move is feasible (each leg stays or advances one step of the cycle).
 
-    (A, B) = (lifted, front) -> (front, back) -> (back, lifted) -> (lifted, front) ..., every leg advancing one
-    step of the positive cycle per action (a feasible action in every state); from any other state all legs step
-    toward the nearest tripod state."""
+    From any other state: to the first cycle state one feasible move reaches (cycle order); else every leg steps
+    toward its value in the successor of the cycle state that matches the most legs (ties: cycle order), so from
+    s0 = 000000 the robot stands up on all six (111111) and enters at 121212; a leg that cannot follow (limp) does
+    not stop the other five."""
+    cycle = [decode(c) for c in TRIPOD_CYCLE]
+
+    def reachable(frm: tuple[int, ...], to: tuple[int, ...]) -> bool:
+        return frm != to and all(t in (f, (f + 1) % 3) for f, t in zip(frm, to, strict=True))
 
     def pi(s: int) -> int:
         legs = decode(s)
-        a_state, b_state = legs[0], legs[1]
-        nxt_a, nxt_b = (a_state + 1) % 3, (b_state + 1) % 3
-        if any(legs[i] != (a_state if i % 2 == 0 else b_state) for i in range(N_LEGS)) or a_state == b_state:
-            a_state, b_state = 0, 1  # re-synchronise: aim at (lifted, front) via a feasible step per leg
-            target = [a_state if i % 2 == 0 else b_state for i in range(N_LEGS)]
-            out = [t if t in (legs[i], (legs[i] + 1) % 3) else (legs[i] + 1) % 3 for i, t in enumerate(target)]
-            a = encode(out)
-            return a if a != s else encode([(x + 1) % 3 for x in legs])
-        return encode([nxt_a if i % 2 == 0 else nxt_b for i in range(N_LEGS)])
+        if s in TRIPOD_CYCLE:
+            return TRIPOD_CYCLE[(TRIPOD_CYCLE.index(s) + 1) % len(TRIPOD_CYCLE)]
+        for c in cycle:
+            if reachable(legs, c):
+                return encode(c)
+        best = max(range(len(cycle)), key=lambda i: (sum(x == y for x, y in zip(legs, cycle[i], strict=True)), -i))
+        target = cycle[(best + 1) % len(cycle)]
+        out = [t if t in (f, (f + 1) % 3) else (f + 1) % 3 for f, t in zip(legs, target, strict=True)]
+        return encode(out) if tuple(out) != legs else encode([(f + 1) % 3 for f in legs])
 
     return pi
 
 
 FRAME_STEPS: int = 4  # physics steps between two on_step calls inside a move (replay only)
-
-
-def _advance(world: Any, n: int, on_frame: Callable[[], None] | None) -> None:
-    """Step the world n times; with a frame hook, in chunks of FRAME_STEPS (the same physics: World.step loops)."""
-    if on_frame is None:
-        world.step(n)
-        return
-    while n > 0:
-        k = min(FRAME_STEPS, n)
-        world.step(k)
-        n -= k
-        on_frame()
 
 
 def walk(
@@ -78,11 +76,10 @@ def walk(
         t0 = sim.world.t_s
         for k in range(steps):
             a = policy(s)
-            robot.set_joint_targets(sim.state_angles[np.arange(N_LEGS), list(decode(a))])
             on_frame = None
             if on_step is not None:
 
-                def on_frame(k: int = k, s: int = s, a: int = a) -> None:
+                def on_frame(_done: int, k: int = k, s: int = s, a: int = a) -> None:
                     pos_k, quat_k = robot.trunk_pose()
                     on_step(
                         sim.world,
@@ -97,7 +94,7 @@ def walk(
                         },
                     )
 
-            _advance(sim.world, sim.move_steps(s, a), on_frame)
+            sim.drive(s, a, on_frame, FRAME_STEPS)
             pos, quat = robot.trunk_pose()
             roll, pitch, yaw = sim.world.euler_from_quaternion(quat)
             s_next = encode(classify_legs(robot.joint_angles(), sim.state_angles))

@@ -4,8 +4,15 @@ Thesis 003 §5.5 / Algorithm 1 line 8. For a pair (s, a):
 1. the robot stands on flat ground in s's joint configuration (Table 5.1 angles from the hexapod engineer's
    `leg_state_angles`), settled under gravity; each start state is settled once and kept with saveState, so
    every move from s starts from the identical physical state (restoreState);
-2. the servo targets jump to a's configuration; the servos' own speed and torque limits (robot geometry file)
-   shape the motion; the world runs for the time the slowest joint needs at servo speed plus a settle margin;
+2. the move is driven along a smooth joint-space trajectory from s's to a's Table 5.1 configuration (`drive`, part
+   of SimSettings and so of the cache key): every physics step the 18 servo set-points follow
+   q(t) = q_s + (q_a - q_s) (1 - cos(pi t / T)) / 2, the thesis's swing profile (3.21)-(3.23) (zero speed at both
+   ends, "a smooth actuation signal"), all joints arriving together at T = (pi / 2) max|q_a - q_s| / servo speed
+   (the shortest such move whose peak joint rate the GWS 03T can follow); then the set-points hold a for the
+   margin. It is joint space because §5 assigns "the joint angles of the state and action ... from table 5.1"
+   (a table look-up "instead of solving inverse kinematic"); the 120 Hz set-points are finer than the thesis's
+   10 ms joint samples (ch. 3.3.2). `drive="step"` is the earlier model (all targets set at once, each servo
+   slewing at its own speed), kept for comparison only; `linear` is the constant-rate interpolation;
 3. out come the trunk's dx, dy (in s's start heading), dz and the roll/pitch/yaw change (relative rotation), and
    s' = the leg states actually reached (each leg classified to the nearest of its three joint configurations;
    a faulty leg does not follow its target, so s' differs from a there).
@@ -14,6 +21,7 @@ The robot is the hexapod engineer's `Hexapod` controller; `robot_adapter.RobotAd
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +39,33 @@ class SimSettings:
     solver_iterations: int = 30
     settle_s: float = 1.0  # settling time of a start state, s
     margin_s: float = 0.15  # extra time after the slowest joint reaches its target, s
+    drive: str = "cosine"  # how a move is commanded: cosine | linear | step (see DRIVES, move_fraction)
+
+    def __post_init__(self) -> None:
+        if self.drive not in DRIVES:
+            raise ValueError(f"drive must be one of {DRIVES}, got {self.drive!r}")
+
+
+DRIVES: tuple[str, ...] = ("cosine", "linear", "step")
+
+
+def move_fraction(u: float, drive: str) -> float:
+    """Share of the way from q_s to q_a commanded at normalised time u in [0, 1] (eq. 3.23's 1 - cos shape)."""
+    u = min(max(u, 0.0), 1.0)
+    if drive == "cosine":
+        return 0.5 * (1.0 - float(np.cos(np.pi * u)))
+    if drive == "linear":
+        return u
+    if drive == "step":
+        return 1.0
+    raise ValueError(f"drive must be one of {DRIVES}, got {drive!r}")
+
+
+def move_time_s(q0: np.ndarray, q1: np.ndarray, speed_rad_s: float, drive: str) -> float:
+    """Duration of the commanded trajectory, s: the slowest joint's travel at servo speed; a cosine profile peaks
+    at pi/2 times its mean rate, so it takes pi/2 times longer to stay within the servo's speed."""
+    t = float(np.abs(np.asarray(q1) - np.asarray(q0)).max()) / speed_rad_s
+    return t * np.pi / 2.0 if drive == "cosine" else t
 
 
 def _rel_rpy(world: World, q0: tuple, q1: tuple) -> np.ndarray:
@@ -78,18 +113,42 @@ class TransitionSimulator:
         self.world.restore_state(sid)
         return pos, quat
 
-    def move_steps(self, s: int, a: int) -> int:
-        """Physics steps of a move: the slowest joint's travel at servo speed plus the margin."""
-        q0 = self.state_angles[np.arange(N_LEGS), list(decode(s))]
-        q1 = self.state_angles[np.arange(N_LEGS), list(decode(a))]
-        t = float(np.abs(q1 - q0).max()) / self.robot.servo_speed_rad_s + self.settings.margin_s
-        return int(np.ceil(t / self.settings.dt_s))
+    def _config(self, s: int) -> np.ndarray:
+        """Table 5.1 joint angles (6, 3) of state s."""
+        return self.state_angles[np.arange(N_LEGS), list(decode(s))]
+
+    def move_steps(self, s: int, a: int) -> tuple[int, int]:
+        """Physics steps of a move: (steps along the trajectory, total steps including the margin)."""
+        dt = self.settings.dt_s
+        t = move_time_s(self._config(s), self._config(a), self.robot.servo_speed_rad_s, self.settings.drive)
+        total = int(np.ceil((t + self.settings.margin_s) / dt))
+        return (min(total, max(1, int(np.ceil(t / dt)))), total)
+
+    def drive(self, s: int, a: int, on_steps: Callable[[int], None] | None = None, chunk: int = 1) -> None:
+        """Drive the robot from s's to a's configuration along the settings' trajectory, then hold a for the
+        margin; `on_steps(k)` (replay only) after every `chunk` physics steps (k = steps done so far)."""
+        q0, q1 = self._config(s), self._config(a)
+        n_move, total = self.move_steps(s, a)
+        step_drive = self.settings.drive == "step"
+        if step_drive:
+            self.robot.set_joint_targets(q1)
+        k = 0
+        while k < total:
+            if not step_drive and k < n_move:
+                self.robot.set_joint_targets(q0 + move_fraction((k + 1) / n_move, self.settings.drive) * (q1 - q0))
+                n = 1
+            else:
+                n = total - k
+            if on_steps is not None:
+                n = min(n, chunk - k % chunk)
+            self.world.step(n)
+            k += n
+            if on_steps is not None and (k % chunk == 0 or k == total):
+                on_steps(k)
 
     def __call__(self, s: int, a: int) -> Transition:
         pos0, quat0 = self._start(s)
-        target = self.state_angles[np.arange(N_LEGS), list(decode(a))]
-        self.robot.set_joint_targets(target)
-        self.world.step(self.move_steps(s, a))
+        self.drive(s, a)
         pos1, quat1 = self.robot.trunk_pose()
         yaw0 = self.world.euler_from_quaternion(quat0)[2]
         d = np.subtract(pos1, pos0)

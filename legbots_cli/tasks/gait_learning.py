@@ -72,8 +72,13 @@ def _selection(params: Params) -> tuple[str, float]:
 
 
 def sim_settings(params: Params) -> SimSettings:
+    """The transition simulator's settings (all of them enter the transition cache key)."""
     return SimSettings(
-        dt_s=params.dt_s, solver_iterations=params.solver_iterations, settle_s=params.settle_s, margin_s=params.margin_s
+        dt_s=params.dt_s,
+        solver_iterations=params.solver_iterations,
+        settle_s=params.settle_s,
+        margin_s=params.margin_s,
+        drive=params.drive,
     )
 
 

@@ -73,6 +73,9 @@ class GaitLearningParams(TaskParams):
     solver_iterations: int = Field(30, ge=1)
     settle_s: float = Field(1.0, gt=0.0)
     margin_s: float = Field(0.15, ge=0.0)
+    # how a move is driven (gait/transition.py): cosine joint-space trajectory (thesis swing profile 3.21-3.23);
+    # step = all 18 targets at once (the earlier model, for comparison); linear = constant-rate interpolation
+    drive: Literal["cosine", "linear", "step"] = "cosine"
     rollout_steps: int = Field(60, ge=1)
     control_walks: int = Field(20, ge=0)  # uniformly random feasible policies walked as the learned gait's control
     log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
