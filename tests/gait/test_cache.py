@@ -112,3 +112,31 @@ def test_claim_of_a_dead_process_is_taken_over(tmp_path: Path) -> None:
     (pairs / "3-4.claim").write_text(f"{socket.gethostname()} 999999999")  # no such pid
     sim = CountingSim()
     assert TransitionCache(tmp_path, key).get(3, 4, sim) == CountingSim()(3, 4) and sim.calls == [(3, 4)]
+
+
+def test_driving_is_part_of_the_key_so_no_stale_transition_is_reused(tmp_path: Path) -> None:
+    """A cache filled under the earlier step driving is not read by a unit with the smooth driving (a new key, an
+    empty folder), and the key of the default parameters is not the one the settings without `drive` gave."""
+    from dataclasses import asdict
+
+    from legbots_cli.tasks import gait_learning as G
+
+    p = G.Params(iterations=10)
+    assert p.drive == "cosine" and G.sim_settings(p).drive == "cosine"
+    keys = {G.transition_key(G.Params(iterations=10, drive=d)) for d in ("cosine", "linear", "step")}
+    assert len(keys) == 3
+    old = {k: v for k, v in asdict(G.sim_settings(p)).items() if k != "drive"}  # the settings before `drive`
+    import hashlib
+
+    from legbots_cli.robots.hexapod.geometry import load_geometry
+    from legbots_cli.robots.hexapod.urdf import URDF_PATH
+
+    urdf = hashlib.sha256(URDF_PATH.read_bytes()).hexdigest()
+    old_key = cache_key(geometry=load_geometry().model_dump(), urdf=urdf, settings=old, faults=[])
+    assert old_key != G.transition_key(p)
+    stale = TransitionCache(tmp_path, G.transition_key(G.Params(iterations=10, drive="step")))
+    stale.get(0, 1, CountingSim(offset=5.0))
+    stale.flush()
+    fresh, sim = TransitionCache(tmp_path, G.transition_key(p)), CountingSim()
+    assert len(fresh) == 0
+    assert fresh.get(0, 1, sim).dx_m == pytest.approx(0.0) and sim.calls == [(0, 1)]
