@@ -16,7 +16,7 @@ params:
   rollout_steps: 12
   precompute: lazy
   control_walks: 2
-file: /work/wt/h11/tests/golden/gait_small/experiment.yaml
+file: /work/wt/i19hex/tests/golden/gait_small/experiment.yaml
 resolved_params:
 - iterations: 200
   selection: random
@@ -37,11 +37,11 @@ resolved_params:
   solver_iterations: 30
   settle_s: 1.0
   margin_s: 0.15
+  drive: cosine
   rollout_steps: 12
   control_walks: 2
   log_every: 1
   precompute: lazy
-  fill_workers: 1
 - iterations: 200
   selection: egreedy_0.2
   epsilon: 0.1
@@ -61,8 +61,8 @@ resolved_params:
   solver_iterations: 30
   settle_s: 1.0
   margin_s: 0.15
+  drive: cosine
   rollout_steps: 12
   control_walks: 2
   log_every: 1
   precompute: lazy
-  fill_workers: 1
