@@ -8,11 +8,14 @@ setting: the share of pairs whose s' (and fall flag) equals the reference's, the
 the roll, pitch, yaw changes (mrad), ms per move and per settling, and the estimated time of the whole feasible
 set from an empty cache (729 settlings + 45927 moves, one process). A setting passes when s' agrees on at least
 AGREE_MIN of the sample and the 99th percentile of |dx - dx_ref| is at most DX_TOL_M (the sample is small, so the
-percentile is almost the maximum; the maximum is reported too).
+percentile is almost the maximum; the maximum is reported too). Every setting drives its moves the way the
+settings in use do (`drive`, the cosine joint-space trajectory since issue 19). The machine's 1-minute load
+average at the start and the end is recorded (`load_start`, `load_end`): ms figures taken under load are high.
 """
 
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import asdict, replace
 
@@ -96,12 +99,15 @@ def passes(row: dict[str, float]) -> bool:
     return row["s_next_agree"] >= AGREE_MIN and row["dx_err_p99_mm"] <= DX_TOL_M * 1e3
 
 
-def bench_gait_physics(seed: int = 14, current: SimSettings | None = None) -> pd.DataFrame:
+def bench_gait_physics(seed: int = 14, current: SimSettings | None = None, n_states: int = N_STATES) -> pd.DataFrame:
     """Run the study; one row per setting tried (role: reference; floor = the reference with half its time step,
-    i.e. how well the reference itself is converged; current = the settings in use; sweep; combined; chosen)."""
+    i.e. how well the reference itself is converged; current = the settings in use; sweep; combined; chosen).
+    `n_states` start states in the sample (ACTIONS_PER_STATE actions each)."""
     current = current or SimSettings()
-    pairs = sample_pairs(seed)
-    ref, ref_settle_ms, ref_move_ms = simulate_sample(REFERENCE, pairs)
+    load_start = os.getloadavg()[0]
+    reference = replace(REFERENCE, drive=current.drive)
+    pairs = sample_pairs(seed, n_states)
+    ref, ref_settle_ms, ref_move_ms = simulate_sample(reference, pairs)
     n_states = len({s for s, _ in pairs})
     rows: list[dict] = []
     results: dict[SimSettings, dict] = {}
@@ -131,7 +137,7 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None) -> pd
         {
             "role": "reference",
             "knob": "",
-            **asdict(REFERENCE),
+            **asdict(reference),
             "n_pairs": len(pairs),
             "n_start_states": n_states,
             **compare(ref, ref),
@@ -141,7 +147,7 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None) -> pd
             "passes": True,
         }
     )
-    measure(replace(REFERENCE, dt_s=REFERENCE.dt_s / 2.0), "floor")  # the reference against a finer one
+    measure(replace(reference, dt_s=reference.dt_s / 2.0), "floor")  # the reference against a finer one
     measure(current, "current")
     best: dict[str, float] = {}
     for knob, values in KNOBS.items():  # one knob at a time, the others as in use; every value is measured
@@ -167,6 +173,7 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None) -> pd
     df = pd.DataFrame(rows)
     df["criterion"] = f"s_next_agree >= {AGREE_MIN} and dx_err_p99_mm <= {DX_TOL_M * 1e3:g}"
     df["chosen_is_current"] = chosen == current
+    df["load_start"], df["load_end"] = load_start, os.getloadavg()[0]
     return df
 
 
