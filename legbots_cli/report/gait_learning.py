@@ -31,12 +31,59 @@ MARKER_PT2: float = 2.0  # scatter marker area of the 729 x 729 panels, the same
 WALK_MIN_M: float = 0.2  # at least 0.2 m (about one body length, 18 cm plate) in +x over the walk
 STRAIGHT_MAX: float = 0.25  # |lateral drift| / distance in +x at most 0.25 (the path within ~14 deg of +x)
 HEADING_MAX_RAD: float = 0.35  # |heading change| at most 0.35 rad (20 deg) over the walk
-TILT_MAX_RAD: float = 0.15  # peak trunk tilt at most 0.15 rad (8.6 deg; the tripod baseline peaks near 0.07)
+TILT_MAX_RAD: float = (
+    0.15  # peak trunk tilt at most 0.15 rad (8.6 deg; set when the step-driven tripod peaked near 0.07)
+)
 CRITERIA_TEXT = (
     f"a walk *walks straight* when it covers > {WALK_MIN_M} m in +x without a fall, with |drift| / "
     f"distance <= {STRAIGHT_MAX}, |heading change| <= {HEADING_MAX_RAD} rad and peak tilt <= "
     f"{TILT_MAX_RAD} rad"
 )
+
+
+def _drive_text(drive: str) -> str:
+    """How the run drove a move (its resolved `drive`; runs before issue 19 have none: the step driving)."""
+    if drive == "cosine":
+        return (
+            "the 18 servo set-points follow a joint-space trajectory from s's to a's Table 5.1 angles every physics "
+            "step, q_s + (q_a - q_s)(1 - cos(pi t / T)) / 2 (the thesis's swing profile, eqs. 3.21-3.23: zero speed "
+            "at both ends), all joints arriving together at T = (pi / 2) max|q_a - q_s| / servo speed"
+        )
+    if drive == "linear":
+        return (
+            "the 18 servo set-points move from s's to a's Table 5.1 angles at a constant rate, all joints arriving "
+            "together at the slowest joint's travel time at servo speed"
+        )
+    return "all 18 servo targets are set to a's configuration at once, for the slowest joint's travel time"
+
+
+def _tripod_text(drive: str) -> str:
+    """The tripod baseline the run walked (runs before issue 19 walked the third-of-a-cycle tripod)."""
+    if drive == "step":
+        return "legs {1,3,5} and {2,4,6} a third of a cycle apart in the same 3-state language"
+    return (
+        "the half-cycle tripod in the same 3-state language: 020202 -> 121212 -> 202020 -> 212121, one tripod on "
+        "the ground through every move; from s0 it stands up on six (111111) and enters at 121212"
+    )
+
+
+def tripod_lines(eps: pd.DataFrame) -> list[str]:
+    """The tripod baseline against the walk criteria, per fault condition (its walk is deterministic: one per
+    unit, identical across units of a condition)."""
+    tri = eps[eps["gait"] == "tripod"]
+    out = []
+    for flt, g in tri.groupby("fault", sort=True):
+        r = g.iloc[0]
+        d = float(r["distance_x_m"])
+        ratio = abs(float(r["drift_y_m"])) / d if d > 0 else float("inf")
+        out.append(
+            f"- tripod baseline, fault {flt}: {d:.3f} m in +x, drift {float(r['drift_y_m']):+.3f} m "
+            f"(|drift| / distance {ratio:.3f}, limit {STRAIGHT_MAX}), heading change "
+            f"{float(r['heading_change_rad']):+.3f} rad (limit {HEADING_MAX_RAD}), peak tilt "
+            f"{float(r['max_tilt_rad']):.3f} rad (limit {TILT_MAX_RAD}), fell: {bool(r['fallen'])}; walks straight "
+            f"in {int(walks_straight(g).sum())} of {len(g)} units"
+        )
+    return out
 
 
 def paper_values() -> dict[str, Any]:
@@ -193,9 +240,10 @@ def _assumptions(run: RunData) -> list[str]:
         f"UCB as eq. (5.9): U(s, a) = mean reward of the pair + R sqrt(2 ln t / n(s, a)), t the global iteration "
         f"count, untried feasible actions first; {ucb_txt}.",
         f"Sim(s, a): the robot is placed level in s's Table 5.1 configuration and settled {p.get('settle_s')} s (once "
-        "per s, reused with saveState/restoreState), then its servos are driven to a's configuration under their "
-        f"torque and speed limits for the slowest joint's travel time plus {p.get('margin_s')} s; physics step "
-        f"{p.get('dt_s')} s.",
+        "per s, reused with saveState/restoreState), then "
+        + _drive_text(p.get("drive", "step"))
+        + " under the servos' "
+        f"torque and speed limits, then held {p.get('margin_s')} s; physics step {p.get('dt_s')} s.",
         "dx, dy are measured in the start heading; tilts are the roll/pitch/yaw of the rotation from start to end "
         "of the move; s' classifies each leg's measured joints to the nearest of its three states.",
         "A faulty leg is limp (motors off, gearbox damping only); `fault` leg2_limp in gait_learning_fault.yaml.",
@@ -203,8 +251,7 @@ def _assumptions(run: RunData) -> list[str]:
         "through the transition cache); shorter runs simulate only the pairs they visit. Both give identical "
         "transitions (Sim is a pure function of the pair; checked bit for bit).",
         f"Walks: {p.get('rollout_steps')} actions from s0 in one continuous PyBullet run each: the greedy learned "
-        f"policy, the tripod gait (legs {{1,3,5}} and {{2,4,6}} a third of a cycle apart in the same 3-state "
-        f"language) and {p.get('control_walks')} random feasible policies per unit (for every state one feasible "
+        f"policy, the tripod baseline ({_tripod_text(p.get('drive', 'step'))}) and {p.get('control_walks')} random feasible policies per unit (for every state one feasible "
         "action drawn uniformly from the unit's generator), the control: every feasible action pushes the body "
         "forward, so distance alone shows nothing learned.",
         "Walk criteria (thesis 5.1 asks for a straight line and little tilt, without numbers): " + CRITERIA_TEXT + ".",
@@ -414,6 +461,11 @@ def build(run: RunData, out: Path) -> Section:
             + (" The faulty robot's rows (fault leg2_limp) are beside the healthy one's." if len(faults) > 1 else ""),
             "",
             md_table(wt),
+            "",
+            "The 3-state tripod baseline against the same criteria:",
+            "",
+            *tripod_lines(eps),
+            "",
         ]
         summary.append(
             "Learned gaits beside the tripod gait and random feasible controls (medians):\n\n"

@@ -39,3 +39,33 @@ def test_report_from_tiny_run(tmp_path: Path) -> None:
     assert claims[R.paper_values()["claims"]["lambda_faster"]["text"]] is True
     assert str(tmp_path) not in sec.markdown
     assert sec.assumptions
+    assert "- tripod baseline, fault none: " in sec.markdown and "|drift| / distance" in sec.markdown
+    assert any("1 - cos(pi t / T)" in a for a in sec.assumptions)  # the run's drive (cosine) is described
+    assert any("020202 -> 121212 -> 202020 -> 212121" in a for a in sec.assumptions)
+
+
+def test_tripod_lines_state_the_criterion() -> None:
+    eps = pd.DataFrame(
+        [
+            {
+                "gait": "tripod",
+                "fault": "none",
+                "distance_x_m": 1.0,
+                "drift_y_m": -0.3,
+                "heading_change_rad": 0.1,
+                "max_tilt_rad": 0.01,
+                "fallen": False,
+            },
+            {
+                "gait": "learned",
+                "fault": "none",
+                "distance_x_m": 2.0,
+                "drift_y_m": 0.0,
+                "heading_change_rad": 0.0,
+                "max_tilt_rad": 0.01,
+                "fallen": False,
+            },
+        ]
+    )
+    (line,) = R.tripod_lines(eps)
+    assert "drift -0.300 m (|drift| / distance 0.300, limit 0.25)" in line and "in 0 of 1 units" in line
