@@ -25,26 +25,32 @@ def tripod_policy() -> Callable[[int], int]:
     back; A pushes while B lifts; B lands in front while A stays back; B pushes while A lifts), so one tripod is on
     the ground through every move. Every move is feasible (each leg stays or advances one step of the cycle).
 
-    From any other state: to the first cycle state one feasible move reaches (cycle order); else every leg steps
-    toward its value in the successor of the cycle state that matches the most legs (ties: cycle order), so from
-    s0 = 000000 the robot stands up on all six (111111) and enters at 121212; a leg that cannot follow (limp) does
-    not stop the other five."""
+    From any other state: if a cycle state matches five legs (one leg off its tripod, e.g. a limp one), the other
+    legs go on to its successor; else to the first cycle state one feasible move reaches (cycle order); else every
+    leg steps toward its value in the successor of the cycle state that matches the most legs (ties: cycle order).
+    So from s0 = 000000 the robot stands up on all six (111111) and enters at 121212, and a leg that cannot follow
+    does not stop the other five. A leg that cannot reach its target in one feasible move advances one step."""
     cycle = [decode(c) for c in TRIPOD_CYCLE]
 
     def reachable(frm: tuple[int, ...], to: tuple[int, ...]) -> bool:
         return frm != to and all(t in (f, (f + 1) % 3) for f, t in zip(frm, to, strict=True))
 
+    def toward(legs: tuple[int, ...], target: tuple[int, ...]) -> int:
+        out = [t if t in (f, (f + 1) % 3) else (f + 1) % 3 for f, t in zip(legs, target, strict=True)]
+        return encode(out) if tuple(out) != legs else encode([(f + 1) % 3 for f in legs])
+
     def pi(s: int) -> int:
         legs = decode(s)
         if s in TRIPOD_CYCLE:
             return TRIPOD_CYCLE[(TRIPOD_CYCLE.index(s) + 1) % len(TRIPOD_CYCLE)]
+        match = [sum(x == y for x, y in zip(legs, c, strict=True)) for c in cycle]
+        best = max(range(len(cycle)), key=lambda i: (match[i], -i))
+        if match[best] == N_LEGS - 1:
+            return toward(legs, cycle[(best + 1) % len(cycle)])
         for c in cycle:
             if reachable(legs, c):
                 return encode(c)
-        best = max(range(len(cycle)), key=lambda i: (sum(x == y for x, y in zip(legs, cycle[i], strict=True)), -i))
-        target = cycle[(best + 1) % len(cycle)]
-        out = [t if t in (f, (f + 1) % 3) else (f + 1) % 3 for f, t in zip(legs, target, strict=True)]
-        return encode(out) if tuple(out) != legs else encode([(f + 1) % 3 for f in legs])
+        return toward(legs, cycle[(best + 1) % len(cycle)])
 
     return pi
 

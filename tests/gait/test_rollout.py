@@ -50,6 +50,15 @@ def test_a_limp_leg_does_not_stop_the_other_five() -> None:
     s = encode([0, 0, 0, 2, 0, 2])  # 020202 with leg 2 stuck lifted
     a = decode(pi(s))
     assert [a[i] for i in (0, 2, 3, 4, 5)] == [1, 1, 2, 1, 2]  # the others go on to 121212
+    # a leg 2 that never leaves "lifted" (limp, hanging): the other five keep cycling, no self-loop
+    seen, s = [], 0
+    for _ in range(16):
+        a = list(decode(pi(s)))
+        a[1] = LIFTED
+        s = encode(a)
+        seen.append(s)
+    others = {tuple(decode(x)[i] for i in (0, 2, 3, 4, 5)) for x in seen[4:]}
+    assert len(others) == 4  # all four phases of the cycle, over and over
 
 
 @pytest.fixture(scope="module")
