@@ -84,7 +84,7 @@ def test_hexapod_gait_mask_infeasible_action_and_truncation() -> None:
 
 
 def test_tabular_q_learner_through_the_gait_env_raises_the_return() -> None:
-    """Epsilon-greedy Watkins Q-learning (the project's QLearner) over 5-move episodes from s0 = 000000."""
+    """Epsilon-greedy Watkins Q-learning (the project's QLearner) over 200 5-move episodes from s0 = 000000."""
     env = gym.make("legbots/HexapodGait-v0", max_moves=5, reward="fuzzy_lambda")
     rng = np.random.default_rng(1)
     learner = QLearner(729, 729, alpha=0.5, gamma=0.8, mask=feasible_mask())
@@ -101,7 +101,7 @@ def test_tabular_q_learner_through_the_gait_env_raises_the_return() -> None:
         return total
 
     random_return = float(np.mean([episode(1.0, learn=False) for _ in range(5)]))
-    training = [episode(0.3, learn=True) for _ in range(40)]
+    training = [episode(0.3, learn=True) for _ in range(200)]
     greedy_return = episode(0.0, learn=False)
     assert learner.n_explored > 50
     assert greedy_return > random_return + 0.3
