@@ -4,7 +4,7 @@ title: 'Golden check: hexapod gait Q-learning in small (random and epsilon-greed
 source: 003_0efb416e21d204ad.txt, chapter 5
 task: gait_learning
 seed: 2013
-replicates: 1
+replicates: 2
 profile: paper
 grid:
   selection:
@@ -16,7 +16,7 @@ params:
   rollout_steps: 12
   precompute: lazy
   control_walks: 2
-file: /work/wt/i19hex/tests/golden/gait_small/experiment.yaml
+file: /work/main/tests/golden/gait_small/experiment.yaml
 resolved_params:
 - iterations: 200
   selection: random
