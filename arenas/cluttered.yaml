@@ -27,13 +27,12 @@ candle:                     # the light stands 0.45-0.55 m from the walls: the r
   radius_m: 0.03            # a small lamp, m
   height_m: 0.10
   flame_above_m: 0.02       # bulb centre 0.12 m above the floor, near the light sensors' height
-  light_at_1m: 450.0         # counts added on axis at 1 m, times the sea-star sensor's cos^4 gain, over 1/d^2. Chosen so
-                            # eq. (9) tells facing from turning away where the robot starts: facing the lamp (20 deg off
-                            # each sensor's axis) it reads >= 300 (reward 0) out to 1.5 m, while with the lamp 60 deg to
-                            # one side it reads < 300 (-1) beyond 1.0 m; >= 800 (+1) within 0.73 m facing; stop (the
-                            # brighter sensor >= 1000) fires within 0.64-0.73 m of that sensor, i.e. with the body centre
-                            # about 0.75 m from the lamp. (9c had 100 with a bare cos gain and 9d 200: eq. (9) gave -1
-                            # for every action beyond 0.8-1.1 m, so target search had nothing to learn from there.)
+  light_at_1m: 360.0         # counts added on axis at 1 m, times the sea-star cells' cos^4 gain and baffle share, over 1/d^2
+                            # (issue 20, chosen from the geometry before any pilot run): facing the lamp from home2 (cells
+                            # 1.46 m from it) the larger reading is ~320 (eq. 9: 0), turned 25 deg away < 300 (-1); >= 800
+                            # (+1) facing within ~0.85 m of the body centre, saturated (1023) within ~0.75 m. Arrival is
+                            # not read from the light (see seastar_nav's arrive_radius_m). (9c had 100 with a bare cos
+                            # gain, 9d 200, then 450 with the old splayed cells.)
 homes:
   home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 1.9 m from the light)
   home2: {x_m: 0.35, y_m: 1.25, heading_rad: 0.0}    # middle left, facing +x; the light 1.56 m away in view past box_mid's top

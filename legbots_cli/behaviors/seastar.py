@@ -18,6 +18,7 @@ TS_ACTIONS).  The FQL learner is legbots_cli.learning.fuzzy_q (Glorennec & Jouff
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -65,6 +66,15 @@ class SeaAction:
     @property
     def vector(self) -> tuple[float, float, float]:
         return (self.forward, self.lateral, self.turn)
+
+    def bounded(self) -> SeaAction:
+        """The action scaled to Euclidean length <= 1 (issue 20): the Carreras node scales any output longer than 1
+        back to 1, the competitive coordinator does not, so with a longer action the two arms would send different
+        commands even at a_d = 1.  Bounded actions leave both arms the same command there."""
+        n = math.sqrt(self.forward**2 + self.lateral**2 + self.turn**2)
+        if n <= 1.0:
+            return self
+        return SeaAction(self.name, self.forward / n, self.lateral / n, self.turn / n)
 
 
 # Obstacle avoidance (seed 000: "five actions: {turn-right, little turn-right, move-forward, little turn-left}").
@@ -141,17 +151,23 @@ def ramp(x: float, lo: float, hi: float) -> float:
 
 @dataclass(frozen=True)
 class StopSettings:
-    """Stop: the target counts as reached when the brighter light sensor reads at least this (counts)."""
+    """Stop: the target counts as reached when the body centre is within arrive_radius_m of the lamp (m)."""
 
-    light_stop: float = 1000.0
+    arrive_radius_m: float = 0.3
 
 
-def stop(light: np.ndarray, s: StopSettings) -> SeaResponse:
-    """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once the BRIGHTER
-    light sensor reads at least light_stop, otherwise inactive.  With the arena's lamp (ambient + I1 cos(theta) / d^2)
-    a reading >= light_stop needs d <= sqrt(I1 g / (light_stop - ambient)) from that sensor to the lamp, g its
-    directional gain: the threshold is a distance (cluttered arena: 0.64 m facing the lamp, 0.73 m on a sensor's axis)."""
-    return SeaResponse((0.0, 0.0, 0.0), 1.0 if float(np.max(light)) >= s.light_stop else 0.0)
+def on_target_mat(body_xy: tuple[float, float], lamp_xy: tuple[float, float], s: StopSettings) -> bool:
+    """The floor cue of stop (ours, issue 20; an assumption): the lamp stands in a painted disc of radius
+    arrive_radius_m, and a downward-looking reflectance sensor under the body centre sees the paint once the centre
+    is inside it (as the 30 cm candle circle of the Trinity College fire-fighting robot contest)."""
+    return math.hypot(body_xy[0] - lamp_xy[0], body_xy[1] - lamp_xy[1]) <= s.arrive_radius_m
+
+
+def stop(on_mat: bool) -> SeaResponse:
+    """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once the floor sensor
+    sees the lamp's disc (on_target_mat), otherwise inactive.  The light alone cannot mark a 0.3 m arrival: over
+    0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale between eq. (9)'s thresholds allows."""
+    return SeaResponse((0.0, 0.0, 0.0), 1.0 if on_mat else 0.0)
 
 
 @dataclass(frozen=True)
@@ -228,7 +244,7 @@ class FQLBehavior:
         q_init: float = 0.0,
         trace_lambda: float = 0.0,
     ) -> FQLBehavior:
-        acts = np.array([a.vector for a in actions], dtype=np.float64)
+        acts = np.array([a.bounded().vector for a in actions], dtype=np.float64)
         return cls(
             name,
             FQLSystem.create(partitions, acts, alpha, gamma, epsilon, q_init, trace_lambda),
@@ -295,6 +311,12 @@ def monolithic_actions(oa: Sequence[SeaAction], ts: Sequence[SeaAction]) -> tupl
     out = [SeaAction("oa_" + a.name, *a.vector) for a in oa]
     out += [SeaAction("ts_" + a.name, *a.vector) for a in ts if a.vector not in seen]
     return tuple(out)
+
+
+def monolithic_activation(a_oa: float, a_ts: float) -> float:
+    """The monolithic learner's activation (issue 20, like-for-like): active wherever either behaviour would be,
+    max(a_OA, a_TS), so stop and wander share the hierarchy with it as with the two behaviours."""
+    return max(a_oa, a_ts)
 
 
 def monolithic_reward(r_oa: float, r_ts: float) -> float:

@@ -105,9 +105,11 @@ def read_light(
     rng: np.random.Generator,
     model: LightModel | None = None,
     source_body: int | None = None,
+    baffle_sides: Sequence[int] | None = None,
 ) -> np.ndarray:
     """Light readings (counts, 0..1024), one per mount: ambient plus the source unless a body blocks the ray to it
-    (the source's own body, `source_body`, does not block); always len(mounts) noise draws."""
+    (the source's own body, `source_body`, does not block); always len(mounts) noise draws.  baffle_sides: per
+    mount, the side a baffle shades it from (sim.sensors.baffle_gain; None: no baffles)."""
     lm = model or LightModel()
     src = np.asarray(source_xyz, dtype=float)
     origins = [mount_in_world(pose, mount) for mount in mounts]
@@ -116,6 +118,8 @@ def read_light(
     out = np.empty(len(mounts))
     for i, ((origin, yaw), hit) in enumerate(zip(origins, hits, strict=True)):
         visible = hit[0] < 0 or (source_body is not None and hit[0] == source_body)
-        level = light_level(origin, yaw, src, light_at_1m, ambient, lm.cos_power, visible) + noise[i]
+        side = 0 if baffle_sides is None else int(baffle_sides[i])
+        level = light_level(origin, yaw, src, light_at_1m, ambient, lm.cos_power, visible, side, lm.baffle_cutoff_rad)
+        level += noise[i]
         out[i] = min(LIGHT_FULL_SCALE, max(0.0, round(level)))
     return out

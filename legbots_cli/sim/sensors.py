@@ -46,6 +46,18 @@ class LightModel:
 
     cos_power: float = 1.0  # exponent k of the cosine gain
     noise: float = 2.0  # Gaussian noise standard deviation, raw counts
+    baffle_cutoff_rad: float = 0.0  # > 0: a baffle beside each cell shades it from one side (see baffle_gain), rad
+
+
+def baffle_gain(theta: float, side: int, cutoff_rad: float) -> float:
+    """Share of a cell's aperture a baffle leaves lit for a source theta off its axis (> 0: left of the axis).
+
+    side +1: the baffle stands on the cell's right (the cell is open to the left), -1 the mirror, 0 no baffle.
+    On the open side and on the axis 1; on the shaded side 1 - tan|theta| / tan(cutoff) down to 0 at the cutoff
+    (a straight baffle's shadow over a flat aperture grows as tan theta)."""
+    if side == 0 or cutoff_rad <= 0.0 or theta * side >= 0.0:
+        return 1.0
+    return max(0.0, 1.0 - math.tan(min(abs(theta), math.pi / 2 - 1e-9)) / math.tan(cutoff_rad))
 
 
 def _ray_offsets(m: UltrasonicModel) -> np.ndarray:
@@ -72,8 +84,11 @@ def light_level(
     ambient: float,
     cos_power: float,
     visible: bool,
+    baffle_side: int = 0,
+    baffle_cutoff_rad: float = 0.0,
 ) -> float:
-    """Noise-free light reading: ambient + I1 * max(0, cos theta)^k / d^2, clipped to full scale."""
+    """Noise-free light reading: ambient + I1 * max(0, cos theta)^k * b(theta) / d^2, clipped to full scale
+    (b: baffle_gain, 1 without a baffle)."""
     d_vec = flame_xyz - sensor_xyz
     d = float(np.linalg.norm(d_vec))
     level = ambient
@@ -81,7 +96,9 @@ def light_level(
         axis = np.array([math.cos(axis_yaw), math.sin(axis_yaw), 0.0])
         cos_t = float(np.dot(axis, d_vec) / d)
         if cos_t > 0.0:
-            level += light_at_1m * cos_t**cos_power / max(d, MIN_LIGHT_DISTANCE_M) ** 2
+            theta = math.atan2(axis[0] * d_vec[1] - axis[1] * d_vec[0], float(np.dot(axis, d_vec)))
+            gain = cos_t**cos_power * baffle_gain(theta, baffle_side, baffle_cutoff_rad)
+            level += light_at_1m * gain / max(d, MIN_LIGHT_DISTANCE_M) ** 2
     return min(level, LIGHT_MAX)
 
 

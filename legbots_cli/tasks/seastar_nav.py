@@ -4,14 +4,22 @@ and learn OA-FQL and TS-FQL under hybrid (Carreras node hierarchy) or competitiv
 Behaviours, highest priority first: stop > obstacle avoidance (OA-FQL) > target search (TS-FQL) > wander
 (legbots_cli.behaviors.seastar).  With `light: none` (Fig. 9, wandering) stop and target search are left out.
 `coordinator: monolithic` replaces the two FQL behaviours by one FQL over all five inputs (3 IR + 2 light, 243
-rules), offered the union of both action sets and rewarded with eq. (8) + eq. (9); stop still overrides it, and it
-is always fully active (so wander never drives).  Everything else (sensors, iteration, stall rule, alpha, gamma,
-epsilon, episodes) is the same, so it is the third arm of the learning comparison.
+rules), offered the union of both action sets (bounded to length 1) and rewarded with eq. (8) + eq. (9); it is
+active max(a_OA, a_TS) (where either behaviour would be) and sits between stop and wander in the same hybrid node
+hierarchy (issue 20: like-for-like).  Everything else (sensors, iteration, stall rule, alpha, gamma, epsilon,
+episodes) is the same, so it is the third arm of the learning comparison.  Each step row also records whether the
+other coordinator (competitive for hybrid, hybrid for competitive and monolithic) would have sent a different
+command from the same responses (`differs_other`).
+Arrival (issue 20): stop fires when the body centre is within `arrive_radius_m` of the lamp (a floor cue, see
+behaviors.seastar.on_target_mat), checked at every sensor sample; the iteration and the episode end there.
+Feet: `min_feet_on_ground` of a step row is the fewest feet down at any physics step of the iteration, `below3_s`
+the time with fewer than 3.
 
 One FQL iteration = one coordinated command held for `iteration_s` (default one gait cycle of the robot) while
 the sensors are sampled `samples_per_iteration` times; d_s of eqs. (8)-(9) is the largest IR / light reading over
 those samples, and a collision is a new contact of the robot with a wall or obstacle during the iteration.  An FQL
-behaviour learns from an iteration in proportion to its share c of the executed command (learning rate alpha c;
+behaviour learns from an iteration in proportion to its share c of the executed command (`credit: share`, ours, an
+assumption; `credit: full`: at alpha whenever c > 0) (learning rate alpha c;
 competitive: c = 1 for the winner, 0 for the others; hybrid: c = its coefficient in the node hierarchy's output);
 the same rule under both coordinators, as FQL itself credits each rule in proportion to its firing strength.  The q-tables carry over
 from episode to episode within a unit; each episode restarts from the (jittered) home pose, the robot put down by
@@ -47,11 +55,13 @@ from legbots_cli.behaviors.seastar import (
     TSSettings,
     coordinate,
     monolithic_actions,
+    monolithic_activation,
     monolithic_partitions,
     monolithic_reward,
     oa_activation,
     oa_partitions,
     oa_reward,
+    on_target_mat,
     stop,
     ts_activation,
     ts_partitions,
@@ -169,7 +179,7 @@ def run_episode(
     contacts.update(world, robot.body)  # touching at the start is not a collision of this episode
     contacts.onsets = 0
     cover = Coverage(arena, p.coverage_cell_m)
-    stop_s = StopSettings(p.light_stop)
+    stop_s = StopSettings(p.arrive_radius_m)
     oa_s, ts_s = OASettings(p.ir_on, p.ir_full), TSSettings(p.light_on, p.light_full)
     wander_s = SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s)
     wstate = WanderState()
@@ -177,6 +187,10 @@ def run_episode(
     sub_s = p.iteration_s / p.samples_per_iteration
     max_iters = int(math.ceil(p.timeout_s / p.iteration_s))
     use_light = p.light != "none"
+
+    def arrived(b: BuiltArena) -> bool:
+        q = robot.pose()
+        return use_light and on_target_mat((q.x_m, q.y_m), (b.flame_xyz[0], b.flame_xyz[1]), stop_s)
 
     def read(t: float) -> tuple[np.ndarray, np.ndarray, BuiltArena]:
         b = place_light(world, built, arena, *light_position(arena, t)) if moving else built
@@ -191,31 +205,35 @@ def run_episode(
     rewards = {"avoid": 0.0, "search": 0.0}
     updates = {"avoid": 0, "search": 0, MONOLITHIC: 0}
     mono = MONOLITHIC in fql
-    success, finish, t_reach, path, min_feet = False, "timeout", math.nan, 0.0, 5
+    success, finish, t_reach, path, min_feet, below3 = False, "timeout", math.nan, 0.0, 5, 0
     pose = robot.pose()
     cover.add(pose.x_m, pose.y_m)
     it = 0
     for it in range(1, max_iters + 1):
         t = world.t_s - t0
         tic = time.perf_counter()
-        stop_r = stop(light, stop_s) if use_light else SEA_INACTIVE
+        stop_r = stop(arrived(cur)) if use_light else SEA_INACTIVE
         if stop_r.activation >= 1.0:
             success, finish, t_reach = True, "target", t
             timer("fql", time.perf_counter() - tic)
             break
         wstate = wander_update(wstate, t, WanderSettings(wander_s.speed, wander_s.turn_max, wander_s.period_s), rng)
-        if mono:  # stop > the one learner (always fully active); wander never gets a share under it
-            props = {MONOLITHIC: fql[MONOLITHIC].propose(np.concatenate([ir, light]), 1.0, rng)}
+        a_oa = oa_activation(ir, oa_s)
+        a_ts = ts_activation(light, ts_s) if use_light else 0.0
+        if mono:  # stop > the one learner > wander, the same node hierarchy (issue 20: like-for-like)
+            act = monolithic_activation(a_oa, a_ts)
+            props = {MONOLITHIC: fql[MONOLITHIC].propose(np.concatenate([ir, light]), act, rng)}
             ordered: list[tuple[str, SeaResponse]] = [
                 ("stop", stop_r),
                 (MONOLITHIC, props[MONOLITHIC].response),
                 ("wander", wander(wstate, wander_s)),
             ]
-            out = coordinate("competitive", ordered)
+            out = coordinate("hybrid", ordered, p.k)
+            other = coordinate("competitive", ordered)
         else:
-            props = {"avoid": fql["avoid"].propose(ir, oa_activation(ir, oa_s), rng)}
+            props = {"avoid": fql["avoid"].propose(ir, a_oa, rng)}
             if "search" in fql:
-                props["search"] = fql["search"].propose(light, ts_activation(light, ts_s), rng)
+                props["search"] = fql["search"].propose(light, a_ts, rng)
             ordered = [
                 ("stop", stop_r),
                 ("avoid", props["avoid"].response),
@@ -223,6 +241,8 @@ def run_episode(
                 ("wander", wander(wstate, wander_s)),
             ]
             out = coordinate(p.coordinator, ordered, p.k)
+            other = coordinate("competitive" if p.coordinator == "hybrid" else "hybrid", ordered, p.k)
+        differs = bool(np.max(np.abs(out.command - other.command)) > 1e-9)  # the other coordinator's command
         leader = out.leader
         if escape_left > 0:  # the stall rule's scripted escape overrides the coordinator; nobody learns from it
             escape_left -= 1
@@ -232,14 +252,15 @@ def run_episode(
         elif p.learn:
             for name, b in fql.items():
                 if out.contributions[name] > 0.0:
-                    b.commit(props[name], out.contributions[name])
+                    b.commit(props[name], out.contributions[name] if p.credit == "share" else 1.0)
         timer("fql", time.perf_counter() - tic)
         robot.command(
             SeaStarCommand(forward=float(out.command[0]), lateral=float(out.command[1]), turn=float(out.command[2]))
         )
-        max_ir, max_light, collided = 0.0, 0.0, False
+        max_ir, max_light, collided, it_feet, it_below3, reached = 0.0, 0.0, False, 5, 0, False
         for _ in range(p.samples_per_iteration):
-            robot.advance(sub_s)
+            adv = robot.advance(sub_s)
+            it_feet, it_below3 = min(it_feet, adv.min_feet_on_ground), it_below3 + adv.steps_below_3
             collided = contacts.update(world, robot.body) > 0 or collided
             ir, light, cur = read(world.t_s - t0)
             max_ir, max_light = max(max_ir, float(ir.max())), max(max_light, float(light.max()))
@@ -261,12 +282,14 @@ def run_episode(
                         + ", ".join(f"{k} {v}" for k, v in updates.items()),
                     },
                 )
+            if arrived(cur):  # stop's floor cue, checked at every sensor sample: the iteration ends on arrival
+                reached = True
+                break
         feet = int(robot.feet_on_ground())
-        min_feet = min(min_feet, feet)
+        min_feet, below3 = min(min_feet, it_feet), below3 + it_below3
         tic = time.perf_counter()
         r_oa = oa_reward(max_ir, collided, p.d_k, p.d_collide)
         r_ts = ts_reward(max_light, p.light_low, p.light_high)
-        reached = use_light and stop(light, stop_s).activation >= 1.0
         rewards["avoid"] += r_oa  # every iteration's rewards, learned from or not: a performance measure
         if use_light:  # no target search without a light (wander): eq. (9) is not part of the episode's reward
             rewards["search"] += r_ts
@@ -316,6 +339,12 @@ def run_episode(
                 "learned_fql": td.get(MONOLITHIC) is not None,
                 "collision": collided,
                 "feet_on_ground": feet,
+                "min_feet_on_ground": it_feet,
+                "below3_s": it_below3 * p.dt_s,
+                "touching": bool(contacts.touching),
+                "differs_other": differs,
+                "a_avoid": a_oa,
+                "a_search": a_ts,
             }
         )
         if reached:
@@ -360,6 +389,7 @@ def run_episode(
         "coverage": cover.fraction,
         "path_length_m": path,
         "min_feet_on_ground": min_feet,
+        "below3_s": below3 * p.dt_s,
         "final_x_m": final.x_m,
         "final_y_m": final.y_m,
         "final_distance_m": math.hypot(final.x_m - lx, final.y_m - ly),

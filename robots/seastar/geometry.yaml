@@ -57,12 +57,13 @@ sensors:                # paper: three IR range finders (obstacle avoidance) and
   rim_radius_m: 0.105   # assumption: sensors on the body plate's rim
   height_m: 0.100       # assumption: sensor axis height above the floor when standing (top plate, above the swinging femurs)
   ir_angles_deg: [45.0, 0.0, -45.0]   # assumption: ir_left, ir_front, ir_right on the front half, 45 deg apart
-  light_angles_deg: [60.0, -60.0]     # assumption: light_left, light_right on the rim "on different sides" of the robot, 60 deg either side of ahead
-  light_axes_deg: [20.0, -20.0]       # assumption: optical axes splayed 20 deg either side of ahead, so eq. (9)'s largest reading peaks facing the light
-                                      # (the paper rewards TS-FQL "when it is faced toward the light source"); the splay lets the
-                                      # left-right difference tell the side. Axes along the rim radius (+-60 deg) made the reward
-                                      # peak with the light 60 deg off the heading: the robot was rewarded for walking past it.
+  light_angles_deg: [0.0, 0.0]        # assumption (issue 20): both light cells at the front of the rim, on the body's fore-aft axis,
+                                      # either side of a thin vertical baffle ("on different sides" of it)
+  light_axes_deg: [0.0, 0.0]          # assumption: both cells look straight ahead. With the cells on the fore-aft axis the distance to
+                                      # the lamp and the angle off each axis are both smallest with the robot facing the lamp, so
+                                      # eq. (9)'s larger reading is maximal at heading 0 at every distance (the paper: "rewarded when it
+                                      # is faced toward the light source"). Before (9c-9d): cells at +-60 deg on the rim, axes splayed
+                                      # +-20 deg, which made the larger reading peak 24-26 deg off the lamp.
   light_cos_power: 4.0                # assumption: directional gain cos^4 of the angle off the axis (half power 33 deg off axis: a photocell in a tube)
-                                      # With a bare cell's cos (k = 1) a reading hardly depends on the heading at 1-2 m, so
-                                      # eq. (9) could not tell "faced toward the light" from "turned away" there and target
-                                      # search learned nothing in 10 episodes
+  light_baffle_cutoff_deg: 30.0       # assumption: the baffle shades the left cell from a lamp on the right (and the mirror), its lit share
+                                      # 1 - tan|theta| / tan(30 deg), 0 beyond 30 deg: the left-right difference tells the lamp's side

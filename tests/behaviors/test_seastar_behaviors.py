@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -18,6 +20,7 @@ from legbots_cli.behaviors.seastar import (
     oa_activation,
     oa_partitions,
     oa_reward,
+    on_target_mat,
     stop,
     ts_activation,
     ts_partitions,
@@ -62,6 +65,8 @@ def test_action_sets_sizes_names_and_mirror_symmetry() -> None:
         vecs = {a.vector for a in acts}
         assert len(vecs) == len(acts)
         assert all(max(abs(c) for c in v) <= 1.0 for v in vecs)
+        assert all(math.hypot(*a.bounded().vector) <= 1.0 + 1e-12 for a in acts)  # issue 20: node leaves them as is
+        assert all(a.bounded() == a for a in acts if math.hypot(*a.vector) <= 1.0)
         assert {(f, -lat, -t) for f, lat, t in vecs} == vecs  # every action has its mirror image in the set
 
 
@@ -71,30 +76,15 @@ def test_activations_grow_with_nearness_and_light() -> None:
     assert levels == pytest.approx([0.0, 0.0, 150 / 950, 0.5, 1.0, 1.0])
     t = TSSettings(light_on=250.0, light_full=450.0)
     assert ts_activation(np.array([100.0, 350.0]), t) == pytest.approx(0.5)
-    assert stop(np.array([949.0, 100.0]), StopSettings(950.0)).activation == 0.0
-    assert stop(np.array([10.0, 960.0]), StopSettings(950.0)).activation == 1.0  # the brighter side decides
-    assert stop(np.array([949.0, 949.0]), StopSettings(950.0)).activation == 0.0
-    halt = stop(np.array([955.0, 160.0]), StopSettings(950.0))
+    mat = StopSettings(arrive_radius_m=0.3)
+    assert on_target_mat((1.0, 1.0), (1.29, 1.0), mat)  # just inside the disc: arrived
+    assert not on_target_mat((1.0, 1.0), (1.25, 1.2), mat)  # 0.32 m away
+    assert stop(False).activation == 0.0
+    halt = stop(on_target_mat((1.6, 1.45), (1.9, 1.45), mat))
     assert halt.activation == 1.0 and halt.command == (0.0, 0.0, 0.0)
 
 
-def test_stop_threshold_is_a_distance_in_the_arena_light_model() -> None:
-    """The brighter sensor reaches light_stop (1000) only within sqrt(I1 / (light_stop - ambient)) of the lamp: 0.73 m
-    on axis in the cluttered arena (the stated 'reached' distance), while eq. (9)'s 800 counts are met farther out."""
-    from legbots_cli.config.arena import load_arena
-    from legbots_cli.sim.sensors import light_level
-
-    a = load_arena("cluttered")
-    assert StopSettings().light_stop == 1000.0
-    reach = float(np.sqrt(a.candle.light_at_1m / (1000.0 - a.ambient_light)))
-    assert reach == pytest.approx(0.728, abs=0.005)
-    src = np.zeros(3)
-    on_axis = [
-        light_level(np.array([-d, 0.0, 0.0]), 0.0, src, a.candle.light_at_1m, a.ambient_light, 1.0, True)
-        for d in (0.72, 0.74, 0.82, 0.85)
-    ]
-    assert on_axis[0] >= 1000.0 > on_axis[1]
-    assert on_axis[2] >= 800.0 > on_axis[3]  # eq. (9)'s +1 band ends 0.83 m out on axis
+def test_wander_response() -> None:
     w = wander(WanderState(turn=0.3, drawn_at_s=0.0), SeaWanderSettings(speed=0.8))
     assert w.command == (0.8, 0.0, 0.3) and w.activation == 1.0
 
@@ -155,7 +145,7 @@ def test_fql_behaviour_propose_commit_observe() -> None:
     b.system.learner.q[:, 0] = 1.0  # every rule prefers turn_right
     p = b.propose([0.0, 650.0, 0.0], 0.6, rng)  # front half near, half very near: two rules fire
     assert np.count_nonzero(p.chosen >= 0) == 2 and set(p.chosen[p.chosen >= 0]) == {0}
-    assert p.response.command == pytest.approx(OA_ACTIONS[0].vector) and p.response.activation == 0.6
+    assert p.response.command == pytest.approx(OA_ACTIONS[0].bounded().vector) and p.response.activation == 0.6
     assert b.observe(1.0, [0.0, 0.0, 0.0]) is None  # nothing committed yet
     before = b.system.learner.q.copy()
     b.commit(p, weight=0.0)  # contributed nothing to the executed command: no change

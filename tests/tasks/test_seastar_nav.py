@@ -43,12 +43,15 @@ def test_competitive_gives_one_behaviour_everything() -> None:
 
 
 def test_monolithic_is_one_learner_over_five_inputs_rewarded_with_both_equations() -> None:
-    eps, steps, blobs = _run(coordinator="monolithic")
+    eps, steps, blobs = _run(coordinator="monolithic", home="home2")
     assert set(blobs) == {"q_final_fql.npy"}
     q = np.load(io.BytesIO(blobs["q_final_fql.npy"]), allow_pickle=False)
     assert q.shape == (3**5, 14)  # 243 rules x the union of the 5 OA and 10 TS actions (move_forward once)
-    assert (steps["w_avoid"] == 0).all() and (steps["w_search"] == 0).all() and (steps["w_wander"] == 0).all()
-    assert (steps["w_fql"] == 1.0).all() and set(steps["behavior"]) <= {"fql", "escape"}
+    assert (steps["w_avoid"] == 0).all() and (steps["w_search"] == 0).all()
+    # like-for-like (issue 20): active as far as either behaviour would be, over wander in the same node hierarchy
+    act = np.maximum(steps["a_avoid"], steps["a_search"])
+    assert np.allclose(steps["w_fql"], act) and (act > 0).any()
+    assert np.allclose(steps["w_wander"], 1.0 - act) and set(steps["behavior"]) <= {"fql", "wander", "escape"}
     e = eps.iloc[0]
     assert int(e["updates_fql"]) == int(steps["learned_fql"].sum()) > 0
     assert int(e["updates_avoid"]) == 0 and int(e["updates_search"]) == 0
@@ -108,3 +111,23 @@ def test_stall_rule_runs_a_scripted_escape_nobody_learns_from() -> None:
     assert not esc["learned_avoid"].any() and not esc["learned_search"].any()
     off = _run(**{**kw, "stall_iterations": 0})[1]
     assert "escape" not in set(off["behavior"])  # stall_iterations 0 switches the rule off
+
+
+def test_arrival_is_the_body_within_the_stated_radius_and_per_step_feet() -> None:
+    """Stop fires with the body centre within arrive_radius_m of the lamp (checked at every sensor sample); from a
+    home 0.36 m from the lamp, facing it, the robot walks in and stops inside 0.3 m; feet are the per-step minimum."""
+    arena = load_arena("cluttered")
+    c = arena.candle
+    near = arena.homes["home2"].model_copy(update={"x_m": c.x_m - 0.36, "y_m": c.y_m, "heading_rad": 0.0})
+    arena = arena.model_copy(update={"homes": {**arena.homes, "home2": near}})
+    p = nav.Params(home="home2", n_episodes=1, timeout_s=30.0, epsilon=0.0, pose_jitter_xy_m=0.0)
+    unit = Unit("seastar_test", "u0", 0, 0, 5, {}, p)
+    from legbots_cli.sim.world import World, WorldSettings
+
+    with World(WorldSettings(dt_s=p.dt_s)) as w:
+        row, steps = nav.run_episode(unit, 1, p, arena, w, nav.make_behaviors(p), np.random.default_rng(3))
+    assert row["success"] and row["finish"] == "target"
+    assert row["final_distance_m"] <= 0.3 < 0.36
+    s = steps[-1]
+    assert s["min_feet_on_ground"] <= s["feet_on_ground"] and row["min_feet_on_ground"] >= 3
+    assert all(x["below3_s"] == 0.0 for x in steps)

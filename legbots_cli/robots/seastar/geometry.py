@@ -68,6 +68,7 @@ class Sensors(Frozen):
     light_angles_deg: tuple[float, float]  # where on the rim (angle from ahead), deg
     light_axes_deg: tuple[float, float]  # where each light sensor looks (angle of its axis from ahead), deg
     light_cos_power: float = Field(gt=0)  # directional gain cos^k of the light sensors
+    light_baffle_cutoff_deg: float = Field(default=0.0, ge=0.0, lt=90.0)  # baffle between the cells (0: none), deg
 
 
 class Geometry(Frozen):

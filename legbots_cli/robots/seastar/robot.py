@@ -40,7 +40,14 @@ FALL_TILT_RAD: float = math.pi / 4  # a body tilted beyond 45 deg has fallen
 BELLY_TOL_M: float = 0.002  # a belly this close to the floor means the legs collapsed: counted as fallen, m
 SETTLE_S: float = 0.5  # standing time after loading, s
 ORIGIN: Pose2D = Pose2D(0.0, 0.0, 0.0)
-LIGHT_MODEL: LightModel = LightModel(cos_power=load_geometry().sensors.light_cos_power)  # geometry.yaml's gain
+LIGHT_MODEL: LightModel = LightModel(
+    cos_power=load_geometry().sensors.light_cos_power,
+    baffle_cutoff_rad=math.radians(load_geometry().sensors.light_baffle_cutoff_deg),
+)  # geometry.yaml's gain and baffle
+LIGHT_BAFFLE_SIDES: tuple[int, int] = (
+    1,
+    -1,
+)  # light_left is open to the left (baffle on its right), light_right mirrored
 
 
 @dataclass(frozen=True)
@@ -55,11 +62,13 @@ class SeaStarCommand:
 
 @dataclass(frozen=True)
 class AdvanceStats:
-    """What one advance() saw at its servo updates: fewest feet on the ground, and whether the robot fell."""
+    """What one advance() saw: fewest feet on the ground at any physics step, how many physics steps had fewer than
+    3, whether the robot fell (checked at its servo updates), and the servo updates run."""
 
     min_feet_on_ground: int
     fallen: bool
     n_updates: int
+    steps_below_3: int = 0  # physics steps (dt_s each) with fewer than 3 feet on the ground
 
 
 class SeaStar:
@@ -136,14 +145,17 @@ class SeaStar:
     def advance(self, duration_s: float) -> AdvanceStats:
         """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s)."""
         n = max(0, round(duration_s / self.control_dt_s))
-        fewest = N_LEGS
+        fewest, below = N_LEGS, 0
         fell = False
         for _ in range(n):
             self._servo_update()
-            self.world.step(CONTROL_STEPS)
-            fewest = min(fewest, self.feet_on_ground())
+            for _ in range(CONTROL_STEPS):  # feet counted at every physics step (issue 20), not once per update
+                self.world.step(1)
+                feet = self.feet_on_ground()
+                fewest = min(fewest, feet)
+                below += feet < 3
             fell = fell or self.fallen()
-        return AdvanceStats(fewest, fell, n)
+        return AdvanceStats(fewest, fell, n, below)
 
     # ---- state --------------------------------------------------------------------------------------------------
     def _frame(self) -> tuple[np.ndarray, np.ndarray]:
@@ -254,6 +266,7 @@ class SeaStar:
             rng,
             model or LIGHT_MODEL,
             source_body=getattr(arena, "candle", None),
+            baffle_sides=LIGHT_BAFFLE_SIDES,
         )
 
 

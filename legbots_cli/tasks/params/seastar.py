@@ -71,8 +71,10 @@ class SeastarNavParams(TaskParams):
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
-    light_stop: float = Field(default=1000.0, ge=0.0, le=1024.0)  # stop: the brighter light sensor at least this
-    # (reached: with the cluttered arena's lamp, that sensor within 0.64-0.73 m of it; see behaviors.seastar.stop)
+    arrive_radius_m: float = Field(default=0.3, gt=0.0, le=1.0)  # stop: the body centre within this of the lamp
+    # (the floor cue of behaviors.seastar.on_target_mat; issue 20), m
+    credit: Literal["share", "full"] = "share"  # share: a behaviour learns at alpha x its share of the executed
+    # command (ours); full: at alpha whenever its share is > 0 (Jouffe's FQL step unchanged)
     ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m)
     ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
     light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)

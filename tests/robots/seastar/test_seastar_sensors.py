@@ -1,5 +1,6 @@
 """IR range finder scale and ray model, occluded light sensors, the sea-star's own legs invisible to its sensors."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -100,15 +101,62 @@ def test_walking_into_a_wall_touches_it_and_the_ir_rises():
 def test_light_readings_follow_a_moved_source():
     from types import SimpleNamespace
 
-    from legbots_cli.robots.seastar.robot import SeaStar
+    from legbots_cli.robots.seastar.robot import LIGHT_MODEL, SeaStar
 
     arena = SimpleNamespace(flame_xyz=(1.0, 0.0, 0.1), light_at_1m=60.0, ambient_light=200.0, candle=None)
     with World() as w:
         w.load_urdf("plane.urdf")
         robot = SeaStar(w, settle_s=0.1)
-        lm = LightModel(noise=0.0)
+        lm = dataclasses.replace(LIGHT_MODEL, noise=0.0)
         ahead = robot.light_readings(arena, np.random.default_rng(0), model=lm)
         behind = robot.light_readings(arena, np.random.default_rng(0), model=lm, source_xyz=(-1.0, 0.0, 0.1))
-        left = robot.light_readings(arena, np.random.default_rng(0), model=lm, source_xyz=(0.0, 0.5, 0.1))
+        left = robot.light_readings(arena, np.random.default_rng(0), model=lm, source_xyz=(0.6, 0.2, 0.1))
         assert np.all(ahead > 200.0) and np.all(behind == 200.0)  # both sensors face forward of the sides
         assert left[0] > left[1]  # the light on the left reads higher on the left sensor
+
+
+def _larger_reading(distance_m: float, heading_rad: float, clip: bool) -> float:
+    """Eq. (9)'s input, noise-free: the larger of the two cells' readings with the body centre distance_m from the
+    cluttered arena's lamp and the robot turned heading_rad away from it (the geometry.yaml cells and baffle)."""
+    from legbots_cli.config.arena import load_arena
+    from legbots_cli.robots.seastar.mounts import LIGHT_MOUNTS
+    from legbots_cli.robots.seastar.robot import LIGHT_BAFFLE_SIDES, LIGHT_MODEL
+    from legbots_cli.sim.geometry import Pose2D, mount_in_world
+    from legbots_cli.sim.sensors import light_level
+
+    a = load_arena("cluttered")
+    lamp = np.array([0.0, 0.0, 0.12])
+    pose = Pose2D(-distance_m, 0.0, heading_rad)
+    i1 = a.candle.light_at_1m if clip else 1e-3  # tiny source: never clipped, same shape
+    out = []
+    for mount, side in zip(LIGHT_MOUNTS, LIGHT_BAFFLE_SIDES, strict=True):
+        origin, yaw = mount_in_world(pose, mount)
+        m = LIGHT_MODEL
+        out.append(light_level(origin, yaw, lamp, i1, a.ambient_light, m.cos_power, True, side, m.baffle_cutoff_rad))
+    return max(out)
+
+
+@pytest.mark.parametrize("distance_m", [0.3, 0.4, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0])
+def test_larger_light_reading_is_maximal_facing_the_lamp(distance_m):
+    """Issue 20: eq. (9) rewards the larger reading, and the paper rewards 'faced toward the light'; that reading is
+    largest at heading 0 at every distance 0.3-2 m (strictly for the unclipped model; clipped at 1024 it ties)."""
+    headings = np.radians(np.arange(-90.0, 90.5, 0.5))
+    raw = np.array([_larger_reading(distance_m, h, clip=False) for h in headings])
+    assert headings[int(np.argmax(raw))] == 0.0
+    off = np.abs(headings) >= np.radians(2.0)
+    assert np.all(raw[off] < raw[headings == 0.0][0])
+    counts = np.array([_larger_reading(distance_m, h, clip=True) for h in headings])
+    assert np.all(counts <= counts[headings == 0.0][0])
+
+
+def test_baffle_tells_the_lamps_side_and_the_reward_bands_from_home2():
+    """The left cell reads more with the lamp to the left; facing from home2's 1.56 m eq. (9) gives 0, turned 25 deg
+    away -1; the +1 band (>= 800) starts about 0.85 m out, wider than the arrival disc's 0.3 m."""
+    from legbots_cli.sim.sensors import baffle_gain
+
+    cut = math.radians(30.0)
+    assert baffle_gain(0.2, 1, cut) == 1.0 and baffle_gain(-0.2, -1, cut) == 1.0
+    assert baffle_gain(-math.radians(15.0), 1, cut) == pytest.approx(1 - math.tan(math.radians(15)) / math.tan(cut))
+    assert baffle_gain(-math.radians(40.0), 1, cut) == 0.0 and baffle_gain(-0.5, 0, cut) == 1.0
+    assert _larger_reading(1.56, 0.0, True) >= 310.0 > 300.0 > _larger_reading(1.56, math.radians(25.0), True)
+    assert _larger_reading(0.8, 0.0, True) >= 800.0 > _larger_reading(0.9, 0.0, True)
