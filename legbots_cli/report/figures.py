@@ -46,9 +46,11 @@ def draw_arena(
     stop_radius: float | None = None,
     finish_line_m: float | None = None,
     homes: list[str] | None = None,
+    candle: bool = True,
 ) -> None:
-    """Walls, obstacles, candle and homes; optionally the stop radius around the candle (dotted circle) and the
-    goal line `finish_line_m` ahead of each home along its heading (dash-dot)."""
+    """Walls, obstacles, candle (unless `candle` is False: an arena run without its light) and homes; optionally the
+    stop radius around the candle (dotted circle) and the goal line `finish_line_m` ahead of each home along its
+    heading (dash-dot)."""
     ax.add_patch(Rectangle((0, 0), arena.size_x_m, arena.size_y_m, fill=False, lw=2.0, ec="black"))
     for b in arena.boxes:
         c, s = math.cos(b.yaw_rad), math.sin(b.yaw_rad)
@@ -61,9 +63,10 @@ def draw_arena(
     for cyl in arena.cylinders:
         ax.add_patch(Circle((cyl.x_m, cyl.y_m), cyl.radius_m, fc="0.55", ec="0.3"))
     k = arena.candle
-    ax.add_patch(Circle((k.x_m, k.y_m), max(k.radius_m, 0.03), fc="gold", ec="darkorange", lw=1.5, zorder=5))
-    ax.annotate("candle", (k.x_m, k.y_m), xytext=(4, 6), textcoords="offset points", fontsize=8)
-    if stop_radius is not None and math.isfinite(stop_radius):
+    if candle:
+        ax.add_patch(Circle((k.x_m, k.y_m), max(k.radius_m, 0.03), fc="gold", ec="darkorange", lw=1.5, zorder=5))
+        ax.annotate("candle", (k.x_m, k.y_m), xytext=(4, 6), textcoords="offset points", fontsize=8)
+    if candle and stop_radius is not None and math.isfinite(stop_radius):
         ax.add_patch(
             Circle(
                 (k.x_m, k.y_m),

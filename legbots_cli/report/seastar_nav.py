@@ -1,12 +1,12 @@
 """Reporter of the sea-star navigation experiments (Prihastono et al. 2012, seed 000): wander, search, learning.
 
 Wandering (Fig. 9), reaching a static and a moving light (Fig. 10), and the learning comparison behind the paper's
-claim that hybrid coordination speeds up fuzzy Q-learning (episodes to criterion, one-sided Mann-Whitney), with
-curves, trajectories and rule tables."""
+claim that hybrid coordination speeds up fuzzy Q-learning (the pre-registered analysis of report.seastar_learning:
+episodes to criterion, one-sided log-rank, Holm over the claims, four verdicts), with curves, trajectories and rule
+tables."""
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
@@ -16,18 +16,25 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from scipy.stats import mannwhitneyu  # noqa: E402
 
 from legbots_cli.behaviors.seastar import oa_partitions, ts_partitions  # noqa: E402
 from legbots_cli.config.arena import load_arena  # noqa: E402
 from legbots_cli.learning.fuzzy_q import FQLSystem  # noqa: E402
 from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
 from legbots_cli.report.figures import draw_arena  # noqa: E402
+from legbots_cli.report.rank_tests import paired_less  # noqa: E402
+from legbots_cli.report.seastar_learning import (  # noqa: E402
+    WINDOW,
+    Claim,
+    comparison_claim,
+    decide_family,
+    etc_by_arm,
+    learning_claim,
+)
 from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
+from legbots_cli.report.verdicts import decide  # noqa: E402
 
 PNG_META = {"Software": None}  # no version string in the PNGs, so rebuilt reports diff cleanly
-ALPHA: float = 0.05  # significance level of the one-sided tests
-WINDOW: int = 3  # learning criterion: this many consecutive episodes reaching the target without a collision
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
 CLAIM_SOURCE = (
     "seed 000_c9ea17c6a866ab49.txt (Prihastono et al. 2012), Conclusion: \"the use of hybrid "
@@ -54,35 +61,6 @@ def _params(run: RunData) -> dict[str, Any]:
     return dict(resolved[0])
 
 
-def episodes_to_criterion(e: pd.DataFrame, window: int = WINDOW) -> int:
-    """First episode that starts `window` consecutive clean successes (target reached, 0 collisions) of one unit;
-    n_episodes + 1 when the unit never meets it (censored: slower than any that does)."""
-    e = e.sort_values("episode")
-    clean = (e["success"].astype(bool) & (e["collisions"] == 0)).to_numpy()
-    n = len(clean)
-    for i in range(0, n - window + 1):
-        if clean[i : i + window].all():
-            return int(e["episode"].iloc[i])
-    return n + 1
-
-
-def min_one_sided_p(n1: int, n2: int) -> float:
-    """Smallest p-value an exact one-sided Mann-Whitney test can reach with these group sizes: 1 / C(n1+n2, n1)."""
-    if n1 < 1 or n2 < 1:
-        return 1.0
-    return 1.0 / math.comb(n1 + n2, n1)
-
-
-def mw_less(a: np.ndarray, b: np.ndarray) -> float:
-    """One-sided Mann-Whitney p for 'a tends to be smaller than b' (exact without ties, else asymptotic)."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    if a.size == 0 or b.size == 0:
-        return math.nan
-    if np.all(np.concatenate([a, b]) == a[0]):
-        return 1.0
-    return float(mannwhitneyu(a, b, alternative="less").pvalue)
-
-
 CLAIM_MONOLITHIC = (
     "Two FQL behaviours under hybrid coordination learn faster than one monolithic FQL over all five inputs"
 )
@@ -90,93 +68,75 @@ CLAIM_MONOLITHIC_SOURCE = (
     "seed 000, Introduction (\"Q-learning can not be directly used ... due to the problems of the curse of "
     "dimensionality\"; \"it is necessary to uses more than one learning module\") and Conclusion"
 )
-
-
-def verdict(
-    etc: dict[str, np.ndarray], auc: dict[str, np.ndarray], n_episodes: int, other: str = "competitive"
-) -> Finding:
-    """'held' / 'not reproduced' / 'not testable at this n' for hybrid against `other` (competitive: the paper's
-    claim; monolithic: the single-learner comparison its introduction argues).
-
-    Primary outcome: episodes to criterion (hybrid fewer, one-sided Mann-Whitney).  Stated in advance: when no robot
-    of either group meets the criterion the primary outcome carries no information, and the test is on the
-    secondary outcome, the collisions summed over a robot's episodes (area under its collision curve)."""
-    claim, source = (CLAIM, CLAIM_SOURCE) if other == "competitive" else (CLAIM_MONOLITHIC, CLAIM_MONOLITHIC_SOURCE)
-    h, c = etc.get("hybrid", np.array([])), etc.get(other, np.array([]))
-    if h.size == 0 or c.size == 0:
-        return Finding(claim, source, None, f"the run has no hybrid-vs-{other} comparison")
-    p_min = min_one_sided_p(h.size, c.size)
-    p = mw_less(h, c)
-    p_auc = mw_less(auc["hybrid"], auc[other])
-    mh, mc = fmt_ci(*median_ci(h), digits=1), fmt_ci(*median_ci(c), digits=1)
-    ah, ac = fmt_ci(*median_ci(auc["hybrid"]), digits=1), fmt_ci(*median_ci(auc[other]), digits=1)
-    met = int((h <= n_episodes).sum() + (c <= n_episodes).sum())
-    primary = met > 0
-    text = (
-        f"episodes to criterion ({WINDOW} consecutive clean successes; never = {n_episodes + 1}): hybrid {mh}, "
-        f"{other} {mc} (median [95 % CI], {h.size} vs {c.size} robots, {met} met it), one-sided "
-        f"Mann-Whitney p = {p:.3f}; collisions summed over the {n_episodes} episodes: hybrid {ah}, "
-        f"{other} {ac}, p = {p_auc:.3f}"
-    )
-    if p_min >= ALPHA:
-        return Finding(
-            claim,
-            source,
-            None,
-            f"**not testable at this n**: the smallest p reachable with "
-            f"{h.size} vs {c.size} robots is {p_min:.3f} >= {ALPHA}. " + text,
-        )
-    used, name = (
-        (p, "episodes to criterion")
-        if primary
-        else (p_auc, "summed collisions (no robot met the criterion, so the stated fallback)")
-    )
-    held = bool(np.isfinite(used) and used < ALPHA)
-    return Finding(claim, source, held, text + f". Tested on {name}: held if p < {ALPHA}")
+CLAIM_FIG10 = "Under hybrid coordination the robot learns to find the light while avoiding obstacles (Fig. 10)"
+CLAIM_FIG10_SOURCE = "seed 000, Results b (Fig. 10) and Conclusion (\"enables the robot to learn the right policy\")"
+PREREG = "experiments/preregistration/seastar_learning.md"
 
 
 # --- figures -------------------------------------------------------------------------------------------------------
 
 
-def _band(ax: plt.Axes, x: np.ndarray, per_unit: np.ndarray, colour: str, label: str) -> None:
-    """Median over units at each episode with a 95 % bootstrap band (per_unit: units x episodes)."""
+def _band(ax: plt.Axes, x: np.ndarray, per_unit: np.ndarray, colour: str, label: str) -> bool:
+    """Median over units at each episode with its 95 % distribution-free interval where n allows one (n >= 6);
+    returns whether any band was drawn."""
     stats = [median_ci(per_unit[:, i]) for i in range(per_unit.shape[1])]
     med, lo, hi = (np.array([s[j] for s in stats]) for j in range(3))
     ax.plot(x, med, color=colour, lw=1.8, label=f"{label} (median, n = {per_unit.shape[0]})")
-    ax.fill_between(x, lo, hi, color=colour, alpha=0.2, lw=0)
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    if ok.any():
+        ax.fill_between(x, np.where(ok, lo, med), np.where(ok, hi, med), color=colour, alpha=0.2, lw=0)
+    return bool(ok.any())
 
 
-def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path) -> str:
-    """Collisions, time to target (timeout when not reached) and reward per episode, per condition."""
-    cols = [
-        ("collisions", "collisions per episode"),
-        ("time_plot", "time to target (s; timeout if not reached)"),
-        ("reward", "reward per episode, eqs. (8) + (9)"),
-    ]
+def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path, light: bool = True) -> str:
+    """Collisions, time to target (timeout when not reached; only with a light) and reward per episode."""
+    cols = [("collisions", "collisions per episode")]
+    if light:
+        cols += [
+            ("time_plot", "time to target (s; timeout if not reached)"),
+            ("reward", "reward per episode, eqs. (8) + (9)"),
+        ]
+    else:
+        cols += [("reward", "reward per episode, eq. (8)")]
     e = eps.assign(time_plot=np.where(eps["success"].astype(bool), eps["time_s"], timeout))
-    fig, axes = plt.subplots(1, 3, figsize=(13.5, 3.8))
-    for ax, (col, lab) in zip(axes, cols, strict=True):
+    fig, axes = plt.subplots(1, len(cols), figsize=(4.5 * len(cols), 3.8), squeeze=False)
+    banded = False
+    n_ep = int(eps["episode"].max())
+    for ax, (col, lab) in zip(axes[0], cols, strict=True):
         for key, g in e.groupby(group, sort=True):
             mat = g.pivot_table(index="unit_id", columns="episode", values=col, aggfunc="first").to_numpy(float)
-            _band(ax, np.arange(1, mat.shape[1] + 1), mat, COLOURS.get(str(key), "tab:red"), f"{group} = {key}")
+            x = np.arange(1, mat.shape[1] + 1)
+            banded = _band(ax, x, mat, COLOURS.get(str(key), "tab:red"), f"{group} = {key}") or banded
         ax.set_xlabel("episode")
+        ax.set_xticks(range(1, n_ep + 1, max(1, n_ep // 10)))
         ax.set_ylabel(lab)
         ax.legend(fontsize=7)
-    fig.suptitle("Learning curves: median over robots with 95 % bootstrap bands", fontsize=10)
+    title = "Learning curves: median over robots"
+    if banded:
+        title += " with 95 % distribution-free intervals of the median"
+    fig.suptitle(title, fontsize=10)
     _save(fig, out / "learning_curves.png")
     return "learning_curves.png"
 
 
 def trajectories(
-    eps: pd.DataFrame, steps: pd.DataFrame, group: str | None, arena_name: str, out: Path, name: str, title: str
+    eps: pd.DataFrame,
+    steps: pd.DataFrame,
+    group: str | None,
+    arena_name: str,
+    out: Path,
+    name: str,
+    title: str,
+    arrive_radius_m: float | None = None,
 ) -> None:
-    """Per condition, the lowest replicate's first (dashed) and last (solid) episode; the light's path if it moved."""
+    """Per condition, the lowest replicate's first (dashed) and last (solid) episode; the light's path if it moved;
+    the arrival radius around the lamp when there is a light (none: no lamp drawn)."""
     arena = load_arena(arena_name)
     groups = [("all", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
     fig, axes = plt.subplots(1, len(groups), figsize=(4.6 * len(groups), 4.2), squeeze=False)
     last = int(eps["episode"].max())
     for ax, (lab, g) in zip(axes[0], groups, strict=True):
-        draw_arena(ax, arena)
+        draw_arena(ax, arena, stop_radius=arrive_radius_m, candle=arrive_radius_m is not None)
         rep = int(g["replicate"].min())
         sel = g[g["replicate"] == rep]
         for _, e in sel[sel["episode"].isin(sorted({1, last}))].sort_values("episode").iterrows():
@@ -238,7 +198,8 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
             1, len(tables), figsize=(0.55 * len(actions) * len(tables) + 2.6, 0.22 * len(labels) + 1.6), squeeze=False
         )
         for ax, (lab, q, n) in zip(axes[0], tables, strict=True):
-            ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
+            im = ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
+            fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02, label="q")
             best = np.argmax(q, axis=1)
             for i, j in enumerate(best):
                 if np.ptp(q[i]) > 0.0:  # a rule whose q's never moved has no learned conclusion
@@ -262,7 +223,7 @@ def _fmt_reach(v: float) -> str:
     return "not reached" if not np.isfinite(v) else f"{v:.1f}"
 
 
-def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float) -> str:
+def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float, light: bool = True) -> str:
     keys = ([group] if group else []) + ["episode"]
     last = int(eps["episode"].max())
     shown = sorted({1, min(2, last), (last + 1) // 2, last})
@@ -282,10 +243,33 @@ def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float) -> str:
                 "min feet on ground": int(g["min_feet_on_ground"].min()),
             }
         )
+        if not light:  # wandering: no target to reach
+            row.pop("reached")
+            row.pop("time to target (s)")
         rows.append(row)
     return (
-        f"Median [95 % bootstrap CI] over robots; an episode ends at the target (stop fired), a fall, or "
-        f"{timeout:g} s.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+        f"Median [95 % distribution-free CI; n/a below 6 robots] over robots; an episode ends at the target (stop "
+        f"fired), a fall, or {timeout:g} s.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    )
+
+
+def _arrival_table(eps: pd.DataFrame, group: str | None, radius: float) -> str:
+    """Where stop fired: the body centre's distance to the lamp at arrival (issue 20: arrival defined physically)."""
+    rows = []
+    for key, g in eps.groupby(group, sort=True) if group else [("all", eps)]:
+        hit = g[g["success"].astype(bool)]
+        d = hit["final_distance_m"].to_numpy(float)
+        rows.append(
+            {
+                group or "robots": key,
+                "arrivals": f"{len(hit)}/{len(g)} episodes",
+                "distance at arrival, median (m)": f"{np.median(d):.3f}" if d.size else "n/a",
+                "max (m)": f"{d.max():.3f}" if d.size else "n/a",
+            }
+        )
+    return (
+        f"Arrival = the body centre within {radius:g} m of the lamp (stop's floor cue, checked at every sensor "
+        "sample):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
     )
 
 
@@ -304,10 +288,42 @@ def _share_table(steps: pd.DataFrame, group: str | None) -> str:
         row["search learns"] = f"{g['learned_search'].mean():.0%}"
         if mono:
             row["fql (monolithic) learns"] = f"{g['learned_fql'].mean():.0%}"
+        if "differs_other" in g.columns:
+            row["other coordinator differs"] = f"{g['differs_other'].mean():.1%}"
         rows.append(row)
     return (
-        "Share of FQL iterations in which each behaviour had the largest contribution, and in which each FQL "
-        "behaviour contributed (and so learned):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+        "Share of FQL iterations in which each behaviour had the largest contribution, in which each FQL "
+        "behaviour contributed (and so learned), and in which the other coordinator (competitive for hybrid, hybrid "
+        "for competitive and monolithic) would have sent a different command from the same behaviour responses "
+        "(issue 20: where the coordinators differ at all):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    )
+
+
+def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
+    """Fewest feet per iteration (the minimum over its physics steps) and the spells under 3 feet."""
+    if steps is None or steps.empty or "below3_s" not in steps.columns:
+        return ""
+    rows = []
+    for key, g in steps.groupby(group, sort=True) if group else [("all", steps)]:
+        two = g[g["min_feet_on_ground"] < 3]
+        rows.append(
+            {
+                group or "robots": key,
+                "iterations": len(g),
+                "with < 3 feet at some physics step": f"{len(two)} ({len(two) / max(1, len(g)):.1%})",
+                "of them touching a wall/obstacle": f"{int(two['touching'].sum())}" if len(two) else "0",
+                "time under 3 feet, total (s)": f"{g['below3_s'].sum():.2f}",
+                "longest in one iteration (s)": f"{g['below3_s'].max():.3f}",
+                "fewest feet": int(g["min_feet_on_ground"].min()),
+            }
+        )
+    return (
+        "Feet on the ground, counted at every physics step (issue 20; before, one sample per 1.2 s iteration at the "
+        "same gait phase). The gait itself keeps >= 3 feet down on flat ground (seastar_gait); an iteration with "
+        "fewer is a spell in which a foot is lifted off the floor, typically by a leg resting on a wall or "
+        "obstacle (the `touching` column is the contact state at the iteration's end):\n\n"
+        + pd.DataFrame(rows).to_markdown(index=False)
+        + "\n"
     )
 
 
@@ -319,39 +335,58 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"Arena `{p.get('arena')}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
         "moving light follows a scripted path at a constant speed (the paper: \"displaced manually\"); the carried "
         "light collides with nothing.",
-        "Light sensors (the paper: two, \"on different sides of the robot\", 0..1024): on the body rim 60 deg either "
-        "side of ahead, their optical axes splayed 20 deg either side of ahead, gain cos^4 of the angle off the axis "
-        "(robots/seastar/geometry.yaml), so eq. (9)'s largest reading peaks when the robot faces the light, as the "
-        "text says the reward does (\"rewarded when it is faced toward the light source\"). The lamp "
-        "(arenas/cluttered.yaml: 450 counts at 1 m over an ambient 150) is chosen so eq. (9) tells facing from turning "
-        "away where the robot starts: facing it reads >= 300 (0) out to 1.5 m, with the lamp 60 deg to one side < 300 "
-        "(-1) beyond 1.0 m, and >= 800 (+1) within 0.73 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
-        "Monolithic arm (coordinator: monolithic, the issue's optional third arm): one FQL over all five inputs "
-        "(the same 3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, "
-        "move_forward once: 14), rewarded with eq. (8) + eq. (9) of the same iteration, always fully active under "
-        "stop; same sensors, iteration, stall rule, alpha, gamma, epsilon and episodes as the two other arms.",
-        "OA-FQL actions (forward, lateral, turn), fifth reconstructed as turn_left by mirror symmetry of the printed "
-        f"four: {acts('oa_actions')}.",
-        "TS-FQL actions, ten reconstructed from the seven printed (the repeated little turn-right read as little "
-        "turn-left; turn-left, move-forward and a second rotate direction added; forward/backward plus four mirrored "
-        f"pairs): {acts('ts_actions')}.",
+        "Light cells (the paper: two, \"on different sides of the robot\", 0..1024; issue 20): both at the front of "
+        "the body rim on the fore-aft axis, looking ahead, on either side of a thin vertical baffle; gain cos^4 of "
+        "the angle off the axis times the baffle's lit share (1 on the open side, 1 - tan|theta| / tan 30 deg on the "
+        "shaded side, 0 beyond 30 deg; robots/seastar/geometry.yaml). The distance to the lamp and the angle off the "
+        "axis are then both smallest facing the lamp, so eq. (9)'s larger reading is maximal at heading 0 at every "
+        "distance (tests/robots/seastar/test_seastar_sensors.py, 0.3-2 m, headings +-90 deg), as the paper's \"rewarded "
+        "when it is faced toward the light source\" requires. Before: cells at +-60 deg on the rim with axes splayed "
+        "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
+        "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
+        "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
+        f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
+        "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
+        "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
+        "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
+        "circle of the Trinity College fire-fighting robot contest). Checked at every sensor sample; reachable from "
+        "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
+        "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
+        "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
+        "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
+        "iteration, stall rule, alpha, gamma, epsilon, credit rule and episodes. What still differs, by "
+        "construction: one learner instead of two; its reward is eq. (8) + eq. (9) of the same iteration; its "
+        "activation is max(a_OA, a_TS); the hierarchy has one node fewer (stop > fql > wander).",
+        "Actions are bounded to Euclidean length 1 (issue 20): the Carreras node scales an output longer than 1 "
+        "back to 1 and the competitive coordinator does not, so the turns of length 1.02-1.04 would have left the "
+        "two arms different commands even at a_d = 1. Bounded, both send the same command whenever the dominant "
+        "behaviour is fully active.",
+        "OA-FQL actions (forward, lateral, turn) before bounding, fifth reconstructed as turn_left by mirror "
+        f"symmetry of the printed four: {acts('oa_actions')}.",
+        "TS-FQL actions before bounding, ten reconstructed from the seven printed (the repeated little turn-right "
+        "read as little turn-left; turn-left, move-forward and a second rotate direction added; forward/backward "
+        f"plus four mirrored pairs): {acts('ts_actions')}.",
         "Fuzzy partitions (the paper gives none): three triangular sets per sensor, centred at the reward "
         f"thresholds: IR 0 / {p.get('d_k')} / {p.get('d_collide')} (far / near / very near; 27 OA rules), light "
-        f"150 (the ambient) / {p.get('light_low')} / {p.get('light_high')} (dark / dim / bright; 9 TS rules); product t-norm.",
+        f"150 (the ambient) / {p.get('light_low')} / {p.get('light_high')} (dark / dim / bright; 9 TS rules); "
+        "product t-norm.",
         f"Rewards as printed: eq. (8) with d_s = the largest IR reading over the iteration (the text's \"shortest "
         f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.get('d_k')}, collision = a new contact with a "
         f"wall or obstacle or a reading above {p.get('d_collide')}; eq. (9) with d_s = the largest light reading, "
         f"thresholds {p.get('light_low')} and {p.get('light_high')}.",
-        f"Activations: OA rises linearly from 0 at IR {p.get('ir_on')} to 1 at {p.get('ir_full')} (\"proportional "
-        f"to the distance\" read as growing with nearness); TS from 0 at light {p.get('light_on')} to 1 at "
-        f"{p.get('light_full')}; stop is 1 when the brighter light reading reaches {p.get('light_stop')} (the target "
-        "is reached: with the lamp's ambient + I1 cos(theta) / d^2 model that reading needs the sensor within "
-        "sqrt(I1 g / (light_stop - ambient)) of the lamp, g the sensor's directional gain: 0.64-0.73 m in the cluttered arena) else 0; wander always 1, forward {p.get('wander_speed')} with a random turn within "
-        f"+/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s.",
+        f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
+        f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
+        f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
+        f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
+        f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
+        "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
+        "share table).",
         f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
-        f"sampled {p.get('samples_per_iteration')} times during it. A behaviour learns from an iteration in proportion "
-        "to its contribution to the executed command (learning rate alpha x c, c its coefficient in the coordinated "
-        "command: competitive 1 for the winner, 0 otherwise; hybrid its node weight), the same rule for both.",
+        f"sampled {p.get('samples_per_iteration')} times during it.",
+        f"Credit rule (ours, an ASSUMPTION; credit: {p.get('credit', 'share')}): with `share` a behaviour learns from "
+        "an iteration at alpha x c, c its coefficient in the executed command (competitive: 1 for the winner, 0 "
+        "otherwise; hybrid: its node weight); with `full` at alpha whenever c > 0 (Jouffe's FQL step unchanged). "
+        "Neither paper states a rule; experiments/seastar_learning_credit.yaml runs the comparison without it.",
         f"FQL: alpha {p.get('alpha')}, gamma {p.get('gamma')}, per-rule epsilon-greedy {p.get('epsilon')}, q "
         f"initialised to {p.get('q_init')}, eligibility traces lambda {p.get('trace_lambda')} (0 = off); the "
         "q-tables are kept across the episodes of a robot; reaching the target is terminal.",
@@ -362,12 +397,107 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "learns from an escape iteration (behavior `escape` in the steps table); episodes count escapes.",
         f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.get('k')}; competitive: "
         "the highest-priority behaviour with activation above 0 drives alone.",
-        f"Learning criterion: the first episode starting {WINDOW} consecutive episodes that reach the target "
-        "without a collision (never: n_episodes + 1). Verdict by a one-sided Mann-Whitney test (hybrid fewer "
-        f"episodes) at alpha = {ALPHA}; if no robot meets the criterion, on the collisions summed over the episodes "
-        "instead (fixed before the runs); 'not testable' when the smallest reachable p at this n is not below "
-        "alpha.",
     ]
+
+
+def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
+    """The pre-registered claims C1, C2, F10 (report.seastar_learning), Holm over them; and the Fig. 10 table per
+    arm."""
+    n_ep = int(eps["episode"].max())
+    etc = etc_by_arm(eps)
+    claims: list[Claim] = []
+    info: dict[str, tuple[str, str]] = {}
+    if "hybrid" in etc and "competitive" in etc:
+        claims.append(comparison_claim("C1", etc["hybrid"], etc["competitive"], n_ep, ("hybrid", "competitive")))
+        info["C1"] = (CLAIM, CLAIM_SOURCE)
+    if "hybrid" in etc and "monolithic" in etc:
+        claims.append(comparison_claim("C2", etc["hybrid"], etc["monolithic"], n_ep, ("hybrid", "monolithic")))
+        info["C2"] = (CLAIM_MONOLITHIC, CLAIM_MONOLITHIC_SOURCE)
+    if "hybrid" in etc:
+        claims.append(learning_claim("F10", eps[eps["coordinator"] == "hybrid"]))
+        info["F10"] = (CLAIM_FIG10, CLAIM_FIG10_SOURCE)
+    decided = decide_family(claims)
+    findings = []
+    for c in claims:
+        v, q, power = decided[c.key]
+        claim, source = info[c.key]
+        tail = f"; Holm-adjusted two-sided p = {q:.3f} over {len(claims)} claims"
+        if np.isfinite(power):
+            tail += f"; power of the forward test at this n against the observed effect {power:.0%}"
+        findings.append(
+            Finding(f"{c.key}: {claim}", source, v.label == "held", c.evidence + tail + f" ({PREREG})", verdict=v)
+        )
+    rows = []
+    for key, g in eps.groupby("coordinator", sort=True):
+        first = g[g["episode"] <= max(1, n_ep // 3)]
+        last = g[g["episode"] > n_ep - max(1, n_ep // 3)]
+        rows.append(
+            {
+                "coordinator": key,
+                "robots": g["unit_id"].nunique(),
+                "arrivals, first third": f"{int(first['success'].sum())}/{len(first)}",
+                "arrivals, last third": f"{int(last['success'].sum())}/{len(last)}",
+                "last episode": f"{int(g[g['episode'] == n_ep]['success'].sum())}/{g['unit_id'].nunique()}",
+                "met criterion": f"{int((etc[str(key)] <= n_ep).sum())}/{etc[str(key)].size}",
+                "episodes to criterion, median": "never"
+                if np.median(etc[str(key)]) > n_ep
+                else f"{np.median(etc[str(key)]):g}",
+            }
+        )
+    table = (
+        f"## Coordinators compared (pre-registered: `{PREREG}`)\n\nCriterion: {WINDOW} consecutive episodes that "
+        "reach the light; a robot that never meets it is censored at its last episode (one-sided log-rank). Fig. 10 "
+        "per arm (not pooled):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    )
+    return findings, table
+
+
+def _fig10_by_light(eps: pd.DataFrame) -> list[Finding]:
+    """seastar_search_target: Fig. 10 per light condition (static, moving), learning tested as in F10, Holm over
+    the conditions."""
+    claims = [learning_claim(str(k), g) for k, g in eps.groupby("light", sort=True) if k != "none"]
+    decided = decide_family(claims)
+    out = []
+    n_ep = int(eps["episode"].max())
+    for c in claims:
+        v, q, power = decided[c.key]
+        g = eps[(eps["light"] == c.key) & (eps["episode"] == n_ep)]
+        ev = (
+            f"{int(g['success'].sum())}/{len(g)} robots reached the {c.key} light in their last episode; "
+            + c.evidence
+            + f"; Holm-adjusted two-sided p = {q:.3f} over {len(claims)} conditions"
+            + (f"; power at this n against the observed effect {power:.0%}" if np.isfinite(power) else "")
+        )
+        out.append(
+            Finding(
+                f"The robot learns to find the {c.key} light while avoiding obstacles (Fig. 10)",
+                "seed 000, Results b (Fig. 10) and Conclusion",
+                v.label == "held",
+                ev,
+                verdict=v,
+            )
+        )
+    return out
+
+
+def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
+    """seastar_wander: OA-FQL learns to avoid obstacles while wandering: fewer collisions in the last episode than in
+    the first (paired, one-sided Wilcoxon)."""
+    n_ep = int(eps["episode"].max())
+    w = eps.pivot_table(index="unit_id", columns="episode", values="collisions", aggfunc="first")
+    first, last = w[1].to_numpy(float), w[n_ep].to_numpy(float)
+    fwd, rev = paired_less(last, first), paired_less(first, last)
+    v = decide(fwd, rev if n_ep > 1 else None)
+    cov = median_ci(eps["coverage"])
+    return Finding(
+        "The robot wanders the cluttered arena, learning to avoid obstacles (Fig. 9)",
+        "seed 000, Results a (Fig. 9) and Conclusion (\"to avoid obstacle\")",
+        v.label == "held",
+        f"collisions in episode 1: mean {first.mean():.1f}, in episode {n_ep}: mean {last.mean():.1f} "
+        f"({first.size} robots); {fwd.text()}, reverse p = {rev.p_value:.3f}; coverage "
+        f"{fmt_ci(*cov, digits=3)} of the arena's {p.get('coverage_cell_m')} m cells (the paper gives no number)",
+        verdict=v,
+    )
 
 
 def build(run: RunData, out: Path) -> Section:
@@ -387,12 +517,16 @@ def build(run: RunData, out: Path) -> Section:
     )
     if group and not steps.empty and group not in steps.columns:  # the run writer adds grid knobs to every table
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
+    has_light = p.get("light") != "none" or group == "light"
+    radius = float(p.get("arrive_radius_m", 0.3))
     md = [
         f"Reproduced from {run.provenance()}.\n",
         "## Episodes\n",
-        _episode_table(eps, group, timeout),
-        _share_table(steps, group),
+        _episode_table(eps, group, timeout, light=has_light),
     ]
+    if has_light:
+        md.append(_arrival_table(eps, group, radius))
+    md += [_share_table(steps, group), _feet_table(steps, group)]
     findings: list[Finding] = []
     if not steps.empty:
         trajectories(
@@ -402,67 +536,24 @@ def build(run: RunData, out: Path) -> Section:
             arena.name,
             out,
             "trajectories.png",
-            "Top view: first (dashed) and last (solid) episode of the lowest replicate",
+            "Top view: first (dashed) and last (solid) episode of the lowest replicate"
+            + (f"; dotted: the {radius:g} m arrival radius" if has_light else ""),
+            arrive_radius_m=radius if has_light else None,
         )
         md.append("## Trajectories (Figs. 9-10 style)\n\n![trajectories](trajectories.png)\n")
     if int(eps["episode"].max()) > 1:
         md.append(
-            "## Learning curves\n\n![learning curves](" + learning_curves(eps, group or "light", timeout, out) + ")\n"
+            "## Learning curves\n\n!"
+            + f"[learning curves]({learning_curves(eps, group or 'light', timeout, out, light=has_light)})\n"
         )
     if group == "coordinator":
-        etc = {
-            str(k): np.array([episodes_to_criterion(u) for _, u in g.groupby("unit_id", sort=True)])
-            for k, g in eps.groupby("coordinator", sort=True)
-        }
-        auc = {
-            str(k): g.groupby("unit_id", sort=True)["collisions"].sum().to_numpy(float)
-            for k, g in eps.groupby("coordinator", sort=True)
-        }
-        rows = [
-            {
-                "coordinator": k,
-                "robots": v.size,
-                "episodes to criterion": fmt_ci(*median_ci(v), digits=1),
-                "met criterion": f"{int((v <= eps['episode'].max()).sum())}/{v.size}",
-                "collisions, all episodes": fmt_ci(*median_ci(auc[k]), digits=1),
-            }
-            for k, v in etc.items()
-        ]
-        md.append(
-            f"## Coordinators compared: episodes to criterion\n\nCriterion: {WINDOW} consecutive episodes "
-            "that reach the target without a collision; a robot that never meets it counts as "
-            "n_episodes + 1.\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
-        )
-        findings.append(verdict(etc, auc, int(eps["episode"].max())))
-        if "monolithic" in etc:
-            findings.append(verdict(etc, auc, int(eps["episode"].max()), other="monolithic"))
-    if p.get("light") != "none" or group == "light":
-        last = eps[eps["episode"] == eps["episode"].max()]
-        for key, g in last.groupby("light", sort=True):
-            if key == "none":
-                continue
-            share = float(g["success"].mean())
-            findings.append(
-                Finding(
-                    f"The robot finds the {key} light while avoiding obstacles (Fig. 10)",
-                    "seed 000, Results (Fig. 10) and Conclusion",
-                    bool(share >= 0.5),
-                    f"{int(g['success'].sum())}/{len(g)} robots reached the {key} light in their last "
-                    f"episode (episode {int(g['episode'].iloc[0])}); held if at least half",
-                )
-            )
+        f, table = _learning_findings(eps)
+        findings += f
+        md.append(table)
+    elif has_light:
+        findings += _fig10_by_light(eps)
     else:
-        cov = median_ci(eps["coverage"])
-        findings.append(
-            Finding(
-                "The robot wanders the cluttered arena avoiding obstacles (Fig. 9)",
-                "seed 000, Results (Fig. 9)",
-                None,
-                f"coverage {fmt_ci(*cov, digits=3)} of the arena's {p.get('coverage_cell_m')} m cells, "
-                f"collisions per episode {fmt_ci(*median_ci(eps['collisions']), digits=1)}; the paper "
-                "gives no number to test against",
-            )
-        )
+        findings.append(_fig9_finding(eps, p))
     heat = rule_heatmaps(run, eps, group if group == "coordinator" else None, p, out)
     if heat:
         md.append(

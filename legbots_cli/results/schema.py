@@ -65,7 +65,17 @@ COLUMNS: dict[str, Column] = {
     "updates_search": Column("", "fuzzy Q-learning updates of the target-search module in the episode"),
     "updates_fql": Column("", "fuzzy Q-learning updates of the monolithic learner in the episode (0 for the others)"),
     "coverage": Column("", "fraction of the arena's grid cells the robot visited in the episode"),
-    "min_feet_on_ground": Column("", "fewest feet on the ground at any step of the episode"),
+    "min_feet_on_ground": Column(
+        "",
+        "fewest feet on the ground at any step of the episode (sea-star steps: at any physics step of the iteration)",
+    ),
+    "below3_s": Column("s", "sea-star: time with fewer than 3 feet on the ground (physics steps x dt) in the row"),
+    "touching": Column("", "sea-star: a wall or obstacle touches the robot at the end of the iteration"),
+    "differs_other": Column(
+        "", "sea-star: the other coordinator (hybrid <-> competitive) would have sent a different command"
+    ),
+    "a_avoid": Column("", "sea-star: activation of obstacle avoidance at the iteration's start, 0..1"),
+    "a_search": Column("", "sea-star: activation of target search at the iteration's start, 0..1"),
     "escapes": Column("", "escape manoeuvres (full-turn iterations when stuck) the sea-star robot made in the episode"),
     # reach-target and Q-navigation episodes
     "success": Column("", "the episode reached its goal (candle: stop fired; obstacle task: goal line or stop)"),

@@ -9,7 +9,15 @@ import pandas as pd
 import pytest
 
 from legbots_cli.execution.runner import run_experiment
-from legbots_cli.report.seastar_nav import build, episodes_to_criterion, min_one_sided_p, verdict
+from legbots_cli.report.seastar_learning import (
+    WINDOW,
+    comparison_claim,
+    decide_family,
+    episodes_to_criterion,
+    etc_by_arm,
+    learning_claim,
+)
+from legbots_cli.report.seastar_nav import build
 from legbots_cli.results.run import RunData
 
 TINY = """name: seastar_tiny
@@ -22,42 +30,48 @@ params: {arena: cluttered, home: home3, light: moving, n_episodes: 2, timeout_s:
 """
 
 
-def _unit(success: list[bool], collisions: list[int]) -> pd.DataFrame:
-    return pd.DataFrame({"episode": np.arange(1, len(success) + 1), "success": success, "collisions": collisions})
+def _unit(success: list[bool]) -> pd.DataFrame:
+    return pd.DataFrame({"episode": np.arange(1, len(success) + 1), "success": success})
 
 
 def test_episodes_to_criterion_window_and_censoring() -> None:
-    assert episodes_to_criterion(_unit([False, True, True, True, False], [3, 0, 0, 0, 0])) == 2
-    # a success with a collision breaks the run of clean successes
-    assert episodes_to_criterion(_unit([True, True, True, True, True], [0, 1, 0, 0, 0])) == 3
-    assert episodes_to_criterion(_unit([True, True, False, True, True], [0] * 5)) == 6  # never: n + 1
+    assert WINDOW == 2
+    assert episodes_to_criterion(_unit([False, True, True, False, False])) == 2
+    assert episodes_to_criterion(_unit([True, False, True, False, True])) == 6  # never two in a row: n + 1
 
 
-def test_min_one_sided_p() -> None:
-    assert min_one_sided_p(1, 1) == pytest.approx(0.5)
-    assert min_one_sided_p(3, 3) == pytest.approx(0.05)  # 1 / C(6, 3): not below 0.05
-    assert min_one_sided_p(10, 10) == pytest.approx(1 / 184756)
+def _eps(arm_success: dict[str, list[list[bool]]]) -> pd.DataFrame:
+    rows = []
+    for arm, units in arm_success.items():
+        for u, succ in enumerate(units):
+            for e, s in enumerate(succ, start=1):
+                rows.append({"coordinator": arm, "unit_id": f"{arm}{u}", "episode": e, "success": s})
+    return pd.DataFrame(rows)
 
 
-def test_verdicts() -> None:
-    n = 10
-    fast, slow = np.array([2, 3, 2, 4, 3]), np.array([8, 9, 11, 7, 11])
-    few, many = np.array([1.0, 0, 2, 1, 0]), np.array([5.0, 6, 4, 7, 9])
-    held = verdict({"hybrid": fast, "competitive": slow}, {"hybrid": few, "competitive": many}, n)
-    assert held.held is True
-    lost = verdict({"hybrid": slow, "competitive": fast}, {"hybrid": many, "competitive": few}, n)
-    assert lost.held is False
-    small = verdict({"hybrid": fast[:3], "competitive": slow[:3]}, {"hybrid": few[:3], "competitive": many[:3]}, n)
-    assert small.held is None and "not testable" in small.evidence
-    # nobody met the criterion: the stated fallback (summed collisions) decides
-    never = np.full(5, n + 1)
-    fb = verdict({"hybrid": never, "competitive": never}, {"hybrid": few, "competitive": many}, n)
-    assert fb.held is True and "fallback" in fb.evidence
-    # the monolithic arm: the same test against the third group, under its own claim
-    three = {"hybrid": fast, "competitive": fast, "monolithic": slow}
-    mono = verdict(three, {"hybrid": few, "competitive": few, "monolithic": many}, n, other="monolithic")
-    assert mono.held is True and "monolithic" in mono.claim and "monolithic" in mono.evidence
-    assert verdict(three, {"hybrid": few, "competitive": few, "monolithic": many}, n).held is False
+def test_family_verdicts_held_contradicted_inconclusive() -> None:
+    """Hybrid meets the criterion at once, competitive never: C1 held; monolithic faster than hybrid: C2
+    contradicted; hybrid's own arrivals improve over its episodes: F10 held.  Identical arms: inconclusive with a
+    power."""
+    fast, never = [True] * 6, [False] * 6
+    late = [False, False, False, False, True, True]
+    eps = _eps({"hybrid": [late] * 12, "competitive": [never] * 12, "monolithic": [fast] * 12})
+    n_ep = 6
+    etc = etc_by_arm(eps)
+    claims = [
+        comparison_claim("C1", etc["hybrid"], etc["competitive"], n_ep, ("hybrid", "competitive")),
+        comparison_claim("C2", etc["hybrid"], etc["monolithic"], n_ep, ("hybrid", "monolithic")),
+        learning_claim("F10", eps[eps["coordinator"] == "hybrid"]),
+    ]
+    out = decide_family(claims)
+    assert out["C1"][0].label == "held" and out["C2"][0].label == "contradicted" and out["F10"][0].label == "held"
+    mixed = [late, never, fast, never] * 3
+    same = _eps({"hybrid": mixed, "competitive": mixed})
+    etc2 = etc_by_arm(same)
+    res = decide_family([comparison_claim("C1", etc2["hybrid"], etc2["competitive"], n_ep, ("h", "c"))])
+    v, q, power = res["C1"]
+    assert v.label == "inconclusive" and q == pytest.approx(1.0) and 0.0 <= power <= 0.2
+    assert "power" in v.text()
 
 
 def test_build_on_a_tiny_run(tmp_path: Path) -> None:
@@ -69,6 +83,8 @@ def test_build_on_a_tiny_run(tmp_path: Path) -> None:
     section = build(RunData(out.path), tmp_path / "report")
     for png in ("trajectories.png", "learning_curves.png", "rules_avoid.png", "rules_search.png"):
         assert (tmp_path / "report" / png).is_file()
-    claim = [f for f in section.findings if f.claim.startswith("Hybrid coordination")]
-    assert len(claim) == 1 and claim[0].held is None and "not testable" in claim[0].evidence
+    claim = [f for f in section.findings if f.claim.startswith("C1: Hybrid coordination")]
+    assert len(claim) == 1 and claim[0].verdict is not None
+    assert claim[0].verdict.label == "not testable at this n"  # 1 vs 1 robots
+    assert all(f.verdict is not None for f in section.findings)
     assert any("turn_left" in a for a in section.assumptions)
