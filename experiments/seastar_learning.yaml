@@ -6,26 +6,26 @@ description: >
   under the hybrid coordination hierarchy (Carreras nodes, k = 1) or under competitive coordination (the
   highest-priority active behaviour drives alone), and against one monolithic FQL over all five inputs (243 rules,
   both action sets, reward (8) + (9)). One robot per replicate runs many episodes from the same home to the static
-  light, its q-tables kept. Criterion and test: see the report.
+  light, its q-tables kept. Criterion, test, alpha and n are pre-registered in
+  experiments/preregistration/seastar_learning.md (issue 20).
 task: seastar_nav
-seed: 9003
-replicates: 10
+seed: 9020                  # the confirmatory run's root seed (issue 20); the pilot used 77001 (other unit seeds)
+replicates: 20              # robots per arm: pre-registered in experiments/preregistration/seastar_learning.md (the
+                            # largest n the 2-core budget allows; its power is stated there)
 grid:
-  coordinator: [hybrid, competitive, monolithic]   # monolithic: one FQL over all five inputs (the optional third arm)
+  coordinator: [hybrid, competitive, monolithic]   # monolithic: one FQL over all five inputs, same stop/wander/node
 params:
   arena: cluttered
   home: home2               # 1.56 m from the light, in view past box_mid's top corner (from home3, box_mid hides the
-                            # light and stands 0.35 m ahead: the robot spent most episodes against it, never seeing
-                            # the light; the paper's Fig. 10 start is an image we do not have)
+                            # light and stands 0.35 m ahead); the paper's Fig. 10 start is an image we do not have
   light: static
   k: 1
-  n_episodes: 10            # per robot; 30 robots x 10 x <= 120 s = 36 000 simulated s, at most ~25 min on 2 idle
-                            # cores at the ~12x real time of one walking worker; 10 robots per arm and 10 episodes
-                            # each, enough for the 3-in-a-row criterion and the Mann-Whitney test
-  timeout_s: 120            # the straight line home2 -> light is 1.56 m, 24 s at the 0.064 m/s top speed: 120 s
-                            # leaves 5x that for detours (at 80 s most successful episodes ended at 68-75 s: the
-                            # timeout, not the policy, decided many of them)
+  n_episodes: 5             # per robot (pre-registered; chosen from the pilot's cost, see the pre-registration)
+  timeout_s: 50             # the straight line home2 -> the 0.3 m arrival disc is 1.26 m, 20 s at the 0.064 m/s top
+                            # speed: 50 s leaves 2.5x that; the pilot's arrivals took 27-59 s (at 60 s)
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
+  arrive_radius_m: 0.3      # stop: the body centre within this of the lamp (issue 20)
+  credit: share             # ours (an assumption); experiments/seastar_learning_credit.yaml runs credit: full
 quick:
   replicates: 1
   params: {n_episodes: 2, timeout_s: 40}   # timing and plumbing only: too short to reach the light
