@@ -5,7 +5,7 @@ description: >
   The full hierarchy stop > OA-FQL > TS-FQL > wander of hybrid coordination nodes, both FQL behaviours learning
   online and keeping their q-tables across a robot's episodes. The light is static (the candle of the arena) or
   moving along the arena's scripted light_path ("a moving light source, displaced manually"). Success = the stop
-  behaviour fires (the brighter light reading reaches light_stop: within about 0.7 m of the lamp, see the arena file).
+  behaviour fires: the body centre within 0.3 m of the lamp (issue 20; a floor cue, see behaviors.seastar.stop).
 task: seastar_nav
 seed: 9002
 replicates: 5
@@ -19,7 +19,9 @@ params:
   coordinator: hybrid
   k: 1
   n_episodes: 5
-  timeout_s: 150
+  timeout_s: 90             # issue 20: with the 0.3 m arrival the learning pilot's arrivals took 27-59 s (was 150 s
+                            # when stop fired 0.6-0.8 m out); 90 s keeps the run inside the shared 2-core budget
+  arrive_radius_m: 0.3      # stop: the body centre within this of the lamp (issue 20)
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1

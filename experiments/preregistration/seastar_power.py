@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from legbots_cli.report.seastar_learning import N_SIM, POWER_SEED, etc_by_arm, sooner, thirds
 from legbots_cli.report.rank_tests import paired_less
+from legbots_cli.report.seastar_learning import N_SIM, POWER_SEED, etc_by_arm, sooner, thirds
 from legbots_cli.report.verdicts import ALPHA, simulated_power
 from legbots_cli.results.run import RunData
 
