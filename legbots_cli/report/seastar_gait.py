@@ -16,6 +16,7 @@ import pandas as pd  # noqa: E402
 
 from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
 from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
+from legbots_cli.report.verdicts import CONTRADICTED, HELD, Verdict  # noqa: E402
 from legbots_cli.robots.seastar.gait import (  # noqa: E402
     duty_factor,
     gait_count,
@@ -184,6 +185,12 @@ def motion_table(eps: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _measured(held: bool) -> Verdict:
+    """Verdict of a claim measured against a fixed bar on every walk (no sampling test): a walk below the bar
+    contradicts it."""
+    return Verdict(HELD if held else CONTRADICTED)
+
+
 def findings(eps: pd.DataFrame) -> list[Finding]:
     """The paper's stability rule, static stability, and each motion done by the legs."""
     out = []
@@ -195,6 +202,7 @@ def findings(eps: pd.DataFrame) -> list[Finding]:
             held=fewest >= MIN_FEET,
             evidence=f"fewest feet on the ground at any servo update of {len(eps)} walks: {fewest} (mean "
             f"{eps.mean_feet_on_ground.mean():.2f}); planned gait: {int(eps.planned_min_stance_feet.min())}",
+            verdict=_measured(fewest >= MIN_FEET),
         )
     )
     share = float(eps.com_in_support_share.min())
@@ -205,6 +213,7 @@ def findings(eps: pd.DataFrame) -> list[Finding]:
             held=share >= 0.99 and not bool(eps.fallen.any()),
             evidence=f"lowest per-walk share of servo updates with the COM inside the polygon of the feet on the ground: "
             f"{share:.3f} (bar >= 0.99); falls {int(eps.fallen.sum())}/{len(eps)}",
+            verdict=_measured(share >= 0.99 and not bool(eps.fallen.any())),
         )
     )
     parts, ok = [], True
@@ -221,6 +230,7 @@ def findings(eps: pd.DataFrame) -> list[Finding]:
             evidence="median measured / commanded speed (turn rate for rotations): "
             + "; ".join(parts)
             + f" (bar >= {SPEED_BAR}); no force, velocity or pose is ever applied to the body",
+            verdict=_measured(ok),
         )
     )
     return out

@@ -71,6 +71,7 @@ CLAIM_MONOLITHIC_SOURCE = (
 CLAIM_FIG10 = "Under hybrid coordination the robot learns to find the light while avoiding obstacles (Fig. 10)"
 CLAIM_FIG10_SOURCE = "seed 000, Results b (Fig. 10) and Conclusion (\"enables the robot to learn the right policy\")"
 PREREG = "experiments/preregistration/seastar_learning.md"
+PREREG_COMMIT = "bfc9116"  # the commit that added the pre-registration, before the confirmatory run started
 
 
 # --- figures -------------------------------------------------------------------------------------------------------
@@ -317,6 +318,14 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
                 "fewest feet": int(g["min_feet_on_ground"].min()),
             }
         )
+    spells = steps[steps["min_feet_on_ground"] < 3].sort_values("below3_s", ascending=False).head(5)
+    cols = [c for c in ([group] if group else []) + ["unit_id", "episode", "time_s", "below3_s", "touching", "d_s_ir"]]
+    listing = (
+        "\nThe longest spells (time under 3 feet within one iteration; d_s_ir the largest IR reading of the "
+        "iteration):\n\n" + spells[cols].to_markdown(index=False) + "\n"
+        if len(spells)
+        else ""
+    )
     return (
         "Feet on the ground, counted at every physics step (issue 20; before, one sample per 1.2 s iteration at the "
         "same gait phase). The gait itself keeps >= 3 feet down on flat ground (seastar_gait); an iteration with "
@@ -324,6 +333,7 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
         "obstacle (the `touching` column is the contact state at the iteration's end):\n\n"
         + pd.DataFrame(rows).to_markdown(index=False)
         + "\n"
+        + listing
     )
 
 
@@ -421,11 +431,17 @@ def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
     for c in claims:
         v, q, power = decided[c.key]
         claim, source = info[c.key]
-        tail = f"; Holm-adjusted two-sided p = {q:.3f} over {len(claims)} claims"
+        tail = f"; Holm-adjusted two-sided p = {q:.3f} over {len(claims)} claims (C1, C2, F10)"
         if np.isfinite(power):
             tail += f"; power of the forward test at this n against the observed effect {power:.0%}"
         findings.append(
-            Finding(f"{c.key}: {claim}", source, v.label == "held", c.evidence + tail + f" ({PREREG})", verdict=v)
+            Finding(
+                f"{c.key}: {claim}",
+                source,
+                v.label == "held",
+                c.evidence + tail + f" (pre-registered: {PREREG} at commit {PREREG_COMMIT})",
+                verdict=v,
+            )
         )
     rows = []
     for key, g in eps.groupby("coordinator", sort=True):
@@ -445,7 +461,7 @@ def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
             }
         )
     table = (
-        f"## Coordinators compared (pre-registered: `{PREREG}`)\n\nCriterion: {WINDOW} consecutive episodes that "
+        f"## Coordinators compared (pre-registered: `{PREREG}`, commit {PREREG_COMMIT})\n\nCriterion: {WINDOW} consecutive episodes that "
         "reach the light; a robot that never meets it is censored at its last episode (one-sided log-rank). Fig. 10 "
         "per arm (not pooled):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
     )
@@ -500,6 +516,24 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
     )
 
 
+def _wall_time(run: RunData) -> str:
+    """' Wall time: 52.3 min with 2 workers.' from the manifest (empty when the run has no end time)."""
+    from datetime import datetime
+
+    m = run.manifest
+    try:
+        t0 = datetime.fromisoformat(str(m["started_utc"]).replace("Z", "+00:00"))
+        t1 = datetime.fromisoformat(str(m["ended_utc"]).replace("Z", "+00:00"))
+    except (KeyError, TypeError, ValueError):
+        return ""
+    workers = m.get("workers") or ["?"]
+    host = m.get("host", {})
+    return (
+        f" Wall time: {(t1 - t0).total_seconds() / 60:.1f} min with {workers[-1]} workers on {host.get('cpus', '?')} "
+        "CPUs shared with other sessions."
+    )
+
+
 def build(run: RunData, out: Path) -> Section:
     """Write the figures into `out` and return the Markdown section, findings and assumptions."""
     out.mkdir(parents=True, exist_ok=True)
@@ -520,7 +554,7 @@ def build(run: RunData, out: Path) -> Section:
     has_light = p.get("light") != "none" or group == "light"
     radius = float(p.get("arrive_radius_m", 0.3))
     md = [
-        f"Reproduced from {run.provenance()}.\n",
+        f"Reproduced from {run.provenance()}.{_wall_time(run)}\n",
         "## Episodes\n",
         _episode_table(eps, group, timeout, light=has_light),
     ]
