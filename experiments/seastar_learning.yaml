@@ -13,7 +13,8 @@ seed: 9020                  # the confirmatory run's root seed (issue 20); the p
 replicates: 20              # robots per arm: pre-registered in experiments/preregistration/seastar_learning.md (the
                             # largest n the 2-core budget allows; its power is stated there)
 grid:
-  coordinator: [hybrid, competitive, monolithic]   # monolithic: one FQL over all five inputs, same stop/wander/node
+  coordinator: [hybrid, competitive]   # Amendment 1 (pre-registration): the monolithic arm (the third arm, units 40-59 of the
+                            # 3-arm grid) dropped for compute; add `monolithic` back to run it
 params:
   arena: cluttered
   home: home2               # 1.56 m from the light, in view past box_mid's top corner (from home3, box_mid hides the

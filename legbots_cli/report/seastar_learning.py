@@ -129,17 +129,21 @@ def _med(v: np.ndarray, n: int) -> str:
     return "never" if m > n else f"{m:g}"
 
 
-def decide_family(claims: list[Claim], alpha: float = ALPHA) -> dict[str, tuple[Verdict, float, float]]:
+def decide_family(
+    claims: list[Claim], alpha: float = ALPHA, family_size: int | None = None
+) -> dict[str, tuple[Verdict, float, float]]:
     """Holm over the claims' two-sided p; per claim its verdict, Holm-adjusted p and power (NaN unless
-    inconclusive)."""
+    inconclusive).  family_size > len(claims): the pre-registered family had claims this run could not test; each
+    enters Holm with p = 1, so the correction stays the pre-registered one."""
     two = [
         min(1.0, 2.0 * min(c.forward.p_value, c.reverse.p_value))
         if np.isfinite(c.forward.p_value) and np.isfinite(c.reverse.p_value)
         else math.nan
         for c in claims
     ]
-    adj = holm(two)
-    m = sum(np.isfinite(two))
+    untested = max(0, (family_size or 0) - len(claims))
+    adj = holm(two + [1.0] * untested)[: len(two)]
+    m = sum(np.isfinite(two)) + untested
     out: dict[str, tuple[Verdict, float, float]] = {}
     for c, q in zip(claims, adj, strict=True):
         fwd_wins = c.forward.p_value <= c.reverse.p_value

@@ -72,6 +72,7 @@ CLAIM_FIG10 = "Under hybrid coordination the robot learns to find the light whil
 CLAIM_FIG10_SOURCE = "seed 000, Results b (Fig. 10) and Conclusion (\"enables the robot to learn the right policy\")"
 PREREG = "experiments/preregistration/seastar_learning.md"
 PREREG_COMMIT = "bfc9116"  # the commit that added the pre-registration, before the confirmatory run started
+FAMILY_SIZE: int = 3  # C1, C2, F10: Holm keeps this family even when a run cannot test C2 (no monolithic arm)
 
 
 # --- figures -------------------------------------------------------------------------------------------------------
@@ -426,12 +427,12 @@ def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
     if "hybrid" in etc:
         claims.append(learning_claim("F10", eps[eps["coordinator"] == "hybrid"]))
         info["F10"] = (CLAIM_FIG10, CLAIM_FIG10_SOURCE)
-    decided = decide_family(claims)
+    decided = decide_family(claims, family_size=FAMILY_SIZE)
     findings = []
     for c in claims:
         v, q, power = decided[c.key]
         claim, source = info[c.key]
-        tail = f"; Holm-adjusted two-sided p = {q:.3f} over {len(claims)} claims (C1, C2, F10)"
+        tail = f"; Holm-adjusted two-sided p = {q:.3f} over the {FAMILY_SIZE} pre-registered claims (C1, C2, F10)"
         if np.isfinite(power):
             tail += f"; power of the forward test at this n against the observed effect {power:.0%}"
         findings.append(
@@ -465,6 +466,11 @@ def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
         "reach the light; a robot that never meets it is censored at its last episode (one-sided log-rank). Fig. 10 "
         "per arm (not pooled):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
     )
+    if "monolithic" not in etc:
+        table += (
+            "\nC2 (hybrid vs monolithic) is not tested: this run has no monolithic arm (pre-registration, Amendment "
+            "1); it enters Holm with p = 1, so the correction is the pre-registered one over 3 claims.\n"
+        )
     return findings, table
 
 
