@@ -509,7 +509,16 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
     w = eps.pivot_table(index="unit_id", columns="episode", values="collisions", aggfunc="first")
     first, last = w[1].to_numpy(float), w[n_ep].to_numpy(float)
     fwd, rev = paired_less(last, first), paired_less(first, last)
-    v = decide(fwd, rev if n_ep > 1 else None)
+    pre = decide(fwd, rev if n_ep > 1 else None)
+    power = None
+    if pre.label == "inconclusive":  # resample robots (pairs kept) at this n, against the observed effect
+        rng, hits = np.random.default_rng(20), 0
+        for _ in range(2000):
+            i = rng.integers(0, first.size, first.size)
+            q = paired_less(last[i], first[i]).p_value
+            hits += bool(np.isfinite(q) and q < 0.05)
+        power = hits / 2000
+    v = decide(fwd, rev if n_ep > 1 else None, power=power, effect="the observed effect")
     cov = median_ci(eps["coverage"])
     return Finding(
         "The robot wanders the cluttered arena, learning to avoid obstacles (Fig. 9)",
