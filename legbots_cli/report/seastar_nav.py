@@ -72,6 +72,14 @@ CLAIM_FIG10 = "Under hybrid coordination the robot learns to find the light whil
 CLAIM_FIG10_SOURCE = "seed 000, Results b (Fig. 10) and Conclusion (\"enables the robot to learn the right policy\")"
 PREREG = "experiments/preregistration/seastar_learning.md"
 PREREG_COMMIT = "bfc9116"  # the commit that added the pre-registration, before the confirmatory run started
+ASSEMBLED: dict[str, str] = {  # runs assembled from another run's units (pre-registration Amendment 1)
+    "20261218-100045-54fde9": (
+        " Confirmatory data (pre-registration Amendment 1): units 0-39 (hybrid, competitive) of run "
+        "`seastar_learning/20261218-084832-f6ddf7`, computed at commit bfc9116 from 08:48:32 to 09:49:59 UTC "
+        "(61.5 min wall with 2 workers on the 2 shared CPUs, load average 7-19; 123 worker-minutes, 47-346 s per "
+        "robot), copied unchanged into this 2-arm run; the wall time above is the assembly's, not the computation's."
+    )
+}
 FAMILY_SIZE: int = 3  # C1, C2, F10: Holm keeps this family even when a run cannot test C2 (no monolithic arm)
 
 
@@ -569,7 +577,7 @@ def build(run: RunData, out: Path) -> Section:
     has_light = p.get("light") != "none" or group == "light"
     radius = float(p.get("arrive_radius_m", 0.3))
     md = [
-        f"Reproduced from {run.provenance()}.{_wall_time(run)}\n",
+        f"Reproduced from {run.provenance()}.{_wall_time(run)}{ASSEMBLED.get(run.run_id, '')}\n",
         "## Episodes\n",
         _episode_table(eps, group, timeout, light=has_light),
     ]
