@@ -17,7 +17,7 @@ params:
   n_episodes: 3
   timeout_s: 6
   iteration_s: 1.2
-file: tests/golden/seastar_small/experiment.yaml
+file: /work/main/tests/golden/seastar_small/experiment.yaml
 resolved_params:
 - arena: cluttered
   home: home1
@@ -38,7 +38,8 @@ resolved_params:
   d_collide: 1000.0
   light_low: 300.0
   light_high: 800.0
-  light_stop: 1000.0
+  arrive_radius_m: 0.3
+  credit: share
   ir_on: 300.0
   ir_full: 600.0
   light_on: 160.0
@@ -136,7 +137,8 @@ resolved_params:
   d_collide: 1000.0
   light_low: 300.0
   light_high: 800.0
-  light_stop: 1000.0
+  arrive_radius_m: 0.3
+  credit: share
   ir_on: 300.0
   ir_full: 600.0
   light_on: 160.0
