@@ -26,5 +26,7 @@ def test_bench_memory_measures_each_worker_and_marks_the_largest(tmp_path: Path,
     assert (df["status"] == "complete").all() and df.groupby("experiment")["units_run"].sum().eq(4).all()
     big = df[df["experiment"] == "toy_big"]["peak_rss_mb"].max()
     small = df[df["experiment"] == "toy_small"]["peak_rss_mb"].max()
-    assert big >= small + 150  # the 200 MB the big units hold are in their workers' peaks
+    # the 200 MB the big units hold are in their workers' peaks; at least half of it shows over the small ones (a
+    # forked worker's RSS also counts the pages it shares with the manager, which blurs peaks by tens of MB)
+    assert big >= small + 100
     assert df[df["largest"]]["experiment"].unique().tolist() == ["toy_big"]
