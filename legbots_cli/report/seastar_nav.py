@@ -419,9 +419,14 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
     ]
 
 
-def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
+def _learning_findings(eps: pd.DataFrame, confirmatory: bool = True) -> tuple[list[Finding], str]:
     """The pre-registered claims C1, C2, F10 (report.seastar_learning), Holm over them; and the Fig. 10 table per
-    arm."""
+    arm. A run of another experiment (e.g. the credit sensitivity run) gets the same analysis, labelled exploratory."""
+    status = (
+        f"pre-registered: {PREREG} at commit {PREREG_COMMIT}"
+        if confirmatory
+        else f"exploratory: outside the pre-registered family, analysed as {PREREG} states"
+    )
     n_ep = int(eps["episode"].max())
     etc = etc_by_arm(eps)
     claims: list[Claim] = []
@@ -448,7 +453,7 @@ def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
                 f"{c.key}: {claim}",
                 source,
                 v.label == "held",
-                c.evidence + tail + f" (pre-registered: {PREREG} at commit {PREREG_COMMIT})",
+                c.evidence + tail + f" ({status})",
                 verdict=v,
             )
         )
@@ -470,7 +475,7 @@ def _learning_findings(eps: pd.DataFrame) -> tuple[list[Finding], str]:
             }
         )
     table = (
-        f"## Coordinators compared (pre-registered: `{PREREG}`, commit {PREREG_COMMIT})\n\nCriterion: {WINDOW} consecutive episodes that "
+        f"## Coordinators compared ({status})\n\nCriterion: {WINDOW} consecutive episodes that "
         "reach the light; a robot that never meets it is censored at its last episode (one-sided log-rank). Fig. 10 "
         "per arm (not pooled):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
     )
@@ -604,7 +609,7 @@ def build(run: RunData, out: Path) -> Section:
             + f"[learning curves]({learning_curves(eps, group or 'light', timeout, out, light=has_light)})\n"
         )
     if group == "coordinator":
-        f, table = _learning_findings(eps)
+        f, table = _learning_findings(eps, confirmatory=run.experiment == "seastar_learning")
         findings += f
         md.append(table)
     elif has_light:
