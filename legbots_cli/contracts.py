@@ -9,7 +9,7 @@ import types
 import typing
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any, Generic, Literal, Protocol, TypeVar
 
 import numpy as np
 import pandas as pd
@@ -123,9 +123,12 @@ class TaskParams(BaseModel):
         return v
 
 
+P = TypeVar("P", bound=TaskParams)
+
+
 @dataclass(frozen=True)
-class Unit:
-    """One simulation unit: a grid condition times one replicate, with its own seed."""
+class Unit(Generic[P]):
+    """One simulation unit: a grid condition times one replicate, with its own seed (`Unit[P]`: params of type P)."""
 
     experiment: str
     unit_id: str  # stable hash of the resolved spec
@@ -133,7 +136,7 @@ class Unit:
     replicate: int
     seed: int  # entropy for numpy.random.default_rng, spawned from the root seed
     condition: Mapping[str, Any]  # the grid values of this unit, e.g. {"home": "home1"}
-    params: TaskParams  # resolved, validated task parameters (condition applied)
+    params: P  # resolved, validated task parameters (condition applied)
 
 
 def _no_progress(n: int) -> None:
@@ -149,6 +152,10 @@ the steps table) and `label` (one line for the video overlay: behaviour, trial, 
 The hook must not change the world's state or draw from the unit's generator: a replay is the run, re-simulated."""
 
 
+Connection = Literal["direct", "gui"]
+"""How a World connects to PyBullet: headless (DIRECT) or with its window (GUI)."""
+
+
 @dataclass
 class UnitContext:
     """What the runner hands a task besides its unit: the generator, a progress hook and a replay hook."""
@@ -158,6 +165,7 @@ class UnitContext:
     cache_dir: str | None = None  # shared, content-addressed cache folder (e.g. gait transitions)
     workers: int = 1  # processes this unit may use, itself included (decided by execution.runner.plan_workers)
     on_step: StepHook | None = None  # per-control-step frame hook when re-run for rendering (None in a run)
+    connection: Connection = "direct"  # how the task opens its World: PyBullet DIRECT, or "gui" for `run --gui`
 
 
 @dataclass
@@ -185,16 +193,56 @@ def npy_blob(array: np.ndarray) -> bytes:
     return buf.getvalue()
 
 
-class Task(Protocol):
-    """A task module: `Params` (a TaskParams subclass), `episodes(params)` and `run(unit, ctx)`.
+class Task(Protocol[P]):
+    """What a task module defines: `Params` (a TaskParams subclass), `episodes(params)` and `run(unit, ctx)`.
 
-    Optional: `CONDITION_COLUMNS: dict[str, str]`, the column name of a grid knob when it differs from the knob."""
+    Its optional members are the fields of `TaskSpec` with a default (`warm_up`, `cost`, `CONDITION_COLUMNS`)."""
 
-    Params: type[TaskParams]
+    Params: type[P]
 
-    def episodes(self, params: Any) -> int: ...
+    def episodes(self, params: P) -> int: ...
 
-    def run(self, unit: Unit, ctx: UnitContext) -> UnitOutput: ...
+    def run(self, unit: Unit[P], ctx: UnitContext) -> UnitOutput: ...
+
+
+def _nothing() -> None:
+    """The default `warm_up`: nothing to load."""
+
+
+@dataclass(frozen=True)
+class TaskSpec(Generic[P]):
+    """A task as the runner uses it: the module's required members and its optional hooks, each typed, with defaults.
+
+    `registry.load_task` builds one from the task module (`from_module`), so the runner never probes a module."""
+
+    module: str
+    Params: type[P]
+    episodes: Callable[[P], int]  # progress ticks of one unit
+    run: Callable[[Unit[P], UnitContext], UnitOutput]
+    warm_up: Callable[[], None] = _nothing  # optional: run once per worker before units (e.g. load compiled kernels)
+    cost: Callable[[P], float] | None = None  # optional: expected cost of a unit for scheduling (default: episodes)
+    condition_columns: Mapping[str, str] = field(default_factory=dict)  # optional `CONDITION_COLUMNS`: knob -> column
+
+    @classmethod
+    def from_module(cls, module: types.ModuleType) -> TaskSpec[Any]:
+        """The spec of a task module; a module missing a required member raises TypeError naming it."""
+        missing = [n for n in ("Params", "episodes", "run") if not hasattr(module, n)]
+        if missing:
+            raise TypeError(f"task module {module.__name__} lacks {', '.join(missing)}")
+        optional = vars(module)
+        return cls(
+            module=module.__name__,
+            Params=module.Params,
+            episodes=module.episodes,
+            run=module.run,
+            warm_up=optional.get("warm_up", _nothing),
+            cost=optional.get("cost"),
+            condition_columns=dict(optional.get("CONDITION_COLUMNS", {})),
+        )
+
+    def unit_cost(self, params: P) -> float:
+        """The scheduling cost of a unit with these params: `cost(params)` if the task has one, else its episodes."""
+        return float(self.cost(params) if self.cost is not None else self.episodes(params))
 
 
 @dataclass(frozen=True)

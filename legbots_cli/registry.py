@@ -14,7 +14,7 @@ from functools import lru_cache
 from importlib.metadata import entry_points
 from typing import Any, cast
 
-from legbots_cli.contracts import BenchEntry, Plugin, Task, TaskEntry, TaskParams
+from legbots_cli.contracts import BenchEntry, Plugin, TaskEntry, TaskParams, TaskSpec
 
 GROUP = "legbots.plugins"
 
@@ -74,9 +74,9 @@ def load_object(target: str) -> Any:
     return getattr(importlib.import_module(module), attr)
 
 
-def load_task(name: str) -> Task:
-    """Import the task module registered under `name` (this imports its physics)."""
-    return cast(Task, importlib.import_module(tasks()[name].module))
+def load_task(name: str) -> TaskSpec[Any]:
+    """The task registered under `name`, its module imported (this imports its physics) and read into a `TaskSpec`."""
+    return TaskSpec.from_module(importlib.import_module(tasks()[name].module))
 
 
 def load_params(name: str) -> type[TaskParams]:

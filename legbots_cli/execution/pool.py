@@ -73,9 +73,7 @@ def _preload(tasks: Iterable[str]) -> None:
     import pyarrow.parquet  # noqa: F401  (units write Parquet)
 
     for t in tasks:
-        warm = getattr(load_task(t), "warm_up", None)  # optional task hook, e.g. load compiled kernels
-        if warm is not None:
-            warm()
+        load_task(t).warm_up()  # optional task hook (a no-op by default), e.g. load compiled kernels
 
 
 def signal_name(exitcode: int | None) -> str:
@@ -163,9 +161,7 @@ class _Worker:
 
 def unit_cost(task: str, unit: Unit) -> float:
     """Expected cost of a unit for scheduling: the task's `cost(params)` if it has one, else its episodes."""
-    mod = load_task(task)
-    fn = getattr(mod, "cost", None)
-    return float(fn(unit.params) if fn is not None else mod.episodes(unit.params))
+    return load_task(task).unit_cost(unit.params)
 
 
 def longest_first(task: str, units: list[Unit]) -> list[Unit]:

@@ -46,7 +46,7 @@ def execute_unit(
                 unit,
                 out,
                 {**meta, "replicate": unit.replicate, "seed": unit.seed, "condition": dict(unit.condition)},
-                renames=getattr(task, "CONDITION_COLUMNS", None),
+                renames=task.condition_columns,
             )
         except OSError as e:
             return failed_record(unit, e, t0, writing=True)

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from legbots_cli.contracts import Connection
 from legbots_cli.gait.states import N_LEGS, decode, encode, label
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator, classify_legs
 
@@ -67,11 +68,12 @@ def walk(
     on_step: Callable[[Any, dict], None] | None = None,
     episode: int = 1,
     name: str = "gait",
+    connection: Connection = "direct",
 ) -> pd.DataFrame:
     """Execute `policy` for `steps` actions from s0 in one world; one row per step (pose after the step).
 
     `on_step(world, info)` (replay only) is called every FRAME_STEPS physics steps, pose relative to the start."""
-    sim = TransitionSimulator(settings, faults)
+    sim = TransitionSimulator(settings, faults, connection=connection)
     try:
         robot = sim.robot
         robot.place(sim.state_angles[np.arange(N_LEGS), list(decode(s0))])

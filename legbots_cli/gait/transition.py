@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from legbots_cli.contracts import Connection
 from legbots_cli.gait.cache import Transition
 from legbots_cli.gait.states import N_LEGS, decode, encode
 from legbots_cli.sim.world import World, WorldSettings
@@ -86,13 +87,19 @@ class TransitionSimulator:
     """Sim(s, a) for one geometry, settings and fault set; owns one PyBullet world for its lifetime."""
 
     def __init__(
-        self, settings: SimSettings = SimSettings(), faults: tuple[int, ...] = (), geometry_path: str | None = None
+        self,
+        settings: SimSettings = SimSettings(),
+        faults: tuple[int, ...] = (),
+        geometry_path: str | None = None,
+        connection: Connection = "direct",
     ) -> None:
         from legbots_cli.gait.robot_adapter import RobotAdapter
 
         self.settings = settings
         self.faults = tuple(sorted(faults))
-        self.world = World(WorldSettings(dt_s=settings.dt_s, solver_iterations=settings.solver_iterations))
+        self.world = World(
+            WorldSettings(dt_s=settings.dt_s, solver_iterations=settings.solver_iterations), connection=connection
+        )
         self.robot = RobotAdapter(self.world, faults=self.faults, geometry_path=geometry_path)
         self.state_angles = self.robot.state_angles  # (6, 3 states, 3 joints)
         self._settled: dict[int, tuple[int, tuple, tuple]] = {}  # s -> (bullet state id, pos, quat)

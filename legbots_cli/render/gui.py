@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import contextlib
 import os
 import sys
 import time
-from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -20,19 +18,6 @@ def display_available() -> bool:
     if not sys.platform.startswith("linux"):
         return True
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
-
-
-@contextlib.contextmanager
-def gui_worlds() -> Iterator[None]:
-    """Worlds created inside open PyBullet's GUI instead of DIRECT."""
-    from legbots_cli.sim.world import World
-
-    saved = World.connection_mode
-    World.connection_mode = World.GUI
-    try:
-        yield
-    finally:
-        World.connection_mode = saved
 
 
 class RealTime:
@@ -72,5 +57,5 @@ def watch(experiment: str, profile: str, seed: int | None, replicates: int | Non
     )
     unit = expand_units(exp)[0]
     console.note(f"watching unit {unit.unit_id} of {exp.name} ({dict(unit.condition)}); nothing is written")
-    with gui_worlds():
-        load_task(exp.task).run(unit, UnitContext(rng=np.random.default_rng(unit.seed), on_step=RealTime()))
+    ctx = UnitContext(rng=np.random.default_rng(unit.seed), on_step=RealTime(), connection="gui")
+    load_task(exp.task).run(unit, ctx)

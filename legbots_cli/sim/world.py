@@ -15,6 +15,7 @@ import pybullet
 import pybullet_data
 from pybullet_utils import bullet_client
 
+from legbots_cli.contracts import Connection
 from legbots_cli.sim.perturbation import shifted
 
 GRAVITY_M_S2: float = 9.81  # standard gravity, m/s^2
@@ -66,16 +67,13 @@ class WorldSettings:
 
 
 class World:
-    """A private PyBullet world (DIRECT mode) that owns its client; nothing else passes client ids around."""
+    """A private PyBullet world that owns its client (DIRECT, or GUI when asked); nothing else passes client ids."""
 
-    DIRECT: int = pybullet.DIRECT
-    GUI: int = pybullet.GUI
-    connection_mode: int = pybullet.DIRECT  # render.gui.gui_worlds() switches it to GUI for `legbots run --gui`
-
-    def __init__(self, settings: WorldSettings | None = None) -> None:
+    def __init__(self, settings: WorldSettings | None = None, connection: Connection = "direct") -> None:
         self.settings = settings or WorldSettings()
+        mode = pybullet.GUI if connection == "gui" else pybullet.DIRECT  # a task gets `connection` from its context
         with _quiet_stdout():  # the C library prints "argv[0]=" on stdout, which is for results
-            self.client = _Client(connection_mode=self.connection_mode)
+            self.client = _Client(connection_mode=mode)
         self.reset()
 
     def reset(self) -> None:

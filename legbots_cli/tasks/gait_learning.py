@@ -160,8 +160,8 @@ def _simulator(settings: SimSettings, faults: tuple[int, ...]) -> TransitionSimu
     return _SIMULATORS[key]
 
 
-def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
-    params: Params = unit.params  # type: ignore[assignment]
+def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
+    params = unit.params
     kind, eps = _selection(params)
     settings = sim_settings(params)
     cache = TransitionCache(ctx.cache_dir, transition_key(params))
@@ -222,6 +222,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
             on_step=ctx.on_step,
             episode=episode,
             name=names[gait] + (f" {walk_no}" if walk_no else ""),
+            connection=ctx.connection,
         )
         walks.append(steps.assign(gait=gait, walk=walk_no))
         summaries.append({"gait": gait, "walk": walk_no, **summarise(steps)})

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from legbots_cli.contracts import Connection
 from legbots_cli.robots.hexapod.gait import GAITS, GaitPlan, plan_gait
 from legbots_cli.robots.hexapod.geometry import N_LEGS, Geometry, load_geometry
 from legbots_cli.robots.hexapod.metrics import com_in_support, stability_margin, tilt
@@ -58,11 +59,12 @@ def walk(
     geom: Geometry | None = None,
     settings: WorldSettings | None = None,
     on_step: Callable[[World, dict], None] | None = None,
+    connection: Connection = "direct",
 ) -> WalkRecord:
     """Run one walking episode in a fresh World and measure it; `on_step(world, info)` after each servo update."""
     geom = geom or load_geometry()
     gait = GAITS[spec.gait]
-    with World(settings) as world:
+    with World(settings, connection=connection) as world:
         dt_ctrl = CONTROL_STEPS * world.settings.dt_s
         duration = spec.n_cycles * spec.period_s
         plan = plan_gait(gait, geom, spec.period_s, spec.step_length_m, spec.swing_height_m, duration, dt_ctrl)

@@ -51,9 +51,9 @@ def episodes(params: Params) -> int:
     return 1
 
 
-def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
+def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     """Stand, walk n_cycles of the gait open-loop, and return the episodes and (thinned) steps tables."""
-    params: Params = unit.params  # type: ignore[assignment]
+    params = unit.params
     rng = ctx.rng
     jx, jy = (float(v) for v in rng.uniform(-params.jitter_xy_m, params.jitter_xy_m, size=2))
     xy = (jx, jy)
@@ -71,7 +71,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
         yaw0_rad=yaw,
         q_jitter_rad=qj,
     )
-    rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s), on_step=ctx.on_step)
+    rec = walk(spec, settings=WorldSettings(dt_s=params.dt_s), on_step=ctx.on_step, connection=ctx.connection)
     beta = GAITS[params.gait].duty_factor
     s = rec.summary
     episode = EpisodeRow(

@@ -346,14 +346,14 @@ def _trial(
     return episode, steps, learning
 
 
-def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
+def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     """Run `n_trials` trials of one robot; Q-tables persist across them. Tables: episodes, learning, steps."""
-    p: Params = unit.params  # type: ignore[assignment]
+    p = unit.params
     arena = load_arena(p.arena)
     learners = make_learners(p)
     tally = _Tally(tuple(learners))
     eps, steps, learning = [], [], []
-    world = World(WorldSettings(dt_s=p.dt_s))
+    world = World(WorldSettings(dt_s=p.dt_s), connection=ctx.connection)
     try:
         for trial in range(1, p.n_trials + 1):
             e, s, lr = _trial(unit, trial, p, arena, world, learners, tally, ctx.rng, ctx.on_step)

@@ -117,15 +117,15 @@ def _clearance(world: World, robot: int, solids: tuple[int, ...]) -> float:
     return max(best, 0.0)
 
 
-def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
+def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     """Run one episode: place the robot at its (jittered) home, sense-coordinate-act until stop fires or timeout."""
-    params: Params = unit.params  # type: ignore[assignment]
+    params = unit.params
     rng = ctx.rng
     arena = load_arena(params.arena)
     home = arena.homes[params.home]
     start = jittered_start(home, params.pose_jitter_xy_m, params.pose_jitter_yaw_rad, rng)
 
-    world = World(WorldSettings(dt_s=params.dt_s))
+    world = World(WorldSettings(dt_s=params.dt_s), connection=ctx.connection)
     try:
         scene = open_scene(
             world,

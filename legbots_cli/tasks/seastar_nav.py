@@ -400,16 +400,16 @@ def run_episode(
     return row, steps
 
 
-def run(unit: Unit, ctx: UnitContext, timer: Timer = _no_timer) -> UnitOutput:
+def run(unit: Unit[Params], ctx: UnitContext, timer: Timer = _no_timer) -> UnitOutput:
     """Run `n_episodes` episodes of one robot with the q-tables kept. Tables: episodes, steps; blobs: final q."""
-    p: Params = unit.params  # type: ignore[assignment]
+    p = unit.params
     arena = load_arena(p.arena)
     if p.home not in arena.homes:
         raise ValueError(f"arena {arena.name!r} has no home {p.home!r}; homes: {', '.join(arena.homes)}")
     fql = make_behaviors(p)
     eps: list[dict[str, Any]] = []
     steps: list[dict[str, Any]] = []
-    world = World(WorldSettings(dt_s=p.dt_s))
+    world = World(WorldSettings(dt_s=p.dt_s), connection=ctx.connection)
     try:
         for e in range(1, p.n_episodes + 1):
             row, s = run_episode(unit, e, p, arena, world, fql, ctx.rng, timer, ctx.on_step)

@@ -156,9 +156,9 @@ def _step_row(robot: SeaStar, k: int, phase0: float, names: tuple[str, ...]) -> 
     )
 
 
-def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
+def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     """Stand, walk n_cycles of the commanded motion, and return the episodes and steps tables."""
-    params: Params = unit.params  # type: ignore[assignment]
+    params = unit.params
     rng = ctx.rng
     geom = load_geometry()
     names = tuple(geom.legs.names)
@@ -170,7 +170,7 @@ def run(unit: Unit, ctx: UnitContext) -> UnitOutput:
     period = geom.gait.period_s
     rows: list[StepRow] = []
     settings = WorldSettings(dt_s=params.dt_s, solver_iterations=params.solver_iterations)
-    with World(settings) as world:
+    with World(settings, connection=ctx.connection) as world:
         world.load_urdf("plane.urdf")
         robot = SeaStar(world, Pose2D(float(xy[0]), float(xy[1]), yaw0), geom, settle_s=params.settle_s, phase=phase0)
         robot.command(SeaStarCommand(f, lat, turn))

@@ -15,7 +15,7 @@ def _unit(params: hw.Params, seed: int = 11) -> Unit:
 
 
 def test_registered_and_params_validate():
-    assert load_task("hexapod_walk") is hw
+    assert load_task("hexapod_walk").run is hw.run
     assert hw.parse_faults("none") == ()
     assert hw.parse_faults("leg5_locked+leg2_limp") == ((2, "limp"), (5, "locked"))
     for bad in (

@@ -21,7 +21,7 @@ def _unit(params: sw.Params, seed: int = 21) -> Unit:
 
 
 def test_registered_and_params_validate():
-    assert load_task("seastar_walk") is sw
+    assert load_task("seastar_walk").run is sw.run
     assert tasks()["seastar_walk"].reporter == "legbots_cli.report.seastar_gait"
     for bad in ({"motion": "gallop"}, {"magnitude": 0.0}, {"magnitude": 1.5}, {"n_cycles": 0}, {"colour": 1}):
         with pytest.raises(ValidationError):
