@@ -32,9 +32,6 @@ def do_report(
     a quick run never overwrites the committed paper reports; when paper reports are written into `reports_root`,
     the README's marked results block is regenerated: the project's README.md when the folder is the project's own
     reports/, or `readme` when given."""
-    import matplotlib
-
-    matplotlib.use("Agg")
     if not run_dirs:
         run_dirs = latest_runs(runs_root)
         if not run_dirs:

@@ -37,12 +37,8 @@ def _run_all_on_one_pool(
     experiments ran if a unit failed."""
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, terminate_as_interrupt)
-    import matplotlib
-
     from legbots_cli.report.builder import build_one
     from legbots_cli.results.run import RunData
-
-    matplotlib.use("Agg")
 
     def done(o: runner.RunOutcome) -> None:
         console.note(f"{o.path.parent.name}: {o.n_units} units ({o.n_run} run now) -> {o.path}")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import shutil
 import socket
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -48,6 +48,38 @@ class Progress:
     def unit_done(self, record: dict[str, Any]) -> None: ...
     def note(self, message: str) -> None: ...
     def stop(self) -> None: ...
+
+
+@dataclass(frozen=True)
+class Invocation:
+    """What a run was asked for: the experiment file and how it is resolved (profile, `--set`, seed, replicates)."""
+
+    path: str | Path
+    profile: Literal["paper", "quick"] = "paper"
+    overrides: tuple[str, ...] = ()
+    seed: int | None = None
+    replicates: int | None = None
+
+    def record(self) -> dict[str, Any]:
+        """The manifest's `invocation` (what `--resume` re-resolves the experiment from)."""
+        return {
+            "file": str(self.path),
+            "profile": self.profile,
+            "overrides": list(self.overrides),
+            "seed": self.seed,
+            "replicates": self.replicates,
+        }
+
+
+@dataclass(frozen=True)
+class Execution:
+    """How a run's units are executed: processes, executor, Ray cluster, a warm pool to reuse, the memory cap."""
+
+    workers: int = 1
+    executor: Executor = "auto"
+    ray_address: str | None = None
+    pool: WorkerPool | None = None
+    max_memory_mb: float | None = None
 
 
 def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[str, Any]) -> dict:
@@ -114,6 +146,7 @@ def run_experiment(
     removed, the manifest marked failed (resumable) and RunFailed raised with one line naming the folder (and the
     space the rest of the run needs)."""
     progress = progress or Progress()
+    inv = Invocation(path, profile, tuple(overrides or ()), seed, replicates)
     if max_memory_mb is not None:
         try:
             check_cap(max_memory_mb)
@@ -133,24 +166,8 @@ def run_experiment(
             exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
             check_writable(out)
             rd = None
-        return _run(
-            exp,
-            rd,
-            path,
-            out,
-            profile,
-            overrides,
-            seed,
-            replicates,
-            workers,
-            executor,
-            ray_address,
-            resume,
-            progress,
-            held,
-            pool,
-            max_memory_mb,
-        )
+        exe = Execution(workers, executor, ray_address, pool, max_memory_mb)
+        return _run(exp, rd, inv, exe, out, resume, progress, held)
 
 
 @dataclass
@@ -172,18 +189,7 @@ class _Active:
 
 
 def _begin(
-    exp: Experiment,
-    rd: RunDir | None,
-    path: str | Path,
-    out: Path,
-    profile: str,
-    overrides: list[str] | None,
-    seed: int | None,
-    replicates: int | None,
-    workers: int,
-    executor: Executor,
-    resume: Path | None,
-    held: ExitStack,
+    exp: Experiment, rd: RunDir | None, inv: Invocation, exe: Execution, out: Path, resume: Path | None, held: ExitStack
 ) -> _Active:
     """Create (or reopen) the run directory, lock it, check its units and mark it running."""
     units = expand_units(exp)
@@ -192,17 +198,10 @@ def _begin(
         config_hash = unit_hash({"units": [u.unit_id for u in units]})
         run_path = RunDir.allocate(confined(out, exp.name, field="name"), new_run_id(config_hash))
         held.enter_context(RunLock(run_path))
-        invocation = {
-            "file": str(path),
-            "profile": profile,
-            "overrides": list(overrides or []),
-            "seed": seed,
-            "replicates": replicates,
-        }
         try:
             rd = RunDir.create(
                 run_path,
-                _manifest(exp, run_path.name, units, invocation),
+                _manifest(exp, run_path.name, units, inv.record()),
                 exp.resolved_dict(),
                 Path(exp.path).read_text(encoding="utf-8"),
             )
@@ -234,14 +233,14 @@ def _begin(
                 raise RunFailed(output_message(e, rd.path, rd.path)) from None
             raise
     todo = [u for u in units if not rd.is_done(u.unit_id)]
-    plan = plan_workers(workers, len(todo), executor)
+    plan = plan_workers(exe.workers, len(todo), exe.executor)
     eps = {u.unit_id: task.episodes(u.params) for u in units}
     manifest["status"] = "running"
     manifest.pop("error", None)  # a full disk's line, from the run this one resumes
     manifest.setdefault("resumed_utc", [])
     if resume is not None:
         manifest["resumed_utc"].append(utc_now())
-    manifest.setdefault("workers", []).append(workers)  # per start and resume: provenance, not identity
+    manifest.setdefault("workers", []).append(exe.workers)  # per start and resume: provenance, not identity
     rd.write_manifest(manifest)
     by_id = {u["unit_id"]: u for u in manifest["units"]}
     for u in units:
@@ -327,32 +326,26 @@ def _end(a: _Active, status: str) -> RunOutcome:
 def _run(
     exp: Experiment,
     rd: RunDir | None,
-    path: str | Path,
+    inv: Invocation,
+    exe: Execution,
     out: Path,
-    profile: str,
-    overrides: list[str] | None,
-    seed: int | None,
-    replicates: int | None,
-    workers: int,
-    executor: Executor,
-    ray_address: str | None,
     resume: Path | None,
     progress: Progress,
     held: ExitStack,
-    pool: WorkerPool | None,
-    max_memory_mb: float | None = None,
 ) -> RunOutcome:
-    a = _begin(exp, rd, path, out, profile, overrides, seed, replicates, workers, executor, resume, held)
+    """One experiment's run: begin (folder, lock, manifest), stream its units to the executor, record each, seal."""
+    a = _begin(exp, rd, inv, exe, out, resume, held)
+    pool = exe.pool
     for n in a.notes:
         progress.note(n)
     own_pool = None
     if pool is None and a.plan.executor == "pool":  # before the progress bar's thread starts
-        own_pool = pool = WorkerPool(a.plan.pool_size, [exp.task], max_memory_mb=max_memory_mb)
+        own_pool = pool = WorkerPool(a.plan.pool_size, [exp.task], max_memory_mb=exe.max_memory_mb)
     done = [u for u in a.units if a.rd.is_done(u.unit_id)]
     progress.start(len(a.units), sum(a.eps.values()), len(done), sum(a.eps[u.unit_id] for u in done))
     status = "complete"
     try:
-        stream = _stream(exp.task, a.todo, str(a.rd.path), a.cache_dir, progress, a.plan, ray_address, a.eps, pool)
+        stream = _stream(a, progress, exe.ray_address, pool)
         for rec in stream:
             if rec.get("kind") == "output":  # a full disk or an unwritable folder: stop here
                 raise output_error(rec)
@@ -399,7 +392,8 @@ def run_experiments(
         for p in paths:
             exp = load_experiment(p, profile=profile)
             check_writable(out)
-            actives.append(_begin(exp, None, p, out, profile, None, None, None, pool.workers, "pool", None, held))
+            inv, exe = Invocation(p, profile), Execution(pool.workers, "pool", pool=pool)
+            actives.append(_begin(exp, None, inv, exe, out, None, held))
         progress.start(sum(len(a.units) for a in actives), sum(sum(a.eps.values()) for a in actives), 0, 0)
         outcomes: dict[int, RunOutcome] = {}
         status = "complete"
@@ -464,17 +458,9 @@ def plan_workers(workers: int, n_units: int, executor: Executor = "auto") -> Wor
     return WorkerPlan("pool", pool, max(1, workers // pool))
 
 
-def _stream(
-    task: str,
-    todo: list[Unit],
-    run_path: str,
-    cache_dir: str,
-    progress: Progress,
-    plan: WorkerPlan,
-    ray_address: str | None,
-    eps: dict[str, int],
-    pool: WorkerPool | None,
-):
+def _stream(a: _Active, progress: Progress, ray_address: str | None, pool: WorkerPool | None) -> Iterator[dict]:
+    """The records of a run's units still to do, from the executor its plan chose (in-process, pool or Ray)."""
+    task, todo, run_path, cache_dir, plan, eps = a.exp.task, a.todo, str(a.rd.path), a.cache_dir, a.plan, a.eps
     if plan.executor == "ray":
         for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
             progress.episodes(eps[rec["unit_id"]])

@@ -62,18 +62,11 @@ def _piece(x1: float, y1: float, x2: float, y2: float, sma: float, sa: float) ->
     return sma + moment * area, sa + area
 
 
-@numba.njit(cache=True)
-def evaluate_row(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> float:  # noqa: E741, C901
-    """The crisp output for the inputs in W[:MAX_INPUTS] (in `in_names` order); see the module docstring for the
-    steps. Tables: F (float) and I (int, header first) as packed by CompiledFis; the rest of W is workspace.
-    scan[k] = the first and one-past-last universe point where output term k can be non-zero or cross a level
-    (its support and one point either side); seg_k[i, :seg_n[i]] = the output terms non-zero at point i or i + 1."""
-    n_vars, n_u, n_t, k_out, m = I[N_VARS], I[N_U], I[N_T], I[K_OUT], I[M]
-    o_u, o_mf, o_xo, o_mfo = I[F_IN_U], I[F_IN_MF], I[F_XO], I[F_MFO]
-    o_len, o_rv, o_rt, o_ro = I[I_IN_LEN], I[I_RULE_VAR], I[I_RULE_TERM], I[I_RULE_OUT]
-    o_scan, o_sn, o_sk = I[I_SCAN], I[I_SEG_N], I[I_SEG_K]
-    o_mu, o_cut, o_cx = I[W_MU], I[W_CUT], I[W_CX]
-    o_zc, o_zn = I[F_ZERO_CROSS], I[I_ZERO_CROSS_N]
+@numba.njit(cache=True, inline="always")
+def _fuzzify(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> None:  # noqa: E741
+    """Step 1: the membership of each input in each of its terms (np.interp per term), into W[mu]."""
+    n_vars, n_u, n_t = I[N_VARS], I[N_U], I[N_T]
+    o_u, o_mf, o_len, o_mu = I[F_IN_U], I[F_IN_MF], I[I_IN_LEN], I[W_MU]
     for v in range(n_vars):  # fuzzify (clip to the universe first), np.interp per term on one bracket
         nv = I[o_len + v]
         ou = o_u + v * n_u
@@ -102,6 +95,13 @@ def evaluate_row(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> float:  # noqa:
                     fp = omf + t * n_u + lo
                     slope = (F[fp + 1] - F[fp]) / (F[ou + lo + 1] - F[ou + lo])
                     W[o_mu + v * n_t + t] = slope * (xv - F[ou + lo]) + F[fp]
+
+
+@numba.njit(cache=True, inline="always")
+def _fire_rules(I: np.ndarray, W: np.ndarray) -> None:  # noqa: E741
+    """Step 2: each output term's cut, the max over its rules of the min over their antecedents, into W[cut]."""
+    n_t, k_out = I[N_T], I[K_OUT]
+    o_rv, o_rt, o_ro, o_mu, o_cut = I[I_RULE_VAR], I[I_RULE_TERM], I[I_RULE_OUT], I[W_MU], I[W_CUT]
     for k in range(k_out):
         W[o_cut + k] = -1.0  # no rule concludes it (yet)
     width = I[WIDTH]
@@ -114,6 +114,15 @@ def evaluate_row(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> float:  # noqa:
             s = min(s, W[o_mu + var * n_t + I[o_rt + q * width + j]])
         k = I[o_ro + q]
         W[o_cut + k] = max(W[o_cut + k], s)
+
+
+@numba.njit(cache=True, inline="always")
+def _crossings(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> tuple[int, int, int]:  # noqa: E741
+    """Step 3: where each cut output term crosses its cut, sorted into W[cx]; (count, first, last universe point
+    of the stretch where some term with a positive cut is non-zero; last < 0: none)."""
+    k_out, m = I[K_OUT], I[M]
+    o_xo, o_mfo, o_scan, o_cut, o_cx = I[F_XO], I[F_MFO], I[I_SCAN], I[W_CUT], I[W_CX]
+    o_zc, o_zn = I[F_ZERO_CROSS], I[I_ZERO_CROSS_N]
     nc = 0
     i0, i1 = m, -1  # the stretch where some term with a positive cut is non-zero
     for k in range(k_out):  # where each term crosses its cut (_interp_universe_fast)
@@ -146,8 +155,15 @@ def evaluate_row(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> float:  # noqa:
                 W[o_cx + j] = p
                 nc += 1
             a0 = a1
-    if i1 < 0:
-        return 0.0  # no term has a positive cut: every piece is 0 (skfuzzy: 0 / eps)
+    return nc, i0, i1
+
+
+@numba.njit(cache=True, inline="always")
+def _centroid(F: np.ndarray, I: np.ndarray, W: np.ndarray, nc: int, i0: int, i1: int) -> float:  # noqa: E741, C901
+    """Step 4: the centroid of the aggregated output (skfuzzy's pieces) over the universe and the crossings."""
+    k_out, m = I[K_OUT], I[M]
+    o_xo, o_mfo, o_scan, o_sn, o_sk = I[F_XO], I[F_MFO], I[I_SCAN], I[I_SEG_N], I[I_SEG_K]
+    o_cut, o_cx = I[W_CUT], I[W_CX]
     # walk the union of the universe and the crossings in order (np.union1d), aggregating max_k min(cut_k, mf_k)
     # at each point (np.interp within its universe segment) and summing skfuzzy's centroid pieces
     o_y = o_cx + k_out * m  # aggregated membership at the universe points i0..i1: max_k min(cut_k, mf_k)
@@ -197,6 +213,20 @@ def evaluate_row(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> float:  # noqa:
         px, py = xi, y
         npts += 1
     return sma / max(sa, _EPS)
+
+
+@numba.njit(cache=True)
+def evaluate_row(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> float:  # noqa: E741
+    """The crisp output for the inputs in W[:MAX_INPUTS] (in `in_names` order); see the module docstring for the
+    steps. Tables: F (float) and I (int, header first) as packed by CompiledFis; the rest of W is workspace.
+    scan[k] = the first and one-past-last universe point where output term k can be non-zero or cross a level
+    (its support and one point either side); seg_k[i, :seg_n[i]] = the output terms non-zero at point i or i + 1."""
+    _fuzzify(F, I, W)
+    _fire_rules(I, W)
+    nc, i0, i1 = _crossings(F, I, W)
+    if i1 < 0:
+        return 0.0  # no term has a positive cut: every piece is 0 (skfuzzy: 0 / eps)
+    return _centroid(F, I, W, nc, i0, i1)
 
 
 @numba.njit(cache=True)

@@ -3,24 +3,22 @@ learned gait beside the tripod gait and random feasible controls (Fig. 5.17), th
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from legbots_cli.gait.feasible import feasible_count  # noqa: E402
-from legbots_cli.report import rank_tests as rt  # noqa: E402
-from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.figures import save_png  # noqa: E402
-from legbots_cli.report.paper import paper_values as _paper_values  # noqa: E402
-from legbots_cli.report.stats import CI_TEXT, fmt_ci, median_ci  # noqa: E402
-from legbots_cli.report.tables import md_table  # noqa: E402
-from legbots_cli.report.verdicts import combine, exact, trend, two_sample  # noqa: E402
+from legbots_cli.gait.feasible import feasible_count
+from legbots_cli.report import rank_tests as rt
+from legbots_cli.report.base import Finding, RunData, Section
+from legbots_cli.report.figures import save_png
+from legbots_cli.report.paper import paper_values as _paper_values
+from legbots_cli.report.stats import CI_TEXT, fmt_ci, median_ci
+from legbots_cli.report.tables import md_table
+from legbots_cli.report.verdicts import combine, exact, trend, two_sample
 
 SEED = "003_0efb416e21d204ad.txt"
 SNAPSHOTS = (0, 10, 100, 1000, 10000, 150000)
@@ -367,14 +365,27 @@ def walk_table(eps: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def build(run: RunData, out: Path) -> Section:
-    out.mkdir(parents=True, exist_ok=True)
-    paper = paper_values()
-    md: list[str] = [f"Reproduced from {run.provenance()}.", ""]
-    findings: list[Finding] = [finding_feasible(paper)]
-    summary: list[str] = []
+@dataclass
+class _Page:
+    """The report page as it is built, section after section."""
+
+    md: list[str]
+    findings: list[Finding]
+    summary: list[str] = field(default_factory=list)
+
+
+def _units(eps: pd.DataFrame) -> pd.DataFrame:
+    """One row per learning unit (selection, fault, iterations, replicate), in report order."""
+    if not len(eps):
+        return pd.DataFrame()
+    cols = ["unit_id", "selection", "fault", "iterations", "replicate"]
+    return eps.drop_duplicates("unit_id")[cols].sort_values(["fault", "selection", "replicate"])
+
+
+def _feasible_section(page: _Page, paper: dict) -> None:
+    """The feasible state-action set (thesis 5.2) against the thesis's count."""
     n_feas, fp = feasible_count(), paper["feasible_pairs"]
-    md += [
+    page.md += [
         "## Feasible state-action set (thesis 5.2)",
         "",
         f"Derived from the positive-cycling rule: **{n_feas}** of 729² = {729**2} pairs "
@@ -382,40 +393,30 @@ def build(run: RunData, out: Path) -> Section:
         "",
     ]
 
-    eps = run.table("episodes") if run.has_table("episodes") else pd.DataFrame()
-    learning = run.table("learning") if run.has_table("learning") else pd.DataFrame()
-    units = (
-        eps.drop_duplicates("unit_id")[["unit_id", "selection", "fault", "iterations", "replicate"]].sort_values(
-            ["fault", "selection", "replicate"]
-        )
-        if len(eps)
-        else pd.DataFrame()
-    )
-    faults = sorted(set(units["fault"]), key=lambda f: (f != "none", f)) if len(units) else []
 
+def _random_snapshots_section(page: _Page, run: RunData, units: pd.DataFrame, out: Path) -> None:
+    """Q-matrix snapshots of one random-selection run (Figs. 5.12-5.14)."""
     rnd = units[(units["selection"] == "random") & (units["fault"] == "none")] if len(units) else units
-    if len(rnd):
-        u = rnd.iloc[0]
-        its = [it for it in SNAPSHOTS if it <= int(u["iterations"])]
-        name = _heatmaps(
-            run,
-            u["unit_id"],
-            f"Q matrix, random action selection (Figs. 5.12-5.14), unit "
-            f"{u['unit_id'][:8]} (replicate {u['replicate']})",
-            out,
-            "q_random_snapshots.png",
-            its,
-        )
-        if name:
-            md += [
-                "## Q matrix with random action selection (Figs. 5.12-5.14)",
-                "",
-                "Snapshots of one run (the lowest replicate). Not a finding: the number of updated pairs can only "
-                "grow with the iterations, so 'random selection fills Q progressively' holds by construction.",
-                "",
-                f"![]({name})",
-                "",
-            ]
+    if not len(rnd):
+        return
+    u = rnd.iloc[0]
+    its = [it for it in SNAPSHOTS if it <= int(u["iterations"])]
+    title = f"Q matrix, random action selection (Figs. 5.12-5.14), unit {u['unit_id'][:8]} (replicate {u['replicate']})"
+    name = _heatmaps(run, u["unit_id"], title, out, "q_random_snapshots.png", its)
+    if name:
+        page.md += [
+            "## Q matrix with random action selection (Figs. 5.12-5.14)",
+            "",
+            "Snapshots of one run (the lowest replicate). Not a finding: the number of updated pairs can only "
+            "grow with the iterations, so 'random selection fills Q progressively' holds by construction.",
+            "",
+            f"![]({name})",
+            "",
+        ]
+
+
+def _final_q_sections(page: _Page, run: RunData, units: pd.DataFrame, faults: list[str], out: Path) -> None:
+    """Q after learning per selection, one run per fault condition (Fig. 5.16)."""
     sels = [*EPS_SELECTIONS, *sorted(set(units["selection"]) - set(EPS_SELECTIONS) - {"random"})] if len(units) else []
     for sel in sels:
         items = []
@@ -423,16 +424,11 @@ def build(run: RunData, out: Path) -> Section:
             rows = units[(units["selection"] == sel) & (units["fault"] == flt)]
             if len(rows):
                 u = rows.iloc[0]
-                items.append(
-                    (
-                        u["unit_id"],
-                        int(u["iterations"]),
-                        f"fault {flt}, unit {u['unit_id'][:8]} (replicate {u['replicate']})",
-                    )
-                )
+                label = f"fault {flt}, unit {u['unit_id'][:8]} (replicate {u['replicate']})"
+                items.append((u["unit_id"], int(u["iterations"]), label))
         name = _final_with_mask(run, items, f"{sel} (Fig. 5.16)", out, f"q_{sel}.png") if items else None
         if name:
-            md += [
+            page.md += [
                 f"## Q after learning, {sel} (Fig. 5.16)",
                 "",
                 "One run per fault condition (the lowest replicate)"
@@ -442,92 +438,125 @@ def build(run: RunData, out: Path) -> Section:
                 "",
             ]
 
-    if len(learning):
-        md += ["## Q filling trend (Fig. 5.15)", "", f"![]({_trend(learning, out, run.provenance())})", ""]
-        last = learning.sort_values("iteration").groupby("unit_id").tail(1)
-        rows = [
-            {
-                "selection": sel,
-                "fault": flt,
-                "runs": len(g),
-                "explored feasible pairs at the end (%)": fmt_ci(*median_ci(g["explored_fraction"] * 100)),
-            }
-            for (sel, flt), g in last.groupby(["selection", "fault"], sort=True)
-        ]
-        md += [f"Median over runs with a {CI_TEXT}.", "", md_table(pd.DataFrame(rows))]
-        summary.append("Explored feasible pairs at the end of learning (%):\n\n" + md_table(pd.DataFrame(rows)))
-        f = finding_epsilon_wider(last, paper)
+
+def _trend_section(page: _Page, run: RunData, learning: pd.DataFrame, paper: dict, out: Path) -> None:
+    """The Q filling trend (Fig. 5.15) and the explored share at the end of learning."""
+    if not len(learning):
+        return
+    page.md += ["## Q filling trend (Fig. 5.15)", "", f"![]({_trend(learning, out, run.provenance())})", ""]
+    last = learning.sort_values("iteration").groupby("unit_id").tail(1)
+    rows = [
+        {
+            "selection": sel,
+            "fault": flt,
+            "runs": len(g),
+            "explored feasible pairs at the end (%)": fmt_ci(*median_ci(g["explored_fraction"] * 100)),
+        }
+        for (sel, flt), g in last.groupby(["selection", "fault"], sort=True)
+    ]
+    page.md += [f"Median over runs with a {CI_TEXT}.", "", md_table(pd.DataFrame(rows))]
+    page.summary.append("Explored feasible pairs at the end of learning (%):\n\n" + md_table(pd.DataFrame(rows)))
+    f = finding_epsilon_wider(last, paper)
+    if f is not None:
+        page.findings.append(f)
+
+
+def _walks_section(page: _Page, eps: pd.DataFrame, faults: list[str], paper: dict) -> None:
+    """The learned gaits walked (Fig. 5.17) beside the tripod baseline and random feasible controls."""
+    if not len(eps):
+        return
+    wt = walk_table(eps)
+    page.md += [
+        "## The learned gait walked on the dynamic model (Fig. 5.17), beside the tripod gait and random "
+        "feasible controls",
+        "",
+        "Each walk is one continuous PyBullet run from s0 (no resets); distance and drift after the whole walk. "
+        f"Medians over walks with a {CI_TEXT}. The control is a uniformly random feasible policy walked the "
+        f"same way. {CRITERIA_TEXT[0].upper() + CRITERIA_TEXT[1:]}."
+        + (" The faulty robot's rows (fault leg2_limp) are beside the healthy one's." if len(faults) > 1 else ""),
+        "",
+        md_table(wt),
+        "",
+        "The 3-state tripod baseline against the same criteria:",
+        "",
+        *tripod_lines(eps),
+        "",
+    ]
+    cols = ["fault", "gait", "selection", "walks", "distance_x_m", "max_tilt_rad", "falls", "walk straight"]
+    page.summary.append(
+        "Learned gaits beside the tripod gait and random feasible controls (medians):\n\n" + md_table(wt[cols])
+    )
+    for healthy in (True, False):
+        f = finding_walks(eps, healthy, paper["claims"]["learned_walks_x" if healthy else "fault_tolerant"])
         if f is not None:
-            findings.append(f)
+            page.findings.append(f)
 
-    if len(eps):
-        wt = walk_table(eps)
-        md += [
-            "## The learned gait walked on the dynamic model (Fig. 5.17), beside the tripod gait and random "
-            "feasible controls",
-            "",
-            "Each walk is one continuous PyBullet run from s0 (no resets); distance and drift after the whole walk. "
-            f"Medians over walks with a {CI_TEXT}. The control is a uniformly random feasible policy walked the "
-            f"same way. {CRITERIA_TEXT[0].upper() + CRITERIA_TEXT[1:]}."
-            + (" The faulty robot's rows (fault leg2_limp) are beside the healthy one's." if len(faults) > 1 else ""),
-            "",
-            md_table(wt),
-            "",
-            "The 3-state tripod baseline against the same criteria:",
-            "",
-            *tripod_lines(eps),
-            "",
-        ]
-        summary.append(
-            "Learned gaits beside the tripod gait and random feasible controls (medians):\n\n"
-            + md_table(
-                wt[["fault", "gait", "selection", "walks", "distance_x_m", "max_tilt_rad", "falls", "walk straight"]]
-            )
+
+def _bench_rows(bench: pd.DataFrame, t52: dict) -> list[dict]:
+    """The reward benchmark's rows beside the thesis's Table 5.2 columns."""
+    rows = []
+    for r in bench.itertuples():
+        pv = t52[r.reward]
+        speedup = getattr(r, "speedup_vs_skfuzzy", np.nan)
+        rows.append(
+            {
+                "reward": r.reward,
+                "implementation": r.implementation,
+                "ms per evaluation (here)": f"{r.ms_per_eval:.5f}",
+                "thesis ms (per-1000 column)": pv["s_per_1000"],
+                "thesis ms (single column)": pv["ms_single"],
+                "speed-up vs scikit-fuzzy": "" if pd.isna(speedup) else f"{speedup:.0f}x",
+            }
         )
-        for healthy in (True, False):
-            f = finding_walks(eps, healthy, paper["claims"]["learned_walks_x" if healthy else "fault_tolerant"])
-            if f is not None:
-                findings.append(f)
+    return rows
 
+
+def _table52_section(page: _Page, paper: dict, out: Path) -> None:
+    """Table 5.2: time per reward evaluation, from the reward benchmark's CSV (with its commit and date)."""
     t52 = paper["table_5_2"]
-    md += ["## Table 5.2 - time per reward evaluation", ""]
+    page.md += ["## Table 5.2 - time per reward evaluation", ""]
     found = _bench_table(out)
     if found is None:
-        md += ["No benchmark table found (run `legbots bench rewards`, which writes reports/bench/rewards.csv).", ""]
-    else:
-        bench, path = found
-        commit = str(bench["commit"].iloc[0]) if "commit" in bench.columns else "not recorded"
-        date = str(bench["date_utc"].iloc[0]) if "date_utc" in bench.columns else "date not recorded"
-        dirty = " (uncommitted changes)" if "dirty" in bench.columns and bool(bench["dirty"].iloc[0]) else ""
-        rows = []
-        for r in bench.itertuples():
-            pv = t52[r.reward]
-            rows.append(
-                {
-                    "reward": r.reward,
-                    "implementation": r.implementation,
-                    "ms per evaluation (here)": f"{r.ms_per_eval:.5f}",
-                    "thesis ms (per-1000 column)": pv["s_per_1000"],
-                    "thesis ms (single column)": pv["ms_single"],
-                    "speed-up vs scikit-fuzzy": ""
-                    if pd.isna(getattr(r, "speedup_vs_skfuzzy", np.nan))
-                    else f"{r.speedup_vs_skfuzzy:.0f}x",
-                }
-            )
-        md += [
-            f"From the benchmark run `legbots bench rewards` at commit `{commit}`{dirty}, {date} (file "
-            f"`{path}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
-            f"from this learning run. Thesis: {t52['source']} ({t52['note']}).",
+        page.md += [
+            "No benchmark table found (run `legbots bench rewards`, which writes reports/bench/rewards.csv).",
             "",
-            md_table(pd.DataFrame(rows)),
         ]
-        f = finding_lambda_faster(bench, paper)
-        if f is not None:
-            findings.append(f)
+        return
+    bench, path = found
+    commit = str(bench["commit"].iloc[0]) if "commit" in bench.columns else "not recorded"
+    date = str(bench["date_utc"].iloc[0]) if "date_utc" in bench.columns else "date not recorded"
+    dirty = " (uncommitted changes)" if "dirty" in bench.columns and bool(bench["dirty"].iloc[0]) else ""
+    page.md += [
+        f"From the benchmark run `legbots bench rewards` at commit `{commit}`{dirty}, {date} (file "
+        f"`{path}`, {bench['cpus'].iloc[0] if 'cpus' in bench.columns else '?'} CPUs); not "
+        f"from this learning run. Thesis: {t52['source']} ({t52['note']}).",
+        "",
+        md_table(pd.DataFrame(_bench_rows(bench, t52))),
+    ]
+    f = finding_lambda_faster(bench, paper)
+    if f is not None:
+        page.findings.append(f)
+
+
+def build(run: RunData, out: Path) -> Section:
+    """The hexapod gait-learning report: feasible set, Q matrices, filling trend, walks, Table 5.2."""
+    out.mkdir(parents=True, exist_ok=True)
+    paper = paper_values()
+    page = _Page(md=[f"Reproduced from {run.provenance()}.", ""], findings=[finding_feasible(paper)])
+    _feasible_section(page, paper)
+    eps = run.table("episodes") if run.has_table("episodes") else pd.DataFrame()
+    learning = run.table("learning") if run.has_table("learning") else pd.DataFrame()
+    units = _units(eps)
+    faults = sorted(set(units["fault"]), key=lambda f: (f != "none", f)) if len(units) else []
+    _random_snapshots_section(page, run, units, out)
+    _final_q_sections(page, run, units, faults, out)
+    _trend_section(page, run, learning, paper, out)
+    _walks_section(page, eps, faults, paper)
+    _table52_section(page, paper, out)
     return Section(
         title=run.config.get("title", "Hexapod gait learning"),
-        markdown="\n".join(md) + "\n",
+        markdown="\n".join(page.md) + "\n",
         assumptions=_assumptions(run),
-        findings=findings,
-        summary="\n".join(summary),
+        findings=page.findings,
+        summary="\n".join(page.summary),
     )

@@ -6,24 +6,20 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from legbots_cli.report import rank_tests as rt  # noqa: E402
-from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.figures import save_png  # noqa: E402
-from legbots_cli.report.paper import paper_values as _paper_values  # noqa: E402
-from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
-from legbots_cli.report.tables import md_table  # noqa: E402
-from legbots_cli.report.verdicts import combine, exact, interval, two_sample  # noqa: E402
-from legbots_cli.robots.hexapod.fit_table51 import FIT_FILE, load_fit, residual_table  # noqa: E402
-from legbots_cli.robots.hexapod.geometry import load_geometry  # noqa: E402
-from legbots_cli.robots.hexapod.kinematics import leg_fk, leg_to_world  # noqa: E402
+from legbots_cli.report import rank_tests as rt
+from legbots_cli.report.base import Finding, RunData, Section
+from legbots_cli.report.figures import save_png
+from legbots_cli.report.paper import paper_values as _paper_values
+from legbots_cli.report.stats import fmt_ci, median_ci
+from legbots_cli.report.tables import md_table
+from legbots_cli.report.verdicts import combine, exact, interval, two_sample
+from legbots_cli.robots.hexapod.fit_table51 import FIT_FILE, load_fit, residual_table
+from legbots_cli.robots.hexapod.geometry import load_geometry
+from legbots_cli.robots.hexapod.kinematics import leg_fk, leg_to_world
 
 SEED: str = "003_0efb416e21d204ad.txt"
 TABLE51_TOL_RAD: float = 1e-3  # the bar for "reproduced"

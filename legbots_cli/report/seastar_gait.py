@@ -6,25 +6,22 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
-from legbots_cli.report.verdicts import CONTRADICTED, HELD, Verdict  # noqa: E402
-from legbots_cli.robots.seastar.gait import (  # noqa: E402
+from legbots_cli.report.base import Finding, RunData, Section
+from legbots_cli.report.figures import save_png
+from legbots_cli.report.stats import fmt_ci, median_ci
+from legbots_cli.report.verdicts import CONTRADICTED, HELD, Verdict
+from legbots_cli.robots.seastar.gait import (
     duty_factor,
     gait_count,
     max_speed_m_s,
     max_turn_rad_s,
     schedule,
 )
-from legbots_cli.robots.seastar.geometry import GEOMETRY_PATH, N_LEGS, load_geometry  # noqa: E402
+from legbots_cli.robots.seastar.geometry import GEOMETRY_PATH, N_LEGS, load_geometry
 
 SEED: str = "000_c9ea17c6a866ab49.txt"
 MIN_FEET: int = 3  # the paper's stability rule: at least 3 feet on the ground at every time step
@@ -87,8 +84,7 @@ def gait_diagram(
     axes[-1, 0].set_xlabel("time in the last two cycles (s)")
     fig.suptitle("Measured foot contacts: black = stance (foot on the ground), white = swing", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_png(fig, path)
     return shown
 
 
@@ -117,8 +113,7 @@ def schedule_figure(names: tuple[str, ...], path: Path) -> None:
     bx.set_xlabel("phase of the cycle")
     bx.set_xlim(0, 1)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_png(fig, path)
 
 
 def contact_count_figure(steps: pd.DataFrame, eps: pd.DataFrame, path: Path) -> None:
@@ -135,8 +130,7 @@ def contact_count_figure(steps: pd.DataFrame, eps: pd.DataFrame, path: Path) -> 
     ax.legend(fontsize=6, ncol=4, loc="lower right")
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_png(fig, path)
 
 
 def command_figure(eps: pd.DataFrame, path: Path) -> None:
@@ -156,8 +150,7 @@ def command_figure(eps: pd.DataFrame, path: Path) -> None:
     a.legend(fontsize=6)
     fig.suptitle("Speed and turn rate against the command (steady cycles, every unit)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_png(fig, path)
 
 
 def motion_table(eps: pd.DataFrame) -> pd.DataFrame:

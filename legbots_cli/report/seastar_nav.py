@@ -10,20 +10,17 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from legbots_cli.behaviors.seastar import oa_partitions, ts_partitions  # noqa: E402
-from legbots_cli.config.arena import load_arena  # noqa: E402
-from legbots_cli.learning.fuzzy_q import FQLSystem  # noqa: E402
-from legbots_cli.report.base import Finding, RunData, Section  # noqa: E402
-from legbots_cli.report.figures import draw_arena  # noqa: E402
-from legbots_cli.report.rank_tests import paired_less  # noqa: E402
-from legbots_cli.report.seastar_learning import (  # noqa: E402
+from legbots_cli.behaviors.seastar import oa_partitions, ts_partitions
+from legbots_cli.config.arena import load_arena
+from legbots_cli.learning.fuzzy_q import FQLSystem
+from legbots_cli.report.base import Finding, RunData, Section
+from legbots_cli.report.figures import draw_arena, save_png
+from legbots_cli.report.rank_tests import paired_less
+from legbots_cli.report.seastar_learning import (
     WINDOW,
     Claim,
     comparison_claim,
@@ -31,10 +28,9 @@ from legbots_cli.report.seastar_learning import (  # noqa: E402
     etc_by_arm,
     learning_claim,
 )
-from legbots_cli.report.stats import fmt_ci, median_ci  # noqa: E402
-from legbots_cli.report.verdicts import decide  # noqa: E402
+from legbots_cli.report.stats import fmt_ci, median_ci
+from legbots_cli.report.verdicts import decide
 
-PNG_META = {"Software": None}  # no version string in the PNGs, so rebuilt reports diff cleanly
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
 CLAIM_SOURCE = (
     "seed 000_c9ea17c6a866ab49.txt (Prihastono et al. 2012), Conclusion: \"the use of hybrid "
@@ -48,12 +44,6 @@ COLOURS = {
     "moving": "tab:purple",
     "none": "tab:gray",
 }
-
-
-def _save(fig: plt.Figure, path: Path) -> None:
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, metadata=PNG_META)
-    plt.close(fig)
 
 
 def _params(run: RunData) -> dict[str, Any]:
@@ -125,7 +115,8 @@ def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path, li
     if banded:
         title += " with 95 % distribution-free intervals of the median"
     fig.suptitle(title, fontsize=10)
-    _save(fig, out / "learning_curves.png")
+    fig.tight_layout()
+    save_png(fig, out / "learning_curves.png")
     return "learning_curves.png"
 
 
@@ -176,7 +167,8 @@ def trajectories(
         ax.set_title(f"{lab}, replicate {rep}", fontsize=8)
         ax.legend(fontsize=6, loc="lower right")
     fig.suptitle(title, fontsize=9)
-    _save(fig, out / name)
+    fig.tight_layout()
+    save_png(fig, out / name)
 
 
 def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[str, Any], out: Path) -> list[str]:
@@ -223,7 +215,8 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
             fontsize=9,
         )
         name = f"rules_{beh}.png"
-        _save(fig, out / name)
+        fig.tight_layout()
+        save_png(fig, out / name)
         names.append(name)
     return names
 

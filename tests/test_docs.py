@@ -1,0 +1,82 @@
+"""ARCHITECTURE.md and CONTRIBUTING.md stay true: the entry points, rooms and files they name exist."""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+ARCH = (ROOT / "ARCHITECTURE.md").read_text(encoding="utf-8")
+CONTRIB = (ROOT / "CONTRIBUTING.md").read_text(encoding="utf-8")
+PKG = ROOT / "legbots_cli"
+
+PATH = re.compile(r"`(/?[\w.<>-]+/[\w./<>*-]*)`")  # a backticked token with a folder in it
+SUFFIX = re.compile(r"\.(py|md|yaml|json|toml|csv|urdf|parquet)$")  # ... naming a file
+GENERATED = ("legbots_cli/_data/", "reports/quick/")  # made by an install or a quick run, not in the checkout
+
+
+def _entry_points() -> dict[str, str]:
+    """The `legbots.plugins` entry points of pyproject.toml."""
+    meta = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    return dict(meta["project"]["entry-points"]["legbots.plugins"])
+
+
+def test_architecture_lists_every_plugin_entry_point_and_no_other() -> None:
+    """The registry section's entry-point block is pyproject's, name for name."""
+    block = ARCH.split('[project.entry-points."legbots.plugins"]', 1)[1].split("\n\n", 1)[0]
+    listed = dict(re.findall(r"^\s+(\w+) = \"([\w.:]+)\"", block, flags=re.M))
+    assert listed == _entry_points()
+
+
+def _rooms() -> list[str]:
+    """Every module or package named in the first column of ARCHITECTURE.md's rooms table."""
+    table = ARCH.split("## Rooms, top to bottom", 1)[1].split("\n\n## ", 1)[0]
+    rows = [line for line in table.splitlines() if line.startswith("| `")]
+    return [name.strip("/") for row in rows for name in re.findall(r"`([\w/]+)`", row.split("|")[1])]
+
+
+@pytest.mark.parametrize("room", _rooms())
+def test_every_room_in_architecture_exists(room: str) -> None:
+    """A room of the table is a package or a module of legbots_cli."""
+    assert (PKG / room).is_dir() or (PKG / f"{room}.py").is_file(), room
+
+
+def test_the_rooms_table_is_the_layer_test() -> None:
+    """The rooms table and tests/test_architecture.py's LAYERS name the same rooms."""
+    from tests.test_architecture import LAYERS
+
+    layered = {room for line in LAYERS for room in line} - {"legbots_cli"}  # the package itself: no row
+    assert set(_rooms()) == layered
+
+
+def _rooted(path: str) -> bool:
+    """The path starts at a folder of the checkout or of the package (not at one named by the sentence)."""
+    head = path.split("/", 1)[0]
+    return (ROOT / head).is_dir() or (PKG / head).is_dir()
+
+
+def _cited(text: str) -> list[str]:
+    """The file and folder paths a document cites in backticks (`<name>` placeholders kept)."""
+    found = {m.group(1) for m in PATH.finditer(text)}
+    return sorted(p for p in found if p.startswith("/") or (_rooted(p) and (p.endswith("/") or SUFFIX.search(p))))
+
+
+CITED = [(d, p) for d, t in (("ARCHITECTURE.md", ARCH), ("CONTRIBUTING.md", CONTRIB)) for p in _cited(t)]
+
+
+@pytest.mark.parametrize(("doc", "path"), CITED)
+def test_every_file_a_doc_cites_exists(doc: str, path: str) -> None:
+    """A path cited in the docs exists in the checkout (`<name>` parts match anything); none is machine-absolute."""
+    assert not path.startswith("/"), f"{doc} cites {path}, a path outside the checkout"
+    if path.startswith(GENERATED):
+        return
+    pattern = re.sub(r"<[^>]+>", "*", path).rstrip("/")
+    assert list(ROOT.glob(pattern)) or list(PKG.glob(pattern)), f"{doc} cites {path}"
+
+
+def test_the_docs_cite_files() -> None:
+    """The path check has something to check (a changed pattern that matches nothing would pass vacuously)."""
+    assert len(CITED) > 20
