@@ -5,6 +5,8 @@ from __future__ import annotations
 import os
 import signal
 import threading
+from collections.abc import Callable
+from contextlib import AbstractContextManager
 from pathlib import Path
 
 import typer
@@ -18,21 +20,21 @@ from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
+from legbots_cli.execution.executors import RayCluster
 from legbots_cli.execution.pool import WorkerPool
 
 
-def _run_all_on_one_pool(
+def _stream_all(
     files: list[Path],
     out: Path,
     profile: str,
-    workers: int,
-    tasks: list[str],
+    runner_of: Callable[[], AbstractContextManager[runner.JobRunner]],
     reports: Path,
     built: dict[Path, Path],
-    max_memory: float | None = None,
 ) -> list[Path]:
-    """Every experiment's units as one stream on one warm pool (runner.run_experiments); each run's report is
-    built in this process as soon as the run is sealed, while the workers go on with the next units (`built`:
+    """Every experiment's units as one stream on one job runner (runner.run_experiments: a warm pool, or a Ray
+    cluster); each run's report is built in this process as soon as the run is sealed, while the workers go on with
+    the next units (`built`:
     run -> report; a report that fails here is left to do_report, which raises its error). Exit 3 after all the
     experiments ran if a unit failed."""
     if threading.current_thread() is threading.main_thread():
@@ -53,7 +55,7 @@ def _run_all_on_one_pool(
 
     names = ", ".join(f.stem for f in files)
     console.note(f"== {len(files)} experiments ({profile} profile), units queued in this order: {names}")
-    with WorkerPool(workers, tasks, max_memory_mb=max_memory) as pool:  # one warm pool; killed on any exception
+    with runner_of() as pool:  # one warm pool (or cluster connection); killed on any exception
         outcomes = runner.run_experiments(
             [str(f) for f in files],
             out,
@@ -83,6 +85,10 @@ def reproduce(
     only: list[str] = typer.Option([], "--only", help="Run only these experiments (names)."),
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
     max_memory: float | None = MAX_MEMORY,
+    executor: str = typer.Option("pool", "--executor", help="pool (this machine's cores) or ray (a Ray cluster)."),
+    ray_address: str | None = typer.Option(
+        None, "--ray-address", help="Ray cluster address for --executor ray (e.g. auto: the local `ray start --head`)."
+    ),
 ) -> None:
     """Reproduce the papers' results: the reward benchmark, every experiment, then `legbots report` (paper
     profile: reports/ and the README's results block; quick profile: reports/quick/, the committed reports
@@ -90,6 +96,10 @@ def reproduce(
     built as soon as its run is complete."""
     if profile not in ("paper", "quick"):
         raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
+    if executor not in ("pool", "ray"):
+        raise ConfigError(f"unknown executor {executor!r}; use pool or ray", field="--executor")
+    if executor == "ray" and max_memory is not None:
+        raise ConfigError("--max-memory needs the pool executor, not ray", field="--max-memory")
     if max_memory is not None:
         from legbots_cli.execution.memory import check_cap
 
@@ -117,8 +127,12 @@ def reproduce(
             console.note(f"reward benchmark unavailable: {e}")
     runs = []
     built: dict[Path, Path] = {}
-    if workers > 1:
-        runs = _run_all_on_one_pool(files, out, profile, workers, tasks, reports, built, max_memory)
+    if executor == "ray":
+        runs = _stream_all(files, out, profile, lambda: RayCluster(ray_address), reports, built)
+    elif workers > 1:
+        runs = _stream_all(
+            files, out, profile, lambda: WorkerPool(workers, tasks, max_memory_mb=max_memory), reports, built
+        )
     else:
         for f in files:
             console.note(f"== {f.stem} ({profile} profile)")

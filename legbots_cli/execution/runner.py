@@ -8,7 +8,7 @@ from collections.abc import Callable, Iterator
 from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, Protocol
 
 from legbots_cli.config.confine import confined, is_safe_name
 from legbots_cli.config.errors import ConfigError
@@ -368,10 +368,22 @@ def _run(
     return outcome
 
 
+class JobRunner(Protocol):
+    """What runs a stream of jobs: the warm `WorkerPool`, or `executors.RayCluster` on a cluster."""
+
+    workers: int
+
+    def run_jobs(
+        self, jobs: list[Job], on_episodes: Callable[[int], None], on_note: Callable[[str], None]
+    ) -> Iterator[tuple[Any, dict[str, Any]]]: ...
+
+    def kill(self, force: bool = False) -> None: ...
+
+
 def run_experiments(
     paths: list[str | Path],
     out: Path,
-    pool: WorkerPool,
+    pool: JobRunner,
     *,
     profile: Literal["paper", "quick"] = "paper",
     progress: Progress | None = None,
@@ -392,7 +404,8 @@ def run_experiments(
         for p in paths:
             exp = load_experiment(p, profile=profile)
             check_writable(out)
-            inv, exe = Invocation(p, profile), Execution(pool.workers, "pool", pool=pool)
+            kind: Executor = "pool" if isinstance(pool, WorkerPool) else "ray"
+            inv, exe = Invocation(p, profile), Execution(pool.workers, kind)
             actives.append(_begin(exp, None, inv, exe, out, None, held))
         progress.start(sum(len(a.units) for a in actives), sum(sum(a.eps.values()) for a in actives), 0, 0)
         outcomes: dict[int, RunOutcome] = {}
