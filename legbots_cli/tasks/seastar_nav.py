@@ -32,6 +32,10 @@ turning away from the side whose IR reads more at `escape_turn`); no behaviour i
 An episode's reward is the sum of the eq. (8) and (9) rewards over all its iterations, learned from or not (a
 performance measure that does not depend on how often the coordinator let a behaviour learn).  A collision is a
 contact onset: a wall or obstacle touching the robot that did not touch it at the previous sensor sample.
+The episode is a typed state, `NavEpisode`, made by `reset` and advanced one FQL iteration at a time by `step`
+(sense stop, `decide`: behaviours, coordination, credit; `act`: command, physics, sensing, rewards (8)-(9), end of
+the episode; `learn`: the FQL updates; the step row; the stall rule).  The Gymnasium environment
+`legbots/SeaStarLight-v0` (envs/seastar_light.py) runs the same `reset` and `act` with its agent's command.
 """
 
 from __future__ import annotations
@@ -39,7 +43,8 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from typing import Any
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -49,6 +54,7 @@ from legbots_cli.behaviors.seastar import (
     Coordinated,
     FQLBehavior,
     OASettings,
+    Proposal,
     SeaResponse,
     SeaWanderSettings,
     StopSettings,
@@ -72,10 +78,14 @@ from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_upd
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.sim.arena import BuiltArena, build_arena
+from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.light_path import light_position, make_light_carried, place_light
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start
 from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
+
+if TYPE_CHECKING:
+    from legbots_cli.robots.seastar.robot import SeaStar
 
 MONOLITHIC: str = "fql"  # the monolithic learner's name (coordinator: monolithic)
 
@@ -121,29 +131,32 @@ def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
     return out
 
 
-def _robot_api() -> tuple[Any, Any, Any]:
-    """The sea-star robot of the contract (robots/seastar/robot.py): SeaStar, SeaStarCommand, Pose2D."""
-    from legbots_cli.robots.seastar.robot import Pose2D, SeaStar, SeaStarCommand
+def _robot_api() -> tuple[Any, Any]:
+    """The sea-star robot of the contract (robots/seastar/robot.py): SeaStar, SeaStarCommand."""
+    from legbots_cli.robots.seastar.robot import SeaStar, SeaStarCommand
 
-    return SeaStar, SeaStarCommand, Pose2D
+    return SeaStar, SeaStarCommand
 
 
 class Coverage:
     """Cells of a square grid over the arena visited by the body centre."""
 
     def __init__(self, arena: Arena, cell_m: float) -> None:
+        """An empty grid of `cell_m` cells over the arena's floor."""
         self.nx = max(1, math.ceil(arena.size_x_m / cell_m))
         self.ny = max(1, math.ceil(arena.size_y_m / cell_m))
         self.cell = cell_m
         self.seen: set[tuple[int, int]] = set()
 
     def add(self, x: float, y: float) -> None:
+        """Mark the cell holding (x, y) (clamped to the grid) as visited."""
         i = min(self.nx - 1, max(0, int(x / self.cell)))
         j = min(self.ny - 1, max(0, int(y / self.cell)))
         self.seen.add((i, j))
 
     @property
     def fraction(self) -> float:
+        """Share of the grid's cells visited."""
         return len(self.seen) / (self.nx * self.ny)
 
 
@@ -151,7 +164,398 @@ Timer = Callable[[str, float], None]  # (what, seconds) - the bench's hook for F
 
 
 def _no_timer(what: str, seconds: float) -> None:
+    """The default timer: records nothing."""
     return None
+
+
+@dataclass
+class NavEpisode:
+    """The state of one episode of one robot: its scene, the last sensor sample, the stall rule's memory and the
+    running measures of the episode row.  Made by `reset`, advanced by `step` (the task) or `act` (the env)."""
+
+    episode: int  # from 1
+    p: Params
+    arena: Arena
+    world: World
+    built: BuiltArena  # the arena as built; `cur` is it with the light where it is now
+    robot: SeaStar
+    contacts: ContactCounter
+    cover: Coverage
+    fql: dict[str, FQLBehavior]
+    rng: np.random.Generator
+    start: Pose2D
+    t0: float  # world time at the start of the episode, s
+    cur: BuiltArena
+    pose: Pose2D  # body pose at the last sensor sample
+    ir: np.ndarray = field(default_factory=lambda: np.zeros(3))  # last [ir_left, ir_front, ir_right], counts
+    light: np.ndarray = field(default_factory=lambda: np.zeros(2))  # last [light_left, light_right], counts
+    wstate: WanderState = field(default_factory=WanderState)
+    history: list[tuple[float, float]] = field(default_factory=list)  # body (x, y) after each iteration (stall rule)
+    escape_left: int = 0
+    escape_turn: float = 0.0
+    escapes: int = 0
+    it: int = 0  # FQL iterations begun
+    steps: list[dict[str, Any]] = field(default_factory=list)  # one row per completed iteration
+    rewards: dict[str, float] = field(default_factory=lambda: {"avoid": 0.0, "search": 0.0})
+    updates: dict[str, int] = field(default_factory=lambda: {"avoid": 0, "search": 0, MONOLITHIC: 0})
+    success: bool = False
+    finish: str = "timeout"
+    t_reach: float = math.nan
+    path: float = 0.0  # body path length, m
+    min_feet: int = 5
+    below3: int = 0  # physics steps with fewer than 3 feet down
+
+    @property
+    def use_light(self) -> bool:
+        """Whether there is a light (stop and target search take part)."""
+        return self.p.light != "none"
+
+    @property
+    def moving(self) -> bool:
+        """Whether the light moves along the arena's light_path."""
+        return self.p.light == "moving" and self.arena.light_path is not None
+
+    @property
+    def max_iters(self) -> int:
+        """FQL iterations before the timeout."""
+        return int(math.ceil(self.p.timeout_s / self.p.iteration_s))
+
+    @property
+    def t_s(self) -> float:
+        """Episode time, s."""
+        return self.world.t_s - self.t0
+
+
+@dataclass(frozen=True)
+class Decision:
+    """One iteration's command from the behaviours and the coordinator (after the stall rule's override)."""
+
+    out: Coordinated
+    leader: str  # the coordinator's leader, or "escape"
+    props: dict[str, Proposal]
+    differs: bool  # the other coordinator would have sent another command
+    a_oa: float
+    a_ts: float
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What one iteration's walk saw, its eq. (8) and (9) rewards, and whether the episode ended there."""
+
+    max_ir: float  # d_s of eq. (8): the largest IR reading over the samples, counts
+    max_light: float  # d_s of eq. (9): the largest light reading, counts
+    collided: bool  # a new contact with a wall or obstacle
+    min_feet: int  # fewest feet down at any physics step
+    below3: int  # physics steps with fewer than 3 feet down
+    feet: int  # feet down at the end
+    reached: bool  # stop's floor cue fired at a sample
+    r_oa: float
+    r_ts: float
+    ended: bool  # arrival or fall
+
+
+def arrived(ep: NavEpisode) -> bool:
+    """Stop's floor cue (behaviors.seastar.on_target_mat): the body centre within arrive_radius_m of the lamp."""
+    q = ep.robot.pose()
+    s = StopSettings(ep.p.arrive_radius_m)
+    return ep.use_light and on_target_mat((q.x_m, q.y_m), (ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]), s)
+
+
+def sense(ep: NavEpisode, t: float) -> None:
+    """One sensor sample at episode time t: the light moved to its place at t, then IR and light readings (noise
+    drawn from the unit's generator, IR first)."""
+    b = place_light(ep.world, ep.built, ep.arena, *light_position(ep.arena, t)) if ep.moving else ep.built
+    ep.ir = np.asarray(ep.robot.ir_readings(b, ep.rng), dtype=np.float64)
+    ep.light = np.asarray(ep.robot.light_readings(b, ep.rng), dtype=np.float64)
+    ep.cur = b
+
+
+def reset(
+    episode: int, p: Params, arena: Arena, world: World, fql: dict[str, FQLBehavior], rng: np.random.Generator
+) -> NavEpisode:
+    """Rebuild the arena in `world`, put the robot down at its jittered home (3 draws) and take the first sensor
+    sample: the episode at t = 0 (the q-tables in `fql` are kept from the previous episode)."""
+    SeaStar, _ = _robot_api()
+    world.reset()
+    built: BuiltArena = build_arena(world, arena)
+    if p.light == "moving" and arena.light_path is not None:
+        make_light_carried(world, built)
+    start = jittered_start(arena.homes[p.home], p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
+    robot = SeaStar(world, start=Pose2D(start.x_m, start.y_m, start.yaw_rad))
+    contacts = ContactCounter(built.solid)
+    contacts.update(world, robot.body)  # touching at the start is not a collision of this episode
+    contacts.onsets = 0
+    cover = Coverage(arena, p.coverage_cell_m)
+    ep = NavEpisode(episode, p, arena, world, built, robot, contacts, cover, fql, rng, start, world.t_s, built, start)
+    sense(ep, 0.0)
+    ep.pose = robot.pose()
+    cover.add(ep.pose.x_m, ep.pose.y_m)
+    return ep
+
+
+def _responses(
+    ep: NavEpisode, stop_r: SeaResponse, a_oa: float, a_ts: float
+) -> tuple[dict[str, Proposal], list[tuple[str, SeaResponse]]]:
+    """The FQL proposals (epsilon-greedy draws: OA then TS, or the monolithic learner's) and every behaviour's
+    response, highest priority first: stop > OA-FQL > TS-FQL (or the one learner) > wander."""
+    fql, p = ep.fql, ep.p
+    wander_r = wander(ep.wstate, SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s))  # no draw
+    if MONOLITHIC in fql:  # stop > the one learner > wander, the same node hierarchy (issue 20: like-for-like)
+        act = monolithic_activation(a_oa, a_ts)
+        props = {MONOLITHIC: fql[MONOLITHIC].propose(np.concatenate([ep.ir, ep.light]), act, ep.rng)}
+        return props, [("stop", stop_r), (MONOLITHIC, props[MONOLITHIC].response), ("wander", wander_r)]
+    props = {"avoid": fql["avoid"].propose(ep.ir, a_oa, ep.rng)}
+    if "search" in fql:
+        props["search"] = fql["search"].propose(ep.light, a_ts, ep.rng)
+    ordered = [
+        ("stop", stop_r),
+        ("avoid", props["avoid"].response),
+        ("search", props["search"].response if "search" in props else SEA_INACTIVE),
+        ("wander", wander_r),
+    ]
+    return props, ordered
+
+
+def _coordinate(ep: NavEpisode, ordered: list[tuple[str, SeaResponse]]) -> tuple[Coordinated, Coordinated]:
+    """The coordinator's output and the other coordinator's (competitive for hybrid and monolithic, hybrid for
+    competitive) from the same responses (Carreras hierarchy with exponent k, or the winner alone)."""
+    p = ep.p
+    if MONOLITHIC in ep.fql:
+        return coordinate("hybrid", ordered, p.k), coordinate("competitive", ordered)
+    other = "competitive" if p.coordinator == "hybrid" else "hybrid"
+    return coordinate(p.coordinator, ordered, p.k), coordinate(other, ordered, p.k)
+
+
+def decide(ep: NavEpisode, stop_r: SeaResponse, t: float) -> Decision:
+    """Behaviours and coordination of one iteration (Prihastono et al. 2012, Figs. 5-8): wander's turn (its draw),
+    the FQL proposals, the coordinated command; then the stall rule's escape overrides it, or each FQL behaviour
+    that contributes is credited (alpha x its share, or alpha with `credit: full`)."""
+    p = ep.p
+    ep.wstate = wander_update(
+        ep.wstate, t, WanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s), ep.rng
+    )
+    a_oa = oa_activation(ep.ir, OASettings(p.ir_on, p.ir_full))
+    a_ts = ts_activation(ep.light, TSSettings(p.light_on, p.light_full)) if ep.use_light else 0.0
+    props, ordered = _responses(ep, stop_r, a_oa, a_ts)
+    out, other = _coordinate(ep, ordered)
+    differs = bool(np.max(np.abs(out.command - other.command)) > 1e-9)  # the other coordinator's command
+    leader = out.leader
+    if ep.escape_left > 0:  # the stall rule's scripted escape overrides the coordinator; nobody learns from it
+        ep.escape_left -= 1
+        cmd = (p.escape_forward, 0.0, ep.escape_turn)
+        out = Coordinated(np.asarray(cmd, dtype=np.float64), 1.0, {n: 0.0 for n, _ in ordered})
+        leader = "escape"
+    elif p.learn:
+        for name, b in ep.fql.items():
+            if out.contributions[name] > 0.0:
+                b.commit(props[name], out.contributions[name] if p.credit == "share" else 1.0)
+    return Decision(out, leader, props, differs, a_oa, a_ts)
+
+
+def _replay_info(ep: NavEpisode, label: str) -> dict[str, Any]:
+    """The replay hook's info at a sensor sample (contracts: episode, t_s, pose, step, label)."""
+    return {
+        "episode": ep.episode,
+        "t_s": round(ep.t_s, 9),
+        "x_m": ep.pose.x_m,
+        "y_m": ep.pose.y_m,
+        "yaw_rad": ep.pose.yaw_rad,
+        "step": ep.it,
+        "label": label,
+    }
+
+
+def act(ep: NavEpisode, command: np.ndarray, on_step: StepHook | None = None, label: str = "") -> Outcome:
+    """Send the body command (forward, lateral, turn) and hold it for one iteration: `samples_per_iteration` physics
+    advances, each followed by contacts, a sensor sample, path and coverage (arrival ends the iteration there);
+    then the rewards eq. (8) (largest IR, collision) and eq. (9) (largest light) and whether the episode ended."""
+    p, robot = ep.p, ep.robot
+    _, SeaStarCommand = _robot_api()
+    robot.command(SeaStarCommand(forward=float(command[0]), lateral=float(command[1]), turn=float(command[2])))
+    max_ir, max_light, collided, it_feet, it_below3, reached = 0.0, 0.0, False, 5, 0, False
+    for _ in range(p.samples_per_iteration):
+        adv = robot.advance(p.iteration_s / p.samples_per_iteration)
+        it_feet, it_below3 = min(it_feet, adv.min_feet_on_ground), it_below3 + adv.steps_below_3
+        collided = ep.contacts.update(ep.world, robot.body) > 0 or collided
+        sense(ep, ep.t_s)
+        max_ir, max_light = max(max_ir, float(ep.ir.max())), max(max_light, float(ep.light.max()))
+        new = robot.pose()
+        ep.path += math.hypot(new.x_m - ep.pose.x_m, new.y_m - ep.pose.y_m)
+        ep.pose = new
+        ep.cover.add(new.x_m, new.y_m)
+        if on_step is not None:  # replay only (legbots render, --gui)
+            on_step(ep.world, _replay_info(ep, label))
+        if arrived(ep):  # stop's floor cue, checked at every sensor sample: the iteration ends on arrival
+            reached = True
+            break
+    feet = int(robot.feet_on_ground())
+    ep.min_feet, ep.below3 = min(ep.min_feet, it_feet), ep.below3 + it_below3
+    r_oa = oa_reward(max_ir, collided, p.d_k, p.d_collide)
+    r_ts = ts_reward(max_light, p.light_low, p.light_high)
+    ep.rewards["avoid"] += r_oa  # every iteration's rewards, learned from or not: a performance measure
+    if ep.use_light:  # no target search without a light (wander): eq. (9) is not part of the episode's reward
+        ep.rewards["search"] += r_ts
+    ended = _ended(ep, reached)
+    return Outcome(max_ir, max_light, collided, it_feet, it_below3, feet, reached, r_oa, r_ts, ended)
+
+
+def _ended(ep: NavEpisode, reached: bool) -> bool:
+    """The episode ends at arrival (success) or when the robot has fallen."""
+    if reached:
+        ep.success, ep.finish, ep.t_reach = True, "target", ep.t_s
+        return True
+    if ep.robot.fallen():
+        ep.finish = "fallen"
+        return True
+    return False
+
+
+def learn(ep: NavEpisode, o: Outcome) -> dict[str, float | None]:
+    """Close each FQL behaviour's pending transition with its reward and next input (Glorennec & Jouffe 1997; OA:
+    eq. (8) on the IR, TS: eq. (9) on the light, monolithic: (8) + (9) on all five); the TD errors (None: nothing
+    was pending)."""
+    td: dict[str, float | None] = {}
+    for name, b in ep.fql.items():
+        if name == MONOLITHIC:
+            x_next, r = np.concatenate([ep.ir, ep.light]), monolithic_reward(o.r_oa, o.r_ts)
+        else:
+            x_next, r = (ep.ir, o.r_oa) if name == "avoid" else (ep.light, o.r_ts)
+        td[name] = b.observe(r, x_next, terminal=o.reached)
+        ep.updates[name] += td[name] is not None
+    return td
+
+
+def _step_row(ep: NavEpisode, d: Decision, o: Outcome, td: dict[str, float | None]) -> dict[str, Any]:
+    """The steps table's row of one iteration (results/schema.py names the columns)."""
+    fql, out, p = ep.fql, d.out, ep.p
+    mono = MONOLITHIC in fql
+    return {
+        "episode": ep.episode,
+        "step": ep.it,
+        "time_s": round(ep.t_s, 9),
+        "x_m": ep.pose.x_m,
+        "y_m": ep.pose.y_m,
+        "yaw_rad": ep.pose.yaw_rad,
+        "ir_left": float(ep.ir[0]),
+        "ir_front": float(ep.ir[1]),
+        "ir_right": float(ep.ir[2]),
+        "light_left": float(ep.light[0]),
+        "light_right": float(ep.light[1]),
+        "light_x_m": ep.cur.flame_xyz[0],
+        "light_y_m": ep.cur.flame_xyz[1],
+        "behavior": d.leader,
+        "action_avoid": fql["avoid"].dominant_action(d.props["avoid"]) if "avoid" in fql else -1,
+        "action_search": fql["search"].dominant_action(d.props["search"]) if "search" in fql else -1,
+        "action_fql": fql[MONOLITHIC].dominant_action(d.props[MONOLITHIC]) if mono else -1,
+        "w_stop": out.contributions["stop"],
+        "w_avoid": out.contributions.get("avoid", 0.0),
+        "w_search": out.contributions.get("search", 0.0),
+        "w_fql": out.contributions.get(MONOLITHIC, 0.0),
+        "w_wander": out.contributions["wander"],
+        "forward_cmd": float(out.command[0]),
+        "lateral_cmd": float(out.command[1]),
+        "turn_cmd": float(out.command[2]),
+        "d_s_ir": o.max_ir,
+        "d_s_light": o.max_light,
+        "reward_avoid": o.r_oa,
+        "reward_search": o.r_ts if ep.use_light else math.nan,
+        "learned_avoid": td.get("avoid") is not None,
+        "learned_search": td.get("search") is not None,
+        "learned_fql": td.get(MONOLITHIC) is not None,
+        "collision": o.collided,
+        "feet_on_ground": o.feet,
+        "min_feet_on_ground": o.min_feet,
+        "below3_s": o.below3 * p.dt_s,
+        "touching": bool(ep.contacts.touching),
+        "differs_other": d.differs,
+        "a_avoid": d.a_oa,
+        "a_search": d.a_ts,
+    }
+
+
+def _stall_rule(ep: NavEpisode, leader: str) -> None:
+    """Stall rule (ours, 9c): moved less than stall_min_m over stall_iterations iterations while OA was active or a
+    wall/obstacle touched the robot: a scripted escape for escape_iterations, away from the side reading more IR."""
+    p = ep.p
+    ep.history.append((ep.pose.x_m, ep.pose.y_m))
+    n = p.stall_iterations
+    if n > 0 and ep.escape_left == 0 and leader != "escape" and len(ep.history) > n:
+        moved = math.dist(ep.history[-1], ep.history[-1 - n])
+        pressed = oa_activation(ep.ir, OASettings(p.ir_on, p.ir_full)) > 0.0 or bool(ep.contacts.touching)
+        if moved < p.stall_min_m and pressed:
+            ep.escape_left, ep.escapes = p.escape_iterations, ep.escapes + 1
+            ep.escape_turn = -p.escape_turn if ep.ir[0] >= ep.ir[2] else p.escape_turn  # away from the nearer side
+            ep.history.clear()
+
+
+def _label(ep: NavEpisode, d: Decision) -> str:
+    """The replay frame's one-line label: episode, leader, coordinator, FQL updates so far."""
+    return f"episode {ep.episode}/{ep.p.n_episodes}: {d.out.leader} ({ep.p.coordinator}); FQL updates " + ", ".join(
+        f"{k} {v}" for k, v in ep.updates.items()
+    )
+
+
+def step(ep: NavEpisode, timer: Timer = _no_timer, on_step: StepHook | None = None) -> bool:
+    """One FQL iteration: stop's check, `decide`, `act`, `learn`, the step row, the stall rule; False once the
+    episode is over (arrival, fall; the caller stops at max_iters)."""
+    ep.it += 1
+    t = ep.t_s
+    tic = time.perf_counter()
+    stop_r = stop(arrived(ep)) if ep.use_light else SEA_INACTIVE
+    if stop_r.activation >= 1.0:
+        ep.success, ep.finish, ep.t_reach = True, "target", t
+        timer("fql", time.perf_counter() - tic)
+        return False
+    d = decide(ep, stop_r, t)
+    timer("fql", time.perf_counter() - tic)
+    o = act(ep, d.out.command, on_step, _label(ep, d) if on_step is not None else "")
+    tic = time.perf_counter()
+    td = learn(ep, o)
+    timer("fql", time.perf_counter() - tic)
+    ep.steps.append(_step_row(ep, d, o, td))
+    if o.ended:
+        return False
+    _stall_rule(ep, d.leader)
+    return True
+
+
+def episode_row(ep: NavEpisode) -> dict[str, Any]:
+    """Close the episode (pending FQL transitions dropped) and return its row of the episodes table."""
+    for b in ep.fql.values():
+        b.drop()
+    p, final = ep.p, ep.robot.pose()
+    lx, ly = ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]
+    return {
+        "coordinator": p.coordinator,
+        "k": p.k,
+        "light": p.light,
+        "arena": ep.arena.name,
+        "home": p.home,
+        "episode": ep.episode,
+        "success": ep.success,
+        "finish": ep.finish,
+        "time_s": ep.t_reach,
+        "duration_s": ep.t_s,
+        "collisions": ep.contacts.onsets,
+        "escapes": ep.escapes,
+        "iterations": ep.it,
+        "reward_avoid": ep.rewards["avoid"],
+        "reward_search": ep.rewards["search"] if ep.use_light else math.nan,
+        "reward": ep.rewards["avoid"] + ep.rewards["search"],
+        "updates_avoid": ep.updates["avoid"],
+        "updates_search": ep.updates["search"],
+        "updates_fql": ep.updates[MONOLITHIC],
+        "coverage": ep.cover.fraction,
+        "path_length_m": ep.path,
+        "min_feet_on_ground": ep.min_feet,
+        "below3_s": ep.below3 * p.dt_s,
+        "final_x_m": final.x_m,
+        "final_y_m": final.y_m,
+        "final_distance_m": math.hypot(final.x_m - lx, final.y_m - ly),
+        "start_x_m": ep.start.x_m,
+        "start_y_m": ep.start.y_m,
+        "start_yaw_rad": ep.start.yaw_rad,
+    }
 
 
 def run_episode(
@@ -166,238 +570,10 @@ def run_episode(
     on_step: StepHook | None = None,
 ) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """One episode from the jittered home pose; returns its episode row and one step row per FQL iteration."""
-    SeaStar, SeaStarCommand, Pose2D = _robot_api()
-    world.reset()
-    built: BuiltArena = build_arena(world, arena)
-    moving = p.light == "moving" and arena.light_path is not None
-    if moving:
-        make_light_carried(world, built)
-    home = arena.homes[p.home]
-    start = jittered_start(home, p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
-    robot = SeaStar(world, start=Pose2D(start.x_m, start.y_m, start.yaw_rad))
-    contacts = ContactCounter(built.solid)
-    contacts.update(world, robot.body)  # touching at the start is not a collision of this episode
-    contacts.onsets = 0
-    cover = Coverage(arena, p.coverage_cell_m)
-    stop_s = StopSettings(p.arrive_radius_m)
-    oa_s, ts_s = OASettings(p.ir_on, p.ir_full), TSSettings(p.light_on, p.light_full)
-    wander_s = SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s)
-    wstate = WanderState()
-    t0 = world.t_s
-    sub_s = p.iteration_s / p.samples_per_iteration
-    max_iters = int(math.ceil(p.timeout_s / p.iteration_s))
-    use_light = p.light != "none"
-
-    def arrived(b: BuiltArena) -> bool:
-        q = robot.pose()
-        return use_light and on_target_mat((q.x_m, q.y_m), (b.flame_xyz[0], b.flame_xyz[1]), stop_s)
-
-    def read(t: float) -> tuple[np.ndarray, np.ndarray, BuiltArena]:
-        b = place_light(world, built, arena, *light_position(arena, t)) if moving else built
-        ir = np.asarray(robot.ir_readings(b, rng), dtype=np.float64)
-        light = np.asarray(robot.light_readings(b, rng), dtype=np.float64)
-        return ir, light, b
-
-    ir, light, cur = read(0.0)
-    history: list[tuple[float, float]] = []  # body (x, y) at the end of each iteration, for the stall rule
-    escape_left, escape_turn, escapes = 0, 0.0, 0
-    steps: list[dict[str, Any]] = []
-    rewards = {"avoid": 0.0, "search": 0.0}
-    updates = {"avoid": 0, "search": 0, MONOLITHIC: 0}
-    mono = MONOLITHIC in fql
-    success, finish, t_reach, path, min_feet, below3 = False, "timeout", math.nan, 0.0, 5, 0
-    pose = robot.pose()
-    cover.add(pose.x_m, pose.y_m)
-    it = 0
-    for it in range(1, max_iters + 1):
-        t = world.t_s - t0
-        tic = time.perf_counter()
-        stop_r = stop(arrived(cur)) if use_light else SEA_INACTIVE
-        if stop_r.activation >= 1.0:
-            success, finish, t_reach = True, "target", t
-            timer("fql", time.perf_counter() - tic)
-            break
-        wstate = wander_update(wstate, t, WanderSettings(wander_s.speed, wander_s.turn_max, wander_s.period_s), rng)
-        a_oa = oa_activation(ir, oa_s)
-        a_ts = ts_activation(light, ts_s) if use_light else 0.0
-        if mono:  # stop > the one learner > wander, the same node hierarchy (issue 20: like-for-like)
-            act = monolithic_activation(a_oa, a_ts)
-            props = {MONOLITHIC: fql[MONOLITHIC].propose(np.concatenate([ir, light]), act, rng)}
-            ordered: list[tuple[str, SeaResponse]] = [
-                ("stop", stop_r),
-                (MONOLITHIC, props[MONOLITHIC].response),
-                ("wander", wander(wstate, wander_s)),
-            ]
-            out = coordinate("hybrid", ordered, p.k)
-            other = coordinate("competitive", ordered)
-        else:
-            props = {"avoid": fql["avoid"].propose(ir, a_oa, rng)}
-            if "search" in fql:
-                props["search"] = fql["search"].propose(light, a_ts, rng)
-            ordered = [
-                ("stop", stop_r),
-                ("avoid", props["avoid"].response),
-                ("search", props["search"].response if "search" in props else SEA_INACTIVE),
-                ("wander", wander(wstate, wander_s)),
-            ]
-            out = coordinate(p.coordinator, ordered, p.k)
-            other = coordinate("competitive" if p.coordinator == "hybrid" else "hybrid", ordered, p.k)
-        differs = bool(np.max(np.abs(out.command - other.command)) > 1e-9)  # the other coordinator's command
-        leader = out.leader
-        if escape_left > 0:  # the stall rule's scripted escape overrides the coordinator; nobody learns from it
-            escape_left -= 1
-            cmd = (p.escape_forward, 0.0, escape_turn)
-            out = Coordinated(np.asarray(cmd, dtype=np.float64), 1.0, {n: 0.0 for n, _ in ordered})
-            leader = "escape"
-        elif p.learn:
-            for name, b in fql.items():
-                if out.contributions[name] > 0.0:
-                    b.commit(props[name], out.contributions[name] if p.credit == "share" else 1.0)
-        timer("fql", time.perf_counter() - tic)
-        robot.command(
-            SeaStarCommand(forward=float(out.command[0]), lateral=float(out.command[1]), turn=float(out.command[2]))
-        )
-        max_ir, max_light, collided, it_feet, it_below3, reached = 0.0, 0.0, False, 5, 0, False
-        for _ in range(p.samples_per_iteration):
-            adv = robot.advance(sub_s)
-            it_feet, it_below3 = min(it_feet, adv.min_feet_on_ground), it_below3 + adv.steps_below_3
-            collided = contacts.update(world, robot.body) > 0 or collided
-            ir, light, cur = read(world.t_s - t0)
-            max_ir, max_light = max(max_ir, float(ir.max())), max(max_light, float(light.max()))
-            new = robot.pose()
-            path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
-            pose = new
-            cover.add(pose.x_m, pose.y_m)
-            if on_step is not None:  # replay only (legbots render, --gui)
-                on_step(
-                    world,
-                    {
-                        "episode": episode,
-                        "t_s": round(world.t_s - t0, 9),
-                        "x_m": pose.x_m,
-                        "y_m": pose.y_m,
-                        "yaw_rad": pose.yaw_rad,
-                        "step": it,
-                        "label": f"episode {episode}/{p.n_episodes}: {out.leader} ({p.coordinator}); FQL updates "
-                        + ", ".join(f"{k} {v}" for k, v in updates.items()),
-                    },
-                )
-            if arrived(cur):  # stop's floor cue, checked at every sensor sample: the iteration ends on arrival
-                reached = True
-                break
-        feet = int(robot.feet_on_ground())
-        min_feet, below3 = min(min_feet, it_feet), below3 + it_below3
-        tic = time.perf_counter()
-        r_oa = oa_reward(max_ir, collided, p.d_k, p.d_collide)
-        r_ts = ts_reward(max_light, p.light_low, p.light_high)
-        rewards["avoid"] += r_oa  # every iteration's rewards, learned from or not: a performance measure
-        if use_light:  # no target search without a light (wander): eq. (9) is not part of the episode's reward
-            rewards["search"] += r_ts
-        td: dict[str, float | None] = {}
-        for name, b in fql.items():
-            if name == MONOLITHIC:
-                x_next, r = np.concatenate([ir, light]), monolithic_reward(r_oa, r_ts)
-            else:
-                x_next, r = (ir, r_oa) if name == "avoid" else (light, r_ts)
-            td[name] = b.observe(r, x_next, terminal=reached)
-            updates[name] += td[name] is not None
-        timer("fql", time.perf_counter() - tic)
-        lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
-        steps.append(
-            {
-                "episode": episode,
-                "step": it,
-                "time_s": round(world.t_s - t0, 9),
-                "x_m": pose.x_m,
-                "y_m": pose.y_m,
-                "yaw_rad": pose.yaw_rad,
-                "ir_left": float(ir[0]),
-                "ir_front": float(ir[1]),
-                "ir_right": float(ir[2]),
-                "light_left": float(light[0]),
-                "light_right": float(light[1]),
-                "light_x_m": lx,
-                "light_y_m": ly,
-                "behavior": leader,
-                "action_avoid": fql["avoid"].dominant_action(props["avoid"]) if "avoid" in fql else -1,
-                "action_search": fql["search"].dominant_action(props["search"]) if "search" in fql else -1,
-                "action_fql": fql[MONOLITHIC].dominant_action(props[MONOLITHIC]) if mono else -1,
-                "w_stop": out.contributions["stop"],
-                "w_avoid": out.contributions.get("avoid", 0.0),
-                "w_search": out.contributions.get("search", 0.0),
-                "w_fql": out.contributions.get(MONOLITHIC, 0.0),
-                "w_wander": out.contributions["wander"],
-                "forward_cmd": float(out.command[0]),
-                "lateral_cmd": float(out.command[1]),
-                "turn_cmd": float(out.command[2]),
-                "d_s_ir": max_ir,
-                "d_s_light": max_light,
-                "reward_avoid": r_oa,
-                "reward_search": r_ts if use_light else math.nan,
-                "learned_avoid": td.get("avoid") is not None,
-                "learned_search": td.get("search") is not None,
-                "learned_fql": td.get(MONOLITHIC) is not None,
-                "collision": collided,
-                "feet_on_ground": feet,
-                "min_feet_on_ground": it_feet,
-                "below3_s": it_below3 * p.dt_s,
-                "touching": bool(contacts.touching),
-                "differs_other": differs,
-                "a_avoid": a_oa,
-                "a_search": a_ts,
-            }
-        )
-        if reached:
-            success, finish, t_reach = True, "target", world.t_s - t0
-            break
-        if robot.fallen():
-            finish = "fallen"
-            break
-        history.append((pose.x_m, pose.y_m))
-        n = p.stall_iterations
-        if n > 0 and escape_left == 0 and leader != "escape" and len(history) > n:
-            moved = math.dist(history[-1], history[-1 - n])
-            pressed = oa_activation(ir, oa_s) > 0.0 or bool(contacts.touching)
-            if moved < p.stall_min_m and pressed:
-                escape_left, escapes = p.escape_iterations, escapes + 1
-                escape_turn = -p.escape_turn if ir[0] >= ir[2] else p.escape_turn  # away from the nearer side
-                history.clear()
-    for b in fql.values():
-        b.drop()
-    final = robot.pose()
-    lx, ly = cur.flame_xyz[0], cur.flame_xyz[1]
-    row = {
-        "coordinator": p.coordinator,
-        "k": p.k,
-        "light": p.light,
-        "arena": arena.name,
-        "home": p.home,
-        "episode": episode,
-        "success": success,
-        "finish": finish,
-        "time_s": t_reach,
-        "duration_s": world.t_s - t0,
-        "collisions": contacts.onsets,
-        "escapes": escapes,
-        "iterations": it,
-        "reward_avoid": rewards["avoid"],
-        "reward_search": rewards["search"] if use_light else math.nan,
-        "reward": rewards["avoid"] + rewards["search"],
-        "updates_avoid": updates["avoid"],
-        "updates_search": updates["search"],
-        "updates_fql": updates[MONOLITHIC],
-        "coverage": cover.fraction,
-        "path_length_m": path,
-        "min_feet_on_ground": min_feet,
-        "below3_s": below3 * p.dt_s,
-        "final_x_m": final.x_m,
-        "final_y_m": final.y_m,
-        "final_distance_m": math.hypot(final.x_m - lx, final.y_m - ly),
-        "start_x_m": start.x_m,
-        "start_y_m": start.y_m,
-        "start_yaw_rad": start.yaw_rad,
-    }
-    return row, steps
+    ep = reset(episode, p, arena, world, fql, rng)
+    while ep.it < ep.max_iters and step(ep, timer, on_step):
+        pass
+    return episode_row(ep), ep.steps
 
 
 def run(unit: Unit[Params], ctx: UnitContext, timer: Timer = _no_timer) -> UnitOutput:
