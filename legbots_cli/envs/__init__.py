@@ -15,9 +15,10 @@ import gymnasium
 ENV_IDS: dict[str, str] = {
     "legbots/NxtCandle-v0": "legbots_cli.envs.nxt_candle:NxtCandleEnv",
     "legbots/HexapodGait-v0": "legbots_cli.envs.hexapod_gait:HexapodGaitEnv",
-    # the sea-star (issue 9): add "legbots/SeaStar...-v0" here once its task module exists
+    "legbots/SeaStarLight-v0": "legbots_cli.envs.seastar_light:SeaStarLightEnv",
 }
+MAX_EPISODE_STEPS: dict[str, int] = {"legbots/SeaStarLight-v0": 100}  # truncation by gymnasium's TimeLimit
 
 for _id, _entry in ENV_IDS.items():
     if _id not in gymnasium.registry:
-        gymnasium.register(id=_id, entry_point=_entry)
+        gymnasium.register(id=_id, entry_point=_entry, max_episode_steps=MAX_EPISODE_STEPS.get(_id))
