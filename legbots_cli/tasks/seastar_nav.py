@@ -174,7 +174,7 @@ class NavEpisode:
     running measures of the episode row.  Made by `reset`, advanced by `step` (the task) or `act` (the env)."""
 
     episode: int  # from 1
-    p: Params
+    params: Params
     arena: Arena
     world: World
     built: BuiltArena  # the arena as built; `cur` is it with the light where it is now
@@ -208,17 +208,17 @@ class NavEpisode:
     @property
     def use_light(self) -> bool:
         """Whether there is a light (stop and target search take part)."""
-        return self.p.light != "none"
+        return self.params.light != "none"
 
     @property
     def moving(self) -> bool:
         """Whether the light moves along the arena's light_path."""
-        return self.p.light == "moving" and self.arena.light_path is not None
+        return self.params.light == "moving" and self.arena.light_path is not None
 
     @property
     def max_iters(self) -> int:
         """FQL iterations before the timeout."""
-        return int(math.ceil(self.p.timeout_s / self.p.iteration_s))
+        return int(math.ceil(self.params.timeout_s / self.params.iteration_s))
 
     @property
     def t_s(self) -> float:
@@ -257,7 +257,7 @@ class Outcome:
 def arrived(ep: NavEpisode) -> bool:
     """Stop's floor cue (behaviors.seastar.on_target_mat): the body centre within arrive_radius_m of the lamp."""
     q = ep.robot.pose()
-    s = StopSettings(ep.p.arrive_radius_m)
+    s = StopSettings(ep.params.arrive_radius_m)
     return ep.use_light and on_target_mat((q.x_m, q.y_m), (ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]), s)
 
 
@@ -298,7 +298,7 @@ def _responses(
 ) -> tuple[dict[str, Proposal], list[tuple[str, SeaResponse]]]:
     """The FQL proposals (epsilon-greedy draws: OA then TS, or the monolithic learner's) and every behaviour's
     response, highest priority first: stop > OA-FQL > TS-FQL (or the one learner) > wander."""
-    fql, p = ep.fql, ep.p
+    fql, p = ep.fql, ep.params
     wander_r = wander(ep.wstate, SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s))  # no draw
     if MONOLITHIC in fql:  # stop > the one learner > wander, the same node hierarchy (issue 20: like-for-like)
         act = monolithic_activation(a_oa, a_ts)
@@ -319,7 +319,7 @@ def _responses(
 def _coordinate(ep: NavEpisode, ordered: list[tuple[str, SeaResponse]]) -> tuple[Coordinated, Coordinated]:
     """The coordinator's output and the other coordinator's (competitive for hybrid and monolithic, hybrid for
     competitive) from the same responses (Carreras hierarchy with exponent k, or the winner alone)."""
-    p = ep.p
+    p = ep.params
     if MONOLITHIC in ep.fql:
         return coordinate("hybrid", ordered, p.k), coordinate("competitive", ordered)
     other = "competitive" if p.coordinator == "hybrid" else "hybrid"
@@ -330,7 +330,7 @@ def decide(ep: NavEpisode, stop_r: SeaResponse, t: float) -> Decision:
     """Behaviours and coordination of one iteration (Prihastono et al. 2012, Figs. 5-8): wander's turn (its draw),
     the FQL proposals, the coordinated command; then the stall rule's escape overrides it, or each FQL behaviour
     that contributes is credited (alpha x its share, or alpha with `credit: full`)."""
-    p = ep.p
+    p = ep.params
     ep.wstate = wander_update(
         ep.wstate, t, WanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s), ep.rng
     )
@@ -369,7 +369,7 @@ def act(ep: NavEpisode, command: np.ndarray, on_step: StepHook | None = None, la
     """Send the body command (forward, lateral, turn) and hold it for one iteration: `samples_per_iteration` physics
     advances, each followed by contacts, a sensor sample, path and coverage (arrival ends the iteration there);
     then the rewards eq. (8) (largest IR, collision) and eq. (9) (largest light) and whether the episode ended."""
-    p, robot = ep.p, ep.robot
+    p, robot = ep.params, ep.robot
     _, SeaStarCommand = _robot_api()
     robot.command(SeaStarCommand(forward=float(command[0]), lateral=float(command[1]), turn=float(command[2])))
     max_ir, max_light, collided, it_feet, it_below3, reached = 0.0, 0.0, False, 5, 0, False
@@ -427,7 +427,7 @@ def learn(ep: NavEpisode, o: Outcome) -> dict[str, float | None]:
 
 def _step_row(ep: NavEpisode, d: Decision, o: Outcome, td: dict[str, float | None]) -> dict[str, Any]:
     """The steps table's row of one iteration (results/schema.py names the columns)."""
-    fql, out, p = ep.fql, d.out, ep.p
+    fql, out, p = ep.fql, d.out, ep.params
     mono = MONOLITHIC in fql
     return {
         "episode": ep.episode,
@@ -476,7 +476,7 @@ def _step_row(ep: NavEpisode, d: Decision, o: Outcome, td: dict[str, float | Non
 def _stall_rule(ep: NavEpisode, leader: str) -> None:
     """Stall rule (ours, 9c): moved less than stall_min_m over stall_iterations iterations while OA was active or a
     wall/obstacle touched the robot: a scripted escape for escape_iterations, away from the side reading more IR."""
-    p = ep.p
+    p = ep.params
     ep.history.append((ep.pose.x_m, ep.pose.y_m))
     n = p.stall_iterations
     if n > 0 and ep.escape_left == 0 and leader != "escape" and len(ep.history) > n:
@@ -490,8 +490,9 @@ def _stall_rule(ep: NavEpisode, leader: str) -> None:
 
 def _label(ep: NavEpisode, d: Decision) -> str:
     """The replay frame's one-line label: episode, leader, coordinator, FQL updates so far."""
-    return f"episode {ep.episode}/{ep.p.n_episodes}: {d.out.leader} ({ep.p.coordinator}); FQL updates " + ", ".join(
-        f"{k} {v}" for k, v in ep.updates.items()
+    return (
+        f"episode {ep.episode}/{ep.params.n_episodes}: {d.out.leader} ({ep.params.coordinator}); FQL updates "
+        + ", ".join(f"{k} {v}" for k, v in ep.updates.items())
     )
 
 
@@ -523,7 +524,7 @@ def episode_row(ep: NavEpisode) -> dict[str, Any]:
     """Close the episode (pending FQL transitions dropped) and return its row of the episodes table."""
     for b in ep.fql.values():
         b.drop()
-    p, final = ep.p, ep.robot.pose()
+    p, final = ep.params, ep.robot.pose()
     lx, ly = ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]
     return {
         "coordinator": p.coordinator,
