@@ -32,6 +32,7 @@ turning away from the side whose IR reads more at `escape_turn`); no behaviour i
 An episode's reward is the sum of the eq. (8) and (9) rewards over all its iterations, learned from or not (a
 performance measure that does not depend on how often the coordinator let a behaviour learn).  A collision is a
 contact onset: a wall or obstacle touching the robot that did not touch it at the previous sensor sample.
+
 The episode is a typed state, `NavEpisode`, made by `reset` and advanced one FQL iteration at a time by `step`
 (sense stop, `decide`: behaviours, coordination, credit; `act`: command, physics, sensing, rewards (8)-(9), end of
 the episode; `learn`: the FQL updates; the step row; the stall rule).  The Gymnasium environment
