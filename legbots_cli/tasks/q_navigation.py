@@ -28,7 +28,8 @@ ultrasonic sensors through a RangeLatch: an echo lost right after a near reading
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -46,16 +47,14 @@ from legbots_cli.behaviors import (
     wander,
     wander_update,
 )
-from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign
-from legbots_cli.behaviors.readings import RangeLatch
+from legbots_cli.behaviors.q_behaviors import AvoidDesign, QAction, QBehavior, SearchDesign, Transition
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.coordination.subsumption import subsumption
-from legbots_cli.coordination.types import INACTIVE, Response
+from legbots_cli.coordination.types import INACTIVE, Decision, Response
 from legbots_cli.sim.geometry import Pose2D
-from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.tasks.nxt_scene import ContactCounter, Scene, heading_progress_m, jittered_start, open_scene
+from legbots_cli.tasks.nxt_scene import NxtBody, drive, heading_progress_m, place_nxt, sense
 from legbots_cli.tasks.params.nxt import QNavigationParams as Params
 
 STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
@@ -125,217 +124,319 @@ class _Tally:
         self.cumulative = {k: 0.0 for k in layers}
 
 
-def _trial(
-    unit: Unit,
+@dataclass(frozen=True)
+class Timing:
+    """A trial's control-step counts: action hold, logging, timeout and stall."""
+
+    it_steps: int  # control steps an action is held at most (one learning iteration)
+    log_every: int  # every log_every-th control step goes to the steps table
+    max_steps: int  # the last control step index (timeout)
+    stall_steps: int  # control steps of contact that may mean stuck (0: no stall check)
+
+    @classmethod
+    def of(cls, p: Params, period_s: float) -> Timing:
+        """The counts of `p` at a control period of `period_s` (a whole number of physics steps)."""
+        return cls(
+            max(1, round(p.iteration_s / period_s)),
+            max(1, round(p.log_period_s / period_s)),
+            int(math.ceil(p.timeout_s / period_s)),
+            int(math.ceil(p.stall_s / period_s)) if p.stall_s > 0 else 0,
+        )
+
+
+@dataclass
+class TrialState:
+    """One trial in progress: the robot in its scene, the learners' open iterations, the trial's counters and rows."""
+
+    trial: int
+    p: Params
+    arena: Arena
+    dz: _Designs
+    timing: Timing
+    body: NxtBody
+    learners: dict[str, QBehavior]  # shared with the unit's other trials (the Q-tables carry over)
+    tally: _Tally  # the unit's counters (carry over too)
+    goal_ref: Pose2D  # the home pose without jitter: the goal line's origin and heading
+    wstate: WanderState = field(default_factory=WanderState)
+    k: int = 0  # index of the current control step
+    done: bool = False
+    success: bool = False
+    how: str = "timeout"  # candle | goal_line | stalled | timeout
+    t_finish: float = math.nan
+    trace: list[Pose2D] = field(default_factory=list)  # axle pose of every control step (the stall check)
+    steps: list[dict[str, Any]] = field(default_factory=list)
+    learning: list[dict[str, Any]] = field(default_factory=list)
+    trial_iter: dict[str, int] = field(default_factory=dict)
+    trial_reward: dict[str, float] = field(default_factory=dict)
+    collided_since: dict[str, bool] = field(default_factory=dict)  # a collision onset during the open iteration
+    iteration: dict[str, _Iteration] = field(default_factory=dict)  # open learning iteration per learned layer
+
+    @property
+    def single(self) -> bool:
+        """One behaviour learned alone (`lower_layers: wander`): only the learner and wander drive."""
+        return self.p.lower_layers == "wander"
+
+
+@dataclass(frozen=True)
+class _Look:
+    """What a control step's readings say before anything drives: learner states, releasers, the trial end."""
+
+    t: float  # time since the trial started, s
+    r: Readings
+    stop_reading: Response  # the candle read very near (stop's releaser)
+    stop_resp: Response  # stop as a subsumption layer (inactive when one behaviour is learned alone)
+    states: dict[str, int]  # each learner's state (001 sec. 3.1 designs)
+    fixed_avoid: Response
+    avoid_drives: bool  # the avoid layer takes the wheels this step
+    above: dict[str, bool]  # a layer above the learner (Fig. 7: avoid > stop > seek > wander) takes the wheels
+    at_candle: bool  # the trial ends at the candle on these readings
+
+
+def reset_trial(
+    world: World,
     trial: int,
     p: Params,
     arena: Arena,
-    world: World,
     learners: dict[str, QBehavior],
     tally: _Tally,
     rng: np.random.Generator,
-    on_step: StepHook | None = None,
-) -> tuple[dict, list[dict], list[dict]]:
-    """Run one trial from the (jittered) home pose; returns its episode row, step rows and learning rows."""
-    dz = _Designs(p)
-    single = p.lower_layers == "wander"  # one behaviour learned alone: only the learner and wander drive
+) -> TrialState:
+    """Start trial `trial`: the robot placed at its jittered home in a fresh scene (3 draws from rng)."""
     home = arena.homes[p.home]
-    goal_ref = Pose2D(home.x_m, home.y_m, home.heading_rad)
-    start = jittered_start(home, p.pose_jitter_xy_m, p.pose_jitter_yaw_rad, rng)
-    scene: Scene = open_scene(
-        world,
+    body = place_nxt(world, arena, p, rng)
+    return TrialState(
+        trial,
+        p,
         arena,
-        start,
-        UltrasonicModel(p.us_cone_rad, p.us_rays, p.us_noise_cm, p.us_min_range_cm),
-        LightModel(p.light_cos_power, p.light_noise),
+        _Designs(p),
+        Timing.of(p, body.period_s),
+        body,
+        learners,
+        tally,
+        Pose2D(home.x_m, home.y_m, home.heading_rad),
+        trial_iter={k: 0 for k in learners},
+        trial_reward={k: 0.0 for k in learners},
+        collided_since={k: False for k in learners},
     )
-    contacts = ContactCounter(scene.built.solid)
-    latch = RangeLatch(p.us_near_cm)
-    n_sub = max(1, round(p.control_period_s / p.dt_s))
-    period = n_sub * p.dt_s
-    it_steps = max(1, round(p.iteration_s / period))  # control steps an action is held at most
-    log_every = max(1, round(p.log_period_s / period))
-    max_steps = int(math.ceil(p.timeout_s / period))
-    stall_steps = int(math.ceil(p.stall_s / period)) if p.stall_s > 0 else 0
-    trace: list[Pose2D] = []  # axle poses per control step (for the stall check)
-    touch_run = 0  # consecutive control steps in contact with a wall or obstacle
-    t0 = world.t_s
-    wstate = WanderState()
-    steps: list[dict] = []
-    learning: list[dict] = []
-    trial_iter = {k: 0 for k in learners}
-    trial_reward = {k: 0.0 for k in learners}
-    collided_since = {k: False for k in learners}  # a collision onset during the open iteration
-    iteration: dict[str, _Iteration] = {}  # open learning iteration per learned layer
-    success, how, t_finish, path = False, "timeout", float("nan"), 0.0
-    pose = scene.robot.pose()
-    k = 0
-    for k in range(max_steps + 1):
-        t = world.t_s - t0
-        r: Readings = latch.apply(scene.sensors.read(pose, rng), *contacts.sides(pose))
-        wstate = wander_update(wstate, t, dz.wander, rng)
-        stop_reading = stop(r, dz.stop)  # the candle read very near (stop's releaser)
-        stop_resp = INACTIVE if single else stop_reading
-        states = {layer: dz.of(layer).state(r) for layer in learners}
-        fixed_avoid = INACTIVE if single else avoid(r, dz.avoid_fixed)
-        avoid_drives = learners["avoid"].released(states["avoid"]) if "avoid" in learners else fixed_avoid.active
-        # trial end, decided on this step's readings and pose. hierarchy: stop fires (and drives, or the learner is
-        # alone); wander below (single behaviour): only the experiment's own finish, the candle for goal: candle
-        if single:
-            at_candle = p.goal == "candle" and stop_reading.active
-        else:
-            at_candle = stop_resp.active and (
-                not avoid_drives or ("avoid" in learners and learners["avoid"].everywhere)
-            )
-        if at_candle:
-            success, how, t_finish = True, "candle", t
-        elif p.goal == "line" and heading_progress_m(goal_ref, pose) >= p.goal_distance_m:
-            success, how, t_finish = True, "goal_line", t
-        trace.append(pose)
-        if not success and stall_steps and touch_run >= stall_steps:
-            old = trace[k - stall_steps]
-            turned = abs(math.remainder(pose.yaw_rad - old.yaw_rad, math.tau))
-            if math.hypot(pose.x_m - old.x_m, pose.y_m - old.y_m) < p.stall_m and turned < STALL_YAW_RAD:
-                how = "stalled"
-        done = success or how == "stalled" or k == max_steps
-        # layers above each learner (Fig. 7 order avoid > stop > seek > wander) that take the wheels this step
-        above = {"avoid": False, "seek": stop_resp.active or avoid_drives}
-        # close iterations: the state changed, the action was held it_steps, a higher layer took over, or the end
-        for layer, qb in learners.items():
-            it = iteration.get(layer)
-            if it is None:
-                continue
-            if not (done or above[layer] or states[layer] != it.state or k - it.k0 >= it_steps):
-                continue
-            del iteration[layer]
-            tr = qb.observe(states[layer], dz.of(layer).reward(r), terminal=at_candle)
-            if tr is None:
-                continue
-            tally.iterations[layer] += 1
-            tally.cumulative[layer] += tr.reward
-            trial_iter[layer] += 1
-            trial_reward[layer] += tr.reward
-            learning.append(
-                {
-                    "alpha": p.alpha,
-                    "trial": trial,
-                    "iteration": tally.iterations[layer],
-                    "trial_iteration": trial_iter[layer],
-                    "time_s": round(t, 9),
-                    "behavior": layer,
-                    "state": tr.state,
-                    "action": tr.action,
-                    "action_name": it.name,
-                    "next_state": tr.next_state,
-                    "reward": tr.reward,
-                    "cumulative_reward": tally.cumulative[layer],
-                    "collision": collided_since[layer],
-                    "terminal": bool(at_candle),
-                    "q_delta": tr.delta,
-                    "duration_s": round((k - it.k0) * period, 9),
-                }
-            )
-            collided_since[layer] = False
-        # open iterations: the learner acts where released, else (a Fig. 7 layer in state 0) it hands off
-        for layer, qb in learners.items():
-            if done or layer in iteration or above[layer]:
-                continue
-            st = states[layer]
-            if qb.released(st):
-                a, _ = qb.propose(st, rng)
-                qb.commit(st, a)
-                iteration[layer] = _Iteration(st, a, k, qb.actions[a].name)
-            else:
-                qb.hand_off(st)
-                iteration[layer] = _Iteration(st, -1, k, "")
-        held = {
-            layer: (it.action, qb.actions[it.action])
-            for layer, qb in learners.items()
-            if (it := iteration.get(layer)) is not None and it.action >= 0
+
+
+def step(st: TrialState, rng: np.random.Generator, on_step: StepHook | None = None) -> bool:
+    """One control step (001 Fig. 7): sense, end the trial or learn, coordinate, log, drive; True when it ended."""
+    look = _look(st, rng)
+    done = _trial_ends(st, look)
+    _close_iterations(st, look, done)
+    if not done:
+        _open_iterations(st, look, rng)
+    d, held = _coordinate(st, look)
+    if on_step is not None:
+        _call_hook(st, look, d, on_step)
+    if st.k % st.timing.log_every == 0 or done:
+        st.steps.append(_step_row(st, look, d, held.get(d.behavior, -1)))
+    st.done = done
+    if done:
+        return True
+    if drive(st.body, d.left, d.right):
+        for layer in st.learners:
+            st.collided_since[layer] = st.collided_since[layer] or layer in st.iteration
+    st.k += 1
+    return False
+
+
+def _look(st: TrialState, rng: np.random.Generator) -> _Look:
+    """Read the sensors (draws from rng), update wander (draws when it redraws), evaluate the releasers."""
+    t = st.body.t_s()
+    r = sense(st.body, rng)
+    st.wstate = wander_update(st.wstate, t, st.dz.wander, rng)
+    dz, learners, single = st.dz, st.learners, st.single
+    stop_reading = stop(r, dz.stop)
+    stop_resp = INACTIVE if single else stop_reading
+    states = {layer: dz.of(layer).state(r) for layer in learners}
+    fixed_avoid = INACTIVE if single else avoid(r, dz.avoid_fixed)
+    avoid_drives = learners["avoid"].released(states["avoid"]) if "avoid" in learners else fixed_avoid.active
+    # trial end on this step's readings: hierarchy - stop fires (and drives, or the learner is alone); wander below
+    # (one behaviour learned alone) - only the experiment's own finish, the candle for goal: candle
+    if single:
+        at_candle = st.p.goal == "candle" and stop_reading.active
+    else:
+        at_candle = stop_resp.active and (not avoid_drives or ("avoid" in learners and learners["avoid"].everywhere))
+    above = {"avoid": False, "seek": stop_resp.active or avoid_drives}
+    return _Look(t, r, stop_reading, stop_resp, states, fixed_avoid, avoid_drives, above, at_candle)
+
+
+def _trial_ends(st: TrialState, look: _Look) -> bool:
+    """Whether the trial ends at this step: candle, goal line, stalled against a solid, or timeout."""
+    p, pose, tm = st.p, st.body.pose, st.timing
+    if look.at_candle:
+        st.success, st.how, st.t_finish = True, "candle", look.t
+    elif p.goal == "line" and heading_progress_m(st.goal_ref, pose) >= p.goal_distance_m:
+        st.success, st.how, st.t_finish = True, "goal_line", look.t
+    st.trace.append(pose)
+    if not st.success and tm.stall_steps and st.body.touch_run >= tm.stall_steps:
+        old = st.trace[st.k - tm.stall_steps]
+        turned = abs(math.remainder(pose.yaw_rad - old.yaw_rad, math.tau))
+        if math.hypot(pose.x_m - old.x_m, pose.y_m - old.y_m) < p.stall_m and turned < STALL_YAW_RAD:
+            st.how = "stalled"
+    return st.success or st.how == "stalled" or st.k == tm.max_steps
+
+
+def _close_iterations(st: TrialState, look: _Look, done: bool) -> None:
+    """Close open iterations whose state changed, held it_steps, lost the wheels or end with the trial; learn
+    from each (001 sec. 2.2: Q(s, a) <- Q(s, a) + alpha [r + gamma max_a' Q(s', a') - Q(s, a)])."""
+    for layer, qb in st.learners.items():
+        it = st.iteration.get(layer)
+        if it is None:
+            continue
+        if not (done or look.above[layer] or look.states[layer] != it.state or st.k - it.k0 >= st.timing.it_steps):
+            continue
+        del st.iteration[layer]
+        tr = qb.observe(look.states[layer], st.dz.of(layer).reward(look.r), terminal=look.at_candle)
+        if tr is not None:
+            _record(st, layer, it, tr, look)
+
+
+def _record(st: TrialState, layer: str, it: _Iteration, tr: Transition, look: _Look) -> None:
+    """Count a learned transition and append its row to the learning table."""
+    st.tally.iterations[layer] += 1
+    st.tally.cumulative[layer] += tr.reward
+    st.trial_iter[layer] += 1
+    st.trial_reward[layer] += tr.reward
+    st.learning.append(
+        {
+            "alpha": st.p.alpha,
+            "trial": st.trial,
+            "iteration": st.tally.iterations[layer],
+            "trial_iteration": st.trial_iter[layer],
+            "time_s": round(look.t, 9),
+            "behavior": layer,
+            "state": tr.state,
+            "action": tr.action,
+            "action_name": it.name,
+            "next_state": tr.next_state,
+            "reward": tr.reward,
+            "cumulative_reward": st.tally.cumulative[layer],
+            "collision": st.collided_since[layer],
+            "terminal": bool(look.at_candle),
+            "q_delta": tr.delta,
+            "duration_s": round((st.k - it.k0) * st.body.period_s, 9),
         }
-        resp = {layer: Response(act.v, act.omega, 1.0) for layer, (_, act) in held.items()}
-        avoid_resp = resp.get("avoid", INACTIVE) if "avoid" in learners else fixed_avoid
-        if "seek" in learners:
-            seek_resp = resp.get("seek", INACTIVE)
+    )
+    st.collided_since[layer] = False
+
+
+def _open_iterations(st: TrialState, look: _Look, rng: np.random.Generator) -> None:
+    """Open an iteration for each idle learner the layers above leave the wheels to: it acts where released
+    (its policy draws from rng), else (a Fig. 7 layer in state 0) it hands off to the layers below."""
+    for layer, qb in st.learners.items():
+        if layer in st.iteration or look.above[layer]:
+            continue
+        s = look.states[layer]
+        if qb.released(s):
+            a, _ = qb.propose(s, rng)
+            qb.commit(s, a)
+            st.iteration[layer] = _Iteration(s, a, st.k, qb.actions[a].name)
         else:
-            seek_resp = INACTIVE if single else seek(r, dz.seek_fixed)
-        wander_resp = wander(wstate, dz.wander)
-        if "seek" in learners and learners["seek"].everywhere:
-            wander_resp = INACTIVE  # the learned search target acts in all states: nothing below it drives
-        d = subsumption(avoid_resp, stop_resp, seek_resp, wander_resp)
-        for it in iteration.values():
-            if it.action < 0 and not it.name:
-                it.name = d.behavior  # who drove the hand-off iteration (its first step)
-        if on_step is not None:
-            iters = ", ".join(f"{layer} {tally.iterations[layer]}" for layer in learners) or "none"
-            on_step(
-                world,
-                {
-                    "episode": trial,
-                    "t_s": round(t, 9),
-                    "x_m": pose.x_m,
-                    "y_m": pose.y_m,
-                    "yaw_rad": pose.yaw_rad,
-                    "behavior": d.behavior,
-                    "label": f"trial {trial}/{p.n_trials}: {d.behavior}; learning iterations: {iters}",
-                },
-            )
-        if k % log_every == 0 or done:
-            act = held[d.behavior][0] if d.behavior in held else -1
-            steps.append(
-                {
-                    "trial": trial,
-                    "time_s": round(t, 9),
-                    "x_m": pose.x_m,
-                    "y_m": pose.y_m,
-                    "yaw_rad": pose.yaw_rad,
-                    "us_left_cm": r.us_left_cm,
-                    "us_right_cm": r.us_right_cm,
-                    "light_left": r.light_left,
-                    "light_right": r.light_right,
-                    "behavior": d.behavior,
-                    "action": act,
-                    "state_avoid": dz.avoid.state(r),
-                    "state_search": dz.search.state(r),
-                    "wheel_left_cmd": d.left,
-                    "wheel_right_cmd": d.right,
-                }
-            )
-        if done:
-            break
-        scene.robot.set_wheels(d.left, d.right)
-        world.step(n_sub)
-        if contacts.update(world, scene.robot.body):
-            for layer in learners:
-                collided_since[layer] = collided_since[layer] or layer in iteration
-        touch_run = touch_run + 1 if contacts.touching else 0
-        new = scene.robot.pose()
-        path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
-        pose = new
-    scene.robot.set_wheels(0.0, 0.0)
-    for qb in learners.values():  # a transition whose outcome was never observed teaches nothing
+            qb.hand_off(s)
+            st.iteration[layer] = _Iteration(s, -1, st.k, "")
+
+
+def _coordinate(st: TrialState, look: _Look) -> tuple[Decision, dict[str, int]]:
+    """Sec. 3.1 subsumption of avoid > stop > seek > wander over the held and fixed actions; returns the decision
+    and the held action index per learned layer."""
+    learners, dz = st.learners, st.dz
+    held = {
+        layer: (it.action, qb.actions[it.action])
+        for layer, qb in learners.items()
+        if (it := st.iteration.get(layer)) is not None and it.action >= 0
+    }
+    resp = {layer: Response(act.v, act.omega, 1.0) for layer, (_, act) in held.items()}
+    avoid_resp = resp.get("avoid", INACTIVE) if "avoid" in learners else look.fixed_avoid
+    if "seek" in learners:
+        seek_resp = resp.get("seek", INACTIVE)
+    else:
+        seek_resp = INACTIVE if st.single else seek(look.r, dz.seek_fixed)
+    wander_resp = wander(st.wstate, dz.wander)
+    if "seek" in learners and learners["seek"].everywhere:
+        wander_resp = INACTIVE  # the learned search target acts in all states: nothing below it drives
+    d = subsumption(avoid_resp, look.stop_resp, seek_resp, wander_resp)
+    for it in st.iteration.values():
+        if it.action < 0 and not it.name:
+            it.name = d.behavior  # who drove the hand-off iteration (its first step)
+    return d, {layer: a for layer, (a, _) in held.items()}
+
+
+def _call_hook(st: TrialState, look: _Look, d: Decision, on_step: StepHook) -> None:
+    """The replay hook of one control step (legbots render, --gui)."""
+    iters = ", ".join(f"{layer} {st.tally.iterations[layer]}" for layer in st.learners) or "none"
+    pose = st.body.pose
+    on_step(
+        st.body.world,
+        {
+            "episode": st.trial,
+            "t_s": round(look.t, 9),
+            "x_m": pose.x_m,
+            "y_m": pose.y_m,
+            "yaw_rad": pose.yaw_rad,
+            "behavior": d.behavior,
+            "label": f"trial {st.trial}/{st.p.n_trials}: {d.behavior}; learning iterations: {iters}",
+        },
+    )
+
+
+def _step_row(st: TrialState, look: _Look, d: Decision, action: int) -> dict[str, Any]:
+    """One row of the steps table."""
+    pose, r = st.body.pose, look.r
+    return {
+        "trial": st.trial,
+        "time_s": round(look.t, 9),
+        "x_m": pose.x_m,
+        "y_m": pose.y_m,
+        "yaw_rad": pose.yaw_rad,
+        "us_left_cm": r.us_left_cm,
+        "us_right_cm": r.us_right_cm,
+        "light_left": r.light_left,
+        "light_right": r.light_right,
+        "behavior": d.behavior,
+        "action": action,
+        "state_avoid": st.dz.avoid.state(r),
+        "state_search": st.dz.search.state(r),
+        "wheel_left_cmd": d.left,
+        "wheel_right_cmd": d.right,
+    }
+
+
+def finish_trial(st: TrialState) -> tuple[dict[str, Any], list[dict[str, Any]], list[dict[str, Any]]]:
+    """Stop the wheels, drop unobserved transitions; the trial's episode row, step rows and learning rows."""
+    st.body.scene.robot.set_wheels(0.0, 0.0)
+    for qb in st.learners.values():  # a transition whose outcome was never observed teaches nothing
         qb.drop()
-    episode = {
+    return _episode_row(st), st.steps, st.learning
+
+
+def _episode_row(st: TrialState) -> dict[str, Any]:
+    """The trial's row of the episodes table."""
+    p, body, arena = st.p, st.body, st.arena
+    pose, start = body.pose, body.start
+    return {
         "learn": p.learn,
         "alpha": p.alpha,
         "gamma": p.gamma,
         "policy": p.policy,
         "arena": arena.name,
         "home": p.home,
-        "trial": trial,
-        "success": success,
-        "finish": how,
-        "time_s": t_finish,
-        "duration_s": world.t_s - t0,
-        "collisions": contacts.onsets,
-        "total_reward": float(sum(trial_reward.values())),
-        "reward_avoid": trial_reward.get("avoid", float("nan")),
-        "reward_seek": trial_reward.get("seek", float("nan")),
-        "iterations": int(sum(trial_iter.values())),
-        "iterations_avoid": trial_iter.get("avoid", 0),
-        "iterations_seek": trial_iter.get("seek", 0),
-        "control_steps": k + 1,
-        "path_length_m": path,
+        "trial": st.trial,
+        "success": st.success,
+        "finish": st.how,
+        "time_s": st.t_finish,
+        "duration_s": body.t_s(),
+        "collisions": body.contacts.onsets,
+        "total_reward": float(sum(st.trial_reward.values())),
+        "reward_avoid": st.trial_reward.get("avoid", float("nan")),
+        "reward_seek": st.trial_reward.get("seek", float("nan")),
+        "iterations": int(sum(st.trial_iter.values())),
+        "iterations_avoid": st.trial_iter.get("avoid", 0),
+        "iterations_seek": st.trial_iter.get("seek", 0),
+        "control_steps": st.k + 1,
+        "path_length_m": body.path_m,
         "final_x_m": pose.x_m,
         "final_y_m": pose.y_m,
         "final_distance_m": math.hypot(pose.x_m - arena.candle.x_m, pose.y_m - arena.candle.y_m),
@@ -343,7 +444,6 @@ def _trial(
         "start_y_m": start.y_m,
         "start_yaw_rad": start.yaw_rad,
     }
-    return episode, steps, learning
 
 
 def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
@@ -356,7 +456,10 @@ def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     world = World(WorldSettings(dt_s=p.dt_s), connection=ctx.connection)
     try:
         for trial in range(1, p.n_trials + 1):
-            e, s, lr = _trial(unit, trial, p, arena, world, learners, tally, ctx.rng, ctx.on_step)
+            st = reset_trial(world, trial, p, arena, learners, tally, ctx.rng)
+            while not step(st, ctx.rng, ctx.on_step):
+                pass
+            e, s, lr = finish_trial(st)
             eps.append(e)
             steps.extend(s)
             learning.extend(lr)

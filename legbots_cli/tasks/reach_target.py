@@ -4,7 +4,9 @@ the candle under subsumption or motor-schema coordination; one episode per unit.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from legbots_cli.behaviors import (
     AvoidSettings,
@@ -25,16 +27,14 @@ from legbots_cli.behaviors import (
     wander,
     wander_update,
 )
-from legbots_cli.behaviors.readings import RangeLatch
-from legbots_cli.config.arena import load_arena
-from legbots_cli.contracts import Unit, UnitContext, UnitOutput, table
+from legbots_cli.config.arena import Arena, load_arena
+from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, table
 from legbots_cli.coordination.motor_schema import SchemaDrive, motor_schema
 from legbots_cli.coordination.subsumption import subsumption
 from legbots_cli.coordination.types import Decision
 from legbots_cli.robots.nxt import NXT_MOUNTS
-from legbots_cli.sim.sensors import LightModel, UltrasonicModel
 from legbots_cli.sim.world import World, WorldSettings
-from legbots_cli.tasks.nxt_scene import ContactCounter, jittered_start, open_scene
+from legbots_cli.tasks.nxt_scene import NxtBody, drive, place_nxt, sense
 from legbots_cli.tasks.params.nxt import ReachTargetParams as Params
 
 BEHAVIORS: tuple[str, ...] = ("avoid", "stop", "seek", "wander")
@@ -110,6 +110,7 @@ def _decide(params: Params, r: Readings, wstate: WanderState, nstate: NoiseState
 
 
 def _clearance(world: World, robot: int, solids: tuple[int, ...]) -> float:
+    """Distance from the robot to the nearest wall or obstacle, capped at CLEARANCE_CAP_M, m."""
     best = CLEARANCE_CAP_M
     for body in solids:
         for distance_m, _ in world.closest_points(robot, body, CLEARANCE_CAP_M):
@@ -117,139 +118,163 @@ def _clearance(world: World, robot: int, solids: tuple[int, ...]) -> float:
     return max(best, 0.0)
 
 
-def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
-    """Run one episode: place the robot at its (jittered) home, sense-coordinate-act until stop fires or timeout."""
-    params = unit.params
-    rng = ctx.rng
-    arena = load_arena(params.arena)
-    home = arena.homes[params.home]
-    start = jittered_start(home, params.pose_jitter_xy_m, params.pose_jitter_yaw_rad, rng)
+@dataclass
+class EpisodeState:
+    """The episode in progress: the robot in its scene, the wander / noise memories, the measures, the rows."""
 
-    world = World(WorldSettings(dt_s=params.dt_s), connection=ctx.connection)
-    try:
-        scene = open_scene(
-            world,
-            arena,
-            start,
-            UltrasonicModel(params.us_cone_rad, params.us_rays, params.us_noise_cm, params.us_min_range_cm),
-            LightModel(params.light_cos_power, params.light_noise),
+    p: Params
+    arena: Arena
+    body: NxtBody
+    log_every: int  # every log_every-th control step goes to the steps table
+    max_steps: int  # the last control step index (timeout)
+    wstate: WanderState = field(default_factory=WanderState)
+    nstate: NoiseState = field(default_factory=NoiseState)
+    k: int = 0  # index of the current control step
+    rows: list[StepRow] = field(default_factory=list)
+    min_clear: float = CLEARANCE_CAP_M
+    abs_turn_sum: float = 0.0  # sum of |yaw rate| over the moves, rad/s
+    sharp_turns: int = 0
+    sharp: bool = False  # the last move turned faster than sharp_turn_rad_s
+    seen: int = 0  # control steps with the candle in sight
+    lost_steps: int = 0  # control steps without the candle in sight after it was first seen
+    ever_seen: bool = False
+    success: bool = False
+    t_hit: float = math.nan
+
+
+def reset(world: World, p: Params, arena: Arena, rng: np.random.Generator) -> EpisodeState:
+    """Place the robot at its jittered home (3 draws from rng) in a fresh scene and read its first contacts."""
+    body = place_nxt(world, arena, p, rng)
+    body.contacts.update(world, body.scene.robot.body)  # later steps' contacts are read by `drive`
+    log_every = max(1, round(p.log_period_s / body.period_s))
+    return EpisodeState(p, arena, body, log_every, int(math.ceil(p.timeout_s / body.period_s)))
+
+
+def step(st: EpisodeState, rng: np.random.Generator, on_step: StepHook | None = None) -> bool:
+    """One control step (sec. 3.1): sense, coordinate, measure, log, then stop at the candle or drive; True at the
+    episode's end (stop fired or timeout)."""
+    p, body = st.p, st.body
+    t = body.t_s()
+    readings = sense(body, rng)
+    if p.coordinator == "subsumption":
+        st.wstate = wander_update(
+            st.wstate, t, WanderSettings(p.cruise_speed, p.wander_turn_max, p.wander_period_s), rng
         )
-        robot, sensors, solids = scene.robot, scene.sensors, scene.built.solid
-        contacts = ContactCounter(tuple(solids))
-        t0 = world.t_s
-        n_sub = max(1, round(params.control_period_s / params.dt_s))
-        period = n_sub * params.dt_s
-        log_every = max(1, round(params.log_period_s / period))
-        max_steps = int(math.ceil(params.timeout_s / period))
+    else:
+        st.nstate = noise_update(st.nstate, t, NoiseSettings(p.noise_persistence_s), rng)
+    d = _decide(p, readings, st.wstate, st.nstate, body.pose.yaw_rad)
+    in_sight = max(readings.light_left, readings.light_right) > p.light_near
+    st.seen += int(in_sight)
+    st.ever_seen = st.ever_seen or in_sight
+    st.lost_steps += int(st.ever_seen and not in_sight)
+    st.min_clear = min(st.min_clear, _clearance(body.world, body.scene.robot.body, body.scene.built.solid))
+    if on_step is not None:
+        _call_hook(st, t, d, on_step)
+    if st.k % st.log_every == 0 or d.stop or st.k == st.max_steps:
+        st.rows.append(_step_row(t, body, readings, d))
+    if d.stop:
+        st.success, st.t_hit = True, t
+        body.scene.robot.set_wheels(0.0, 0.0)
+        return True
+    if st.k == st.max_steps:
+        return True
+    _move(st, d)
+    st.k += 1
+    return False
 
-        wstate = WanderState()
-        nstate = NoiseState()
-        rows: list[StepRow] = []
-        min_clear = CLEARANCE_CAP_M
-        path = 0.0
-        abs_turn_sum = 0.0
-        sharp_turns = 0
-        sharp = False
-        seen = 0
-        lost_steps = 0  # control steps without the candle in sight after it was first seen
-        ever_seen = False
-        success = False
-        t_hit = float("nan")
-        latch = RangeLatch(params.us_near_cm)
-        pose = robot.pose()
-        k = 0
-        for k in range(max_steps + 1):
-            t = world.t_s - t0
-            contacts.update(world, robot.body)
-            readings = latch.apply(sensors.read(pose, rng), *contacts.sides(pose))
-            if params.coordinator == "subsumption":
-                wstate = wander_update(
-                    wstate, t, WanderSettings(params.cruise_speed, params.wander_turn_max, params.wander_period_s), rng
-                )
-            else:
-                nstate = noise_update(nstate, t, NoiseSettings(params.noise_persistence_s), rng)
-            d = _decide(params, readings, wstate, nstate, pose.yaw_rad)
-            in_sight = max(readings.light_left, readings.light_right) > params.light_near
-            seen += int(in_sight)
-            ever_seen = ever_seen or in_sight
-            lost_steps += int(ever_seen and not in_sight)
-            min_clear = min(min_clear, _clearance(world, robot.body, solids))
-            if ctx.on_step is not None:
-                ctx.on_step(
-                    world,
-                    {
-                        "episode": 1,
-                        "t_s": round(t, 9),
-                        "x_m": pose.x_m,
-                        "y_m": pose.y_m,
-                        "yaw_rad": pose.yaw_rad,
-                        "behavior": d.behavior,
-                        "label": f"{params.coordinator}: {d.behavior}",
-                    },
-                )
-            if k % log_every == 0 or d.stop or k == max_steps:
-                w = {b: float(d.weights.get(b, 0.0)) for b in BEHAVIORS}
-                rows.append(
-                    StepRow(
-                        round(t, 9),
-                        pose.x_m,
-                        pose.y_m,
-                        pose.yaw_rad,
-                        readings.us_left_cm,
-                        readings.us_right_cm,
-                        readings.light_left,
-                        readings.light_right,
-                        d.behavior,
-                        d.left,
-                        d.right,
-                        w["avoid"],
-                        w["stop"],
-                        w["seek"],
-                        w["wander"],
-                    )
-                )
-            if d.stop:
-                success, t_hit = True, t
-                robot.set_wheels(0.0, 0.0)
-                break
-            if k == max_steps:
-                break
-            robot.set_wheels(d.left, d.right)
-            world.step(n_sub)
-            new = robot.pose()
-            path += math.hypot(new.x_m - pose.x_m, new.y_m - pose.y_m)
-            dyaw = math.atan2(math.sin(new.yaw_rad - pose.yaw_rad), math.cos(new.yaw_rad - pose.yaw_rad))
-            rate = abs(dyaw) / period
-            abs_turn_sum += rate
-            if rate > params.sharp_turn_rad_s and not sharp:
-                sharp_turns += 1
-            sharp = rate > params.sharp_turn_rad_s
-            pose = new
-        n_moves = max(k, 1)
-        duration = world.t_s - t0
-        final_dist = math.hypot(pose.x_m - arena.candle.x_m, pose.y_m - arena.candle.y_m)
-    finally:
-        world.close()
 
-    episode = EpisodeRow(
-        home=params.home,
-        coordinator=params.coordinator,
-        arena=arena.name,
-        success=success,
-        time_to_target_s=t_hit,
+def _move(st: EpisodeState, d: Decision) -> None:
+    """Drive one control period and measure the move's yaw rate (mean |rate|, sharp-turn onsets)."""
+    old = st.body.pose
+    drive(st.body, d.left, d.right)
+    new = st.body.pose
+    dyaw = math.atan2(math.sin(new.yaw_rad - old.yaw_rad), math.cos(new.yaw_rad - old.yaw_rad))
+    rate = abs(dyaw) / st.body.period_s
+    st.abs_turn_sum += rate
+    if rate > st.p.sharp_turn_rad_s and not st.sharp:
+        st.sharp_turns += 1
+    st.sharp = rate > st.p.sharp_turn_rad_s
+
+
+def _call_hook(st: EpisodeState, t: float, d: Decision, on_step: StepHook) -> None:
+    """The replay hook of one control step (legbots render, --gui)."""
+    pose = st.body.pose
+    on_step(
+        st.body.world,
+        {
+            "episode": 1,
+            "t_s": round(t, 9),
+            "x_m": pose.x_m,
+            "y_m": pose.y_m,
+            "yaw_rad": pose.yaw_rad,
+            "behavior": d.behavior,
+            "label": f"{st.p.coordinator}: {d.behavior}",
+        },
+    )
+
+
+def _step_row(t: float, body: NxtBody, r: Readings, d: Decision) -> StepRow:
+    """One row of the steps table."""
+    w = {b: float(d.weights.get(b, 0.0)) for b in BEHAVIORS}
+    pose = body.pose
+    return StepRow(
+        round(t, 9),
+        pose.x_m,
+        pose.y_m,
+        pose.yaw_rad,
+        r.us_left_cm,
+        r.us_right_cm,
+        r.light_left,
+        r.light_right,
+        d.behavior,
+        d.left,
+        d.right,
+        w["avoid"],
+        w["stop"],
+        w["seek"],
+        w["wander"],
+    )
+
+
+def finish(st: EpisodeState) -> EpisodeRow:
+    """The episode's row of the episodes table (read before the world closes)."""
+    p, body = st.p, st.body
+    pose, start = body.pose, body.start
+    duration = body.t_s()
+    path = body.path_m
+    return EpisodeRow(
+        home=p.home,
+        coordinator=p.coordinator,
+        arena=st.arena.name,
+        success=st.success,
+        time_to_target_s=st.t_hit,
         duration_s=duration,
         path_length_m=path,
-        collisions=contacts.onsets,
-        min_clearance_m=min_clear,
-        mean_abs_turn_rate_rad_s=abs_turn_sum / n_moves,
-        sharp_turns=sharp_turns,
+        collisions=body.contacts.onsets,
+        min_clearance_m=st.min_clear,
+        mean_abs_turn_rate_rad_s=st.abs_turn_sum / max(st.k, 1),
+        sharp_turns=st.sharp_turns,
         mean_speed_m_s=path / duration if duration > 0 else 0.0,
-        final_distance_m=final_dist,
-        target_seen_frac=seen / (k + 1),
-        target_lost_s=lost_steps * period,
+        final_distance_m=math.hypot(pose.x_m - st.arena.candle.x_m, pose.y_m - st.arena.candle.y_m),
+        target_seen_frac=st.seen / (st.k + 1),
+        target_lost_s=st.lost_steps * body.period_s,
         start_x_m=start.x_m,
         start_y_m=start.y_m,
         start_yaw_rad=start.yaw_rad,
     )
+
+
+def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
+    """Run one episode: place the robot at its (jittered) home, sense-coordinate-act until stop fires or timeout."""
+    params = unit.params
+    arena = load_arena(params.arena)
+    world = World(WorldSettings(dt_s=params.dt_s), connection=ctx.connection)
+    try:
+        st = reset(world, params, arena, ctx.rng)
+        while not step(st, ctx.rng, ctx.on_step):
+            pass
+        episode = finish(st)
+    finally:
+        world.close()
     ctx.progress(1)
-    return UnitOutput(tables={"episodes": table([episode], EpisodeRow), "steps": table(rows, StepRow)})
+    return UnitOutput(tables={"episodes": table([episode], EpisodeRow), "steps": table(st.rows, StepRow)})
