@@ -18,6 +18,8 @@ ENV_IDS: dict[str, str] = {
     # the sea-star (issue 9): add "legbots/SeaStar...-v0" here once its task module exists
 }
 
+MAX_EPISODE_STEPS: dict[str, int] = {"legbots/NxtCandle-v0": 200}  # gymnasium's TimeLimit truncates there, steps
+
 for _id, _entry in ENV_IDS.items():
     if _id not in gymnasium.registry:
-        gymnasium.register(id=_id, entry_point=_entry)
+        gymnasium.register(id=_id, entry_point=_entry, max_episode_steps=MAX_EPISODE_STEPS.get(_id))

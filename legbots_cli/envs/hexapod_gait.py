@@ -8,7 +8,8 @@ runs/cache, shares the runs' transitions), and pays the chosen reward of the mov
 eq. 5.6, fuzzy6 or fuzzy_lambda of §5.3). The next observation is the configuration actually reached (a faulty
 leg may not follow). An infeasible action leaves the robot where it is and pays `infeasible_reward`. Episodes
 start at s0 = 000000 (all legs lifted, as in the thesis) and are truncated after `max_moves` moves; they never
-terminate (the thesis's learning has no terminal state).
+terminate (the thesis's learning has no terminal state). `render_mode="rgb_array"`: `render()` is an RGB frame
+(H, W, 3) of the robot standing, settled, in the current configuration, seen from behind and above.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from legbots_cli.tasks.gait_learning import Params, sim_settings, transition_key
 class HexapodGaitEnv(gym.Env):
     """Leg-sequencing moves of the hexapod, one Sim(s, a) per step."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
     def __init__(
         self,
@@ -38,11 +39,16 @@ class HexapodGaitEnv(gym.Env):
         cache_dir: str | None = None,
         infeasible_reward: float = -1.0,
         s0: int = 0,
+        render_mode: str | None = None,
         **task_params: Any,
     ) -> None:
-        self.params = Params(reward=reward, faults=list(faults), **task_params)  # validated like the task's
+        """Validate the task parameters like the task's; the simulator is built at the first cache miss or frame."""
+        self.params = Params(reward=reward, faults=list(faults), **task_params)
         if max_moves < 1 or not 0 <= s0 < N_STATES:
             raise ValueError("max_moves >= 1 and 0 <= s0 < 729")
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError("render_mode: None or 'rgb_array'")
+        self.render_mode = render_mode
         self.max_moves = int(max_moves)
         self.infeasible_reward = float(infeasible_reward)
         self.s0 = int(s0)
@@ -58,24 +64,31 @@ class HexapodGaitEnv(gym.Env):
         """int8 (729,): 1 where an action is feasible in state s (default: the current state)."""
         return self._mask[self._s if s is None else s].astype(np.int8)
 
-    def _simulate(self, s: int, a: int) -> Transition:
+    def _simulator(self) -> Any:
+        """The PyBullet transition simulator of this process (built once)."""
         if self._sim is None:
             from legbots_cli.gait.transition import TransitionSimulator
 
             self._sim = TransitionSimulator(sim_settings(self.params), tuple(self.params.faults))
-        return self._sim(s, a)
+        return self._sim
+
+    def _simulate(self, s: int, a: int) -> Transition:
+        """Sim(s, a) in PyBullet (a cache miss)."""
+        return self._simulator()(s, a)
 
     def transition(self, s: int, a: int) -> Transition:
         """Sim(s, a), from the cache or simulated once."""
         return self._cache.get(s, a, self._simulate)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[int, dict[str, Any]]:
+        """Back to s0 (the thesis's all-lifted start unless given another)."""
         super().reset(seed=seed)
         self._s = self.s0
         self._moves = 0
         return self._s, {"action_mask": self.action_mask()}
 
     def step(self, action: Any) -> tuple[int, float, bool, bool, dict[str, Any]]:
+        """One move s -> a: Sim(s, a) and its reward (§5.3), or `infeasible_reward` in place for a masked action."""
         a = int(action)
         s = self._s
         self._moves += 1
@@ -96,7 +109,20 @@ class HexapodGaitEnv(gym.Env):
         }
         return self._s, r, False, truncated, info
 
+    def render(self) -> np.ndarray | None:
+        """An RGB frame (H, W, 3) uint8 of the robot standing in the current configuration (PyBullet's software
+        renderer); the simulator settles each state from its clean world, so a frame changes no later move."""
+        if self.render_mode != "rgb_array":
+            return None
+        from legbots_cli.sim.camera import Camera
+
+        sim = self._simulator()
+        (x, y, _), quat = sim._start(self._s)  # restore (settling once) the robot standing in state s
+        yaw = sim.world.euler_from_quaternion(quat)[2]
+        return Camera.follow(x, y, yaw, distance_m=0.6, height_m=0.4).frame(sim.world)
+
     def close(self) -> None:
+        """Write the cache's new transitions and close the simulator."""
         self._cache.flush()
         if self._sim is not None:
             self._sim.close()

@@ -91,7 +91,7 @@ def make_learners(params: Params) -> dict[str, QBehavior]:
     return out
 
 
-class _Designs:
+class Designs:
     """State/reward designs and fixed-behaviour settings derived from the parameters."""
 
     def __init__(self, p: Params) -> None:
@@ -116,7 +116,7 @@ class _Iteration:
     name: str  # the action's name, or the lower behaviour that drove a hand-off
 
 
-class _Tally:
+class Tally:
     """Per-unit learning counters that run across trials: iterations and accumulated reward per layer."""
 
     def __init__(self, layers: tuple[str, ...]) -> None:
@@ -151,11 +151,11 @@ class TrialState:
     trial: int
     p: Params
     arena: Arena
-    dz: _Designs
+    dz: Designs
     timing: Timing
     body: NxtBody
     learners: dict[str, QBehavior]  # shared with the unit's other trials (the Q-tables carry over)
-    tally: _Tally  # the unit's counters (carry over too)
+    tally: Tally  # the unit's counters (carry over too)
     goal_ref: Pose2D  # the home pose without jitter: the goal line's origin and heading
     wstate: WanderState = field(default_factory=WanderState)
     k: int = 0  # index of the current control step
@@ -198,7 +198,7 @@ def reset_trial(
     p: Params,
     arena: Arena,
     learners: dict[str, QBehavior],
-    tally: _Tally,
+    tally: Tally,
     rng: np.random.Generator,
 ) -> TrialState:
     """Start trial `trial`: the robot placed at its jittered home in a fresh scene (3 draws from rng)."""
@@ -208,7 +208,7 @@ def reset_trial(
         trial,
         p,
         arena,
-        _Designs(p),
+        Designs(p),
         Timing.of(p, body.period_s),
         body,
         learners,
@@ -451,7 +451,7 @@ def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     p = unit.params
     arena = load_arena(p.arena)
     learners = make_learners(p)
-    tally = _Tally(tuple(learners))
+    tally = Tally(tuple(learners))
     eps, steps, learning = [], [], []
     world = World(WorldSettings(dt_s=p.dt_s), connection=ctx.connection)
     try:

@@ -1,4 +1,6 @@
-"""The Gymnasium environments: check_env, reproducibility under reset(seed), lazy worlds, masks, a learner learns."""
+"""The Gymnasium environments: check_env (render included), rgb_array frames, the registered time limit, the NXT
+env on the task's step functions, reproducibility under reset(seed), lazy worlds, masks, vector envs, a learner
+learns."""
 
 from __future__ import annotations
 
@@ -10,9 +12,14 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import legbots_cli.envs  # noqa: F401  (registers the ids)
+from legbots_cli.config.arena import load_arena
+from legbots_cli.contracts import Unit, UnitContext
 from legbots_cli.gait.feasible import feasible_mask
 from legbots_cli.learning import policies
 from legbots_cli.learning.q_learning import QLearner
+from legbots_cli.sim.world import World, WorldSettings
+from legbots_cli.tasks import q_navigation as qn
+from legbots_cli.tasks.nxt_scene import drive, sense
 
 
 @pytest.mark.parametrize(
@@ -21,7 +28,7 @@ from legbots_cli.learning.q_learning import QLearner
 )
 def test_nxt_candle_passes_check_env(kwargs: dict) -> None:
     env = gym.make("legbots/NxtCandle-v0", **kwargs)
-    check_env(env.unwrapped, skip_render_check=True)
+    check_env(env.unwrapped)  # the render check makes an rgb_array env from the spec and renders it
     env.close()
 
 
@@ -35,7 +42,80 @@ def test_nxt_candle_renders_rgb_frames() -> None:
 
 def test_hexapod_gait_passes_check_env() -> None:
     env = gym.make("legbots/HexapodGait-v0", max_moves=5)
-    check_env(env.unwrapped)
+    check_env(env.unwrapped)  # render check included: rgb_array is a declared render mode
+    env.close()
+
+
+def test_hexapod_gait_renders_rgb_frames_and_a_frame_changes_no_move() -> None:
+    """gymnasium.make(..., render_mode="rgb_array") raised a pydantic ValidationError (render_mode went to Params)."""
+    env = gym.make("legbots/HexapodGait-v0", render_mode="rgb_array", max_moves=5)
+    _, info = env.reset(seed=0)
+    frame = env.render()
+    assert frame.ndim == 3 and frame.shape[2] == 3 and frame.dtype == np.uint8 and frame.std() > 10
+    good = int(np.flatnonzero(info["action_mask"])[5])
+    s1, r1, *_ = env.step(good)
+    moved = env.render()
+    assert moved.shape == frame.shape and not np.array_equal(moved, frame)  # the robot stands in s1 now
+    plain = gym.make("legbots/HexapodGait-v0", max_moves=5)
+    plain.reset(seed=0)
+    assert plain.step(good)[:2] == (s1, r1)  # rendering (settling s0 first) changed no transition
+    assert plain.render() is None
+    env.close()
+    plain.close()
+
+
+def test_nxt_candle_is_truncated_by_the_registered_time_limit() -> None:
+    """NxtCandle-v0 registered max_episode_steps=None but truncated itself at 200: now gymnasium's TimeLimit does."""
+    assert gym.spec("legbots/NxtCandle-v0").max_episode_steps == 200
+    assert gym.make("legbots/NxtCandle-v0").spec.max_episode_steps == 200
+    env = gym.make("legbots/NxtCandle-v0", max_episode_steps=3)
+    env.reset(seed=0)
+    assert [env.step(0)[3] for _ in range(3)] == [False, False, True]
+    raw = env.unwrapped
+    raw.reset(seed=0)
+    assert not any(raw.step(0)[3] for _ in range(4))  # the env itself never truncates
+    env.close()
+
+
+def test_nxt_candle_steps_are_the_tasks_sense_and_drive() -> None:
+    """Same seed, same actions: the env's observations and rewards are the task's readings and sec. 3.1 rewards
+    (q_navigation's placement, `sense` and `drive`; the avoid design's reward)."""
+    p = qn.Params()
+    env = gym.make("legbots/NxtCandle-v0", actions="avoid", reward="avoid").unwrapped
+    obs, info = env.reset(seed=21)
+    world = World(WorldSettings(dt_s=p.dt_s))
+    try:
+        rng = np.random.default_rng(21)
+        st = qn.reset_trial(world, 1, p, load_arena(p.arena), qn.make_learners(p), qn.Tally(("avoid",)), rng)
+        r = sense(st.body, rng)
+        assert obs.tolist() == env._obs(r).tolist() and (info["x_m"], info["y_m"]) == (
+            st.body.pose.x_m,
+            st.body.pose.y_m,
+        )
+        for a in [0, 1, 2, 2, 0, 1, 1, 0]:
+            obs, reward, *_, info = env.step(a)
+            drive(st.body, *env.wheels(a))
+            r = sense(st.body, rng)
+            assert obs.tolist() == env._obs(r).tolist()
+            assert reward == st.dz.avoid.reward(r)
+            assert info["time_s"] == st.body.t_s() and info["x_m"] == st.body.pose.x_m
+    finally:
+        world.close()
+        env.close()
+
+
+def test_nxt_candle_first_observation_is_the_tasks_first_reading() -> None:
+    """A q_navigation unit and the env with the same seed start alike: the steps table's first row (its readings
+    and pose) is the env's first observation."""
+    p = qn.Params(n_trials=1, timeout_s=0.2)
+    u = Unit("t", "u", 0, 0, 33, {}, p)
+    first = qn.run(u, UnitContext(rng=np.random.default_rng(33))).tables["steps"].iloc[0]
+    env = gym.make("legbots/NxtCandle-v0").unwrapped
+    obs, info = env.reset(seed=33)
+    assert obs.tolist() == [
+        float(np.float32(first[k])) for k in ("us_left_cm", "us_right_cm", "light_left", "light_right")
+    ]
+    assert (info["x_m"], info["y_m"], info["yaw_rad"]) == (first["x_m"], first["y_m"], first["yaw_rad"])
     env.close()
 
 
@@ -116,18 +196,40 @@ def test_nxt_candle_in_subprocesses_builds_its_world_there_and_matches_one_proce
     try:
         obs, _ = vec.reset(seed=[11, 12])
         actions = [np.array([0, 1]), np.array([2, 2]), np.array([1, 0])]
-        seen = [obs.tolist()]
+        seen = [(obs.tolist(),)]
         for a in actions:
-            obs, *_ = vec.step(a)
-            seen.append(obs.tolist())
+            obs, rew, term, trunc, _ = vec.step(a)
+            seen.append((obs.tolist(), rew.tolist(), term.tolist(), trunc.tolist()))
     finally:
         vec.close()
     for i, seed in enumerate((11, 12)):
         env = gym.make("legbots/NxtCandle-v0")
         o, _ = env.reset(seed=seed)
-        mine = [o.tolist()]
+        mine = [(o.tolist(),)]
         for a in actions:
-            o, *_ = env.step(int(a[i]))
-            mine.append(o.tolist())
+            o, r, te, tr, _ = env.step(int(a[i]))
+            mine.append((o.tolist(), r, te, tr))
         env.close()
-        assert mine == [row[i] for row in seen]
+        assert mine == [tuple(col[i] for col in row) for row in seen]
+
+
+def test_hexapod_gait_async_vector_env_matches_single_envs() -> None:
+    """Two HexapodGait envs in subprocesses (each its own simulator) give the single-process moves and rewards."""
+    make = lambda: gym.make("legbots_cli.envs:legbots/HexapodGait-v0", max_moves=3)  # noqa: E731
+    mask0 = np.flatnonzero(feasible_mask()[0])
+    actions = [np.array([mask0[3], mask0[10]]), np.array([0, 0])]  # a feasible first move each, then action 0
+    vec = gym.vector.AsyncVectorEnv([make, make], context="spawn")
+    try:
+        vec.reset(seed=[1, 2])
+        seen = []
+        for a in actions:
+            obs, rew, term, trunc, _ = vec.step(a)
+            seen.append((obs.tolist(), rew.tolist(), term.tolist(), trunc.tolist()))
+    finally:
+        vec.close()
+    for i, seed in enumerate((1, 2)):
+        env = gym.make("legbots/HexapodGait-v0", max_moves=3)
+        env.reset(seed=seed)
+        mine = [env.step(int(a[i]))[:4] for a in actions]
+        env.close()
+        assert mine == [tuple(col[i] for col in row) for row in seen]

@@ -1,12 +1,16 @@
 """q_navigation task: tables and columns, Q carried over between trials, determinism given the seed, param checks."""
 
 import io
+import random
 
 import numpy as np
+import pandas as pd
 import pytest
 from pydantic import ValidationError
 
+from legbots_cli.config.arena import load_arena
 from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks import q_navigation as qn
 from tests.helpers import written
 
@@ -170,3 +174,27 @@ def test_params_are_checked() -> None:
         qn.Params(iteration_s=0.05, control_period_s=0.1)
     assert qn.episodes(qn.Params(n_trials=7)) == 7
     assert qn.Params().scope == "layer"  # the paper's Fig. 7 release is the default; alone is not the paper's
+
+
+def test_a_trial_is_reset_then_one_step_per_control_step_as_run_does() -> None:
+    """reset_trial, `step` until it says done, finish_trial: one call per control step, the rows `run` writes for
+    the same seed, and no draw from numpy's or Python's global generators."""
+    p = qn.Params(n_trials=1, timeout_s=3.0)
+    rng = np.random.default_rng(12)
+    global_np, global_py = np.random.get_state()[1].copy(), random.getstate()
+    world = World(WorldSettings(dt_s=p.dt_s))
+    learners = qn.make_learners(p)
+    try:
+        st = qn.reset_trial(world, 1, p, load_arena(p.arena), learners, qn.Tally(tuple(learners)), rng)
+        n = 1
+        while not qn.step(st, rng):
+            assert st.k == n and not st.done
+            n += 1
+        ep, steps, learning = qn.finish_trial(st)
+    finally:
+        world.close()
+    assert st.done and ep["control_steps"] == n == st.k + 1 == len(st.trace)
+    assert np.array_equal(np.random.get_state()[1], global_np) and random.getstate() == global_py
+    out = qn.run(Unit("t", "u", 0, 0, 12, {}, p), UnitContext(rng=np.random.default_rng(12)))
+    assert out.tables["episodes"].equals(pd.DataFrame([ep]))
+    assert out.tables["steps"].equals(pd.DataFrame(steps)) and out.tables["learning"].equals(pd.DataFrame(learning))

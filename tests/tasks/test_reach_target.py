@@ -7,7 +7,8 @@ import pytest
 from pydantic import ValidationError
 
 from legbots_cli.config.arena import load_arena
-from legbots_cli.contracts import Unit, UnitContext
+from legbots_cli.contracts import Unit, UnitContext, table
+from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks import reach_target as rt
 from tests.helpers import written
 
@@ -98,3 +99,24 @@ def test_motor_schema_keeps_off_the_box_between_robot_and_candle(seed: int) -> N
     e, steps = out.tables["episodes"].iloc[0], out.tables["steps"]
     assert steps["light_right"].iloc[0] > rt.Params().light_near  # the candle is in sight from the start
     assert int(e["collisions"]) == 0 and bool(e["success"])
+
+
+@pytest.mark.parametrize("coordinator", ["subsumption", "motor_schema"])
+def test_an_episode_is_reset_then_one_step_per_control_step_as_run_does(coordinator: str) -> None:
+    """reset, `step` until it says done, finish: one call per control step and the rows `run` writes for the seed."""
+    p = rt.Params(coordinator=coordinator, timeout_s=4.0)
+    rng = np.random.default_rng(5)
+    world = World(WorldSettings(dt_s=p.dt_s))
+    try:
+        st = rt.reset(world, p, load_arena(p.arena), rng)
+        n = 1
+        while not rt.step(st, rng):
+            assert st.k == n
+            n += 1
+        episode = rt.finish(st)
+    finally:
+        world.close()
+    assert st.k + 1 == n and round(episode.target_seen_frac * n) == st.seen
+    out = rt.run(Unit("t", "u", 0, 0, 5, {}, p), UnitContext(rng=np.random.default_rng(5)))
+    assert out.tables["episodes"].equals(table([episode], rt.EpisodeRow))
+    assert out.tables["steps"].equals(table(st.rows, rt.StepRow))
