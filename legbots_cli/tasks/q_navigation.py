@@ -23,6 +23,11 @@ wherever the layer is not the learned one).
 `scope: alone` is not the paper's (kept to compare): the learner acts in all four states.  The robot reads its
 ultrasonic sensors through a RangeLatch: an echo lost right after a near reading, or a side touching a solid, reads
 0 cm, so a bump is very near (reward -1 or -2), never the +2 of "no echo".
+
+Structure: a trial is `reset_trial` (a `TrialState`), then `step(state, rng)` once per control step until it
+returns True, then `finish_trial` (its rows); the physical half of a step (`nxt_scene.sense` / `drive`) is what
+`legbots/NxtCandle-v0` steps.  Draws from the unit's generator, per trial: the start jitter (3), then per control
+step the sensors, wander's redraw (when due) and the policies of the iterations opened at that step.
 """
 
 from __future__ import annotations
@@ -95,6 +100,7 @@ class Designs:
     """State/reward designs and fixed-behaviour settings derived from the parameters."""
 
     def __init__(self, p: Params) -> None:
+        """The sec. 3.1 state/reward designs and the fixed behaviours' settings of `p`."""
         self.avoid = AvoidDesign(p.us_near_cm, p.us_very_near_cm)
         self.search = SearchDesign(p.light_near, p.light_very_near)
         self.avoid_fixed = AvoidSettings(p.us_near_cm, p.us_very_near_cm, p.avoid_speed, p.avoid_turn)
@@ -103,6 +109,7 @@ class Designs:
         self.wander = WanderSettings(p.cruise_speed, p.wander_turn_max, p.wander_period_s)
 
     def of(self, layer: str) -> AvoidDesign | SearchDesign:
+        """The state/reward design of a learned layer."""
         return self.avoid if layer == "avoid" else self.search
 
 
@@ -120,6 +127,7 @@ class Tally:
     """Per-unit learning counters that run across trials: iterations and accumulated reward per layer."""
 
     def __init__(self, layers: tuple[str, ...]) -> None:
+        """Zero counters for each learned layer."""
         self.iterations = {k: 0 for k in layers}
         self.cumulative = {k: 0.0 for k in layers}
 

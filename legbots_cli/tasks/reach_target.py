@@ -1,5 +1,9 @@
 """Reach-target task (Wicaksono et al. 2011, secs. 3.1 and 4.1-4.3): an NXT robot drives from a home pose to
-the candle under subsumption or motor-schema coordination; one episode per unit."""
+the candle under subsumption or motor-schema coordination; one episode per unit.
+
+Structure: `reset` (an `EpisodeState`: the robot placed, 3 draws of start jitter), `step(state, rng)` once per
+control step (draws: the sensors, then wander's or the noise schema's redraw when due) until it returns True,
+`finish` (the episode row)."""
 
 from __future__ import annotations
 
