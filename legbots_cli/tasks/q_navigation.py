@@ -157,7 +157,7 @@ class TrialState:
     """One trial in progress: the robot in its scene, the learners' open iterations, the trial's counters and rows."""
 
     trial: int
-    p: Params
+    params: Params
     arena: Arena
     dz: Designs
     timing: Timing
@@ -182,7 +182,7 @@ class TrialState:
     @property
     def single(self) -> bool:
         """One behaviour learned alone (`lower_layers: wander`): only the learner and wander drive."""
-        return self.p.lower_layers == "wander"
+        return self.params.lower_layers == "wander"
 
 
 @dataclass(frozen=True)
@@ -264,7 +264,7 @@ def _look(st: TrialState, rng: np.random.Generator) -> _Look:
     # trial end on this step's readings: hierarchy - stop fires (and drives, or the learner is alone); wander below
     # (one behaviour learned alone) - only the experiment's own finish, the candle for goal: candle
     if single:
-        at_candle = st.p.goal == "candle" and stop_reading.active
+        at_candle = st.params.goal == "candle" and stop_reading.active
     else:
         at_candle = stop_resp.active and (not avoid_drives or ("avoid" in learners and learners["avoid"].everywhere))
     above = {"avoid": False, "seek": stop_resp.active or avoid_drives}
@@ -273,7 +273,7 @@ def _look(st: TrialState, rng: np.random.Generator) -> _Look:
 
 def _trial_ends(st: TrialState, look: _Look) -> bool:
     """Whether the trial ends at this step: candle, goal line, stalled against a solid, or timeout."""
-    p, pose, tm = st.p, st.body.pose, st.timing
+    p, pose, tm = st.params, st.body.pose, st.timing
     if look.at_candle:
         st.success, st.how, st.t_finish = True, "candle", look.t
     elif p.goal == "line" and heading_progress_m(st.goal_ref, pose) >= p.goal_distance_m:
@@ -310,7 +310,7 @@ def _record(st: TrialState, layer: str, it: _Iteration, tr: Transition, look: _L
     st.trial_reward[layer] += tr.reward
     st.learning.append(
         {
-            "alpha": st.p.alpha,
+            "alpha": st.params.alpha,
             "trial": st.trial,
             "iteration": st.tally.iterations[layer],
             "trial_iteration": st.trial_iter[layer],
@@ -385,7 +385,7 @@ def _call_hook(st: TrialState, look: _Look, d: Decision, on_step: StepHook) -> N
             "y_m": pose.y_m,
             "yaw_rad": pose.yaw_rad,
             "behavior": d.behavior,
-            "label": f"trial {st.trial}/{st.p.n_trials}: {d.behavior}; learning iterations: {iters}",
+            "label": f"trial {st.trial}/{st.params.n_trials}: {d.behavior}; learning iterations: {iters}",
         },
     )
 
@@ -422,7 +422,7 @@ def finish_trial(st: TrialState) -> tuple[dict[str, Any], list[dict[str, Any]], 
 
 def _episode_row(st: TrialState) -> dict[str, Any]:
     """The trial's row of the episodes table."""
-    p, body, arena = st.p, st.body, st.arena
+    p, body, arena = st.params, st.body, st.arena
     pose, start = body.pose, body.start
     return {
         "learn": p.learn,

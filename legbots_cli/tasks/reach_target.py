@@ -126,7 +126,7 @@ def _clearance(world: World, robot: int, solids: tuple[int, ...]) -> float:
 class EpisodeState:
     """The episode in progress: the robot in its scene, the wander / noise memories, the measures, the rows."""
 
-    p: Params
+    params: Params
     arena: Arena
     body: NxtBody
     log_every: int  # every log_every-th control step goes to the steps table
@@ -157,7 +157,7 @@ def reset(world: World, p: Params, arena: Arena, rng: np.random.Generator) -> Ep
 def step(st: EpisodeState, rng: np.random.Generator, on_step: StepHook | None = None) -> bool:
     """One control step (sec. 3.1): sense, coordinate, measure, log, then stop at the candle or drive; True at the
     episode's end (stop fired or timeout)."""
-    p, body = st.p, st.body
+    p, body = st.params, st.body
     t = body.t_s()
     readings = sense(body, rng)
     if p.coordinator == "subsumption":
@@ -195,9 +195,9 @@ def _move(st: EpisodeState, d: Decision) -> None:
     dyaw = math.atan2(math.sin(new.yaw_rad - old.yaw_rad), math.cos(new.yaw_rad - old.yaw_rad))
     rate = abs(dyaw) / st.body.period_s
     st.abs_turn_sum += rate
-    if rate > st.p.sharp_turn_rad_s and not st.sharp:
+    if rate > st.params.sharp_turn_rad_s and not st.sharp:
         st.sharp_turns += 1
-    st.sharp = rate > st.p.sharp_turn_rad_s
+    st.sharp = rate > st.params.sharp_turn_rad_s
 
 
 def _call_hook(st: EpisodeState, t: float, d: Decision, on_step: StepHook) -> None:
@@ -212,7 +212,7 @@ def _call_hook(st: EpisodeState, t: float, d: Decision, on_step: StepHook) -> No
             "y_m": pose.y_m,
             "yaw_rad": pose.yaw_rad,
             "behavior": d.behavior,
-            "label": f"{st.p.coordinator}: {d.behavior}",
+            "label": f"{st.params.coordinator}: {d.behavior}",
         },
     )
 
@@ -242,7 +242,7 @@ def _step_row(t: float, body: NxtBody, r: Readings, d: Decision) -> StepRow:
 
 def finish(st: EpisodeState) -> EpisodeRow:
     """The episode's row of the episodes table (read before the world closes)."""
-    p, body = st.p, st.body
+    p, body = st.params, st.body
     pose, start = body.pose, body.start
     duration = body.t_s()
     path = body.path_m
