@@ -230,6 +230,8 @@ def reset_trial(
 
 def step(st: TrialState, rng: np.random.Generator, on_step: StepHook | None = None) -> bool:
     """One control step (001 Fig. 7): sense, end the trial or learn, coordinate, log, drive; True when it ended."""
+    if st.done:
+        return True
     look = _look(st, rng)
     done = _trial_ends(st, look)
     _close_iterations(st, look, done)

@@ -134,6 +134,7 @@ class EpisodeState:
     wstate: WanderState = field(default_factory=WanderState)
     nstate: NoiseState = field(default_factory=NoiseState)
     k: int = 0  # index of the current control step
+    done: bool = False
     rows: list[StepRow] = field(default_factory=list)
     min_clear: float = CLEARANCE_CAP_M
     abs_turn_sum: float = 0.0  # sum of |yaw rate| over the moves, rad/s
@@ -157,6 +158,8 @@ def reset(world: World, p: Params, arena: Arena, rng: np.random.Generator) -> Ep
 def step(st: EpisodeState, rng: np.random.Generator, on_step: StepHook | None = None) -> bool:
     """One control step (sec. 3.1): sense, coordinate, measure, log, then stop at the candle or drive; True at the
     episode's end (stop fired or timeout)."""
+    if st.done:
+        return True
     p, body = st.params, st.body
     t = body.t_s()
     readings = sense(body, rng)
@@ -177,10 +180,11 @@ def step(st: EpisodeState, rng: np.random.Generator, on_step: StepHook | None = 
     if st.k % st.log_every == 0 or d.stop or st.k == st.max_steps:
         st.rows.append(_step_row(t, body, readings, d))
     if d.stop:
-        st.success, st.t_hit = True, t
+        st.success, st.t_hit, st.done = True, t, True
         body.scene.robot.set_wheels(0.0, 0.0)
         return True
     if st.k == st.max_steps:
+        st.done = True
         return True
     _move(st, d)
     st.k += 1

@@ -193,7 +193,7 @@ def test_a_trial_is_reset_then_one_step_per_control_step_as_run_does() -> None:
         ep, steps, learning = qn.finish_trial(st)
     finally:
         world.close()
-    assert st.done and ep["control_steps"] == n == st.k + 1 == len(st.trace)
+    assert st.done and qn.step(st, rng) and ep["control_steps"] == n == st.k + 1 == len(st.trace)
     assert np.array_equal(np.random.get_state()[1], global_np) and random.getstate() == global_py
     out = qn.run(Unit("t", "u", 0, 0, 12, {}, p), UnitContext(rng=np.random.default_rng(12)))
     assert out.tables["episodes"].equals(pd.DataFrame([ep]))

@@ -111,12 +111,12 @@ def test_an_episode_is_reset_then_one_step_per_control_step_as_run_does(coordina
         st = rt.reset(world, p, load_arena(p.arena), rng)
         n = 1
         while not rt.step(st, rng):
-            assert st.k == n
+            assert st.k == n and not st.done
             n += 1
         episode = rt.finish(st)
     finally:
         world.close()
-    assert st.k + 1 == n and round(episode.target_seen_frac * n) == st.seen
+    assert st.done and rt.step(st, rng) and st.k + 1 == n and round(episode.target_seen_frac * n) == st.seen
     out = rt.run(Unit("t", "u", 0, 0, 5, {}, p), UnitContext(rng=np.random.default_rng(5)))
     assert out.tables["episodes"].equals(table([episode], rt.EpisodeRow))
     assert out.tables["steps"].equals(table(st.rows, rt.StepRow))
