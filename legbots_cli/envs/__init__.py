@@ -19,6 +19,8 @@ ENV_IDS: dict[str, str] = {
 }
 MAX_EPISODE_STEPS: dict[str, int] = {"legbots/SeaStarLight-v0": 100}  # truncation by gymnasium's TimeLimit
 
+MAX_EPISODE_STEPS: dict[str, int] = {"legbots/NxtCandle-v0": 200}  # gymnasium's TimeLimit truncates there, steps
+
 for _id, _entry in ENV_IDS.items():
     if _id not in gymnasium.registry:
         gymnasium.register(id=_id, entry_point=_entry, max_episode_steps=MAX_EPISODE_STEPS.get(_id))
