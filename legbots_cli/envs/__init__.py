@@ -17,9 +17,10 @@ ENV_IDS: dict[str, str] = {
     "legbots/HexapodGait-v0": "legbots_cli.envs.hexapod_gait:HexapodGaitEnv",
     "legbots/SeaStarLight-v0": "legbots_cli.envs.seastar_light:SeaStarLightEnv",
 }
-MAX_EPISODE_STEPS: dict[str, int] = {"legbots/SeaStarLight-v0": 100}  # truncation by gymnasium's TimeLimit
-
-MAX_EPISODE_STEPS: dict[str, int] = {"legbots/NxtCandle-v0": 200}  # gymnasium's TimeLimit truncates there, steps
+MAX_EPISODE_STEPS: dict[str, int] = {  # control steps; gymnasium's TimeLimit truncates there, no env truncates itself
+    "legbots/NxtCandle-v0": 200,  # 10 s at 0.05 s per control step
+    "legbots/SeaStarLight-v0": 100,  # 120 s at 1.2 s per FQL iteration (the task's timeout)
+}
 
 for _id, _entry in ENV_IDS.items():
     if _id not in gymnasium.registry:
