@@ -27,6 +27,7 @@ LAYERS: list[tuple[str, ...]] = [
     ("robots",),
     ("sim",),
     ("behaviors",),
+    ("signals",),
     ("coordination", "learning", "fuzzy"),
     ("results",),
     ("config",),
@@ -95,6 +96,53 @@ def test_the_check_catches_an_upward_import() -> None:
     assert violations([("legbots_cli/sim/x.py", 3, "sim", "legbots_cli.robots.nxt")]) != []
     assert violations([("legbots_cli/fuzzy/x.py", 3, "fuzzy", "legbots_cli.learning")]) != []
     assert violations([("legbots_cli/robots/x.py", 3, "robots", "legbots_cli.sim.world")]) == []
+
+
+ROBOTS = PKG / "robots"
+SHARED_ROBOT_ROOMS = {"legged"}  # robots/legged/: the legged-robot core every legged robot may import
+
+
+def robot_packages() -> set[str]:
+    """The one-per-robot packages under robots/ (every package except the shared core)."""
+    return {p.name for p in ROBOTS.iterdir() if (p / "__init__.py").is_file()} - SHARED_ROBOT_ROOMS
+
+
+def cross_robot_imports(edges: list[tuple[str, int, str, str]], robots: set[str]) -> list[str]:
+    """Every import from one robot package (legbots_cli/robots/<a>/...) of another (legbots_cli.robots.<b>...)."""
+    bad = []
+    for file, line, _, target in edges:
+        parts = Path(file).parts  # legbots_cli/robots/<a>/...
+        if len(parts) < 4 or parts[1] != "robots" or parts[2] not in robots:
+            continue
+        t = target.split(".")
+        if len(t) > 2 and t[1] == "robots" and t[2] in robots and t[2] != parts[2]:
+            bad.append(f"{file}:{line}: robots.{parts[2]} -> {target}")
+    return bad
+
+
+def test_no_robot_package_imports_another() -> None:
+    """robots/<robot>/ imports its own package, the shared core (robots/legged, robots/base) and lower rooms only."""
+    robots = robot_packages()
+    assert {"nxt", "hexapod", "seastar"} <= robots
+    assert cross_robot_imports(imports(), robots) == []
+
+
+def test_the_robot_check_catches_a_cross_import() -> None:
+    robots = {"hexapod", "seastar"}
+    edge = ("legbots_cli/robots/seastar/robot.py", 3, "robots", "legbots_cli.robots.hexapod.metrics")
+    assert cross_robot_imports([edge], robots) != []
+    ok = ("legbots_cli/robots/seastar/robot.py", 3, "robots", "legbots_cli.robots.legged.support")
+    assert cross_robot_imports([ok], robots) == []
+
+
+def test_robots_import_no_physics() -> None:
+    """Importing the robots package, or a reporter that reads robot geometry, leaves pybullet unloaded."""
+    code = (
+        "import sys\nimport legbots_cli.robots, legbots_cli.robots.base, legbots_cli.robots.legged.geometry\n"
+        "import legbots_cli.report.hexapod\nprint('pybullet' in sys.modules)"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "False", r.stderr
 
 
 RAW_CLIENT = re.compile(r"\.p\.|\bworld\.p\b|\bself\.p\b|\.client\.")

@@ -1,21 +1,16 @@
-"""The sensor readings the behaviours see: two ultrasonic ranges (cm) and two light levels (raw 0-1024)."""
+"""How the behaviours read the sensors: the range latch near the ultrasonic minimum range.
+
+The readings type lives in legbots_cli.signals.readings (the sensor models make it, the behaviours read it); it is
+re-exported here for the behaviours' old import path.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-US_NO_ECHO_CM: float = 255.0  # NXT 9846 reading when no echo comes back, cm
-TOUCHING_CM: float = 0.0  # range the controller assigns to an obstacle inside the sensor's minimum range, cm
+from legbots_cli.signals.readings import TOUCHING_CM, US_NO_ECHO_CM, Readings
 
-
-@dataclass(frozen=True)
-class Readings:
-    """One control step's sensor readings, in the NXT sensors' own scales."""
-
-    us_left_cm: float  # front-left ultrasonic range, cm (0-255, 255 = no echo)
-    us_right_cm: float  # front-right ultrasonic range, cm
-    light_left: float  # front-left light sensor, raw 0-1024
-    light_right: float  # front-right light sensor, raw 0-1024
+__all__ = ["TOUCHING_CM", "US_NO_ECHO_CM", "RangeLatch", "Readings"]
 
 
 @dataclass

@@ -5,20 +5,35 @@ Thesis 003 §5.2: each of the six legs is in one of three states, coded (eq. 5.1
     2 = on the ground behind the rest position ("state 3").
 A robot state is the base-3 number s = sum_i s_i 3^(6-i), leg 1 the most significant digit; 000000_3 is all
 legs lifted (the learning's s0). An action (eq. 5.3) is the next leg configuration, so it uses the same code.
+The leg-state codes are defined once in robots/legged/states.py, the leg count in robots/hexapod/geometry.py.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-N_LEGS: int = 6
-N_LEG_STATES: int = 3
+from legbots_cli.robots.hexapod.geometry import N_LEGS
+from legbots_cli.robots.legged.states import BACK, FRONT, LEG_STATE_NAMES, LIFTED, N_LEG_STATES
+
 N_STATES: int = N_LEG_STATES**N_LEGS  # 729
 N_ACTIONS: int = N_STATES  # an action is the next configuration (eq. 5.3)
 
-LIFTED, FRONT, BACK = 0, 1, 2
-LEG_STATE_NAMES: tuple[str, ...] = ("lifted", "front", "back")
 _WEIGHTS = N_LEG_STATES ** np.arange(N_LEGS - 1, -1, -1)  # 243, 81, 27, 9, 3, 1
+
+__all__ = [
+    "BACK",
+    "FRONT",
+    "LEG_STATE_NAMES",
+    "LIFTED",
+    "N_ACTIONS",
+    "N_LEGS",
+    "N_LEG_STATES",
+    "N_STATES",
+    "decode",
+    "digits_table",
+    "encode",
+    "label",
+]
 
 
 def encode(legs: tuple[int, ...] | list[int] | np.ndarray) -> int:

@@ -1,3 +1,4 @@
-"""Robot models: geometry, controllers and (for the hexapod) kinematics."""
+"""Robot models: the Robot protocol (`base`), the legged-robot core (`legged/`) and one package per robot.
 
-import legbots_cli.sim  # noqa: F401  (imports pybullet without its build banner)
+Importing this package loads no physics; a robot's controller module (`robots/<robot>/robot.py`) imports the World.
+"""

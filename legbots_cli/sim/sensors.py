@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from legbots_cli.behaviors.readings import Readings
+from legbots_cli.signals.readings import Readings
 from legbots_cli.sim.arena import BuiltArena
 from legbots_cli.sim.geometry import Mount, Pose2D, mount_in_world
 from legbots_cli.sim.world import World

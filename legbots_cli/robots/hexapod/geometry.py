@@ -10,7 +10,7 @@ from pydantic import Field
 
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import load_model
-from legbots_cli.robots.leg_parts import Frozen, Links, Servo
+from legbots_cli.robots.legged.geometry import Frozen, Links, Servo, degrees_to_rad, leg_mass_kg, radial_points
 
 N_LEGS: int = 6
 GEOMETRY_PATH: Path = data_dir("robots") / "hexapod" / "geometry.yaml"
@@ -56,16 +56,24 @@ class Geometry(Frozen):
     servo: Servo
 
     @property
+    def n_legs(self) -> int:
+        return N_LEGS
+
+    @property
     def mount_angles_rad(self) -> np.ndarray:
         """Coxa mount angle alpha_i of legs 1..6 in the trunk frame, rad, shape (6,)."""
-        return np.deg2rad(np.asarray(self.legs.mount_angles_deg, dtype=float))
+        return degrees_to_rad(self.legs.mount_angles_deg)
 
     @property
     def hips(self) -> np.ndarray:
         """P_i of eq. (3.5): hexagon corners (leg bases) in the trunk frame {O'}, m, shape (6, 3)."""
-        a = self.mount_angles_rad
-        r = self.trunk.corner_radius_m
-        return np.stack([r * np.cos(a), r * np.sin(a), np.zeros(N_LEGS)], axis=1)
+        return radial_points(self.mount_angles_rad, self.trunk.corner_radius_m, 0.0)
+
+    @property
+    def limits_rad(self) -> np.ndarray:
+        """Joint limits (3 joints, lower/upper), rad: coxa, femur, tibia."""
+        j = self.joints
+        return np.array([j.coxa_range_rad, j.femur_range_rad, j.tibia_range_rad], dtype=float)
 
     @property
     def lengths(self) -> np.ndarray:
@@ -78,10 +86,12 @@ class Geometry(Frozen):
         return self.stance.height_m + self.links.foot_radius_m
 
     @property
+    def leg_mass_kg(self) -> float:
+        return leg_mass_kg(self.links)
+
+    @property
     def total_mass_kg(self) -> float:
-        lk = self.links
-        leg = lk.coxa_mass_kg + lk.femur_mass_kg + lk.tibia_mass_kg + lk.foot_mass_kg
-        return self.trunk.mass_kg + N_LEGS * leg
+        return self.trunk.mass_kg + N_LEGS * self.leg_mass_kg
 
     def with_legs(self, **kw: float) -> Geometry:
         """A copy with some leg/stance values replaced (used by the Table 5.1 fit)."""

@@ -17,19 +17,15 @@ from __future__ import annotations
 import numpy as np
 
 from legbots_cli.robots.hexapod.geometry import Geometry
+from legbots_cli.robots.legged import kinematics as legged
+from legbots_cli.robots.legged.kinematics import yaw_pitch_pitch_fk
 
 
-class UnreachableError(ValueError):
-    """A foot target the leg cannot reach with the IK of eqs. (3.14)-(3.20)."""
+class UnreachableError(legged.UnreachableError):
+    """A foot target the leg cannot reach with the IK of eqs. (3.14)-(3.20); `leg` is 1-based."""
 
     def __init__(self, leg: int, target: np.ndarray, reason: str) -> None:
-        self.leg = leg  # 1-based leg number
-        self.target = np.asarray(target, dtype=float)
-        self.reason = reason
-        x, y, z = self.target
-        super().__init__(
-            f"leg {leg}: foot target ({x:.4f}, {y:.4f}, {z:.4f}) m relative to P_{leg} is unreachable: {reason}"
-        )
+        super().__init__(leg, target, reason, f"relative to P_{leg}")
 
 
 def rotation(rpy: np.ndarray) -> np.ndarray:
@@ -69,12 +65,7 @@ def leg_to_world(legvec: np.ndarray, trunk_pose: np.ndarray, geom: Geometry) -> 
 
 def leg_fk(q: np.ndarray, geom: Geometry) -> np.ndarray:
     """Eqs. (3.9)-(3.13) (DH table 3.1): joint angles (..., 6, 3) -> leg vectors (..., 6, 3)."""
-    q = np.asarray(q, dtype=float)
-    l0, l1, l2 = geom.lengths
-    t1, t2, t3 = q[..., 0], q[..., 1], q[..., 2]
-    rho = l0 + l1 * np.cos(t2) + l2 * np.cos(t2 + t3)
-    z = -(l1 * np.sin(t2) + l2 * np.sin(t2 + t3))
-    return np.stack([np.cos(t1) * rho, np.sin(t1) * rho, z], axis=-1)
+    return yaw_pitch_pitch_fk(q, geom.lengths)
 
 
 def leg_ik(p: np.ndarray, geom: Geometry, check: bool = True) -> np.ndarray:

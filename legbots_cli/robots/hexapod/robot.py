@@ -14,6 +14,7 @@ import numpy as np
 
 from legbots_cli.robots.hexapod.geometry import N_LEGS, Geometry, load_geometry
 from legbots_cli.robots.hexapod.urdf import URDF_PATH
+from legbots_cli.robots.legged.body import LeggedBody
 from legbots_cli.sim.world import World
 
 FAULT_MODES: tuple[str, ...] = ("ok", "locked", "limp")
@@ -37,8 +38,12 @@ def add_ground(world: World, friction: float = 1.0) -> int:
     return pid
 
 
-class Hexapod:
-    """One SiWaReL hexapod body in a World, driven by 18 position servos."""
+class Hexapod(LeggedBody):
+    """One SiWaReL hexapod body in a World, driven by 18 position servos (a `robots.base.Robot`).
+
+    `pose3d()` (alias `trunk_pose()`) is the frame {O'}; `pose2d()` its floor-plane pose; `joint_positions()`
+    (alias `joint_angles()`) the thesis angles, rad, (6, 3).
+    """
 
     def __init__(
         self,
@@ -59,8 +64,7 @@ class Hexapod:
         self.foot_links = np.array([names[f"foot_{i + 1}"] for i in range(N_LEGS)], dtype=int)
         self._foot_index = {int(f): i for i, f in enumerate(self.foot_links)}
         self.mount = self.geom.mount_angles_rad
-        self._base_inertial = np.array(w.inertial_frame(self.body, -1)[0])  # COM offset in the trunk frame
-        self._masses = np.array([w.mass(self.body, j) for j in range(-1, w.num_joints(self.body))])
+        self._init_body()  # COM offset in the trunk frame, link masses
         self.faults: dict[int, str] = {i + 1: "ok" for i in range(N_LEGS)}
         self._locked_q: dict[int, np.ndarray] = {}
         self._target = self.joint_angles()
@@ -130,10 +134,12 @@ class Hexapod:
         self.set_joint_targets(self._target)
 
     # ---- state readout -----------------------------------------------------------------------------------------
-    def joint_angles(self) -> np.ndarray:
+    def joint_positions(self) -> np.ndarray:
         """Measured joint angles, thesis convention, rad, (6, 3)."""
         q, _ = self.world.joint_states(self.body, [int(j) for j in self.joint_ids.ravel()])
         return self.from_urdf(np.array(q))
+
+    joint_angles = joint_positions
 
     def joint_velocities(self) -> np.ndarray:
         """Measured joint rates, rad/s, (6, 3)."""
@@ -141,21 +147,13 @@ class Hexapod:
         return np.array(dq).reshape(N_LEGS, 3)
 
     def trunk_pose(self) -> np.ndarray:
-        """(x, y, z, roll, pitch, yaw) of the trunk frame {O'} in the ground frame, m and rad."""
-        pos, orn = self.world.base_pose(self.body)
-        r = np.array(self.world.rotation_matrix(orn)).reshape(3, 3)
-        origin = np.array(pos) - r @ self._base_inertial
-        return np.concatenate([origin, self.world.euler_from_quaternion(orn)])
+        """(x, y, z, roll, pitch, yaw) of the trunk frame {O'} in the ground frame, m and rad (= pose3d)."""
+        return self.pose3d()
 
     def trunk_velocity(self) -> np.ndarray:
         """Linear (m/s) and angular (rad/s) velocity of the trunk's COM in the ground frame, (6,)."""
         v, w = self.world.base_velocity(self.body)
         return np.array(v + w)
-
-    def foot_positions(self) -> np.ndarray:
-        """Foot-sphere centres (the kinematic leg tips) in the ground frame, m, (6, 3)."""
-        st = self.world.link_states(self.body, [int(f) for f in self.foot_links])
-        return np.array([s[4] for s in st])
 
     def _others(self) -> list[int]:
         return [b for b in self.world.body_ids() if b != self.body]
@@ -185,14 +183,6 @@ class Hexapod:
     def trunk_contact(self) -> bool:
         """Whether the trunk (belly) touches another body (gap <= CONTACT_TOL_M)."""
         return self._nearest(-1)[0] <= CONTACT_TOL_M
-
-    def com(self) -> np.ndarray:
-        """Whole-robot centre of mass in the ground frame, m, (3,)."""
-        w = self.world
-        base = np.array(w.base_pose(self.body)[0])
-        links = np.array([s[0] for s in w.link_states(self.body, list(range(w.num_joints(self.body))))])
-        pts = np.vstack([base, links])
-        return (self._masses[:, None] * pts).sum(axis=0) / self._masses.sum()
 
     # ---- placing -----------------------------------------------------------------------------------------------
     def place(self, q: np.ndarray, xy: tuple[float, float] = (0.0, 0.0), yaw_rad: float = 0.0) -> None:

@@ -1,7 +1,7 @@
 """The three leg states of thesis 003 §5.2 / Table 5.1 ("lifted", "front", "back") as foot targets and joint angles.
 
-Leg-state order matches legbots_cli.gait.states (0 = lifted = the thesis's "state 1", 1 = front = "state 2",
-2 = back = "state 3"). Foot targets are leg vectors (tip relative to P_i, trunk axes, eq. 3.4) for a level trunk:
+Leg-state codes are those of legbots_cli.robots.legged.states, which legbots_cli.gait.states uses too (0 = lifted =
+the thesis's "state 1", 1 = front = "state 2", 2 = back = "state 3"). Foot targets are leg vectors (tip relative to P_i, trunk axes, eq. 3.4) for a level trunk:
   lifted: radially outward at `lifted_reach_m`, height `lifted_z_m`;
   front / back: the rest foot (radially outward at `foot_reach_m`, `height_m` below P_i) shifted by
   +/- step_length_m / 2 along the trunk's forward axis X'.
@@ -13,16 +13,15 @@ import numpy as np
 
 from legbots_cli.robots.hexapod.geometry import N_LEGS, Geometry
 from legbots_cli.robots.hexapod.kinematics import leg_ik
+from legbots_cli.robots.legged.geometry import radial_points
+from legbots_cli.robots.legged.states import BACK, FRONT, LEG_STATE_NAMES, LIFTED
 
-STATE_NAMES: tuple[str, str, str] = ("lifted", "front", "back")
-LIFTED, FRONT, BACK = 0, 1, 2
+STATE_NAMES: tuple[str, str, str] = LEG_STATE_NAMES
 
 
 def rest_leg_vectors(geom: Geometry) -> np.ndarray:
     """Rest (neutral stance) foot of each leg as a leg vector, m, shape (6, 3)."""
-    a = geom.mount_angles_rad
-    r, h = geom.stance.foot_reach_m, geom.stance.height_m
-    return np.stack([r * np.cos(a), r * np.sin(a), np.full(N_LEGS, -h)], axis=1)
+    return radial_points(geom.mount_angles_rad, geom.stance.foot_reach_m, -geom.stance.height_m)
 
 
 def leg_state_vectors(geom: Geometry) -> np.ndarray:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from legbots_cli.robots.nxt.geometry import (
     CASTER_FRICTION,
     CONTINUOUS_TORQUE_NM,
@@ -17,7 +19,8 @@ from legbots_cli.sim.world import World
 
 
 class NxtRobot:
-    """An NXT two-wheeler in a World, driven only through its two wheel motors (velocity control)."""
+    """An NXT two-wheeler in a World, driven only through its two wheel motors (velocity control); a
+    `robots.base.Robot` whose joints are the (left, right) wheels and whose frame is the axle midpoint."""
 
     def __init__(self, world: World, start: Pose2D) -> None:
         self.world = world
@@ -46,11 +49,26 @@ class NxtRobot:
             [CONTINUOUS_TORQUE_NM, CONTINUOUS_TORQUE_NM],
         )
 
-    def pose(self) -> Pose2D:
+    def pose2d(self) -> Pose2D:
         """Ground-truth planar pose of the axle midpoint (the URDF base frame; no odometry)."""
         pos, quat = self.world.multiply_transforms(self.world.base_pose(self.body), self._com_to_link)
         yaw = self.world.euler_from_quaternion(quat)[2]
         return Pose2D(float(pos[0]), float(pos[1]), float(yaw))
+
+    pose = pose2d  # the old name, used by the NXT tasks
+
+    def pose3d(self) -> np.ndarray:
+        """(x, y, z, roll, pitch, yaw) of the axle-midpoint frame, m and rad."""
+        pos, quat = self.world.multiply_transforms(self.world.base_pose(self.body), self._com_to_link)
+        return np.concatenate([np.asarray(pos, dtype=float), self.world.euler_from_quaternion(quat)])
+
+    def joint_positions(self) -> np.ndarray:
+        """(left, right) wheel angles, rad, (2,)."""
+        return np.array(self.world.joint_states(self.body, [self.left_joint, self.right_joint])[0])
+
+    def joint_velocities(self) -> np.ndarray:
+        """(left, right) wheel rates, rad/s, (2,)."""
+        return np.array(self.world.joint_states(self.body, [self.left_joint, self.right_joint])[1])
 
     def yaw_rate(self) -> float:
         """Angular velocity about the vertical axis, rad/s."""

@@ -10,7 +10,15 @@ from pydantic import Field, model_validator
 
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import load_model
-from legbots_cli.robots.leg_parts import Frozen, Links, Servo
+from legbots_cli.robots.legged.geometry import (
+    Frozen,
+    Links,
+    RadRange,
+    Servo,
+    degrees_to_rad,
+    leg_mass_kg,
+    radial_points,
+)
 
 N_LEGS: int = 5
 LEG_NAMES: tuple[str, ...] = ("FC", "FR", "BR", "BL", "FL")
@@ -41,18 +49,12 @@ class Body(Frozen):
 
 
 class Joints(Frozen):
-    hip_range_deg: tuple[float, float]
-    femur_range_deg: tuple[float, float]
-    knee_range_deg: tuple[float, float]
-    damping_n_m_s: float = Field(ge=0)
+    """Joint ranges, radians (geometry.yaml writes them in degrees, `<joint>_range_deg`, converted on reading)."""
 
-    @model_validator(mode="after")
-    def _ordered(self) -> Joints:
-        for name in ("hip_range_deg", "femur_range_deg", "knee_range_deg"):
-            lo, hi = getattr(self, name)
-            if not lo < hi:
-                raise ValueError(f"{name}: lower {lo} must be below upper {hi}")
-        return self
+    hip_range_rad: RadRange = Field(alias="hip_range_deg")
+    femur_range_rad: RadRange = Field(alias="femur_range_deg")
+    knee_range_rad: RadRange = Field(alias="knee_range_deg")
+    damping_n_m_s: float = Field(ge=0)
 
 
 class GaitSpec(Frozen):
@@ -96,16 +98,18 @@ class Geometry(Frozen):
         return np.array([order.index(n) / N_LEGS for n in self.legs.names])
 
     @property
+    def n_legs(self) -> int:
+        return N_LEGS
+
+    @property
     def mount_angles_rad(self) -> np.ndarray:
         """Direction of each leg in the body frame (FC, FR, BR, BL, FL), rad, shape (5,)."""
-        return np.deg2rad(np.asarray(self.legs.mount_angles_deg, dtype=float))
+        return degrees_to_rad(self.legs.mount_angles_deg)
 
     @property
     def hips(self) -> np.ndarray:
         """Hip-yaw axis positions in the body frame (on the hip plane z = 0), m, shape (5, 3)."""
-        a = self.mount_angles_rad
-        r = self.legs.hip_radius_m
-        return np.stack([r * np.cos(a), r * np.sin(a), np.zeros(N_LEGS)], axis=1)
+        return radial_points(self.mount_angles_rad, self.legs.hip_radius_m, 0.0)
 
     @property
     def lengths(self) -> np.ndarray:
@@ -116,14 +120,12 @@ class Geometry(Frozen):
     def limits_rad(self) -> np.ndarray:
         """Joint limits (3 joints, lower/upper), rad: hip yaw, femur, knee."""
         j = self.joints
-        return np.deg2rad(np.array([j.hip_range_deg, j.femur_range_deg, j.knee_range_deg], dtype=float))
+        return np.array([j.hip_range_rad, j.femur_range_rad, j.knee_range_rad], dtype=float)
 
     @property
     def rest_feet(self) -> np.ndarray:
         """Foot-sphere centres at rest in the body frame, m, shape (5, 3): radially out by reach_m, height_m below."""
-        a = self.mount_angles_rad
-        r = self.legs.hip_radius_m + self.stance.reach_m
-        return np.stack([r * np.cos(a), r * np.sin(a), np.full(N_LEGS, -self.stance.height_m)], axis=1)
+        return radial_points(self.mount_angles_rad, self.legs.hip_radius_m + self.stance.reach_m, -self.stance.height_m)
 
     @property
     def stance_z_m(self) -> float:
@@ -132,8 +134,7 @@ class Geometry(Frozen):
 
     @property
     def leg_mass_kg(self) -> float:
-        lk = self.links
-        return lk.coxa_mass_kg + lk.femur_mass_kg + lk.tibia_mass_kg + lk.foot_mass_kg
+        return leg_mass_kg(self.links)
 
     @property
     def total_mass_kg(self) -> float:

@@ -13,23 +13,19 @@ from __future__ import annotations
 
 import numpy as np
 
+from legbots_cli.robots.legged import kinematics as legged
+from legbots_cli.robots.legged.kinematics import yaw_pitch_pitch_fk
 from legbots_cli.robots.seastar.geometry import Geometry
 
 JOINT_NAMES: tuple[str, str, str] = ("hip", "femur", "knee")
 LIMIT_TOL_RAD: float = 1e-9  # numerical slack on the joint-limit check, rad
 
 
-class UnreachableError(ValueError):
-    """A foot target outside a leg's workspace or joint limits."""
+class UnreachableError(legged.UnreachableError):
+    """A foot target outside a leg's workspace or joint limits; `leg` is the 0-based index (FC, FR, BR, BL, FL)."""
 
     def __init__(self, leg: int, target: np.ndarray, reason: str) -> None:
-        self.leg = leg  # 0-based leg index (FC, FR, BR, BL, FL)
-        self.target = np.asarray(target, dtype=float)
-        self.reason = reason
-        x, y, z = self.target
-        super().__init__(
-            f"leg {leg}: foot target ({x:.4f}, {y:.4f}, {z:.4f}) m in the leg frame is unreachable: {reason}"
-        )
+        super().__init__(leg, target, reason, "in the leg frame")
 
 
 def _rot_z(a: np.ndarray) -> np.ndarray:
@@ -52,12 +48,7 @@ def leg_to_body(p: np.ndarray, geom: Geometry) -> np.ndarray:
 
 def leg_fk(q: np.ndarray, geom: Geometry) -> np.ndarray:
     """Joint angles (..., 5, 3) -> foot positions in the leg frames (..., 5, 3)."""
-    q = np.asarray(q, dtype=float)
-    l0, l1, l2 = geom.lengths
-    q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2]
-    rho = l0 + l1 * np.cos(q2) + l2 * np.cos(q2 + q3)
-    z = -(l1 * np.sin(q2) + l2 * np.sin(q2 + q3))
-    return np.stack([rho * np.cos(q1), rho * np.sin(q1), z], axis=-1)
+    return yaw_pitch_pitch_fk(q, geom.lengths)
 
 
 def body_fk(q: np.ndarray, geom: Geometry) -> np.ndarray:

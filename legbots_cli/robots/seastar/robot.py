@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from legbots_cli.robots.hexapod.metrics import com_in_support
+from legbots_cli.robots.legged.body import LeggedBody
+from legbots_cli.robots.legged.support import com_in_support
 from legbots_cli.robots.seastar.gait import (
     RippleGait,
     Twist,
@@ -71,8 +72,12 @@ class AdvanceStats:
     steps_below_3: int = 0  # physics steps (dt_s each) with fewer than 3 feet on the ground
 
 
-class SeaStar:
-    """One five-legged sea-star in a World, walking by its legs."""
+class SeaStar(LeggedBody):
+    """One five-legged sea-star in a World, walking by its legs (a `robots.base.Robot`).
+
+    `pose3d()` is the body frame (hip-plane centre); `pose2d()` (alias `pose()`) its floor-plane pose, heading the FC
+    leg's direction; `joint_positions()` (alias `joint_angles()`) hip yaw, femur, knee, rad, (5, 3).
+    """
 
     def __init__(
         self,
@@ -93,9 +98,7 @@ class SeaStar:
         n_links = world.num_joints(self.body)
         for link in range(-1, n_links):  # sensor rays skip the robot's own links
             world.set_collision_group(self.body, link, ROBOT_RAY_GROUP, 0xFFFF)
-        self._base_inertial = np.array(world.inertial_frame(self.body, -1)[0])
-        self._masses = np.array([world.mass(self.body, j) for j in range(-1, n_links)])
-        self._links = list(range(n_links))
+        self._init_body()
         self.gait = RippleGait(g, phase)
         self.twist = Twist()
         self.cmd = SeaStarCommand()
@@ -157,32 +160,13 @@ class SeaStar:
             fell = fell or self.fallen()
         return AdvanceStats(fewest, fell, n, below)
 
-    # ---- state --------------------------------------------------------------------------------------------------
-    def _frame(self) -> tuple[np.ndarray, np.ndarray]:
-        pos, orn = self.world.base_pose(self.body)
-        r = np.array(self.world.rotation_matrix(orn)).reshape(3, 3)
-        return np.array(pos) - r @ self._base_inertial, r
-
-    def pose3d(self) -> np.ndarray:
-        """(x, y, z, roll, pitch, yaw) of the body frame (hip-plane centre), m and rad."""
-        origin, _ = self._frame()
-        orn = self.world.base_pose(self.body)[1]
-        return np.concatenate([origin, self.world.euler_from_quaternion(orn)])
-
-    def pose(self) -> Pose2D:
-        """Body pose on the floor plane: hip-plane centre (x, y) and heading of the FC leg's direction."""
-        origin, r = self._frame()
-        return Pose2D(float(origin[0]), float(origin[1]), float(math.atan2(r[1, 0], r[0, 0])))
+    # ---- state ----------------------------------------------------------------------------------------------------
+    pose = LeggedBody.pose2d  # the old name: body pose on the floor plane, heading the FC leg's direction
 
     def tilt_rad(self) -> float:
         """Angle between the body's z axis and the vertical, rad."""
         _, r = self._frame()
         return float(math.acos(max(-1.0, min(1.0, r[2, 2]))))
-
-    def foot_positions(self) -> np.ndarray:
-        """Foot-sphere centres in the world, m, (5, 3)."""
-        st = self.world.link_states(self.body, self.foot_links)
-        return np.array([s[4] for s in st])
 
     def foot_contacts(self) -> np.ndarray:
         """Which feet are on the floor (sphere within FOOT_CONTACT_TOL_M of z = 0; the arenas' floors are flat at
@@ -193,13 +177,6 @@ class SeaStar:
     def feet_on_ground(self) -> int:
         """Number of feet on the floor now."""
         return int(self.foot_contacts().sum())
-
-    def com(self) -> np.ndarray:
-        """Whole-robot centre of mass in the world, m, (3,)."""
-        base = np.array(self.world.base_pose(self.body)[0])
-        links = np.array([s[0] for s in self.world.link_states(self.body, self._links)])
-        pts = np.vstack([base, links])
-        return (self._masses[:, None] * pts).sum(axis=0) / self._masses.sum()
 
     def com_in_support(self) -> bool:
         """Whether the COM's floor projection lies inside the support polygon of the feet on the ground."""
@@ -221,9 +198,15 @@ class SeaStar:
         """Tilted beyond 45 deg, or the belly on the floor (legs collapsed)."""
         return self.tilt_rad() > FALL_TILT_RAD or self.belly_height_m() < BELLY_TOL_M
 
-    def joint_angles(self) -> np.ndarray:
+    def joint_positions(self) -> np.ndarray:
         """Measured joint angles (5 legs, 3 joints: hip yaw, femur, knee), rad."""
         return np.array(self.world.joint_states(self.body, self.joint_ids)[0]).reshape(N_LEGS, 3)
+
+    joint_angles = joint_positions
+
+    def joint_velocities(self) -> np.ndarray:
+        """Measured joint rates (5 legs, 3 joints), rad/s."""
+        return np.array(self.world.joint_states(self.body, self.joint_ids)[1]).reshape(N_LEGS, 3)
 
     def joint_torques(self) -> np.ndarray:
         """Torque each servo applied in the last physics step (5 legs, 3 joints), N*m."""

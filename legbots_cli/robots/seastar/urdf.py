@@ -8,67 +8,21 @@ plus the servo each carries (masses from geometry.yaml); inertias are those of s
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 from legbots_cli.config.paths import data_dir
+from legbots_cli.robots.legged.urdf import LegChain, cylinder_body_link, leg_chain
 from legbots_cli.robots.seastar.geometry import Geometry, load_geometry
-from legbots_cli.robots.urdf_xml import box, box_inertial, num, revolute_joint, xyz
 
 URDF_PATH: Path = data_dir("robots") / "seastar" / "seastar.urdf"
 PLATE_THICKNESS_M: float = 0.004  # bracket plate thickness drawn for femur and tibia, m (assumption)
 
 
-def _f(v: float) -> str:
-    return num(v)
-
-
-def _xyz(v: tuple[float, float, float]) -> str:
-    return xyz(v)
-
-
-def _box_inertial(m: float, com: tuple[float, float, float], size: tuple[float, float, float]) -> str:
-    return box_inertial(m, com, size)
-
-
-def _box(center: tuple[float, float, float], size: tuple[float, float, float], collide: bool) -> str:
-    return box(center, size, collide)
-
-
-def _joint(
-    name: str,
-    parent: str,
-    child: str,
-    origin: tuple[float, float, float],
-    yaw: float,
-    axis: str,
-    lim_deg: tuple[float, float],
-    g: Geometry,
-) -> str:
-    lo, hi = (math.radians(v) for v in lim_deg)
-    return revolute_joint(
-        name,
-        parent,
-        child,
-        origin,
-        yaw,
-        axis,
-        (lo, hi),
-        g.servo.torque_n_m,
-        g.servo.speed_rad_s,
-        g.joints.damping_n_m_s,
-    )
-
-
 def build_urdf(g: Geometry) -> str:
     """The URDF text for geometry g (deterministic)."""
-    b, lk, jt = g.body, g.links, g.joints
+    b, jt = g.body, g.joints
     l0, l1, l2 = (float(v) for v in g.lengths)
-    w, th = lk.link_width_m, PLATE_THICKNESS_M
-    zc = (b.bottom_z_m + b.top_z_m) / 2.0
-    hgt = b.top_z_m - b.bottom_z_m
-    r = b.radius_m
-    ixx = b.mass_kg * (3 * r**2 + hgt**2) / 12
+    w, th = g.links.link_width_m, PLATE_THICKNESS_M
     out = [
         '<?xml version="1.0"?>',
         (
@@ -76,58 +30,22 @@ def build_urdf(g: Geometry) -> str:
             " do not edit. -->"
         ),
         '<robot name="seastar">',
-        '  <link name="body">',
-        (
-            f'    <inertial><origin xyz="0 0 {_f(zc)}" rpy="0 0 0"/><mass value="{_f(b.mass_kg)}"/>'
-            f'<inertia ixx="{ixx:.4e}" ixy="0" ixz="0" iyy="{ixx:.4e}" iyz="0" izz="{b.mass_kg * r**2 / 2:.4e}"/>'
-            "</inertial>"
-        ),
-        (
-            f'    <visual><origin xyz="0 0 {_f(zc)}" rpy="0 0 0"/><geometry><cylinder radius="{_f(r)}" '
-            f'length="{_f(hgt)}"/></geometry></visual>'
-        ),
-        (
-            f'    <collision><origin xyz="0 0 {_f(zc)}" rpy="0 0 0"/><geometry><cylinder radius="{_f(r)}" '
-            f'length="{_f(hgt)}"/></geometry></collision>'
-        ),
-        "  </link>",
+        *cylinder_body_link("body", b.mass_kg, b.radius_m, b.bottom_z_m, b.top_z_m),
     ]
-    tib_len = l2 - lk.foot_radius_m * 1.5  # the foot sphere is the tibia's lowest point
-    for i, name in enumerate(g.legs.names):
-        a = math.radians(g.legs.mount_angles_deg[i])
-        hip = (g.legs.hip_radius_m * math.cos(a), g.legs.hip_radius_m * math.sin(a), 0.0)
-        out += [
-            f'  <link name="coxa_{name}">',
-            _box_inertial(lk.coxa_mass_kg, (l0 / 2, 0, 0), (max(l0, w), w, 2 * w)),
-            _box((l0 / 2, 0, 0), (max(l0, 1e-3), w, th), collide=False),
-            "  </link>",
-            _joint(f"hip_{name}", "body", f"coxa_{name}", hip, a, "0 0 1", jt.hip_range_deg, g),
-            f'  <link name="femur_{name}">',
-            _box_inertial(lk.femur_mass_kg, (lk.femur_com_fraction * l1, 0, 0), (l1, w, th)),
-            _box((l1 / 2, 0, 0), (l1, th, w), collide=True),
-            "  </link>",
-            _joint(f"femur_{name}", f"coxa_{name}", f"femur_{name}", (l0, 0, 0), 0.0, "0 1 0", jt.femur_range_deg, g),
-            f'  <link name="tibia_{name}">',
-            _box_inertial(lk.tibia_mass_kg, (l2 / 2, 0, 0), (l2, w, th)),
-            _box((tib_len / 2, 0, 0), (tib_len, th, w), collide=True),
-            "  </link>",
-            _joint(f"knee_{name}", f"femur_{name}", f"tibia_{name}", (l1, 0, 0), 0.0, "0 1 0", jt.knee_range_deg, g),
-            f'  <link name="foot_{name}">',
-            f'    <contact><lateral_friction value="{_f(lk.foot_friction)}"/></contact>',
-            (
-                f'    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="{_f(lk.foot_mass_kg)}"/>'
-                f'<inertia ixx="{0.4 * lk.foot_mass_kg * lk.foot_radius_m**2:.4e}" ixy="0" ixz="0" '
-                f'iyy="{0.4 * lk.foot_mass_kg * lk.foot_radius_m**2:.4e}" iyz="0" '
-                f'izz="{0.4 * lk.foot_mass_kg * lk.foot_radius_m**2:.4e}"/></inertial>'
-            ),
-            f'    <visual><geometry><sphere radius="{_f(lk.foot_radius_m)}"/></geometry></visual>',
-            f'    <collision><geometry><sphere radius="{_f(lk.foot_radius_m)}"/></geometry></collision>',
-            "  </link>",
-            (
-                f'  <joint name="foot_{name}" type="fixed"><parent link="tibia_{name}"/><child link="foot_{name}"/>'
-                f'<origin xyz="{_f(l2)} 0 0" rpy="0 0 0"/></joint>'
-            ),
-        ]
+    ranges = (jt.hip_range_rad, jt.femur_range_rad, jt.knee_range_rad)
+    for name, a, hip in zip(g.legs.names, g.mount_angles_rad, g.hips, strict=True):
+        leg = LegChain(
+            "body",
+            name,
+            ("hip", "femur", "knee"),
+            (float(hip[0]), float(hip[1]), 0.0),
+            float(a),
+            ranges,
+            coxa_inertia_size=(max(l0, w), w, 2 * w),
+            coxa_box_size=(max(l0, 1e-3), w, th),
+            plate_thickness_m=th,
+        )
+        out += leg_chain(leg, g.links, g.servo, jt.damping_n_m_s, (l0, l1, l2))
     out.append("</robot>")
     return "\n".join(out) + "\n"
 

@@ -7,10 +7,10 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
-from legbots_cli.behaviors.seastar import OA_ACTIONS, TS_ACTIONS, SeaAction
 from legbots_cli.config.arena import load_arena
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.contracts import TaskParams
+from legbots_cli.signals.seastar import OA_ACTIONS, TS_ACTIONS, SeaAction
 
 Motion = Literal["forward", "backward", "shift_left", "shift_right", "rotate_left", "rotate_right", "arc_left"]
 
