@@ -26,7 +26,7 @@ def _walk_rate(cmd: SeaStarCommand, sim_s: float, settings: WorldSettings) -> di
         robot = SeaStar(world, Pose2D(0.0, 0.0, 0.0))
         robot.command(cmd)
         robot.advance(robot.geom.gait.period_s)  # warm-up cycle from standing
-        p0 = robot.pose()
+        p0 = robot.pose2d()
         moved, n_updates, wall, cpu = 0.0, 0, 0.0, 0.0
         prev = p0
         for _ in range(max(1, round(sim_s))):  # 1 s chunks, so the heading is unwrapped
@@ -35,7 +35,7 @@ def _walk_rate(cmd: SeaStarCommand, sim_s: float, settings: WorldSettings) -> di
             wall += time.perf_counter() - t0
             cpu += time.process_time() - c0
             n_updates += stats.n_updates
-            now = robot.pose()
+            now = robot.pose2d()
             moved += math.remainder(now.yaw_rad - prev.yaw_rad, math.tau) if cmd.turn else now.x_m - prev.x_m
             prev = now
         n_steps = n_updates * CONTROL_STEPS

@@ -36,7 +36,7 @@ def bench_nxt(seconds: float = 20.0) -> pd.DataFrame:
 
         t0 = time.perf_counter()
         for _ in range(n_ctrl):
-            sensors.read(robot.pose(), rng)
+            sensors.read(robot.pose2d(), rng)
             robot.set_wheels(0.3, 0.5)
             world.step(n_sub)
         loop_wall = time.perf_counter() - t0

@@ -45,11 +45,11 @@ class RobotAdapter:
 
     def joint_angles(self) -> np.ndarray:
         """Measured joint angles in the thesis convention, (6, 3) rad."""
-        return self.robot.joint_angles()
+        return self.robot.joint_positions()
 
     def trunk_pose(self) -> tuple[tuple, tuple]:
         """Trunk-frame origin (m) and orientation quaternion (x, y, z, w)."""
-        pose = self.robot.trunk_pose()
+        pose = self.robot.pose3d()
         _, quat = self.world.base_pose(self.robot.body)
         return tuple(float(v) for v in pose[:3]), tuple(quat)
 

@@ -14,8 +14,8 @@ import numpy as np
 from legbots_cli.contracts import Connection
 from legbots_cli.robots.hexapod.gait import GAITS, GaitPlan, plan_gait
 from legbots_cli.robots.hexapod.geometry import N_LEGS, Geometry, load_geometry
-from legbots_cli.robots.hexapod.metrics import com_in_support, stability_margin, tilt
 from legbots_cli.robots.hexapod.robot import Hexapod, add_ground
+from legbots_cli.robots.legged.support import com_in_support, stability_margin, tilt
 from legbots_cli.sim.world import World, WorldSettings
 
 CONTROL_STEPS: int = 2  # physics steps per servo update: 1/120 s at the default 240 Hz (thesis: 10 ms samples)
@@ -89,8 +89,8 @@ def walk(
             if k > 0:
                 robot.set_joint_targets(plan.q[k])
                 world.step(CONTROL_STEPS)
-            pose[k] = robot.trunk_pose()
-            q[k] = robot.joint_angles()
+            pose[k] = robot.pose3d()
+            q[k] = robot.joint_positions()
             pts = robot.foot_contact_points()
             contacts[k] = np.isfinite(pts[:, 0])
             com[k] = robot.com()

@@ -123,7 +123,7 @@ def place_nxt(world: World, arena: Arena, p: NxtSceneParams, rng: np.random.Gene
     )
     n_sub = max(1, round(p.control_period_s / p.dt_s))
     contacts, latch = ContactCounter(scene.built.solid), RangeLatch(p.us_near_cm)
-    return NxtBody(scene, contacts, latch, start, n_sub, n_sub * p.dt_s, world.t_s, scene.robot.pose())
+    return NxtBody(scene, contacts, latch, start, n_sub, n_sub * p.dt_s, world.t_s, scene.robot.pose2d())
 
 
 def sense(body: NxtBody, rng: np.random.Generator) -> Readings:
@@ -137,7 +137,7 @@ def drive(body: NxtBody, left: float, right: float) -> int:
     body.world.step(body.n_sub)
     onsets = body.contacts.update(body.world, body.scene.robot.body)
     body.touch_run = body.touch_run + 1 if body.contacts.touching else 0
-    new = body.scene.robot.pose()
+    new = body.scene.robot.pose2d()
     body.path_m += math.hypot(new.x_m - body.pose.x_m, new.y_m - body.pose.y_m)
     body.pose = new
     return onsets

@@ -257,7 +257,7 @@ class Outcome:
 
 def arrived(ep: NavEpisode) -> bool:
     """Stop's floor cue (behaviors.seastar.on_target_mat): the body centre within arrive_radius_m of the lamp."""
-    q = ep.robot.pose()
+    q = ep.robot.pose2d()
     s = StopSettings(ep.params.arrive_radius_m)
     return ep.use_light and on_target_mat((q.x_m, q.y_m), (ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]), s)
 
@@ -289,7 +289,7 @@ def reset(
     cover = Coverage(arena, p.coverage_cell_m)
     ep = NavEpisode(episode, p, arena, world, built, robot, contacts, cover, fql, rng, start, world.t_s, built, start)
     sense(ep, 0.0)
-    ep.pose = robot.pose()
+    ep.pose = robot.pose2d()
     cover.add(ep.pose.x_m, ep.pose.y_m)
     return ep
 
@@ -380,7 +380,7 @@ def act(ep: NavEpisode, command: np.ndarray, on_step: StepHook | None = None, la
         collided = ep.contacts.update(ep.world, robot.body) > 0 or collided
         sense(ep, ep.t_s)
         max_ir, max_light = max(max_ir, float(ep.ir.max())), max(max_light, float(ep.light.max()))
-        new = robot.pose()
+        new = robot.pose2d()
         ep.path += math.hypot(new.x_m - ep.pose.x_m, new.y_m - ep.pose.y_m)
         ep.pose = new
         ep.cover.add(new.x_m, new.y_m)
@@ -525,7 +525,7 @@ def episode_row(ep: NavEpisode) -> dict[str, Any]:
     """Close the episode (pending FQL transitions dropped) and return its row of the episodes table."""
     for b in ep.fql.values():
         b.drop()
-    p, final = ep.params, ep.robot.pose()
+    p, final = ep.params, ep.robot.pose2d()
     lx, ly = ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]
     return {
         "coordinator": p.coordinator,

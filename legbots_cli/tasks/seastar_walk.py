@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, table
-from legbots_cli.robots.hexapod.metrics import com_in_support
+from legbots_cli.robots.legged.support import com_in_support
 from legbots_cli.robots.seastar.gait import Twist, command_twist, gait_count
 from legbots_cli.robots.seastar.geometry import N_LEGS, Geometry, load_geometry
 from legbots_cli.robots.seastar.robot import SeaStar, SeaStarCommand
@@ -158,7 +158,7 @@ def _in_start_frame(p0: Pose2D, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarra
 
 
 def _step_row(robot: SeaStar, k: int, phase0: float, names: tuple[str, ...]) -> StepRow:
-    """The steps table's row of servo update k: pose, feet, COM in support (hexapod metrics), servo load."""
+    """The steps table's row of servo update k: pose, feet, COM in support (robots.legged.support), servo load."""
     g = robot.geom
     pose = robot.pose3d()
     feet = robot.foot_positions()

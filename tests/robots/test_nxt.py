@@ -27,9 +27,9 @@ def test_full_command_drives_straight_at_motor_speed() -> None:
         r = NxtRobot(w, Pose2D(0, 0, 0.3))
         r.set_wheels(1.0, 1.0)
         w.step(240)  # 1 s to accelerate
-        a = r.pose()
+        a = r.pose2d()
         w.step(240)
-        b = r.pose()
+        b = r.pose2d()
         speed = math.hypot(b.x_m - a.x_m, b.y_m - a.y_m)
         assert speed == pytest.approx(MAX_SPEED_M_S, rel=0.05)
         # once rolling, it travels along its heading (the start from rest may slip a little)
@@ -42,7 +42,7 @@ def test_pose_is_the_axle_midpoint_on_the_floor() -> None:
         _plane(w)
         r = NxtRobot(w, Pose2D(0.5, -0.2, 1.0))
         w.step(48)
-        q = r.pose()
+        q = r.pose2d()
         assert (q.x_m, q.y_m, q.yaw_rad) == pytest.approx((0.5, -0.2, 1.0), abs=2e-3)
 
 

@@ -28,16 +28,12 @@ def test_the_three_robots_follow_the_protocol() -> None:
         nxt = NxtRobot(w, Pose2D(1.0, 0.5, 0.3))
         w.step(24)
         _check(nxt, 2)
-        assert nxt.pose() == nxt.pose2d()
     with World() as w:
         add_ground(w)
         hexa = Hexapod(w)
         hexa.stand(configuration(hexa.geom, (1, 2, 1, 2, 1, 2)), xy=(0.2, -0.1), yaw_rad=0.4, settle_s=0.1)
         _check(hexa, 18)
-        assert hexa.trunk_pose().tolist() == hexa.pose3d().tolist()
-        assert hexa.joint_angles().tolist() == hexa.joint_positions().tolist()
     with World() as w:
         add_ground(w)
         star = SeaStar(w, Pose2D(-0.3, 0.2, -0.5), settle_s=0.1)
         _check(star, 15)
-        assert star.pose() == star.pose2d()

@@ -41,8 +41,8 @@ def add_ground(world: World, friction: float = 1.0) -> int:
 class Hexapod(LeggedBody):
     """One SiWaReL hexapod body in a World, driven by 18 position servos (a `robots.base.Robot`).
 
-    `pose3d()` (alias `trunk_pose()`) is the frame {O'}; `pose2d()` its floor-plane pose; `joint_positions()`
-    (alias `joint_angles()`) the thesis angles, rad, (6, 3).
+    `pose3d()` is the frame {O'}; `pose2d()` its floor-plane pose; `joint_positions()`
+    the thesis angles, rad, (6, 3).
     """
 
     def __init__(
@@ -67,7 +67,7 @@ class Hexapod(LeggedBody):
         self._init_body()  # COM offset in the trunk frame, link masses
         self.faults: dict[int, str] = {i + 1: "ok" for i in range(N_LEGS)}
         self._locked_q: dict[int, np.ndarray] = {}
-        self._target = self.joint_angles()
+        self._target = self.joint_positions()
         self.set_joint_targets(self._target)
 
     # ---- angle conventions -------------------------------------------------------------------------------------
@@ -139,16 +139,10 @@ class Hexapod(LeggedBody):
         q, _ = self.world.joint_states(self.body, [int(j) for j in self.joint_ids.ravel()])
         return self.from_urdf(np.array(q))
 
-    joint_angles = joint_positions
-
     def joint_velocities(self) -> np.ndarray:
         """Measured joint rates, rad/s, (6, 3)."""
         _, dq = self.world.joint_states(self.body, [int(j) for j in self.joint_ids.ravel()])
         return np.array(dq).reshape(N_LEGS, 3)
-
-    def trunk_pose(self) -> np.ndarray:
-        """(x, y, z, roll, pitch, yaw) of the trunk frame {O'} in the ground frame, m and rad (= pose3d)."""
-        return self.pose3d()
 
     def trunk_velocity(self) -> np.ndarray:
         """Linear (m/s) and angular (rad/s) velocity of the trunk's COM in the ground frame, (6,)."""
@@ -214,4 +208,4 @@ class Hexapod(LeggedBody):
         """Place the robot in configuration q on the ground and let it settle; returns the trunk pose."""
         self.place(q, xy, yaw_rad)
         self.settle(settle_s)
-        return self.trunk_pose()
+        return self.pose3d()

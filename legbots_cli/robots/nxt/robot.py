@@ -55,8 +55,6 @@ class NxtRobot:
         yaw = self.world.euler_from_quaternion(quat)[2]
         return Pose2D(float(pos[0]), float(pos[1]), float(yaw))
 
-    pose = pose2d  # the old name, used by the NXT tasks
-
     def pose3d(self) -> np.ndarray:
         """(x, y, z, roll, pitch, yaw) of the axle-midpoint frame, m and rad."""
         pos, quat = self.world.multiply_transforms(self.world.base_pose(self.body), self._com_to_link)

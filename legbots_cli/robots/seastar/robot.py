@@ -75,8 +75,8 @@ class AdvanceStats:
 class SeaStar(LeggedBody):
     """One five-legged sea-star in a World, walking by its legs (a `robots.base.Robot`).
 
-    `pose3d()` is the body frame (hip-plane centre); `pose2d()` (alias `pose()`) its floor-plane pose, heading the FC
-    leg's direction; `joint_positions()` (alias `joint_angles()`) hip yaw, femur, knee, rad, (5, 3).
+    `pose3d()` is the body frame (hip-plane centre); `pose2d()` its floor-plane pose, heading the FC
+    leg's direction; `joint_positions()` hip yaw, femur, knee, rad, (5, 3).
     """
 
     def __init__(
@@ -161,7 +161,6 @@ class SeaStar(LeggedBody):
         return AdvanceStats(fewest, fell, n, below)
 
     # ---- state ----------------------------------------------------------------------------------------------------
-    pose = LeggedBody.pose2d  # the old name: body pose on the floor plane, heading the FC leg's direction
 
     def tilt_rad(self) -> float:
         """Angle between the body's z axis and the vertical, rad."""
@@ -202,8 +201,6 @@ class SeaStar(LeggedBody):
         """Measured joint angles (5 legs, 3 joints: hip yaw, femur, knee), rad."""
         return np.array(self.world.joint_states(self.body, self.joint_ids)[0]).reshape(N_LEGS, 3)
 
-    joint_angles = joint_positions
-
     def joint_velocities(self) -> np.ndarray:
         """Measured joint rates (5 legs, 3 joints), rad/s."""
         return np.array(self.world.joint_states(self.body, self.joint_ids)[1]).reshape(N_LEGS, 3)
@@ -214,7 +211,7 @@ class SeaStar(LeggedBody):
 
     def tracking_error_rad(self) -> np.ndarray:
         """Measured joint angle minus the servo set-point (5, 3), rad."""
-        return self.joint_angles() - self._q_set.reshape(N_LEGS, 3)
+        return self.joint_positions() - self._q_set.reshape(N_LEGS, 3)
 
     def touching(self, bodies: tuple[int, ...] | list[int]) -> bool:
         """Whether any part of the robot touches one of `bodies` (e.g. an arena's walls and obstacles)."""
@@ -226,7 +223,7 @@ class SeaStar(LeggedBody):
         self, arena: Any, rng: np.random.Generator, mounts: tuple[Mount, ...] = IR_MOUNTS, model: IRModel | None = None
     ) -> np.ndarray:
         """[ir_left, ir_front, ir_right], counts 0..1024 (0 far, 1024 touching); `arena` unused (rays see all)."""
-        return read_ir(self.world, self.pose(), mounts, model, rng)
+        return read_ir(self.world, self.pose2d(), mounts, model, rng)
 
     def light_readings(
         self,
@@ -241,7 +238,7 @@ class SeaStar(LeggedBody):
         src = arena.flame_xyz if source_xyz is None else source_xyz
         return read_light(
             self.world,
-            self.pose(),
+            self.pose2d(),
             mounts,
             src,
             arena.light_at_1m,

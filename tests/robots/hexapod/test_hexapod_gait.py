@@ -5,7 +5,7 @@ import pytest
 
 from legbots_cli.robots.hexapod.gait import TRIPOD, WAVE, leg_offsets, plan_gait, predicted_speed
 from legbots_cli.robots.hexapod.geometry import load_geometry
-from legbots_cli.robots.hexapod.metrics import com_in_support, stability_margin, tilt
+from legbots_cli.robots.legged.support import com_in_support, stability_margin, tilt
 
 G = load_geometry()
 

@@ -7,12 +7,10 @@ import yaml
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.gait import states as gait_states
 from legbots_cli.robots.hexapod import kinematics as hk
-from legbots_cli.robots.hexapod import metrics
 from legbots_cli.robots.hexapod import states as hexapod_states
 from legbots_cli.robots.hexapod.geometry import load_geometry as hexapod_geometry
 from legbots_cli.robots.legged import kinematics as core_kinematics
 from legbots_cli.robots.legged import states as core_states
-from legbots_cli.robots.legged import support
 from legbots_cli.robots.legged.geometry import LeggedGeometry, deg_range_to_rad
 from legbots_cli.robots.seastar import kinematics as sk
 from legbots_cli.robots.seastar.geometry import GEOMETRY_PATH
@@ -51,15 +49,6 @@ def test_both_geometries_follow_the_core_protocol() -> None:
     for g in geoms:
         assert g.hips.shape == (g.n_legs, 3) and g.mount_angles_rad.shape == (g.n_legs,)
         assert g.total_mass_kg > 0 and g.stance_z_m > 0
-
-
-def test_old_metrics_path_is_the_core() -> None:
-    assert metrics.com_in_support is support.com_in_support
-    square = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]])
-    assert support.com_in_support(np.zeros(2), square)
-    assert support.stability_margin(np.zeros(2), square) == pytest.approx(1.0)
-    com = support.mass_weighted_com(np.array([1.0, 3.0]), np.array([[0.0, 0, 0], [4.0, 0, 0]]))
-    assert com.tolist() == [3.0, 0.0, 0.0]
 
 
 def test_unreachable_errors_share_the_core_type() -> None:

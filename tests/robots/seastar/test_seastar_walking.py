@@ -18,10 +18,10 @@ def _walk(cmd: SeaStarCommand, start: Pose2D = ORIGIN):
     with World() as w:
         w.load_urdf("plane.urdf")
         robot = SeaStar(w, start)
-        p0 = robot.pose()
+        p0 = robot.pose2d()
         robot.command(cmd)
         stats = robot.advance(CYCLES * robot.geom.gait.period_s)
-        return robot.max_speed_m_s, robot.max_turn_rad_s, p0, robot.pose(), stats, CYCLES * robot.geom.gait.period_s
+        return robot.max_speed_m_s, robot.max_turn_rad_s, p0, robot.pose2d(), stats, CYCLES * robot.geom.gait.period_s
 
 
 @pytest.mark.parametrize("forward,lateral", [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0)])
