@@ -9,6 +9,7 @@ load on a shared machine). `bench_reproduce` times `legbots reproduce --profile 
 
 from __future__ import annotations
 
+import json
 import os
 import resource
 import subprocess
@@ -95,29 +96,26 @@ def bench_scaling(repeats: int = 2, cases: tuple[str, ...] = tuple(CASES)) -> pd
 
 
 def bench_reproduce(profile: str = "quick") -> pd.DataFrame:
-    """Wall and CPU time of `legbots reproduce --profile quick` (all experiments, report included) from scratch."""
+    """Wall and CPU time of `legbots reproduce --profile PROFILE` (all experiments, report included) from scratch,
+    and what each experiment cost: its units' summed wall time (unit-seconds: CPU-seconds of the units, as each
+    runs single-process) and its wall span from its first unit's start to its seal."""
     with tempfile.TemporaryDirectory(prefix="legbots-reproduce-") as tmp:
+        command = f"legbots reproduce --profile {profile}"
         wall, cpu = _timed(
-            [
-                sys.executable,
-                "-m",
-                "legbots_cli",
-                "reproduce",
-                "--profile",
-                profile,
-                "--out",
-                str(Path(tmp) / "runs"),
-                "--reports",
-                str(Path(tmp) / "reports"),
-            ]
+            [sys.executable, "-m", "legbots_cli", "reproduce", "--profile", profile]
+            + ["--out", str(Path(tmp) / "runs"), "--reports", str(Path(tmp) / "reports")]
         )
-    return pd.DataFrame(
-        [
-            {
-                "command": f"legbots reproduce --profile {profile}",
-                "workers": os.cpu_count(),
-                "wall_s": round(wall, 1),
-                "cpu_s": round(cpu, 1),
-            }
-        ]
-    )
+        rows = [{"command": command, "experiment": "(all)", "workers": os.cpu_count(), "wall_s": round(wall, 1)}]
+        rows[0]["cpu_s"] = round(cpu, 1)
+        for manifest in sorted((Path(tmp) / "runs").glob("*/*/manifest.json")):
+            m = json.loads(manifest.read_text(encoding="utf-8"))
+            unit_s = sum(float(u.get("wall_s") or 0.0) for u in m["units"])
+            rows.append(
+                {
+                    "command": command,
+                    "experiment": m["experiment"],
+                    "units": len(m["units"]),
+                    "unit_s": round(unit_s, 1),
+                }
+            )
+    return pd.DataFrame(rows)

@@ -36,7 +36,12 @@ def run_bench(name: str, out: Path, **kwargs: object) -> pd.DataFrame:
     df["commit"] = str(g["git_commit"] or "")[:10]
     df["dirty"] = bool(g.get("git_dirty"))
     df["pybullet"] = package_versions().get("pybullet")
-    write_text(out / csv_name(name), df.to_csv(index=False))
+    path = out / csv_name(name)
+    if "command" in df.columns and path.is_file():  # a benchmark per command (reproduce quick / paper): keep the others
+        old = pd.read_csv(path)
+        if "command" in old.columns:
+            df = pd.concat([old[~old["command"].isin(df["command"])], df], ignore_index=True)
+    write_text(path, df.to_csv(index=False))
     return df
 
 
@@ -44,6 +49,9 @@ def run_bench(name: str, out: Path, **kwargs: object) -> pd.DataFrame:
 def bench(
     names: list[str] = typer.Argument(None, help="Benchmarks (default: the quick set; see `legbots list benchmarks`)."),
     out: Path = typer.Option(Path("reports/bench"), "--out", help="Where the CSV tables go."),
+    profile: str | None = typer.Option(
+        None, "--profile", help="quick or paper, for the benchmarks that run experiments (reproduce)."
+    ),
 ) -> None:
     """Measure speed: physics steps/s, real-time factor, Q-updates/s, IK solves/s, reward evaluation times."""
     known = benches()
@@ -51,9 +59,14 @@ def bench(
     for n in chosen:
         if n not in known:
             raise ConfigError(f"unknown benchmark {n!r}; known: {', '.join(known)}", field="NAMES")
+    if profile is not None and profile not in ("paper", "quick"):
+        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
+    takes_profile = {"reproduce"}
+    if profile is not None and not set(chosen) & takes_profile:
+        raise ConfigError("--profile is for the reproduce benchmark", field="--profile")
     for n in chosen:
         console.note(f"bench {n} ...")
-        df = run_bench(n, out)
+        df = run_bench(n, out, **({"profile": profile} if profile is not None and n in takes_profile else {}))
         t = Table(title=f"bench {n} -> {out / csv_name(n)}")
         cols = [
             c
