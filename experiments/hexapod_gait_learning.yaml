@@ -20,4 +20,4 @@ params:
   rollout_steps: 60        # 60 actions = 20 tripod cycles walked without resets
 quick:
   replicates: 1
-  params: {iterations: 3000, rollout_steps: 30, control_walks: 5}
+  params: {iterations: 60, rollout_steps: 8, control_walks: 1}   # smoke sizes: each new (s, a) pair is a PyBullet move

@@ -20,7 +20,7 @@ params:
   jitter_yaw_rad: 0.035
   jitter_q_rad: 0.01
 quick:
-  replicates: 2
+  replicates: 1
   grid:
     step_length_m: [0.08]
     faults: [none, leg2_limp]

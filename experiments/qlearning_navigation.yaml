@@ -31,6 +31,6 @@ params:
                             # the candle (an ultrasonic target) releases avoid before stop fires
   us_very_near_cm: 10       # Table 1 robot: reward "very near"; the fixed avoid reverses below it
 quick:
-  replicates: 2
+  replicates: 1
   grid: {home: [home1]}
   params: {n_trials: 3, timeout_s: 90}

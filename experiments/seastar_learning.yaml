@@ -29,4 +29,4 @@ params:
   credit: share             # ours (an assumption); experiments/seastar_learning_credit.yaml runs credit: full
 quick:
   replicates: 1
-  params: {n_episodes: 2, timeout_s: 40}   # timing and plumbing only: too short to reach the light
+  params: {n_episodes: 1, timeout_s: 40}   # timing and plumbing only: too short to reach the light

@@ -26,4 +26,4 @@ params:
   credit: full              # every behaviour with a share > 0 learns at the full alpha (exploratory, issue 20)
 quick:
   replicates: 1
-  params: {n_episodes: 2, timeout_s: 40}   # timing and plumbing only: too short to reach the light
+  params: {n_episodes: 1, timeout_s: 40}   # timing and plumbing only: too short to reach the light

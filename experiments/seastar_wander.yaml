@@ -20,4 +20,4 @@ params:
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1
-  params: {n_episodes: 1, timeout_s: 60}
+  params: {n_episodes: 1, timeout_s: 30}

@@ -15,5 +15,5 @@ params:
   arena: complete
   timeout_s: 120          # 2.5x the paper's slowest time (47 s); failures are reported, not hidden
 quick:
-  replicates: 3
-  params: {timeout_s: 90}
+  replicates: 2
+  params: {timeout_s: 60}

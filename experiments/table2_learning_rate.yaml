@@ -38,5 +38,5 @@ params:
   us_near_cm: 30            # state "near" and avoid releaser: 2.5 robot lengths of warning at 0.2 m/s
   us_very_near_cm: 15       # reward "very near": the front of the robot about 10 cm from the obstacle
 quick:
-  replicates: 3
+  replicates: 2
   params: {n_trials: 5}
