@@ -18,7 +18,7 @@ from legbots_cli.report.figures import save_png
 from legbots_cli.report.paper import paper_values as _paper_values
 from legbots_cli.report.stats import CI_TEXT, fmt_ci, median_ci
 from legbots_cli.report.tables import md_table
-from legbots_cli.report.verdicts import combine, exact, trend, two_sample
+from legbots_cli.report.verdicts import combine, exact, share, trend, two_sample
 
 SEED = "003_0efb416e21d204ad.txt"
 SNAPSHOTS = (0, 10, 100, 1000, 10000, 150000)
@@ -307,7 +307,8 @@ def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Findin
         learned["distance_x_m"].to_numpy(float),
         direction_ok=bool(dl[0] > dc[0]),
     )
-    verdict = combine([farther, exact(bool(ok.mean() >= 0.5))])
+    st, straight = share(int(ok.sum()), len(ok), 0.5)  # the learned walks are a sample of learning runs
+    verdict = combine([farther, straight])
     return Finding.judged(
         claim["text"],
         claim["source"],
@@ -317,8 +318,8 @@ def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Findin
         f"{int(ok.sum())} of {len(ok)} learned walks walk straight (peak tilt "
         f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad; drift "
         f"{', '.join(f'{v:+.2f}' for v in learned['drift_y_m'])} m); held if the test passes (farther: "
-        f"{farther.text()}) and at least half of these walks walk straight (a count of the walks measured; "
-        "contradicted if fewer do)",
+        f"{farther.text()}) and more than half of the learning runs' walks walk straight ({st.text()}: "
+        f"{straight.text()})",
         f"learned {fmt_ci(*dl, digits=2)} m vs random {fmt_ci(*dc, digits=2)} m; {t.short()}; "
         f"{int(ok.sum())}/{len(ok)} straight",
     )

@@ -118,6 +118,19 @@ def more_often(hits_a: np.ndarray, hits_b: np.ndarray) -> TestResult:
     return TestResult(float(p), p_min, "one-sided Fisher exact", n)
 
 
+def share_beyond(k: int, n: int, bar: float, above: bool = True) -> TestResult:
+    """One-sided exact binomial test of 'the share of successes is above `bar`' (`above=False`: below it), from k
+    successes in n trials; its smallest reachable p is bar^n (all succeed), or (1 - bar)^n the other way."""
+    from scipy.stats import binomtest
+
+    name, size = "one-sided exact binomial", f"{k} of {n}"
+    p_min = (bar if above else 1.0 - bar) ** n if n > 0 else math.nan
+    if n == 0:
+        return TestResult(math.nan, p_min, name, size)
+    p = binomtest(int(k), int(n), bar, alternative="greater" if above else "less").pvalue
+    return TestResult(float(p), p_min, name, size)
+
+
 def trend(x: np.ndarray, y: np.ndarray, direction: int) -> tuple[float, TestResult]:
     """Spearman rho of y on x and the one-sided p for its sign being `direction` (+1 or -1)."""
     from scipy.stats import spearmanr

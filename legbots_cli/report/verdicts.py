@@ -3,11 +3,13 @@ the helpers that decide them. `compare` and every reporter share this module."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
+from legbots_cli.report import rank_tests as rt
 from legbots_cli.report.rank_tests import TestResult
 from legbots_cli.report.stats import median_ci
 
@@ -115,6 +117,22 @@ def exact(ok: bool) -> Verdict:
     """A claim checked by an exact measurement (a count, a fit residual, a timing): no sampling, so a missed bar
     contradicts it."""
     return Verdict(HELD if ok else CONTRADICTED)
+
+
+def share(k: int, n: int, bar: float = 0.5) -> tuple[TestResult, Verdict]:
+    """A claim that at least a share `bar` of sampled units succeed (e.g. 'the learned gaits walk straight', over
+    learning runs): held if the exact binomial test puts the share above `bar`, contradicted if below, not testable
+    when neither direction can reach ALPHA at this n; an inconclusive verdict has its exact power against the
+    observed share."""
+    from scipy.stats import binom
+
+    forward, reverse = rt.share_beyond(k, n, bar), rt.share_beyond(k, n, bar, above=False)
+    observed = k / n if n else math.nan
+    power = None
+    if n and np.isfinite(observed):  # P(the forward test reaches p < ALPHA) when the true share is the observed one
+        crit = next((j for j in range(n + 1) if rt.share_beyond(j, n, bar).p_value < ALPHA), None)
+        power = float(binom.sf(crit - 1, n, observed)) if crit is not None else 0.0
+    return forward, decide(forward, reverse, direction_ok=observed > bar, power=power, effect=OBSERVED)
 
 
 def combine(parts: Sequence[Verdict]) -> Verdict:

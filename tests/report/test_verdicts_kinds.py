@@ -124,3 +124,16 @@ def test_robots_differ_four_ways(lefts: int, rights: int, expect: str) -> None:
     assert f.verdict is not None and f.verdict.label == expect
     if expect == INCONCLUSIVE:
         assert f.verdict.power == pytest.approx(1 - 2 * 0.5**3)
+
+
+def test_share_of_successes_is_tested_not_counted() -> None:
+    """'at least half succeed' over sampled units: an exact binomial test, so 2 of 3 decides nothing."""
+    from legbots_cli.report.verdicts import share
+
+    assert share(2, 3)[1].label == NOT_TESTABLE  # smallest p at n = 3 is 0.5^3 = 0.125, either way
+    assert share(0, 3)[1].label == NOT_TESTABLE
+    assert share(6, 6)[1].label == HELD  # p = 1/64
+    assert share(0, 6)[1].label == CONTRADICTED
+    assert share(4, 18)[1].label == CONTRADICTED  # P(X <= 4 | 18, 0.5) = 0.015
+    test, v = share(10, 18)
+    assert v.label == INCONCLUSIVE and 0.0 < (v.power or 0.0) < 0.5 and test.p_value > 0.05
