@@ -29,9 +29,9 @@ def test_describe_lists_parameters_with_type_range_default_and_units() -> None:
     assert r.code == 0, r.err
     assert "task: reach_target" in r.out
     assert "units: paper 6 conditions x 10 replicates = 60" in r.out
-    assert "units: quick 6 conditions x 3 replicates = 18" in r.out
+    assert "units: quick 6 conditions x 2 replicates = 12" in r.out
     row = next(line for line in r.out.splitlines() if " timeout_s " in line)
-    assert "float" in row and "> 0.0, <= 3600.0" in row and "120.0" in row and "90.0" in row  # quick's value
+    assert "float" in row and "> 0.0, <= 3600.0" in row and "120.0" in row and "60.0" in row  # quick's value
     assert "subsumption | motor_schema" in " ".join(r.out.split())  # a Literal's choices (wrapped at 80 columns)
 
 

@@ -47,7 +47,7 @@ def test_comments_become_descriptions_and_units_are_read() -> None:
 def test_describe_gives_description_and_unit_within_80_columns() -> None:
     r = cli("describe", "table1_coordination")
     assert r.code == ExitStatus.OK
-    assert "timeout_s = 120.0 s (quick: 90.0)" in r.out and "episode ends unsuccessfully after this" in r.out
+    assert "timeout_s = 120.0 s (quick: 60.0)" in r.out and "episode ends unsuccessfully after this" in r.out
     assert max(len(line) for line in r.out.splitlines()) <= 80
 
 
