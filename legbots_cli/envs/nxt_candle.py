@@ -28,6 +28,7 @@ from legbots_cli.behaviors import Readings, StopSettings, stop
 from legbots_cli.behaviors.q_behaviors import AvoidDesign, SearchDesign
 from legbots_cli.config.arena import load_arena
 from legbots_cli.coordination.types import wheel_commands
+from legbots_cli.envs.top_view import TopView
 from legbots_cli.sim.sensors import LIGHT_MAX, US_MAX_CM
 from legbots_cli.tasks.nxt_scene import NxtBody, drive, place_nxt, sense
 from legbots_cli.tasks.params.nxt import QNavigationParams as Params
@@ -35,7 +36,7 @@ from legbots_cli.tasks.params.nxt import QNavigationParams as Params
 OBS_NAMES: tuple[str, ...] = ("us_left_cm", "us_right_cm", "light_left", "light_right")
 
 
-class NxtCandleEnv(gym.Env):
+class NxtCandleEnv(TopView, gym.Env):
     """The NXT two-wheeler with two ultrasonic and two light sensors, one control period per step."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -125,16 +126,6 @@ class NxtCandleEnv(gym.Env):
         r = sense(self._body, self.np_random)
         terminated = stop(r, self._stop).active
         return self._obs(r), float(self._design.reward(r)), bool(terminated), False, self._info(r, collided)
-
-    def render(self) -> np.ndarray | None:
-        """An RGB frame (H, W, 3) from PyBullet's software renderer, looking down on the arena."""
-        if self.render_mode != "rgb_array" or self._world is None:
-            return None
-        from legbots_cli.sim.camera import Camera
-
-        if self._camera is None:
-            self._camera = Camera.top(self.arena.size_x_m, self.arena.size_y_m)
-        return self._camera.frame(self._world)
 
     def close(self) -> None:
         """Close the world (a second close does nothing)."""

@@ -39,6 +39,7 @@ from legbots_cli.behaviors.seastar import (
     ts_partitions,
 )
 from legbots_cli.config.arena import load_arena
+from legbots_cli.envs.top_view import TopView
 from legbots_cli.learning.fuzzy_q import firing_strengths
 from legbots_cli.tasks import seastar_nav as nav
 from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
@@ -47,7 +48,7 @@ OBS_NAMES: tuple[str, ...] = ("ir_left", "ir_front", "ir_right", "light_left", "
 N_OA_RULES, N_TS_RULES = 27, 9  # 3^3 and 3^2 rules of OA-FQL and TS-FQL
 
 
-class SeaStarLightEnv(gym.Env):
+class SeaStarLightEnv(TopView, gym.Env):
     """The sea-star with three IR rangers and two light sensors in an arena, one FQL iteration per step."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1}
@@ -157,16 +158,6 @@ class SeaStarLightEnv(gym.Env):
         o = nav.act(ep, self.command(action))
         reward = {"avoid": o.r_oa, "search": o.r_ts, "both": monolithic_reward(o.r_oa, o.r_ts)}[self.reward_kind]
         return self._obs(ep), float(reward), bool(o.ended), False, self._info(ep, o)
-
-    def render(self) -> np.ndarray | None:
-        """An RGB frame (H, W, 3) uint8 from PyBullet's software renderer, looking down on the arena."""
-        if self.render_mode != "rgb_array" or self._world is None:
-            return None
-        from legbots_cli.sim.camera import Camera
-
-        if self._camera is None:
-            self._camera = Camera.top(self.arena.size_x_m, self.arena.size_y_m)
-        return self._camera.frame(self._world)
 
     def close(self) -> None:
         """Close the world (if one was built)."""
