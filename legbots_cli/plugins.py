@@ -75,6 +75,7 @@ SEASTAR = Plugin(
     benches={
         "seastar": BenchEntry("legbots_cli.bench.seastar:bench_seastar", quick=True),
         "seastar_fql": BenchEntry("legbots_cli.bench.seastar_fql:bench_fql"),
+        "seastar-physics": BenchEntry("legbots_cli.bench.seastar_physics:bench_seastar_physics"),
     },
 )
 
