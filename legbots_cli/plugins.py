@@ -55,6 +55,7 @@ HEXAPOD = Plugin(
         "rewards": BenchEntry("legbots_cli.bench.rewards:bench_rewards", quick=True),
         "gait": BenchEntry("legbots_cli.bench.experiments:bench_experiment", {"name": "hexapod_gait_learning"}),
         "gait-physics": BenchEntry("legbots_cli.bench.gait_physics:bench_gait_physics"),
+        "gait-grid": BenchEntry("legbots_cli.bench.gait_grid:bench_gait_grid"),
     },
 )
 
