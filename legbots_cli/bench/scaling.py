@@ -95,14 +95,25 @@ def bench_scaling(repeats: int = 2, cases: tuple[str, ...] = tuple(CASES)) -> pd
     return pd.DataFrame(rows)
 
 
-def bench_reproduce(profile: str = "quick") -> pd.DataFrame:
-    """Wall and CPU time of `legbots reproduce --profile PROFILE` (all experiments, report included) from scratch,
-    and what each experiment cost: its units' summed wall time (unit-seconds: CPU-seconds of the units, as each
-    runs single-process) and its wall span from its first unit's start to its seal."""
+def reproduce_args(profile: str, only: tuple[str, ...] = ()) -> list[str]:
+    """The `legbots reproduce` arguments a benchmark runs: the whole reproduction, or (with `only`) those
+    experiments alone, without the reward benchmark, so the parts of a reproduction too long to time in one sitting
+    can be timed one sitting each."""
+    args = ["reproduce", "--profile", profile]
+    if only:
+        args += ["--no-bench", "--only", *only]
+    return args
+
+
+def bench_reproduce(profile: str = "quick", only: tuple[str, ...] = ()) -> pd.DataFrame:
+    """Wall and CPU time of `legbots reproduce --profile PROFILE [--no-bench --only ...]` (report included) from
+    scratch, and what each experiment cost: its units' summed wall time (unit-seconds: CPU-seconds of the units, as
+    each runs single-process). Rows are keyed by the command, so a part's rows replace only that part's."""
     with tempfile.TemporaryDirectory(prefix="legbots-reproduce-") as tmp:
-        command = f"legbots reproduce --profile {profile}"
+        args = reproduce_args(profile, tuple(only))
+        command = "legbots " + " ".join(args)
         wall, cpu = _timed(
-            [sys.executable, "-m", "legbots_cli", "reproduce", "--profile", profile]
+            [sys.executable, "-m", "legbots_cli", *args]
             + ["--out", str(Path(tmp) / "runs"), "--reports", str(Path(tmp) / "reports")]
         )
         rows = [{"command": command, "experiment": "(all)", "workers": os.cpu_count(), "wall_s": round(wall, 1)}]

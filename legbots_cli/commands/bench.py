@@ -11,7 +11,7 @@ from rich.table import Table
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
-from legbots_cli.config.paths import project_root
+from legbots_cli.config.paths import data_dir, project_root
 from legbots_cli.registry import benches, load_object
 from legbots_cli.results.atomic import write_text
 from legbots_cli.results.provenance import git_commit, host, package_versions
@@ -52,6 +52,9 @@ def bench(
     profile: str | None = typer.Option(
         None, "--profile", help="quick or paper, for the benchmarks that run experiments (reproduce)."
     ),
+    only: list[str] = typer.Option(
+        [], "--only", help="reproduce: time only these experiments (names), without the reward benchmark."
+    ),
 ) -> None:
     """Measure speed: physics steps/s, real-time factor, Q-updates/s, IK solves/s, reward evaluation times."""
     known = benches()
@@ -64,9 +67,20 @@ def bench(
     takes_profile = {"reproduce"}
     if profile is not None and not set(chosen) & takes_profile:
         raise ConfigError("--profile is for the reproduce benchmark", field="--profile")
+    if only and not set(chosen) & takes_profile:
+        raise ConfigError("--only is for the reproduce benchmark", field="--only")
+    unknown = sorted(set(only) - {f.stem for f in data_dir("experiments").glob("*.yaml")})
+    if unknown:
+        raise ConfigError(f"unknown experiment(s): {', '.join(unknown)}", field="--only")
     for n in chosen:
         console.note(f"bench {n} ...")
-        df = run_bench(n, out, **({"profile": profile} if profile is not None and n in takes_profile else {}))
+        kwargs: dict[str, object] = {}
+        if n in takes_profile:
+            kwargs = {
+                **({"profile": profile} if profile is not None else {}),
+                **({"only": tuple(only)} if only else {}),
+            }
+        df = run_bench(n, out, **kwargs)
         t = Table(title=f"bench {n} -> {out / csv_name(n)}")
         cols = [
             c

@@ -26,3 +26,33 @@ def test_a_per_command_benchmark_replaces_only_its_own_rows(tmp_path: Path, monk
     table = pd.read_csv(tmp_path / "reproduce.csv")
     assert sorted(table["command"]) == ["legbots reproduce --profile paper", "legbots reproduce --profile quick"]
     assert {"commit", "cpu_model", "date_utc"} <= set(table.columns)
+
+
+def test_a_part_of_the_reproduction_runs_those_experiments_alone() -> None:
+    """`--only` times the named experiments without the reward benchmark; without it, the whole reproduction."""
+    from legbots_cli.bench.scaling import reproduce_args
+
+    assert reproduce_args("paper") == ["reproduce", "--profile", "paper"]
+    assert reproduce_args("paper", ("seastar_learning", "seastar_gait")) == [
+        "reproduce",
+        "--profile",
+        "paper",
+        "--no-bench",
+        "--only",
+        "seastar_learning",
+        "seastar_gait",
+    ]
+
+
+def test_bench_only_names_an_unknown_experiment_in_one_line(tmp_path: Path) -> None:
+    """A misspelt --only stops before anything runs: exit 2, the field named, no CSV written."""
+    from typer.testing import CliRunner
+
+    from legbots_cli.main import app
+
+    r = CliRunner().invoke(
+        app, ["bench", "reproduce", "--profile", "paper", "--only", "seastar_lerning", "--out", str(tmp_path)]
+    )
+    assert r.exit_code == 2
+    assert "--only" in r.output and "seastar_lerning" in r.output
+    assert not list(tmp_path.iterdir())
