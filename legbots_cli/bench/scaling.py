@@ -101,7 +101,7 @@ def reproduce_args(profile: str, only: tuple[str, ...] = ()) -> list[str]:
     can be timed one sitting each."""
     args = ["reproduce", "--profile", profile]
     if only:
-        args += ["--no-bench", "--only", *only]
+        args += ["--no-bench"] + [a for name in only for a in ("--only", name)]
     return args
 
 

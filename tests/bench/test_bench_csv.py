@@ -40,6 +40,7 @@ def test_a_part_of_the_reproduction_runs_those_experiments_alone() -> None:
         "--no-bench",
         "--only",
         "seastar_learning",
+        "--only",
         "seastar_gait",
     ]
 
