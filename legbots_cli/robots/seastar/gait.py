@@ -101,9 +101,10 @@ def carry(points_xy: np.ndarray, xi: np.ndarray, tau: float) -> np.ndarray:
     return np.stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]], axis=1)
 
 
-def schedule(phase: np.ndarray, geom: Geometry) -> tuple[np.ndarray, np.ndarray]:
-    """For cycle phases (N,) in [0, 1): swing flags (N, 5) and progress in the current swing or stance (N, 5)."""
-    tau = np.mod(np.asarray(phase, dtype=float)[..., None] - geom.swing_offsets, 1.0)
+def schedule(phase: np.ndarray, geom: Geometry, offsets: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """For cycle phases (N,) in [0, 1): swing flags (N, 5) and progress in the current swing or stance (N, 5);
+    `offsets`: geom.swing_offsets, when the caller keeps them."""
+    tau = np.mod(np.asarray(phase, dtype=float)[..., None] - (geom.swing_offsets if offsets is None else offsets), 1.0)
     f = geom.gait.swing_fraction
     swing = tau < f
     progress = np.where(swing, tau / f, (tau - f) / (1.0 - f))
@@ -116,6 +117,8 @@ class RippleGait:
     def __init__(self, geom: Geometry, phase: float = 0.0) -> None:
         self.geom = geom
         self.rest = geom.rest_feet.copy()
+        self._offsets = geom.swing_offsets
+        self._touchdown: tuple[tuple[float, float, float], np.ndarray] | None = None  # (twist, its touchdown points)
         self.phase = float(phase) % 1.0
         self.feet = self.rest.copy()  # start standing on the rest points
         # a leg whose swing began before the start stays on the ground until its next stance begins
@@ -126,8 +129,12 @@ class RippleGait:
         self.t_s = 0.0
 
     def touchdown(self, xi: np.ndarray) -> np.ndarray:
-        """Where each foot must land so that it passes its rest point at mid-stance under twist xi, (5, 2)."""
-        return carry(self.rest[:, :2], xi, -stance_time_s(self.geom) / 2.0)
+        """Where each foot must land so that it passes its rest point at mid-stance under twist xi, (5, 2); computed
+        once per twist (a command holds its twist for many servo updates)."""
+        key = (float(xi[0]), float(xi[1]), float(xi[2]))
+        if self._touchdown is None or self._touchdown[0] != key:
+            self._touchdown = (key, carry(self.rest[:, :2], xi, -stance_time_s(self.geom) / 2.0))
+        return self._touchdown[1].copy()
 
     def step(self, dt_s: float, twist: Twist) -> tuple[np.ndarray, np.ndarray]:
         """Advance the gait by dt_s under `twist`: foot targets in the body frame (5, 3) and swing flags (5,)."""
@@ -135,7 +142,7 @@ class RippleGait:
         xi = twist.as_array()
         self.phase = (self.phase + dt_s / g.gait.period_s) % 1.0
         self.t_s += dt_s
-        swing, progress = schedule(np.array(self.phase), g)
+        swing, progress = schedule(np.array(self.phase), g, self._offsets)
         self.waiting &= swing
         swing = swing & ~self.waiting
         feet = self.feet.copy()

@@ -35,10 +35,19 @@ def _rot_z(a: np.ndarray) -> np.ndarray:
     return out
 
 
-def body_to_leg(feet: np.ndarray, geom: Geometry) -> np.ndarray:
+LegFrames = tuple[np.ndarray, np.ndarray]
+
+
+def leg_frames(geom: Geometry) -> LegFrames:
+    """What body_to_leg applies: each leg frame's inverse rotation (5, 3, 3) and hip position (5, 3) in the body
+    frame, m. A walking robot computes them once instead of at every servo update."""
+    return np.swapaxes(_rot_z(geom.mount_angles_rad), -1, -2), geom.hips
+
+
+def body_to_leg(feet: np.ndarray, geom: Geometry, frames: LegFrames | None = None) -> np.ndarray:
     """Foot positions in the body frame (..., 5, 3) -> positions in each leg's frame (..., 5, 3)."""
-    rt = np.swapaxes(_rot_z(geom.mount_angles_rad), -1, -2)  # (5, 3, 3)
-    return np.einsum("lij,...lj->...li", rt, np.asarray(feet, dtype=float) - geom.hips)
+    rt, hips = frames if frames is not None else leg_frames(geom)
+    return np.einsum("lij,...lj->...li", rt, np.asarray(feet, dtype=float) - hips)
 
 
 def leg_to_body(p: np.ndarray, geom: Geometry) -> np.ndarray:
@@ -100,9 +109,9 @@ def leg_ik(p: np.ndarray, geom: Geometry, check: bool = True) -> np.ndarray:
     return q
 
 
-def body_ik(feet: np.ndarray, geom: Geometry, check: bool = True) -> np.ndarray:
-    """Foot positions in the body frame (..., 5, 3) -> joint angles (..., 5, 3)."""
-    return leg_ik(body_to_leg(feet, geom), geom, check=check)
+def body_ik(feet: np.ndarray, geom: Geometry, check: bool = True, frames: LegFrames | None = None) -> np.ndarray:
+    """Foot positions in the body frame (..., 5, 3) -> joint angles (..., 5, 3); `frames`: leg_frames(geom)."""
+    return leg_ik(body_to_leg(feet, geom, frames), geom, check=check)
 
 
 def rest_angles(geom: Geometry) -> np.ndarray:

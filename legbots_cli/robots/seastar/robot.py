@@ -26,7 +26,7 @@ from legbots_cli.robots.seastar.gait import (
     max_turn_rad_s,
 )
 from legbots_cli.robots.seastar.geometry import N_LEGS, Geometry, load_geometry
-from legbots_cli.robots.seastar.kinematics import body_ik, rest_angles
+from legbots_cli.robots.seastar.kinematics import body_ik, leg_frames, rest_angles
 from legbots_cli.robots.seastar.mounts import IR_MOUNTS, LIGHT_MOUNTS
 from legbots_cli.robots.seastar.urdf import URDF_PATH
 from legbots_cli.sim.geometry import Mount, Pose2D
@@ -95,6 +95,7 @@ class SeaStar(LeggedBody):
         names = world.joint_indices(self.body)
         self.joint_ids = [names[f"{k}_{n}"] for n in g.legs.names for k in ("hip", "femur", "knee")]
         self.foot_links = [names[f"foot_{n}"] for n in g.legs.names]
+        self._foot_list = [int(f) for f in self.foot_links]
         n_links = world.num_joints(self.body)
         for link in range(-1, n_links):  # sensor rays skip the robot's own links
             world.set_collision_group(self.body, link, ROBOT_RAY_GROUP, 0xFFFF)
@@ -106,6 +107,7 @@ class SeaStar(LeggedBody):
         self._kp = [g.servo.position_gain] * len(self.joint_ids)
         self._kd = [g.servo.velocity_gain] * len(self.joint_ids)
         self._lim = g.limits_rad
+        self._frames = leg_frames(g)  # the IK's leg frames, fixed by the geometry
         self.control_dt_s = CONTROL_STEPS * world.settings.dt_s
         self.max_speed_m_s = max_speed_m_s(g)  # planned; the bench measures what the physics walk gives
         self.max_turn_rad_s = max_turn_rad_s(g)
@@ -139,7 +141,7 @@ class SeaStar(LeggedBody):
 
     def _servo_update(self) -> None:
         feet, _ = self.gait.step(self.control_dt_s, self.twist)
-        q = body_ik(feet, self.geom, check=False)
+        q = body_ik(feet, self.geom, check=False, frames=self._frames)
         q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(-1)
         step = self.geom.servo.speed_rad_s * self.control_dt_s  # the servo's slew per update
         self._q_set = self._q_set + np.clip(q - self._q_set, -step, step)
@@ -174,8 +176,10 @@ class SeaStar(LeggedBody):
         return z <= FOOT_CONTACT_TOL_M
 
     def feet_on_ground(self) -> int:
-        """Number of feet on the floor now."""
-        return int(self.foot_contacts().sum())
+        """Number of feet on the floor now (foot_contacts' test in plain floats: it runs at every physics step)."""
+        r = self.geom.links.foot_radius_m
+        states = self.world.link_states(self.body, self._foot_list)
+        return sum(1 for s in states if s[4][2] - r <= FOOT_CONTACT_TOL_M)
 
     def com_in_support(self) -> bool:
         """Whether the COM's floor projection lies inside the support polygon of the feet on the ground."""

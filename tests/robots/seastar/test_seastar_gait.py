@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from legbots_cli.robots.seastar.gait import (
+    RippleGait,
     Twist,
     carry,
     command_twist,
@@ -102,3 +103,14 @@ def test_zero_command_marches_in_place():
     t, feet, swing = plan(G, Twist(), 2.4, DT)
     assert np.allclose(feet[:, :, :2], G.rest_feet[None, :, :2])
     assert swing.any()
+
+
+def test_the_kept_touchdown_follows_a_change_of_twist() -> None:
+    """RippleGait keeps one twist's touchdown points; a new twist gets its own, equal to a fresh computation."""
+    g = load_geometry()
+    gait = RippleGait(g)
+    a, b = command_twist(1.0, 0.0, 0.0, g), command_twist(0.0, 0.0, 1.0, g)
+    first = gait.touchdown(a.as_array())
+    assert np.array_equal(gait.touchdown(b.as_array()), RippleGait(g).touchdown(b.as_array()))
+    assert not np.array_equal(first, gait.touchdown(b.as_array()))
+    assert np.array_equal(gait.touchdown(a.as_array()), first)

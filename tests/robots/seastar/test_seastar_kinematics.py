@@ -67,3 +67,12 @@ def test_unreachable_hip_yaw_beyond_50_deg():
     with pytest.raises(UnreachableError, match=r"hip angle 55.0 deg is outside its range \[-50, 50\]"):
         leg_ik(p, G)
     assert np.allclose(leg_ik(p, G, check=False)[:, 0], a)
+
+
+def test_ik_with_kept_leg_frames_is_the_ik_bit_for_bit() -> None:
+    """A walking robot's kept leg_frames give the same joint angles as computing the frames each call."""
+    from legbots_cli.robots.seastar.kinematics import body_ik, leg_frames
+
+    g = load_geometry()
+    feet = g.rest_feet + np.random.default_rng(3).uniform(-0.01, 0.01, size=(7, 5, 3))
+    assert body_ik(feet, g, check=False, frames=leg_frames(g)).tobytes() == body_ik(feet, g, check=False).tobytes()

@@ -41,3 +41,19 @@ def test_rotate_on_the_spot():
     assert -turned > 0.6 * w * t
     assert math.hypot(p1.x_m - p0.x_m, p1.y_m - p0.y_m) < 0.05
     assert stats.min_feet_on_ground >= 3 and not stats.fallen
+
+
+def test_the_per_step_foot_count_agrees_with_foot_contacts() -> None:
+    """feet_on_ground (plain floats, run at every physics step) counts what foot_contacts flags, through a walk
+    that stands on 3, 4 and 5 feet."""
+    with World() as w:
+        w.load_urdf("plane.urdf")
+        robot = SeaStar(w, ORIGIN)
+        robot.command(SeaStarCommand(1.0, 0.5, 0.3))
+        seen = set()
+        for _ in range(240):
+            robot.advance(1 / 60)
+            n = robot.feet_on_ground()
+            assert n == int(robot.foot_contacts().sum())
+            seen.add(n)
+        assert {3, 4, 5} <= seen
