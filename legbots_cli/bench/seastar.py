@@ -17,6 +17,15 @@ WALK_COMMANDS: tuple[tuple[str, SeaStarCommand], ...] = (
 )
 
 
+def _without_leg_shapes(world: World, robot: SeaStar) -> None:
+    """Take the coxa, femur and tibia collision shapes out of the simulation (feet and body kept): what the leg
+    links' collision shapes cost, for the bench only (a real leg would then pass through obstacles)."""
+    feet = set(robot.foot_links)
+    for link in range(world.num_joints(robot.body)):
+        if link not in feet:
+            world.set_collision_group(robot.body, link, 0, 0)
+
+
 def _walk_rate(cmd: SeaStarCommand, sim_s: float, settings: WorldSettings) -> dict[str, float]:
     """Physics steps/s walking (gait + IK + servo updates + contact and fall checks every update) and bare
     stepSimulation, by wall clock and by this process's CPU time (what one core costs, whatever else runs on the
@@ -42,12 +51,17 @@ def _walk_rate(cmd: SeaStarCommand, sim_s: float, settings: WorldSettings) -> di
         t0, c0 = time.perf_counter(), time.process_time()
         world.step(n_steps)
         bare_wall, bare_cpu = time.perf_counter() - t0, time.process_time() - c0
+        _without_leg_shapes(world, robot)
+        c0 = time.process_time()
+        world.step(n_steps)
+        feet_only_cpu = time.process_time() - c0
     sim = n_updates * robot.control_dt_s
     return {
         "walking": n_steps / wall,
         "walking_cpu": n_steps / cpu,
         "bare": n_steps / bare_wall,
         "bare_cpu": n_steps / bare_cpu,
+        "feet_only_cpu": n_steps / feet_only_cpu,
         "rate": moved / sim,
     }
 
@@ -75,6 +89,21 @@ def walking_rows(sim_s: float = 12.0) -> list[dict]:
             {
                 "metric": f"seastar_physics_steps_per_s_bare_{name}_cpu_time",
                 "value": round(r["bare_cpu"], 1),
+                "unit": "1/s",
+            },
+            {  # the ceiling of the walking rate at these settings: what the physics alone runs at
+                "metric": f"seastar_real_time_factor_bare_{name}_cpu_time",
+                "value": round(r["bare_cpu"] * settings.dt_s, 2),
+                "unit": "x",
+            },
+            {
+                "metric": f"seastar_physics_share_of_walking_{name}",
+                "value": round(r["walking_cpu"] / r["bare_cpu"], 3),
+                "unit": "1",
+            },
+            {
+                "metric": f"seastar_physics_steps_per_s_bare_{name}_feet_only_collision_cpu_time",
+                "value": round(r["feet_only_cpu"], 1),
                 "unit": "1/s",
             },
         ]
