@@ -9,6 +9,7 @@ load on a shared machine). `bench_reproduce` times `legbots reproduce --profile 
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import resource
@@ -105,11 +106,20 @@ def reproduce_args(profile: str, only: tuple[str, ...] = ()) -> list[str]:
     return args
 
 
-def bench_reproduce(profile: str = "quick", only: tuple[str, ...] = ()) -> pd.DataFrame:
+def _folder(keep: str | None) -> contextlib.AbstractContextManager[str]:
+    """A temporary folder, or `keep` (a new folder the runs and reports stay in, to compare with other runs)."""
+    if keep is None:
+        return tempfile.TemporaryDirectory(prefix="legbots-reproduce-")
+    Path(keep).mkdir(parents=True, exist_ok=False)
+    return contextlib.nullcontext(keep)
+
+
+def bench_reproduce(profile: str = "quick", only: tuple[str, ...] = (), keep: str | None = None) -> pd.DataFrame:
     """Wall and CPU time of `legbots reproduce --profile PROFILE [--no-bench --only ...]` (report included) from
     scratch, and what each experiment cost: its units' summed wall time (unit-seconds: CPU-seconds of the units, as
-    each runs single-process). Rows are keyed by the command, so a part's rows replace only that part's."""
-    with tempfile.TemporaryDirectory(prefix="legbots-reproduce-") as tmp:
+    each runs single-process). Rows are keyed by the command, so a part's rows replace only that part's. With
+    `keep`, the run directories stay in KEEP/runs and the reports in KEEP/reports."""
+    with _folder(keep) as tmp:
         args = reproduce_args(profile, tuple(only))
         command = "legbots " + " ".join(args)
         wall, cpu = _timed(

@@ -55,6 +55,9 @@ def bench(
     only: list[str] = typer.Option(
         [], "--only", help="reproduce: time only these experiments (names), without the reward benchmark."
     ),
+    keep: Path | None = typer.Option(
+        None, "--keep", help="reproduce: a new folder to keep the runs (KEEP/runs) and reports in (default: none kept)."
+    ),
 ) -> None:
     """Measure speed: physics steps/s, real-time factor, Q-updates/s, IK solves/s, reward evaluation times."""
     known = benches()
@@ -69,6 +72,12 @@ def bench(
         raise ConfigError("--profile is for the reproduce benchmark", field="--profile")
     if only and not set(chosen) & takes_profile:
         raise ConfigError("--only is for the reproduce benchmark", field="--only")
+    if keep is not None and not set(chosen) & takes_profile:
+        raise ConfigError("--keep is for the reproduce benchmark", field="--keep")
+    if keep is not None and keep.exists():
+        raise ConfigError(
+            f"{keep} exists; --keep takes a new folder (the reproduction starts from nothing)", field="--keep"
+        )
     unknown = sorted(set(only) - {f.stem for f in data_dir("experiments").glob("*.yaml")})
     if unknown:
         raise ConfigError(f"unknown experiment(s): {', '.join(unknown)}", field="--only")
@@ -79,6 +88,7 @@ def bench(
             kwargs = {
                 **({"profile": profile} if profile is not None else {}),
                 **({"only": tuple(only)} if only else {}),
+                **({"keep": str(keep)} if keep is not None else {}),
             }
         df = run_bench(n, out, **kwargs)
         t = Table(title=f"bench {n} -> {out / csv_name(n)}")

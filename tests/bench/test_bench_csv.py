@@ -57,3 +57,15 @@ def test_bench_only_names_an_unknown_experiment_in_one_line(tmp_path: Path) -> N
     assert r.exit_code == 2
     assert "--only" in r.output and "seastar_lerning" in r.output
     assert not list(tmp_path.iterdir())
+
+
+def test_bench_keep_refuses_a_folder_that_exists(tmp_path: Path) -> None:
+    """--keep starts the reproduction from nothing: an existing folder is refused in one line, exit 2."""
+    from typer.testing import CliRunner
+
+    from legbots_cli.main import app
+
+    r = CliRunner().invoke(app, ["bench", "reproduce", "--keep", str(tmp_path), "--out", str(tmp_path / "bench")])
+    assert r.exit_code == 2
+    assert "--keep" in r.output and "exists" in r.output
+    assert not (tmp_path / "bench").exists()
