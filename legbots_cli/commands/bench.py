@@ -68,12 +68,9 @@ def bench(
     if profile is not None and profile not in ("paper", "quick"):
         raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
     takes_profile = {"reproduce"}
-    if profile is not None and not set(chosen) & takes_profile:
-        raise ConfigError("--profile is for the reproduce benchmark", field="--profile")
-    if only and not set(chosen) & takes_profile:
-        raise ConfigError("--only is for the reproduce benchmark", field="--only")
-    if keep is not None and not set(chosen) & takes_profile:
-        raise ConfigError("--keep is for the reproduce benchmark", field="--keep")
+    for flag, given in (("--profile", profile is not None), ("--only", bool(only)), ("--keep", keep is not None)):
+        if given and not set(chosen) & takes_profile:
+            raise ConfigError(f"{flag} is for the reproduce benchmark", field=flag)
     if keep is not None and keep.exists():
         raise ConfigError(
             f"{keep} exists; --keep takes a new folder (the reproduction starts from nothing)", field="--keep"
