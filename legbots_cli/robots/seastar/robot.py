@@ -94,8 +94,7 @@ class SeaStar(LeggedBody):
         self.body = world.load_urdf(str(urdf_path), (start.x_m, start.y_m, 0.5), orn, inertia_from_file=True)
         names = world.joint_indices(self.body)
         self.joint_ids = [names[f"{k}_{n}"] for n in g.legs.names for k in ("hip", "femur", "knee")]
-        self.foot_links = [names[f"foot_{n}"] for n in g.legs.names]
-        self._foot_list = [int(f) for f in self.foot_links]
+        self.foot_links: list[int] = [names[f"foot_{n}"] for n in g.legs.names]
         n_links = world.num_joints(self.body)
         for link in range(-1, n_links):  # sensor rays skip the robot's own links
             world.set_collision_group(self.body, link, ROBOT_RAY_GROUP, 0xFFFF)
@@ -178,7 +177,7 @@ class SeaStar(LeggedBody):
     def feet_on_ground(self) -> int:
         """Number of feet on the floor now (foot_contacts' test in plain floats: it runs at every physics step)."""
         r = self.geom.links.foot_radius_m
-        states = self.world.link_states(self.body, self._foot_list)
+        states = self.world.link_states(self.body, self.foot_links)
         return sum(1 for s in states if s[4][2] - r <= FOOT_CONTACT_TOL_M)
 
     def com_in_support(self) -> bool:
