@@ -81,6 +81,7 @@ class Experiment(BaseModel):
     path: str
     conditions: list[dict[str, Any]]  # one dict of grid values per condition, grid order
     condition_params: list[TaskParams]  # validated task parameters per condition
+    seed_keys: tuple[str, ...] = ()  # the parameters that name a cell: the file's grid knobs and any added, sorted
 
     def resolved_dict(self) -> dict[str, Any]:
         """The resolved experiment as plain data (written to config.yaml and the manifest)."""
@@ -253,6 +254,7 @@ def load_experiment(
         path=str(path),
         conditions=conditions,
         condition_params=condition_params,
+        seed_keys=tuple(sorted(set(ef.grid) | set(ef.quick.grid) | set(ef2.grid))),
     )
 
 
