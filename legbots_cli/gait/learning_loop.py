@@ -47,6 +47,11 @@ class LoopResult:
     snapshots: dict[int, np.ndarray]  # iteration -> Q (float32) after that many updates
     explored: dict[int, np.ndarray]  # iteration -> bool mask of pairs updated so far
     rewards: np.ndarray  # (729, 729) memoised reward, NaN where never computed
+    last_change: np.ndarray  # (729,) iteration at which the state's greedy action last changed (0: never)
+
+
+# at a checkpoint: (iterations done, Q, last_change); the caller measures Q there (it must not keep references)
+OnCheckpoint = Callable[[int, np.ndarray, np.ndarray], None]
 
 
 FUZZY_REWARD_RANGE: tuple[float, float] = (-1.0, 1.0)  # output universe of both fuzzy rewards (very_bad..very_good)
@@ -94,8 +99,12 @@ def run_learning(
     sim: Callable[[int, int], Transition],
     rng: np.random.Generator,
     on_progress: Callable[[int], None] = lambda n: None,
+    checkpoints: frozenset[int] = frozenset(),
+    on_checkpoint: OnCheckpoint | None = None,
 ) -> LoopResult:
-    """Run `st.iterations` updates of eq. (5.12) from s0, calling `sim(s, a)` for each new pair."""
+    """Run `st.iterations` updates of eq. (5.12) from s0, calling `sim(s, a)` for each new pair and
+    `on_checkpoint` after the iterations in `checkpoints` (and after 0). The greedy action of each state (argmax
+    over its feasible actions, ties to the lowest action index) is followed through every update: `last_change`."""
     mask = feasible_mask()
     learner = QLearner(N_STATES, N_ACTIONS, alpha=st.alpha, gamma=st.gamma, q_init=0.0, mask=mask)
     r_table = np.full((N_STATES, N_ACTIONS), np.nan)
@@ -109,6 +118,11 @@ def run_learning(
     expl = np.empty(n)
     snaps = {0: learner.q.astype(np.float32)}
     explored = {0: learner.visits > 0}
+    idx = [np.flatnonzero(row) for row in mask]
+    greedy_now = np.array([r[0] for r in idx], dtype=np.int64)  # Q = 0: every action ties
+    last_change = np.zeros(N_STATES, dtype=np.int64)
+    if on_checkpoint is not None:
+        on_checkpoint(0, learner.q, last_change)
     s = st.s0
     reported = 0
     for i in range(n):
@@ -122,6 +136,10 @@ def run_learning(
             r_sum[s, a] += r
             r_lo, r_hi = min(r_lo, r), max(r_hi, r)
         td[i] = learner.update(s, a, r, s_next)
+        row = idx[s]
+        g = int(row[int(np.argmax(learner.q[s, row]))])
+        if g != greedy_now[s]:
+            greedy_now[s], last_change[s] = g, i + 1
         cols["state"][i], cols["action"][i], cols["next_state"][i], rew[i] = s, a, s_next, r
         expl[i] = learner.explored_fraction()
         s = s_next
@@ -129,6 +147,8 @@ def run_learning(
         if done in SNAPSHOTS or done == n:
             snaps[done] = learner.q.astype(np.float32)
             explored[done] = learner.visits > 0
+        if on_checkpoint is not None and done in checkpoints:
+            on_checkpoint(done, learner.q, last_change)
         if done % 1000 == 0 or done == n:
             on_progress(done - reported)  # iterations finished since the last call
             reported = done
@@ -143,7 +163,7 @@ def run_learning(
             "explored_fraction": expl,
         }
     )
-    return LoopResult(learner, log, snaps, explored, r_table)
+    return LoopResult(learner, log, snaps, explored, r_table, last_change)
 
 
 def greedy_policy(q: np.ndarray, rng: np.random.Generator) -> np.ndarray:

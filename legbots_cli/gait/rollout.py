@@ -130,13 +130,18 @@ def walk(
 
 
 def summarise(steps: pd.DataFrame) -> dict[str, float]:
-    """Distance in +x, lateral drift, peak tilt, falls and speed of one walk."""
+    """Distance in +x, lateral drift, peak tilt, falls and speed of one walk; the heading also unwrapped (summed
+    over the moves, so a walk that turns more than pi shows it), and the period of its state sequence."""
+    from legbots_cli.gait.optimal import trailing_cycle
+
     last = steps.iloc[-1]
     tilt = np.sqrt(steps["roll_rad"] ** 2 + steps["pitch_rad"] ** 2)
     return {
         "distance_x_m": float(last["x_m"]),
         "drift_y_m": float(last["y_m"]),
         "heading_change_rad": float(last["yaw_rad"]),
+        "heading_unwrapped_rad": float(np.unwrap(np.r_[0.0, steps["yaw_rad"].to_numpy(float)])[-1]),
+        "cycle_length": trailing_cycle(steps["state"].to_numpy()),
         "max_tilt_rad": float(tilt.max()),
         "fallen": bool(steps["fallen"].any()),
         "duration_s": float(last["time_s"]),

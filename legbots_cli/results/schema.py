@@ -26,7 +26,10 @@ COLUMNS: dict[str, Column] = {
     "experiment": Column("", "experiment name (the YAML file's `name`)"),
     "unit_index": Column("", "position of the unit in the expanded grid x replicates (fixes its seed)"),
     "unit_id": Column("", "stable hash of the unit's resolved spec; names its folder under units/"),
-    "seed": Column("uint64", "the unit's seed: numpy SeedSequence(root seed) keyed by the SHA-256 of its cell (grid values, canonical JSON) and its replicate, full 64 bits"),
+    "seed": Column(
+        "uint64",
+        "the unit's seed: numpy SeedSequence(root seed) keyed by the SHA-256 of its cell (grid values, canonical JSON) and its replicate, full 64 bits",
+    ),
     "replicate": Column("", "replicate number within the condition, from 0"),
     "trial": Column("", "trial number of a Q-learning robot, from 1 (the Q-table is kept between trials)"),
     "iteration": Column("", "learning iteration (one Q update), from 1, counted over the whole unit"),
@@ -43,7 +46,9 @@ COLUMNS: dict[str, Column] = {
     "gamma": Column("", "Q-learning discount factor"),
     "policy": Column("", "action selection of the NXT Q-learner (greedy, egreedy, ...)"),
     "learn": Column("", "which behaviour learns: avoid, search, or none (fixed Table 1 robot)"),
-    "gait": Column("", "hexapod gait: tripod, wave (hexapod_walk); learned, tripod, random (gait_learning)"),
+    "gait": Column(
+        "", "hexapod gait: tripod, wave (hexapod_walk); learned, tripod, random, optimal_<reward> (gait_learning)"
+    ),
     "step_length_m": Column("m", "foot stroke relative to the trunk, Ls of eq. (1.1)"),
     "period_s": Column("s", "gait cycle time T"),
     "n_cycles": Column("", "gait cycles walked"),
@@ -171,6 +176,28 @@ COLUMNS: dict[str, Column] = {
     "speed_x_m_s": Column("m/s", "distance_x_m / duration"),
     "distinct_states": Column("", "distinct states visited by the walk"),
     "feet_down": Column("", "feet on the ground after the step"),
+    "heading_unwrapped_rad": Column("rad", "heading change over the walk, unwrapped (summed over the moves)"),
+    "cycle_length": Column("", "period of the walked state sequence (its second half)", "0 = no period"),
+    "model_yaw_sum_rad": Column("rad", "the reset model's yaw change Sim(s, a) summed over the walked moves"),
+    "model_cycle_length": Column(
+        "", "cycle the policy's path from s0 enters in the cached model", "-1 = the model was not all simulated"
+    ),
+    "last_greedy_change": Column("", "iteration at which a state's greedy action (ties: lowest index) last changed"),
+    # gait learning against the exact optimum (value iteration on the cached model)
+    "agree_pi_path": Column("", "share of the states pi* visits from s0 where every greedy action of Q is optimal"),
+    "agree_all": Column("", "share of the 729 states where every greedy action of Q is optimal"),
+    "bellman_residual": Column("", "max over the feasible pairs of |Q - TQ| (reward units)"),
+    "q_error_max": Column("", "max over the feasible pairs of |Q - Q*| (reward units)"),
+    "last_change_all": Column("", "last iteration (so far) at which any state's greedy action changed"),
+    "last_change_pi_path": Column("", "last iteration (so far) at which the greedy action of a pi* path state changed"),
+    "optimal_reward": Column("", "reward kind pi* is optimal for"),
+    "sweeps": Column("", "value-iteration sweeps to max |Q_k+1 - Q_k| < 1e-12"),
+    "v_s0": Column("", "max_a Q*(s0, a): pi*'s discounted payoff from s0 (eq. 5.15)"),
+    "tied_states": Column("", "states with more than one optimal action (pi* takes the lowest index)"),
+    "path_states": Column("", "distinct states on pi*'s model path from s0"),
+    "cycle": Column("", "the states of the cycle pi*'s model path enters"),
+    "cycle_reward_mean": Column("", "mean reward of the moves of that cycle"),
+    "cycle_model_yaw_rad": Column("rad", "the model's yaw change summed over one turn of that cycle"),
 }
 
 PATTERNS: list[tuple[re.Pattern[str], Column]] = [

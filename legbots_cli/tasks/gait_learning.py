@@ -4,7 +4,10 @@ One unit = one learning run (selection policy x reward x faults) of `iterations`
 s0 = 000000 over the feasible set of §5.2, with transitions Sim(s, a) from PyBullet memoised in the shared
 Parquet cache; then the greedy policy (eq. 5.13) and the tripod baseline are walked in one continuous run each.
 Tables: `learning` (per iteration, thinned by `log_every`), `gait_rollout` (per walked step), `episodes`
-(one summary row per walked gait: learned, tripod, and `control_walks` random feasible policies as the control). Blobs: `q_<iter>.npy` (float32 Q snapshots), `explored_<iter>.npy`
+(one summary row per walked gait: learned, tripod, `control_walks` random feasible policies as the control, and
+pi* of each reward). When the whole feasible set is simulated up front, the model is known exactly: value iteration
+gives Q* and pi* per reward (gait/optimal.py), table `optimal`, and the learning is measured against pi* of its own
+reward at checkpoints, table `convergence`. Blobs: `q_<iter>.npy` (float32 Q snapshots), `explored_<iter>.npy`
 (bool mask of updated pairs) at the snapshot iterations <= iterations, and `rewards.npy` (memoised R).
 """
 
@@ -19,10 +22,12 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
-from legbots_cli.gait.cache import TransitionCache, cache_key
+from legbots_cli.gait.against_optimal import Optima, Recorder, checkpoints, compute_optima, model_cycle
+from legbots_cli.gait.cache import Transition, TransitionCache, cache_key
 from legbots_cli.gait.feasible import feasible_actions, feasible_count
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import random_feasible_policy, summarise, tripod_policy, walk
+from legbots_cli.gait.states import label
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
 from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 
@@ -160,6 +165,44 @@ def _simulator(settings: SimSettings, faults: tuple[int, ...]) -> TransitionSimu
     return _SIMULATORS[key]
 
 
+def _walk_row(
+    steps: pd.DataFrame, lookup: Callable[[int, int], Transition], optima: Optima | None, kind: str, pi
+) -> dict:
+    """One walk's summary plus the model's view of it: the yaw the reset model predicts for the walked moves,
+    summed, and the cycle the policy's model path from s0 enters (-1 without the whole model)."""
+    yaw = sum(lookup(int(s), int(a)).tz_rad for s, a in zip(steps["state"], steps["action"], strict=True))
+    cycle = model_cycle(optima.models[kind], pi) if optima is not None else -1
+    return {**summarise(steps), "model_yaw_sum_rad": float(yaw), "model_cycle_length": cycle}
+
+
+def _gaits(
+    params: Params, policy: np.ndarray, optima: Optima | None, rng: np.random.Generator
+) -> list[tuple[str, int, Callable[[int], int]]]:
+    """The walked gaits in order: learned, tripod, the random controls (drawn from rng), then pi* per reward."""
+    gaits: list[tuple[str, int, Callable[[int], int]]] = [
+        ("learned", 0, lambda s: int(policy[s])),
+        ("tripod", 0, tripod_policy()),
+    ]
+    gaits += [("random", k + 1, random_feasible_policy(rng)) for k in range(params.control_walks)]
+    if optima is not None:
+        gaits += [(f"optimal_{kind}", 0, _table_policy(pol)) for kind, pol in optima.policies.items()]
+    return gaits
+
+
+def _table_policy(table: np.ndarray) -> Callable[[int], int]:
+    return lambda s: int(table[s])
+
+
+def _names(params: Params, gait: str) -> str:
+    if gait.startswith("optimal_"):
+        return f"optimal policy pi* ({gait.removeprefix('optimal_')} reward, value iteration)"
+    return {
+        "learned": f"learned gait ({params.selection}, {params.iterations} it.)",
+        "tripod": "tripod baseline",
+        "random": "random feasible policy (control)",
+    }[gait]
+
+
 def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     params = unit.params
     kind, eps = _selection(params)
@@ -183,10 +226,23 @@ def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
         ucb_reward_bound=params.ucb_reward_bound,
         scales=params.reward_scales,
     )
+    optima: Optima | None = None
+    recorder: Recorder | None = None
     try:
         if _precomputes(params):
             _fill(cache, params, settings, simulate, ctx.progress, ctx.workers)
-        res = run_learning(loop, sim, ctx.rng, on_progress=ctx.progress)
+            optima = compute_optima(sim, params.gamma, params.reward_scales)
+            recorder = Recorder(
+                optima.models[params.reward], optima.optima[params.reward], params.gamma, optima.paths[params.reward]
+            )
+        res = run_learning(
+            loop,
+            sim,
+            ctx.rng,
+            on_progress=ctx.progress,
+            checkpoints=checkpoints(params.iterations, params.checkpoint_every) if recorder else frozenset(),
+            on_checkpoint=recorder,
+        )
     finally:
         cache.flush()
 
@@ -202,39 +258,63 @@ def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     policy = greedy_policy(res.learner.q, ctx.rng)
     walks = []
     summaries = []
-    gaits: list[tuple[str, int, Callable[[int], int]]] = [
-        ("learned", 0, lambda s: int(policy[s])),
-        ("tripod", 0, tripod_policy()),
-    ]
-    gaits += [("random", k + 1, random_feasible_policy(ctx.rng)) for k in range(params.control_walks)]
-    names = {
-        "learned": f"learned gait ({params.selection}, {params.iterations} it.)",
-        "tripod": "tripod baseline",
-        "random": "random feasible policy (control)",
-    }
-    # render episodes: 1 the learned gait, 2 the tripod baseline, 3.. the random feasible controls
-    for episode, (gait, walk_no, pi) in enumerate(gaits, 1):
-        steps = walk(
-            pi,
-            params.rollout_steps,
-            settings,
-            tuple(params.faults),
-            on_step=ctx.on_step,
-            episode=episode,
-            name=names[gait] + (f" {walk_no}" if walk_no else ""),
-            connection=ctx.connection,
-        )
-        walks.append(steps.assign(gait=gait, walk=walk_no))
-        summaries.append({"gait": gait, "walk": walk_no, **summarise(steps)})
+    # render episodes: 1 the learned gait, 2 the tripod baseline, 3.. the random feasible controls, then pi*
+    try:
+        for episode, (gait, walk_no, pi) in enumerate(_gaits(params, policy, optima, ctx.rng), 1):
+            steps = walk(
+                pi,
+                params.rollout_steps,
+                settings,
+                tuple(params.faults),
+                on_step=ctx.on_step,
+                episode=episode,
+                name=_names(params, gait) + (f" {walk_no}" if walk_no else ""),
+                connection=ctx.connection,
+            )
+            walks.append(steps.assign(gait=gait, walk=walk_no))
+            row = _walk_row(steps, sim, optima, params.reward, pi)
+            summaries.append({"gait": gait, "walk": walk_no, **row})
+    finally:
+        cache.flush()
     rollout = pd.concat(walks, ignore_index=True).assign(**ids)
     eps_df = pd.DataFrame(summaries).assign(
         **ids,
         iterations=params.iterations,
         explored_fraction=res.learner.explored_fraction(),
         pairs_simulated=int(np.isfinite(res.rewards).sum()),
+        last_greedy_change=int(res.last_change.max()),
     )
+    tables = {"learning": learning, "gait_rollout": rollout, "episodes": eps_df}
+    if recorder is not None and optima is not None:
+        tables["convergence"] = recorder.frame().assign(**ids)
+        tables["optimal"] = _optimal_table(optima, params).assign(**ids)
 
     blobs = {f"q_{it}.npy": npy_blob(q) for it, q in res.snapshots.items()}
     blobs.update({f"explored_{it}.npy": npy_blob(m) for it, m in res.explored.items()})
     blobs["rewards.npy"] = npy_blob(res.rewards.astype(np.float32))
-    return UnitOutput(tables={"learning": learning, "gait_rollout": rollout, "episodes": eps_df}, blobs=blobs)
+    return UnitOutput(tables=tables, blobs=blobs)
+
+
+def _optimal_table(optima: Optima, params: Params) -> pd.DataFrame:
+    """One row per reward kind: value iteration's sweeps, Q* at s0, ties, pi*'s model path and its summed yaw."""
+    rows = []
+    for k, opt in optima.optima.items():
+        m, pol, states = optima.models[k], optima.policies[k], optima.paths[k]
+        cyc = optima.cycles[k]
+        cycle_states = states[len(states) - cyc :]
+        cols = [int(np.flatnonzero(m.actions[s] == pol[s])[0]) for s in cycle_states]
+        rows.append(
+            {
+                "optimal_reward": k,
+                "gamma": params.gamma,
+                "sweeps": opt.sweeps,
+                "v_s0": float(opt.q[0].max()),
+                "tied_states": opt.tied_states(),
+                "path_states": len(states),
+                "model_cycle_length": cyc,
+                "cycle": " -> ".join(label(s) for s in cycle_states),
+                "cycle_reward_mean": float(np.mean([m.reward[s, j] for s, j in zip(cycle_states, cols, strict=True)])),
+                "cycle_model_yaw_rad": float(sum(optima.yaw[s, j] for s, j in zip(cycle_states, cols, strict=True))),
+            }
+        )
+    return pd.DataFrame(rows)

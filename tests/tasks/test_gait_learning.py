@@ -78,9 +78,12 @@ def test_second_run_simulates_nothing(outputs) -> None:
     a, _, cache = outputs
     parts = list(Path(cache, "gait_transitions").glob("*/*.parquet"))
     rows = pd.concat([pd.read_parquet(f) for f in parts])
-    assert len(parts) == 1  # the second, identical run wrote no new part
+    # the first run wrote one part after learning and one after its walks (the walked pairs the model's summed
+    # yaw reads); the second, identical run wrote no new part
+    assert len(parts) <= 2
     assert not rows.duplicated(["s", "a"]).any()
-    assert len(rows) == a.tables["episodes"]["pairs_simulated"].iloc[0]
+    learned = a.tables["learning"][["state", "action"]].drop_duplicates()
+    assert len(learned) == a.tables["episodes"]["pairs_simulated"].iloc[0] <= len(rows)
 
 
 def test_learned_tables_do_not_depend_on_cache_fill_order(outputs, tmp_path: Path) -> None:

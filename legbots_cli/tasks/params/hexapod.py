@@ -78,6 +78,9 @@ class GaitLearningParams(TaskParams):
     drive: Literal["cosine", "linear", "step"] = "cosine"
     rollout_steps: int = Field(60, ge=1)  # actions per evaluation walk (learned, tripod, random)
     control_walks: int = Field(20, ge=0)  # uniformly random feasible policies walked as the learned gait's control
+    # learning measured against pi* (value iteration on the cached model; only when the whole feasible set is
+    # simulated up front): every this many iterations, plus 10, 100, 1000 and the last
+    checkpoint_every: int = Field(5000, ge=1)
     log_every: int = Field(1, ge=1)  # keep every n-th iteration in `learning` (and always the last)
     # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
     # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
