@@ -176,15 +176,17 @@ def _walk_row(
 
 
 def _gaits(
-    params: Params, policy: np.ndarray, optima: Optima | None, rng: np.random.Generator
+    params: Params, policy: np.ndarray, optima: Optima | None, rng: np.random.Generator, replicate: int
 ) -> list[tuple[str, int, Callable[[int], int]]]:
-    """The walked gaits in order: learned, tripod, the random controls (drawn from rng), then pi* per reward."""
+    """The walked gaits in order: learned, tripod, the random controls (drawn from rng), then pi* per reward --
+    walked by the first replicate of a condition only: pi* depends on the model, the reward and gamma, not on the
+    learning, and a walk is deterministic, so every replicate would walk the same."""
     gaits: list[tuple[str, int, Callable[[int], int]]] = [
         ("learned", 0, lambda s: int(policy[s])),
         ("tripod", 0, tripod_policy()),
     ]
     gaits += [("random", k + 1, random_feasible_policy(rng)) for k in range(params.control_walks)]
-    if optima is not None:
+    if optima is not None and replicate == 0:
         gaits += [(f"optimal_{kind}", 0, _table_policy(pol)) for kind, pol in optima.policies.items()]
     return gaits
 
@@ -260,7 +262,7 @@ def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     summaries = []
     # render episodes: 1 the learned gait, 2 the tripod baseline, 3.. the random feasible controls, then pi*
     try:
-        for episode, (gait, walk_no, pi) in enumerate(_gaits(params, policy, optima, ctx.rng), 1):
+        for episode, (gait, walk_no, pi) in enumerate(_gaits(params, policy, optima, ctx.rng, unit.replicate), 1):
             steps = walk(
                 pi,
                 params.rollout_steps,

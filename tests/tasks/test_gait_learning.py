@@ -121,3 +121,27 @@ def test_cost_puts_exploring_units_first() -> None:
     """Scheduling estimate only: random explores more pairs than epsilon-greedy 0.1, a whole fill costs most."""
     short = G.cost(G.Params(iterations=3000, selection="egreedy_0.1"))
     assert short < G.cost(G.Params(iterations=3000, selection="random")) < G.cost(G.Params(precompute="all"))
+
+
+def test_whole_model_unit_measures_learning_against_pi_star(tmp_path: Path, monkeypatch) -> None:
+    """With the whole feasible set in the cache (here a synthetic Sim, so no 45927 PyBullet moves), the unit writes
+    pi* per reward (table `optimal`, walked as gaits optimal_<reward>) and the learning's checkpoints against pi*."""
+    from tests.gait.test_against_optimal import fake
+
+    monkeypatch.setattr(G, "_simulator", lambda settings, faults: fake)
+    p = G.Params(iterations=1200, selection="egreedy_0.2", rollout_steps=3, control_walks=1, precompute="all")
+    out = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(tmp_path)))
+    opt, conv, eps = out.tables["optimal"], out.tables["convergence"], out.tables["episodes"]
+    assert sorted(opt["optimal_reward"]) == ["functional", "fuzzy6", "fuzzy_lambda"]
+    assert (opt["sweeps"] > 10).all() and (opt["model_cycle_length"] >= 1).all()
+    assert conv["iteration"].tolist() == [0, 10, 100, 1000, 1200]
+    assert conv["bellman_residual"].iloc[0] > 0 and conv["agree_all"].between(0, 1).all()
+    assert conv["last_change_all"].is_monotonic_increasing
+    assert eps["gait"].tolist() == ["learned", "tripod", "random", *(f"optimal_{k}" for k in opt["optimal_reward"])]
+    assert (eps["model_cycle_length"] >= 1).all() and (eps["cycle_length"] >= 0).all()
+    assert eps["last_greedy_change"].iloc[0] == conv["last_change_all"].iloc[-1]
+    # the model's yaw summed over the walked moves, as the synthetic Sim gives it
+    roll = out.tables["gait_rollout"]
+    first = roll[roll["gait"] == "learned"]
+    want = sum(fake(int(s), int(a)).tz_rad for s, a in zip(first["state"], first["action"], strict=True))
+    assert eps["model_yaw_sum_rad"].iloc[0] == want
