@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.gait.feasible import feasible_count
+from legbots_cli.report import gait_optimal
 from legbots_cli.report import rank_tests as rt
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.figures import save_png
@@ -25,17 +26,19 @@ SNAPSHOTS = (0, 10, 100, 1000, 10000, 150000)
 EPS_SELECTIONS = ("egreedy_0.1", "egreedy_0.2", "egreedy_0.5")
 BENCH_NAME = "bench/rewards.csv"  # looked up beside the report folder (reports/bench/rewards.csv)
 MARKER_PT2: float = 2.0  # scatter marker area of the 729 x 729 panels, the same at every fill level
-# "walks in a straight line with little tilt" (thesis 003 sec. 5.1): the criteria of one walk
-WALK_MIN_M: float = 0.2  # at least 0.2 m (about one body length, 18 cm plate) in +x over the walk
-STRAIGHT_MAX: float = 0.25  # |lateral drift| / distance in +x at most 0.25 (the path within ~14 deg of +x)
-HEADING_MAX_RAD: float = 0.35  # |heading change| at most 0.35 rad (20 deg) over the walk
-TILT_MAX_RAD: float = (
-    0.15  # peak trunk tilt at most 0.15 rad (8.6 deg; set when the step-driven tripod peaked near 0.07)
-)
+# The thesis's claim (sec. 5.6.3, Fig. 5.17): the greedy learned policy walks in +x -- a walk goes *mainly in +x*
+# when it ends ahead (distance > 0) with |lateral drift| < distance, without a fall. No number is given.
+# OUR criterion, from the goal the thesis states (sec. 5.1, "walking on a straight line while minimizing tilt"),
+# per metre or per move so it does not depend on the walk's length (thresholds ours, set before the runs):
+MIN_PER_MOVE_M: float = 0.003  # forward progress of at least 3 mm per move (0.18 m over 60 moves)
+STRAIGHT_MAX: float = 0.25  # |lateral drift| per metre of +x at most 0.25 m (the path within ~14 deg of +x)
+HEADING_PER_M_MAX: float = 0.1  # |heading change| per metre of +x at most 0.1 rad (turning radius >= 10 m)
+TILT_MAX_RAD: float = 0.15  # peak trunk tilt over the moves at most 0.15 rad (8.6 deg)
+MAINLY_X_TEXT = "a walk goes *mainly in +x* when it ends ahead with |drift| < distance and no fall (the thesis's claim)"
 CRITERIA_TEXT = (
-    f"a walk *walks straight* when it covers > {WALK_MIN_M} m in +x without a fall, with |drift| / "
-    f"distance <= {STRAIGHT_MAX}, |heading change| <= {HEADING_MAX_RAD} rad and peak tilt <= "
-    f"{TILT_MAX_RAD} rad"
+    f"a walk *walks straight* (our criterion, from the goal of sec. 5.1) when it makes >= {1000 * MIN_PER_MOVE_M:g} "
+    f"mm per move in +x without a fall, with |drift| <= {STRAIGHT_MAX} m and |heading change| <= "
+    f"{HEADING_PER_M_MAX} rad per metre of +x, and peak tilt <= {TILT_MAX_RAD} rad"
 )
 
 
@@ -65,7 +68,7 @@ def _tripod_text(drive: str) -> str:
     )
 
 
-def tripod_lines(eps: pd.DataFrame) -> list[str]:
+def tripod_lines(eps: pd.DataFrame, moves: int) -> list[str]:
     """The tripod baseline against the walk criteria, per fault condition (its walk is deterministic: one per
     unit, identical across units of a condition)."""
     tri = eps[eps["gait"] == "tripod"]
@@ -74,14 +77,28 @@ def tripod_lines(eps: pd.DataFrame) -> list[str]:
         r = g.iloc[0]
         d = float(r["distance_x_m"])
         ratio = abs(float(r["drift_y_m"])) / d if d > 0 else float("inf")
+        turn = abs(float(_heading(g).iloc[0])) / d if d > 0 else float("inf")
         out.append(
             f"- tripod baseline, fault {flt}: {d:.3f} m in +x, drift {float(r['drift_y_m']):+.3f} m "
             f"(|drift| / distance {ratio:.3f}, limit {STRAIGHT_MAX}), heading change "
-            f"{float(r['heading_change_rad']):+.3f} rad (limit {HEADING_MAX_RAD}), peak tilt "
-            f"{float(r['max_tilt_rad']):.3f} rad (limit {TILT_MAX_RAD}), fell: {bool(r['fallen'])}; walks straight "
-            f"in {int(walks_straight(g).sum())} of {len(g)} units"
+            f"{float(_heading(g).iloc[0]):+.3f} rad ({turn:.3f} rad per m, limit {HEADING_PER_M_MAX}), peak tilt "
+            f"{float(r['max_tilt_rad']):.3f} rad (limit {TILT_MAX_RAD}), fell: {bool(r['fallen'])}; mainly in +x: "
+            f"{bool(mainly_x(g).iloc[0])}; walks straight (ours) in {int(walks_straight(g, moves).sum())} of "
+            f"{len(g)} units"
         )
     return out
+
+
+def _heading(w: pd.DataFrame) -> pd.Series:
+    """The walk's heading change, unwrapped where the run has it (runs before issue 31: the end yaw)."""
+    col = "heading_unwrapped_rad" if "heading_unwrapped_rad" in w.columns else "heading_change_rad"
+    return w[col].astype(float)
+
+
+def mainly_x(w: pd.DataFrame) -> pd.Series:
+    """Per walk: the thesis's claim -- ends ahead in +x with |drift| < distance, without a fall."""
+    d = w["distance_x_m"].astype(float)
+    return (d > 0) & (w["drift_y_m"].abs() < d) & ~w["fallen"].astype(bool)
 
 
 def paper_values() -> dict[str, Any]:
@@ -89,14 +106,15 @@ def paper_values() -> dict[str, Any]:
     return _paper_values("gait_learning")
 
 
-def walks_straight(w: pd.DataFrame) -> pd.Series:
-    """Per walk: the straight-line, little-tilt criteria of thesis 003 sec. 5.1 (see CRITERIA_TEXT)."""
+def walks_straight(w: pd.DataFrame, moves: int) -> pd.Series:
+    """Per walk: our straight-line, little-tilt criterion (CRITERIA_TEXT), per metre and per move."""
     d = w["distance_x_m"].astype(float)
+    per_m = d.clip(lower=1e-9)
     return (
-        (d > WALK_MIN_M)
+        (d >= MIN_PER_MOVE_M * moves)
         & ~w["fallen"].astype(bool)
-        & (w["drift_y_m"].abs() <= STRAIGHT_MAX * d.clip(lower=1e-9))
-        & (w["heading_change_rad"].abs() <= HEADING_MAX_RAD)
+        & (w["drift_y_m"].abs() <= STRAIGHT_MAX * per_m)
+        & (_heading(w).abs() <= HEADING_PER_M_MAX * per_m)
         & (w["max_tilt_rad"] <= TILT_MAX_RAD)
     )
 
@@ -252,7 +270,10 @@ def _assumptions(run: RunData) -> list[str]:
         f"policy, the tripod baseline ({_tripod_text(p.get('drive', 'step'))}) and {p.get('control_walks')} random feasible policies per unit (for every state one feasible "
         "action drawn uniformly from the unit's generator), the control: every feasible action pushes the body "
         "forward, so distance alone shows nothing learned.",
-        "Walk criteria (thesis 5.1 asks for a straight line and little tilt, without numbers): " + CRITERIA_TEXT + ".",
+        "The thesis's walk claim (sec. 5.6.3, Fig. 5.17: +x, no number): " + MAINLY_X_TEXT + "; tested on the "
+        "epsilon-greedy runs (Algorithm 1 selects epsilon-greedy), the other selections reported beside them.",
+        "Our walk criterion (sec. 5.1 states straightness and little tilt as the goal, without numbers; per metre "
+        "and per move, so it does not depend on the walk's length; thresholds ours): " + CRITERIA_TEXT + ".",
     ]
 
 
@@ -292,14 +313,30 @@ def finding_epsilon_wider(last: pd.DataFrame, paper: dict) -> Finding | None:
     )
 
 
+def _primary(learned: pd.DataFrame) -> tuple[pd.DataFrame, str]:
+    """The learned walks that carry the claim: the epsilon-greedy runs (Algorithm 1, line 5: 'epsilon-greedy
+    action selection') when the run has them, else every learned walk; and how that set is named."""
+    eps = learned[learned["selection"].isin(EPS_SELECTIONS)]
+    if len(eps):
+        return eps, "epsilon-greedy (Algorithm 1)"
+    return learned, "all selections"
+
+
+def _per_selection(learned: pd.DataFrame, ok: pd.Series) -> str:
+    """'egreedy_0.1 7/10, ...': how many walks of each selection pass."""
+    return ", ".join(f"{sel} {int(ok[g.index].sum())}/{len(g)}" for sel, g in learned.groupby("selection", sort=True))
+
+
 def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Finding | None:
-    """The learned greedy gaits walk farther in +x than random feasible policies (one-sided Mann-Whitney over the
-    walks of the same fault condition) and at least half of them walk straight with little tilt."""
+    """The thesis's claim on the greedy learned walks (epsilon-greedy, the primary evidence): farther in +x than
+    random feasible policies (one-sided Mann-Whitney over the walks of the same fault condition) and more than half
+    of the learning runs' walks go mainly in +x without a fall (exact binomial)."""
     sel = (eps["fault"] == "none") if fault_is_none else (eps["fault"] != "none")
-    learned, control = eps[sel & (eps["gait"] == "learned")], eps[sel & (eps["gait"] == "random")]
-    if learned.empty:
+    learned_all, control = eps[sel & (eps["gait"] == "learned")], eps[sel & (eps["gait"] == "random")]
+    if learned_all.empty:
         return None
-    ok = walks_straight(learned)
+    learned, which = _primary(learned_all)
+    ok = mainly_x(learned)
     dl, dc = median_ci(learned["distance_x_m"]), median_ci(control["distance_x_m"])
     t, farther = two_sample(
         rt.less,
@@ -307,21 +344,52 @@ def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Findin
         learned["distance_x_m"].to_numpy(float),
         direction_ok=bool(dl[0] > dc[0]),
     )
-    st, straight = share(int(ok.sum()), len(ok), 0.5)  # the learned walks are a sample of learning runs
-    verdict = combine([farther, straight])
+    st, mostly = share(int(ok.sum()), len(ok), 0.5)  # the learned walks are a sample of learning runs
+    verdict = combine([farther, mostly])
+    ratio = learned["drift_y_m"].abs() / learned["distance_x_m"].clip(lower=1e-9)
     return Finding.judged(
         claim["text"],
         claim["source"],
         verdict,
-        f"distance in +x: learned {fmt_ci(*dl, digits=3)} m over {len(learned)} walks, random feasible "
-        f"control {fmt_ci(*dc, digits=3)} m over {len(control)} walks ({t.text()}, learned farther); "
-        f"{int(ok.sum())} of {len(ok)} learned walks walk straight (peak tilt "
-        f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad; drift "
-        f"{', '.join(f'{v:+.2f}' for v in learned['drift_y_m'])} m); held if the test passes (farther: "
-        f"{farther.text()}) and more than half of the learning runs' walks walk straight ({st.text()}: "
-        f"{straight.text()})",
-        f"learned {fmt_ci(*dl, digits=2)} m vs random {fmt_ci(*dc, digits=2)} m; {t.short()}; "
-        f"{int(ok.sum())}/{len(ok)} straight",
+        f"{which} learned walks: distance in +x {fmt_ci(*dl, digits=3)} m over {len(learned)} walks, random "
+        f"feasible control {fmt_ci(*dc, digits=3)} m over {len(control)} walks ({t.text()}, learned farther: "
+        f"{farther.text()}); {int(ok.sum())} of {len(ok)} go mainly in +x without a fall ({_per_selection(learned, ok)};"
+        f" |drift| / distance {', '.join(f'{v:.2f}' for v in ratio)}; falls {int(learned['fallen'].sum())}) "
+        f"({st.text()}: {mostly.text()}); held if both hold",
+        f"{which}: learned {fmt_ci(*dl, digits=2)} m vs random {fmt_ci(*dc, digits=2)} m, {t.short()}; "
+        f"{int(ok.sum())}/{len(ok)} mainly +x, no fall",
+    )
+
+
+def finding_straight(eps: pd.DataFrame, claim: dict, moves: int) -> Finding | None:
+    """OUR criterion on the healthy robot's learned walks (epsilon-greedy first): more than half walk straight with
+    little tilt (exact binomial); the evidence says whether pi* of the same reward does."""
+    learned_all = eps[(eps["fault"] == "none") & (eps["gait"] == "learned")]
+    if learned_all.empty:
+        return None
+    learned, which = _primary(learned_all)
+    ok = walks_straight(learned, moves)
+    st, verdict = share(int(ok.sum()), len(ok), 0.5)
+    kind = str(learned["reward_kind"].iloc[0]) if "reward_kind" in learned.columns else ""
+    opt = eps[(eps["fault"] == "none") & (eps["gait"] == f"optimal_{kind}")]
+    pi_txt = ""
+    if len(opt):
+        o = opt.iloc[:1]
+        pi_txt = (
+            f"; pi* of the {kind} reward (value iteration on the model) walks straight: "
+            f"{bool(walks_straight(o, moves).iloc[0])} (drift {float(o['drift_y_m'].iloc[0]):+.2f} m, heading "
+            f"{float(_heading(o).iloc[0]):+.2f} rad over {float(o['distance_x_m'].iloc[0]):.2f} m)"
+        )
+    turn = _heading(learned).abs() / learned["distance_x_m"].clip(lower=1e-9)
+    return Finding.judged(
+        claim["text"],
+        claim["source"],
+        verdict,
+        f"{which} learned walks: {int(ok.sum())} of {len(ok)} walk straight ({_per_selection(learned, ok)}; "
+        f"heading change per metre {', '.join(f'{v:.2f}' for v in turn)} rad; peak tilt "
+        f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad) ({st.text()}){pi_txt}",
+        f"{which}: {int(ok.sum())}/{len(ok)} straight"
+        + (f"; pi* straight: {pi_txt.split(': ')[1][:5]}" if pi_txt else ""),
     )
 
 
@@ -340,28 +408,32 @@ def finding_lambda_faster(bench: pd.DataFrame, paper: dict) -> Finding | None:
     )
 
 
-def walk_table(eps: pd.DataFrame) -> pd.DataFrame:
-    """Per selection, fault and gait: medians of the walk measures and how many walks walk straight."""
+def _gait_name(gait: str) -> str:
+    if gait.startswith("optimal_"):
+        return f"pi* ({gait.removeprefix('optimal_')})"
+    return {"random": "random feasible (control)"}.get(gait, gait)
+
+
+def walk_table(eps: pd.DataFrame, moves: int) -> pd.DataFrame:
+    """Per selection, fault and gait: medians of the walk measures, and how many walks go mainly in +x (the
+    thesis's claim) and walk straight (our criterion)."""
     metrics = ["distance_x_m", "drift_y_m", "heading_change_rad", "max_tilt_rad", "speed_x_m_s"]
-    tri = eps[eps["gait"] != "learned"].assign(selection="(any)")
+    e = eps.assign(heading_change_rad=_heading(eps))
+    tri = e[e["gait"] != "learned"].assign(selection="(any)")
     tri = tri.drop_duplicates(["fault", "gait", "replicate", "walk", "distance_x_m"])
-    table = pd.concat([eps[eps["gait"] == "learned"], tri], ignore_index=True)
+    table = pd.concat([e[e["gait"] == "learned"], tri], ignore_index=True)
     rows = []
-    order = {"learned": 0, "tripod": 1, "random": 2}
+    order = {"learned": 0, "tripod": 2, "random": 3}
     for (flt, sel, gait), g in sorted(
         table.groupby(["fault", "selection", "gait"], sort=True),
-        key=lambda kv: (kv[0][0] != "none", kv[0][0], order.get(kv[0][2], 3), kv[0][1]),
+        key=lambda kv: (kv[0][0] != "none", kv[0][0], order.get(kv[0][2], 1), kv[0][2], kv[0][1]),
     ):
-        r = {
-            "fault": flt,
-            "gait": gait if gait != "random" else "random feasible (control)",
-            "selection": sel,
-            "walks": len(g),
-        }
+        r = {"fault": flt, "gait": _gait_name(gait), "selection": sel, "walks": len(g)}
         for m in metrics:
             r[m] = fmt_ci(*median_ci(g[m]), digits=3)
         r["falls"] = int(g["fallen"].astype(bool).sum())
-        r["walk straight"] = f"{int(walks_straight(g).sum())}/{len(g)}"
+        r["mainly +x"] = f"{int(mainly_x(g).sum())}/{len(g)}"
+        r["straight (ours)"] = f"{int(walks_straight(g, moves).sum())}/{len(g)}"
         rows.append(r)
     return pd.DataFrame(rows)
 
@@ -462,35 +534,130 @@ def _trend_section(page: _Page, run: RunData, learning: pd.DataFrame, paper: dic
         page.findings.append(f)
 
 
-def _walks_section(page: _Page, eps: pd.DataFrame, faults: list[str], paper: dict) -> None:
-    """The learned gaits walked (Fig. 5.17) beside the tripod baseline and random feasible controls."""
+def _moves(run: RunData) -> int:
+    return int(_params(run).get("rollout_steps") or 60)
+
+
+def summary_table(eps: pd.DataFrame, moves: int) -> pd.DataFrame:
+    """The README's short table: per fault condition the primary learned walks and pi* of the run's reward; with
+    one condition also the tripod and the random control."""
+    faults = sorted(set(eps["fault"]), key=lambda f: (f != "none", f))
+    rows = []
+    for flt in faults:
+        e = eps[eps["fault"] == flt]
+        learned, which = _primary(e[e["gait"] == "learned"])
+        kind = str(learned["reward_kind"].iloc[0]) if len(learned) and "reward_kind" in learned else ""
+        parts = [(f"learned, {which}", learned), (f"pi* ({kind})", e[e["gait"] == f"optimal_{kind}"].iloc[:1])]
+        if len(faults) == 1:
+            tri = e[e["gait"] == "tripod"].iloc[:1]
+            parts += [("tripod", tri), ("random feasible (control)", e[e["gait"] == "random"])]
+        for name, g in parts:
+            if not len(g):
+                continue
+            rows.append(
+                {
+                    "fault": flt,
+                    "gait": name,
+                    "walks": len(g),
+                    "distance_x_m": fmt_ci(*median_ci(g["distance_x_m"]), digits=2),
+                    "mainly +x, no fall": f"{int(mainly_x(g).sum())}/{len(g)}",
+                    "straight (ours)": f"{int(walks_straight(g, moves).sum())}/{len(g)}",
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def _walks_section(page: _Page, eps: pd.DataFrame, faults: list[str], paper: dict, moves: int) -> None:
+    """The learned gaits walked (Fig. 5.17) beside pi*, the tripod baseline and random feasible controls."""
     if not len(eps):
         return
-    wt = walk_table(eps)
+    wt = walk_table(eps, moves)
     page.md += [
-        "## The learned gait walked on the dynamic model (Fig. 5.17), beside the tripod gait and random "
+        "## The learned gait walked on the dynamic model (Fig. 5.17), beside pi*, the tripod gait and random "
         "feasible controls",
         "",
-        "Each walk is one continuous PyBullet run from s0 (no resets); distance and drift after the whole walk. "
-        f"Medians over walks with a {CI_TEXT}. The control is a uniformly random feasible policy walked the "
-        f"same way. {CRITERIA_TEXT[0].upper() + CRITERIA_TEXT[1:]}."
+        "Each walk is one continuous PyBullet run from s0 (no resets); distance and drift after the whole walk, "
+        f"heading change unwrapped (summed over the moves). Medians over walks with a {CI_TEXT}. The control is "
+        "a uniformly random feasible policy walked the same way; pi* is the exact optimal policy of the model "
+        f"(below), walked once per condition. {MAINLY_X_TEXT[0].upper() + MAINLY_X_TEXT[1:]}; "
+        f"{CRITERIA_TEXT}."
         + (" The faulty robot's rows (fault leg2_limp) are beside the healthy one's." if len(faults) > 1 else ""),
         "",
         md_table(wt),
         "",
         "The 3-state tripod baseline against the same criteria:",
         "",
-        *tripod_lines(eps),
+        *tripod_lines(eps, moves),
         "",
     ]
-    cols = ["fault", "gait", "selection", "walks", "distance_x_m", "max_tilt_rad", "falls", "walk straight"]
     page.summary.append(
-        "Learned gaits beside the tripod gait and random feasible controls (medians):\n\n" + md_table(wt[cols])
+        "Learned gaits (the primary evidence: epsilon-greedy, Algorithm 1) beside pi* and the controls:\n\n"
+        + md_table(summary_table(eps, moves))
     )
-    for healthy in (True, False):
-        f = finding_walks(eps, healthy, paper["claims"]["learned_walks_x" if healthy else "fault_tolerant"])
-        if f is not None:
-            page.findings.append(f)
+    f = finding_walks(eps, True, paper["claims"]["learned_walks_x"])
+    if f is not None:
+        page.findings.append(f)
+    f = finding_straight(eps, paper["ours"]["straight_little_tilt"], moves)
+    if f is not None:
+        page.findings.append(f)
+    f = finding_walks(eps, False, paper["ours"]["fault_tolerant"])
+    if f is not None:
+        page.findings.append(f)
+
+
+def _optimal_section(page: _Page, run: RunData, eps: pd.DataFrame, out: Path, moves: int) -> None:
+    """pi* per reward (value iteration on the cached model), the learning against it, the reset model per walk."""
+    if not run.has_table("optimal") or not len(eps):
+        return
+    optimal, straight = run.table("optimal"), (lambda w: walks_straight(w, moves))
+    p = _params(run)
+    kind = str(p.get("reward") or "fuzzy_lambda")
+    page.md += [
+        "## The optimal policy pi*, exactly (value iteration on the cached model)",
+        "",
+        "Every feasible pair being simulated, the model the learner samples is known: R(s, a) and s'(s, a) of all "
+        f"{feasible_count()} pairs. Iterating (TQ)(s, a) = R(s, a) + gamma max_a' Q(s', a') from Q = 0 to "
+        f"max |Q_k+1 - Q_k| < 1e-12 at the run's gamma = {p.get('gamma')} gives Q*, the fixed point eq. (5.12) "
+        "learns toward, and pi*(s) = argmax Q*(s, .) (eq. 5.13; actions within 1e-9 of the best tie, pi* takes the "
+        "lowest action index). Per reward of sec. 5.3 (the run learns with "
+        f"{kind}); pi* is walked on the legs like the learned gaits.",
+        "",
+        *gait_optimal.optimal_lines(optimal, eps, straight, mainly_x, _heading),
+        gait_optimal.pi_star_verdict_line(optimal, eps, kind, straight),
+        "",
+    ]
+    if run.has_table("convergence"):
+        conv = run.table("convergence")
+        name = gait_optimal.convergence_figure(conv, out, run.provenance())
+        page.md += [
+            "## The learning against pi* (the convergence the stop rule |Q| < q_max stands for)",
+            "",
+            f"At checkpoints (every {p.get('checkpoint_every')} iterations, and 10, 100, 1000): the share of states "
+            "whose greedy actions (the argmax set of the learned Q, over which eq. 5.13 breaks ties at random) are "
+            f"all optimal under Q* of the run's reward ({kind}), on the states pi*'s model path from s0 visits and "
+            "over all 729; the Bellman residual max |Q - TQ| over the feasible pairs (0 at Q*); max |Q - Q*|; and "
+            "the last iteration at which a state's greedy action (ties to the lowest index) changed, followed "
+            "through every update.",
+            "",
+            f"![]({name})",
+            "",
+            "At the end of learning (medians over replicates, 95 % intervals from n >= 6):",
+            "",
+            md_table(gait_optimal.convergence_table(conv)),
+            "",
+        ]
+    page.md += [
+        "## Per walk: the reset model's yaw beside the walked heading, cycle lengths, distinct states",
+        "",
+        "Model yaw summed: Sim(s, a)'s yaw change of each walked move (as the learner was rewarded for it), summed. "
+        "Walked cycle: the period of the walked state sequence's second half (0: none). Model cycle: the cycle "
+        "the policy's path from s0 enters in the model.",
+        "",
+        gait_optimal.yaw_agreement_line(eps, _heading),
+        "",
+        md_table(gait_optimal.per_walk_table(eps, _heading, straight)),
+        "",
+    ]
 
 
 def _bench_rows(bench: pd.DataFrame, t52: dict) -> list[dict]:
@@ -552,7 +719,8 @@ def build(run: RunData, out: Path) -> Section:
     _random_snapshots_section(page, run, units, out)
     _final_q_sections(page, run, units, faults, out)
     _trend_section(page, run, learning, paper, out)
-    _walks_section(page, eps, faults, paper)
+    _walks_section(page, eps, faults, paper, _moves(run))
+    _optimal_section(page, run, eps, out, _moves(run))
     _table52_section(page, paper, out)
     return Section(
         title=run.config.get("title", "Hexapod gait learning"),

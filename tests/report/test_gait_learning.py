@@ -69,5 +69,64 @@ def test_tripod_lines_state_the_criterion() -> None:
             },
         ]
     )
-    (line,) = R.tripod_lines(eps)
+    (line,) = R.tripod_lines(eps, 60)
     assert "drift -0.300 m (|drift| / distance 0.300, limit 0.25)" in line and "in 0 of 1 units" in line
+    assert "mainly in +x: True" in line
+
+
+def test_report_of_a_whole_model_run(tmp_path: Path, monkeypatch) -> None:
+    """A run with the whole feasible set cached (a synthetic Sim, in-process) reports pi* per reward, the learning
+    against pi* (figure and table), the per-walk model view, the thesis's claim and our criterion apart."""
+    from legbots_cli.tasks import gait_learning as G
+    from tests.gait.test_against_optimal import fake
+
+    monkeypatch.setattr(G, "_simulator", lambda settings, faults: fake)
+    run_experiment(
+        ROOT / "experiments" / "hexapod_gait_learning.yaml",
+        tmp_path / "runs",
+        replicates=2,
+        workers=1,
+        overrides=[
+            "iterations=1500",
+            "rollout_steps=3",
+            "control_walks=2",
+            "precompute=all",
+            "selection=[egreedy_0.1,softmax]",
+            "checkpoint_every=500",
+        ],
+    )
+    run_dir = next((tmp_path / "runs" / "hexapod_gait_learning").iterdir())
+    out = tmp_path / "reports" / "hexapod_gait_learning"
+    sec = R.build(RunData(run_dir), out)
+    assert (out / "convergence.png").is_file()
+    assert "## The optimal policy pi*, exactly" in sec.markdown and "pi* (fuzzy_lambda)" in sec.markdown
+    assert "model yaw summed (rad)" in sec.markdown and "agree on pi* path" in sec.markdown
+    claims = {f.claim for f in sec.findings}
+    paper = R.paper_values()
+    assert paper["claims"]["learned_walks_x"]["text"] in claims
+    assert paper["ours"]["straight_little_tilt"]["text"] in claims
+    assert all(c.startswith("Ours") for c in (v["text"] for v in paper["ours"].values()))
+    walks = next(f for f in sec.findings if f.claim == paper["claims"]["learned_walks_x"]["text"])
+    assert walks.evidence.startswith("epsilon-greedy (Algorithm 1) learned walks")  # softmax is not pooled in
+    assert_four_verdicts(sec)
+
+
+def test_criteria_text_matches_the_constants() -> None:
+    text = R.paper_values()["ours"]["straight_little_tilt"]["text"]
+    assert f"{R.STRAIGHT_MAX} m drift per m" in text and f"<= {R.HEADING_PER_M_MAX} rad per m" in text
+    assert f"peak tilt <= {R.TILT_MAX_RAD} rad" in text and f">= {1000 * R.MIN_PER_MOVE_M:g} mm per move" in text
+
+
+def test_straight_is_per_metre_and_mainly_x_is_the_thesis_claim() -> None:
+    w = pd.DataFrame(
+        {
+            "distance_x_m": [1.0, 2.0, 1.0, 0.5],
+            "drift_y_m": [0.2, 0.4, 0.9, 0.6],
+            "heading_unwrapped_rad": [0.09, 0.18, 0.0, 0.0],
+            "max_tilt_rad": [0.01, 0.01, 0.01, 0.01],
+            "fallen": [False, False, False, False],
+        }
+    )
+    # the second walk is the first one twice as long: the same verdict
+    assert R.walks_straight(w, 60).tolist() == [True, True, False, False]
+    assert R.mainly_x(w).tolist() == [True, True, True, False]
