@@ -15,7 +15,7 @@ params:
   period_s: 2.0
   n_cycles: 2
   swing_height_m: 0.03
-file: tests/golden/walk_small/experiment.yaml
+file: /work/main/tests/golden/walk_small/experiment.yaml
 resolved_params:
 - gait: tripod
   step_length_m: 0.08
