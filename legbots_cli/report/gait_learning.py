@@ -346,7 +346,10 @@ def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Findin
     )
     st, mostly = share(int(ok.sum()), len(ok), 0.5)  # the learned walks are a sample of learning runs
     verdict = combine([farther, mostly])
-    ratio = learned["drift_y_m"].abs() / learned["distance_x_m"].clip(lower=1e-9)
+    ratio = [
+        f"{abs(y) / x:.2f}" if x > 0 else "(not ahead)"
+        for y, x in zip(learned["drift_y_m"], learned["distance_x_m"], strict=True)
+    ]
     return Finding.judged(
         claim["text"],
         claim["source"],
@@ -354,7 +357,7 @@ def finding_walks(eps: pd.DataFrame, fault_is_none: bool, claim: dict) -> Findin
         f"{which} learned walks: distance in +x {fmt_ci(*dl, digits=3)} m over {len(learned)} walks, random "
         f"feasible control {fmt_ci(*dc, digits=3)} m over {len(control)} walks ({t.text()}, learned farther: "
         f"{farther.text()}); {int(ok.sum())} of {len(ok)} go mainly in +x without a fall ({_per_selection(learned, ok)};"
-        f" |drift| / distance {', '.join(f'{v:.2f}' for v in ratio)}; falls {int(learned['fallen'].sum())}) "
+        f" |drift| / distance {', '.join(ratio)}; falls {int(learned['fallen'].sum())}) "
         f"({st.text()}: {mostly.text()}); held if both hold",
         f"{which}: learned {fmt_ci(*dl, digits=2)} m vs random {fmt_ci(*dc, digits=2)} m, {t.short()}; "
         f"{int(ok.sum())}/{len(ok)} mainly +x, no fall",
@@ -380,16 +383,18 @@ def finding_straight(eps: pd.DataFrame, claim: dict, moves: int) -> Finding | No
             f"{bool(walks_straight(o, moves).iloc[0])} (drift {float(o['drift_y_m'].iloc[0]):+.2f} m, heading "
             f"{float(_heading(o).iloc[0]):+.2f} rad over {float(o['distance_x_m'].iloc[0]):.2f} m)"
         )
-    turn = _heading(learned).abs() / learned["distance_x_m"].clip(lower=1e-9)
+    d = learned["distance_x_m"].astype(float)
+    turn = [f"{abs(h) / x:.2f}" if x > 0 else "(not ahead)" for h, x in zip(_heading(learned), d, strict=True)]
+    pi_ok = bool(walks_straight(opt.iloc[:1], moves).iloc[0]) if len(opt) else None
     return Finding.judged(
         claim["text"],
         claim["source"],
         verdict,
         f"{which} learned walks: {int(ok.sum())} of {len(ok)} walk straight ({_per_selection(learned, ok)}; "
-        f"heading change per metre {', '.join(f'{v:.2f}' for v in turn)} rad; peak tilt "
+        f"heading change per metre {', '.join(turn)} rad; peak tilt "
         f"{', '.join(f'{v:.2f}' for v in learned['max_tilt_rad'])} rad) ({st.text()}){pi_txt}",
         f"{which}: {int(ok.sum())}/{len(ok)} straight"
-        + (f"; pi* straight: {pi_txt.split(': ')[1][:5]}" if pi_txt else ""),
+        + (f"; pi* ({kind}) straight: {pi_ok}" if pi_ok is not None else ""),
     )
 
 
@@ -716,6 +721,14 @@ def build(run: RunData, out: Path) -> Section:
     learning = run.table("learning") if run.has_table("learning") else pd.DataFrame()
     units = _units(eps)
     faults = sorted(set(units["fault"]), key=lambda f: (f != "none", f)) if len(units) else []
+    if any(f != "none" for f in faults):
+        page.md += [
+            "**This fault study is ours, not the thesis's.** The thesis asserts that the learning tolerates a "
+            "malfunctioning leg (sec. 5.5: 'Even if a failure has been caused in one or two legs, it can learn how "
+            "to walk with the other healthy legs'; sec. 5.7) but shows no fault experiment; the faulty robot's "
+            "measurements and the claims marked *Ours* below are our own.",
+            "",
+        ]
     _random_snapshots_section(page, run, units, out)
     _final_q_sections(page, run, units, faults, out)
     _trend_section(page, run, learning, paper, out)

@@ -139,7 +139,7 @@ def per_walk_table(eps: pd.DataFrame, heading, straight) -> pd.DataFrame:
         rows.append(
             {
                 "fault": r["fault"],
-                "gait": r["gait"] if r["gait"] != "learned" else f"learned {r['selection']}",
+                "gait": _walk_name(str(r["gait"]), str(r["selection"])),
                 "replicate": r["replicate"] if r["gait"] == "learned" else "",
                 "x (m)": f"{r['distance_x_m']:.2f}",
                 "drift (m)": f"{r['drift_y_m']:+.2f}",
@@ -152,6 +152,12 @@ def per_walk_table(eps: pd.DataFrame, heading, straight) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows)
+
+
+def _walk_name(gait: str, selection: str) -> str:
+    if gait == "learned":
+        return f"learned {selection}"
+    return f"pi* ({gait.removeprefix('optimal_')})" if gait.startswith("optimal_") else gait
 
 
 def yaw_agreement_line(eps: pd.DataFrame, heading) -> str:
