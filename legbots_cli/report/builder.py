@@ -13,8 +13,10 @@ import pandas as pd
 from legbots_cli.config.confine import confined
 from legbots_cli.registry import reporter_module
 from legbots_cli.report.base import Finding, Section
+from legbots_cli.report.filed import departures
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.report.paper import SEED_RE, references_md, sources
+from legbots_cli.report.slices import added_knobs, build_sliced
 from legbots_cli.report.stability import Twin, twin_of
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import N_SIM, VERDICT_TEXT
@@ -23,6 +25,9 @@ from legbots_cli.results.run import RunData
 
 PAPER_PROFILE = "paper"
 PERTURBED_DIR = "perturbed"  # reports of runs made under the test-only physics perturbation
+LOCAL_DIR = (
+    "local"  # reports of runs that are not their profile as filed: local/<experiment>/<run-id>/ (ignored by git)
+)
 QUICK_DIR = "quick"  # reports of any other profile go to reports/quick/, never over the committed paper reports
 README_BEGIN, README_END = "<!-- results:begin -->", "<!-- results:end -->"
 README_ORDER = (
@@ -76,10 +81,16 @@ def _findings_md(section: Section, twin: Twin | None = None) -> str:
     )
 
 
-def _banner(run: RunData) -> str:
+def _banner(run: RunData, reasons: list[str]) -> str:
     m = run.manifest
-    if m.get("profile") == PAPER_PROFILE:
+    if m.get("profile") == PAPER_PROFILE and not reasons:
         return ""
+    if reasons:
+        return (
+            f"> **Not the {m.get('profile')} profile as filed** ({'; '.join(reasons)}; {m.get('replicates')} "
+            "replicate(s) per condition): the report of a changed run, not the reproduction. The committed "
+            "`reports/` folder holds the paper profile as filed.\n"
+        )
     return (
         f"> **{m.get('profile')} profile** ({m.get('replicates')} replicate(s) per condition, shortened runs): "
         "a smoke check of the pipeline, not the reproduction. Many verdicts below are *not testable at this n* "
@@ -169,7 +180,7 @@ def finding_line(f: Finding, flip: str = "") -> str:
     return f"- {f.claim}: **{f.text()}**{flip}{figure} {REPORT_LINK}"
 
 
-def summary_md(run: RunData, section: Section, twin: Twin | None = None) -> str:
+def summary_md(run: RunData, section: Section, twin: Twin | None = None, reasons: list[str] | None = None) -> str:
     """The report's entry in the README: title; paper (authors, year), profile and run; the reporter's key table
     when short; one line per finding with its verdict, key figure and a link to the report."""
     m = run.manifest
@@ -178,7 +189,8 @@ def summary_md(run: RunData, section: Section, twin: Twin | None = None) -> str:
     parts = [
         f"### {section.title}\n"  # the paper line right under the title: the block stays short
         + (f"{papers}; " if papers else "")
-        + f"profile `{m.get('profile')}`, {m.get('replicates')} replicate(s) per condition, run "
+        + f"profile `{m.get('profile')}`{' (not as filed: ' + '; '.join(reasons) + ')' if reasons else ''}, "
+        f"{m.get('replicates')} replicate(s) per condition, run "
         f"`{m['experiment']}/{m['run_id']}` {REPORT_LINK}.\n",
     ]
     if section.summary:
@@ -210,23 +222,34 @@ def _builder(run: RunData):
     return generic_build
 
 
-def build_one(run: RunData, out_root: Path) -> Path:
-    """Write reports/<experiment>/ for one run (built in a temp folder, then swapped in)."""
+def _section(run: RunData, out: Path) -> tuple[Section, Twin | None]:
+    """The reporter's section; a run with grid knobs its file does not have is built once per slice of them
+    (report/slices.py: no perturbed twin then)."""
+    knobs = added_knobs(run)
+    if knobs:
+        return build_sliced(run, out, _builder(run), knobs), None
+    return _builder(run)(run, out), twin_of(run, _builder(run))
+
+
+def build_one(run: RunData, out_root: Path, name: str | None = None) -> Path:
+    """Write <out_root>/<name>/ (default name: the experiment) for one run (built in a temp folder, then swapped
+    in)."""
     exp = run.experiment  # a plain name (results/manifest.py), and confined to out_root here as well
-    final = confined(out_root, exp, field="experiment", what="experiment")
-    tmp = confined(out_root, f".tmp-{exp}", field="experiment", what="experiment")
+    folder = name or exp
+    final = confined(out_root, folder, field="experiment", what="experiment")
+    tmp = confined(out_root, f".tmp-{folder}", field="experiment", what="experiment")
     if tmp.exists():
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)
+    reasons = departures(run)
     try:
-        section = _builder(run)(run, tmp)
-        twin = twin_of(run, _builder(run))
+        section, twin = _section(run, tmp)
         title = run.config.get("title") or exp
         source = run.config.get("source") or "n/a"
         findings_md = _findings_md(section, twin)
         parts = [
             f"# {title}\n",
-            _banner(run),
+            _banner(run, reasons),
             f"Source: {source}\n",
             "## Provenance\n",
             _provenance_md(run),
@@ -248,6 +271,8 @@ def build_one(run: RunData, out_root: Path) -> Path:
             "profile": run.manifest.get("profile"),
             "title": section.title,
             "replicates": run.manifest.get("replicates"),
+            "as_filed": not reasons,
+            "departures": reasons,
             "verdicts": [
                 {"claim": f.claim, "verdict": f.text(), **({"perturbed": twin.note(f.claim, f.text())} if twin else {})}
                 for f in section.findings
@@ -255,7 +280,7 @@ def build_one(run: RunData, out_root: Path) -> Path:
             **({"perturbed_twin": f"{twin.run.experiment}/{twin.run.run_id}"} if twin else {}),
         }
         write_text(tmp / "report.json", json.dumps(meta, indent=2) + "\n")
-        write_text(tmp / "summary.md", summary_md(run, section, twin))
+        write_text(tmp / "summary.md", summary_md(run, section, twin, reasons))
         if final.exists():
             shutil.rmtree(final)
         tmp.rename(final)
@@ -275,8 +300,19 @@ def _profiles(out_root: Path) -> set[str]:
     return out
 
 
+VERDICT_ORDER = ("held", "contradicted", "inconclusive", "not testable")
+
+
+def verdict_counts(meta: dict) -> str:
+    """'2 held, 1 contradicted, 1 inconclusive' from a report.json's verdicts ('no findings' when it has none)."""
+    texts = [str(v.get("verdict", "")) for v in meta.get("verdicts", [])]
+    counts = [(k, sum(t.startswith(k) for t in texts)) for k in VERDICT_ORDER]
+    return ", ".join(f"{n} {k}" for k, n in counts if n) or "no findings"
+
+
 def write_index(out_root: Path) -> Path:
-    """reports/README.md: which profile it holds, one line per experiment report and per benchmark table."""
+    """<reports>/README.md: which profile the folder holds and one line per experiment report (title, verdicts,
+    link); the benchmark tables are bench/README.md's (`write_bench_index`)."""
     profiles = _profiles(out_root)
     if profiles == {PAPER_PROFILE}:
         head = (
@@ -291,28 +327,77 @@ def write_index(out_root: Path) -> Path:
     lines = [
         "# legbots reports\n",
         head,
-        "Built by `legbots report` from run directories under `runs/`; every "
-        "figure names its run (experiment/run-id, root seed, commit) in its report.\n",
+        "Built by `legbots report` from run directories under `runs/`; every figure names its run (experiment/run-id, "
+        "root seed, commit) in its report. One line per experiment: its title, its verdicts, its report.\n",
         "## Experiments\n",
     ]
     for d in sorted(p for p in out_root.iterdir() if p.is_dir() and (p / "index.md").is_file()):
-        summary = (d / "SUMMARY.txt").read_text().strip() if (d / "SUMMARY.txt").is_file() else ""
-        lines.append(f"- [{d.name}]({d.name}/index.md) — {summary}")
+        meta_file = d / "report.json"
+        meta = json.loads(meta_file.read_text()) if meta_file.is_file() else {}
+        title = meta.get("title") or ((d / "SUMMARY.txt").read_text().strip() if (d / "SUMMARY.txt").is_file() else "")
+        lines.append(f"- [{d.name}]({d.name}/index.md) — {title}: {verdict_counts(meta)}")
+    bench = out_root / "bench"
+    if bench.is_dir() and any(bench.glob("*.csv")):
+        write_bench_index(bench)
+        lines.append("\nBenchmarks (`legbots bench`): [bench/README.md](bench/README.md).")
     lines.append(
         "\n## Watching a unit\n\nEvery unit of a run can be replayed headless as a video (its saved config "
         "and seed, nothing new drawn): `legbots render runs/<experiment>/<run-id> --unit <id> --out "
         "clip.mp4` (`--episode N` for a trial of a learning unit, `--camera follow`; MP4 needs "
         "`pip install 'legbots[video]'`, GIF needs nothing more)."
     )
-    bench = out_root / "bench"
-    if bench.is_dir() and any(bench.glob("*.csv")):
-        lines.append("\n## Benchmarks (`legbots bench`)\n")
-        for f in sorted(bench.glob("*.csv")):
-            df = pd.read_csv(f)
-            lines.append(f"### {f.stem}\n\n" + md_table(df))
     path = out_root / "README.md"
     write_text(path, "\n".join(lines) + "\n")
     return path
+
+
+def write_bench_index(bench: Path) -> Path:
+    """bench/README.md: every benchmark CSV as a table, numbers to 4 significant digits, units in the headers."""
+    lines = [
+        "# legbots benchmarks\n",
+        "Generated by `legbots report` from the CSV files of this folder (`legbots bench`; each row names its "
+        "commit, date and machine). Numbers to 4 significant digits; a column's unit in brackets after its name.\n",
+    ]
+    for f in sorted(bench.glob("*.csv")):
+        lines.append(f"## {f.stem}\n\n" + md_table(bench_table(pd.read_csv(f))))
+    path = bench / "README.md"
+    write_text(path, "\n".join(lines))
+    return path
+
+
+UNIT_SUFFIXES = {  # a column-name suffix -> the unit it means (the bench CSVs' naming)
+    "_s": "s",
+    "_ms": "ms",
+    "_mm": "mm",
+    "_m": "m",
+    "_mrad": "mrad",
+    "_rad": "rad",
+    "_mb": "MB",
+    "_per_s": "1/s",
+}
+
+
+def _header(col: str) -> str:
+    """'wall_s' -> 'wall [s]', 'ms_per_eval' -> 'ms_per_eval' (a unit only from a suffix)."""
+    for suffix, unit in sorted(UNIT_SUFFIXES.items(), key=lambda kv: -len(kv[0])):
+        if col.endswith(suffix) and len(col) > len(suffix):
+            return f"{col[: -len(suffix)]} [{unit}]"
+    return col
+
+
+def _cell(v: object) -> str:
+    if v is None or (isinstance(v, float) and v != v):
+        return ""
+    if isinstance(v, float):
+        return f"{v:.4g}" if abs(v) < 1e6 else f"{v:.4e}"
+    return str(v)
+
+
+def bench_table(df: pd.DataFrame) -> pd.DataFrame:
+    """A benchmark CSV for reading: floats to 4 significant digits, empty cells for missing values (no `nan`),
+    units in the headers."""
+    out = df.astype(object).map(_cell)
+    return out.rename(columns={c: _header(str(c)) for c in out.columns})
 
 
 _IMG = re.compile(r"(!\[[^\]]*\]\()([^)/:]+\.png)\)")
@@ -326,7 +411,7 @@ def readme_results(reports_root: Path) -> str:
     names += sorted(p.parent.name for p in reports_root.glob("*/summary.md") if p.parent.name not in names)
     for n in names:
         meta = json.loads((reports_root / n / "report.json").read_text())
-        if meta.get("profile") != PAPER_PROFILE:
+        if meta.get("profile") != PAPER_PROFILE or meta.get("as_filed") is False:
             continue
         text = (reports_root / n / "summary.md").read_text().rstrip()
         text = _IMG.sub(f"\\1{rel}/{n}/\\2)", text)
