@@ -176,6 +176,11 @@ def run(
             "a resumed run keeps its experiment and settings; drop EXPERIMENT, --set, --seed and --replicates",
             field="--resume",
         )
+    if resume is None:  # what the profile changes in the file, one line each (issue 29)
+        from legbots_cli.config.experiment import profile_changes
+
+        for line in profile_changes(experiment, profile):
+            console.note(line)
     if dry_run:
         dry_run_units(experiment, profile, seed, replicates, sets, resume)
         return

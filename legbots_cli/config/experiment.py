@@ -46,6 +46,7 @@ class ExperimentFile(BaseModel):
     grid: dict[str, list[Any]] = Field(default_factory=dict)
     params: dict[str, Any] = Field(default_factory=dict)
     quick: QuickProfile = Field(default_factory=QuickProfile)
+    pin: list[str] = Field(default_factory=list)  # values no profile may change: `replicates`, a param or grid knob
     paper: dict[str, Any] = Field(default_factory=dict)  # free-form paper values with provenance
 
     @field_validator("task")
@@ -82,6 +83,7 @@ class Experiment(BaseModel):
     conditions: list[dict[str, Any]]  # one dict of grid values per condition, grid order
     condition_params: list[TaskParams]  # validated task parameters per condition
     seed_keys: tuple[str, ...] = ()  # the parameters that name a cell: the file's grid knobs and any added, sorted
+    profile_changes: tuple[str, ...] = ()  # one line per value of the file the profile changes or is pinned from
 
     def resolved_dict(self) -> dict[str, Any]:
         """The resolved experiment as plain data (written to config.yaml and the manifest)."""
@@ -203,12 +205,15 @@ def load_experiment(
             f"{path}:{doc.line_of(('name',))}: name {ef.name!r} differs from the file name {path.stem!r}; "
             f"its runs go to runs/{ef.name}/"
         )
+    _check_pins(ef, doc, path)
     if profile == "quick":
-        if ef.quick.replicates is not None:
+        pinned = set(ef.pin)
+        if ef.quick.replicates is not None and "replicates" not in pinned:
             data["replicates"] = ef.quick.replicates
-        data["params"].update(copy.deepcopy(ef.quick.params))
+        data["params"].update({k: copy.deepcopy(v) for k, v in ef.quick.params.items() if k not in pinned})
         for k, v in ef.quick.grid.items():
-            data["grid"][k] = copy.deepcopy(v)
+            if k not in pinned:
+                data["grid"][k] = copy.deepcopy(v)
     parsed = [parse_set(s) for s in (overrides or [])]
     _apply_overrides(data, parsed, list_fields(_params_model(ef.task)) if parsed else set())
     if seed is not None:
@@ -255,7 +260,78 @@ def load_experiment(
         conditions=conditions,
         condition_params=condition_params,
         seed_keys=tuple(sorted(set(ef.grid) | set(ef.quick.grid) | set(ef2.grid))),
+        profile_changes=tuple(profile_lines(ef, doc, path, profile)),
     )
+
+
+PIN_FIELDS = ("replicates",)  # top-level values a file may pin besides its params and grid knobs
+
+
+def _check_pins(ef: ExperimentFile, doc: Located, path: Path) -> None:
+    """Each pinned name is a value the file sets itself: `replicates`, a key of `params` or of `grid`."""
+    settable = [*PIN_FIELDS, *ef.params, *ef.grid]
+    errors = []
+    for i, name in enumerate(ef.pin):
+        if name not in settable or (name == "replicates" and "replicates" not in doc.data):
+            near = difflib.get_close_matches(name, settable, n=1, cutoff=0.5)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            errors.append(
+                ConfigError(
+                    f"{name!r} is not a value this file sets (replicates, params or grid){hint}",
+                    file=str(path),
+                    line=doc.line_of(("pin", i)),
+                    field=f"pin.{i}",
+                )
+            )
+    raise_all(errors)
+
+
+def _flow(v: Any) -> str:
+    """A value as the file would write it: 45, 0.5, home1, [30, 60]."""
+    if isinstance(v, list):
+        return "[" + ", ".join(_flow(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k}: {_flow(x)}" for k, x in v.items()) + "}"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return str(v)
+
+
+def profile_lines(ef: ExperimentFile, doc: Located, path: Path, profile: Profile) -> list[str]:
+    """One line per value the file sets explicitly that the profile changes ('params.timeout_s: 45 in the file,
+    quick profile uses 60'), or would change but the file pins; none for the paper profile (the file itself)."""
+    if profile != "quick":
+        return []
+    pinned = set(ef.pin)
+    changed: list[tuple[tuple[str, ...], Any, Any, bool]] = []
+    if ef.quick.replicates is not None and "replicates" in doc.data and ef.quick.replicates != ef.replicates:
+        changed.append((("replicates",), ef.replicates, ef.quick.replicates, "replicates" in pinned))
+    for k, v in ef.quick.params.items():
+        if k in ef.params and ef.params[k] != v:
+            changed.append((("params", k), ef.params[k], v, k in pinned))
+    for k, v in ef.quick.grid.items():
+        if k in ef.grid and ef.grid[k] != v:
+            changed.append((("grid", k), ef.grid[k], v, k in pinned))
+    out = []
+    for loc, filed, quick, pin in changed:
+        where = f"{path}:{doc.line_of(loc)}: {'.'.join(loc)}: {_flow(filed)} in the file, "
+        out.append(
+            where
+            + (f"pinned (the quick profile would use {_flow(quick)})" if pin else f"quick profile uses {_flow(quick)}")
+        )
+    return out
+
+
+def profile_changes(path: str | Path, profile: str) -> list[str]:
+    """`profile_lines` of an experiment file read as is (no validation; [] if it does not read: the run's own
+    load then reports the problem)."""
+    try:
+        p = resolve_experiment_path(path)
+        doc = load_yaml(p)
+        ef = ExperimentFile.model_validate(doc.data)
+    except (ConfigError, ValidationError, OSError):
+        return []
+    return profile_lines(ef, doc, p, profile)  # type: ignore[arg-type]
 
 
 _WARNED: set[str] = set()  # warnings already printed by this process (validate loads a file once per profile)
