@@ -51,8 +51,8 @@ def do_report(
     targets = {r.path: _target(r, out, reports_root, own_root) for r in runs}
     roots = {t.root for t in targets.values()}
     created = {t for t in roots if not t.exists()}
-    for t in roots:
-        check_writable(t)
+    for root in roots:
+        check_writable(root)
     written = []
     try:
         for r in runs:
@@ -62,9 +62,9 @@ def do_report(
                 console.note(f"report {path}" + (f" ({t.why})" if t.why else ""))
             written.append(path)
     except BaseException:
-        for t in created:  # leave no empty folder behind a refused report
-            if t.is_dir() and not any(t.iterdir()):
-                t.rmdir()
+        for root in created:  # leave no empty folder behind a refused report
+            if root.is_dir() and not any(root.iterdir()):
+                root.rmdir()
         raise
     for root in sorted({t.root for t in targets.values() if t.indexed}):
         console.out.print(str(write_index(root)))

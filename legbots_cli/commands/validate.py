@@ -42,8 +42,8 @@ def validate(
             for e in exps
         )
         console.out.print(f"ok {f}: task {exps[0].task}; {counts}")
-        for e in exps:  # what each profile changes in the file, one line each
-            for line in e.profile_changes:
+        for exp in exps:  # what each profile changes in the file, one line each
+            for line in exp.profile_changes:
                 console.note(line)
     if bad:
         raise typer.Exit(ExitStatus.BAD_INPUT)

@@ -1,7 +1,9 @@
-"""The run reader: a read-only view of one run directory (manifest, resolved config, tables, blobs)."""
+"""The run reader: a read-only view of one run directory (manifest, resolved config, tables, blobs); also the
+notebook API (`legbots_cli.load_run`)."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -15,9 +17,12 @@ from legbots_cli.results.manifest import load_config, load_manifest, read_table
 
 @dataclass
 class RunData:
-    """Read-only view of one run directory (runs/<experiment>/<run-id>/)."""
+    """Read-only view of one run directory (runs/<experiment>/<run-id>/); `path` may be a str or a Path."""
 
     path: Path
+
+    def __post_init__(self) -> None:
+        self.path = Path(self.path)
 
     @cached_property
     def manifest(self) -> dict[str, Any]:
@@ -44,6 +49,11 @@ class RunData:
         """A run-level table (episodes, steps, learning, ...), rows ordered by unit index."""
         return read_table(self.path / f"{name}.parquet")
 
+    @property
+    def tables(self) -> Mapping[str, pd.DataFrame]:
+        """Every run-level table by name (episodes, steps, ...), each read when first asked for."""
+        return _Tables(self)
+
     def blob_path(self, unit_id: str, name: str) -> Path:
         """Path of a unit's binary artefact (e.g. a Q-table .npy)."""
         return confined(self.path / "units", f"{unit_id}/{name}", what="unit blob")
@@ -55,3 +65,35 @@ class RunData:
             f"run `{m['experiment']}/{m['run_id']}` (root seed {m['root_seed']}, "
             f"commit {str(m.get('git_commit') or 'unknown')[:10]}, {m.get('n_units')} units)"
         )
+
+
+class _Tables(Mapping[str, pd.DataFrame]):
+    """A run's tables as a read-on-demand mapping (a steps table is read only if it is asked for)."""
+
+    def __init__(self, run: RunData) -> None:
+        self._run = run
+        self._read: dict[str, pd.DataFrame] = {}
+
+    def _names(self) -> list[str]:
+        return sorted(p.stem for p in self._run.path.glob("*.parquet"))
+
+    def __getitem__(self, name: str) -> pd.DataFrame:
+        if not self._run.has_table(name):
+            raise KeyError(f"{name!r}: the run has no such table; it has {', '.join(self._names()) or 'none'}")
+        if name not in self._read:
+            self._read[name] = self._run.table(name)
+        return self._read[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names())
+
+    def __len__(self) -> int:
+        return len(self._names())
+
+
+def load_run(path: str | Path) -> RunData:
+    """A run directory for a notebook: `.tables` (name -> DataFrame), `.manifest`, `.config`; checked on opening
+    (a missing or corrupt manifest or config is a ConfigError naming the file)."""
+    run = RunData(Path(path))
+    _ = run.manifest, run.config
+    return run
