@@ -39,16 +39,17 @@ def departures(run: RunData, require_project: bool = False) -> list[str]:
     if inv.get("overrides"):
         out.append("--set " + " --set ".join(str(s) for s in inv["overrides"]))
     ref = project_file(run)
+    tail = []
     if ref is None:
         if require_project:
-            return [*out, f"{run.experiment} is not an experiment of {data_dir('experiments')}"]
+            tail.append(f"{run.experiment} is not an experiment of {data_dir('experiments')}")
         ref = run.path / "experiment.yaml"
         if not ref.is_file():
-            return [*out, "the run has no saved experiment.yaml"]
+            return [*out, "the run has no saved experiment.yaml", *tail]
     try:
         filed = load_experiment(ref, profile=profile, check_name=False)  # type: ignore[arg-type]
     except ConfigError as e:
-        return [*out, f"{ref} no longer loads ({e})"]
+        return [*out, f"{ref} no longer loads ({e})", *tail]
     for flag in ("replicates", "seed"):
         asked, says = inv.get(flag), getattr(filed, flag)
         if asked is not None and asked != says:
@@ -57,7 +58,7 @@ def departures(run: RunData, require_project: bool = False) -> list[str]:
     differ = [k for k in COMPARED if _plain(run.config.get(k)) != _plain(resolved[k])]
     if differ and not out:  # a difference the invocation does not explain: the file changed, or another file
         out.append(f"{', '.join(differ)} differ from {ref}")
-    return out
+    return out + tail
 
 
 def describe(profile: str, reasons: list[str]) -> str:
