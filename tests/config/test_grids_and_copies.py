@@ -50,7 +50,9 @@ def test_a_copied_file_validates_and_a_name_mismatch_warns(tmp_path: Path) -> No
     bare = tmp_path / "no_name.yaml"
     bare.write_text("".join(line for line in TABLE1.read_text().splitlines(True) if not line.startswith("name:")))
     assert load_experiment(bare).name == "no_name"  # name defaults to the file's stem
-    assert cli("validate", str(bare)).err == ""
+    err = cli("validate", str(bare)).err
+    assert "warning" not in err  # only the quick profile's lines (issue 29): what it changes in the file
+    assert " ".join(err.split()).count(" in the file, quick profile uses ") == 2  # replicates, timeout_s
 
 
 def test_a_copy_with_a_real_error_reports_that_error(tmp_path: Path) -> None:
