@@ -378,7 +378,11 @@ UNIT_SUFFIXES = {  # a column-name suffix -> the unit it means (the bench CSVs' 
 
 
 def _header(col: str) -> str:
-    """'wall_s' -> 'wall [s]', 'ms_per_eval' -> 'ms_per_eval' (a unit only from a suffix)."""
+    """'wall_s' -> 'wall [s]', 'cpu_ms_per_move' -> 'cpu per move [ms]' (a unit only from the name's ending)."""
+    per = re.fullmatch(r"(?:(\w+?)_)?ms_per_([a-z]+)(?:_(\w+))?", col)
+    if per:
+        who, each, note = per.groups()
+        return f"{who or 'time'} per {each}{' (' + note.replace('_', ' ') + ')' if note else ''} [ms]"
     for suffix, unit in sorted(UNIT_SUFFIXES.items(), key=lambda kv: -len(kv[0])):
         if col.endswith(suffix) and len(col) > len(suffix):
             return f"{col[: -len(suffix)]} [{unit}]"
@@ -388,8 +392,14 @@ def _header(col: str) -> str:
 def _cell(v: object) -> str:
     if v is None or (isinstance(v, float) and v != v):
         return ""
+    if isinstance(v, str):  # a number in a column of mixed values (a CSV's `value` beside a 'complete')
+        try:
+            x = float(v)
+        except ValueError:
+            return v
+        return _cell(x) if "." in v or "e" in v.lower() else v
     if isinstance(v, float):
-        return f"{v:.4g}" if abs(v) < 1e6 else f"{v:.4e}"
+        return f"{v:.4g}" if abs(v) < 1e6 else f"{v:.3e}"
     return str(v)
 
 
