@@ -20,6 +20,7 @@ from legbots_cli.commands import (
     reproduce,
     run,
     runs,
+    show,
     style,
     validate,
 )
@@ -114,6 +115,7 @@ app.command("reproduce", cls=style.Command)(reproduce.reproduce)
 app.command("describe", cls=style.Command)(describe.describe)
 app.command("runs", cls=style.Command)(runs.runs)
 app.command("render", cls=style.Command)(render.render)
+app.command("show", cls=style.Command)(show.show)
 
 if __name__ == "__main__":
     app()
