@@ -15,7 +15,7 @@ PKG = ROOT / "legbots_cli"
 
 PATH = re.compile(r"`(/?[\w.<>-]+/[\w./<>*-]*)`")  # a backticked token with a folder in it
 SUFFIX = re.compile(r"\.(py|md|yaml|json|toml|csv|urdf|parquet)$")  # ... naming a file
-GENERATED = ("legbots_cli/_data/", "reports/quick/")  # made by an install or a quick run, not in the checkout
+GENERATED = ("legbots_cli/_data/", "reports/quick/", "reports/local/")  # made by an install or a run, not checked in
 
 
 def _entry_points() -> dict[str, str]:
