@@ -16,7 +16,7 @@ from legbots_cli.report.base import Finding, Section
 from legbots_cli.report.filed import departures
 from legbots_cli.report.generic import build as generic_build
 from legbots_cli.report.paper import SEED_RE, references_md, sources
-from legbots_cli.report.slices import added_knobs, build_sliced
+from legbots_cli.report.slices import added_knobs, build_sliced, varying_values
 from legbots_cli.report.stability import Twin, twin_of
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import N_SIM, VERDICT_TEXT
@@ -256,11 +256,10 @@ def build_one(run: RunData, out_root: Path, name: str | None = None) -> Path:
             section.markdown.rstrip() + "\n",
             findings_md,
         ]
-        if section.assumptions:
+        assumptions = [*section.assumptions, *varying_values(run)]
+        if assumptions:
             parts.append(
-                "## Assumptions (values the paper does not give)\n\n"
-                + "\n".join(f"- {a}" for a in section.assumptions)
-                + "\n"
+                "## Assumptions (values the paper does not give)\n\n" + "\n".join(f"- {a}" for a in assumptions) + "\n"
             )
         parts.append(references_md(source, section.markdown, findings_md, "\n".join(section.assumptions)))
         write_text(tmp / "index.md", "\n".join(p for p in parts if p))

@@ -166,6 +166,21 @@ def _split(text: str) -> list[tuple[str, list[str]]]:
     return out
 
 
+def varying_values(run: RunData) -> list[str]:
+    """One line naming every parameter whose resolved value differs across the run's conditions, with each value
+    (the reporters' own assumptions may quote the first condition's); [] when every condition has the same."""
+    resolved = run.config.get("resolved_params") or []
+    if len(resolved) < 2:
+        return []
+    keys = list(dict.fromkeys(k for p in resolved for k in p))
+    parts = []
+    for k in keys:
+        values = list(dict.fromkeys(_text(p.get(k)) for p in resolved))
+        if len(values) > 1:
+            parts.append(f"`{k}` {', '.join(values)}")
+    return [f"Parameters that differ across this run's conditions: {'; '.join(parts)}."] if parts else []
+
+
 def _finding(f: Finding, s: Slice) -> Finding:
     return Finding(f"{f.claim} [{s.label()}]", f.source, f.held, f.evidence, f.verdict, f.figure)
 

@@ -9,7 +9,7 @@ from legbots_cli.commands.report import do_report
 from legbots_cli.config.paths import data_dir
 from legbots_cli.execution.runner import run_experiment
 from legbots_cli.report.base import Finding, Section
-from legbots_cli.report.slices import Slice, _assumptions, added_knobs, merge_tables, with_columns
+from legbots_cli.report.slices import Slice, _assumptions, added_knobs, merge_tables, varying_values, with_columns
 from legbots_cli.results.run import RunData
 
 TOY = Path(__file__).resolve().parents[1] / "fixtures" / "toy.yaml"
@@ -42,6 +42,9 @@ def test_assumptions_state_each_value_that_differs() -> None:
 def test_a_knob_of_the_file_does_not_split_the_report(tmp_path: Path) -> None:
     run = RunData(run_experiment(TOY, tmp_path / "runs", overrides=["mu=[0.0, 2.0]", "shift=[0, 1]"], workers=1).path)
     assert added_knobs(run) == ["shift"]  # mu is the file's own grid knob
+    assert varying_values(run) == [
+        "Parameters that differ across this run's conditions: `mu` 0.0, 2.0; `shift` 0.0, 1.0."
+    ]
 
 
 def test_a_table1_copy_with_two_timeouts_reports_them_as_separate_rows(tmp_path: Path) -> None:
@@ -60,6 +63,7 @@ def test_a_table1_copy_with_two_timeouts_reports_them_as_separate_rows(tmp_path:
     assumptions = text.split("## Assumptions")[1]
     assert "timeout_s = 10: Timing:" in assumptions and "timeout 10.0 s" in assumptions
     assert "timeout_s = 20: Timing:" in assumptions and "timeout 20.0 s" in assumptions
+    assert "`coordinator` subsumption, motor_schema; `timeout_s` 10.0, 20.0." in assumptions
     assert "[timeout_s = 10] |" in text and "[timeout_s = 20] |" in text  # each finding names its slice
     summary = (index.parent / "summary.md").read_text()
     rows = [ln for ln in summary.splitlines() if ln.startswith("| 10 |") or ln.startswith("| 20 |")]
