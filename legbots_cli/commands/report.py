@@ -125,6 +125,17 @@ def report(
         "reports/local/<experiment>/<run-id>/ for any other run).",
     ),
     runs: Path = typer.Option(Path("runs"), "--runs", help="Where to look for the latest runs."),
+    index_only: bool = typer.Option(
+        False, "--index-only", help="Only rebuild README.md and bench/README.md of the report folder (no runs read)."
+    ),
 ) -> None:
     """Rebuild tables and figures from Parquet results."""
+    if index_only:
+        if run_dirs:
+            raise ConfigError("--index-only reads no runs; drop the run directories", field="--index-only")
+        root = out if out is not None else Path("reports")
+        if not root.is_dir():
+            raise ConfigError("no such report folder", file=str(root), field="--out")
+        console.out.print(str(write_index(root)))
+        return
     do_report(list(run_dirs or []), runs, out)

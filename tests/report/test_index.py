@@ -55,3 +55,18 @@ def test_the_committed_indexes_are_the_builders(tmp_path: Path) -> None:
     assert (copy / "README.md").read_text() == (REPORTS / "README.md").read_text()
     assert (copy / "bench" / "README.md").read_text() == (REPORTS / "bench" / "README.md").read_text()
     assert len((REPORTS / "README.md").read_text()) < 8000  # an index, not the benchmark tables
+
+
+def test_report_index_only_rebuilds_the_indexes_from_the_folder(tmp_path: Path) -> None:
+    from legbots_cli.contracts import ExitStatus
+    from tests.helpers import cli
+
+    copy = tmp_path / "reports"
+    shutil.copytree(REPORTS, copy, ignore=shutil.ignore_patterns("quick", "local", "perturbed", "*.png", "*.gif"))
+    (copy / "README.md").unlink()
+    (copy / "bench" / "README.md").unlink()
+    r = cli("report", "--index-only", "--out", str(copy))
+    assert r.code == ExitStatus.OK and r.out.strip() == str(copy / "README.md")
+    assert (copy / "README.md").read_text() == (REPORTS / "README.md").read_text()
+    assert (copy / "bench" / "README.md").is_file()
+    assert cli("report", "--index-only", "--out", str(tmp_path / "none")).code == ExitStatus.BAD_INPUT
