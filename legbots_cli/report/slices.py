@@ -194,6 +194,11 @@ def _assumptions(parts: list[tuple[Slice, Section]]) -> list[str]:
     return out
 
 
+def _demoted(md: str) -> str:
+    """The reporter's headings one level down, under the slice's own heading."""
+    return re.sub(r"^(#{1,5}) ", r"#\1 ", md, flags=re.M)
+
+
 def build_sliced(run: RunData, out: Path, build: Build, knobs: list[str]) -> Section:
     """The reporter's section once per slice of the added knobs (figures in out/<slice>/), merged: one heading per
     slice, the knobs as condition columns in every table, findings and differing assumptions labelled."""
@@ -207,7 +212,8 @@ def build_sliced(run: RunData, out: Path, build: Build, knobs: list[str]) -> Sec
         f"the report is built once per value, and each table has the knob(s) as condition column(s).\n"
     )
     md = [intro] + [
-        f"## {s.label()}\n\n" + with_columns(_repoint(sec.markdown, s.folder()), s).rstrip() + "\n" for s, sec in parts
+        f"## {s.label()}\n\n" + _demoted(with_columns(_repoint(sec.markdown, s.folder()), s)).rstrip() + "\n"
+        for s, sec in parts
     ]
     summaries = [with_columns(_repoint(sec.summary, s.folder()), s) for s, sec in parts if sec.summary]
     return Section(

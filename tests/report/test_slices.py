@@ -58,7 +58,11 @@ def test_a_table1_copy_with_two_timeouts_reports_them_as_separate_rows(tmp_path:
     table = [ln for ln in text.splitlines() if ln.startswith("| ") and "| home2 | Subsumption |" in ln]
     assert [ln.split(" | ")[0] for ln in table] == ["| 10", "| 20"]  # one row per timeout, the timeout its column
     assert "| timeout_s | home | coordinator |" in text
-    assert "## timeout_s = 10" in text and "## timeout_s = 20" in text
+    assert (
+        "\n## timeout_s = 10\n" in text
+        and "\n## timeout_s = 20\n" in text
+        and "\n### Table 1 - time to reach the target" in text
+    )
     assert "(timeout_s-10/trajectories.png)" in text and (index.parent / "timeout_s-20" / "trajectories.png").is_file()
     assumptions = text.split("## Assumptions")[1]
     assert "timeout_s = 10: Timing:" in assumptions and "timeout 10.0 s" in assumptions
