@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import shutil
 from pathlib import Path
 
 import pytest
@@ -92,3 +93,25 @@ def test_the_project_reports_refuse_a_run_that_is_not_as_filed(tmp_path: Path) -
     err = " ".join(r.err.split())  # the console wraps long lines
     assert "holds the committed paper reports" in err and "--replicates 1 (the file says 3)" in err
     assert _snapshot(reports) == before
+
+
+def test_in_the_checkout_a_small_run_and_report_change_no_committed_file(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The issue's check, as a user runs it: `legbots report RUN` in the checkout, then nothing under reports/
+    but the ignored reports/local/ has changed (the folder it made is removed afterwards)."""
+    root = project_root()
+    before = _snapshot(root / "reports")
+    run = run_experiment(TOY, tmp_path / "runs", replicates=1, workers=1).path
+    monkeypatch.chdir(root)
+    made = root / "reports" / "local" / "toy" / run.name
+    try:
+        r = cli("report", str(run))
+        assert r.code == ExitStatus.OK, r.err
+        assert (made / "index.md").is_file()
+        assert _snapshot(root / "reports") == before
+    finally:
+        shutil.rmtree(made, ignore_errors=True)
+        for d in (made.parent, made.parent.parent):  # the folders this test made, if now empty
+            if d.is_dir() and not any(d.iterdir()):
+                d.rmdir()
