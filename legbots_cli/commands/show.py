@@ -103,13 +103,14 @@ def show(
     columns: str | None = typer.Option(None, "--columns", help="Comma-separated columns (default: all but ids)."),
     rows: int = typer.Option(DEFAULT_ROWS, "--rows", min=0, help="Rows shown in the terminal (0: all)."),
     csv: bool = typer.Option(False, "--csv", help="CSV, every row and column (or --columns), instead of a table."),
-    out: Path | None = typer.Option(None, "--out", help="With --csv: write the CSV to this file, not stdout."),
-    runs_root: Path = typer.Option(Path("runs"), "--runs", help="Where a bare run id is looked up."),
+    csv_out: Path | None = typer.Option(None, "--out", help="With --csv: write the CSV to this file, not stdout."),
+    runs: Path = typer.Option(Path("runs"), "--runs", help="Where a bare run id is looked up."),
 ) -> None:
     """Print a run's main table, or export it as CSV (stdout, or --out FILE)."""
+    out = csv_out
     if out is not None and not csv:
         raise ConfigError("--out writes the CSV: add --csv", field="--out")
-    run = RunData(find_run(run_dir, runs_root))
+    run = RunData(find_run(run_dir, runs))
     picked = [c.strip() for c in columns.split(",") if c.strip()] if columns else None
     df = main_table(run, table, picked)
     if csv:
