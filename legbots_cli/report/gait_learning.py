@@ -642,7 +642,9 @@ def _optimal_section(page: _Page, run: RunData, eps: pd.DataFrame, out: Path, mo
             f"all optimal under Q* of the run's reward ({kind}), on the states pi*'s model path from s0 visits and "
             "over all 729; the Bellman residual max |Q - TQ| over the feasible pairs (0 at Q*); max |Q - Q*|; and "
             "the last iteration at which a state's greedy action (ties to the lowest index) changed, followed "
-            "through every update.",
+            "through every update. The residual is a maximum over all feasible pairs: it falls only when every "
+            "pair has been updated often enough; a pair never or rarely updated while the values of the states it "
+            "leads to grow keeps |Q - TQ| near R + gamma V(s'), so the maximum can rise while learning fills Q.",
             "",
             f"![]({name})",
             "",

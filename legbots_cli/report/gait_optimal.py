@@ -9,6 +9,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.ticker import FuncFormatter
 
 from legbots_cli.report.figures import save_png
 from legbots_cli.report.stats import fmt_ci, median_ci
@@ -97,6 +98,7 @@ def convergence_figure(conv: pd.DataFrame, out: Path, source: str, name: str = "
     axes[2].set_yscale("log")
     for ax in axes:
         ax.set_xlabel("learning iteration")
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v / 1000:g}k" if v else "0"))
     axes[0].set_ylim(-0.02, 1.02)
     axes[1].set_ylim(-0.02, 1.02)
     axes[0].legend(fontsize=7, loc="best")
