@@ -68,15 +68,17 @@ def tripod_walk():
 
 def test_tripod_walk_keeps_three_feet_down_and_walks_straight(tripod_walk) -> None:
     """Seeded short physics run (18 moves, 4 cycles): >= 3 feet down after every move; the report's straightness
-    criterion (distance, drift / distance, heading, tilt, no fall) holds."""
-    from legbots_cli.report.gait_learning import walks_straight
+    criterion (per move and per metre: distance, drift, heading, tilt, no fall) and the thesis's (+x) hold."""
+    from legbots_cli.report.gait_learning import mainly_x, walks_straight
 
     steps = tripod_walk
     assert (steps["next_state"] == steps["action"]).all()  # every leg reached its target state
     assert int(steps["feet_down"].min()) >= 3
     summary = summarise(steps)
     assert summary["distance_x_m"] > 0.5
-    assert walks_straight(pd.DataFrame([summary])).all(), summary
+    assert walks_straight(pd.DataFrame([summary]), len(steps)).all(), summary
+    assert mainly_x(pd.DataFrame([summary])).all()
+    assert summary["cycle_length"] == 4  # the half-cycle tripod repeats every 4 moves
 
 
 def test_feet_stay_down_within_every_cycle_move() -> None:
