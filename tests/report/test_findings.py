@@ -197,7 +197,7 @@ def _walks(learned_far: bool, straight: bool, fault: str = "none", n_learned: in
                 "walk": 0,
                 "distance_x_m": (1.0 if learned_far else 0.1) + 0.01 * k,
                 "fallen": False,
-                "drift_y_m": 0.05 if straight else 0.8,
+                "drift_y_m": 0.05 if straight else 1.5,  # not straight: more sideways than forward
                 "heading_change_rad": 0.1,
                 "max_tilt_rad": 0.07 if straight else 0.4,
                 "speed_x_m_s": 0.01,
@@ -225,9 +225,12 @@ def _walks(learned_far: bool, straight: bool, fault: str = "none", n_learned: in
 def test_gait_walk_findings() -> None:
     claim = GP["claims"]["learned_walks_x"]
     assert G.finding_walks(_walks(True, True), True, claim).held is True
-    assert G.finding_walks(_walks(True, False), True, claim).held is False  # far but tilted: not "straight"
+    assert G.finding_walks(_walks(True, False), True, claim).held is False  # far but more sideways: not mainly +x
     assert G.finding_walks(_walks(False, True), True, claim).held is False  # no farther than random
-    fclaim = GP["claims"]["fault_tolerant"]
+    ours = GP["ours"]["straight_little_tilt"]
+    assert G.finding_straight(_walks(True, True), ours, 60).held is True
+    assert G.finding_straight(_walks(True, False), ours, 60).held is False  # drifting and tilted
+    fclaim = GP["ours"]["fault_tolerant"]
     assert G.finding_walks(_walks(True, True, "leg2_limp"), False, fclaim).held is True
     assert G.finding_walks(_walks(False, True, "leg2_limp"), False, fclaim).held is False
     assert G.finding_walks(_walks(True, True, "leg2_limp", n_learned=1).iloc[:6], False, fclaim).held is None
