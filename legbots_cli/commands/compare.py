@@ -14,6 +14,7 @@ from rich.table import Table
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.commands.tables import Col, fitted, left_out_line
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.report.rank_tests import TestResult
@@ -61,7 +62,10 @@ def compare(
     for line in (f"A: {a}", f"B: {b}", f"rule: {rule}"):
         console.out.print(_wrap(line))
     if len(shown):
-        console.out.print(_table(shown, several=df["table"].nunique() > 1))
+        table, left_out = _table(shown, several=df["table"].nunique() > 1, width=console.out.width)
+        console.out.print(table)
+        if left_out:
+            console.out.print(left_out_line(left_out, console.out.width))
     n_fail, n_pass, n_nt = counts.get(FAIL, 0), counts.get(PASS, 0), counts.get(NOT_TESTABLE, 0)
     if not len(df):
         console.out.print("nothing to compare")
@@ -108,21 +112,29 @@ def _num(v: float) -> str:
     return "n/a" if not np.isfinite(v) else f"{v:.4g}"
 
 
-def _table(rows: pd.DataFrame, several: bool) -> Table:
-    t = Table(box=box.SIMPLE_HEAD, pad_edge=False, expand=False)
-    for c, just in (("metric", "left"), ("condition", "left"), ("n", "right"), ("median A", "right")):
-        t.add_column(c, justify=just, overflow="fold")  # type: ignore[arg-type]
-    for c in ("median B", "p", "verdict"):
-        t.add_column(c, justify="right" if c != "verdict" else "left", overflow="fold")
-    for r in rows.itertuples(index=False):
-        metric = f"{r.table}.{r.metric}" if several else str(r.metric)
-        t.add_row(
-            metric,
+COLUMNS: tuple[Col, ...] = (
+    Col("metric", breaks="."),  # table.metric: may break after the dot, never inside a name
+    Col("condition", breaks="="),  # "k=v, k=v": wraps between entries, at a pinch after an "="
+    Col("n", justify="right", wrap=False),
+    Col("median A", justify="right", wrap=False),
+    Col("median B", justify="right", wrap=False),
+    Col("p", justify="right", wrap=False, drop=1),  # at a narrow terminal the p-value is left out (the verdict stays)
+    Col("verdict"),
+)
+
+
+def _table(rows: pd.DataFrame, several: bool, width: int) -> tuple[Table, list[str]]:
+    """The rows as a table fitted to `width` characters, and the columns left out."""
+    cells = [
+        [
+            f"{r.table}.{r.metric}" if several else str(r.metric),
             str(r.condition),
             f"{r.n_a}/{r.n_b}",
             _num(r.median_a),
             _num(r.median_b),
             _num(r.p_value),
             "not testable" if r.verdict == NOT_TESTABLE else str(r.verdict),
-        )
-    return t
+        ]
+        for r in rows.itertuples(index=False)
+    ]
+    return fitted(COLUMNS, cells, width, box=box.SIMPLE_HEAD)

@@ -13,6 +13,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.commands.tables import Col, fitted, left_out_line
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
 from legbots_cli.execution.memory import ENV_CAP
@@ -201,12 +202,19 @@ def run(
     )
 
 
+DRY_RUN_COLUMNS: tuple[Col, ...] = (
+    Col("index", justify="right", wrap=False, short="#"),
+    Col("unit_id", wrap=False),
+    Col("replicate", justify="right", wrap=False, short="rep"),
+    Col("seed", justify="right", wrap=False, drop=1),  # the unit's seed; at a narrow terminal left out
+    Col("condition", breaks="="),  # "k=v, k=v": wraps between entries, at a pinch after an "="
+)
+
+
 def dry_run_units(
     experiment: str, profile: str, seed: int | None, replicates: int | None, sets: list[str], resume: Path | None
 ) -> None:
     """Print the units a run would execute (with --resume: the ones not yet complete); writes nothing."""
-    from rich.table import Table
-
     from legbots_cli.config.experiment import load_experiment
     from legbots_cli.execution.units import expand_units
 
@@ -225,13 +233,14 @@ def dry_run_units(
             replicates=replicates,
         )
         units = expand_units(exp)
-    table = Table(show_header=True, box=None)
-    for col in ("index", "unit_id", "replicate", "seed", "condition"):
-        table.add_column(col)
-    for u in units:
-        cond = ", ".join(f"{k}={v}" for k, v in u.condition.items())
-        table.add_row(str(u.index), u.unit_id, str(u.replicate), str(u.seed), cond)
+    rows = [
+        [str(u.index), u.unit_id, str(u.replicate), str(u.seed), ", ".join(f"{k}={v}" for k, v in u.condition.items())]
+        for u in units
+    ]
+    table, left_out = fitted(DRY_RUN_COLUMNS, rows, console.out.width)
     console.out.print(table)
+    if left_out:
+        console.out.print(left_out_line(left_out, console.out.width))
     console.note(
         f"{exp.name}: {len(units)} units would run (profile {exp.profile}, root seed {exp.seed}); "
         "dry run, nothing written"

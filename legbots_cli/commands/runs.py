@@ -8,10 +8,10 @@ from pathlib import Path
 from typing import Any
 
 import typer
-from rich.table import Table
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.commands.tables import Col, fitted, left_out_line
 from legbots_cli.results.rundir import UNIT_DONE, find_runs
 
 
@@ -56,6 +56,23 @@ def _short(run_dir: Path, out: Path) -> str:
         return str(run_dir)
 
 
+COLUMNS: tuple[Col, ...] = (  # at a narrow terminal: age left out first, then seed, profile, commit
+    Col("run", breaks="/"),  # experiment/run-id: may break after the slash, never inside the id
+    Col("status", wrap=False),
+    Col("units", justify="right"),
+    Col("profile", wrap=False, drop=2),
+    Col("seed", justify="right", wrap=False, drop=3),
+    Col("commit", wrap=False, drop=1),
+    Col("age", justify="right", wrap=False, drop=4),
+)
+
+
+def _cells(r: dict[str, Any], out: Path) -> list[str]:
+    """The row of one run summary, in COLUMNS' order."""
+    units = f"{r['done']}/{r['n_units']}" + (f" ({r['failed']} failed)" if r["failed"] else "")
+    return [_short(Path(r["run"]), out), r["status"], units, r["profile"], str(r["seed"]), r["commit"], r["age"]]
+
+
 @guarded
 def runs(
     experiment: str = typer.Argument("", help="Only this experiment's runs."),
@@ -74,26 +91,11 @@ def runs(
     if not rows:
         console.note(f"no {'incomplete ' if incomplete else ''}runs under {out}")
         return
-    table = Table(show_header=True, box=None, pad_edge=False)
-    for col in ("run", "status", "units", "profile", "seed", "commit", "age"):
-        table.add_column(
-            col,
-            overflow="fold",
-            no_wrap=col == "run",
-            justify="right" if col in ("units", "seed", "age") else "left",
-        )
-    for r in rows:
-        table.add_row(
-            _short(Path(r["run"]), out),
-            r["status"],
-            f"{r['done']}/{r['n_units']}" + (f" ({r['failed']} failed)" if r["failed"] else ""),
-            r["profile"],
-            str(r["seed"]),
-            r["commit"],
-            r["age"],
-        )
+    table, left_out = fitted(COLUMNS, [_cells(r, out) for r in rows], console.out.width)
     console.out.print(f"runs under {out}/")
     console.out.print("units: finished / all; commit *: with uncommitted changes")
     console.out.print(table)
+    if left_out:
+        console.out.print(left_out_line(left_out, console.out.width))
     if incomplete:
         console.note(f"finish one with: legbots run --resume {out}/<run>")

@@ -76,6 +76,7 @@ def test_runs_lists_status_units_profile_seed_and_incomplete(tmp_path: Path) -> 
     listing = cli("runs", "--out", str(tmp_path))
     assert listing.code == 0, listing.err
     rows = [line.split() for line in listing.out.splitlines()[3:] if line.strip()]  # after the legend and header
+    rows.sort(key=lambda row: row[1])  # two runs started in the same second are ordered by their random suffix
     assert [tuple(row[1:6]) for row in rows] == [
         ("complete", "4/4", "quick", "7", rows[0][5]),
         ("failed", "4/6", "(2", "failed)", "paper"),
