@@ -1,16 +1,4 @@
-"""`legbots/HexapodGait-v0`: the hexapod's 729-state gait space of thesis 003 ch. 5 as a Gymnasium env.
-
-Observation and action: Discrete(729), the leg configuration (eq. 5.1) and the next configuration (eq. 5.3).
-`info["action_mask"]` (int8, 729) marks the feasible actions of §5.2 (positive leg cycling; pass it to
-`action_space.sample(mask=...)` or your own policy). A step runs Sim(s, a) in PyBullet (Algorithm 1 line 8),
-memoised in the same content-addressed transition cache as the `gait_learning` task (`cache_dir`, e.g.
-runs/cache, shares the runs' transitions), and pays the chosen reward of the move (`reward`: functional
-eq. 5.6, fuzzy6 or fuzzy_lambda of §5.3). The next observation is the configuration actually reached (a faulty
-leg may not follow). An infeasible action leaves the robot where it is and pays `infeasible_reward`. Episodes
-start at s0 = 000000 (all legs lifted, as in the thesis) and are truncated after `max_moves` moves; they never
-terminate (the thesis's learning has no terminal state). `render_mode="rgb_array"`: `render()` is an RGB frame
-(H, W, 3) of the robot standing, settled, in the current configuration, seen from behind and above.
-"""
+"""`legbots/HexapodGait-v0`: the hexapod's 729-state gait space of thesis 003 ch. 5 as a Gymnasium env."""
 
 from __future__ import annotations
 
@@ -19,6 +7,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from legbots_cli.envs.arguments import task_params
 from legbots_cli.fuzzy.rewards import reward_one as gait_reward
 from legbots_cli.gait.cache import Transition, TransitionCache
 from legbots_cli.gait.feasible import feasible_mask
@@ -27,7 +16,58 @@ from legbots_cli.tasks.gait_learning import Params, sim_settings, transition_key
 
 
 class HexapodGaitEnv(gym.Env):
-    """Leg-sequencing moves of the hexapod, one Sim(s, a) per step."""
+    """Leg-sequencing moves of the hexapod, one Sim(s, a) per step.
+
+    ## Description
+
+    The six-legged robot of thesis 003 (ch. 5) choosing its next leg configuration: the gait-learning task's
+    state space (`legbots_cli.tasks.gait_learning`) with an agent in place of its Q-learner. A step runs
+    Sim(s, a) in PyBullet (Algorithm 1 line 8), memoised in the same content-addressed transition cache as the
+    task (`cache_dir`, e.g. runs/cache, shares the runs' transitions), and pays the chosen reward of the move.
+
+    ## Action Space
+
+    `Discrete(729)`: the next leg configuration (eq. 5.3). `info["action_mask"]` (int8, 729) marks the feasible
+    actions of §5.2 (positive leg cycling); pass it to `action_space.sample(mask=...)` or your own policy.
+
+    ## Observation Space
+
+    `Discrete(729)`: the leg configuration (eq. 5.1), six legs of three states each, the one actually reached
+    (a faulty leg may not follow the command).
+
+    ## Rewards
+
+    `reward`: `"functional"` (eq. 5.6), `"fuzzy6"` or `"fuzzy_lambda"` (default; the fuzzy rewards of §5.3, in
+    [-1, 1]) of the move's body displacement (m) and tilts (rad); an infeasible action leaves the robot where it
+    is and pays `infeasible_reward` (default -1).
+
+    ## Starting State
+
+    s0 = 000000 (all legs lifted, as in the thesis), or the configuration `s0`.
+
+    ## Episode End
+
+    Never terminated (the thesis's learning has no terminal state); truncated by the env itself after
+    `max_moves` moves (default 100), so `max_episode_steps` is not registered for it.
+
+    ## Arguments
+
+    - `reward`: `"functional"` | `"fuzzy6"` | `"fuzzy_lambda"`.
+    - `max_moves`: moves per episode (>= 1).
+    - `faults`: limp legs, 1..6 (e.g. `(2,)`).
+    - `cache_dir`: folder of the transition cache (None: in memory only).
+    - `infeasible_reward`: paid for a masked action.
+    - `s0`: the start configuration, 0..728.
+    - `render_mode`: `None` or `"rgb_array"` (the robot standing, settled, in the current configuration, seen from
+      behind and above).
+    - any knob of the gait-learning task (`tasks.params.hexapod`: simulation settings, `reward_scales`, ...) as a
+      keyword; an unknown keyword is a TypeError naming the nearest valid one, a bad value a ValueError naming
+      the field.
+
+    ```python
+    env = gymnasium.make("legbots/HexapodGait-v0", reward="fuzzy_lambda", max_moves=60, cache_dir="runs/cache")
+    ```
+    """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
@@ -40,10 +80,10 @@ class HexapodGaitEnv(gym.Env):
         infeasible_reward: float = -1.0,
         s0: int = 0,
         render_mode: str | None = None,
-        **task_params: Any,
+        **kwargs: Any,
     ) -> None:
         """Validate the task parameters like the task's; the simulator is built at the first cache miss or frame."""
-        self.params = Params(reward=reward, faults=list(faults), **task_params)
+        self.params = task_params(HexapodGaitEnv, Params, {"reward": reward, "faults": list(faults), **kwargs})
         if max_moves < 1 or not 0 <= s0 < N_STATES:
             raise ValueError("max_moves >= 1 and 0 <= s0 < 729")
         if render_mode not in (None, "rgb_array"):

@@ -1,20 +1,4 @@
-"""`legbots/NxtCandle-v0`: the NXT robot in a candle arena (Wicaksono et al. 2011, sec. 3.1) as a Gymnasium env.
-
-Observation: the four sensor readings in their own scales, `[us_left_cm, us_right_cm, light_left, light_right]`
-(ultrasonic 0-255 cm, 255 = no echo; light raw 0-1023), read as the tasks read them (the same sensor models and
-ultrasonic range latch). Actions: `actions="avoid"` or `"search"` - the discrete motor vectors the Q-learning tasks
-use (the paper lists none; legbots_cli.tasks.q_navigation documents the assumed sets), or `"continuous"` - wheel
-commands `[left, right]` in [-1, 1]. Reward (sec. 3.1): `reward="avoid"` (+2 / -1 / -2 for no / one / both
-ultrasonic ranges very near) or `"search"` (+4 / -1 / -2 for both / one / neither light very near). An episode
-terminates when the stop behaviour's releaser fires (a light reading at `light_stop`: the candle is reached); it
-is truncated by gymnasium's TimeLimit after the registered `max_episode_steps` (200 control steps, `envs.MAX_EPISODE_STEPS`; pass
-`max_episode_steps=` to `gymnasium.make` for another limit). Every knob of the Q-learning task
-(`q_navigation.Params`: arena, home, thresholds, noise, control period, ...) can be passed as a keyword.
-
-One env step is the physical half of the task's control step (`tasks.nxt_scene.drive` then `sense`, the functions
-`q_navigation.step` and `reach_target.step` call) with the agent in place of the behaviours: the same seed gives
-the task's first readings (tests/envs/test_envs.py).
-"""
+"""`legbots/NxtCandle-v0`: the NXT robot in a candle arena (Wicaksono et al. 2011, sec. 3.1) as a Gymnasium env."""
 
 from __future__ import annotations
 
@@ -28,6 +12,7 @@ from legbots_cli.behaviors import Readings, StopSettings, stop
 from legbots_cli.behaviors.q_behaviors import AvoidDesign, SearchDesign
 from legbots_cli.config.arena import load_arena
 from legbots_cli.coordination.types import wheel_commands
+from legbots_cli.envs.arguments import task_params, time_limited
 from legbots_cli.envs.top_view import TopView
 from legbots_cli.sim.sensors import LIGHT_MAX, US_MAX_CM
 from legbots_cli.tasks.nxt_scene import NxtBody, drive, place_nxt, sense
@@ -37,7 +22,68 @@ OBS_NAMES: tuple[str, ...] = ("us_left_cm", "us_right_cm", "light_left", "light_
 
 
 class NxtCandleEnv(TopView, gym.Env):
-    """The NXT two-wheeler with two ultrasonic and two light sensors, one control period per step."""
+    """The NXT two-wheeler with two ultrasonic and two light sensors, one control period per step.
+
+    ## Description
+
+    The LEGO NXT robot of Wicaksono et al. (2011, sec. 3.1) in a walled arena with a candle: the Q-learning task's
+    robot (`legbots_cli.tasks.q_navigation`) with an agent in place of its behaviours. One step is the physical
+    half of the task's control step: the wheel command held for one control period (`tasks.nxt_scene.drive`),
+    then the sensors read (`sense`), the functions `q_navigation.step` and `reach_target.step` call; the same seed
+    gives the task's first readings (tests/envs/test_envs.py).
+
+    ## Action Space
+
+    `actions="avoid"` (default) or `"search"`: `Discrete(5)`, the motor vectors the Q-learning behaviours choose
+    from (the paper lists none; assumed sets in `tasks.params.nxt`, `avoid_actions` / `search_actions`, each a
+    forward and a turn command as fractions of the top wheel speed). `"continuous"`: `Box(-1, 1, (2,))`, the
+    wheel commands `[left, right]` as fractions of the top wheel speed.
+
+    ## Observation Space
+
+    `Box(4,)` float32, the four readings in the sensors' own scales, as the tasks read them (the same sensor
+    models and ultrasonic range latch):
+
+    | index | reading | range |
+    |---|---|---|
+    | 0 | `us_left_cm`: left ultrasonic range, cm | 0 - 255 (255: no echo) |
+    | 1 | `us_right_cm`: right ultrasonic range, cm | 0 - 255 |
+    | 2 | `light_left`: left light sensor, raw counts | 0 - 1023 |
+    | 3 | `light_right`: right light sensor, raw counts | 0 - 1023 |
+
+    ## Rewards
+
+    Sec. 3.1, from the new readings: `reward="avoid"` (default) +2 / -1 / -2 for no / one / both ultrasonic
+    ranges below `us_very_near_cm` (15 cm); `"search"` +4 / -1 / -2 for both / one / neither light reading above
+    `light_very_near` (330 counts).
+
+    ## Starting State
+
+    The robot at the arena's home `home` (default `home_centre` of arena `simple`), jittered by the normal
+    `pose_jitter_xy_m` (position, m) and `pose_jitter_yaw_rad` (heading, rad), drawn from the env's generator in
+    the task's order; the first observation is the first sensor sample there.
+
+    ## Episode End
+
+    Terminated when the stop behaviour's releaser fires: a light reading at `light_stop` (700 counts), the candle
+    is reached. Truncated by gymnasium's TimeLimit (the env never truncates itself) at the task's own timeout:
+    `max_episode_steps` = ceil(`timeout_s` / control period), 200 steps with the defaults (20 s at 0.1 s);
+    `gymnasium.make(..., timeout_s=30)` truncates at 30 s (300 steps). `max_episode_steps=` given to
+    `gymnasium.make` adds a shorter limit; for a longer one give `timeout_s`.
+
+    ## Arguments
+
+    - `actions`: `"avoid"` | `"search"` | `"continuous"` (above).
+    - `reward`: `"avoid"` | `"search"` (above).
+    - `render_mode`: `None` or `"rgb_array"` (a top view of the arena, (360, 480, 3) uint8).
+    - any knob of the Q-learning task (`tasks.params.nxt.QNavigationParams`: `arena`, `home`, `timeout_s`,
+      `control_period_s`, thresholds, sensor noise, ...) as a keyword; an unknown keyword is a TypeError naming
+      the nearest valid one, a bad value a ValueError naming the field.
+
+    ```python
+    env = gymnasium.make("legbots/NxtCandle-v0", actions="search", reward="search", timeout_s=30)
+    ```
+    """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
@@ -46,10 +92,10 @@ class NxtCandleEnv(TopView, gym.Env):
         actions: Literal["avoid", "search", "continuous"] = "avoid",
         reward: Literal["avoid", "search"] = "avoid",
         render_mode: str | None = None,
-        **task_params: Any,
+        **kwargs: Any,
     ) -> None:
         """Validate the task parameters like an experiment file's; the world is built at the first reset."""
-        self.params = Params(**task_params)
+        self.params = task_params(NxtCandleEnv, Params, kwargs)
         if actions not in ("avoid", "search", "continuous") or reward not in ("avoid", "search"):
             raise ValueError("actions: avoid | search | continuous; reward: avoid | search")
         if render_mode not in (None, "rgb_array"):
@@ -78,6 +124,13 @@ class NxtCandleEnv(TopView, gym.Env):
         self._world: Any = None  # built at the first reset, in the process that steps the env
         self._body: NxtBody | None = None
         self._camera: Any = None
+
+    @property
+    def max_episode_steps(self) -> int:
+        """Control steps to the task's timeout: ceil(timeout_s / control period), the period a whole number of
+        physics steps as `tasks.nxt_scene.place_nxt` makes it (the count `q_navigation.Timing.max_steps` uses)."""
+        p = self.params
+        return int(math.ceil(p.timeout_s / (max(1, round(p.control_period_s / p.dt_s)) * p.dt_s)))
 
     @staticmethod
     def _obs(r: Readings) -> np.ndarray:
@@ -133,3 +186,9 @@ class NxtCandleEnv(TopView, gym.Env):
             self._world.close()
             self._world = None
             self._body = None
+
+
+def make(**kwargs: Any) -> gym.Env:
+    """`gymnasium.make`'s entry point: the env in a TimeLimit at its own timeout (`max_episode_steps`)."""
+    env = NxtCandleEnv(**kwargs)
+    return time_limited(env, env.max_episode_steps)

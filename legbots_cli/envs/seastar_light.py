@@ -1,31 +1,8 @@
-"""`legbots/SeaStarLight-v0`: the five-legged sea-star (Prihastono et al. 2012) walking on its legs towards a light
-among obstacles, one FQL iteration per step, as a Gymnasium env.
-
-It runs the navigation task's own functions (tasks/seastar_nav.py): `reset` (arena built, the robot put down at its
-jittered home, first sensor sample) and `act` (the command held for `iteration_s`, `samples_per_iteration` physics
-advances each followed by a sensor sample, rewards eqs. (8) and (9), arrival and fall) - only the behaviours and
-their coordination are replaced by the agent's action.  No second loop.
-
-Observation (float32): `observation="readings"`: `[ir_left, ir_front, ir_right, light_left, light_right]`, the
-last sample, counts 0..1024 (the paper's scale, from the task's IR and light models); `"fuzzy"`: the same five then
-the normalised firing strengths of OA-FQL's 27 rules over the IR and TS-FQL's 9 rules over the light (each 0..1,
-behaviors.seastar.oa_partitions / ts_partitions), the state the task's FQL behaviours learn over.
-Action: `actions="command"` (default): the body command `[forward, lateral, turn]` in [-1, 1]^3 that the task's
-coordinator sends to the robot (a hybrid node's output is a continuous blend, so no discrete set covers what the
-task sends); or `"avoid"` / `"search"` / `"union"`: Discrete over the reconstructed OA-FQL (5), TS-FQL (10)
-action sets or their union (14, the monolithic learner's), each as the FQL behaviour uses it (bounded to length 1).
-Reward: `reward="avoid"`: eq. (8) (-1 on a collision or the largest IR reading over the step above d_collide, 0
-above d_k, else +1); `"search"`: eq. (9) (-1 below light_low, 0 below light_high, else +1 on the largest light
-reading); `"both"`: (8) + (9), the monolithic learner's.  Terminated when the task's episode ends: stop's floor cue
-(the body centre within `arrive_radius_m` of the lamp, at any sample) or a fall; a collision is punished by eq.
-(8), it does not end the episode (nor does it in the task).  Truncation: the registered `max_episode_steps` (100
-steps = the task's default 120 s timeout at 1.2 s per iteration); the task's `timeout_s` and stall rule are not
-used.  Every other knob of the task (`SeastarNavParams`: arena, home - default home2, the learning experiments'
-start -, light none/static/moving, thresholds, iteration, ...) is a keyword.
-"""
+"""`legbots/SeaStarLight-v0`: the five-legged sea-star (Prihastono et al. 2012) walking to a light, as a Gymnasium env."""
 
 from __future__ import annotations
 
+import math
 from typing import Any, Literal
 
 import gymnasium as gym
@@ -39,6 +16,7 @@ from legbots_cli.behaviors.seastar import (
     ts_partitions,
 )
 from legbots_cli.config.arena import load_arena
+from legbots_cli.envs.arguments import task_params, time_limited
 from legbots_cli.envs.top_view import TopView
 from legbots_cli.learning.fuzzy_q import firing_strengths
 from legbots_cli.tasks import seastar_nav as nav
@@ -49,7 +27,68 @@ N_OA_RULES, N_TS_RULES = 27, 9  # 3^3 and 3^2 rules of OA-FQL and TS-FQL
 
 
 class SeaStarLightEnv(TopView, gym.Env):
-    """The sea-star with three IR rangers and two light sensors in an arena, one FQL iteration per step."""
+    """The sea-star with three IR rangers and two light sensors in an arena, one FQL iteration per step.
+
+    ## Description
+
+    The five-legged sea-star of Prihastono et al. (2012) walking on its legs towards a light among obstacles. The
+    env runs the navigation task's own functions (`tasks/seastar_nav.py`): `reset` (arena built, the robot put
+    down at its jittered home, first sensor sample) and `act` (the command held for `iteration_s`,
+    `samples_per_iteration` physics advances each followed by a sensor sample, rewards eqs. (8) and (9), arrival
+    and fall); only the behaviours and their coordination are replaced by the agent's action. No second loop.
+
+    ## Action Space
+
+    `actions="command"` (default): `Box(-1, 1, (3,))`, the body command `[forward, lateral, turn]` (fractions of
+    the robot's top speed and turn rate) that the task's coordinator sends (a hybrid node's output is a continuous
+    blend, so no discrete set covers what the task sends). `"avoid"` / `"search"` / `"union"`: `Discrete(5)` /
+    `Discrete(10)` / `Discrete(14)`, the reconstructed OA-FQL and TS-FQL action sets (`oa_actions`,
+    `ts_actions`) or their union (the monolithic learner's), each bounded to length 1 as the FQL behaviour uses it.
+
+    ## Observation Space
+
+    float32. `observation="readings"` (default): `Box(5,)`, the last sample,
+    `[ir_left, ir_front, ir_right, light_left, light_right]`, counts 0 - 1024 (the paper's scale, from the task's
+    IR and light models). `"fuzzy"`: `Box(41,)`, the same five, then the normalised firing strengths (each 0 - 1)
+    of OA-FQL's 27 rules over the IR and TS-FQL's 9 rules over the light (`behaviors.seastar.oa_partitions` /
+    `ts_partitions`), the state the task's FQL behaviours learn over.
+
+    ## Rewards
+
+    `reward="avoid"` (default): eq. (8), -1 on a collision or the largest IR reading over the step above
+    `d_collide` (1000 counts), 0 above `d_k` (300), else +1. `"search"`: eq. (9), on the largest light reading:
+    -1 below `light_low` (300), 0 below `light_high` (800), else +1. `"both"`: (8) + (9), the monolithic learner's
+    (`"search"` and `"both"` need a light).
+
+    ## Starting State
+
+    The task's episode start (`seastar_nav.reset`): the arena (default `cluttered`) rebuilt, the robot put down
+    at home `home` (default `home2`, the learning experiments' start) jittered by `pose_jitter_xy_m` (m) and
+    `pose_jitter_yaw_rad` (rad) from the env's generator, and a first sensor sample.
+
+    ## Episode End
+
+    Terminated when the task's episode ends: stop's floor cue (the body centre within `arrive_radius_m`, 0.3 m,
+    of the lamp at any sample) or a fall; a collision is punished by eq. (8), it does not end the episode (nor
+    does it in the task). Truncated by gymnasium's TimeLimit (the env never truncates itself) at the task's own
+    timeout: `max_episode_steps` = ceil(`timeout_s` / `iteration_s`), 100 steps with the defaults (120 s at 1.2 s
+    per iteration); `gymnasium.make(..., timeout_s=60)` truncates at 60 s (50 steps). `max_episode_steps=` given
+    to `gymnasium.make` adds a shorter limit. The task's stall rule is not used.
+
+    ## Arguments
+
+    - `actions`: `"command"` | `"avoid"` | `"search"` | `"union"` (above).
+    - `reward`: `"avoid"` | `"search"` | `"both"` (above).
+    - `observation`: `"readings"` | `"fuzzy"` (above).
+    - `render_mode`: `None` or `"rgb_array"` (a top view of the arena).
+    - any knob of the task (`tasks.params.seastar.SeastarNavParams`: `arena`, `home`, `light` none / static /
+      moving, `timeout_s`, `iteration_s`, thresholds, ...) as a keyword; an unknown keyword is a TypeError naming
+      the nearest valid one, a bad value a ValueError naming the field.
+
+    ```python
+    env = gymnasium.make("legbots/SeaStarLight-v0", actions="avoid", reward="avoid", light="none", timeout_s=60)
+    ```
+    """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1}
 
@@ -59,10 +98,10 @@ class SeaStarLightEnv(TopView, gym.Env):
         reward: Literal["avoid", "search", "both"] = "avoid",
         observation: Literal["readings", "fuzzy"] = "readings",
         render_mode: str | None = None,
-        **task_params: Any,
+        **kwargs: Any,
     ) -> None:
         """Validate the task's knobs like an experiment file's params and build the spaces (no world yet)."""
-        self.params = p = Params(**{"home": "home2", **task_params})
+        self.params = p = task_params(SeaStarLightEnv, Params, {"home": "home2", **kwargs})
         if actions not in ("command", "avoid", "search", "union") or observation not in ("readings", "fuzzy"):
             raise ValueError("actions: command | avoid | search | union; observation: readings | fuzzy")
         if reward not in ("avoid", "search", "both") or (reward != "avoid" and p.light == "none"):
@@ -89,6 +128,11 @@ class SeaStarLightEnv(TopView, gym.Env):
         self._ep: nav.NavEpisode | None = None
         self._episodes = 0
         self._camera: Any = None
+
+    @property
+    def max_episode_steps(self) -> int:
+        """FQL iterations to the task's timeout: ceil(timeout_s / iteration_s), `seastar_nav.NavEpisode.max_iters`."""
+        return int(math.ceil(self.params.timeout_s / self.params.iteration_s))
 
     def _action_table(self) -> np.ndarray:
         """(n, 3) body commands of the discrete action set (bounded as the FQL behaviours use them); empty for
@@ -165,3 +209,9 @@ class SeaStarLightEnv(TopView, gym.Env):
             self._world.close()
             self._world = None
             self._ep = None
+
+
+def make(**kwargs: Any) -> gym.Env:
+    """`gymnasium.make`'s entry point: the env in a TimeLimit at its own timeout (`max_episode_steps`)."""
+    env = SeaStarLightEnv(**kwargs)
+    return time_limited(env, env.max_episode_steps)

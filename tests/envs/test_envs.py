@@ -64,10 +64,20 @@ def test_hexapod_gait_renders_rgb_frames_and_a_frame_changes_no_move() -> None:
     plain.close()
 
 
-def test_nxt_candle_is_truncated_by_the_registered_time_limit() -> None:
-    """NxtCandle-v0 registered max_episode_steps=None but truncated itself at 200: now gymnasium's TimeLimit does."""
-    assert gym.spec("legbots/NxtCandle-v0").max_episode_steps == 200
-    assert gym.make("legbots/NxtCandle-v0").spec.max_episode_steps == 200
+def test_nxt_candle_is_truncated_by_the_time_limit_of_its_timeout() -> None:
+    """The TimeLimit follows timeout_s (issue 29: timeout_s=30 still truncated at step 200); the env itself never
+    truncates; max_episode_steps= to gymnasium.make adds a shorter limit."""
+    assert gym.spec("legbots/NxtCandle-v0").max_episode_steps is None  # nothing fixed at registration
+    assert gym.make("legbots/NxtCandle-v0").spec.max_episode_steps == 200  # 20 s at 0.1 s per control step
+    env = gym.make("legbots/NxtCandle-v0", actions="continuous", timeout_s=30)
+    assert env.spec.max_episode_steps == 300
+    env.reset(seed=0)
+    n, truncated, terminated, info = 0, False, False, {}
+    while not (truncated or terminated):
+        _, _, terminated, truncated, info = env.step(np.zeros(2, dtype=np.float32))  # standing still at home
+        n += 1
+    assert truncated and not terminated and n == 300 and info["time_s"] == pytest.approx(30.0)
+    env.close()
     env = gym.make("legbots/NxtCandle-v0", max_episode_steps=3)
     env.reset(seed=0)
     assert [env.step(0)[3] for _ in range(3)] == [False, False, True]
@@ -75,6 +85,25 @@ def test_nxt_candle_is_truncated_by_the_registered_time_limit() -> None:
     raw.reset(seed=0)
     assert not any(raw.step(0)[3] for _ in range(4))  # the env itself never truncates
     env.close()
+
+
+@pytest.mark.parametrize(
+    "env_id,bad,near",
+    [
+        ("legbots/NxtCandle-v0", "timout_s", "timeout_s"),
+        ("legbots/HexapodGait-v0", "max_move", "max_moves"),
+        ("legbots/SeaStarLight-v0", "iteraton_s", "iteration_s"),
+    ],
+)
+def test_a_bad_keyword_names_the_nearest_valid_one(env_id: str, bad: str, near: str) -> None:
+    from pydantic import ValidationError
+
+    with pytest.raises(TypeError, match=f"unknown keyword '{bad}'; did you mean '{near}'\\?") as err:
+        gym.make(env_id, **{bad: 1})
+    assert "valid: " in str(err.value) and "render_mode" in str(err.value)
+    with pytest.raises(ValueError, match="timeout_s: Input should be greater than 0|reward: Input should be") as bad_v:
+        gym.make(env_id, **({"reward": "nonsense"} if "Hexapod" in env_id else {"timeout_s": -1.0}))
+    assert not isinstance(bad_v.value, ValidationError)  # a plain ValueError naming the field
 
 
 def test_nxt_candle_steps_are_the_tasks_sense_and_drive() -> None:

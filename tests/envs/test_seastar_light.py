@@ -34,7 +34,8 @@ def test_seastar_light_passes_check_env(kwargs: dict) -> None:
 
 
 def test_spaces_registration_and_bad_arguments() -> None:
-    assert gym.spec(ID).max_episode_steps == 100  # truncation by TimeLimit, not by the env
+    assert gym.spec(ID).max_episode_steps is None  # the TimeLimit follows timeout_s (below)
+    assert gym.make(ID).spec.max_episode_steps == 100  # 120 s at 1.2 s per FQL iteration
     env = gym.make(ID, actions="union").unwrapped
     assert env.action_space == gym.spaces.Discrete(14) and env.observation_space.shape == (5,)
     union = monolithic_actions(OA_ACTIONS, TS_ACTIONS)
@@ -63,6 +64,16 @@ def test_reset_is_the_tasks_episode_start_and_truncation_is_the_time_limit() -> 
     assert r in (-1.0, 0.0, 1.0) and not term and not trunc and info["time_s"] == pytest.approx(0.4)
     *_, term, trunc, _ = env.step(np.array([1.0, 0.0, 0.0], dtype=np.float32))
     assert trunc and not term
+    env.close()
+
+
+def test_truncation_follows_timeout_s() -> None:
+    """timeout_s=0.8 at 0.4 s per iteration: truncated after 2 iterations, at the task's own max_iters."""
+    env = gym.make(ID, **FAST, timeout_s=0.8)
+    assert env.spec.max_episode_steps == 2 == env.unwrapped.max_episode_steps
+    env.reset(seed=5)
+    stand = np.zeros(3, dtype=np.float32)
+    assert [env.step(stand)[3] for _ in range(2)] == [False, True]
     env.close()
 
 
