@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import textwrap
 import typing
 from typing import Any
@@ -21,9 +22,14 @@ from legbots_cli.registry import load_params, tasks
 
 
 def type_name(annotation: Any) -> str:
-    """A short readable name of a field's type: float, int, str, tuple[ActionSpec, ...], a|b (a Literal)."""
+    """A short readable name of a field's type: float, int, str, choice (a Literal), 'list of ActionSpec (name,
+    v, omega)' (a sequence of models)."""
     if typing.get_origin(annotation) is typing.Literal:
         return "choice"
+    args = typing.get_args(annotation)
+    if typing.get_origin(annotation) in (tuple, list) and args and isinstance(args[0], type):
+        if issubclass(args[0], BaseModel):
+            return f"list of {args[0].__name__} ({', '.join(args[0].model_fields)})"
     if isinstance(annotation, type) and typing.get_origin(annotation) is None:
         return annotation.__name__
     return str(annotation).replace("typing.", "").replace("legbots_cli.", "")
@@ -80,7 +86,7 @@ def describe(
     quick = load_experiment(experiment, profile="quick", overrides=sets)
     params_model = load_params(paper.task)  # the model alone: no physics imported
     out = console.out
-    head = [f"{paper.name}: {paper.title}"] + ([f"source: {paper.source}"] if paper.source else [])
+    head = [f"{paper.name}: {paper.title}"] + ([f"source: {source_text(paper.source)}"] if paper.source else [])
     head += [
         f"file: {paper.path}",
         f"task: {paper.task} ({tasks()[paper.task].module}); root seed {paper.seed}",
@@ -89,6 +95,9 @@ def describe(
     ]
     for line in head:
         out.print(_wrapped(line, "", "  "), markup=False, highlight=False)
+    about = description_of(paper.path)
+    if about:
+        out.print(_wrapped(f"description: {about}", "", "  "), markup=False, highlight=False)
     grid = Table(title="grid (its cartesian product is the set of conditions)", box=box.SIMPLE_HEAD)
     for col in ("knob", "paper values", "quick values"):
         grid.add_column(col, overflow="fold")
@@ -106,19 +115,74 @@ def describe(
         markup=False,
     )
     for name, field in params_model.model_fields.items():
-        value, qvalue = _value(paper, name), _value(quick, name)
-        unit = unit_of(name, field.description or "")
-        line = f"{name} = {value}" + (f" {unit}" if unit and not value.startswith("grid") else "")
-        if qvalue != value:
-            line += f" (quick: {qvalue})"
-        rng = range_text(field)
-        facts = f"{type_name(field.annotation)}{', ' + rng if rng else ''}; default {_show(_default(field))}"
-        if unit and value.startswith("grid"):
-            facts += f"; unit {unit}"
-        out.print(_wrapped(f"{line} · {facts}", "  ", "      "), markup=False, highlight=False)
-        out.print(_wrapped(field.description or "(no description)", "      ", "      "), markup=False)
+        _print_parameter(paper, quick, name, field)
     if quick.replicates != paper.replicates:
         out.print(f"quick profile: replicates {paper.replicates} -> {quick.replicates}")
+
+
+def _print_parameter(paper: Experiment, quick: Experiment, name: str, field: FieldInfo) -> None:
+    """One parameter: `name = value unit (quick: value) · type, range; default`, then its whole description and,
+    for a list of actions, one line per action."""
+    value, qvalue = _value(paper, name), _value(quick, name)
+    current = getattr(paper.condition_params[0], name) if paper.condition_params else None
+    items = _items(current)
+    if items and name not in paper.grid:
+        value = qvalue = f"{len(items)} entries (below)"
+    unit = unit_of(name, field.description or "")
+    shown = unit_text(unit)
+    line = f"{name} = {value}" + (f" {shown}" if shown and not value.startswith("grid") else "")
+    if qvalue != value:
+        line += f" (quick: {qvalue})"
+    rng = range_text(field)
+    default = _default(field)
+    same = name not in paper.grid and current == default
+    facts = (
+        f"{type_name(field.annotation)}{', ' + rng if rng else ''}; default {'the same' if same else _show(default)}"
+    )
+    if unit and value.startswith("grid"):
+        facts += f"; unit {unit}"
+    out = console.out
+    out.print(_wrapped(f"{line} · {facts}", "  ", "      "), markup=False, highlight=False)
+    out.print(_wrapped(field.description or "(no description)", "      ", "      "), markup=False)
+    for item in items:
+        out.print(_wrapped(item, "        ", "          "), markup=False, highlight=False)
+
+
+def _items(value: Any) -> list[str]:
+    """The entries of a list of models (an action set), one line each: 'name: key value, key value'."""
+    if not (isinstance(value, (list, tuple)) and value and all(isinstance(v, BaseModel) for v in value)):
+        return []
+    lines = []
+    for v in value:
+        d = v.model_dump(mode="json")
+        head = str(d.pop("name")) + ": " if "name" in d else ""
+        lines.append(head + ", ".join(f"{k} {_show(x)}" for k, x in d.items()))
+    return lines
+
+
+def source_text(source: str) -> str:
+    """An experiment's `source:` with each seed file named by its paper (report/paper/sources.yaml): authors,
+    year and title; a parenthesis right after the file that only repeats authors and year is dropped."""
+    from legbots_cli.report.paper import SEED_RE, sources
+
+    known = sources()
+
+    def named(m: re.Match[str]) -> str:
+        s = known.get(m.group(1) + ".txt")
+        if s is None:
+            return m.group(0)
+        return f'{s["authors"]} {s["year"]}, "{s["title"]}"'
+
+    return re.sub(rf"{SEED_RE.pattern}(?:\s*\((?=[^)]*\b\d{{4}}\))[^)]{{0,40}}\))?", named, source)
+
+
+def description_of(path: str) -> str:
+    """The experiment file's `description:` as one paragraph ('' when it has none)."""
+    from legbots_cli.config.yamlio import load_yaml
+
+    data = load_yaml(path).data
+    text = data.get("description", "") if isinstance(data, dict) else ""
+    return " ".join(str(text).split())
 
 
 WIDTH: int = 80  # describe fits an 80-column terminal
@@ -133,7 +197,19 @@ SUFFIX_UNITS: tuple[tuple[str, str], ...] = (
     ("_hz", "Hz"),
     ("_kg", "kg"),
 )
-DESCRIPTION_UNITS = ("raw counts", "IR counts", "light counts", "counts", "N*m", "m/s", "rad/s", "s", "m", "rad", "cm")
+DESCRIPTION_UNITS = (  # the trailing ", unit" of a parameter's description (tasks/params/*.py)
+    *("raw counts", "IR counts", "light counts", "counts", "N*m", "m/s", "rad/s", "s", "m", "rad", "cm"),
+    *("fraction of top wheel speed", "fraction of top speed", "fraction of top turn rate", "fraction of full command"),
+    *("fraction of a gait cycle", "dimensionless", "probability", "reward units", "1/reward units", "leg numbers"),
+    *("rays", "trials", "episodes", "iterations", "FQL iterations", "solver iterations", "samples", "moves"),
+    *("walks", "gait cycles"),
+)
+WORDY_UNITS: tuple[str, ...] = ("fraction", "dimensionless", "probability", "reward units", "1/reward units")
+
+
+def unit_text(unit: str) -> str:
+    """A unit as printed after a value: '120.0 s', '300.0 IR counts', '0.2 (dimensionless)'."""
+    return f"({unit})" if unit.startswith(WORDY_UNITS) else unit
 
 
 def unit_of(name: str, description: str) -> str:

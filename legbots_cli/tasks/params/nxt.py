@@ -27,27 +27,34 @@ class NxtSceneParams(TaskParams):
     pose_jitter_xy_m: float = Field(default=0.01, ge=0.0, le=0.5)  # std of the start position jitter, m
     pose_jitter_yaw_rad: float = Field(default=0.035, ge=0.0, le=1.0)  # std of the start heading jitter, rad
     us_noise_cm: float = Field(default=1.0, ge=0.0, le=50.0)  # ultrasonic noise std, cm
-    us_rays: int = Field(default=7, ge=1, le=64)  # rays per ultrasonic cone
+    us_rays: int = Field(default=7, ge=1, le=64)  # rays per ultrasonic cone, rays
     us_cone_rad: float = Field(default=math.radians(30.0), gt=0.0, le=math.pi)  # ultrasonic cone width, rad
     us_min_range_cm: float = Field(default=6.0, ge=0.0, le=50.0)  # NXT 9846: no echo from nearer surfaces, cm
     light_noise: float = Field(default=2.0, ge=0.0, le=100.0)  # light sensor noise std, raw counts
-    light_cos_power: float = Field(default=1.0, ge=0.0, le=10.0)  # exponent of the light sensor's cosine gain
-    cruise_speed: float = Field(default=0.5, ge=0.0, le=1.0)  # forward command of seek and wander
-    avoid_speed: float = Field(default=0.2, ge=0.0, le=1.0)  # forward (or reverse when very near) command of avoid
-    avoid_turn: float = Field(default=0.4, ge=0.0, le=1.0)  # turn command of avoid
-    seek_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # turn command of seek at full imbalance
-    wander_turn_max: float = Field(default=0.2, ge=0.0, le=1.0)  # wander's random turn bound
+    light_cos_power: float = Field(default=1.0, ge=0.0, le=10.0)  # exponent of the light sensor's cosine gain,
+    #   dimensionless
+    cruise_speed: float = Field(default=0.5, ge=0.0, le=1.0)  # forward command of seek and wander, fraction of top
+    #   wheel speed
+    avoid_speed: float = Field(default=0.2, ge=0.0, le=1.0)  # forward (or reverse when very near) command of avoid,
+    #   fraction of top wheel speed
+    avoid_turn: float = Field(default=0.4, ge=0.0, le=1.0)  # turn command of avoid, fraction of top wheel speed
+    seek_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # turn command of seek at full imbalance, fraction of
+    #   top wheel speed
+    wander_turn_max: float = Field(default=0.2, ge=0.0, le=1.0)  # wander's random turn bound, fraction of top wheel
+    #   speed
     wander_period_s: float = Field(default=1.0, gt=0.0, le=60.0)  # wander redraws its turn this often, s
     us_near_cm: float = Field(default=25.0, gt=0.0, le=255.0)  # avoid releaser: obstacle "near", cm
     us_very_near_cm: float = Field(default=10.0, ge=0.0, le=255.0)  # avoid at full activation / reverses, cm
     light_near: float = Field(default=230.0, ge=0.0, le=1024.0)  # seek releaser: candle "near", raw counts
     light_stop: float = Field(default=700.0, ge=0.0, le=1024.0)  # stop releaser: candle "very near", raw counts
-    gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid
-    gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek
-    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor schema: gain of the noise (wander) schema
+    gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid, dimensionless
+    gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek, dimensionless
+    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor schema: gain of the noise (wander) schema,
+    #   dimensionless
     noise_persistence_s: float = Field(default=4.0, gt=0.0, le=600.0)  # motor schema: the noise schema holds its
     #   random world-frame direction this long (Arkin 1989); about the time to turn to it and go one body width, s
-    schema_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # motor schema: turn command at >= 90 deg error
+    schema_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # motor schema: turn command at >= 90 deg error,
+    #   fraction of top wheel speed
     sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
 
     @model_validator(mode="after")
@@ -123,7 +130,7 @@ class QNavigationParams(NxtSceneParams):
     home: str = "home_centre"
     coordinator: Literal["subsumption"] = "subsumption"  # Fig. 7: Q-learning inside the subsumption architecture
     learn: Literal["none", "avoid", "search", "both"] = "avoid"  # which layers learn (none = Table 1 robot)
-    n_trials: int = Field(default=10, ge=1, le=1000)  # trials per robot (unit); Q carries over between them
+    n_trials: int = Field(default=10, ge=1, le=1000)  # trials per robot (unit); Q carries over between them, trials
     goal: Literal["line", "candle"] = "line"  # what finishes a trial (see the module docstring)
     goal_distance_m: float = Field(default=0.75, gt=0.0, le=20.0)  # goal line, along the home heading, m
     timeout_s: float = Field(default=20.0, gt=0.0, le=3600.0)  # a trial ends unfinished after this, s
@@ -147,12 +154,12 @@ class QNavigationParams(NxtSceneParams):
     us_near_cm: float = Field(default=30.0, gt=0.0, le=255.0)  # state "near" / avoid releaser, cm
     us_very_near_cm: float = Field(default=15.0, ge=0.0, le=255.0)  # reward "very near" (and fixed avoid reverses), cm
     light_very_near: float = Field(default=330.0, ge=0.0, le=1024.0)  # search reward "very near", raw counts
-    alpha: float = Field(default=0.7, gt=0.0, le=1.0)  # learning rate (sec. 4.4)
-    gamma: float = Field(default=0.7, ge=0.0, lt=1.0)  # discount factor (sec. 4.4)
-    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial Q entries ("arbitrarily", sec. 2.2)
+    alpha: float = Field(default=0.7, gt=0.0, le=1.0)  # learning rate (sec. 4.4), dimensionless
+    gamma: float = Field(default=0.7, ge=0.0, lt=1.0)  # discount factor (sec. 4.4), dimensionless
+    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial Q entries ("arbitrarily", sec. 2.2), reward units
     policy: str = "greedy"  # action selection (sec. 4.4: greedy); one of learning.policies.POLICIES
-    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # for policy egreedy
-    softmax_beta: float = Field(default=1.0, gt=0.0, le=100.0)  # for policy softmax (1 / temperature)
+    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # for policy egreedy, probability
+    softmax_beta: float = Field(default=1.0, gt=0.0, le=100.0)  # for policy softmax (1 / temperature), 1/reward units
     avoid_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_AVOID_ACTIONS, min_length=1, max_length=16)  # Q avoid
     search_actions: tuple[ActionSpec, ...] = Field(
         default=DEFAULT_SEARCH_ACTIONS, min_length=1, max_length=16

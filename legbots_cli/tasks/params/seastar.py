@@ -20,14 +20,16 @@ class SeastarWalkParams(TaskParams):
     silent)."""
 
     motion: Motion = "forward"  # the commanded motion (forward, backward, shift, rotate, ...)
-    magnitude: float = Field(default=1.0, gt=0.0, le=1.0)  # scales the motion's unit command
-    n_cycles: int = Field(default=5, ge=1, le=200)  # gait cycles walked (geometry.yaml gait.period_s each)
+    magnitude: float = Field(default=1.0, gt=0.0, le=1.0)  # scales the motion's unit command, fraction of full command
+    n_cycles: int = Field(default=5, ge=1, le=200)  # walk length (geometry.yaml gait.period_s each), gait cycles
     settle_s: float = Field(default=0.5, ge=0.0, le=10.0)  # standing time before walking, s
     jitter_xy_m: float = Field(default=0.01, ge=0.0, le=0.5)  # uniform +- start position jitter, m
     jitter_yaw_rad: float = Field(default=0.2, ge=0.0, le=math.pi)  # uniform +- start heading jitter, rad
-    jitter_phase: float = Field(default=0.0, ge=0.0, le=1.0)  # uniform [0, x) start phase of the gait cycle
+    jitter_phase: float = Field(default=0.0, ge=0.0, le=1.0)  # uniform [0, x) start phase of the gait cycle, fraction
+    #   of a gait cycle
     dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.01)  # physics time step, s
-    solver_iterations: int = Field(default=50, ge=1, le=500)  # PyBullet constraint-solver iterations per step
+    solver_iterations: int = Field(default=50, ge=1, le=500)  # PyBullet constraint-solver iterations per step, solver
+    #   iterations
 
 
 class ActionSpec(BaseModel):
@@ -56,40 +58,47 @@ class SeastarNavParams(TaskParams):
     # hybrid: stop > OA-FQL > TS-FQL > wander through Carreras nodes; competitive: the highest active one drives;
     # monolithic: stop > one FQL over all five inputs (3 IR + 2 light; the union of both action sets, reward (8) + (9))
     coordinator: Literal["hybrid", "competitive", "monolithic"] = "hybrid"
-    k: int = Field(default=1, ge=1, le=20)  # Carreras node exponent (hybrid only)
+    k: int = Field(default=1, ge=1, le=20)  # Carreras node exponent (hybrid only), dimensionless
     learn: bool = True  # FQL updates on (off: the q-tables stay at q_init)
-    n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over
+    n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over, episodes
     timeout_s: float = Field(default=120.0, gt=0.0, le=36_000.0)  # an episode ends unfinished after this, s
     iteration_s: float = Field(default=1.2, gt=0.0, le=10.0)  # one FQL iteration: one command held (1 gait cycle), s
-    samples_per_iteration: int = Field(default=4, ge=1, le=100)  # sensor reads while the command runs
-    alpha: float = Field(default=0.2, gt=0.0, le=1.0)  # FQL learning rate
-    gamma: float = Field(default=0.9, ge=0.0, lt=1.0)  # discount
-    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # per-rule exploration probability
-    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial q-value of every rule and action
-    trace_lambda: float = Field(default=0.0, ge=0.0, le=1.0)  # eligibility traces (Jouffe 1998); 0 = off
+    samples_per_iteration: int = Field(default=4, ge=1, le=100)  # sensor reads while the command runs, samples
+    alpha: float = Field(default=0.2, gt=0.0, le=1.0)  # FQL learning rate, dimensionless
+    gamma: float = Field(default=0.9, ge=0.0, lt=1.0)  # discount, dimensionless
+    epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # per-rule exploration probability, probability
+    q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial q-value of every rule and action, reward units
+    trace_lambda: float = Field(default=0.0, ge=0.0, le=1.0)  # eligibility traces (Jouffe 1998); 0 = off, dimensionless
     d_k: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (8) threshold, IR counts
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
     arrive_radius_m: float = Field(default=0.3, gt=0.0, le=1.0)  # stop: the body centre within this of the lamp
-    # (the floor cue of behaviors.seastar.on_target_mat; issue 20), m
+    #   (the floor cue of behaviors.seastar.on_target_mat; issue 20), m
     credit: Literal["share", "full"] = "share"  # share: a behaviour learns at alpha x its share of the executed
-    # command (ours); full: at alpha whenever its share is > 0 (Jouffe's FQL step unchanged)
-    ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m)
-    ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
-    light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)
+    #   command (ours); full: at alpha whenever its share is > 0 (Jouffe's FQL step unchanged)
+    ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m), IR
+    #   counts
+    ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch),
+    #   IR counts
+    light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd), light
+    #   counts
     light_full: float = Field(
         default=200.0, ge=0.0, le=1024.0
-    )  # TS activation 1 at this light reading (ambient + 25 sd)
-    stall_iterations: int = Field(default=4, ge=0, le=100)  # stall window, FQL iterations (0: no stall rule)
+    )  # TS activation 1 at this light reading (ambient + 25 sd), light counts
+    stall_iterations: int = Field(default=4, ge=0, le=100)  # stall window (0: no stall rule), FQL iterations
     stall_min_m: float = Field(
         default=0.04, ge=0.0, le=1.0
     )  # less body displacement than this over the window = stuck, m
-    escape_iterations: int = Field(default=3, ge=1, le=20)  # a stuck robot backs off and turns this many iterations
-    escape_forward: float = Field(default=-1.0, ge=-1.0, le=1.0)  # escape command: full speed backward
-    escape_turn: float = Field(default=1.0, ge=0.0, le=1.0)  # ... turning away from the brighter IR side
-    wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)  # wander's forward command
-    wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)  # wander's random turn bound
+    escape_iterations: int = Field(
+        default=3, ge=1, le=20
+    )  # a stuck robot backs off and turns this long, FQL iterations
+    escape_forward: float = Field(default=-1.0, ge=-1.0, le=1.0)  # escape command: full speed backward, fraction of
+    #   top speed
+    escape_turn: float = Field(default=1.0, ge=0.0, le=1.0)  # ... turning away from the brighter IR side, fraction of
+    #   top turn rate
+    wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)  # wander's forward command, fraction of top speed
+    wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)  # wander's random turn bound, fraction of top turn rate
     wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)  # wander redraws its turn this often, s
     pose_jitter_xy_m: float = Field(default=0.02, ge=0.0, le=0.5)  # hand placement at home, std, m
     pose_jitter_yaw_rad: float = Field(default=0.05, ge=0.0, le=1.0)  # std, rad
