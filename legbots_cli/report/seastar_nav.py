@@ -173,7 +173,9 @@ def trajectories(
 
 def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[str, Any], out: Path) -> list[str]:
     """Median final q-table over robots per condition, for OA-FQL (27 rules) and TS-FQL (9 rules), with the greedy
-    conclusion of each rule marked."""
+    conclusion of each rule marked. Readable at print size: row labels 8 pt under an axis title naming the inputs,
+    one colour scale for all panels of a behaviour, symmetric about 0 at the largest |q| shown (so no cell
+    saturates), its limit stated on the colour bar."""
     names = []
     specs = [
         ("avoid", oa_partitions(), [a["name"] for a in p.get("oa_actions", [])]),
@@ -182,6 +184,7 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
     groups = (
         [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
     )
+    label_pt, row_in = 8.0, 0.2  # row label size, pt, and row pitch, inches (8 pt text is 0.11 in tall)
     for beh, parts, actions in specs:
         tables = []
         for lab, g in groups:
@@ -195,27 +198,40 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
         if not tables:
             continue
         labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), 0.5, 0.5).rule_labels()
-        lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)
+        lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)  # the largest |q|: nothing saturates
+        n_rows = len(labels)
         fig, axes = plt.subplots(
-            1, len(tables), figsize=(0.55 * len(actions) * len(tables) + 2.6, 0.22 * len(labels) + 1.6), squeeze=False
+            1,
+            len(tables),
+            figsize=(0.6 * len(actions) * len(tables) + 3.6, row_in * n_rows + 2.4),
+            squeeze=False,
+            layout="constrained",
         )
-        for ax, (lab, q, n) in zip(axes[0], tables, strict=True):
+        im = None
+        for k, (ax, (lab, q, n)) in enumerate(zip(axes[0], tables, strict=True)):
             im = ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
-            fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02, label="q")
             best = np.argmax(q, axis=1)
             for i, j in enumerate(best):
                 if np.ptp(q[i]) > 0.0:  # a rule whose q's never moved has no learned conclusion
-                    ax.text(j, i, "*", ha="center", va="center", fontsize=8)
-            ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=45, ha="right", fontsize=6)
-            ax.set_yticks(range(q.shape[0]), labels[: q.shape[0]], fontsize=5 if len(labels) > 12 else 7)
-            ax.set_title(f"{lab} (median of {n})", fontsize=8)
+                    ax.text(j, i, "*", ha="center", va="center", fontsize=label_pt)
+            ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=45, ha="right", fontsize=label_pt)
+            ax.set_xlabel("action", fontsize=label_pt + 1)
+            if k == 0:
+                ax.set_yticks(range(q.shape[0]), labels[: q.shape[0]], fontsize=label_pt)
+                ax.set_ylabel(f"rule: fuzzy set of {' / '.join(pt.name for pt in parts)}", fontsize=label_pt + 1)
+            else:  # the same rules on every panel: labelled once
+                ax.set_yticks(range(q.shape[0]), [""] * q.shape[0])
+            ax.set_title(f"{lab} (median of {n})", fontsize=label_pt + 1)
+        if im is not None:
+            bar = fig.colorbar(im, ax=list(axes[0]), shrink=0.8, pad=0.02)
+            bar.set_label(f"q (scale symmetric about 0 at the largest |q| = {lim:.3g})", fontsize=label_pt)
+            bar.ax.tick_params(labelsize=label_pt)
         fig.suptitle(
             f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table "
             "(q; * = greedy conclusion of a rule that learned)",
-            fontsize=9,
+            fontsize=label_pt + 2,
         )
         name = f"rules_{beh}.png"
-        fig.tight_layout()
         save_png(fig, out / name)
         names.append(name)
     return names
