@@ -14,6 +14,7 @@ from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import Experiment
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput
 from legbots_cli.registry import load_task
+from legbots_cli.render.marks import Target
 from legbots_cli.sim.camera import Camera
 
 CameraMode = Literal["top", "follow"]
@@ -61,12 +62,59 @@ def load_unit(run_dir: Path, unit_id: str | None = None) -> tuple[str, Unit]:
 
 
 def replay(run_dir: Path, task_name: str, unit: Unit, on_step: StepHook | None) -> UnitOutput:
-    """Run the unit's task again exactly as the run did (same seed, same cache folder), calling on_step."""
+    """Run the unit's task again exactly as the run did (same seed, same cache folder), calling on_step; a
+    Recorder is shown the unit's target first and given the episode's outcome at the end (its last frame)."""
     task = load_task(task_name)
+    if isinstance(on_step, Recorder) and on_step.target is None:
+        on_step.target = target_of(task_name, unit.params)
     ctx = UnitContext(
         rng=np.random.default_rng(unit.seed), cache_dir=str(run_dir.parents[1] / "cache"), on_step=on_step
     )
-    return task.run(unit, ctx)
+    out = task.run(unit, ctx)
+    if isinstance(on_step, Recorder):
+        on_step.finish(outcome_text(out, on_step.episode))
+    return out
+
+
+TARGET_NAMES: dict[str, str] = {"seastar_nav": "light"}  # task -> what its arena's candle is to it (else "candle")
+
+
+def target_of(task_name: str, params: Any) -> Target | None:
+    """The unit's target to label: its arena's candle (the sea-star's light; "light start" when the light moves),
+    None without an arena or a light."""
+    name = getattr(params, "arena", None)
+    if not isinstance(name, str) or getattr(params, "light", "static") == "none":
+        return None
+    from legbots_cli.config.arena import load_arena
+
+    c = load_arena(name).candle
+    label = TARGET_NAMES.get(task_name, "candle")
+    if getattr(params, "light", "static") == "moving":
+        label += " start"
+    return Target(c.x_m, c.y_m, c.height_m, label)
+
+
+def outcome_text(out: UnitOutput, episode: int) -> str:
+    """How the episode ended, from the unit's `episodes` table: 'reached' (with how, when the task says, e.g.
+    goal_line) or the task's own finish ('timeout', 'stalled', 'fallen', ...), and when; 'episode over' for a task
+    whose episodes have no outcome (a gait walk)."""
+    eps = out.tables.get("episodes")
+    if eps is None or not len(eps):
+        return "episode over"
+    key = next((c for c in ("trial", "episode") if c in eps.columns), None)
+    rows = eps[eps[key] == episode] if key else eps.iloc[episode - 1 : episode]
+    if not len(rows) or "success" not in rows.columns:
+        return "episode over"
+    row = rows.iloc[0]
+    how = str(row["finish"]) if "finish" in rows.columns and str(row["finish"]) else ""
+    t = next((float(row[c]) for c in ("time_to_target_s", "time_s") if c in rows.columns), math.nan)
+    if bool(row["success"]):
+        word = "reached" + (
+            f" ({how.replace('_', ' ')})" if how and how not in ("reached", "candle", "light", "target") else ""
+        )
+        return word + (f" at {t:.1f} s" if math.isfinite(t) else "")
+    end = float(row["duration_s"]) if "duration_s" in rows.columns else math.nan
+    return (how or "timeout").replace("_", " ") + (f" at {end:.1f} s" if math.isfinite(end) else "")
 
 
 def differs_from_stored(run_dir: Path, unit: Unit, out: UnitOutput) -> list[str]:
@@ -99,11 +147,15 @@ class Recorder:
     title: str = ""
     span_m: float = HEXAPOD_SPAN_M  # the floor square a top view without arena shows, m
     render: bool = True
+    target: Target | None = None  # labelled on every frame (replay sets it from the unit's arena)
+    hold_s: float = 1.5  # the last frame, naming the outcome, is shown this long, s
     frames: list[np.ndarray] = field(default_factory=list)
+    labels: list[str] = field(default_factory=list)  # the band's label of each frame
     poses: list[dict[str, Any]] = field(default_factory=list)
     episodes_seen: set[int] = field(default_factory=set)
     _next_t: float = 0.0
     _top: Camera | None = None
+    _last: tuple[np.ndarray, Camera, float] | None = None  # the last camera image (legs drawn), its camera, time
 
     def _band(self) -> int:
         from legbots_cli.render.overlay import band_height
@@ -144,11 +196,35 @@ class Recorder:
 
         cam = self._camera(info)
         frame = draw_legs(cam.frame(world), world, cam)
+        self._last = (frame, cam, t)
         label = " · ".join(x for x in (f"t = {t:6.2f} s", str(info.get("label", ""))) if x)
-        shown = with_band(frame, self.title, label, self.height - frame.shape[0])
+        shown = with_band(self._marked(frame, cam), self.title, label, self.height - frame.shape[0])
         while self._next_t <= t + 1e-9:  # control steps longer than 1/fps: hold the frame (playback stays real time)
             self.frames.append(shown)
+            self.labels.append(label)
             self._next_t += 1.0 / self.fps
+
+    def _marked(self, frame: np.ndarray, cam: Camera) -> np.ndarray:
+        """The camera image with the path so far and the labelled target drawn on it."""
+        from legbots_cli.render.marks import draw_target, draw_trail
+
+        marked = draw_trail(frame, cam, [(float(q["x_m"]), float(q["y_m"])) for q in self.poses])
+        return draw_target(marked, cam, self.target) if self.target is not None else marked
+
+    def finish(self, outcome: str) -> None:
+        """Append the closing frame: the last image with the whole path, its band naming the outcome ('reached at
+        24.3 s', 'timeout at 120.0 s'), held for `hold_s` (nothing when no frame was rendered)."""
+        if self._last is None or not self.render:
+            return
+        from legbots_cli.render.overlay import with_band
+
+        frame, cam, t = self._last
+        t = float(self.poses[-1]["t_s"]) if self.poses else t  # the episode's last step (frames come every 1/fps)
+        label = f"t = {t:6.2f} s · outcome: {outcome}"
+        shown = with_band(self._marked(frame, cam), self.title, label, self.height - frame.shape[0])
+        for _ in range(max(1, round(self.hold_s * self.fps))):
+            self.frames.append(shown)
+            self.labels.append(label)
 
 
 def arena_size(params: Any) -> tuple[float, float] | None:

@@ -90,7 +90,7 @@ def test_render_writes_gif_and_mp4_headless(runs: dict[str, Path], tmp_path: Pat
     assert r.code == 0, r.err
     assert r.out.strip().splitlines()[-1] == str(gif)
     img = Image.open(gif)
-    assert img.size == (160, 120) and img.n_frames == 11  # 2 s walk at 5 frames per simulated second
+    assert img.size == (160, 120) and img.n_frames == 11 + 1  # 2 s walk at 5 fps, then the outcome frame (held)
     assert f"{img.n_frames} frames in the file" in r.err  # the printed count is the file's
     mp4 = tmp_path / "nxt.mp4"
     r = cli(
