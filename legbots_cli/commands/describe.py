@@ -13,10 +13,10 @@ import typer
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 from rich import box
-from rich.table import Table
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.commands.tables import Col, fitted
 from legbots_cli.config.experiment import Experiment, load_experiment
 from legbots_cli.registry import load_params, tasks
 
@@ -98,13 +98,11 @@ def describe(
     about = description_of(paper.path)
     if about:
         out.print(_wrapped(f"description: {about}", "", "  "), markup=False, highlight=False)
-    grid = Table(title="grid (its cartesian product is the set of conditions)", box=box.SIMPLE_HEAD)
-    for col in ("knob", "paper values", "quick values"):
-        grid.add_column(col, overflow="fold")
-    for k in sorted(set(paper.grid) | set(quick.grid), key=lambda k: (k not in paper.grid, k)):
-        grid.add_row(k, _show(paper.grid.get(k, "-")), _show(quick.grid.get(k, "-")))
-    if paper.grid or quick.grid:
-        out.print(grid)
+    knobs = sorted(set(paper.grid) | set(quick.grid), key=lambda k: (k not in paper.grid, k))
+    rows = [[k, _show(paper.grid.get(k, "-")), _show(quick.grid.get(k, "-"))] for k in knobs]
+    if rows:
+        out.print("grid (its cartesian product is the set of conditions)")
+        out.print(fitted(GRID_COLUMNS, rows, min(WIDTH, out.width), box=box.SIMPLE_HEAD)[0])
     out.print(
         _wrapped(
             f"parameters of task {paper.task} (--set NAME=VALUE): value in the paper profile and unit, the quick "
@@ -186,6 +184,7 @@ def description_of(path: str) -> str:
 
 
 WIDTH: int = 80  # describe fits an 80-column terminal
+GRID_COLUMNS: tuple[Col, ...] = (Col("knob", wrap=False), Col("paper values"), Col("quick values"))
 SUFFIX_UNITS: tuple[tuple[str, str], ...] = (
     ("_m_s", "m/s"),
     ("_rad_s", "rad/s"),
@@ -223,4 +222,7 @@ def unit_of(name: str, description: str) -> str:
 
 
 def _wrapped(text: str, first: str, rest: str) -> str:
-    return "\n".join(textwrap.wrap(text, WIDTH, initial_indent=first, subsequent_indent=rest)) or first
+    lines = textwrap.wrap(
+        text, WIDTH, initial_indent=first, subsequent_indent=rest, break_on_hyphens=False, break_long_words=False
+    )
+    return "\n".join(lines) or first
