@@ -147,7 +147,14 @@ def _print_parameter(paper: Experiment, quick: Experiment, name: str, field: Fie
 
 
 def _items(value: Any) -> list[str]:
-    """The entries of a list of models (an action set), one line each: 'name: key value, key value'."""
+    """The entries of a list of models (an action set), one line each: 'name: key value, key value'; the fields
+    of one model (e.g. reward_scales), one line each: 'key = value unit'."""
+    if isinstance(value, BaseModel):
+        fields = type(value).model_fields
+        return [
+            f"{k} = {_show(v)} {unit_text(unit_of(k, fields[k].description or ''))}".rstrip()
+            for k, v in value.model_dump(mode="json").items()
+        ]
     if not (isinstance(value, (list, tuple)) and value and all(isinstance(v, BaseModel) for v in value)):
         return []
     lines = []
