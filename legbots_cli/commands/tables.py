@@ -1,5 +1,4 @@
-"""Rich tables that fit the terminal: cells wrap between whole words, code-like cells never wrap, and the least
-needed columns are left out (and named) when the terminal is too narrow for the rest."""
+"""Rich tables that fit the terminal: lines break between whole words, the least needed columns left out and named."""
 
 from __future__ import annotations
 

@@ -1,5 +1,4 @@
-"""An environment's keyword arguments checked: an unknown keyword is a TypeError with the nearest valid one, a bad
-value a ValueError naming the field (not a raw pydantic ValidationError), and the TimeLimit of its own timeout."""
+"""An env's keywords checked (unknown: TypeError with did-you-mean; bad value: ValueError) and its own TimeLimit."""
 
 from __future__ import annotations
 
