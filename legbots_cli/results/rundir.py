@@ -18,7 +18,7 @@ import yaml
 from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.contracts import Unit, UnitOutput
-from legbots_cli.results.atomic import write_bytes, write_json, write_parquet, write_text
+from legbots_cli.results.atomic import fsync_dir, replace_dir, write_bytes, write_json, write_parquet, write_text
 from legbots_cli.results.manifest import load_manifest, read_table
 
 UNIT_DONE = "unit.json"  # written last inside a unit folder; its presence means the unit is complete
@@ -119,7 +119,8 @@ class RunDir:
         rd.units_dir.mkdir()
         write_text(path / "config.yaml", yaml.dump(resolved, Dumper=_NoAliasDumper, sort_keys=False))
         write_text(path / "experiment.yaml", source_text)
-        rd.write_manifest(manifest)
+        rd.write_manifest(manifest)  # fsyncs the run folder (its files and units/)
+        fsync_dir(path.parent)  # ... and the run folder's own name
         return rd
 
     def read_manifest(self) -> dict[str, Any]:
@@ -164,7 +165,7 @@ class RunDir:
             write_json(tmp / UNIT_DONE, {**meta, "files": files})
             if final.exists():  # a stale incomplete folder from a killed run
                 shutil.rmtree(final)
-            os.replace(tmp, final)
+            replace_dir(tmp, final)  # every file in it fsync'd; the folder's entries, then its new name
         except BaseException:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
