@@ -196,7 +196,8 @@ def npy_blob(array: np.ndarray) -> bytes:
 class Task(Protocol[P]):
     """What a task module defines: `Params` (a TaskParams subclass), `episodes(params)` and `run(unit, ctx)`.
 
-    Its optional members are the fields of `TaskSpec` with a default (`warm_up`, `cost`, `CONDITION_COLUMNS`)."""
+    Its optional members are the fields of `TaskSpec` with a default (`warm_up`, `cost`, `CONDITION_COLUMNS`,
+    `SECONDS_PER_COST`)."""
 
     Params: type[P]
 
@@ -222,6 +223,7 @@ class TaskSpec(Generic[P]):
     warm_up: Callable[[], None] = _nothing  # optional: run once per worker before units (e.g. load compiled kernels)
     cost: Callable[[P], float] | None = None  # optional: expected cost of a unit for scheduling (default: episodes)
     condition_columns: Mapping[str, str] = field(default_factory=dict)  # optional `CONDITION_COLUMNS`: knob -> column
+    seconds_per_cost: float | None = None  # optional `SECONDS_PER_COST`: s per unit of cost, for the unit timeout
 
     @classmethod
     def from_module(cls, module: types.ModuleType) -> TaskSpec[Any]:
@@ -238,6 +240,7 @@ class TaskSpec(Generic[P]):
             warm_up=optional.get("warm_up", _nothing),
             cost=optional.get("cost"),
             condition_columns=dict(optional.get("CONDITION_COLUMNS", {})),
+            seconds_per_cost=optional.get("SECONDS_PER_COST"),
         )
 
     def unit_cost(self, params: P) -> float:

@@ -119,6 +119,15 @@ def describe(
         out.print(_wrapped(field.description or "(no description)", "      ", "      "), markup=False)
     if quick.replicates != paper.replicates:
         out.print(f"quick profile: replicates {paper.replicates} -> {quick.replicates}")
+    _timeout_line(paper, quick)
+
+
+def _timeout_line(paper: Experiment, quick: Experiment) -> None:
+    """The default unit timeout of each profile (it needs the task's cost estimate: the task module is imported)."""
+    from legbots_cli.execution.timeouts import describe_timeout
+
+    line = describe_timeout(paper.task, list(paper.condition_params), list(quick.condition_params))
+    console.out.print(_wrapped(line, "", "  "), markup=False, highlight=False)
 
 
 WIDTH: int = 80  # describe fits an 80-column terminal

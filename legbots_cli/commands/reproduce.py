@@ -14,7 +14,7 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.commands.report import do_report
-from legbots_cli.commands.run import MAX_MEMORY, RichProgress, do_run, failed_line, terminate_as_interrupt
+from legbots_cli.commands.run import MAX_MEMORY, UNIT_TIMEOUT, RichProgress, do_run, failed_line, terminate_as_interrupt
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
@@ -31,6 +31,7 @@ def _stream_all(
     runner_of: Callable[[], AbstractContextManager[runner.JobRunner]],
     reports: Path,
     built: dict[Path, Path],
+    unit_timeout: float | None = None,
 ) -> list[Path]:
     """Every experiment's units as one stream on one job runner (runner.run_experiments: a warm pool, or a Ray
     cluster); each run's report is built in this process as soon as the run is sealed, while the workers go on with
@@ -63,6 +64,7 @@ def _stream_all(
             profile=profile,  # type: ignore[arg-type]
             progress=RichProgress("reproduce"),
             on_done=done,
+            unit_timeout_s=unit_timeout,
         )
     failed = [o for o in outcomes if o.status != "complete"]
     for o in failed:
@@ -70,6 +72,17 @@ def _stream_all(
     if failed:
         raise typer.Exit(ExitStatus.UNIT_FAILED)
     return [o.path for o in outcomes]
+
+
+def _check_timeout(unit_timeout: float | None, executor: str) -> float | None:
+    """`--unit-timeout` checked before anything runs: seconds >= 0, and not with Ray (a Ray task is Ray's to stop)."""
+    if unit_timeout is None:
+        return None
+    if not unit_timeout >= 0:
+        raise ConfigError(f"must be a number of seconds >= 0, not {unit_timeout:g}", field="--unit-timeout")
+    if executor == "ray" and unit_timeout > 0:
+        raise ConfigError("--unit-timeout needs the pool executor, not ray", field="--unit-timeout")
+    return unit_timeout
 
 
 @guarded
@@ -85,6 +98,7 @@ def reproduce(
     only: list[str] = typer.Option([], "--only", help="Run only these experiments (names)."),
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
     max_memory: float | None = MAX_MEMORY,
+    unit_timeout: float | None = UNIT_TIMEOUT,
     executor: str = typer.Option("pool", "--executor", help="pool (this machine's cores) or ray (a Ray cluster)."),
     ray_address: str | None = typer.Option(
         None, "--ray-address", help="Ray cluster address for --executor ray (e.g. auto: the local `ray start --head`)."
@@ -100,6 +114,7 @@ def reproduce(
         raise ConfigError(f"unknown executor {executor!r}; use pool or ray", field="--executor")
     if executor == "ray" and max_memory is not None:
         raise ConfigError("--max-memory needs the pool executor, not ray", field="--max-memory")
+    timeout = _check_timeout(unit_timeout, executor)
     if max_memory is not None:
         from legbots_cli.execution.memory import check_cap
 
@@ -131,12 +146,14 @@ def reproduce(
         runs = _stream_all(files, out, profile, lambda: RayCluster(ray_address), reports, built)
     elif workers > 1:
         runs = _stream_all(
-            files, out, profile, lambda: WorkerPool(workers, tasks, max_memory_mb=max_memory), reports, built
+            files, out, profile, lambda: WorkerPool(workers, tasks, max_memory_mb=max_memory), reports, built, timeout
         )
     else:
         for f in files:
             console.note(f"== {f.stem} ({profile} profile)")
             runs.append(
-                do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False, None, max_memory)
+                do_run(
+                    str(f), out, profile, None, None, [], workers, "auto", None, None, False, None, max_memory, timeout
+                )
             )
     do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"), built=built)

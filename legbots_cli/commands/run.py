@@ -87,6 +87,15 @@ MAX_MEMORY = typer.Option(
 )
 
 
+UNIT_TIMEOUT = typer.Option(
+    None,
+    "--unit-timeout",
+    metavar="S",
+    help="Seconds a unit in a worker process may run before its worker is killed and the unit retried once "
+    "(default: from each task's cost estimate, see `legbots describe`; 0: no limit).",
+)
+
+
 def terminate_as_interrupt(signum: int, frame: object) -> None:
     """SIGTERM (a scheduler or `kill`) ends a run like Ctrl-C: finished units are kept, the run is resumable."""
     raise KeyboardInterrupt
@@ -106,6 +115,7 @@ def do_run(
     quiet: bool,
     pool: runner.WorkerPool | None = None,
     max_memory: float | None = None,
+    unit_timeout: float | None = None,
 ) -> Path:
     """Run one experiment (on `pool` if given) and print its run directory; exit 3 if a unit failed."""
     label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
@@ -125,6 +135,7 @@ def do_run(
         progress=RichProgress(label, enabled=not quiet),
         pool=pool,
         max_memory_mb=max_memory,
+        unit_timeout_s=unit_timeout,
     )
     if outcome.status != "complete":
         console.error(failed_line(outcome))
@@ -157,6 +168,7 @@ def run(
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
     max_memory: float | None = MAX_MEMORY,
+    unit_timeout: float | None = UNIT_TIMEOUT,
     dry_run: bool = typer.Option(False, "--dry-run", help="Print the units it would run and exit; write nothing."),
     gui: bool = typer.Option(
         False, "--gui", help="Watch the first unit in PyBullet's window (needs a display); writes nothing."
@@ -198,6 +210,7 @@ def run(
         quiet,
         None,
         max_memory,
+        unit_timeout,
     )
 
 

@@ -24,23 +24,21 @@ def run_in_process(
 
 
 def run_in_pool(
-    task: str,
-    units: list[Unit],
-    run_path: str,
-    cache_dir: str | None,
+    jobs: list[Job],
     on_episodes: OnEpisodes,
     workers: int,
-    unit_workers: int = 1,
     pool: WorkerPool | None = None,
     on_note: Callable[[str], None] = lambda msg: None,
 ) -> Iterator[dict[str, Any]]:
-    """Run units over a warm worker pool (the caller's, or one started for these units and closed after); a
-    worker that dies costs a retry of its unit (execution/pool.py), told to `on_note`."""
+    """Run jobs over a warm worker pool (the caller's, or one started for them and closed after); a worker that
+    dies, or is killed past its job's timeout, costs a retry of its unit (execution/pool.py), told to `on_note`."""
     if pool is not None:
-        yield from pool.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers, on_note)
+        for _, rec in pool.run_jobs(jobs, on_episodes, on_note):
+            yield rec
         return
-    with WorkerPool(workers, [task]) as own:
-        yield from own.run_units(task, units, run_path, cache_dir, on_episodes, unit_workers, on_note)
+    with WorkerPool(workers, [j.task for j in jobs]) as own:
+        for _, rec in own.run_jobs(jobs, on_episodes, on_note):
+            yield rec
 
 
 def _ray() -> Any:

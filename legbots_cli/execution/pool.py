@@ -10,7 +10,9 @@ pipe (a unit to run; episode counts, batched; the unit's record).
 A worker that dies (SIGKILL from the OOM killer, a segfault in PyBullet) costs only its unit: the manager sees its
 process end, removes the unit's half-written folder, starts a new worker in its place and runs the unit again, once,
 with the same seed (the same result). If the unit's second worker dies too, the unit is failed with the signal
-named; every other unit goes on. A replacement is forked while the manager has one thread, spawned once it has more
+named; every other unit goes on. A worker whose unit runs past the unit's timeout (a hung PyBullet call, a stopped
+process; execution/timeouts.py) is killed by the manager and handled the same way. A retried unit's episodes count
+once in the progress total. A replacement is forked while the manager has one thread, spawned once it has more
 (a progress bar's), since forking a threaded process can deadlock the child. `close()` and `kill()` join every
 worker before they return, so a finished or interrupted command leaves no process behind in its process group.
 """
@@ -89,8 +91,8 @@ def signal_name(exitcode: int | None) -> str:
 class _PipeProgress:
     """Sums a unit's episode counts and sends them to the manager at most every PROGRESS_EVERY_S (and at the end)."""
 
-    def __init__(self, conn: Connection) -> None:
-        self.conn, self.n, self.last = conn, 0, time.monotonic()
+    def __init__(self, conn: Connection, jid: int) -> None:
+        self.conn, self.jid, self.n, self.last = conn, jid, 0, time.monotonic()
 
     def __call__(self, n: int) -> None:
         self.n += n
@@ -101,7 +103,7 @@ class _PipeProgress:
 
     def flush(self) -> None:
         if self.n:
-            self.conn.send(("eps", self.n))
+            self.conn.send(("eps", self.jid, self.n))
             self.n = 0
 
 
@@ -124,7 +126,7 @@ def _worker_main(conn: Connection, tasks: tuple[str, ...], spawned: bool, max_me
         if msg is None:
             return
         jid, task, unit, run_path, cache_dir, unit_workers = msg
-        prog = _PipeProgress(conn)
+        prog = _PipeProgress(conn, jid)
         t0 = time.perf_counter()
         mem: dict[str, Any] = {"over_cap": False}
         try:
@@ -157,6 +159,8 @@ class _Worker:
     job: int | None = None
     pid: int | None = None
     leaving: bool = False  # it said it leaves (over the memory cap): no more units for it
+    started: float = 0.0  # when it was sent its job (time.monotonic), s
+    timed_out: float | None = None  # the timeout it was killed for, s (None: not killed for one)
 
 
 def unit_cost(task: str, unit: Unit) -> float:
@@ -171,7 +175,8 @@ def longest_first(task: str, units: list[Unit]) -> list[Unit]:
 
 @dataclass(frozen=True)
 class Job:
-    """One unit to run on the pool: its task, run folder, cache folder, processes it may use, and a caller's tag."""
+    """One unit to run on the pool: its task, run folder, cache folder, processes it may use, a caller's tag, and
+    how long it may run before its worker is killed (None: no limit; execution/timeouts.py)."""
 
     task: str
     unit: Unit
@@ -179,6 +184,7 @@ class Job:
     cache_dir: str | None
     unit_workers: int
     tag: Any
+    timeout_s: float | None = None
 
 
 class WorkerPool:
@@ -244,55 +250,36 @@ class WorkerPool:
         w.proc.join(1.0)
         raise RuntimeError(f"a pool worker did not start ({signal_name(w.proc.exitcode)})")
 
-    def run_units(
-        self,
-        task: str,
-        units: list[Unit],
-        run_path: str,
-        cache_dir: str | None,
-        on_episodes: OnEpisodes,
-        unit_workers: int = 1,
-        on_note: OnNote = lambda msg: None,
-    ) -> Iterator[dict[str, Any]]:
-        """Run units longest first (each may use `unit_workers` processes, execution.runner.plan_workers); yield
-        each unit's status record as soon as it finishes."""
-        jobs = [Job(task, u, run_path, cache_dir, unit_workers, None) for u in longest_first(task, units)]
-        for _, rec in self.run_jobs(jobs, on_episodes, on_note):
-            yield rec
-
     def run_jobs(
         self, jobs: list[Job], on_episodes: OnEpisodes, on_note: OnNote = lambda msg: None
     ) -> Iterator[tuple[Any, dict[str, Any]]]:
         """Queue every job in the given order (units of several runs may be mixed; `runner.run_experiments`);
-        yield (job.tag, status record) as each finishes. A job whose worker died is run again once, first in the
-        queue; `on_note` hears of it. A record of a retried unit carries `worker_deaths` (the signals)."""
+        yield (job.tag, status record) as each finishes. A job whose worker died, or ran past the job's
+        `timeout_s` and was killed for it, is run again once, first in the queue; `on_note` hears of it. A record
+        of a retried unit carries `worker_deaths` (the signals, or the timeout)."""
         if self._closed:
             raise RuntimeError("the worker pool is closed")
         queue: deque[int] = deque(range(len(jobs)))
         deaths: dict[int, list[str]] = {}
+        counts = _Episodes(on_episodes)
         try:
             while queue or any(w.job is not None for w in self._live):
-                for w in self._live:
-                    if w.job is None and queue and not w.leaving:
-                        w.job = queue.popleft()
-                        j = jobs[w.job]
-                        try:
-                            w.conn.send((w.job, j.task, j.unit, j.run_path, j.cache_dir, j.unit_workers))
-                        except OSError:  # it died meanwhile: its death, below, gives the job back
-                            pass
+                self._hand_out(jobs, queue)
                 wait_any([w.conn for w in self._live] + [w.proc.sentinel for w in self._live], POLL_S)
+                self._kill_overdue(jobs)
                 finished: list[tuple[int, dict[str, Any]]] = []
                 for w in list(self._live):
-                    finished += self._read(w, on_episodes)
+                    finished += self._read(w, counts)
                     if w.proc.is_alive():
                         continue
-                    finished += self._read(w, on_episodes)  # a record sent just before it ended counts
-                    pid, how = w.pid, signal_name(w.proc.exitcode)
+                    finished += self._read(w, counts)  # a record sent just before it ended counts
+                    pid, how = w.pid, _ended(w)
                     lost = self._bury(w)
                     if lost is None:
                         continue
                     j = jobs[lost]
                     _remove_partial(j, pid)
+                    counts.restart(lost)
                     deaths.setdefault(lost, []).append(how)
                     if len(deaths[lost]) < ATTEMPTS:
                         queue.appendleft(lost)
@@ -310,14 +297,38 @@ class WorkerPool:
             self.kill()
             raise
 
-    def _read(self, w: _Worker, on_episodes: OnEpisodes) -> list[tuple[int, dict[str, Any]]]:
-        """Every message waiting on a worker's pipe: episode counts go to `on_episodes`; its finished record."""
+    def _hand_out(self, jobs: list[Job], queue: deque[int]) -> None:
+        """Give each idle worker the next job of the queue (its clock starts now)."""
+        for w in self._live:
+            if w.job is None and queue and not w.leaving:
+                w.job = queue.popleft()
+                w.started, w.timed_out = time.monotonic(), None
+                j = jobs[w.job]
+                try:
+                    w.conn.send((w.job, j.task, j.unit, j.run_path, j.cache_dir, j.unit_workers))
+                except OSError:  # it died meanwhile: its death, below, gives the job back
+                    pass
+
+    def _kill_overdue(self, jobs: list[Job]) -> None:
+        """SIGKILL every worker whose job ran past its timeout (a hung PyBullet call, a stopped process): its death
+        is then handled as any other (retried once, then failed alone)."""
+        now = time.monotonic()
+        for w in self._live:
+            if w.job is None or w.timed_out is not None:
+                continue
+            limit = jobs[w.job].timeout_s
+            if limit is not None and now - w.started > limit:
+                w.timed_out = limit
+                _kill_worker(w.proc.pid)
+
+    def _read(self, w: _Worker, counts: _Episodes) -> list[tuple[int, dict[str, Any]]]:
+        """Every message waiting on a worker's pipe: episode counts go to `counts`; its finished record."""
         out: list[tuple[int, dict[str, Any]]] = []
         try:
             while w.conn.poll():
                 msg = w.conn.recv()
                 if msg[0] == "eps":
-                    on_episodes(msg[1])
+                    counts.add(msg[1], msg[2])
                 elif msg[0] == "done":
                     out.append((msg[1], msg[2]))
                     w.leaving = bool(msg[3])
@@ -371,6 +382,43 @@ class WorkerPool:
             _close(w.conn)
 
 
+class _Episodes:
+    """Passes a pool's episode counts on to the progress hook, each job's at most once: a retried unit's episodes
+    count only beyond what its killed attempt already counted (same seed, same episodes), so the bar never passes
+    the run's total."""
+
+    def __init__(self, on_episodes: OnEpisodes) -> None:
+        self.on_episodes = on_episodes
+        self.counted: dict[int, int] = {}  # per job: episodes passed on
+        self.attempt: dict[int, int] = {}  # per job: episodes its current attempt reported
+
+    def add(self, jid: int, n: int) -> None:
+        self.attempt[jid] = self.attempt.get(jid, 0) + n
+        new = self.attempt[jid] - self.counted.get(jid, 0)
+        if new > 0:
+            self.counted[jid] = self.attempt[jid]
+            self.on_episodes(new)
+
+    def restart(self, jid: int) -> None:
+        """The job runs again from its start."""
+        self.attempt[jid] = 0
+
+
+def _ended(w: _Worker) -> str:
+    """How a dead worker ended: `timeout 30 s` if the manager killed it for its job's timeout, else the signal."""
+    return f"timeout {w.timed_out:g} s" if w.timed_out is not None else signal_name(w.proc.exitcode)
+
+
+def _kill_worker(pid: int | None) -> None:
+    """SIGKILL a worker (a stopped one too); the helpers its unit started die with it (they ask the kernel to:
+    tasks/gait_learning.py)."""
+    if pid is not None:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
 def _close(conn: Connection) -> None:
     _MANAGER_ENDS.discard(conn)
     conn.close()
@@ -385,12 +433,14 @@ def _remove_partial(job: Job, pid: int | None) -> None:
 def _died_record(unit: Unit, deaths: list[str], cap_mb: float | None) -> dict[str, Any]:
     """The failed record of a unit whose every worker died."""
     capped = f" (under --max-memory {cap_mb:g} MB: a C extension may abort on an allocation refused)" if cap_mb else ""
+    slow = any(d.startswith("timeout") for d in deaths)
+    longer = "; to give it longer: --unit-timeout S (0: no limit)" if slow else ""
     return {
         "unit_id": unit.unit_id,
         "index": unit.index,
         "status": "failed",
-        "error": f"its worker died twice ({' then '.join(deaths)}){capped}; retried once with the same seed",
-        "kind": "worker died",
+        "error": f"its worker died twice ({' then '.join(deaths)}){capped}; retried once with the same seed{longer}",
+        "kind": "timeout" if slow else "worker died",
         "worker_deaths": list(deaths),
         "wall_s": None,
     }

@@ -19,6 +19,7 @@ from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_
 from legbots_cli.execution.faults import RunFailed, is_output_error, output_error, output_message, reserve_bytes
 from legbots_cli.execution.memory import check_cap
 from legbots_cli.execution.pool import Job, WorkerPool, longest_first
+from legbots_cli.execution.timeouts import unit_timeout_s
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.registry import load_task
 from legbots_cli.results.lock import RunLock
@@ -80,6 +81,7 @@ class Execution:
     ray_address: str | None = None
     pool: WorkerPool | None = None
     max_memory_mb: float | None = None
+    unit_timeout_s: float | None = None  # --unit-timeout: None for each task's default, 0 for none (timeouts.py)
 
 
 def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[str, Any]) -> dict:
@@ -130,6 +132,7 @@ def run_experiment(
     progress: Progress | None = None,
     pool: WorkerPool | None = None,
     max_memory_mb: float | None = None,
+    unit_timeout_s: float | None = None,
 ) -> RunOutcome:
     """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
 
@@ -144,9 +147,14 @@ def run_experiment(
 
     A full disk or an output folder that cannot be written stops the run: its workers are stopped, temp folders
     removed, the manifest marked failed (resumable) and RunFailed raised with one line naming the folder (and the
-    space the rest of the run needs)."""
+    space the rest of the run needs).
+
+    `unit_timeout_s`: how long a unit in a worker process may run before its worker is killed and the unit retried
+    once (execution/timeouts.py; None: each task's default, 0: none); given, it runs the units in worker processes
+    even with one worker."""
     progress = progress or Progress()
     inv = Invocation(path, profile, tuple(overrides or ()), seed, replicates)
+    executor = _timeout_executor(unit_timeout_s, executor)
     if max_memory_mb is not None:
         try:
             check_cap(max_memory_mb)
@@ -166,8 +174,38 @@ def run_experiment(
             exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
             check_writable(out)
             rd = None
-        exe = Execution(workers, executor, ray_address, pool, max_memory_mb)
+        exe = Execution(workers, executor, ray_address, pool, max_memory_mb, unit_timeout_s)
         return _run(exp, rd, inv, exe, out, resume, progress, held)
+
+
+def _timeout_executor(unit_timeout_s: float | None, executor: Executor) -> Executor:
+    """The executor a given `--unit-timeout` needs: worker processes (the pool), which the manager can kill."""
+    if unit_timeout_s is None or unit_timeout_s == 0:
+        return executor
+    if not unit_timeout_s > 0:  # negative or NaN
+        raise ConfigError(f"must be a number of seconds >= 0, not {unit_timeout_s:g}", field="--unit-timeout")
+    if executor in ("process", "ray"):
+        raise ConfigError(
+            f"--unit-timeout needs the pool executor (units in worker processes), not {executor}",
+            field="--unit-timeout",
+        )
+    return "pool"
+
+
+def _jobs(a: _Active, tag: Any, unit_workers: int, timeout_s: float | None) -> list[Job]:
+    """A run's units still to do as pool jobs, longest first, each with its timeout (execution/timeouts.py)."""
+    return [
+        Job(
+            a.exp.task,
+            u,
+            str(a.rd.path),
+            a.cache_dir,
+            unit_workers,
+            tag,
+            unit_timeout_s(a.exp.task, u.params, timeout_s),
+        )
+        for u in longest_first(a.exp.task, a.todo)
+    ]
 
 
 @dataclass
@@ -345,7 +383,7 @@ def _run(
     progress.start(len(a.units), sum(a.eps.values()), len(done), sum(a.eps[u.unit_id] for u in done))
     status = "complete"
     try:
-        stream = _stream(a, progress, exe.ray_address, pool)
+        stream = _stream(a, progress, exe, pool)
         for rec in stream:
             if rec.get("kind") == "output":  # a full disk or an unwritable folder: stop here
                 raise output_error(rec)
@@ -388,13 +426,15 @@ def run_experiments(
     profile: Literal["paper", "quick"] = "paper",
     progress: Progress | None = None,
     on_done: Callable[[RunOutcome], None] = lambda outcome: None,
+    unit_timeout_s: float | None = None,
 ) -> list[RunOutcome]:
     """Run several experiments as one stream of units on a warm pool (`legbots reproduce`): every experiment's
     run directory is created first, then all their units are queued, experiment after experiment (each one's
     longest first), so a core that finishes an experiment's last unit starts the next experiment's units instead
     of waiting for the slowest. Each run is sealed (tables merged in unit order, manifest) as soon as its own last
     unit is in, and `on_done` is called with its outcome: every run directory is exactly what `run_experiment`
-    writes. A unit runs single-process here (`UnitContext.workers` = 1): the pool keeps the cores busy.
+    writes. A unit runs single-process here (`UnitContext.workers` = 1): the pool keeps the cores busy. A unit past
+    its timeout (`unit_timeout_s`, as `run_experiment`'s) has its worker killed and is retried once.
 
     Ctrl-C / SIGTERM: the workers are stopped and every run not yet sealed is marked interrupted (resumable with
     `legbots run --resume`), then KeyboardInterrupt is raised; any other error marks them failed and is raised."""
@@ -416,11 +456,7 @@ def run_experiments(
                 if not a.todo:
                     outcomes[i] = _end(a, "complete")
                     on_done(outcomes[i])
-            jobs = [
-                Job(a.exp.task, u, str(a.rd.path), a.cache_dir, 1, i)
-                for i, a in enumerate(actives)
-                for u in longest_first(a.exp.task, a.todo)
-            ]
+            jobs = [j for i, a in enumerate(actives) for j in _jobs(a, i, 1, unit_timeout_s)]
             for i, rec in pool.run_jobs(jobs, progress.episodes, progress.note):
                 a, where = actives[i], i
                 if rec.get("kind") == "output":  # a full disk or an unwritable folder: stop every run here
@@ -471,19 +507,18 @@ def plan_workers(workers: int, n_units: int, executor: Executor = "auto") -> Wor
     return WorkerPlan("pool", pool, max(1, workers // pool))
 
 
-def _stream(a: _Active, progress: Progress, ray_address: str | None, pool: WorkerPool | None) -> Iterator[dict]:
+def _stream(a: _Active, progress: Progress, exe: Execution, pool: WorkerPool | None) -> Iterator[dict]:
     """The records of a run's units still to do, from the executor its plan chose (in-process, pool or Ray)."""
     task, todo, run_path, cache_dir, plan, eps = a.exp.task, a.todo, str(a.rd.path), a.cache_dir, a.plan, a.eps
     if plan.executor == "ray":
-        for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
+        for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, exe.ray_address):
             progress.episodes(eps[rec["unit_id"]])
             yield rec
     elif plan.executor == "process":
         yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes, plan.unit_workers)
     else:
-        yield from run_in_pool(
-            task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers, pool, progress.note
-        )
+        jobs = _jobs(a, None, plan.unit_workers, exe.unit_timeout_s)
+        yield from run_in_pool(jobs, progress.episodes, plan.pool_size, pool, progress.note)
 
 
 def resolve_resume(arg: Path, out: Path) -> Path:

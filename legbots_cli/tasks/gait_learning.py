@@ -28,6 +28,8 @@ from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 
 # grid knob -> its column (`reward` is a number; the task writes `fault` itself as none / leg2_limp)
 CONDITION_COLUMNS: dict[str, str] = {"reward": "reward_kind", "faults": "fault"}
+SECONDS_PER_COST: float = 0.005  # s per unit of cost, an upper bound: execution/timeouts.py
+# measured: a pair: paper 0.0024 s on average (the fill included); quick units are mostly fixed cost, under FLOOR_S
 
 
 def fault_name(faults: list[int] | tuple[int, ...]) -> str:

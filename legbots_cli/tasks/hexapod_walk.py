@@ -16,6 +16,8 @@ from legbots_cli.tasks.params.hexapod import HexapodWalkParams as Params
 from legbots_cli.tasks.params.hexapod import parse_faults
 
 CONDITION_COLUMNS: dict[str, str] = {"faults": "fault"}  # the grid knob `faults` is the vocabulary's `fault` column
+SECONDS_PER_COST: float = 4.0  # s per unit of cost, an upper bound: execution/timeouts.py
+# measured: quick up to 3.6 s, paper 1.1 s on average
 
 
 @dataclass(frozen=True)

@@ -64,6 +64,8 @@ from legbots_cli.tasks.params.nxt import QNavigationParams as Params
 
 STALL_YAW_RAD: float = 0.3  # a robot turning more than this over stall_s is not stuck (it pivots free), rad
 LEARNED_LAYER: dict[str, str] = {"avoid": "avoid", "search": "seek"}  # learn mode -> subsumption layer it replaces
+SECONDS_PER_COST: float = 3.0  # s per unit of cost, an upper bound: execution/timeouts.py
+# measured: a trial: quick up to 2.8 s, paper 1.0 s on average
 
 
 def episodes(params: Params) -> int:

@@ -43,6 +43,8 @@ from legbots_cli.tasks.params.nxt import ReachTargetParams as Params
 
 BEHAVIORS: tuple[str, ...] = ("avoid", "stop", "seek", "wander")
 CLEARANCE_CAP_M: float = 0.5  # clearances beyond this are not resolved (reported as this value), m
+SECONDS_PER_COST: float = 5.0  # s per unit of cost, an upper bound: execution/timeouts.py
+# measured: quick 4.6 s, paper 1.6 s on average
 
 
 @dataclass(frozen=True)

@@ -89,6 +89,8 @@ if TYPE_CHECKING:
     from legbots_cli.robots.seastar.robot import SeaStar
 
 MONOLITHIC: str = "fql"  # the monolithic learner's name (coordinator: monolithic)
+SECONDS_PER_COST: float = 10.0  # s per unit of cost, an upper bound: execution/timeouts.py
+# measured: an episode: quick up to 6.8 s, paper up to 7.9 s on average
 
 
 def episodes(params: Params) -> int:

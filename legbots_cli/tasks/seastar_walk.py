@@ -36,6 +36,8 @@ MOTIONS: dict[str, tuple[float, float, float]] = {
 }
 PAPER_K: int = 5  # legs of the sea-star
 SATURATED_SHARE: float = 0.99  # a servo at >= 99 % of its stall torque counts as saturated
+SECONDS_PER_COST: float = 2.0  # s per unit of cost, an upper bound: execution/timeouts.py
+# measured: quick up to 1.4 s, paper 0.6 s on average
 
 
 def episodes(params: Params) -> int:

@@ -149,3 +149,78 @@ def test_reproduce_stream_survives_a_killed_worker(tmp_path: Path) -> None:
         one = run_experiment(f, tmp_path / "one", workers=1)
         pd.testing.assert_frame_equal(_episodes(o.path), _episodes(one.path))
         _no_temp(o.path)
+
+
+def test_a_stopped_worker_is_killed_past_the_unit_timeout_and_its_unit_retried(tmp_path: Path) -> None:
+    """A worker that hangs without dying (SIGSTOP: a PyBullet call that never returns) is killed once its unit
+    runs past --unit-timeout; the unit is retried once with the same seed and the tables equal a fault-free run."""
+    exp = _toy(tmp_path, "toy", tmp_path / "marks")
+    proc = _start(exp, tmp_path / "runs", "-q", "--unit-timeout", "8")
+    uid, pid = _wait(lambda: _marks(tmp_path / "marks"))[0]
+    os.kill(pid, signal.SIGSTOP)
+    out, err = proc.communicate(timeout=180)
+    assert proc.returncode == 0, err
+    assert f"worker {pid} died (timeout 8 s) running unit {uid}; a new worker runs it again (same seed)" in err
+    run = Path(out.split()[-1])
+    m = json.loads((run / "manifest.json").read_text())
+    assert m["status"] == "complete"
+    by_id = {u["unit_id"]: u for u in m["units"]}
+    assert by_id[uid]["worker_deaths"] == ["timeout 8 s"] and by_id[uid]["status"] == "complete"
+    assert sum("worker_deaths" in u for u in m["units"]) == 1
+    assert [p for u, p in _marks(tmp_path / "marks") if u == uid][-1] != pid  # a new worker ran it
+    _no_temp(run)
+    clean = run_experiment(exp, tmp_path / "clean", workers=1)
+    pd.testing.assert_frame_equal(_episodes(run), _episodes(clean.path))
+    for q in (clean.path / "units").glob("*/q.npy"):
+        assert (run / "units" / q.parent.name / "q.npy").read_bytes() == q.read_bytes()
+
+
+def test_a_unit_past_its_timeout_twice_fails_alone_in_one_line(tmp_path: Path) -> None:
+    exp = _toy(tmp_path, "toy", tmp_path / "marks")
+    proc = _start(exp, tmp_path / "runs", "--unit-timeout", "4")
+    uid, pid = _wait(lambda: _marks(tmp_path / "marks"))[0]
+    os.kill(pid, signal.SIGSTOP)
+    retry = _wait(lambda: [p for u, p in _marks(tmp_path / "marks") if u == uid and p != pid], timeout=120)[0]
+    os.kill(retry, signal.SIGSTOP)
+    out, err = proc.communicate(timeout=180)
+    assert proc.returncode == ExitStatus.UNIT_FAILED, err
+    run = Path(out.split()[-1])
+    last = err.strip().splitlines()[-1]
+    assert f"unit {uid} failed: its worker died twice (timeout 4 s then timeout 4 s)" in last
+    assert "--unit-timeout" in last and f"legbots run --resume {run}" in last
+    m = json.loads((run / "manifest.json").read_text())
+    states = {u["unit_id"]: u["status"] for u in m["units"]}
+    assert states.pop(uid) == "failed" and set(states.values()) == {"complete"}
+    _no_temp(run)
+
+
+def test_a_retried_unit_counts_its_episodes_once(tmp_path: Path) -> None:
+    """The progress bar's count: a unit killed after it reported some episodes and run again counts each episode
+    once, so the total is the run's, never more."""
+    exp = tmp_path / "toy.yaml"
+    exp.write_text(
+        TOY.read_text()
+        .replace("replicates: 3", "replicates: 1")
+        .replace("n: 4", "n: 4\n  delay_s: 2.0\n  tick_first: true")
+    )
+    from legbots_cli.execution.runner import Progress
+
+    class Count(Progress):
+        n = 0
+
+        def episodes(self, n: int) -> None:
+            Count.n += n
+
+    with WorkerPool(1, ["toy"]) as pool:
+
+        def killer() -> None:
+            _wait(lambda: 2 <= Count.n < 4)  # the first unit has reported some of its 4 episodes, not all
+            os.kill(pool.pids()[0], signal.SIGKILL)
+
+        t = threading.Thread(target=killer)
+        t.start()
+        (out,) = run_experiments([exp], tmp_path / "s", pool, progress=Count())
+    t.join()
+    assert out.status == "complete"
+    assert sum("worker_deaths" in u for u in json.loads((out.path / "manifest.json").read_text())["units"]) == 1
+    assert Count.n == 2 * 4  # two units of 4 episodes

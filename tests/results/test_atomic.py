@@ -65,7 +65,9 @@ def test_the_manifest_write_is_durable(tmp_path: Path, calls: list[tuple[str, st
     _one_file(calls, tmp_path / "manifest.json")
 
 
-def test_a_unit_folder_every_file_then_the_folder_then_its_new_name(tmp_path: Path, calls: list[tuple[str, str]]) -> None:
+def test_a_unit_folder_every_file_then_the_folder_then_its_new_name(
+    tmp_path: Path, calls: list[tuple[str, str]]
+) -> None:
     (tmp_path / "units").mkdir()
     rd = RunDir(tmp_path)
     unit = Unit(experiment="e", unit_id="u0", index=0, replicate=0, seed=7, condition={}, params=None)
