@@ -14,6 +14,7 @@ import hashlib
 import os
 import sys
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -25,6 +26,9 @@ from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_lear
 from legbots_cli.gait.rollout import random_feasible_policy, summarise, tripod_policy, walk
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
 from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
+
+if TYPE_CHECKING:
+    from multiprocessing.pool import Pool
 
 # grid knob -> its column (`reward` is a number; the task writes `fault` itself as none / leg2_limp)
 CONDITION_COLUMNS: dict[str, str] = {"reward": "reward_kind", "faults": "fault"}
@@ -106,6 +110,30 @@ def _fill_helper(cache_dir: str, key: str, settings: SimSettings, faults: tuple[
     return cache.simulated
 
 
+def die_with_parent(parent: int) -> None:
+    """A fill helper's first act: ask the kernel (Linux prctl PR_SET_PDEATHSIG) to SIGKILL it when the process
+    that started it dies, so a unit worker killed mid-fill (the OOM killer, its unit timeout) leaves no helper
+    behind; if that process is already gone, leave now. Elsewhere a no-op (the helpers end with their fill)."""
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+    import signal
+
+    pr_set_pdeathsig = 1  # <linux/prctl.h>
+    ctypes.CDLL(None, use_errno=True).prctl(pr_set_pdeathsig, int(signal.SIGKILL), 0, 0, 0)
+    if os.getppid() != parent:
+        os._exit(1)
+
+
+def helper_pool(n: int) -> Pool:
+    """`n` fill helper processes that die with the process starting them (`die_with_parent`); forked on Linux (no
+    imports to pay; a spawned pool would also start a resource tracker that outlives us)."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    return ctx.Pool(n, initializer=die_with_parent, initargs=(os.getpid(),))
+
+
 def _fill(
     cache: TransitionCache,
     params: Params,
@@ -119,11 +147,7 @@ def _fill(
     helpers = []
     pool = None
     if workers > 1 and cache.folder is not None:
-        import multiprocessing as mp
-
-        # forked on Linux (no imports to pay; a spawned pool would also start a resource tracker that outlives us)
-        ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-        pool = ctx.Pool(workers - 1)
+        pool = helper_pool(workers - 1)
         args = (str(cache.folder.parents[1]), cache.key, settings, tuple(params.faults))
         helpers = [pool.apply_async(_fill_helper, args) for _ in range(workers - 1)]
         pool.close()
