@@ -14,6 +14,7 @@ DATA_FOLDERS = ("experiments", "arenas", "robots")
 packages = find_packages(include=["legbots_cli", "legbots_cli.*"])
 package_dir: dict[str, str] = {}
 package_data: dict[str, list[str]] = {"legbots_cli": ["report/*.yaml", "report/paper/*.yaml"]}
+exclude_package_data: dict[str, list[str]] = {}
 for folder in DATA_FOLDERS:
     for d in sorted([HERE / folder, *(p for p in (HERE / folder).rglob("*") if p.is_dir())]):
         rel = d.relative_to(HERE)
@@ -23,5 +24,11 @@ for folder in DATA_FOLDERS:
         packages.append(name)
         package_dir[name] = rel.as_posix()
         package_data[name] = ["*"]
+        exclude_package_data[name] = ["*.py", "*.pyc"]  # data only: no script that imports the package ships as data
 
-setup(packages=packages, package_dir=package_dir, package_data=package_data)
+setup(
+    packages=packages,
+    package_dir=package_dir,
+    package_data=package_data,
+    exclude_package_data=exclude_package_data,
+)

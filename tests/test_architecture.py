@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "legbots_cli"
+DATA_FOLDERS: tuple[str, ...] = ("experiments", "arenas", "robots")  # shipped as data by setup.py
 
 # Top to bottom. A module may import its own room and any room below it; rooms on one line are siblings and must
 # not import each other. "legbots_cli" is the package root (__init__.py: the version).
@@ -172,3 +173,11 @@ def test_config_validates_without_physics(name: str) -> None:
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert r.stdout.strip() == "False", r.stderr
+
+
+def test_no_code_in_the_data_folders() -> None:
+    """experiments/, arenas/ and robots/ ship as data (setup.py): a Python file there would import the package from
+    outside its layers, unseen by the checks above (the sea-star power script lived there until issue 35)."""
+    root = PKG.parent
+    scripts = [p.relative_to(root).as_posix() for d in DATA_FOLDERS for p in (root / d).rglob("*.py")]
+    assert scripts == [], f"code in a data folder (move it into legbots_cli/): {scripts}"

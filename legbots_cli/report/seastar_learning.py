@@ -22,8 +22,9 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.report.rank_tests import TestResult, paired_less
-from legbots_cli.report.survival import holm, logrank_sooner
+from legbots_cli.report.survival import logrank_sooner
 from legbots_cli.report.verdicts import ALPHA, Verdict, decide, simulated_power
+from legbots_cli.results.multiplicity import holm
 
 WINDOW: int = 2  # criterion: this many consecutive episodes that reach the light (pre-registered)
 N_SIM: int = 2000  # bootstrap resamples of a power estimate

@@ -29,7 +29,7 @@ from legbots_cli.report.seastar_learning import (
     learning_claim,
 )
 from legbots_cli.report.stats import fmt_ci, median_ci
-from legbots_cli.report.verdicts import decide
+from legbots_cli.report.verdicts import decide, resample_pairs, simulated_power
 
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
 CLAIM_SOURCE = (
@@ -518,12 +518,8 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
     pre = decide(fwd, rev if n_ep > 1 else None)
     power = None
     if pre.label == "inconclusive":  # resample robots (pairs kept) at this n, against the observed effect
-        rng, hits = np.random.default_rng(20), 0
-        for _ in range(2000):
-            i = rng.integers(0, first.size, first.size)
-            q = paired_less(last[i], first[i]).p_value
-            hits += bool(np.isfinite(q) and q < 0.05)
-        power = hits / 2000
+        draw = resample_pairs(last, first)
+        power = simulated_power(paired_less, last, first, np.random.default_rng(20), n_sim=2000, alpha=0.05, draw=draw)
     v = decide(fwd, rev if n_ep > 1 else None, power=power, effect="the observed effect")
     cov = median_ci(eps["coverage"])
     return Finding(

@@ -79,6 +79,19 @@ def decide(
     return Verdict(INCONCLUSIVE, power=power, effect=effect, n=forward.n)
 
 
+Draw = Callable[[np.random.Generator], tuple[np.ndarray, np.ndarray]]  # one simulated study's two samples
+
+
+def resample_pairs(a: np.ndarray, b: np.ndarray, n: int | None = None) -> Draw:
+    """A study drawn by resampling the pairs (a_i, b_i) together, `n` of them (default: as many as there are)."""
+
+    def draw(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        i = rng.integers(0, a.size, n or a.size)
+        return a[i], b[i]
+
+    return draw
+
+
 def simulated_power(
     test: Callable[[np.ndarray, np.ndarray], TestResult],
     a: np.ndarray,
@@ -88,16 +101,24 @@ def simulated_power(
     n_b: int | None = None,
     n_sim: int = 1000,
     alpha: float = ALPHA,
+    draw: Draw | None = None,
 ) -> float:
     """Power of `test` at n_a vs n_b values (default: the observed sizes) against the effect in the samples a, b:
-    the share of `n_sim` bootstrap resamples (with replacement, each group from its own sample) with p < alpha."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    if a.size == 0 or b.size == 0:
-        return float("nan")
-    n_a, n_b = n_a or a.size, n_b or b.size
+    the share of `n_sim` simulated studies with p < alpha. A study's samples are bootstrap resamples (with
+    replacement, each group from its own sample), or `draw(rng)` when given (pairs resampled together:
+    `resample_pairs`; binomial draws at stated rates). Every power in the reports is this function."""
+    if draw is None:
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        if a.size == 0 or b.size == 0:
+            return float("nan")
+        sizes = (n_a or a.size, n_b or b.size)
+
+        def draw(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+            return rng.choice(a, sizes[0], replace=True), rng.choice(b, sizes[1], replace=True)
+
     hits = 0
     for _ in range(n_sim):
-        r = test(rng.choice(a, n_a, replace=True), rng.choice(b, n_b, replace=True))
+        r = test(*draw(rng))
         hits += bool(np.isfinite(r.p_value) and r.p_value < alpha)
     return hits / n_sim
 
@@ -243,11 +264,12 @@ def rates(
     else:
         rb = float(b.mean())
         (ra, rb), effect = (min(1.0, rb + MIN_EFFECT_RATE), rb), MINIMAL_RATE
-    rng, hits = _rng(), 0
-    for _ in range(n_sim):
-        r = more_often(rng.random(a.size) < ra, rng.random(b.size) < rb)
-        hits += bool(np.isfinite(r.p_value) and r.p_value < ALPHA)
-    return fwd, Verdict(INCONCLUSIVE, power=hits / n_sim, effect=effect, n=fwd.n)
+
+    def binomial(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        return rng.random(a.size) < ra, rng.random(b.size) < rb
+
+    power = simulated_power(more_often, a, b, _rng(), n_sim=n_sim, draw=binomial)
+    return fwd, Verdict(INCONCLUSIVE, power=power, effect=effect, n=fwd.n)
 
 
 def paired(
@@ -277,12 +299,8 @@ def paired(
     else:
         sd = float(d[fin].std(ddof=1)) if fin.sum() > 1 else 0.0
         a2, effect = a - (MIN_EFFECT_SD * sd - (float(np.median(d[fin])) if fin.any() else 0.0)), MINIMAL
-    rng, hits = _rng(), 0
-    for _ in range(n_sim):
-        i = rng.integers(0, a.size, a.size)
-        r = test(a2[i], b[i])
-        hits += bool(np.isfinite(r.p_value) and r.p_value < ALPHA)
-    return fwd, Verdict(INCONCLUSIVE, power=hits / n_sim, effect=effect, n=fwd.n)
+    power = simulated_power(test, a2, b, _rng(), n_sim=n_sim, draw=resample_pairs(a2, b))
+    return fwd, Verdict(INCONCLUSIVE, power=power, effect=effect, n=fwd.n)
 
 
 def trend(x: np.ndarray, y: np.ndarray, direction: int, *, n_sim: int = N_SIM) -> tuple[float, TestResult, Verdict]:
@@ -302,12 +320,12 @@ def trend(x: np.ndarray, y: np.ndarray, direction: int, *, n_sim: int = N_SIM) -
     else:
         sx = float(x.std()) or 1.0
         y2, effect = y + direction * MIN_EFFECT_SD * _finite_sd(y) * (x - x.mean()) / sx, MINIMAL
-    rng, hits = _rng(), 0
-    for _ in range(n_sim):
-        i = rng.integers(0, x.size, x.size)
-        r = spearman(x[i], y2[i], direction)[1]
-        hits += bool(np.isfinite(r.p_value) and r.p_value < ALPHA)
-    return rho, fwd, Verdict(INCONCLUSIVE, power=hits / n_sim, effect=effect, n=fwd.n)
+
+    def test(xs: np.ndarray, ys: np.ndarray) -> TestResult:
+        return spearman(xs, ys, direction)[1]
+
+    power = simulated_power(test, x, y2, _rng(), n_sim=n_sim, draw=resample_pairs(x, y2))
+    return rho, fwd, Verdict(INCONCLUSIVE, power=power, effect=effect, n=fwd.n)
 
 
 def interval(
@@ -359,11 +377,16 @@ def interval(
         ok_side = sign * (med - bar) > 0
         x2 = x if ok_side else x - med + bar + sign * MIN_EFFECT_SD * sd
     effect = OBSERVED if ok_side else ("a median at the middle of the band" if within is not None else MINIMAL)
-    rng, hits = _rng(), 0
-    for _ in range(n_sim):
-        _, l_, h_ = median_ci(rng.choice(x2, x2.size, replace=True))
-        hits += bool(np.isfinite(l_) and np.isfinite(h_) and passes(l_, h_))
-    return Verdict(INCONCLUSIVE, power=hits / n_sim, effect=effect, n=n)
+
+    def decides(sample: np.ndarray, _same: np.ndarray) -> TestResult:  # p 0 if its interval decides the claim, else 1
+        _, l_, h_ = median_ci(sample)
+        return TestResult(0.0 if np.isfinite(l_) and np.isfinite(h_) and passes(l_, h_) else 1.0, 0.0, "interval", n)
+
+    def resample(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        return rng.choice(x2, x2.size, replace=True), x2
+
+    power = simulated_power(decides, x2, x2, _rng(), n_sim=n_sim, draw=resample)
+    return Verdict(INCONCLUSIVE, power=power, effect=effect, n=n)
 
 
 def finding_text(held: bool | None, verdict: Verdict | None) -> str:

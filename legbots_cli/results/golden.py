@@ -26,6 +26,7 @@ import pandas as pd
 
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.strict_yaml import parse, read_text
+from legbots_cli.results.multiplicity import holm
 from legbots_cli.results.run import RunData
 
 PAIR_KEYS: tuple[str, ...] = ("unit_index", "episode", "trial", "iteration", "walk", "step")
@@ -107,18 +108,6 @@ def signed_rank_p(d: np.ndarray) -> tuple[float, float]:
     from scipy.stats import wilcoxon  # imported on use: scipy.stats costs every CLI start ~1 s
 
     return float(wilcoxon(nz, alternative="two-sided").pvalue), p_min
-
-
-def holm(p: list[float]) -> list[float]:
-    """Holm's step-down adjusted p-values (NaN kept as NaN, and not counted in the family)."""
-    idx = [i for i, v in enumerate(p) if np.isfinite(v)]
-    out = [math.nan] * len(p)
-    order = sorted(idx, key=lambda i: p[i])
-    m, running = len(order), 0.0
-    for rank, i in enumerate(order):
-        running = max(running, min(1.0, (m - rank) * p[i]))
-        out[i] = running
-    return out
 
 
 def _paired(new: pd.DataFrame, ref: pd.DataFrame) -> tuple[pd.DataFrame, list[str]]:

@@ -79,7 +79,8 @@ def test_golden_catches_a_regression(case: str, overrides: list[str], what: str,
 
 
 def test_holm_and_hodges_lehmann_known_answers() -> None:
-    from legbots_cli.results.golden import hodges_lehmann, holm, signed_rank_p
+    from legbots_cli.results.golden import hodges_lehmann, signed_rank_p
+    from legbots_cli.results.multiplicity import holm
 
     assert holm([0.01, 0.04, 0.03]) == pytest.approx([0.03, 0.06, 0.06])
     assert hodges_lehmann(np.array([1.0, 2.0, 3.0])) == pytest.approx(2.0)
