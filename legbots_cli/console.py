@@ -1,18 +1,9 @@
-"""The rich consoles (messages and progress on stderr, results on stdout) and the exit codes of DESIGN.md."""
+"""The rich consoles: messages and progress on stderr, results on stdout (exit codes: `contracts.ExitStatus`)."""
 
 from __future__ import annotations
 
 from rich.console import Console
 from rich.text import Text
-
-from legbots_cli.contracts import ExitStatus
-
-# aliases of contracts.ExitStatus kept for older imports; new code uses ExitStatus
-EXIT_OK = ExitStatus.OK
-EXIT_DIFFERENT = ExitStatus.DIFFERENCE
-EXIT_BAD_INPUT = ExitStatus.BAD_INPUT
-EXIT_RUN_FAILED = ExitStatus.UNIT_FAILED
-EXIT_INTERRUPTED = ExitStatus.INTERRUPTED
 
 out = Console(soft_wrap=True, highlight=False)  # results
 err = Console(stderr=True, soft_wrap=True, highlight=False)  # messages, progress

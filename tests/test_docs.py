@@ -1,4 +1,5 @@
-"""ARCHITECTURE.md and CONTRIBUTING.md stay true: the entry points, rooms and files they name exist."""
+"""The documents stay true: the entry points, rooms, modules and names ARCHITECTURE.md gives exist, and no document
+(the top-level ones, docs/, the pre-registrations, the tests' READMEs) cites a file the repository lacks."""
 
 from __future__ import annotations
 
@@ -16,6 +17,9 @@ PKG = ROOT / "legbots_cli"
 PATH = re.compile(r"`(/?[\w.<>-]+/[\w./<>*-]*)`")  # a backticked token with a folder in it
 SUFFIX = re.compile(r"\.(py|md|yaml|json|toml|csv|urdf|parquet)$")  # ... naming a file
 GENERATED = ("legbots_cli/_data/", "reports/quick/")  # made by an install or a quick run, not in the checkout
+DOC_GLOBS = ("*.md", "docs/**/*.md", "experiments/**/*.md", "tests/**/*.md")  # reports/ are generated, not written
+DOCS = {p.relative_to(ROOT).as_posix(): p.read_text(encoding="utf-8") for g in DOC_GLOBS for p in sorted(ROOT.glob(g))}
+OUTSIDE = {"DESIGN.md": "kept outside this repository"}  # files cited but not in the repository: what the citer says
 
 
 def _entry_points() -> dict[str, str]:
@@ -64,7 +68,7 @@ def _cited(text: str) -> list[str]:
     return sorted(p for p in found if p.startswith("/") or (_rooted(p) and (p.endswith("/") or SUFFIX.search(p))))
 
 
-CITED = [(d, p) for d, t in (("ARCHITECTURE.md", ARCH), ("CONTRIBUTING.md", CONTRIB)) for p in _cited(t)]
+CITED = [(d, p) for d, t in DOCS.items() for p in _cited(t)]
 
 
 @pytest.mark.parametrize(("doc", "path"), CITED)
@@ -80,3 +84,56 @@ def test_every_file_a_doc_cites_exists(doc: str, path: str) -> None:
 def test_the_docs_cite_files() -> None:
     """The path check has something to check (a changed pattern that matches nothing would pass vacuously)."""
     assert len(CITED) > 20
+
+
+def test_the_docs_are_found() -> None:
+    assert {"ARCHITECTURE.md", "CONTRIBUTING.md", "README.md", "RELIABILITY.md"} <= set(DOCS)
+
+
+@pytest.mark.parametrize("doc", sorted(DOCS))
+def test_no_document_cites_a_markdown_file_the_repository_lacks(doc: str) -> None:
+    """A document named in prose (`DESIGN.md`, `RELIABILITY.md`) is in the checkout, or it is a known outside file
+    and the citing document says it is outside (so no reader looks for it here)."""
+    present = {p.name for p in ROOT.rglob("*.md") if ".git" not in p.parts}
+    for name in sorted(set(re.findall(r"(?<![\w/.-])([\w-]+\.md)\b", DOCS[doc]))):
+        if name in present:
+            continue
+        assert name in OUTSIDE, f"{doc} cites {name}, which the repository lacks"
+        assert OUTSIDE[name] in DOCS[doc], f"{doc} cites {name} without saying it is {OUTSIDE[name]}"
+
+
+def _defined(name: str, source: str, modules: set[str]) -> bool:
+    """`name` (or a dotted name's parts) is a module or package of legbots_cli, or the package defines it (a def,
+    class, assignment, attribute, keyword or a string such as an environment variable's name)."""
+    parts = name.split(".")
+    if parts[0] in modules or parts[-1] in modules:
+        return True
+    last = re.escape(parts[-1])
+    return bool(
+        re.search(
+            rf"^\s*(async\s+)?(def|class)\s+{last}\b|^\s*(self\.)?{last}\s*[:=]|\b{last}=|[\"']{last}[\"']",
+            source,
+            re.M,
+        )
+    )
+
+
+def test_every_module_and_name_of_the_rooms_table_exists() -> None:
+    """Each backticked name in a room's description (`runner`, `plan_workers`, `REPORTERS`...) is a module of the
+    package or a name it defines: a renamed or removed module leaves no stale line behind."""
+    table = ARCH.split("## Rooms, top to bottom", 1)[1].split("\n\n## ", 1)[0]
+    rows = [line for line in table.splitlines() if line.startswith("| `")]
+    files = list(PKG.rglob("*.py"))
+    modules = {p.stem for p in files} | {p.name for p in PKG.rglob("*") if p.is_dir()}
+    source = "\n".join(p.read_text(encoding="utf-8") for p in files)
+    names = [n for row in rows for n in re.findall(r"`([A-Za-z_][\w.]*)`", row.split("|")[2])]
+    assert len(names) > 50
+    missing = [n for n in names if not _defined(n, source, modules)]
+    assert missing == [], f"ARCHITECTURE.md names what the package lacks: {missing}"
+
+
+def test_the_name_check_catches_a_stale_name() -> None:
+    files = list(PKG.rglob("*.py"))
+    modules = {p.stem for p in files}
+    source = "\n".join(p.read_text(encoding="utf-8") for p in files)
+    assert not _defined("REPORTERS", source, modules) and _defined("plan_workers", source, modules)

@@ -50,7 +50,7 @@ def _stream_all(
             return
         try:
             built[o.path] = build_one(RunData(o.path), reports)
-        except Exception:  # noqa: BLE001 - built again by do_report, which reports the error
+        except Exception:  # any error: built again by do_report, which reports it
             return
         console.note(f"report {built[o.path]}")
 

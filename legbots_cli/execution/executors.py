@@ -88,7 +88,7 @@ class RayCluster:
             t0 = time.perf_counter()
             try:
                 rec = self._ray.get(done[0])
-            except Exception as e:  # noqa: BLE001 - Ray's errors are the unit's failure, not the run's
+            except Exception as e:  # any error of Ray's is the unit's failure, not the run's
                 on_note(f"unit {job.unit.unit_id} failed on the cluster: {type(e).__name__}")
                 rec = failed_record(job.unit, e, t0)
             on_episodes(load_task(job.task).episodes(job.unit.params))

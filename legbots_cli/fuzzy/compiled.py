@@ -159,7 +159,7 @@ def _crossings(F: np.ndarray, I: np.ndarray, W: np.ndarray) -> tuple[int, int, i
 
 
 @numba.njit(cache=True, inline="always")
-def _centroid(F: np.ndarray, I: np.ndarray, W: np.ndarray, nc: int, i0: int, i1: int) -> float:  # noqa: E741, C901
+def _centroid(F: np.ndarray, I: np.ndarray, W: np.ndarray, nc: int, i0: int, i1: int) -> float:  # noqa: E741
     """Step 4: the centroid of the aggregated output (skfuzzy's pieces) over the universe and the crossings."""
     k_out, m = I[K_OUT], I[M]
     o_xo, o_mfo, o_scan, o_sn, o_sk = I[F_XO], I[F_MFO], I[I_SCAN], I[I_SEG_N], I[I_SEG_K]

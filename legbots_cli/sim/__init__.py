@@ -1,4 +1,5 @@
-"""Physics worlds, arenas and sensors: the only package besides robots that imports pybullet."""
+"""Physics worlds, arenas and sensors. Only `sim/world.World` touches pybullet's client (ARCHITECTURE.md: pybullet
+only behind the World); this package imports pybullet once, on import, with its build banner muted."""
 
 import os as _os
 import sys as _sys
