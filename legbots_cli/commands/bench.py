@@ -10,6 +10,7 @@ from rich.table import Table
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.config.choices import ProfileChoice
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir, project_root
 from legbots_cli.registry import benches, load_object
@@ -49,7 +50,7 @@ def run_bench(name: str, out: Path, **kwargs: object) -> pd.DataFrame:
 def bench(
     names: list[str] = typer.Argument(None, help="Benchmarks (default: the quick set; see `legbots list benchmarks`)."),
     out: Path = typer.Option(Path("reports/bench"), "--out", help="Where the CSV tables go."),
-    profile: str | None = typer.Option(
+    profile: ProfileChoice | None = typer.Option(
         None, "--profile", help="quick or paper, for the benchmarks that run experiments (reproduce)."
     ),
     only: list[str] = typer.Option(
@@ -65,8 +66,6 @@ def bench(
     for n in chosen:
         if n not in known:
             raise ConfigError(f"unknown benchmark {n!r}; known: {', '.join(known)}", field="NAMES")
-    if profile is not None and profile not in ("paper", "quick"):
-        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
     takes_profile = {"reproduce"}
     for flag, given in (("--profile", profile is not None), ("--only", bool(only)), ("--keep", keep is not None)):
         if given and not set(chosen) & takes_profile:
@@ -83,7 +82,7 @@ def bench(
         kwargs: dict[str, object] = {}
         if n in takes_profile:
             kwargs = {
-                **({"profile": profile} if profile is not None else {}),
+                **({"profile": profile.literal()} if profile is not None else {}),
                 **({"only": tuple(only)} if only else {}),
                 **({"keep": str(keep)} if keep is not None else {}),
             }

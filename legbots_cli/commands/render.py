@@ -2,13 +2,28 @@
 
 from __future__ import annotations
 
+from enum import StrEnum
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.config.errors import ConfigError
+
+if TYPE_CHECKING:  # the replay module imports the physics: only when a render runs
+    from legbots_cli.render.replay import CameraMode
+
+
+class Camera(StrEnum):
+    """`--camera`: top (the whole arena, or above the robot) or follow."""
+
+    top = "top"
+    follow = "follow"
+
+
+CAMERA: dict[Camera, CameraMode] = {Camera.top: "top", Camera.follow: "follow"}
 
 
 @guarded
@@ -25,8 +40,8 @@ def render(
         help="FILE.mp4 or FILE.gif (default: videos/<experiment>-<unit>-ep<N>.mp4, .gif without the video extra).",
     ),
     fps: float = typer.Option(10.0, "--fps", min=1.0, max=60.0, help="Frames per second of simulated time."),
-    camera: str = typer.Option(
-        "top", "--camera", metavar="top|follow", help="top (the whole arena, or above the robot) or follow."
+    camera: Camera = typer.Option(
+        Camera.top, "--camera", metavar="top|follow", help="top (the whole arena, or above the robot) or follow."
     ),
     width: int = typer.Option(480, "--width", min=64, max=1920, help="Frame width, px."),
     height: int = typer.Option(360, "--height", min=64, max=1080, help="Frame height, px."),
@@ -35,8 +50,6 @@ def render(
     from legbots_cli.render.replay import Recorder, arena_size, differs_from_stored, load_unit, replay
     from legbots_cli.render.video import frames_in, mp4_available, write_video
 
-    if camera not in ("top", "follow"):
-        raise ConfigError(f"unknown camera {camera!r}; use top or follow", field="--camera")
     if out is not None and out.suffix.lower() not in (".mp4", ".gif"):
         raise ConfigError("the video must end in .mp4 or .gif", file=str(out), field="--out")
     if out is not None and out.suffix.lower() == ".mp4" and not mp4_available():
@@ -49,7 +62,7 @@ def render(
     rec = Recorder(
         episode=episode,
         fps=fps,
-        camera=camera,  # type: ignore[arg-type]
+        camera=CAMERA[camera],
         arena_size_m=arena_size(u.params),
         width=width,
         height=height,

@@ -15,6 +15,7 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.commands.report import do_report
 from legbots_cli.commands.run import MAX_MEMORY, UNIT_TIMEOUT, RichProgress, do_run, failed_line, terminate_as_interrupt
+from legbots_cli.config.choices import Profile, ProfileChoice, StreamExecutor
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
@@ -27,7 +28,7 @@ from legbots_cli.execution.pool import WorkerPool
 def _stream_all(
     files: list[Path],
     out: Path,
-    profile: str,
+    profile: Profile,
     runner_of: Callable[[], AbstractContextManager[runner.JobRunner]],
     reports: Path,
     built: dict[Path, Path],
@@ -61,7 +62,7 @@ def _stream_all(
             [str(f) for f in files],
             out,
             pool,
-            profile=profile,  # type: ignore[arg-type]
+            profile=profile,
             progress=RichProgress("reproduce"),
             on_done=done,
             unit_timeout_s=unit_timeout,
@@ -87,7 +88,9 @@ def _check_timeout(unit_timeout: float | None, executor: str) -> float | None:
 
 @guarded
 def reproduce(
-    profile: str = typer.Option("quick", "--profile", help="quick (minutes) or paper (the papers' sizes)."),
+    profile_choice: ProfileChoice = typer.Option(
+        ProfileChoice.quick, "--profile", metavar="paper|quick", help="quick (minutes) or paper (the papers' sizes)."
+    ),
     workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes."),
     out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories."),
     reports: Path = typer.Option(
@@ -99,7 +102,12 @@ def reproduce(
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
     max_memory: float | None = MAX_MEMORY,
     unit_timeout: float | None = UNIT_TIMEOUT,
-    executor: str = typer.Option("pool", "--executor", help="pool (this machine's cores) or ray (a Ray cluster)."),
+    executor: StreamExecutor = typer.Option(
+        StreamExecutor.pool,
+        "--executor",
+        metavar="pool|ray",
+        help="pool (this machine's cores) or ray (a Ray cluster).",
+    ),
     ray_address: str | None = typer.Option(
         None, "--ray-address", help="Ray cluster address for --executor ray (e.g. auto: the local `ray start --head`)."
     ),
@@ -108,10 +116,7 @@ def reproduce(
     profile: reports/ and the README's results block; quick profile: reports/quick/, the committed reports
     untouched). With several workers the experiments' units run as one stream on one warm pool, and each report is
     built as soon as its run is complete."""
-    if profile not in ("paper", "quick"):
-        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
-    if executor not in ("pool", "ray"):
-        raise ConfigError(f"unknown executor {executor!r}; use pool or ray", field="--executor")
+    profile = profile_choice.literal()
     if executor == "ray" and max_memory is not None:
         raise ConfigError("--max-memory needs the pool executor, not ray", field="--max-memory")
     timeout = _check_timeout(unit_timeout, executor)
@@ -129,7 +134,7 @@ def reproduce(
         if missing:
             raise ConfigError(f"unknown experiment(s): {', '.join(sorted(missing))}", field="--only")
     # validate all first: a bad file stops everything before any run starts
-    tasks = [load_experiment(f, profile=profile).task for f in files]  # type: ignore[arg-type]
+    tasks = [load_experiment(f, profile=profile).task for f in files]
     from legbots_cli.report.builder import default_out
 
     reports = reports if reports is not None else default_out(profile)

@@ -13,6 +13,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.config.choices import Executor, ExecutorChoice, Profile, ProfileChoice
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
 from legbots_cli.execution.memory import ENV_CAP
@@ -104,12 +105,12 @@ def terminate_as_interrupt(signum: int, frame: object) -> None:
 def do_run(
     experiment: str,
     out: Path,
-    profile: str,
+    profile: Profile,
     seed: int | None,
     replicates: int | None,
     sets: list[str],
     workers: int,
-    executor: str,
+    executor: Executor,
     ray_address: str | None,
     resume: Path | None,
     quiet: bool,
@@ -124,12 +125,12 @@ def do_run(
     outcome = runner.run_experiment(
         experiment,
         out,
-        profile=profile,  # type: ignore[arg-type]
+        profile=profile,
         overrides=sets,
         seed=seed,
         replicates=replicates,
         workers=workers,
-        executor=executor,  # type: ignore[arg-type]
+        executor=executor,
         ray_address=ray_address,
         resume=resume,
         progress=RichProgress(label, enabled=not quiet),
@@ -160,8 +161,13 @@ def run(
         show_default="one per core",
         help="Worker processes (1 runs in-process).",
     ),
-    profile: str = typer.Option("paper", "--profile", help="paper or quick."),
-    executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
+    profile: ProfileChoice = typer.Option(ProfileChoice.paper, "--profile", help="paper or quick."),
+    executor: ExecutorChoice = typer.Option(
+        ExecutorChoice.auto,
+        "--executor",
+        metavar="auto|process|pool|ray",
+        help="auto, process (in-process), pool or ray.",
+    ),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
     resume: Path | None = typer.Option(
         None, "--resume", help="Run only the missing units of this run directory (or run id)."
@@ -177,10 +183,6 @@ def run(
     """Simulate an experiment; write Parquet results under runs/<experiment>/<run-id>/."""
     from legbots_cli.config.errors import ConfigError
 
-    if profile not in ("paper", "quick"):
-        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
-    if executor not in ("auto", "process", "pool", "ray"):
-        raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
     if not experiment and resume is None:
         raise ConfigError("give an experiment file or --resume RUN_DIR", field="EXPERIMENT")
     if resume is not None and (experiment or sets or seed is not None or replicates is not None):
@@ -189,22 +191,22 @@ def run(
             field="--resume",
         )
     if dry_run:
-        dry_run_units(experiment, profile, seed, replicates, sets, resume)
+        dry_run_units(experiment, profile.literal(), seed, replicates, sets, resume)
         return
     if gui:
         from legbots_cli.render.gui import watch
 
-        watch(experiment, profile, seed, replicates, sets)
+        watch(experiment, profile.literal(), seed, replicates, sets)
         return
     do_run(
         experiment,
         out,
-        profile,
+        profile.literal(),
         seed,
         replicates,
         sets,
         workers,
-        executor,
+        executor.literal(),
         ray_address,
         resume,
         quiet,
@@ -215,7 +217,7 @@ def run(
 
 
 def dry_run_units(
-    experiment: str, profile: str, seed: int | None, replicates: int | None, sets: list[str], resume: Path | None
+    experiment: str, profile: Profile, seed: int | None, replicates: int | None, sets: list[str], resume: Path | None
 ) -> None:
     """Print the units a run would execute (with --resume: the ones not yet complete); writes nothing."""
     from rich.table import Table
@@ -232,7 +234,7 @@ def dry_run_units(
     else:
         exp = load_experiment(
             experiment,
-            profile=profile,  # type: ignore[arg-type]
+            profile=profile,
             overrides=sets,
             seed=seed,
             replicates=replicates,

@@ -6,29 +6,26 @@ import typer
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.config.choices import ProfileChoice
 from legbots_cli.config.errors import ConfigError, error_lines
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.contracts import ExitStatus
-
-PROFILES = ("paper", "quick")
 
 
 @guarded
 def validate(
     files: list[str] = typer.Argument(..., help="Experiment YAML files."),
-    profile: str | None = typer.Option(None, "--profile", help="paper or quick (default: check both)."),
+    profile: ProfileChoice | None = typer.Option(None, "--profile", help="paper or quick (default: check both)."),
     sets: list[str] = typer.Option([], "--set", help="Override a knob: key=value."),
 ) -> None:
     """Validate experiment files on every profile (or the one given); one line per file, exit 2 if any is bad."""
-    if profile is not None and profile not in PROFILES:
-        raise ConfigError(f"unknown profile {profile!r}; use {' or '.join(PROFILES)}", field="--profile")
-    profiles = [profile] if profile else list(PROFILES)
+    profiles = [profile.literal()] if profile is not None else [p.literal() for p in ProfileChoice]
     bad = 0
     for f in files:
         exps = []
         for p in profiles:
             try:
-                exps.append(load_experiment(f, profile=p, overrides=sets))  # type: ignore[arg-type]
+                exps.append(load_experiment(f, profile=p, overrides=sets))
             except ConfigError as e:
                 for line in error_lines(e):  # every problem; the profile named if only it fails
                     console.error(f"{line} ({p} profile)" if exps else line)

@@ -7,20 +7,19 @@ import difflib
 import itertools
 import types
 from pathlib import Path
-from typing import Any, Literal, Union, get_args, get_origin
+from typing import Any, Union, get_args, get_origin
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from legbots_cli import console
 from legbots_cli.config import strict_yaml
+from legbots_cli.config.choices import Profile
 from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError, raise_all
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, validation_errors
 from legbots_cli.contracts import TaskParams
 from legbots_cli.registry import load_params, tasks
-
-Profile = Literal["paper", "quick"]
 
 
 class QuickProfile(BaseModel):

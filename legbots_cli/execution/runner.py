@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Protocol
 
+from legbots_cli.config.choices import Executor, Profile
 from legbots_cli.config.confine import confined, is_safe_name
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import Experiment, load_experiment
@@ -26,8 +27,6 @@ from legbots_cli.results.lock import RunLock
 from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
 from legbots_cli.sim.perturbation import perturbation_m
-
-Executor = Literal["auto", "process", "pool", "ray"]
 
 
 @dataclass
@@ -56,7 +55,7 @@ class Invocation:
     """What a run was asked for: the experiment file and how it is resolved (profile, `--set`, seed, replicates)."""
 
     path: str | Path
-    profile: Literal["paper", "quick"] = "paper"
+    profile: Profile = "paper"
     overrides: tuple[str, ...] = ()
     seed: int | None = None
     replicates: int | None = None
@@ -121,7 +120,7 @@ def run_experiment(
     path: str | Path,
     out: Path,
     *,
-    profile: Literal["paper", "quick"] = "paper",
+    profile: Profile = "paper",
     overrides: list[str] | None = None,
     seed: int | None = None,
     replicates: int | None = None,
@@ -423,7 +422,7 @@ def run_experiments(
     out: Path,
     pool: JobRunner,
     *,
-    profile: Literal["paper", "quick"] = "paper",
+    profile: Profile = "paper",
     progress: Progress | None = None,
     on_done: Callable[[RunOutcome], None] = lambda outcome: None,
     unit_timeout_s: float | None = None,

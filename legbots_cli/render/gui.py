@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from legbots_cli import console
+from legbots_cli.config.choices import Profile
 from legbots_cli.config.errors import ConfigError
 
 
@@ -35,7 +36,7 @@ class RealTime:
             time.sleep(ahead)
 
 
-def watch(experiment: str, profile: str, seed: int | None, replicates: int | None, sets: list[str]) -> None:
+def watch(experiment: str, profile: Profile, seed: int | None, replicates: int | None, sets: list[str]) -> None:
     """Open the GUI on the experiment's first unit; a headless machine gets one line and exit 2."""
     if not display_available():
         raise ConfigError(
@@ -50,7 +51,7 @@ def watch(experiment: str, profile: str, seed: int | None, replicates: int | Non
 
     exp = load_experiment(
         experiment,
-        profile=profile,  # type: ignore[arg-type]
+        profile=profile,
         overrides=sets,
         seed=seed,
         replicates=replicates,
