@@ -18,6 +18,7 @@ from __future__ import annotations
 import os
 import time
 from dataclasses import asdict, replace
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -157,12 +158,12 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None, n_sta
         for v in values:
             if v == c:
                 continue
-            ok = measure(replace(current, **{knob: v}), "sweep", knob)["passes"]  # type: ignore[arg-type]
+            ok = measure(_with(current, {knob: v}), "sweep", knob)["passes"]
             if _coarser(knob, v, c):
                 ok_so_far = ok_so_far and ok  # the chosen value: coarsest with every value up to it passing
                 if ok_so_far:
                     best[knob] = v
-    chosen = replace(current, **best)  # type: ignore[arg-type]
+    chosen = _with(current, best)
     while chosen != current:
         row = measure(chosen, "combined")
         if row["passes"]:
@@ -175,6 +176,11 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None, n_sta
     df["chosen_is_current"] = chosen == current
     df["load_start"], df["load_end"] = load_start, os.getloadavg()[0]
     return df
+
+
+def _with(st: SimSettings, changes: dict[str, Any]) -> SimSettings:
+    """The settings with these knobs changed (names of KNOBS, values from its lists)."""
+    return replace(st, **changes)
 
 
 def _coarser(knob: str, v: float, than: float) -> bool:
@@ -191,5 +197,5 @@ def _back_off(st: SimSettings, current: SimSettings) -> SimSettings:
             continue
         i = values.index(v)
         nv = values[i - 1] if i > 0 else c
-        return replace(st, **{knob: nv if _coarser(knob, nv, c) else c})  # type: ignore[arg-type]
+        return _with(st, {knob: nv if _coarser(knob, nv, c) else c})
     return current

@@ -19,6 +19,7 @@ from typing import Any
 
 import pandas as pd
 
+from legbots_cli.config.choices import Profile
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
 from legbots_cli.execution.memory import rss_mb
@@ -44,13 +45,13 @@ def robot_of(task: str) -> str:
     return "other"
 
 
-def bench_memory(profile: str = "quick", workers: int = 2, experiments: tuple[str, ...] = ()) -> pd.DataFrame:
+def bench_memory(profile: Profile = "quick", workers: int = 2, experiments: tuple[str, ...] = ()) -> pd.DataFrame:
     """One row per (experiment, worker): units it ran, its peak RSS (MB), the manager's RSS and the wall time."""
     names = list(experiments) or sorted(p.stem for p in data_dir("experiments").glob("*.yaml"))
     rows = []
     for name in names:
         path = data_dir("experiments") / f"{name}.yaml"
-        task = load_experiment(path, profile=profile).task  # type: ignore[arg-type]
+        task = load_experiment(path, profile=profile).task
         seen = _Records()
         with tempfile.TemporaryDirectory(prefix="legbots-memory-") as tmp:
             manager = rss_mb()
@@ -58,7 +59,7 @@ def bench_memory(profile: str = "quick", workers: int = 2, experiments: tuple[st
             out = run_experiment(
                 path,
                 Path(tmp),
-                profile=profile,  # type: ignore[arg-type]
+                profile=profile,
                 workers=workers,
                 executor="pool",
                 progress=seen,

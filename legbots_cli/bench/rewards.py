@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import time
 import warnings
+from collections.abc import Callable
+from typing import cast
 
 import numpy as np
 import pandas as pd
@@ -111,7 +113,7 @@ def bench_rewards(n_single: int = 200, n_batch: int = 50_000, seed: int = 0, rou
         for _ in range(rounds):
             for i, (_, _, n, fn) in enumerate(cases):
                 t0 = time.perf_counter()
-                fn()  # type: ignore[operator]
+                cast(Callable[[], object], fn)()  # each case's last item is its timed call
                 best[i] = min(best[i], (time.perf_counter() - t0) / n)
     rows = []
     sk = {c[0]: b for c, b in zip(cases, best, strict=True) if c[1].startswith("skfuzzy")}

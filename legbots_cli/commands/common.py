@@ -5,7 +5,7 @@ from __future__ import annotations
 import functools
 import traceback
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 import typer
 
@@ -45,4 +45,4 @@ def guarded(fn: F) -> F:
             console.error(f"{type(e).__name__}: {e} (rerun with --debug for the traceback)")
             raise typer.Exit(ExitStatus.UNIT_FAILED) from None
 
-    return wrapper  # type: ignore[return-value]
+    return cast(F, wrapper)

@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 import typer
 from rich import box
+from rich.console import JustifyMethod
 from rich.table import Table
 
 from legbots_cli import console
@@ -110,8 +111,14 @@ def _num(v: float) -> str:
 
 def _table(rows: pd.DataFrame, several: bool) -> Table:
     t = Table(box=box.SIMPLE_HEAD, pad_edge=False, expand=False)
-    for c, just in (("metric", "left"), ("condition", "left"), ("n", "right"), ("median A", "right")):
-        t.add_column(c, justify=just, overflow="fold")  # type: ignore[arg-type]
+    first: tuple[tuple[str, JustifyMethod], ...] = (
+        ("metric", "left"),
+        ("condition", "left"),
+        ("n", "right"),
+        ("median A", "right"),
+    )
+    for c, just in first:
+        t.add_column(c, justify=just, overflow="fold")
     for c in ("median B", "p", "verdict"):
         t.add_column(c, justify="right" if c != "verdict" else "left", overflow="fold")
     for r in rows.itertuples(index=False):

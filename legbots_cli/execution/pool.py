@@ -226,15 +226,13 @@ class WorkerPool:
 
     def _start_worker(self) -> _Worker:
         """Fork a worker (spawn one if this process has threads: a fork would copy their held locks)."""
-        ctx = self._ctx
+        ctx: Any = self._ctx  # a fork or spawn context (typeshed's BaseContext has no Process)
         if ctx.get_start_method() == "fork" and threading.active_count() > 1:
             ctx = mp.get_context("spawn")
         spawned = ctx.get_start_method() != "fork"
         mine, theirs = ctx.Pipe(duplex=True)
         _MANAGER_ENDS.add(mine)
-        proc = ctx.Process(  # type: ignore[attr-defined]
-            target=_worker_main, args=(theirs, self.tasks, spawned, self.max_memory_mb)
-        )
+        proc = ctx.Process(target=_worker_main, args=(theirs, self.tasks, spawned, self.max_memory_mb))
         proc.start()
         theirs.close()
         return _Worker(proc, mine)

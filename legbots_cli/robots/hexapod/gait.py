@@ -38,7 +38,8 @@ class Gait:
 TRIPOD = Gait("tripod", 0.5, (0.0, 0.5, 0.0, 0.5, 0.0, 0.5))
 # Fig. 3.11: the prototype's wave gait moves legs 4, 5, 6, 3, 2, 1 one at a time, beta = 5/6.
 WAVE_ORDER: tuple[int, ...] = (4, 5, 6, 3, 2, 1)
-WAVE = Gait("wave", 5.0 / 6.0, tuple(WAVE_ORDER.index(leg) / 6.0 for leg in range(1, 7)))  # type: ignore[arg-type]
+_W1, _W2, _W3, _W4, _W5, _W6 = (WAVE_ORDER.index(leg) / 6.0 for leg in range(1, 7))  # each leg's swing start
+WAVE = Gait("wave", 5.0 / 6.0, (_W1, _W2, _W3, _W4, _W5, _W6))
 GAITS: dict[str, Gait] = {"tripod": TRIPOD, "wave": WAVE}
 
 
