@@ -27,7 +27,7 @@ import numpy as np
 from legbots_cli.behaviors.wander import WanderState
 from legbots_cli.coordination.competitive import competitive_vector
 from legbots_cli.coordination.hybrid import hierarchy_vector
-from legbots_cli.learning.fuzzy_q import FQLSystem, Partition
+from legbots_cli.learning.fuzzy_q import FQLSettings, FQLSystem, Partition
 from legbots_cli.signals.seastar import OA_ACTIONS as OA_ACTIONS  # re-exported: the old import path
 from legbots_cli.signals.seastar import TS_ACTIONS as TS_ACTIONS
 from legbots_cli.signals.seastar import SeaAction
@@ -182,18 +182,10 @@ class FQLBehavior:
         name: str,
         partitions: Sequence[Partition],
         actions: Sequence[SeaAction],
-        alpha: float,
-        gamma: float,
-        epsilon: float,
-        q_init: float = 0.0,
-        trace_lambda: float = 0.0,
+        settings: FQLSettings,
     ) -> FQLBehavior:
         acts = np.array([a.bounded().vector for a in actions], dtype=np.float64)
-        return cls(
-            name,
-            FQLSystem.create(partitions, acts, alpha, gamma, epsilon, q_init, trace_lambda),
-            tuple(a.name for a in actions),
-        )
+        return cls(name, FQLSystem.create(partitions, acts, settings), tuple(a.name for a in actions))
 
     def propose(self, x: Sequence[float] | np.ndarray, activation: float, rng: np.random.Generator) -> Proposal:
         """Per-rule epsilon-greedy choice and the inferred command; no draw (and INACTIVE) when activation is 0."""

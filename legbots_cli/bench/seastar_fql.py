@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from legbots_cli.behaviors.seastar import OA_ACTIONS, TS_ACTIONS, FQLBehavior, oa_partitions, ts_partitions
+from legbots_cli.learning.fuzzy_q import FQLSettings
 
 N_ITERATIONS: int = 20_000  # FQL iterations (propose + update) timed per behaviour
 EPISODE_S: float = 30.0  # simulated length of the timed episode, s
@@ -33,8 +34,8 @@ def fql_rows(n: int = N_ITERATIONS, episode_s: float = EPISODE_S) -> list[dict]:
 
     rng = np.random.default_rng(0)
     rows = []
-    oa = FQLBehavior.create("avoid", oa_partitions(), OA_ACTIONS, 0.2, 0.9, 0.1)
-    ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, 0.2, 0.9, 0.1)
+    oa = FQLBehavior.create("avoid", oa_partitions(), OA_ACTIONS, FQLSettings(0.2, 0.9, 0.1))
+    ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, FQLSettings(0.2, 0.9, 0.1))
     for name, b in (("oa", oa), ("ts", ts)):
         rows.append(
             {

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 
@@ -83,32 +84,77 @@ def firing_strengths(memberships: Sequence[np.ndarray]) -> np.ndarray:
     return alpha / total if total > 0.0 else alpha
 
 
-@dataclass
-class FuzzyQ:
-    """The q-table of an FQL system: n_rules x n_actions, with optional eligibility traces."""
+class LearningValues(Protocol):
+    """What carries the five values (a task's Params)."""
 
-    n_rules: int
-    n_actions: int
+    @property
+    def alpha(self) -> float: ...
+    @property
+    def gamma(self) -> float: ...
+    @property
+    def epsilon(self) -> float: ...
+    @property
+    def q_init(self) -> float: ...
+    @property
+    def trace_lambda(self) -> float: ...
+
+
+@dataclass(frozen=True)
+class FQLSettings:
+    """The five values of a fuzzy Q-learner, one object from the task's Params to its q-table: the one default of
+    each and the one range check in the code (an experiment file's values are checked, line by line, by its Params)."""
+
     alpha: float  # learning rate, 0 < alpha <= 1
     gamma: float  # discount factor, 0 <= gamma < 1
-    epsilon: float = 0.1  # per-rule exploration probability of epsilon-greedy
+    epsilon: float = 0.1  # per-rule exploration probability of epsilon-greedy, 0 <= epsilon <= 1
     q_init: float = 0.0  # initial q-values
-    trace_lambda: float = 0.0  # eligibility-trace decay (Jouffe 1998); 0 = no traces
-    q: np.ndarray = field(init=False)
-    traces: np.ndarray = field(init=False)
-    updates: int = field(init=False, default=0)  # TD updates applied
+    trace_lambda: float = 0.0  # eligibility-trace decay (Jouffe 1998), 0 <= lambda <= 1; 0 = no traces
 
     def __post_init__(self) -> None:
         if not 0.0 < self.alpha <= 1.0:
             raise ValueError(f"alpha must be in (0, 1], got {self.alpha}")
         if not 0.0 <= self.gamma < 1.0:
             raise ValueError(f"gamma must be in [0, 1), got {self.gamma}")
-        if not 0.0 <= self.epsilon <= 1.0:
-            raise ValueError(f"epsilon must be in [0, 1], got {self.epsilon}")
-        if not 0.0 <= self.trace_lambda <= 1.0:
-            raise ValueError(f"trace_lambda must be in [0, 1], got {self.trace_lambda}")
-        self.q = np.full((self.n_rules, self.n_actions), float(self.q_init), dtype=np.float64)
+        for name in ("epsilon", "trace_lambda"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ValueError(f"{name} must be in [0, 1], got {getattr(self, name)}")
+
+    @classmethod
+    def of(cls, p: LearningValues) -> FQLSettings:
+        """The values a task's Params carry (alpha, gamma, epsilon, q_init, trace_lambda)."""
+        return cls(p.alpha, p.gamma, p.epsilon, p.q_init, p.trace_lambda)
+
+
+@dataclass
+class FuzzyQ:
+    """The q-table of an FQL system: n_rules x n_actions, with optional eligibility traces."""
+
+    n_rules: int
+    n_actions: int
+    settings: FQLSettings
+    q: np.ndarray = field(init=False)
+    traces: np.ndarray = field(init=False)
+    updates: int = field(init=False, default=0)  # TD updates applied
+
+    def __post_init__(self) -> None:
+        self.q = np.full((self.n_rules, self.n_actions), float(self.settings.q_init), dtype=np.float64)
         self.traces = np.zeros_like(self.q)
+
+    @property
+    def alpha(self) -> float:
+        return self.settings.alpha
+
+    @property
+    def gamma(self) -> float:
+        return self.settings.gamma
+
+    @property
+    def epsilon(self) -> float:
+        return self.settings.epsilon
+
+    @property
+    def trace_lambda(self) -> float:
+        return self.settings.trace_lambda
 
     def select(self, phi: np.ndarray, rng: np.random.Generator, epsilon: float | None = None) -> np.ndarray:
         """Per-rule epsilon-greedy choice j_i for every firing rule (phi_i > 0); -1 for the rules that do not fire.
@@ -180,16 +226,12 @@ class FQLSystem:
         cls,
         partitions: Sequence[Partition],
         actions: np.ndarray,
-        alpha: float,
-        gamma: float,
-        epsilon: float = 0.1,
-        q_init: float = 0.0,
-        trace_lambda: float = 0.0,
+        settings: FQLSettings,
     ) -> FQLSystem:
-        """A fresh system: one rule per cell of the partitions' product, every q at q_init."""
+        """A fresh system: one rule per cell of the partitions' product, every q at settings.q_init."""
         acts = np.atleast_2d(np.asarray(actions, dtype=np.float64))
         n_rules = int(np.prod([len(p.centres) for p in partitions]))
-        return cls(tuple(partitions), acts, FuzzyQ(n_rules, acts.shape[0], alpha, gamma, epsilon, q_init, trace_lambda))
+        return cls(tuple(partitions), acts, FuzzyQ(n_rules, acts.shape[0], settings))
 
     @property
     def shape(self) -> tuple[int, ...]:

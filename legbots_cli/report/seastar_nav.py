@@ -16,7 +16,7 @@ import pandas as pd
 
 from legbots_cli.behaviors.seastar import oa_partitions, ts_partitions
 from legbots_cli.config.arena import load_arena
-from legbots_cli.learning.fuzzy_q import FQLSystem
+from legbots_cli.learning.fuzzy_q import FQLSettings, FQLSystem
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.figures import draw_arena, save_png
 from legbots_cli.report.rank_tests import paired_less
@@ -194,7 +194,7 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
                 tables.append((lab, np.median(np.stack(qs), axis=0), len(qs)))
         if not tables:
             continue
-        labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), 0.5, 0.5).rule_labels()
+        labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), FQLSettings(0.5, 0.5)).rule_labels()
         lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)
         fig, axes = plt.subplots(
             1, len(tables), figsize=(0.55 * len(actions) * len(tables) + 2.6, 0.22 * len(labels) + 1.6), squeeze=False

@@ -78,6 +78,7 @@ from legbots_cli.behaviors.seastar import (
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_update
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.learning.fuzzy_q import FQLSettings
 from legbots_cli.sim.arena import BuiltArena, build_arena
 from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.light_path import light_position, make_light_carried, place_light
@@ -101,36 +102,13 @@ def episodes(params: Params) -> int:
 def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
     """Fresh OA-FQL (27 rules x its actions) and TS-FQL (9 rules x its actions) systems, all q at q_init; for the
     monolithic coordinator one FQL over all five inputs (243 rules x the union of both action sets) instead."""
+    s = FQLSettings.of(p)  # alpha, gamma, epsilon, q_init, trace_lambda: one object, checked once
     if p.coordinator == "monolithic":
         acts = monolithic_actions([a.action() for a in p.oa_actions], [a.action() for a in p.ts_actions])
-        return {
-            MONOLITHIC: FQLBehavior.create(
-                MONOLITHIC, monolithic_partitions(), acts, p.alpha, p.gamma, p.epsilon, p.q_init, p.trace_lambda
-            )
-        }
-    out = {
-        "avoid": FQLBehavior.create(
-            "avoid",
-            oa_partitions(),
-            [a.action() for a in p.oa_actions],
-            p.alpha,
-            p.gamma,
-            p.epsilon,
-            p.q_init,
-            p.trace_lambda,
-        )
-    }
+        return {MONOLITHIC: FQLBehavior.create(MONOLITHIC, monolithic_partitions(), acts, s)}
+    out = {"avoid": FQLBehavior.create("avoid", oa_partitions(), [a.action() for a in p.oa_actions], s)}
     if p.light != "none":
-        out["search"] = FQLBehavior.create(
-            "search",
-            ts_partitions(),
-            [a.action() for a in p.ts_actions],
-            p.alpha,
-            p.gamma,
-            p.epsilon,
-            p.q_init,
-            p.trace_lambda,
-        )
+        out["search"] = FQLBehavior.create("search", ts_partitions(), [a.action() for a in p.ts_actions], s)
     return out
 
 

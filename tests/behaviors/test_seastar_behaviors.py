@@ -30,6 +30,7 @@ from legbots_cli.behaviors.seastar import (
 from legbots_cli.behaviors.wander import WanderState
 from legbots_cli.coordination.hybrid import hierarchy, hierarchy_vector, hybrid_node_vector
 from legbots_cli.coordination.types import Response
+from legbots_cli.learning.fuzzy_q import FQLSettings
 
 
 @pytest.mark.parametrize(
@@ -137,7 +138,7 @@ def test_hybrid_blends_by_hand_computation() -> None:
 
 def test_fql_behaviour_propose_commit_observe() -> None:
     """An active OA behaviour picks per-rule actions; an inactive one draws nothing; observe applies one update."""
-    b = FQLBehavior.create("avoid", oa_partitions(), OA_ACTIONS, alpha=0.5, gamma=0.9, epsilon=0.0)
+    b = FQLBehavior.create("avoid", oa_partitions(), OA_ACTIONS, FQLSettings(alpha=0.5, gamma=0.9, epsilon=0.0))
     rng = np.random.default_rng(1)
     state = rng.bit_generator.state
     idle = b.propose([0.0, 0.0, 0.0], 0.0, rng)
@@ -156,7 +157,7 @@ def test_fql_behaviour_propose_commit_observe() -> None:
     assert td == pytest.approx(-1.0 + 0.9 * 1.0 - 1.0)
     assert b.system.learner.q[p.chosen >= 0, 0] == pytest.approx(1.0 + 0.5 * td * 0.5)
     assert b.dominant_action(p) == 0
-    ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, 0.5, 0.9, 0.1)
+    ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, FQLSettings(0.5, 0.9, 0.1))
     assert ts.system.learner.q.shape == (9, 10)
 
 

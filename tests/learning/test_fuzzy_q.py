@@ -6,7 +6,14 @@ import numpy as np
 import pytest
 import skfuzzy as fuzz
 
-from legbots_cli.learning.fuzzy_q import FQLSystem, FuzzyQ, Partition, firing_strengths, triangular_memberships
+from legbots_cli.learning.fuzzy_q import (
+    FQLSettings,
+    FQLSystem,
+    FuzzyQ,
+    Partition,
+    firing_strengths,
+    triangular_memberships,
+)
 from legbots_cli.learning.policies import epsilon_greedy
 from legbots_cli.learning.q_learning import QLearner
 
@@ -38,7 +45,7 @@ def test_firing_strengths_product_and_order() -> None:
 
 def test_inferred_action_q_and_value_by_hand() -> None:
     """A(x), Q(x, A), V(x) and the proportional update on a two-rule, two-action system, computed by hand."""
-    sys_ = FQLSystem.create([Partition("x", (0.0, 1.0))], np.array([[-1.0], [1.0]]), alpha=0.5, gamma=0.9)
+    sys_ = FQLSystem.create([Partition("x", (0.0, 1.0))], np.array([[-1.0], [1.0]]), FQLSettings(alpha=0.5, gamma=0.9))
     sys_.learner.q[:] = [[1.0, 2.0], [4.0, 3.0]]
     phi = sys_.firing([0.25])
     np.testing.assert_allclose(phi, [0.75, 0.25])
@@ -61,7 +68,7 @@ def _chain_mdp(s: int, a: int, n: int) -> tuple[int, float, bool]:
 def test_crisp_memberships_equal_tabular_q_learning_step_for_step() -> None:
     """One-hot memberships (a crisp partition): FQL's choices and q's equal tabular Q-learning's at every step."""
     n, n_act = 5, 2
-    fql = FuzzyQ(n, n_act, alpha=0.3, gamma=0.9, epsilon=0.2)
+    fql = FuzzyQ(n, n_act, FQLSettings(alpha=0.3, gamma=0.9, epsilon=0.2))
     tab = QLearner(n, n_act, alpha=0.3, gamma=0.9)
     rng_f, rng_t = np.random.default_rng(11), np.random.default_rng(11)
     onehot = np.eye(n)
@@ -89,7 +96,9 @@ def test_one_dimensional_toy_converges_to_known_optimum() -> None:
     """Continuous 1-D toy: x ~ U[0, 1], reward -(A(x) - x)^2, one step. With centres = candidate actions = {0, .25,
     .5, .75, 1} the optimum is rule i choosing action i, whose inferred action A(x) = x exactly; FQL finds it."""
     centres = (0.0, 0.25, 0.5, 0.75, 1.0)
-    sys_ = FQLSystem.create([Partition("x", centres)], np.array(centres)[:, None], alpha=0.1, gamma=0.0, epsilon=0.3)
+    sys_ = FQLSystem.create(
+        [Partition("x", centres)], np.array(centres)[:, None], FQLSettings(alpha=0.1, gamma=0.0, epsilon=0.3)
+    )
     rng = np.random.default_rng(3)
     for _ in range(6000):
         x = float(rng.uniform())
@@ -105,7 +114,7 @@ def test_one_dimensional_toy_converges_to_known_optimum() -> None:
 
 def test_weight_scales_the_step() -> None:
     """weight w gives the update of learning rate alpha * w (a coordinator's share of the executed command)."""
-    a, b = FuzzyQ(2, 2, alpha=0.5, gamma=0.0), FuzzyQ(2, 2, alpha=0.25, gamma=0.0)
+    a, b = FuzzyQ(2, 2, FQLSettings(alpha=0.5, gamma=0.0)), FuzzyQ(2, 2, FQLSettings(alpha=0.25, gamma=0.0))
     phi, c = np.array([0.6, 0.4]), np.array([1, 0])
     a.update(phi, c, 1.0, None, terminal=True, weight=0.5)
     b.update(phi, c, 1.0, None, terminal=True)
@@ -114,8 +123,8 @@ def test_weight_scales_the_step() -> None:
 
 def test_traces_off_by_default_and_lambda_zero_is_plain_update() -> None:
     """lambda = 0 with traces gives the same q's as no traces; lambda > 0 also credits the previous choice."""
-    a = FuzzyQ(3, 2, alpha=0.5, gamma=0.9)
-    b = FuzzyQ(3, 2, alpha=0.5, gamma=0.9, trace_lambda=0.8)
+    a = FuzzyQ(3, 2, FQLSettings(alpha=0.5, gamma=0.9))
+    b = FuzzyQ(3, 2, FQLSettings(alpha=0.5, gamma=0.9, trace_lambda=0.8))
     phi0, phi1 = np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])
     c0, c1 = np.array([1, -1, -1]), np.array([-1, 0, -1])
     for learner in (a, b):
@@ -128,9 +137,24 @@ def test_traces_off_by_default_and_lambda_zero_is_plain_update() -> None:
 
 
 def test_bad_parameters_raise() -> None:
-    with pytest.raises(ValueError):
-        FuzzyQ(2, 2, alpha=0.0, gamma=0.5)
+    for bad in ({"alpha": 0.0}, {"alpha": 1.5}, {"gamma": 1.0}, {"epsilon": -0.1}, {"trace_lambda": 1.2}):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            FQLSettings(**{"alpha": 0.5, "gamma": 0.5, **bad})
     with pytest.raises(ValueError):
         Partition("x", (1.0, 0.0))
     with pytest.raises(ValueError):
-        FQLSystem.create([Partition("x", (0.0, 1.0))], np.eye(2), 0.5, 0.5).firing([0.1, 0.2])
+        FQLSystem.create([Partition("x", (0.0, 1.0))], np.eye(2), FQLSettings(0.5, 0.5)).firing([0.1, 0.2])
+
+
+def test_settings_are_built_from_a_tasks_params() -> None:
+    """The five values travel as one frozen object, taken from the task's Params with its values."""
+    from dataclasses import FrozenInstanceError
+
+    from legbots_cli.tasks.params.seastar import SeastarNavParams
+
+    p = SeastarNavParams(alpha=0.3, gamma=0.8, epsilon=0.05, q_init=1.0, trace_lambda=0.5)
+    s = FQLSettings.of(p)
+    assert s == FQLSettings(0.3, 0.8, 0.05, 1.0, 0.5)
+    with pytest.raises(FrozenInstanceError):
+        s.alpha = 0.9  # type: ignore[misc]
+    assert FuzzyQ(2, 3, s).q.tolist() == [[1.0] * 3] * 2
