@@ -20,6 +20,7 @@ from legbots_cli.report.verdicts import combine, exact, interval, two_sample
 from legbots_cli.robots.hexapod.fit_table51 import FIT_FILE, load_fit, residual_table
 from legbots_cli.robots.hexapod.geometry import load_geometry
 from legbots_cli.robots.hexapod.kinematics import leg_fk, leg_to_world
+from legbots_cli.tasks.params.hexapod import HexapodWalkParams
 
 SEED: str = "003_0efb416e21d204ad.txt"
 TABLE51_TOL_RAD: float = 1e-3  # the issue's bar for "reproduced"
@@ -362,7 +363,7 @@ def faulty_walk_md(eps: pd.DataFrame) -> str:
 
 def _assumptions(run: RunData) -> list[str]:
     g = load_geometry()
-    p = run.config.get("params", {})
+    p = run.params(HexapodWalkParams)
     return [
         f"Trunk corner radius {g.trunk.corner_radius_m:.3f} m, belly {abs(g.trunk.bottom_z_m):.3f} m below the "
         "coxa plane, masses: trunk "
@@ -376,14 +377,14 @@ def _assumptions(run: RunData) -> list[str]:
         "(x 1.0 of the plane); a foot is 'on the ground' when its gap is <= 1 mm.",
         "Swing (3.21)-(3.23): printed amplitudes end at 4 P'δt and 2h; used x = S(1 - cos πs)/2 (foot lands one "
         "stride S = V T ahead, zero velocity at both ends) and z = h(1 - cos 2πs)/2.",
-        f"Swing height h = {p.get('swing_height_m', 0.03)} m; cycle times and step lengths as in the grid (thesis "
+        f"Swing height h = {p.swing_height_m} m; cycle times and step lengths as in the grid (thesis "
         "gives none); the robot plays the IK joint arrays open-loop (feed-forward, as §3.3.2) every 1/120 s.",
         "Trunk transform: the exact rigid transform L' = R^T (L - OO') - P_i with R = Rz Ry Rx (3.1); the printed "
         "expansion (3.6)-(3.8) rotates by (Rx Ry Rz)^T and subtracts OO' after rotating (same for a level trunk).",
         "FK z = -(l1 s2 + l2 s23) as DH table 3.1 gives; (3.13) prints +l2 s23, inconsistent with the IK.",
         "Wave order 4, 5, 6, 3, 2, 1 (Fig. 3.11), β = 5/6; tripod groups {1, 3, 5} / {2, 4, 6}, β = 1/2.",
-        f"Replicates differ by a uniform start jitter of ±{p.get('jitter_xy_m', 0.005)} m, "
-        f"±{p.get('jitter_yaw_rad', 0.035)} rad yaw and ±{p.get('jitter_q_rad', 0.01)} rad per joint; speed is "
+        f"Replicates differ by a uniform start jitter of ±{p.jitter_xy_m} m, "
+        f"±{p.jitter_yaw_rad} rad yaw and ±{p.jitter_q_rad} rad per joint; speed is "
         "measured along the initial heading over the whole walk.",
         "Faults: 'limp' = motor force 0 (only gearbox damping 0.005 N·m·s/rad); 'locked' = held at its angles at "
         "walk start with 10 N·m (a seized gearbox); which leg fails is not given by the thesis (leg 2 used).",

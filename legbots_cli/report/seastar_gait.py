@@ -22,6 +22,7 @@ from legbots_cli.robots.seastar.gait import (
     schedule,
 )
 from legbots_cli.robots.seastar.geometry import GEOMETRY_PATH, N_LEGS, load_geometry
+from legbots_cli.tasks.params.seastar import SeastarWalkParams
 
 SEED: str = "000_c9ea17c6a866ab49.txt"
 MIN_FEET: int = 3  # the paper's stability rule: at least 3 feet on the ground at every time step
@@ -292,7 +293,7 @@ def build(run: RunData, out: Path) -> Section:
             + _md_table(motion_table(eps))
         )
         findings_list = findings(eps)
-    p = run.config.get("params", {})
+    p = run.params(SeastarWalkParams)
     assumptions = geometry_assumptions() + [
         (
             "Gait: the paper names none (only N = (2k-1)!); the ripple above, with the cosine swing of thesis 003 "
@@ -303,7 +304,7 @@ def build(run: RunData, out: Path) -> Section:
             "speed, updated at 60 Hz (hobby-servo PWM is 50 Hz)."
         ),
         (
-            f"Replicates differ by a start jitter of ±{p.get('jitter_xy_m', 0.01)} m and ±{p.get('jitter_yaw_rad', 0.2)} "
+            f"Replicates differ by a start jitter of ±{p.jitter_xy_m} m and ±{p.jitter_yaw_rad} "
             "rad heading; flat floor, friction 0.9 x 1.0 (plane)."
         ),
         "A walk 'fell' when the body tilted beyond 45° or its belly came within 2 mm of the floor.",

@@ -8,7 +8,6 @@ tables."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -30,6 +29,8 @@ from legbots_cli.report.seastar_learning import (
 )
 from legbots_cli.report.stats import fmt_ci, median_ci
 from legbots_cli.report.verdicts import decide, resample_pairs, simulated_power
+from legbots_cli.tasks.params.seastar import ActionSpec
+from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
 CLAIM_SOURCE = (
@@ -46,9 +47,9 @@ COLOURS = {
 }
 
 
-def _params(run: RunData) -> dict[str, Any]:
-    resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
-    return dict(resolved[0])
+def _params(run: RunData) -> Params:
+    """The first condition's resolved parameters, typed (the task's Params: its values and defaults)."""
+    return run.params(Params)
 
 
 CLAIM_MONOLITHIC = (
@@ -171,13 +172,13 @@ def trajectories(
     save_png(fig, out / name)
 
 
-def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[str, Any], out: Path) -> list[str]:
+def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: Params, out: Path) -> list[str]:
     """Median final q-table over robots per condition, for OA-FQL (27 rules) and TS-FQL (9 rules), with the greedy
     conclusion of each rule marked."""
     names = []
     specs = [
-        ("avoid", oa_partitions(), [a["name"] for a in p.get("oa_actions", [])]),
-        ("search", ts_partitions(), [a["name"] for a in p.get("ts_actions", [])]),
+        ("avoid", oa_partitions(), [a.name for a in p.oa_actions]),
+        ("search", ts_partitions(), [a.name for a in p.ts_actions]),
     ]
     groups = (
         [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
@@ -339,12 +340,12 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
     )
 
 
-def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
-    def acts(key: str) -> str:
-        return ", ".join(f"{a['name']} ({a['forward']}, {a['lateral']}, {a['turn']})" for a in p.get(key, []))
+def _assumptions(p: Params, arena_desc: str) -> list[str]:
+    def acts(specs: tuple[ActionSpec, ...]) -> str:
+        return ", ".join(f"{a.name} ({a.forward}, {a.lateral}, {a.turn})" for a in specs)
 
     return [
-        f"Arena `{p.get('arena')}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
+        f"Arena `{p.arena}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
         "moving light follows a scripted path at a constant speed (the paper: \"displaced manually\"); the carried "
         "light collides with nothing.",
         "Light cells (the paper: two, \"on different sides of the robot\", 0..1024; issue 20): both at the front of "
@@ -356,8 +357,8 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "when it is faced toward the light source\" requires. Before: cells at +-60 deg on the rim with axes splayed "
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
-        "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
-        f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
+        "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.home) + "`.",
+        f"Arrival (issue 20): stop fires when the body centre is within {p.arrive_radius_m} m of the lamp. "
         "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
         "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
         "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
@@ -374,40 +375,40 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "two arms different commands even at a_d = 1. Bounded, both send the same command whenever the dominant "
         "behaviour is fully active.",
         "OA-FQL actions (forward, lateral, turn) before bounding, fifth reconstructed as turn_left by mirror "
-        f"symmetry of the printed four: {acts('oa_actions')}.",
+        f"symmetry of the printed four: {acts(p.oa_actions)}.",
         "TS-FQL actions before bounding, ten reconstructed from the seven printed (the repeated little turn-right "
         "read as little turn-left; turn-left, move-forward and a second rotate direction added; forward/backward "
-        f"plus four mirrored pairs): {acts('ts_actions')}.",
+        f"plus four mirrored pairs): {acts(p.ts_actions)}.",
         "Fuzzy partitions (the paper gives none): three triangular sets per sensor, centred at the reward "
-        f"thresholds: IR 0 / {p.get('d_k')} / {p.get('d_collide')} (far / near / very near; 27 OA rules), light "
-        f"150 (the ambient) / {p.get('light_low')} / {p.get('light_high')} (dark / dim / bright; 9 TS rules); "
+        f"thresholds: IR 0 / {p.d_k} / {p.d_collide} (far / near / very near; 27 OA rules), light "
+        f"150 (the ambient) / {p.light_low} / {p.light_high} (dark / dim / bright; 9 TS rules); "
         "product t-norm.",
         f"Rewards as printed: eq. (8) with d_s = the largest IR reading over the iteration (the text's \"shortest "
-        f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.get('d_k')}, collision = a new contact with a "
-        f"wall or obstacle or a reading above {p.get('d_collide')}; eq. (9) with d_s = the largest light reading, "
-        f"thresholds {p.get('light_low')} and {p.get('light_high')}.",
-        f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
-        f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
+        f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.d_k}, collision = a new contact with a "
+        f"wall or obstacle or a reading above {p.d_collide}; eq. (9) with d_s = the largest light reading, "
+        f"thresholds {p.light_low} and {p.light_high}.",
+        f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.ir_on}, "
+        f"{p.ir_full}) (0 at or below {p.ir_on}, 1 at or above {p.ir_full}, linear between: "
         f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
-        f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
-        f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
+        f"{p.light_on}, {p.light_full}); a_wander = 1, forward {p.wander_speed} with a random "
+        f"turn within +/-{p.wander_turn_max} redrawn every {p.wander_period_s} s. TS is fully active "
         "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
         "share table).",
-        f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
-        f"sampled {p.get('samples_per_iteration')} times during it.",
-        f"Credit rule (ours, an ASSUMPTION; credit: {p.get('credit', 'share')}): with `share` a behaviour learns from "
+        f"One FQL iteration = one coordinated command held for {p.iteration_s} s (one gait cycle), sensors "
+        f"sampled {p.samples_per_iteration} times during it.",
+        f"Credit rule (ours, an ASSUMPTION; credit: {p.credit}): with `share` a behaviour learns from "
         "an iteration at alpha x c, c its coefficient in the executed command (competitive: 1 for the winner, 0 "
         "otherwise; hybrid: its node weight); with `full` at alpha whenever c > 0 (Jouffe's FQL step unchanged). "
         "Neither paper states a rule; experiments/seastar_learning_credit.yaml runs the comparison without it.",
-        f"FQL: alpha {p.get('alpha')}, gamma {p.get('gamma')}, per-rule epsilon-greedy {p.get('epsilon')}, q "
-        f"initialised to {p.get('q_init')}, eligibility traces lambda {p.get('trace_lambda')} (0 = off); the "
+        f"FQL: alpha {p.alpha}, gamma {p.gamma}, per-rule epsilon-greedy {p.epsilon}, q "
+        f"initialised to {p.q_init}, eligibility traces lambda {p.trace_lambda} (0 = off); the "
         "q-tables are kept across the episodes of a robot; reaching the target is terminal.",
         f"Stall rule (ours; the paper does not say its robot gets stuck): when the body moved less than "
-        f"{p.get('stall_min_m')} m over {p.get('stall_iterations')} iterations while OA was active or the robot "
-        f"touched a wall or obstacle, a scripted escape runs for {p.get('escape_iterations')} iterations (forward "
-        f"{p.get('escape_forward')}, turn {p.get('escape_turn')} away from the side whose IR reads more); no behaviour "
+        f"{p.stall_min_m} m over {p.stall_iterations} iterations while OA was active or the robot "
+        f"touched a wall or obstacle, a scripted escape runs for {p.escape_iterations} iterations (forward "
+        f"{p.escape_forward}, turn {p.escape_turn} away from the side whose IR reads more); no behaviour "
         "learns from an escape iteration (behavior `escape` in the steps table); episodes count escapes.",
-        f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.get('k')}; competitive: "
+        f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.k}; competitive: "
         "the highest-priority behaviour with activation above 0 drives alone.",
     ]
 
@@ -508,7 +509,7 @@ def _fig10_by_light(eps: pd.DataFrame) -> list[Finding]:
     return out
 
 
-def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
+def _fig9_finding(eps: pd.DataFrame, p: Params) -> Finding:
     """seastar_wander: OA-FQL learns to avoid obstacles while wandering: fewer collisions in the last episode than in
     the first (paired, one-sided Wilcoxon)."""
     n_ep = int(eps["episode"].max())
@@ -528,7 +529,7 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
         v.label == "held",
         f"collisions in episode 1: mean {first.mean():.1f}, in episode {n_ep}: mean {last.mean():.1f} "
         f"({first.size} robots); {fwd.text()}, reverse p = {rev.p_value:.3f}; coverage "
-        f"{fmt_ci(*cov, digits=3)} of the arena's {p.get('coverage_cell_m')} m cells (the paper gives no number)",
+        f"{fmt_ci(*cov, digits=3)} of the arena's {p.coverage_cell_m} m cells (the paper gives no number)",
         verdict=v,
     )
 
@@ -561,15 +562,15 @@ def build(run: RunData, out: Path) -> Section:
     steps = run.table("steps") if run.has_table("steps") else pd.DataFrame()
     p = _params(run)
     arena = load_arena(str(eps["arena"].iloc[0]))
-    timeout = float(p.get("timeout_s", 120.0))
+    timeout = p.timeout_s
     grid = run.config.get("grid", {}) or {}
     group = (
         "coordinator" if len(grid.get("coordinator", [])) > 1 else ("light" if len(grid.get("light", [])) > 1 else None)
     )
     if group and not steps.empty and group not in steps.columns:  # the run writer adds grid knobs to every table
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
-    has_light = p.get("light") != "none" or group == "light"
-    radius = float(p.get("arrive_radius_m", 0.3))
+    has_light = p.light != "none" or group == "light"
+    radius = p.arrive_radius_m
     md = [
         f"Reproduced from {run.provenance()}.{_wall_time(run)}{ASSEMBLED.get(run.run_id, '')}\n",
         "## Episodes\n",

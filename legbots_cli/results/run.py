@@ -5,12 +5,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import pandas as pd
+from pydantic import BaseModel, ValidationError
 
 from legbots_cli.config.confine import confined
+from legbots_cli.config.errors import ConfigError
 from legbots_cli.results.manifest import load_config, load_manifest, read_table
+
+P = TypeVar("P", bound=BaseModel)
 
 
 @dataclass
@@ -36,6 +40,21 @@ class RunData:
     @property
     def run_id(self) -> str:
         return str(self.manifest["run_id"])
+
+    def params(self, model: type[P], condition: int = 0) -> P:
+        """One condition's resolved parameters (the first by default) validated into the task's typed Params, so a
+        reporter reads each value, and its default, from the model and not by string. A run whose parameters do
+        not validate (made by another version of the code) is a ConfigError naming its config.yaml."""
+        resolved = self.config.get("resolved_params") or [self.config.get("params") or {}]
+        try:
+            return model.model_validate(resolved[condition])
+        except (ValidationError, IndexError) as e:
+            first = e.errors()[0] if isinstance(e, ValidationError) else {"loc": ("resolved_params",), "msg": str(e)}
+            where = ".".join(str(x) for x in first["loc"])
+            raise ConfigError(
+                f"{where}: {first['msg']} (not {model.__name__}'s parameters: a run of another code version?)",
+                file=str(self.path / "config.yaml"),
+            ) from None
 
     def has_table(self, name: str) -> bool:
         return (self.path / f"{name}.parquet").is_file()
