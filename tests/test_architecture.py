@@ -181,3 +181,31 @@ def test_no_code_in_the_data_folders() -> None:
     root = PKG.parent
     scripts = [p.relative_to(root).as_posix() for d in DATA_FOLDERS for p in (root / d).rglob("*.py")]
     assert scripts == [], f"code in a data folder (move it into legbots_cli/): {scripts}"
+
+
+MAX_PARAMETERS: int = 7  # values a function of commands/ or execution/ takes; more travel as one object (issue 35)
+
+
+def _commands_of_main() -> set[str]:
+    """The typer command functions (`app.command(...)(module.function)` in main.py): one parameter per option."""
+    text = (PKG / "main.py").read_text(encoding="utf-8")
+    return {f"commands/{m}.py:{f}" for m, f in re.findall(r"app\.command\([^)]*\)\((\w+)\.(\w+)\)", text)}
+
+
+def test_no_function_of_commands_or_execution_takes_more_than_seven_parameters() -> None:
+    """Invocation and Execution carry a run's values from the command down (runner.execute); only the typer
+    command functions themselves, one parameter per option, take more."""
+    exempt = _commands_of_main()
+    assert "commands/run.py:run" in exempt
+    wide = []
+    for room in ("commands", "execution"):
+        for f in sorted((PKG / room).glob("*.py")):
+            for node in ast.walk(ast.parse(f.read_text(encoding="utf-8"))):
+                if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                    a = node.args
+                    names = [x.arg for x in (*a.posonlyargs, *a.args, *a.kwonlyargs)]
+                    n = len(names) + (a.vararg is not None) + (a.kwarg is not None) - (names[:1] in (["self"], ["cls"]))
+                    where = f"{room}/{f.name}:{node.name}"
+                    if n > MAX_PARAMETERS and where not in exempt:
+                        wide.append(f"{where} ({n})")
+    assert wide == []

@@ -23,6 +23,7 @@ from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
 from legbots_cli.execution.executors import RayCluster
 from legbots_cli.execution.pool import WorkerPool
+from legbots_cli.execution.runner import Execution, Invocation
 
 
 def _stream_all(
@@ -158,7 +159,11 @@ def reproduce(
             console.note(f"== {f.stem} ({profile} profile)")
             runs.append(
                 do_run(
-                    str(f), out, profile, None, None, [], workers, "auto", None, None, False, None, max_memory, timeout
+                    Invocation(str(f), profile),
+                    Execution(workers, "auto", None, None, max_memory, timeout),
+                    out,
+                    None,
+                    False,
                 )
             )
     do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"), built=built)

@@ -13,7 +13,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
-from legbots_cli.config.choices import Executor, ExecutorChoice, Profile, ProfileChoice
+from legbots_cli.config.choices import ExecutorChoice, ProfileChoice
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
 from legbots_cli.execution.memory import ENV_CAP
@@ -102,42 +102,14 @@ def terminate_as_interrupt(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
-def do_run(
-    experiment: str,
-    out: Path,
-    profile: Profile,
-    seed: int | None,
-    replicates: int | None,
-    sets: list[str],
-    workers: int,
-    executor: Executor,
-    ray_address: str | None,
-    resume: Path | None,
-    quiet: bool,
-    pool: runner.WorkerPool | None = None,
-    max_memory: float | None = None,
-    unit_timeout: float | None = None,
-) -> Path:
-    """Run one experiment (on `pool` if given) and print its run directory; exit 3 if a unit failed."""
-    label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
+def do_run(inv: runner.Invocation, exe: runner.Execution, out: Path, resume: Path | None, quiet: bool) -> Path:
+    """Run one experiment (`inv`: what, `exe`: how, on `exe.pool` if given) and print its run directory; exit 3 if
+    a unit failed."""
+    label = Path(inv.path).stem if inv.path else (resume.parent.name if resume else "run")
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, terminate_as_interrupt)
-    outcome = runner.run_experiment(
-        experiment,
-        out,
-        profile=profile,
-        overrides=sets,
-        seed=seed,
-        replicates=replicates,
-        workers=workers,
-        executor=executor,
-        ray_address=ray_address,
-        resume=resume,
-        progress=RichProgress(label, enabled=not quiet),
-        pool=pool,
-        max_memory_mb=max_memory,
-        unit_timeout_s=unit_timeout,
-    )
+    progress = RichProgress(label, enabled=not quiet)
+    outcome = runner.execute(inv, exe, out, resume=resume, progress=progress)
     if outcome.status != "complete":
         console.error(failed_line(outcome))
         console.out.print(str(outcome.path))
@@ -190,39 +162,23 @@ def run(
             "a resumed run keeps its experiment and settings; drop EXPERIMENT, --set, --seed and --replicates",
             field="--resume",
         )
+    inv = runner.Invocation(experiment, profile.literal(), tuple(sets), seed, replicates)
     if dry_run:
-        dry_run_units(experiment, profile.literal(), seed, replicates, sets, resume)
+        dry_run_units(inv, resume)
         return
     if gui:
         from legbots_cli.render.gui import watch
 
-        watch(experiment, profile.literal(), seed, replicates, sets)
+        watch(inv)
         return
-    do_run(
-        experiment,
-        out,
-        profile.literal(),
-        seed,
-        replicates,
-        sets,
-        workers,
-        executor.literal(),
-        ray_address,
-        resume,
-        quiet,
-        None,
-        max_memory,
-        unit_timeout,
-    )
+    exe = runner.Execution(workers, executor.literal(), ray_address, None, max_memory, unit_timeout)
+    do_run(inv, exe, out, resume, quiet)
 
 
-def dry_run_units(
-    experiment: str, profile: Profile, seed: int | None, replicates: int | None, sets: list[str], resume: Path | None
-) -> None:
+def dry_run_units(inv: runner.Invocation, resume: Path | None) -> None:
     """Print the units a run would execute (with --resume: the ones not yet complete); writes nothing."""
     from rich.table import Table
 
-    from legbots_cli.config.experiment import load_experiment
     from legbots_cli.execution.units import expand_units
 
     if resume is not None:
@@ -232,13 +188,7 @@ def dry_run_units(
         exp, rd = stored_experiment(resume), RunDir(resume)  # read only: a dry run takes no lock
         units = [u for u in expand_units(exp) if not rd.is_done(u.unit_id)]
     else:
-        exp = load_experiment(
-            experiment,
-            profile=profile,
-            overrides=sets,
-            seed=seed,
-            replicates=replicates,
-        )
+        exp = inv.experiment()
         units = expand_units(exp)
     table = Table(show_header=True, box=None)
     for col in ("index", "unit_id", "replicate", "seed", "condition"):

@@ -6,9 +6,9 @@ import shutil
 import socket
 from collections.abc import Callable, Iterator
 from contextlib import ExitStack
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Literal, Protocol
+from typing import Any, Literal, Protocol, TypedDict, Unpack
 
 from legbots_cli.config.choices import Executor, Profile
 from legbots_cli.config.confine import confined, is_safe_name
@@ -59,6 +59,12 @@ class Invocation:
     overrides: tuple[str, ...] = ()
     seed: int | None = None
     replicates: int | None = None
+
+    def experiment(self) -> Experiment:
+        """The experiment file resolved as asked (profile, `--set`, seed, replicates); ConfigError if it is bad."""
+        return load_experiment(
+            self.path, profile=self.profile, overrides=list(self.overrides), seed=self.seed, replicates=self.replicates
+        )
 
     def record(self) -> dict[str, Any]:
         """The manifest's `invocation` (what `--resume` re-resolves the experiment from)."""
@@ -116,65 +122,99 @@ def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[
     }
 
 
+class RunOptions(TypedDict, total=False):
+    """`run_experiment`'s keywords: the fields of `Invocation` (but the path) and of `Execution`."""
+
+    profile: Profile
+    overrides: list[str] | tuple[str, ...] | None
+    seed: int | None
+    replicates: int | None
+    workers: int
+    executor: Executor
+    ray_address: str | None
+    pool: WorkerPool | None
+    max_memory_mb: float | None
+    unit_timeout_s: float | None
+
+
 def run_experiment(
     path: str | Path,
     out: Path,
     *,
-    profile: Profile = "paper",
-    overrides: list[str] | None = None,
-    seed: int | None = None,
-    replicates: int | None = None,
-    workers: int = 1,
-    executor: Executor = "auto",
-    ray_address: str | None = None,
     resume: Path | None = None,
     progress: Progress | None = None,
-    pool: WorkerPool | None = None,
-    max_memory_mb: float | None = None,
-    unit_timeout_s: float | None = None,
+    **options: Unpack[RunOptions],
 ) -> RunOutcome:
-    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
+    """`execute` with the invocation and execution given as keywords (`profile=`, `overrides=`, `workers=`, ...:
+    `RunOptions`), the form the tests and the benchmarks use."""
+    i, e = Invocation(path), Execution()  # the defaults
+    inv = Invocation(
+        path,
+        options.get("profile", i.profile),
+        tuple(options.get("overrides") or ()),
+        options.get("seed", i.seed),
+        options.get("replicates", i.replicates),
+    )
+    exe = Execution(
+        options.get("workers", e.workers),
+        options.get("executor", e.executor),
+        options.get("ray_address", e.ray_address),
+        options.get("pool", e.pool),
+        options.get("max_memory_mb", e.max_memory_mb),
+        options.get("unit_timeout_s", e.unit_timeout_s),
+    )
+    return execute(inv, exe, out, resume=resume, progress=progress)
+
+
+def execute(
+    inv: Invocation, exe: Execution, out: Path, resume: Path | None = None, progress: Progress | None = None
+) -> RunOutcome:
+    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists. The
+    command builds `inv` (what is run: file, profile, `--set`, seed, replicates) and `exe` (how: workers, executor,
+    pool, memory cap, unit timeout); with `resume`, the run's own saved experiment and invocation are used instead.
 
     The run directory is created with an atomic mkdir (a unique id even for identical runs started in the same
     second) and locked (results/lock.py) for as long as this call writes it; `resume` takes the lock first, so a
     run another live process is writing is refused before its manifest is touched.
 
-    `pool`: a warm WorkerPool to run the units on (reused across runs, e.g. by `reproduce`); without one, a run
-    whose plan needs a pool starts its own and joins its workers before returning. `max_memory_mb`: the cap on
+    `exe.pool`: a warm WorkerPool to run the units on (reused across runs, e.g. by `reproduce`); without one, a run
+    whose plan needs a pool starts its own and joins its workers before returning. `exe.max_memory_mb`: the cap on
     each worker's resident memory (execution/memory.py); it runs the units in worker processes even with one
-    worker, so that a unit over it fails alone.
+    worker, so that a unit over it fails alone. `exe.unit_timeout_s`: how long a unit in a worker process may run
+    before its worker is killed and the unit retried once (execution/timeouts.py; None: each task's default, 0:
+    none); given, it too runs the units in worker processes even with one worker.
 
     A full disk or an output folder that cannot be written stops the run: its workers are stopped, temp folders
     removed, the manifest marked failed (resumable) and RunFailed raised with one line naming the folder (and the
-    space the rest of the run needs).
-
-    `unit_timeout_s`: how long a unit in a worker process may run before its worker is killed and the unit retried
-    once (execution/timeouts.py; None: each task's default, 0: none); given, it runs the units in worker processes
-    even with one worker."""
+    space the rest of the run needs)."""
     progress = progress or Progress()
-    inv = Invocation(path, profile, tuple(overrides or ()), seed, replicates)
-    executor = _timeout_executor(unit_timeout_s, executor)
-    if max_memory_mb is not None:
-        try:
-            check_cap(max_memory_mb)
-        except ValueError as e:
-            raise ConfigError(str(e), field="--max-memory") from None
-        if executor in ("process", "ray"):
-            raise ConfigError(
-                f"--max-memory needs the pool executor (units in worker processes), not {executor}",
-                field="--max-memory",
-            )
-        executor = "pool"
+    exe = replace(
+        exe, executor=_memory_executor(exe.max_memory_mb, _timeout_executor(exe.unit_timeout_s, exe.executor))
+    )
     with ExitStack() as held:  # the run lock, released however this call ends
         if resume is not None:
             exp, rd, lock = _reopen(resolve_resume(resume, out))  # goes on with this call's workers (plan_workers)
             held.callback(lock.release)
         else:
-            exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
+            exp = inv.experiment()
             check_writable(out)
             rd = None
-        exe = Execution(workers, executor, ray_address, pool, max_memory_mb, unit_timeout_s)
-        return _run(exp, rd, inv, exe, out, resume, progress, held)
+        return _run(_begin(exp, rd, inv, exe, out, resume, held), exe, progress)
+
+
+def _memory_executor(max_memory_mb: float | None, executor: Executor) -> Executor:
+    """The executor a `--max-memory` cap needs: worker processes (the pool), each capped; the cap checked."""
+    if max_memory_mb is None:
+        return executor
+    try:
+        check_cap(max_memory_mb)
+    except ValueError as e:
+        raise ConfigError(str(e), field="--max-memory") from None
+    if executor in ("process", "ray"):
+        raise ConfigError(
+            f"--max-memory needs the pool executor (units in worker processes), not {executor}", field="--max-memory"
+        )
+    return "pool"
 
 
 def _timeout_executor(unit_timeout_s: float | None, executor: Executor) -> Executor:
@@ -360,24 +400,14 @@ def _end(a: _Active, status: str) -> RunOutcome:
     return RunOutcome(path=a.rd.path, status=status, n_units=len(a.units), n_run=a.n_run, failed=a.failed)
 
 
-def _run(
-    exp: Experiment,
-    rd: RunDir | None,
-    inv: Invocation,
-    exe: Execution,
-    out: Path,
-    resume: Path | None,
-    progress: Progress,
-    held: ExitStack,
-) -> RunOutcome:
-    """One experiment's run: begin (folder, lock, manifest), stream its units to the executor, record each, seal."""
-    a = _begin(exp, rd, inv, exe, out, resume, held)
+def _run(a: _Active, exe: Execution, progress: Progress) -> RunOutcome:
+    """One experiment's run, begun (folder, lock, manifest): stream its units to the executor, record each, seal."""
     pool = exe.pool
     for n in a.notes:
         progress.note(n)
     own_pool = None
     if pool is None and a.plan.executor == "pool":  # before the progress bar's thread starts
-        own_pool = pool = WorkerPool(a.plan.pool_size, [exp.task], max_memory_mb=exe.max_memory_mb)
+        own_pool = pool = WorkerPool(a.plan.pool_size, [a.exp.task], max_memory_mb=exe.max_memory_mb)
     done = [u for u in a.units if a.rd.is_done(u.unit_id)]
     progress.start(len(a.units), sum(a.eps.values()), len(done), sum(a.eps[u.unit_id] for u in done))
     status = "complete"

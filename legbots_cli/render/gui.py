@@ -5,13 +5,15 @@ from __future__ import annotations
 import os
 import sys
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from legbots_cli import console
-from legbots_cli.config.choices import Profile
 from legbots_cli.config.errors import ConfigError
+
+if TYPE_CHECKING:
+    from legbots_cli.execution.runner import Invocation
 
 
 def display_available() -> bool:
@@ -36,7 +38,7 @@ class RealTime:
             time.sleep(ahead)
 
 
-def watch(experiment: str, profile: Profile, seed: int | None, replicates: int | None, sets: list[str]) -> None:
+def watch(inv: Invocation) -> None:
     """Open the GUI on the experiment's first unit; a headless machine gets one line and exit 2."""
     if not display_available():
         raise ConfigError(
@@ -44,18 +46,11 @@ def watch(experiment: str, profile: Profile, seed: int | None, replicates: int |
             "a video instead: legbots render RUN_DIR",
             field="--gui",
         )
-    from legbots_cli.config.experiment import load_experiment
     from legbots_cli.contracts import UnitContext
     from legbots_cli.execution.units import expand_units
     from legbots_cli.registry import load_task
 
-    exp = load_experiment(
-        experiment,
-        profile=profile,
-        overrides=sets,
-        seed=seed,
-        replicates=replicates,
-    )
+    exp = inv.experiment()
     unit = expand_units(exp)[0]
     console.note(f"watching unit {unit.unit_id} of {exp.name} ({dict(unit.condition)}); nothing is written")
     ctx = UnitContext(rng=np.random.default_rng(unit.seed), on_step=RealTime(), connection="gui")
