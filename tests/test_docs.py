@@ -16,7 +16,7 @@ PKG = ROOT / "legbots_cli"
 
 PATH = re.compile(r"`(/?[\w.<>-]+/[\w./<>*-]*)`")  # a backticked token with a folder in it
 SUFFIX = re.compile(r"\.(py|md|yaml|json|toml|csv|urdf|parquet)$")  # ... naming a file
-GENERATED = ("legbots_cli/_data/", "reports/quick/")  # made by an install or a quick run, not in the checkout
+GENERATED = ("legbots_cli/_data/", "reports/quick/", "reports/local/")  # made by an install or a run, not checked in
 DOC_GLOBS = ("*.md", "docs/**/*.md", "experiments/**/*.md", "tests/**/*.md")  # reports/ are generated, not written
 DOCS = {p.relative_to(ROOT).as_posix(): p.read_text(encoding="utf-8") for g in DOC_GLOBS for p in sorted(ROOT.glob(g))}
 OUTSIDE = {"DESIGN.md": "kept outside this repository"}  # files cited but not in the repository: what the citer says

@@ -162,6 +162,11 @@ def run(
             "a resumed run keeps its experiment and settings; drop EXPERIMENT, --set, --seed and --replicates",
             field="--resume",
         )
+    if resume is None:  # what the profile changes in the file, one line each (issue 29)
+        from legbots_cli.config.experiment import profile_changes
+
+        for line in profile_changes(experiment, profile.literal()):
+            console.note(line)
     inv = runner.Invocation(experiment, profile.literal(), tuple(sets), seed, replicates)
     if dry_run:
         dry_run_units(inv, resume)
