@@ -116,6 +116,15 @@ def describe(
         _print_parameter(paper, quick, name, field)
     if quick.replicates != paper.replicates:
         out.print(f"quick profile: replicates {paper.replicates} -> {quick.replicates}")
+    _timeout_line(paper, quick)
+
+
+def _timeout_line(paper: Experiment, quick: Experiment) -> None:
+    """The default unit timeout of each profile (it needs the task's cost estimate: the task module is imported)."""
+    from legbots_cli.execution.timeouts import describe_timeout
+
+    line = describe_timeout(paper.task, list(paper.condition_params), list(quick.condition_params))
+    console.out.print(_wrapped(line, "", "  "), markup=False, highlight=False)
 
 
 def _print_parameter(paper: Experiment, quick: Experiment, name: str, field: FieldInfo) -> None:

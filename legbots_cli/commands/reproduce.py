@@ -14,7 +14,8 @@ import typer
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.commands.report import do_report
-from legbots_cli.commands.run import MAX_MEMORY, RichProgress, do_run, failed_line, terminate_as_interrupt
+from legbots_cli.commands.run import MAX_MEMORY, UNIT_TIMEOUT, RichProgress, do_run, failed_line, terminate_as_interrupt
+from legbots_cli.config.choices import Profile, ProfileChoice, StreamExecutor
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
@@ -22,15 +23,17 @@ from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
 from legbots_cli.execution.executors import RayCluster
 from legbots_cli.execution.pool import WorkerPool
+from legbots_cli.execution.runner import Execution, Invocation
 
 
 def _stream_all(
     files: list[Path],
     out: Path,
-    profile: str,
+    profile: Profile,
     runner_of: Callable[[], AbstractContextManager[runner.JobRunner]],
     reports: Path,
     built: dict[Path, Path],
+    unit_timeout: float | None = None,
 ) -> list[Path]:
     """Every experiment's units as one stream on one job runner (runner.run_experiments: a warm pool, or a Ray
     cluster); each run's report is built in this process as soon as the run is sealed, while the workers go on with
@@ -49,7 +52,7 @@ def _stream_all(
             return
         try:
             built[o.path] = build_one(RunData(o.path), reports)
-        except Exception:  # noqa: BLE001 - built again by do_report, which reports the error
+        except Exception:  # any error: built again by do_report, which reports it
             return
         console.note(f"report {built[o.path]}")
 
@@ -60,9 +63,10 @@ def _stream_all(
             [str(f) for f in files],
             out,
             pool,
-            profile=profile,  # type: ignore[arg-type]
+            profile=profile,
             progress=RichProgress("reproduce"),
             on_done=done,
+            unit_timeout_s=unit_timeout,
         )
     failed = [o for o in outcomes if o.status != "complete"]
     for o in failed:
@@ -72,9 +76,22 @@ def _stream_all(
     return [o.path for o in outcomes]
 
 
+def _check_timeout(unit_timeout: float | None, executor: str) -> float | None:
+    """`--unit-timeout` checked before anything runs: seconds >= 0, and not with Ray (a Ray task is Ray's to stop)."""
+    if unit_timeout is None:
+        return None
+    if not unit_timeout >= 0:
+        raise ConfigError(f"must be a number of seconds >= 0, not {unit_timeout:g}", field="--unit-timeout")
+    if executor == "ray" and unit_timeout > 0:
+        raise ConfigError("--unit-timeout needs the pool executor, not ray", field="--unit-timeout")
+    return unit_timeout
+
+
 @guarded
 def reproduce(
-    profile: str = typer.Option("quick", "--profile", help="quick (minutes) or paper (the papers' sizes)."),
+    profile_choice: ProfileChoice = typer.Option(
+        ProfileChoice.quick, "--profile", metavar="paper|quick", help="quick (minutes) or paper (the papers' sizes)."
+    ),
     workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes."),
     out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories."),
     reports: Path = typer.Option(
@@ -85,7 +102,13 @@ def reproduce(
     only: list[str] = typer.Option([], "--only", help="Run only these experiments (names)."),
     bench: bool = typer.Option(True, "--bench/--no-bench", help="Also run the reward benchmark (Table 5.2)."),
     max_memory: float | None = MAX_MEMORY,
-    executor: str = typer.Option("pool", "--executor", help="pool (this machine's cores) or ray (a Ray cluster)."),
+    unit_timeout: float | None = UNIT_TIMEOUT,
+    executor: StreamExecutor = typer.Option(
+        StreamExecutor.pool,
+        "--executor",
+        metavar="pool|ray",
+        help="pool (this machine's cores) or ray (a Ray cluster).",
+    ),
     ray_address: str | None = typer.Option(
         None, "--ray-address", help="Ray cluster address for --executor ray (e.g. auto: the local `ray start --head`)."
     ),
@@ -94,12 +117,10 @@ def reproduce(
     profile: reports/ and the README's results block; quick profile: reports/quick/, the committed reports
     untouched). With several workers the experiments' units run as one stream on one warm pool, and each report is
     built as soon as its run is complete."""
-    if profile not in ("paper", "quick"):
-        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
-    if executor not in ("pool", "ray"):
-        raise ConfigError(f"unknown executor {executor!r}; use pool or ray", field="--executor")
+    profile = profile_choice.literal()
     if executor == "ray" and max_memory is not None:
         raise ConfigError("--max-memory needs the pool executor, not ray", field="--max-memory")
+    timeout = _check_timeout(unit_timeout, executor)
     if max_memory is not None:
         from legbots_cli.execution.memory import check_cap
 
@@ -114,7 +135,7 @@ def reproduce(
         if missing:
             raise ConfigError(f"unknown experiment(s): {', '.join(sorted(missing))}", field="--only")
     # validate all first: a bad file stops everything before any run starts
-    tasks = [load_experiment(f, profile=profile).task for f in files]  # type: ignore[arg-type]
+    tasks = [load_experiment(f, profile=profile).task for f in files]
     from legbots_cli.report.builder import default_out
 
     reports = reports if reports is not None else default_out(profile)
@@ -131,12 +152,18 @@ def reproduce(
         runs = _stream_all(files, out, profile, lambda: RayCluster(ray_address), reports, built)
     elif workers > 1:
         runs = _stream_all(
-            files, out, profile, lambda: WorkerPool(workers, tasks, max_memory_mb=max_memory), reports, built
+            files, out, profile, lambda: WorkerPool(workers, tasks, max_memory_mb=max_memory), reports, built, timeout
         )
     else:
         for f in files:
             console.note(f"== {f.stem} ({profile} profile)")
             runs.append(
-                do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False, None, max_memory)
+                do_run(
+                    Invocation(str(f), profile),
+                    Execution(workers, "auto", None, None, max_memory, timeout),
+                    out,
+                    None,
+                    False,
+                )
             )
     do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"), built=built)

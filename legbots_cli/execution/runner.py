@@ -6,10 +6,11 @@ import shutil
 import socket
 from collections.abc import Callable, Iterator
 from contextlib import ExitStack
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Literal, Protocol
+from typing import Any, Literal, Protocol, TypedDict, Unpack
 
+from legbots_cli.config.choices import Executor, Profile
 from legbots_cli.config.confine import confined, is_safe_name
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import Experiment, load_experiment
@@ -19,14 +20,13 @@ from legbots_cli.execution.executors import run_in_pool, run_in_process, run_on_
 from legbots_cli.execution.faults import RunFailed, is_output_error, output_error, output_message, reserve_bytes
 from legbots_cli.execution.memory import check_cap
 from legbots_cli.execution.pool import Job, WorkerPool, longest_first
+from legbots_cli.execution.timeouts import unit_timeout_s
 from legbots_cli.execution.units import expand_units, unit_hash
 from legbots_cli.registry import load_task
 from legbots_cli.results.lock import RunLock
 from legbots_cli.results.provenance import git_commit, host, package_versions
 from legbots_cli.results.rundir import RunDir, check_writable, new_run_id, utc_now
 from legbots_cli.sim.perturbation import perturbation_m
-
-Executor = Literal["auto", "process", "pool", "ray"]
 
 
 @dataclass
@@ -55,10 +55,16 @@ class Invocation:
     """What a run was asked for: the experiment file and how it is resolved (profile, `--set`, seed, replicates)."""
 
     path: str | Path
-    profile: Literal["paper", "quick"] = "paper"
+    profile: Profile = "paper"
     overrides: tuple[str, ...] = ()
     seed: int | None = None
     replicates: int | None = None
+
+    def experiment(self) -> Experiment:
+        """The experiment file resolved as asked (profile, `--set`, seed, replicates); ConfigError if it is bad."""
+        return load_experiment(
+            self.path, profile=self.profile, overrides=list(self.overrides), seed=self.seed, replicates=self.replicates
+        )
 
     def record(self) -> dict[str, Any]:
         """The manifest's `invocation` (what `--resume` re-resolves the experiment from)."""
@@ -80,6 +86,7 @@ class Execution:
     ray_address: str | None = None
     pool: WorkerPool | None = None
     max_memory_mb: float | None = None
+    unit_timeout_s: float | None = None  # --unit-timeout: None for each task's default, 0 for none (timeouts.py)
 
 
 def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[str, Any]) -> dict:
@@ -115,59 +122,129 @@ def _manifest(exp: Experiment, run_id: str, units: list[Unit], invocation: dict[
     }
 
 
+class RunOptions(TypedDict, total=False):
+    """`run_experiment`'s keywords: the fields of `Invocation` (but the path) and of `Execution`."""
+
+    profile: Profile
+    overrides: list[str] | tuple[str, ...] | None
+    seed: int | None
+    replicates: int | None
+    workers: int
+    executor: Executor
+    ray_address: str | None
+    pool: WorkerPool | None
+    max_memory_mb: float | None
+    unit_timeout_s: float | None
+
+
 def run_experiment(
     path: str | Path,
     out: Path,
     *,
-    profile: Literal["paper", "quick"] = "paper",
-    overrides: list[str] | None = None,
-    seed: int | None = None,
-    replicates: int | None = None,
-    workers: int = 1,
-    executor: Executor = "auto",
-    ray_address: str | None = None,
     resume: Path | None = None,
     progress: Progress | None = None,
-    pool: WorkerPool | None = None,
-    max_memory_mb: float | None = None,
+    **options: Unpack[RunOptions],
 ) -> RunOutcome:
-    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists.
+    """`execute` with the invocation and execution given as keywords (`profile=`, `overrides=`, `workers=`, ...:
+    `RunOptions`), the form the tests and the benchmarks use."""
+    i, e = Invocation(path), Execution()  # the defaults
+    inv = Invocation(
+        path,
+        options.get("profile", i.profile),
+        tuple(options.get("overrides") or ()),
+        options.get("seed", i.seed),
+        options.get("replicates", i.replicates),
+    )
+    exe = Execution(
+        options.get("workers", e.workers),
+        options.get("executor", e.executor),
+        options.get("ray_address", e.ray_address),
+        options.get("pool", e.pool),
+        options.get("max_memory_mb", e.max_memory_mb),
+        options.get("unit_timeout_s", e.unit_timeout_s),
+    )
+    return execute(inv, exe, out, resume=resume, progress=progress)
+
+
+def execute(
+    inv: Invocation, exe: Execution, out: Path, resume: Path | None = None, progress: Progress | None = None
+) -> RunOutcome:
+    """Validate, then run every unit not yet complete; bad input raises ConfigError before any folder exists. The
+    command builds `inv` (what is run: file, profile, `--set`, seed, replicates) and `exe` (how: workers, executor,
+    pool, memory cap, unit timeout); with `resume`, the run's own saved experiment and invocation are used instead.
 
     The run directory is created with an atomic mkdir (a unique id even for identical runs started in the same
     second) and locked (results/lock.py) for as long as this call writes it; `resume` takes the lock first, so a
     run another live process is writing is refused before its manifest is touched.
 
-    `pool`: a warm WorkerPool to run the units on (reused across runs, e.g. by `reproduce`); without one, a run
-    whose plan needs a pool starts its own and joins its workers before returning. `max_memory_mb`: the cap on
+    `exe.pool`: a warm WorkerPool to run the units on (reused across runs, e.g. by `reproduce`); without one, a run
+    whose plan needs a pool starts its own and joins its workers before returning. `exe.max_memory_mb`: the cap on
     each worker's resident memory (execution/memory.py); it runs the units in worker processes even with one
-    worker, so that a unit over it fails alone.
+    worker, so that a unit over it fails alone. `exe.unit_timeout_s`: how long a unit in a worker process may run
+    before its worker is killed and the unit retried once (execution/timeouts.py; None: each task's default, 0:
+    none); given, it too runs the units in worker processes even with one worker.
 
     A full disk or an output folder that cannot be written stops the run: its workers are stopped, temp folders
     removed, the manifest marked failed (resumable) and RunFailed raised with one line naming the folder (and the
     space the rest of the run needs)."""
     progress = progress or Progress()
-    inv = Invocation(path, profile, tuple(overrides or ()), seed, replicates)
-    if max_memory_mb is not None:
-        try:
-            check_cap(max_memory_mb)
-        except ValueError as e:
-            raise ConfigError(str(e), field="--max-memory") from None
-        if executor in ("process", "ray"):
-            raise ConfigError(
-                f"--max-memory needs the pool executor (units in worker processes), not {executor}",
-                field="--max-memory",
-            )
-        executor = "pool"
+    exe = replace(
+        exe, executor=_memory_executor(exe.max_memory_mb, _timeout_executor(exe.unit_timeout_s, exe.executor))
+    )
     with ExitStack() as held:  # the run lock, released however this call ends
         if resume is not None:
             exp, rd, lock = _reopen(resolve_resume(resume, out))  # goes on with this call's workers (plan_workers)
             held.callback(lock.release)
         else:
-            exp = load_experiment(path, profile=profile, overrides=overrides, seed=seed, replicates=replicates)
+            exp = inv.experiment()
             check_writable(out)
             rd = None
-        exe = Execution(workers, executor, ray_address, pool, max_memory_mb)
-        return _run(exp, rd, inv, exe, out, resume, progress, held)
+        return _run(_begin(exp, rd, inv, exe, out, resume, held), exe, progress)
+
+
+def _memory_executor(max_memory_mb: float | None, executor: Executor) -> Executor:
+    """The executor a `--max-memory` cap needs: worker processes (the pool), each capped; the cap checked."""
+    if max_memory_mb is None:
+        return executor
+    try:
+        check_cap(max_memory_mb)
+    except ValueError as e:
+        raise ConfigError(str(e), field="--max-memory") from None
+    if executor in ("process", "ray"):
+        raise ConfigError(
+            f"--max-memory needs the pool executor (units in worker processes), not {executor}", field="--max-memory"
+        )
+    return "pool"
+
+
+def _timeout_executor(unit_timeout_s: float | None, executor: Executor) -> Executor:
+    """The executor a given `--unit-timeout` needs: worker processes (the pool), which the manager can kill."""
+    if unit_timeout_s is None or unit_timeout_s == 0:
+        return executor
+    if not unit_timeout_s > 0:  # negative or NaN
+        raise ConfigError(f"must be a number of seconds >= 0, not {unit_timeout_s:g}", field="--unit-timeout")
+    if executor in ("process", "ray"):
+        raise ConfigError(
+            f"--unit-timeout needs the pool executor (units in worker processes), not {executor}",
+            field="--unit-timeout",
+        )
+    return "pool"
+
+
+def _jobs(a: _Active, tag: Any, unit_workers: int, timeout_s: float | None) -> list[Job]:
+    """A run's units still to do as pool jobs, longest first, each with its timeout (execution/timeouts.py)."""
+    return [
+        Job(
+            a.exp.task,
+            u,
+            str(a.rd.path),
+            a.cache_dir,
+            unit_workers,
+            tag,
+            unit_timeout_s(a.exp.task, u.params, timeout_s),
+        )
+        for u in longest_first(a.exp.task, a.todo)
+    ]
 
 
 @dataclass
@@ -323,29 +400,19 @@ def _end(a: _Active, status: str) -> RunOutcome:
     return RunOutcome(path=a.rd.path, status=status, n_units=len(a.units), n_run=a.n_run, failed=a.failed)
 
 
-def _run(
-    exp: Experiment,
-    rd: RunDir | None,
-    inv: Invocation,
-    exe: Execution,
-    out: Path,
-    resume: Path | None,
-    progress: Progress,
-    held: ExitStack,
-) -> RunOutcome:
-    """One experiment's run: begin (folder, lock, manifest), stream its units to the executor, record each, seal."""
-    a = _begin(exp, rd, inv, exe, out, resume, held)
+def _run(a: _Active, exe: Execution, progress: Progress) -> RunOutcome:
+    """One experiment's run, begun (folder, lock, manifest): stream its units to the executor, record each, seal."""
     pool = exe.pool
     for n in a.notes:
         progress.note(n)
     own_pool = None
     if pool is None and a.plan.executor == "pool":  # before the progress bar's thread starts
-        own_pool = pool = WorkerPool(a.plan.pool_size, [exp.task], max_memory_mb=exe.max_memory_mb)
+        own_pool = pool = WorkerPool(a.plan.pool_size, [a.exp.task], max_memory_mb=exe.max_memory_mb)
     done = [u for u in a.units if a.rd.is_done(u.unit_id)]
     progress.start(len(a.units), sum(a.eps.values()), len(done), sum(a.eps[u.unit_id] for u in done))
     status = "complete"
     try:
-        stream = _stream(a, progress, exe.ray_address, pool)
+        stream = _stream(a, progress, exe, pool)
         for rec in stream:
             if rec.get("kind") == "output":  # a full disk or an unwritable folder: stop here
                 raise output_error(rec)
@@ -385,16 +452,18 @@ def run_experiments(
     out: Path,
     pool: JobRunner,
     *,
-    profile: Literal["paper", "quick"] = "paper",
+    profile: Profile = "paper",
     progress: Progress | None = None,
     on_done: Callable[[RunOutcome], None] = lambda outcome: None,
+    unit_timeout_s: float | None = None,
 ) -> list[RunOutcome]:
     """Run several experiments as one stream of units on a warm pool (`legbots reproduce`): every experiment's
     run directory is created first, then all their units are queued, experiment after experiment (each one's
     longest first), so a core that finishes an experiment's last unit starts the next experiment's units instead
     of waiting for the slowest. Each run is sealed (tables merged in unit order, manifest) as soon as its own last
     unit is in, and `on_done` is called with its outcome: every run directory is exactly what `run_experiment`
-    writes. A unit runs single-process here (`UnitContext.workers` = 1): the pool keeps the cores busy.
+    writes. A unit runs single-process here (`UnitContext.workers` = 1): the pool keeps the cores busy. A unit past
+    its timeout (`unit_timeout_s`, as `run_experiment`'s) has its worker killed and is retried once.
 
     Ctrl-C / SIGTERM: the workers are stopped and every run not yet sealed is marked interrupted (resumable with
     `legbots run --resume`), then KeyboardInterrupt is raised; any other error marks them failed and is raised."""
@@ -416,11 +485,7 @@ def run_experiments(
                 if not a.todo:
                     outcomes[i] = _end(a, "complete")
                     on_done(outcomes[i])
-            jobs = [
-                Job(a.exp.task, u, str(a.rd.path), a.cache_dir, 1, i)
-                for i, a in enumerate(actives)
-                for u in longest_first(a.exp.task, a.todo)
-            ]
+            jobs = [j for i, a in enumerate(actives) for j in _jobs(a, i, 1, unit_timeout_s)]
             for i, rec in pool.run_jobs(jobs, progress.episodes, progress.note):
                 a, where = actives[i], i
                 if rec.get("kind") == "output":  # a full disk or an unwritable folder: stop every run here
@@ -471,19 +536,18 @@ def plan_workers(workers: int, n_units: int, executor: Executor = "auto") -> Wor
     return WorkerPlan("pool", pool, max(1, workers // pool))
 
 
-def _stream(a: _Active, progress: Progress, ray_address: str | None, pool: WorkerPool | None) -> Iterator[dict]:
+def _stream(a: _Active, progress: Progress, exe: Execution, pool: WorkerPool | None) -> Iterator[dict]:
     """The records of a run's units still to do, from the executor its plan chose (in-process, pool or Ray)."""
     task, todo, run_path, cache_dir, plan, eps = a.exp.task, a.todo, str(a.rd.path), a.cache_dir, a.plan, a.eps
     if plan.executor == "ray":
-        for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, ray_address):
+        for rec in run_on_ray(task, todo, run_path, cache_dir, progress.episodes, exe.ray_address):
             progress.episodes(eps[rec["unit_id"]])
             yield rec
     elif plan.executor == "process":
         yield from run_in_process(task, todo, run_path, cache_dir, progress.episodes, plan.unit_workers)
     else:
-        yield from run_in_pool(
-            task, todo, run_path, cache_dir, progress.episodes, plan.pool_size, plan.unit_workers, pool, progress.note
-        )
+        jobs = _jobs(a, None, plan.unit_workers, exe.unit_timeout_s)
+        yield from run_in_pool(jobs, progress.episodes, plan.pool_size, pool, progress.note)
 
 
 def resolve_resume(arg: Path, out: Path) -> Path:
