@@ -15,6 +15,7 @@ from legbots_cli.commands import (
     compare,
     describe,
     listing,
+    multiverse,
     render,
     report,
     reproduce,
@@ -114,6 +115,7 @@ app.command("reproduce", cls=style.Command)(reproduce.reproduce)
 app.command("describe", cls=style.Command)(describe.describe)
 app.command("runs", cls=style.Command)(runs.runs)
 app.command("render", cls=style.Command)(render.render)
+app.command("multiverse", cls=style.Command)(multiverse.multiverse)
 
 if __name__ == "__main__":
     app()

@@ -13,6 +13,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from legbots_cli import console
 from legbots_cli.config import strict_yaml
+from legbots_cli.config.assumptions import Assumption, check_assumptions
 from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError, raise_all
 from legbots_cli.config.paths import data_dir
@@ -47,6 +48,7 @@ class ExperimentFile(BaseModel):
     params: dict[str, Any] = Field(default_factory=dict)
     quick: QuickProfile = Field(default_factory=QuickProfile)
     paper: dict[str, Any] = Field(default_factory=dict)  # free-form paper values with provenance
+    assumptions: list[Assumption] = Field(default_factory=list)  # choices the paper leaves open (config/assumptions)
 
     @field_validator("task")
     @classmethod
@@ -82,6 +84,7 @@ class Experiment(BaseModel):
     conditions: list[dict[str, Any]]  # one dict of grid values per condition, grid order
     condition_params: list[TaskParams]  # validated task parameters per condition
     seed_keys: tuple[str, ...] = ()  # the parameters that name a cell: the file's grid knobs and any added, sorted
+    assumptions: tuple[Assumption, ...] = ()  # the file's `assumptions:` block (the multiverse's axes)
 
     def resolved_dict(self) -> dict[str, Any]:
         """The resolved experiment as plain data (written to config.yaml and the manifest)."""
@@ -241,6 +244,7 @@ def load_experiment(
             for err in _param_errors(e, doc, path, cond, set_keys, profile, valid_keys(params_model)):
                 problems.setdefault(str(err), err)
     raise_all(list(problems.values()))
+    raise_all(check_assumptions(ef.assumptions, doc, path, params_model, ef2.params, ef2.grid, set_keys))
     return Experiment(
         name=ef2.name or path.stem,
         title=ef2.title,
@@ -255,6 +259,7 @@ def load_experiment(
         conditions=conditions,
         condition_params=condition_params,
         seed_keys=tuple(sorted(set(ef.grid) | set(ef.quick.grid) | set(ef2.grid))),
+        assumptions=tuple(ef.assumptions),
     )
 
 

@@ -14,6 +14,7 @@ from legbots_cli.config.confine import confined
 from legbots_cli.registry import reporter_module
 from legbots_cli.report.base import Finding, Section
 from legbots_cli.report.generic import build as generic_build
+from legbots_cli.report.multiverse import MultiverseNote, multiverse_for
 from legbots_cli.report.paper import SEED_RE, references_md, sources
 from legbots_cli.report.stability import Twin, twin_of
 from legbots_cli.report.tables import md_table
@@ -46,7 +47,7 @@ def default_out(profile: str | None, reports_root: Path = Path("reports"), pertu
     return reports_root if profile == PAPER_PROFILE else reports_root / QUICK_DIR
 
 
-def _findings_md(section: Section, twin: Twin | None = None) -> str:
+def _findings_md(section: Section, twin: Twin | None = None, mv: MultiverseNote | None = None) -> str:
     if not section.findings:
         return ""
     if twin is None:
@@ -56,14 +57,20 @@ def _findings_md(section: Section, twin: Twin | None = None) -> str:
             "| paper finding | source | verdict | under a last-digit perturbation | evidence |",
             "|---|---|---|---|---|",
         ]
+    if mv is not None:  # the multiverse's column after the verdict's (report/multiverse.py)
+        rows = [
+            r.replace("| verdict |", "| verdict | across the multiverse |", 1).replace("|---|", "|---|---|", 1)
+            for r in rows
+        ]
     for f in section.findings:
         verdict = f.text()
         stable = "" if twin is None else f" {twin.note(f.claim, verdict)} |"
-        rows.append(f"| {f.claim} | {f.source} | **{verdict}** |{stable} {f.evidence} |")
-    note = ""
+        robust = "" if mv is None else f" {mv.note(f.claim)} |"
+        rows.append(f"| {f.claim} | {f.source} | **{verdict}** |{robust}{stable} {f.evidence} |")
+    note = "" if mv is None else mv.preamble()
     if twin is not None:
         m = twin.run.manifest
-        note = (
+        note += (
             f"Stability: the same experiment, seed and configuration rerun with every placed body shifted "
             f"{twin.perturbation_m:g} m (`LEGBOTS_PHYSICS_PERTURBATION_M`, the stand-in for another CPU), run "
             f"`runs/{m['experiment']}/{m['run_id']}`; a verdict that flips there is not a finding of this run alone.\n\n"
@@ -162,14 +169,15 @@ def compact_summary(text: str) -> str:
     return _papers(out)
 
 
-def finding_line(f: Finding, flip: str = "") -> str:
+def finding_line(f: Finding, flip: str = "", robust: str = "") -> str:
     """One README line per claim: 'claim: **verdict** — key figure ([report](index.md))' (`flip`: the perturbed
-    twin's disagreement, report/stability)."""
+    twin's disagreement, report/stability; `robust`: the multiverse's robustness, report/multiverse)."""
     figure = f" — {_papers(f.figure)}" if f.figure else ""
-    return f"- {f.claim}: **{f.text()}**{flip}{figure} {REPORT_LINK}"
+    robust = f" ({robust})" if robust else ""
+    return f"- {f.claim}: **{f.text()}**{robust}{flip}{figure} {REPORT_LINK}"
 
 
-def summary_md(run: RunData, section: Section, twin: Twin | None = None) -> str:
+def summary_md(run: RunData, section: Section, twin: Twin | None = None, mv: MultiverseNote | None = None) -> str:
     """The report's entry in the README: title; paper (authors, year), profile and run; the reporter's key table
     when short; one line per finding with its verdict, key figure and a link to the report."""
     m = run.manifest
@@ -186,7 +194,8 @@ def summary_md(run: RunData, section: Section, twin: Twin | None = None) -> str:
         if short:
             parts.append(short + "\n")
     if section.findings:
-        parts.append("\n".join(finding_line(f, _flip(twin, f)) for f in section.findings) + "\n")
+        robust = (lambda f: mv.note(f.claim)) if mv is not None else (lambda f: "")
+        parts.append("\n".join(finding_line(f, _flip(twin, f), robust(f)) for f in section.findings) + "\n")
     return "\n".join(parts)
 
 
@@ -221,9 +230,12 @@ def build_one(run: RunData, out_root: Path) -> Path:
     try:
         section = _builder(run)(run, tmp)
         twin = twin_of(run, _builder(run))
+        mv = multiverse_for(run, final)  # the experiment's multiverse, if any (report/multiverse.py)
+        if mv is not None:
+            mv.write_into(tmp)
         title = run.config.get("title") or exp
         source = run.config.get("source") or "n/a"
-        findings_md = _findings_md(section, twin)
+        findings_md = _findings_md(section, twin, mv)
         parts = [
             f"# {title}\n",
             _banner(run),
@@ -249,13 +261,18 @@ def build_one(run: RunData, out_root: Path) -> Path:
             "title": section.title,
             "replicates": run.manifest.get("replicates"),
             "verdicts": [
-                {"claim": f.claim, "verdict": f.text(), **({"perturbed": twin.note(f.claim, f.text())} if twin else {})}
+                {
+                    "claim": f.claim,
+                    "verdict": f.text(),
+                    **({"perturbed": twin.note(f.claim, f.text())} if twin else {}),
+                    **({"multiverse": mv.note(f.claim)} if mv else {}),
+                }
                 for f in section.findings
             ],
             **({"perturbed_twin": f"{twin.run.experiment}/{twin.run.run_id}"} if twin else {}),
         }
         write_text(tmp / "report.json", json.dumps(meta, indent=2) + "\n")
-        write_text(tmp / "summary.md", summary_md(run, section, twin))
+        write_text(tmp / "summary.md", summary_md(run, section, twin, mv))
         if final.exists():
             shutil.rmtree(final)
         tmp.rename(final)

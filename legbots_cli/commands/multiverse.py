@@ -1,0 +1,155 @@
+"""`legbots multiverse FILE`: run an experiment in every universe of its assumptions, print the claim x universe
+verdicts, write multiverse.md with the specification curve (execution/multiverse.py, report/multiverse.py)."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import typer
+from rich.table import Table
+
+from legbots_cli import console
+from legbots_cli.commands.common import guarded
+from legbots_cli.commands.run import MAX_MEMORY, RichProgress
+from legbots_cli.config.assumptions import MAX_FULL_UNIVERSES
+from legbots_cli.config.errors import ConfigError
+from legbots_cli.execution import multiverse as mvx
+from legbots_cli.execution import runner
+from legbots_cli.report import multiverse as mvr
+
+
+def do_multiverse(
+    experiment: str,
+    out: Path,
+    reports_root: Path,
+    *,
+    profile: str = "paper",
+    replicates: int | None = None,
+    full: bool = False,
+    exe: runner.Execution | None = None,
+    report_only: bool = False,
+    quiet: bool = False,
+) -> Path:
+    """Run (or with `report_only`, only read) an experiment's multiverse, print its verdict table and write its
+    report; returns multiverse.md. The experiment's own report is rebuilt when its run is the chosen universe's
+    design (so its verdicts show their robustness)."""
+    p = mvx.plan(experiment, out, profile=profile, replicates=replicates, full=full)  # type: ignore[arg-type]
+    manifest = mvx.folder(out, p.name) / mvx.MANIFEST
+    if report_only:
+        if not manifest.is_file():
+            raise ConfigError(
+                "no multiverse has run for this experiment (run it without --report-only)", file=str(manifest)
+            )
+    else:
+        console.note(f"{p.name}: {len(p.slots)} universes at n = {p.replicates} per condition ({profile} profile)")
+        mvx.run(p, out, exe or runner.Execution(), lambda u: RichProgress(f"{p.name} {u.id}", not quiet), console.note)
+    mv = mvr.collect(manifest, console.note)
+    print_table(mv)
+    folder = _report_folder(reports_root, profile) / p.name
+    _rebuild_report(mv, out, reports_root, folder)
+    path = mvr.write_report(mv, folder)
+    console.note(f"multiverse report {path}")
+    return path
+
+
+def _report_folder(reports_root: Path, profile: str) -> Path:
+    from legbots_cli.report.builder import default_out
+
+    return default_out(profile, reports_root)
+
+
+def _rebuild_report(mv: mvr.Multiverse, out: Path, reports_root: Path, folder: Path) -> None:
+    """Rebuild the experiment's report when its run has the chosen universe's units (its verdicts then show their
+    robustness); any other report is left as it is (multiverse.md beside it states its own n)."""
+    meta = folder / "report.json"
+    if not meta.is_file():
+        return
+    run_dir = out / mv.experiment / str(json.loads(meta.read_text(encoding="utf-8")).get("run_id"))
+    if not (run_dir / "manifest.json").is_file():
+        return
+    from legbots_cli.commands.report import do_report
+    from legbots_cli.results.manifest import load_manifest
+
+    units = [u["unit_id"] for u in load_manifest(run_dir)["units"]]
+    if mvx.units_hash(units) == mv.chosen_hash:
+        do_report([run_dir], out, None, reports_root=reports_root)
+
+
+def print_table(mv: mvr.Multiverse) -> None:
+    """The claim x universe verdicts on stdout (H held, C contradicted, I inconclusive, NT not testable)."""
+    ids = [u.id for u in mv.universes]
+    table = Table(title=f"{mv.experiment}: verdicts at n = {mv.replicates} per condition", box=None)
+    table.add_column("claim", overflow="fold", max_width=48)
+    table.add_column("robustness", overflow="fold", max_width=30)
+    for k in ids:
+        table.add_column(k)
+    for claim, rob, labels in mvr.table_rows(mv):
+        table.add_row(claim, rob.text(), *(mvr.SHORT.get(labels[k], labels[k]) if k in labels else "-" for k in ids))
+    console.out.print(table)
+    for u in mv.universes:
+        console.note(f"{u.id}: {u.label} ({u.status})")
+
+
+def dry_run(experiment: str, out: Path, profile: str, replicates: int | None, full: bool) -> None:
+    """The universes it would run, what each changes, and whether its run exists; writes nothing."""
+    p = mvx.plan(experiment, out, profile=profile, replicates=replicates, full=full)  # type: ignore[arg-type]
+    table = Table(box=None)
+    for col in ("universe", "changes", "units", "run"):
+        table.add_column(col, overflow="fold")
+    n_units = 0
+    for s in p.slots:
+        units = len(s.exp.conditions) * s.exp.replicates
+        n_units += units if s.state != "complete" else 0
+        where = {"complete": f"reuse {s.run}", "resume": f"resume {s.run}", "new": "new run"}[s.state]
+        table.add_row(s.universe.id, s.universe.label(), str(units), where)
+    console.out.print(table)
+    console.note(
+        f"{p.name}: {len(p.slots)} universes at n = {p.replicates} per condition ({profile} profile), {n_units} "
+        "units to run; dry run, nothing written"
+    )
+
+
+@guarded
+def multiverse(
+    experiment: str = typer.Argument(..., help="Experiment YAML (or its name under experiments/)."),
+    full: bool = typer.Option(False, "--full", help=f"Every combination (at most {MAX_FULL_UNIVERSES} universes)."),
+    replicates: int | None = typer.Option(
+        None, "--replicates", min=1, help="n per condition in every universe, the chosen one included."
+    ),
+    profile: str = typer.Option("paper", "--profile", help="paper or quick."),
+    out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories (universes: OUT/multiverse/)."),
+    reports: Path = typer.Option(
+        Path("reports"), "--reports", help="Report root: paper profile REPORTS/<experiment>/, else REPORTS/quick/."
+    ),
+    workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes (1: in-process)."),
+    executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
+    ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
+    max_memory: float | None = MAX_MEMORY,
+    dry_run_: bool = typer.Option(False, "--dry-run", help="Print the universes and their runs; write nothing."),
+    report_only: bool = typer.Option(False, "--report-only", help="Rebuild the verdicts and report; no simulation."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bars."),
+) -> None:
+    """Run an experiment in every universe of its `assumptions:` (one changed at a time, or --full), print the
+    claim x universe verdicts and write multiverse.md with a specification curve (Steegen et al. 2016; Simonsohn
+    et al. 2020)."""
+    if profile not in ("paper", "quick"):
+        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
+    if executor not in ("auto", "process", "pool", "ray"):
+        raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
+    if dry_run_:
+        dry_run(experiment, out, profile, replicates, full)
+        return
+    exe = runner.Execution(workers, executor, ray_address, None, max_memory)  # type: ignore[arg-type]
+    do_multiverse(
+        experiment,
+        out,
+        reports,
+        profile=profile,
+        replicates=replicates,
+        full=full,
+        exe=exe,
+        report_only=report_only,
+        quiet=quiet,
+    )
