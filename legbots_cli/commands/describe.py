@@ -119,6 +119,7 @@ def describe(
         out.print(_wrapped(field.description or "(no description)", "      ", "      "), markup=False)
     if quick.replicates != paper.replicates:
         out.print(f"quick profile: replicates {paper.replicates} -> {quick.replicates}")
+    print_assumptions(paper)
 
 
 WIDTH: int = 80  # describe fits an 80-column terminal
@@ -148,3 +149,23 @@ def unit_of(name: str, description: str) -> str:
 
 def _wrapped(text: str, first: str, rest: str) -> str:
     return "\n".join(textwrap.wrap(text, WIDTH, initial_indent=first, subsequent_indent=rest)) or first
+
+
+def print_assumptions(exp: Experiment) -> None:
+    """The file's `assumptions:` block (config/assumptions.py): each choice, its alternatives, why, the paper line."""
+    if not exp.assumptions:
+        return
+    console.out.print(
+        _wrapped(
+            f"assumptions (choices the paper leaves open; `legbots multiverse` varies them): {len(exp.assumptions)}",
+            "",
+            "",
+        ),
+        markup=False,
+    )
+    for a in exp.assumptions:
+        names = ", ".join(a.parameters)
+        alts = "; ".join(_show(v) for v in a.alternatives)
+        console.out.print(_wrapped(f"{a.label} ({names}) = {_show(a.chosen)}", "  ", "      "), markup=False)
+        for line in (f"alternatives: {alts}", a.why, *([f"paper: {a.source}"] if a.source else [])):
+            console.out.print(_wrapped(line, "      ", "      "), markup=False, highlight=False)

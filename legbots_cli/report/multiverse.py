@@ -260,7 +260,7 @@ def multiverse_md(mv: Multiverse, drawn: list[str]) -> str:
         "experiment's condition seeds (common random numbers). Verdicts from the experiment's own reporter "
         f"(multiverse analysis and specification curve: {CITATION}).\n",
         "## Universes\n",
-        "| universe | what it changes | run | status |",
+        "| universe | what it changes | run (under the runs folder) | status |",
         "|---|---|---|---|",
     ]
     for u in mv.universes:
