@@ -38,3 +38,61 @@ params:
 quick:
   replicates: 3
   params: {n_trials: 5}
+
+assumptions:
+  - name: us_thresholds
+    parameter: [us_near_cm, us_very_near_cm]
+    chosen: [30.0, 15.0]
+    alternatives: [[25.0, 10.0], [40.0, 20.0]]
+    why: >-
+      State "near" (the learner's release and states 1-3) and the reward's "very near" have no distances in the
+      paper. 30 / 15 cm is ours (2.5 robot lengths of warning at 0.2 m/s); 25 / 10 cm is the Table 1 robot's; 40 / 20
+      cm warns earlier still. Nearer than 25 cm leaves one or two learning iterations between near and a collision.
+    source: "001 lines 169-177 (states and rewards by near / very near, no numbers)"
+  - name: goal_line
+    parameter: goal_distance_m
+    chosen: 0.75
+    alternatives: [0.65, 1.0]
+    why: >-
+      The paper counts a trial done when the obstacle is passed, with no finish line. Ours is 0.19 m past the
+      obstacle's far face; 0.65 m is just past it (0.09 m), 1.0 m half a metre past. Before the far face (< 0.56 m)
+      a robot would finish without passing.
+    source: "001 lines 257-259 (obstacle-avoidance trials, no finish)"
+  - name: wander_turn
+    parameter: wander_turn_max
+    chosen: 0.2
+    alternatives: [0.1, 0.4]
+    why: >-
+      Wander has no numbers in the paper ("Robot is wandering everywhere"). 0.2 of full turn is ours; half and double
+      bracket a near-straight drift and a meander; above 0.4 wander would turn as hard as avoid (avoid_turn 0.4) and
+      no longer be the weakest behaviour.
+    source: "001 lines 113, 160 (wandering, no turn range)"
+  - name: wander_period
+    parameter: wander_period_s
+    chosen: 1.0
+    alternatives: [0.5, 2.0]
+    why: >-
+      How often wander draws a new turn is not given. 1 s is ours; half and double of it. Much shorter is sensor-rate
+      jitter (the control period is 0.05-0.1 s), much longer crosses the arena on one draw.
+    source: "001 lines 113, 160 (wandering, no period)"
+  - name: start_pose
+    parameter: [pose_jitter_xy_m, pose_jitter_yaw_rad]
+    chosen: [0.01, 0.035]
+    alternatives: [[0.03, 0.1]]
+    why: >-
+      The robot is put at a home by hand; the paper gives no placement error. 1 cm / 2 deg is careful placement,
+      3 cm / 6 deg a casual one. No jitter at all is not offered: replicates would then differ by sensor noise alone.
+    source: "001 lines 202-204 (three home positions, no poses)"
+  - name: q_init
+    parameter: q_init
+    chosen: 0.0
+    alternatives: [-2.0, 2.0]
+    why: >-
+      "Initialize Q(s, a) arbitrarily". Zeros are the NXC array default (ours); -2 and +2 are the extreme one-step
+      rewards of section 3.1 (pessimistic and optimistic starts). Larger magnitudes take the robot many trials just
+      to unlearn, which no figure shows.
+    source: "001 line 60 (Initialize Q arbitrarily); rewards 001 lines 169-177, signs 002 section 3.1"
+  # Not varied (no parameter exists; listed for issue 34):
+  # - greedy tie-break: learning/policies.greedy breaks ties uniformly at random (ctx.rng); the NXC reading, the first
+  #   index of the maximum (Q starts all-zero, so every first choice is a tie), needs a tie-break parameter in
+  #   learning/policies.py and QNavigationParams.

@@ -34,3 +34,53 @@ quick:
   replicates: 1
   grid: {home: [home1]}
   params: {n_trials: 3, timeout_s: 90}
+
+assumptions:
+  - name: us_thresholds
+    parameter: [us_near_cm, us_very_near_cm]
+    chosen: [25.0, 10.0]
+    alternatives: [[20.0, 8.0], [30.0, 15.0]]
+    why: >-
+      Avoid is released when an obstacle is "near" and reverses when "very near"; the paper gives no distances.
+      25 / 10 cm is ours; 30 / 15 cm is what the obstacle-learning experiments use (a reader would ask why the robots
+      differ); 20 / 8 cm is a shorter warning with very near kept above the sensor's 6 cm dead zone. Farther than
+      30 cm was not offered: the candle itself (an ultrasonic target) then releases avoid before stop fires.
+    source: "001 lines 104-110 (near / very near, no numbers)"
+  - name: wander_turn
+    parameter: wander_turn_max
+    chosen: 0.2
+    alternatives: [0.1, 0.4]
+    why: >-
+      Wander has no numbers in the paper ("Robot is wandering everywhere"). 0.2 of full turn is ours; half and double
+      bracket a near-straight drift and a meander; above 0.4 wander would turn as hard as avoid (avoid_turn 0.4) and
+      no longer be the weakest behaviour.
+    source: "001 lines 113, 160 (wandering, no turn range)"
+  - name: wander_period
+    parameter: wander_period_s
+    chosen: 1.0
+    alternatives: [0.5, 2.0]
+    why: >-
+      How often wander draws a new turn is not given. 1 s is ours; half and double of it. Much shorter is sensor-rate
+      jitter (the control period is 0.05-0.1 s), much longer crosses the arena on one draw.
+    source: "001 lines 113, 160 (wandering, no period)"
+  - name: start_pose
+    parameter: [pose_jitter_xy_m, pose_jitter_yaw_rad]
+    chosen: [0.01, 0.035]
+    alternatives: [[0.03, 0.1]]
+    why: >-
+      The robot is put at a home by hand; the paper gives no placement error. 1 cm / 2 deg is careful placement,
+      3 cm / 6 deg a casual one. No jitter at all is not offered: replicates would then differ by sensor noise alone.
+    source: "001 lines 202-204 (three home positions, no poses)"
+  - name: q_init
+    parameter: q_init
+    chosen: 0.0
+    alternatives: [-2.0, 2.0]
+    why: >-
+      "Initialize Q(s, a) arbitrarily". Zeros are the NXC array default (ours); -2 and +2 are the extreme one-step
+      rewards of section 3.1 (pessimistic and optimistic starts). Larger magnitudes take the robot many trials just
+      to unlearn, which no figure shows.
+    source: "001 line 60 (Initialize Q arbitrarily); rewards 001 lines 169-177, signs 002 section 3.1"
+  # Not varied (no parameter exists; listed for issue 34):
+  # - greedy tie-break: learning/policies.greedy breaks ties uniformly at random (ctx.rng); the NXC reading, the first
+  #   index of the maximum (Q starts all-zero, so every first choice is a tie), needs a tie-break parameter in
+  #   learning/policies.py and QNavigationParams.
