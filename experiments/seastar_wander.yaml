@@ -21,3 +21,62 @@ params:
 quick:
   replicates: 1
   params: {n_episodes: 1, timeout_s: 30}
+
+assumptions:
+  - name: oa_activation
+    parameter: [ir_on, ir_full]
+    chosen: [300.0, 600.0]
+    alternatives: [[200.0, 600.0], [300.0, 900.0]]
+    why: >-
+      OA's activation "is proportional to the distance": a ramp, its ends not given. Ours starts at eq. (8)'s d_k
+      (300 counts, ~0.17 m) and is full at 600 (~0.06 m, the feet touch); the alternatives start earlier (200) or
+      saturate only near a collision (900; 1024 is "collided"). A ramp starting beyond d_k was not offered: eq. (8)
+      already punishes the robot there.
+    source: "000 line 116 (activation proportional to the distance); eq. (8) (d_k, collision at 1024)"
+  - name: node_exponent
+    parameter: k
+    chosen: 1
+    alternatives: [2]
+    why: >-
+      The hybrid node's formula is an image (Fig. 7); Carreras et al. (2005) give an integer k >= 1. k = 1 is the
+      plain product; k = 2 lets the non-dominant behaviour through less. Larger k approaches the competitive
+      coordinator, which the learning experiment compares against anyway.
+    source: "000 Fig. 7 (image); Carreras et al. 2005 (k >= 1)"
+  - name: oa_action_set
+    parameter: oa_actions
+    chosen:
+      - {name: turn_right, forward: -0.3, lateral: 0.0, turn: -1.0}
+      - {name: little_turn_right, forward: 0.4, lateral: 0.0, turn: -0.6}
+      - {name: move_forward, forward: 1.0, lateral: 0.0, turn: 0.0}
+      - {name: little_turn_left, forward: 0.4, lateral: 0.0, turn: 0.6}
+      - {name: turn_left, forward: -0.3, lateral: 0.0, turn: 1.0}
+    alternatives:
+      - - {name: turn_right, forward: -0.3, lateral: 0.0, turn: -1.0}
+        - {name: little_turn_right, forward: 0.4, lateral: 0.0, turn: -0.6}
+        - {name: move_forward, forward: 1.0, lateral: 0.0, turn: 0.0}
+        - {name: little_turn_left, forward: 0.4, lateral: 0.0, turn: 0.6}
+    why: >-
+      "Five actions" are announced and four printed; ours adds turn_left (the mirror of turn_right: the IR sensors are
+      symmetric). The alternative is the printed four as they stand. Another fifth (backward, a stop) is not offered:
+      nothing in the printed set backs straight off, and the escape rule already does.
+    source: "000 line 109 (five actions, four printed)"
+  - name: wander_turn
+    parameter: wander_turn_max
+    chosen: 0.5
+    alternatives: [0.25, 1.0]
+    why: >-
+      Wandering has the lowest priority and no numbers. Half of full turn is ours; a quarter and full turn bracket
+      a drift and a spin.
+    source: "000 line 23 (wandering, lowest priority; no numbers)"
+  - name: wander_period
+    parameter: wander_period_s
+    chosen: 4.0
+    alternatives: [2.0, 8.0]
+    why: >-
+      How often wander redraws is not given. 4 s (about three gait cycles of 1.2 s) is ours; half and double.
+      Below one gait cycle the command changes mid-step.
+    source: "000 line 23 (no period)"
+  # Not varied (no task parameter exists; listed for issue 34, the sea-star task is being changed elsewhere):
+  # - the light cells' gain exponent (cos^4) and placement (both at the front, on the fore-aft axis): they are
+  #   robots/seastar/geometry.yaml values (sensors.light_cos_power, light_angles_deg, light_axes_deg), not task
+  #   parameters; varying them needs SeastarNavParams fields read by the robot's sensor set-up.
