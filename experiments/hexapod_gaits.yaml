@@ -24,3 +24,29 @@ quick:
   grid:
     step_length_m: [0.08]
     faults: [none, leg2_limp]
+
+assumptions:
+  - name: swing_height
+    parameter: swing_height_m
+    chosen: 0.03
+    alternatives: [0.02, 0.045]
+    why: >-
+      h of eq. (3.23) is not given. Ours is half the 6 cm lift of Table 5.1's lifted state; 2 cm barely clears the
+      ground at the stroke's ends, 4.5 cm is three quarters of the lift. The full 6 cm was left out for the budget
+      (a reader could defend it too).
+    source: "003 eq. (3.23) (h not given), Table 5.1 (lifted state)"
+  - name: start_jitter
+    parameter: [jitter_xy_m, jitter_yaw_rad, jitter_q_rad]
+    chosen: [0.005, 0.035, 0.01]
+    alternatives: [[0.01, 0.07, 0.02]]
+    why: >-
+      Replicates differ by a small start jitter only (the prototype's walks are single runs). Ours is 5 mm / 2 deg /
+      0.01 rad; double it as a placement a reader would also accept. None at all makes the replicates one run.
+    source: "003 sections 3.3-3.4 (one walk per gait shown)"
+  - name: settle
+    parameter: settle_s
+    chosen: 0.5
+    alternatives: [1.5]
+    why: >-
+      How long the robot stands before walking is ours (0.5 s); 1.5 s lets the servos settle fully first.
+    source: "003 section 3.4 (the prototype's walks start from standing; no time given)"

@@ -25,3 +25,31 @@ quick:
     magnitude: [1.0]
   params:
     n_cycles: 3
+
+assumptions:
+  - name: start_heading
+    parameter: jitter_yaw_rad
+    chosen: 0.2
+    alternatives: [0.05, 0.5]
+    why: >-
+      The paper reports no start poses. Ours: +-0.2 rad uniform heading jitter; +-0.05 rad is careful placement,
+      +-0.5 rad a casual one. On flat ground the heading should not matter, so this tests whether a verdict rests
+      on a lucky start.
+    source: "000 section 'Mechanical Design' (no walking trials described)"
+  - name: start_phase
+    parameter: jitter_phase
+    chosen: 0.0
+    alternatives: [0.5]
+    why: >-
+      Every walk starts at the gait cycle's beginning (ours); the alternative starts each walk at a uniform random
+      phase in the first half of the cycle, so a verdict cannot rest on one lucky first step.
+    source: "000 Fig. 1 (gait not described beyond >= 3 feet on the ground)"
+  - name: settle
+    parameter: settle_s
+    chosen: 0.5
+    alternatives: [1.5]
+    why: >-
+      How long the robot stands before walking is ours (0.5 s); 1.5 s lets the servos settle fully first.
+    source: "000 (no walking protocol given)"
+  # Not varied: the gait (robots/seastar/geometry.yaml gait: period, duty, swing height, stride) is a geometry-file
+  # value, not a task parameter.
