@@ -88,10 +88,10 @@ assumptions:
     chosen: 0.0
     alternatives: [-2.0, 2.0]
     why: >-
-      "Initialize Q(s, a) arbitrarily". Zeros are the NXC array default (ours); -2 and +2 are the extreme one-step
-      rewards of section 3.1 (pessimistic and optimistic starts). Larger magnitudes take the robot many trials just
-      to unlearn, which no figure shows.
-    source: "001 line 60 (Initialize Q arbitrarily); rewards 001 lines 169-177, signs 002 section 3.1"
+      "Initialize Q(s, a) arbitrarily". Zeros are the NXC array default (ours); -2 and +2 are pessimistic and
+      optimistic starts of the size of the section 3.1 rewards (+-2 for obstacle avoidance; search target pays up to
+      +4). Larger magnitudes take the robot many trials just to unlearn, which no figure shows.
+    source: "001 line 60 (Initialize Q arbitrarily); rewards 001 lines 173-177 and 188-192, signs 002 section 3.1"
   # Not varied (no parameter exists; listed for issue 34):
   # - greedy tie-break: learning/policies.greedy breaks ties uniformly at random (ctx.rng); the NXC reading, the first
   #   index of the maximum (Q starts all-zero, so every first choice is a tie), needs a tie-break parameter in

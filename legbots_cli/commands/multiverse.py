@@ -31,10 +31,11 @@ def do_multiverse(
     exe: runner.Execution | None = None,
     report_only: bool = False,
     quiet: bool = False,
+    rebuild: bool = True,
 ) -> Path:
     """Run (or with `report_only`, only read) an experiment's multiverse, print its verdict table and write its
     report; returns multiverse.md. The experiment's own report is rebuilt when its run is the chosen universe's
-    design (so its verdicts show their robustness)."""
+    design (so its verdicts show their robustness), unless `rebuild` is False (reproduce builds it after)."""
     p = mvx.plan(experiment, out, profile=profile, replicates=replicates, full=full)  # type: ignore[arg-type]
     manifest = mvx.folder(out, p.name) / mvx.MANIFEST
     if report_only:
@@ -48,7 +49,8 @@ def do_multiverse(
     mv = mvr.collect(manifest, console.note)
     print_table(mv)
     folder = _report_folder(reports_root, profile) / p.name
-    _rebuild_report(mv, out, reports_root, folder)
+    if rebuild:
+        _rebuild_report(mv, out, reports_root, folder)
     path = mvr.write_report(mv, folder)
     console.note(f"multiverse report {path}")
     return path

@@ -89,6 +89,9 @@ def reproduce(
     ray_address: str | None = typer.Option(
         None, "--ray-address", help="Ray cluster address for --executor ray (e.g. auto: the local `ray start --head`)."
     ),
+    multiverse: bool = typer.Option(
+        True, "--multiverse/--no-multiverse", help="Paper profile: also run the NXT experiments' multiverses."
+    ),
 ) -> None:
     """Reproduce the papers' results: the reward benchmark, every experiment, then `legbots report` (paper
     profile: reports/ and the README's results block; quick profile: reports/quick/, the committed reports
@@ -139,4 +142,23 @@ def reproduce(
             runs.append(
                 do_run(str(f), out, profile, None, None, [], workers, "auto", None, None, False, None, max_memory)
             )
+    if multiverse and profile == "paper":
+        exe = runner.Execution(workers, "ray" if executor == "ray" else "pool", ray_address, None, max_memory)
+        built = _multiverses(files, out, reports, exe, built)
     do_report(runs, out, reports, reports_root=reports if profile == "paper" else Path("reports"), built=built)
+
+
+def _multiverses(
+    files: list[Path], out: Path, reports: Path, exe: runner.Execution, built: dict[Path, Path]
+) -> dict[Path, Path]:
+    """The NXT experiments' multiverses (issue 34), each universe at the experiment's own n; the chosen universe is
+    the run just made (same units, same commit). Their reports are left to do_report, to show the robustness."""
+    from legbots_cli.commands.multiverse import do_multiverse
+    from legbots_cli.plugins import NXT
+
+    nxt = [f for f in files if load_experiment(f).task in NXT.tasks and load_experiment(f).assumptions]
+    for f in nxt:
+        console.note(f"== multiverse of {f.stem}")
+        do_multiverse(str(f), out, reports, profile="paper", exe=exe, quiet=True, rebuild=False)
+    names = {f.stem for f in nxt}
+    return {run: rep for run, rep in built.items() if run.parent.name not in names}

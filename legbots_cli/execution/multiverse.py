@@ -116,6 +116,7 @@ def run(
     Returns universe id -> run directory of the complete universes; one with failed units stays `failed` in the
     manifest (resumable: run the multiverse again) and is left out of the verdicts."""
     out = runs_root / MULTIVERSE_DIR
+    share_cache(runs_root)
     done: dict[str, Path] = {s.universe.id: s.run for s in p.slots if s.state == "complete" and s.run}
     status: dict[str, str] = {k: "complete" for k in done}
     write_manifest(p, runs_root, done, status)
@@ -143,6 +144,17 @@ def run(
             done[s.universe.id], status[s.universe.id] = outcome.path, outcome.status
             write_manifest(p, runs_root, done, status)
     return {k: v for k, v in done.items() if status.get(k) == "complete"}
+
+
+def share_cache(runs_root: Path) -> None:
+    """The universes use the runs folder's own cache (runs/multiverse/cache -> ../cache): the gait cache is keyed
+    by its simulation settings, so a universe that changes only the learning reuses every simulated move."""
+    link = runs_root / MULTIVERSE_DIR / "cache"
+    if link.exists() or link.is_symlink():
+        return
+    (runs_root / "cache").mkdir(parents=True, exist_ok=True)
+    link.parent.mkdir(parents=True, exist_ok=True)
+    link.symlink_to(Path("..") / "cache", target_is_directory=True)
 
 
 def _rel(path: Path, root: Path) -> str:
