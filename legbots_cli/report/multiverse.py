@@ -178,23 +178,38 @@ def load_result(path: Path) -> Multiverse:
         raise ConfigError(f"cannot read the multiverse's findings: {e}", file=str(path)) from None
 
 
-def effect(figure: str) -> tuple[str, float, float, float] | None:
-    """The first 'value [low, high]' of a key figure (kind 'value'), else its first 'p = x' (kind 'p'), else
-    None; an interval bound that is not a number ('not reached') is NaN."""
+@dataclass(frozen=True)
+class Effect:
+    """A key figure's numbers: one 'value [low, high]' (kind 'value'), two of them, A vs B (kind 'pair'), or only
+    its one-sided p (kind 'p'; at one n, p orders the universes as the test statistic does)."""
 
-    def num(s: str) -> float:
+    kind: str
+    points: tuple[tuple[float, float, float], ...]  # (value, low, high); NaN bounds where the interval is open
+
+    @property
+    def order(self) -> float:
+        """What the curve sorts by: the value, the difference A - B, or p."""
+        if self.kind == "pair":
+            return self.points[0][0] - self.points[1][0]
+        return self.points[0][0]
+
+
+def effect(figure: str) -> Effect | None:
+    """The numbers of a key figure: its 'value [low, high]' triples (one: 'value', two or more: the first two as a
+    'pair'), else its first 'p = x', else None; a bound that is not a number ('not reached') is NaN, and a value
+    that is not a number leaves the triple out."""
+
+    def num(text: str) -> float:
         try:
-            return float(s.strip().split()[0])
+            return float(text.strip().split()[0])
         except (ValueError, IndexError):
             return math.nan
 
-    m = _TRIPLE.search(figure)
-    if m:
-        return "value", float(m.group(1)), num(m.group(2)), num(m.group(3))
+    triples = tuple((float(m.group(1)), num(m.group(2)), num(m.group(3))) for m in _TRIPLE.finditer(figure))
+    if triples:
+        return Effect("value" if len(triples) == 1 else "pair", triples[:2])
     p = _P.search(figure)
-    if p:
-        return "p", float(p.group(1)), math.nan, math.nan
-    return None
+    return Effect("p", ((float(p.group(1)), math.nan, math.nan),)) if p else None
 
 
 def table_rows(mv: Multiverse) -> list[tuple[str, Robustness, dict[str, str]]]:
@@ -206,11 +221,11 @@ def table_rows(mv: Multiverse) -> list[tuple[str, Robustness, dict[str, str]]]:
     return out
 
 
-def spec_curve(mv: Multiverse, path: Path) -> list[str]:
-    """The specification curve (Simonsohn et al. 2020): per claim, the key figure's value and 95 % interval in each
-    universe, sorted, coloured by verdict. Returns the claims drawn (those whose key figure has a number)."""
-    import matplotlib.pyplot as plt
+YLABEL = {"value": "key value", "pair": "key values (A | B)", "p": "one-sided p"}
 
+
+def _curves(mv: Multiverse) -> list[tuple[str, list[tuple[str, str, Effect]]]]:
+    """Per claim whose key figure has numbers of one kind in every universe: (claim, points sorted)."""
     curves = []
     for i, claim in enumerate(mv.claims()):
         pts = []
@@ -219,30 +234,45 @@ def spec_curve(mv: Multiverse, path: Path) -> list[str]:
             e = effect(f["figure"]) if f else None
             if f and e:
                 pts.append((u.id, verdict_label(f["verdict"]), e))
-        kinds = {e[0] for _, _, e in pts}
-        if pts and len(kinds) == 1:
-            curves.append((claim, sorted(pts, key=lambda t: t[2][1])))
-    curves = curves[:MAX_CURVES]
+        if pts and len({e.kind for _, _, e in pts}) == 1:
+            curves.append((claim, sorted(pts, key=lambda t: t[2].order)))
+    return curves
+
+
+def _draw(ax: Any, pts: list[tuple[str, str, Effect]]) -> None:
+    for x, (uid, lab, e) in enumerate(pts):
+        c = COLOURS.get(lab, "black")
+        offsets = (0.0,) if len(e.points) == 1 else (-0.15, 0.15)
+        for dx, (y, lo, hi) in zip(offsets, e.points, strict=False):
+            if not math.isnan(lo) and not math.isnan(hi):
+                ax.vlines(x + dx, lo, hi, colors=c, linewidth=2, alpha=0.6)
+            marker = "o" if dx <= 0 else "s"
+            ax.plot(x + dx, y, marker, color=c, markeredgecolor="black" if uid == CHOSEN else c, markersize=6)
+    ax.set_xticks(range(len(pts)), [p[0] for p in pts], fontsize=7)
+    kind = pts[0][2].kind
+    ax.set_ylabel(YLABEL[kind], fontsize=8)
+    if kind == "p":
+        ax.set_yscale("log")
+
+
+def spec_curve(mv: Multiverse, path: Path) -> list[str]:
+    """The specification curve (Simonsohn et al. 2020): per claim, each universe's key figure sorted, coloured by
+    verdict: a value with its 95 % interval; for 'A vs B' figures both, A (circle) beside B (square), sorted by
+    A - B; else the one-sided p. Returns the claims drawn."""
+    import matplotlib.pyplot as plt
+
+    from legbots_cli.report.figures import save_png
+
+    curves = _curves(mv)[:MAX_CURVES]
     if not curves:
         return []
     fig, axes = plt.subplots(len(curves), 1, figsize=(7.5, 1.9 * len(curves) + 0.6), squeeze=False)
     for ax, (claim, pts) in zip(axes[:, 0], curves, strict=True):
-        for x, (uid, lab, (_kind, y, lo, hi)) in enumerate(pts):
-            c = COLOURS.get(lab, "black")
-            if not math.isnan(lo) and not math.isnan(hi):
-                ax.vlines(x, lo, hi, colors=c, linewidth=2, alpha=0.6)
-            ax.plot(x, y, "o", color=c, markeredgecolor="black" if uid == CHOSEN else c, markersize=7)
-        ax.set_xticks(range(len(pts)), [p[0] for p in pts], fontsize=7)
-        kind = pts[0][2][0]
-        ax.set_ylabel("one-sided p" if kind == "p" else "key value", fontsize=8)
-        if kind == "p":
-            ax.set_yscale("log")
+        _draw(ax, pts)
         ax.set_title(claim if len(claim) <= 95 else claim[:92] + "...", fontsize=8, loc="left")
     handles = [plt.Line2D([], [], marker="o", ls="", color=c, label=lab) for lab, c in COLOURS.items()]
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=7, frameon=False)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
-    from legbots_cli.report.figures import save_png
-
     save_png(fig, path, source=f"multiverse of {mv.experiment}", description=CITATION)
     return [c for c, _ in curves]
 
@@ -278,9 +308,12 @@ def multiverse_md(mv: Multiverse, drawn: list[str]) -> str:
         lines += [
             "\n## Specification curve\n",
             f"![specification curve]({PNG_NAME})\n",
-            "Per claim, each universe's key figure (its first 'value [95 % interval]', else its one-sided p), "
-            "sorted, coloured by verdict; the chosen universe ringed in black. Claims whose key figure has no "
-            f"number are in the table only. {len(drawn)} of {len(mv.claims())} claims drawn.\n",
+            "Per claim, each universe's key figure, sorted, coloured by verdict, the chosen universe ringed in "
+            "black: its value with the 95 % interval; where the figure compares A vs B, both (A a circle, B a "
+            "square, each with its interval), sorted by A - B; where it has no interval, its one-sided p (at one "
+            "n, p orders the universes as the test statistic does). Claims whose key figure has no number, or "
+            f"numbers of different kinds across universes, are in the table only. {len(drawn)} of "
+            f"{len(mv.claims())} claims drawn.\n",
         ]
     return "\n".join(lines) + "\n"
 

@@ -140,3 +140,18 @@ def test_describe_shows_the_block(toy: Path) -> None:
     assert r.code == ExitStatus.OK, r.err
     assert "shift (shift) = 0.0" in r.out and "alternatives: -5.0" in r.out
     assert "a changed mechanism that moves every value" in r.out
+
+
+def test_effect_reads_the_key_figure() -> None:
+    from legbots_cli.report.multiverse import effect
+
+    pair = effect("mean speed: motor schema 0.057 [0.047, 0.060] vs subsumption 0.109 [0.082, 0.129] m/s; p = 9.3e-07")
+    assert pair is not None and pair.kind == "pair" and pair.points == ((0.057, 0.047, 0.06), (0.109, 0.082, 0.129))
+    assert abs(pair.order - (0.057 - 0.109)) < 1e-12
+    one = effect("measured / predicted 1.04 [1.04, 1.06], n = 40")
+    assert one is not None and one.kind == "value" and one.points == ((1.04, 1.04, 1.06),)
+    open_ = effect("final 23.7 [16.2, not reached] s")
+    assert open_ is not None and open_.points[0][0] == 23.7 and open_.points[0][2] != open_.points[0][2]  # NaN
+    p = effect("home1 not reached vs 24 s, p = 0.998")
+    assert p is not None and p.kind == "p" and p.points[0][0] == 0.998
+    assert effect("45927 pairs") is None
