@@ -88,6 +88,8 @@ def test_report_shows_robustness_beside_each_verdict(toy: Path) -> None:
     root = toy.parent
     chosen = run_experiment(toy, root / "runs").path  # the experiment's own run: reused as the chosen universe
     assert _mv(toy).code == ExitStatus.OK
+    data = json.loads((root / "runs" / "multiverse" / "toy" / "multiverse.json").read_text())
+    assert data["universes"][0]["run"] == f"toy/{chosen.name}"  # reused, not run again
     do_report([chosen], root / "runs", None, reports_root=root / "reports")
     index = (root / "reports" / "toy" / "index.md").read_text()
     assert "across the multiverse" in index and "depends on: shift (held 2 of 3)" in index
@@ -155,3 +157,20 @@ def test_effect_reads_the_key_figure() -> None:
     p = effect("home1 not reached vs 24 s, p = 0.998")
     assert p is not None and p.kind == "p" and p.points[0][0] == 0.998
     assert effect("45927 pairs") is None
+
+
+def test_full_factorial_and_its_limit(toy: Path) -> None:
+    r = _mv(toy, "--full")
+    assert r.code == ExitStatus.OK, r.err
+    data = json.loads((toy.parent / "reports" / "toy" / "multiverse.json").read_text())
+    assert [u["changes"] for u in data["universes"]] == [{}, {"blob": 1}, {"shift": -5.0}, {"blob": 1, "shift": -5.0}]
+    assert "depends on: shift (held 2 of 4)" in (toy.parent / "reports" / "toy" / "multiverse.md").read_text()
+
+    from legbots_cli.config.assumptions import MAX_FULL_UNIVERSES, Assumption, universes
+    from legbots_cli.config.errors import ConfigError
+
+    axes = [Assumption(parameter=f"p{i}", chosen=0, alternatives=[1, 2, 3], why="x") for i in range(3)]
+    assert len(universes(axes, full=True)) == 64 == MAX_FULL_UNIVERSES
+    with pytest.raises(ConfigError, match="65|above the limit"):
+        universes([*axes, Assumption(parameter="q", chosen=0, alternatives=[1], why="x")], full=True)
+    assert len(universes(axes)) == 1 + 9
