@@ -77,12 +77,14 @@ def check_assumptions(
     base: dict[str, Any],
     grid: dict[str, list[Any]],
     overridden: set[str],
+    shortened: frozenset[str] | set[str] = frozenset(),
 ) -> list[ConfigError]:
     """Every problem of the block: unknown or grid parameters, a chosen value that is not the experiment's, an
     alternative the task's Params refuses in some condition. `base`, `grid`: the file's parameters and grid as the
     profile and `--set` resolve them; `overridden`: the parameters `--set` named. When `--set` changed an assumed
     parameter (a universe of the multiverse, or a hand-made one) the values are not checked again: they were checked
-    against the file as written, and one assumption's alternative need not suit another's."""
+    against the file as written, and one assumption's alternative need not suit another's. `shortened`: the
+    parameters the profile sets (the quick profile's): their chosen value is the paper profile's, not checked here."""
     out: list[ConfigError] = []
     universe = bool(overridden & {p for a in entries for p in a.parameters})
     labels = [a.label for a in entries]
@@ -110,7 +112,7 @@ def check_assumptions(
             problem = _refusal(params_model, base, cells, a.assign(value), path)
             if problem:
                 out.append(err(problem, loc))
-            elif j == 0:
+            elif j == 0 and not set(a.parameters) & shortened:
                 mismatch = _chosen_mismatch(params_model, base, cells[0], a, path)
                 if mismatch:
                     out.append(err(mismatch, loc))

@@ -244,7 +244,8 @@ def load_experiment(
             for err in _param_errors(e, doc, path, cond, set_keys, profile, valid_keys(params_model)):
                 problems.setdefault(str(err), err)
     raise_all(list(problems.values()))
-    raise_all(check_assumptions(ef.assumptions, doc, path, params_model, ef2.params, ef2.grid, set_keys))
+    shortened = set(ef.quick.params) if profile == "quick" else set()  # the quick profile's own values
+    raise_all(check_assumptions(ef.assumptions, doc, path, params_model, ef2.params, ef2.grid, set_keys, shortened))
     return Experiment(
         name=ef2.name or path.stem,
         title=ef2.title,

@@ -56,6 +56,7 @@ class UniverseResult:
     run: str | None
     status: str
     findings: list[dict[str, str]] = field(default_factory=list)
+    commit: str | None = None  # the git commit its run was made at
 
 
 @dataclass(frozen=True)
@@ -148,14 +149,16 @@ def collect(manifest: Path, on_note: Callable[[str], None] = lambda s: None) -> 
     us = []
     for u in doc["universes"]:
         found: list[dict[str, str]] = []
+        commit = None
         if u.get("status") == "complete" and u.get("run"):
             path = Path(u["run"]) if Path(u["run"]).is_absolute() else root / u["run"]
             if not (path / "manifest.json").is_file():
                 raise ConfigError("the multiverse names a run directory that is not there", file=str(path))
             on_note(f"findings of universe {u['id']} ({path})")
             found = universe_findings(path)
+            commit = RunData(path).manifest.get("git_commit")
         label = ", ".join(f"{k}={_short(v)}" for k, v in u["changes"].items()) or "chosen"
-        us.append(UniverseResult(u["id"], u["changes"], label, u.get("run"), u.get("status", "pending"), found))
+        us.append(UniverseResult(u["id"], u["changes"], label, u.get("run"), u.get("status", "pending"), found, commit))
     chosen = next((u for u in doc["universes"] if u["id"] == CHOSEN), None)
     if chosen is None:
         raise ConfigError("the multiverse has no chosen universe (u00)", file=str(manifest))
@@ -333,6 +336,12 @@ class MultiverseNote:
 
     mv: Multiverse
     same_design: bool  # the chosen universe is this run's design (same units); else its own n is stated
+    other_commit: str | None = None  # the chosen universe's commit when it is not this run's (then stated)
+
+    def _where(self) -> str:
+        if not self.same_design:
+            return f"at n = {self.mv.replicates}: "
+        return f"at commit {self.other_commit[:7]}: " if self.other_commit else ""
 
     def note(self, claim: str) -> str:
         """'held in 5 of 5 universes' / 'depends on: arena (held 2 of 5)' ('n/a' for a claim it lacks)."""
@@ -340,7 +349,7 @@ class MultiverseNote:
         if claim not in claims:
             return "n/a"
         text = self.mv.robustness(claims.index(claim)).text()
-        return text if self.same_design else f"at n = {self.mv.replicates}: {text}"
+        return self._where() + text
 
     def write_into(self, folder: Path) -> Path:
         """multiverse.md, its figure and data into the report folder being built."""
@@ -369,5 +378,7 @@ def multiverse_for(run: RunData, final: Path) -> MultiverseNote | None:
             if mv.profile != run.manifest.get("profile") or CHOSEN not in {u.id for u in mv.universes}:
                 return None
             units = [u["unit_id"] for u in run.manifest.get("units", [])]
-            return MultiverseNote(mv, mvx.units_hash(units) == mv.chosen_hash)
+            theirs = next(u.commit for u in mv.universes if u.id == CHOSEN)
+            other = theirs if theirs and theirs != run.manifest.get("git_commit") else None
+            return MultiverseNote(mv, mvx.units_hash(units) == mv.chosen_hash, other)
     return None
