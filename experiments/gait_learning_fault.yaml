@@ -64,3 +64,4 @@ assumptions:
       (ours, 0.2); 0.1 is the thesis's other small epsilon, random its baseline selection. 0.5 is not offered: it
       is closer to random than to the Algorithm.
     source: "003 line 954 (Algorithm 1: epsilon-greedy), sections 5.5 / 5.7 (the fault, no selection named)"
+  # multiverse (issue 34, its own command, not in reproduce): legbots multiverse gait_learning_fault --replicates 1: 11 universes x 2 units; each settle_margin value fills its own gait cache (the whole feasible set, the dominant cost); the others reuse the chosen one's.

@@ -66,3 +66,4 @@ assumptions:
       Eq. (5.8)'s greediness beta is not given. Q values lie within about +-1/(1-gamma) = +-5, so beta = 5 separates
       a one-unit difference by e^5 (ours); beta = 1 is nearly uniform over close values, 20 nearly greedy.
     source: "003 eq. (5.8) (beta not given)"
+  # multiverse (issue 34, its own command, not in reproduce): legbots multiverse hexapod_gait_learning --replicates 1: 11 universes x 6 units; each settle_margin value fills its own gait cache (the whole feasible set, the dominant cost); the others reuse the chosen one's.

@@ -50,3 +50,4 @@ assumptions:
     why: >-
       How long the robot stands before walking is ours (0.5 s); 1.5 s lets the servos settle fully first.
     source: "003 section 3.4 (the prototype's walks start from standing; no time given)"
+  # multiverse (issue 34, its own command, not in reproduce): legbots multiverse hexapod_gaits at its own n (5): 5 universes x 120 units, ~670 unit-s at the bench's 1.1 unit-s per unit.

@@ -53,3 +53,4 @@ assumptions:
     source: "000 (no walking protocol given)"
   # Not varied: the gait (robots/seastar/geometry.yaml gait: period, duty, swing height, stride) is a geometry-file
   # value, not a task parameter.
+  # multiverse (issue 34, its own command, not in reproduce): legbots multiverse seastar_gait at its own n (5): 5 universes x 70 units, ~200 unit-s at the bench's 0.56 unit-s per unit.

@@ -135,3 +135,4 @@ assumptions:
   # - the light cells' gain exponent (cos^4) and placement (both at the front, on the fore-aft axis): they are
   #   robots/seastar/geometry.yaml values (sensors.light_cos_power, light_angles_deg, light_axes_deg), not task
   #   parameters; varying them needs SeastarNavParams fields read by the robot's sensor set-up.
+  # multiverse (issue 34, its own command, not in reproduce): legbots multiverse seastar_learning --replicates 3: 12 universes x 6 units, ~1150 unit-s at the bench's 16 unit-s per unit.
