@@ -15,6 +15,7 @@ from legbots_cli.commands.common import guarded
 from legbots_cli.commands.run import MAX_MEMORY, RichProgress
 from legbots_cli.config.assumptions import MAX_FULL_UNIVERSES
 from legbots_cli.config.errors import ConfigError
+from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import multiverse as mvx
 from legbots_cli.execution import runner
 from legbots_cli.report import multiverse as mvr
@@ -53,6 +54,10 @@ def do_multiverse(
         _rebuild_report(mv, out, reports_root, folder)
     path = mvr.write_report(mv, folder)
     console.note(f"multiverse report {path}")
+    failed = [u.id for u in mv.universes if u.status != "complete"]
+    if failed:  # left out of the verdicts; running the multiverse again resumes them
+        console.error(f"universe(s) {', '.join(failed)} not complete (see {manifest}); run the multiverse again")
+        raise typer.Exit(ExitStatus.UNIT_FAILED)
     return path
 
 

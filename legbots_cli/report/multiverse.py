@@ -372,6 +372,8 @@ def _runs_root(run: RunData) -> Path:
 def multiverse_for(run: RunData, final: Path) -> MultiverseNote | None:
     """The multiverse of a run's experiment, if one exists at the run's profile: its findings from the runs
     folder (runs/multiverse/<experiment>/findings.json), else from the report being replaced (`final`)."""
+    if run.manifest.get("physics_perturbation_m"):  # a perturbed twin is no universe's run (report/stability)
+        return None
     for src in (mvx.folder(_runs_root(run), run.experiment) / FINDINGS, final / DATA_NAME):
         if src.is_file():
             mv = load_result(src)

@@ -174,3 +174,21 @@ def test_full_factorial_and_its_limit(toy: Path) -> None:
     with pytest.raises(ConfigError, match="65|above the limit"):
         universes([*axes, Assumption(parameter="q", chosen=0, alternatives=[1], why="x")], full=True)
     assert len(universes(axes)) == 1 + 9
+
+
+def test_failed_universe_is_exit_3_and_the_next_call_resumes_it(toy: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    toy.write_text(
+        TOY_MV
+        + "  - name: fail\n    parameter: fail_replicate\n    chosen: -1\n    alternatives: [0]\n"
+        + "    why: a universe whose first replicate fails\n"
+    )
+    r = _mv(toy)
+    assert r.code == ExitStatus.UNIT_FAILED and "u03" in r.err
+    manifest = toy.parent / "runs" / "multiverse" / "toy" / "multiverse.json"
+    first = {u["id"]: u for u in json.loads(manifest.read_text())["universes"]}
+    assert first["u03"]["status"] == "failed" and first["u00"]["status"] == "complete"
+    monkeypatch.setenv("TOY_NO_FAIL", "1")
+    again = _mv(toy)
+    assert again.code == ExitStatus.OK, again.err
+    second = {u["id"]: u for u in json.loads(manifest.read_text())["universes"]}
+    assert second["u03"]["status"] == "complete" and second["u03"]["run"] == first["u03"]["run"]  # resumed
