@@ -5,7 +5,7 @@ from legbots_cli.behaviors.noise import NoiseSettings, NoiseState, noise_update,
 from legbots_cli.behaviors.readings import Readings
 from legbots_cli.behaviors.seek import SeekSettings, seek, seek_vector
 from legbots_cli.behaviors.stop import StopSettings, stop
-from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander, wander_update
+from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander, wander_update, wander_vector
 
 __all__ = [
     "AvoidSettings",
@@ -25,4 +25,5 @@ __all__ = [
     "stop",
     "wander",
     "wander_update",
+    "wander_vector",
 ]

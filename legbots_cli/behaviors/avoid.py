@@ -72,3 +72,15 @@ def avoid_vector(r: Readings, s: AvoidSettings, gain: float) -> SchemaVector:
     if x == 0.0 and y == 0.0:
         return ZERO
     return SchemaVector(x, y)
+
+
+def balance_range_cm(s: AvoidSettings, gain_avoid: float, pull: float) -> float:
+    """The range at which the motor-schema avoid vector (`avoid_vector`, one side) is as long as `pull`, cm.
+
+    Its length is gain_avoid x (near - d) / (near - very_near) between the two ranges, so it equals `pull` at
+    d = near - (near - very_near) x pull / gain_avoid; a forward pull no longer than that can carry the robot no
+    nearer to a surface straight ahead.  Clipped to [very_near_cm, near_cm] (inside very_near the vector is
+    unbounded; a pull of 0 balances at the edge of the sphere of influence)."""
+    span = s.near_cm - s.very_near_cm
+    d = s.near_cm - span * pull / max(gain_avoid, 1e-9)
+    return max(s.very_near_cm, min(s.near_cm, d))

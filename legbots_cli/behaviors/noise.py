@@ -1,5 +1,8 @@
-"""Arkin's noise schema (Arkin 1989, "Motor schema-based mobile robot navigation", IJRR 8(4), sec. on the noise
-schema; the motor-schema robot's "wandering behavior contribution" of Wicaksono et al. 2011, sec. 3.1).
+"""Arkin's noise schema (Arkin 1989, "Motor schema-based mobile robot navigation", IJRR 8(4)): a labelled variant.
+
+NOT the paper's: Wicaksono et al. (2011) never mention noise and do not cite Arkin 1989; their motor-schema robot
+sums the subsumption robot's own wander (behaviors.wander.wander_vector).  This schema is used only when an
+experiment sets `wander: noise` (no paper experiment does).
 
 Arkin defines noise as a vector of fixed magnitude (its gain) in a random direction, the direction uniform over
 all angles, held for a set persistence time before a new one is drawn; it is summed with the other schemas like

@@ -1,11 +1,19 @@
-"""Wandering (Wicaksono et al. 2011, sec. 3.1): drive forward with a random turn that is redrawn periodically."""
+"""Wandering (Wicaksono et al. 2011, sec. 3.1): drive forward with a random turn that is redrawn periodically.
+
+`wander` is the behaviour as subsumption applies it; `wander_vector` is the same behaviour as a motor-schema
+contribution (sec. 3.1: "Compute wandering behavior contribution"; line 119: the behaviour structure is the
+subsumption robot's, only the mixing differs): the planar vector that motor schema's `steer` turns into this
+wander's own turn command, of length `gain`.
+"""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from legbots_cli.coordination.motor_schema import SchemaVector
 from legbots_cli.coordination.types import Response
 
 
@@ -36,3 +44,15 @@ def wander_update(state: WanderState, t_s: float, s: WanderSettings, rng: np.ran
 def wander(state: WanderState, s: WanderSettings) -> Response:
     """Always released: forward at `speed` with the state's current random turn."""
     return Response(v=s.speed, omega=state.turn, activation=1.0)
+
+
+def wander_vector(state: WanderState, schema_turn_gain: float, gain: float) -> SchemaVector:
+    """Subsumption's wander as a motor-schema vector (robot frame, x forward, y left), length `gain`.
+
+    Its direction phi is the heading error at which motor schema's steering (turn = schema_turn_gain x
+    clip(phi / 90 deg, -1, 1), `coordination.motor_schema.steer`) commands the wander's own turn, so wander alone
+    turns the motor-schema robot exactly as it turns the subsumption robot; its forward command is the steering's
+    cruise x gain x cos(phi)."""
+    frac = max(-1.0, min(1.0, state.turn / max(schema_turn_gain, 1e-9)))
+    phi = frac * math.pi / 2.0
+    return SchemaVector(gain * math.cos(phi), gain * math.sin(phi))

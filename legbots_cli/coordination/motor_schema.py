@@ -3,9 +3,10 @@
 Each schema outputs a planar velocity vector in the robot frame (x forward, y left; length in units of the
 schema's gain).  Arkin (1987, "Motor schema based navigation for a mobile robot", sec. III): move-to-goal is a
 vector of fixed magnitude towards the goal; avoid-obstacle is zero outside the obstacle's sphere of influence,
-grows linearly towards the safety margin and is *infinite* inside it; noise (wander) is a vector of fixed
-magnitude in a direction drawn uniformly over all angles and held for a persistence time (Arkin 1989,
-legbots_cli.behaviors.noise).  The vectors are summed, and the sum is turned into a motor command by steering
+grows linearly towards the safety margin and is *infinite* inside it.  Wander is the subsumption robot's own
+wander behaviour as a vector (001 lines 88, 119, 129: both coordinators have the same behaviours and differ only in
+how they mix them; legbots_cli.behaviors.wander.wander_vector); Arkin's (1989) noise schema
+(legbots_cli.behaviors.noise) is kept as a labelled variant only (`wander: noise`).  The vectors are summed, and the sum is turned into a motor command by steering
 towards its direction: forward command = cruise x min(|V|, 1) x cos(phi) (negative: back away), turn command =
 turn_gain x clip(phi / 90 deg, -1, 1), phi the sum's direction.  An infinite avoid vector dominates every finite
 one, so inside the safety margin the robot moves along the avoid direction only.  The stop schema, once released

@@ -26,7 +26,10 @@ COLUMNS: dict[str, Column] = {
     "experiment": Column("", "experiment name (the YAML file's `name`)"),
     "unit_index": Column("", "position of the unit in the expanded grid x replicates (fixes its seed)"),
     "unit_id": Column("", "stable hash of the unit's resolved spec; names its folder under units/"),
-    "seed": Column("uint64", "the unit's seed: numpy SeedSequence(root seed) keyed by the SHA-256 of its cell (grid values, canonical JSON) and its replicate, full 64 bits"),
+    "seed": Column(
+        "uint64",
+        "the unit's seed: numpy SeedSequence(root seed) keyed by the SHA-256 of its cell (grid values, canonical JSON) and its replicate, full 64 bits",
+    ),
     "replicate": Column("", "replicate number within the condition, from 0"),
     "trial": Column("", "trial number of a Q-learning robot, from 1 (the Q-table is kept between trials)"),
     "iteration": Column("", "learning iteration (one Q update), from 1, counted over the whole unit"),

@@ -2,8 +2,8 @@
 the candle under subsumption or motor-schema coordination; one episode per unit.
 
 Structure: `reset` (an `EpisodeState`: the robot placed, 3 draws of start jitter), `step(state, rng)` once per
-control step (draws: the sensors, then wander's or the noise schema's redraw when due) until it returns True,
-`finish` (the episode row)."""
+control step (draws: the sensors, then wander's redraw when due, or with `wander: noise` the motor-schema robot's
+noise-schema redraw) until it returns True, `finish` (the episode row)."""
 
 from __future__ import annotations
 
@@ -30,6 +30,7 @@ from legbots_cli.behaviors import (
     stop,
     wander,
     wander_update,
+    wander_vector,
 )
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, table
@@ -96,7 +97,8 @@ def episodes(params: Params) -> int:
 
 
 def _decide(params: Params, r: Readings, wstate: WanderState, nstate: NoiseState, yaw_rad: float) -> Decision:
-    """Sec. 3.1: subsumption of avoid > stop > seek > wander, or the motor-schema sum of avoid, seek and noise."""
+    """Sec. 3.1: subsumption of avoid > stop > seek > wander, or the motor-schema sum of avoid, seek and wander
+    (subsumption's own wander as a vector; `wander: noise`, a labelled variant only: Arkin's noise schema)."""
     av = AvoidSettings(
         params.us_near_cm, params.us_very_near_cm, params.avoid_speed, params.avoid_turn, NXT_MOUNTS.us_left.yaw_rad
     )
@@ -105,10 +107,14 @@ def _decide(params: Params, r: Readings, wstate: WanderState, nstate: NoiseState
     s = stop(r, StopSettings(params.light_stop))
     if params.coordinator == "subsumption":
         return subsumption(avoid(r, av), s, seek(r, sk), wander(wstate, wa))
+    if params.wander == "noise":
+        wander_vec = noise_vector(nstate, yaw_rad, params.gain_wander)
+    else:
+        wander_vec = wander_vector(wstate, params.schema_turn_gain, params.gain_wander)
     vectors = {
         "avoid": avoid_vector(r, av, params.gain_avoid),
         "seek": seek_vector(r, sk, params.gain_seek),
-        "wander": noise_vector(nstate, yaw_rad, params.gain_wander),  # Arkin's noise schema = the wander contribution
+        "wander": wander_vec,
     }
     return motor_schema(vectors, s.active, SchemaDrive(params.cruise_speed, params.schema_turn_gain))
 
@@ -163,12 +169,12 @@ def step(st: EpisodeState, rng: np.random.Generator, on_step: StepHook | None = 
     p, body = st.params, st.body
     t = body.t_s()
     readings = sense(body, rng)
-    if p.coordinator == "subsumption":
+    if p.coordinator == "motor_schema" and p.wander == "noise":
+        st.nstate = noise_update(st.nstate, t, NoiseSettings(p.noise_persistence_s), rng)
+    else:
         st.wstate = wander_update(
             st.wstate, t, WanderSettings(p.cruise_speed, p.wander_turn_max, p.wander_period_s), rng
         )
-    else:
-        st.nstate = noise_update(st.nstate, t, NoiseSettings(p.noise_persistence_s), rng)
     d = _decide(p, readings, st.wstate, st.nstate, body.pose.yaw_rad)
     in_sight = max(readings.light_left, readings.light_right) > p.light_near
     st.seen += int(in_sight)

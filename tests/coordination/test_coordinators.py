@@ -2,20 +2,24 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from legbots_cli.behaviors import (
     AvoidSettings,
-    NoiseState,
     Readings,
     SeekSettings,
     StopSettings,
+    WanderSettings,
+    WanderState,
     avoid,
     avoid_vector,
-    noise_vector,
     seek,
     seek_vector,
     stop,
+    wander,
+    wander_update,
+    wander_vector,
 )
 from legbots_cli.coordination.motor_schema import (
     SchemaDrive,
@@ -57,12 +61,12 @@ def test_subsumption_priority_stop_then_seek_then_wander() -> None:
     assert d.behavior == "wander" and (d.left, d.right) == pytest.approx((0.4, 0.6))
 
 
-def _schema(rd: Readings, noise_rad: float = 0.0):
+def _schema(rd: Readings, turn: float = 0.0):
     av, sk = AvoidSettings(), SeekSettings()
     vectors = {
         "avoid": avoid_vector(rd, av, GAINS["avoid"]),
         "seek": seek_vector(rd, sk, GAINS["seek"]),
-        "wander": noise_vector(NoiseState(direction_rad=noise_rad), 0.0, GAINS["wander"]),
+        "wander": wander_vector(WanderState(turn=turn), SchemaDrive().turn_gain, GAINS["wander"]),
     }
     return motor_schema(vectors, stop(rd, StopSettings()).active, SchemaDrive())
 
@@ -91,7 +95,7 @@ def test_avoid_vector_arkin_magnitudes() -> None:
 def test_motor_schema_box_straight_ahead_candle_visible_behind_does_not_drive_on() -> None:
     """Inside the safety margin the unbounded avoid vector wins over seek + wander: no forward command."""
     rd = Readings(us_left_cm=9, us_right_cm=8, light_left=420, light_right=420)  # box ahead, candle bright behind
-    d = _schema(rd, noise_rad=0.1)
+    d = _schema(rd, turn=0.1)
     assert d.behavior == "avoid" and d.left + d.right <= 0.0
     # just outside the margin the robot still slows but seeks; farther out the obstacle has no say
     far = _schema(Readings(us_left_cm=60, us_right_cm=60, light_left=420, light_right=420))
@@ -115,3 +119,39 @@ def test_motor_schema_stop_brakes_everything() -> None:
 def test_response_rejects_bad_activation() -> None:
     with pytest.raises(ValueError):
         Response(0.0, 0.0, 1.5)
+
+
+def test_motor_schema_wander_is_subsumptions_wander() -> None:
+    """001 lines 88, 119, 129: with nothing else released, both coordinators drive the same wander (one seeded
+    sequence of random turns): the same turn command every step, motor schema's forward command scaled by its gain."""
+    rd = Readings(us_left_cm=200, us_right_cm=200, light_left=200, light_right=200)  # no obstacle, no candle
+    ws, drive, gain = WanderSettings(), SchemaDrive(), GAINS["wander"]
+    rng, state, turns = np.random.default_rng(5), WanderState(), []
+    for k in range(12):
+        state = wander_update(state, 0.5 * k, ws, rng)
+        sub = subsumption(*responses(rd), wander(state, ws))
+        vec = wander_vector(state, drive.turn_gain, gain)
+        ms = motor_schema(
+            {
+                "avoid": avoid_vector(rd, AvoidSettings(), 1.0),
+                "seek": seek_vector(rd, SeekSettings(), 0.7),
+                "wander": vec,
+            },
+            False,
+            drive,
+        )
+        assert sub.behavior == "wander" and ms.behavior == "wander"
+        sub_turn, ms_turn = (sub.right - sub.left) / 2, (ms.right - ms.left) / 2
+        assert ms_turn == pytest.approx(sub_turn, abs=1e-12) and sub_turn == pytest.approx(state.turn)
+        phi = state.turn / drive.turn_gain * math.pi / 2
+        assert (ms.right + ms.left) / 2 == pytest.approx(drive.cruise * gain * math.cos(phi))
+        assert vec.length == pytest.approx(gain)
+        turns.append(state.turn)
+    assert len(set(turns)) == 6 and max(abs(t) for t in turns) <= ws.turn_max  # redrawn every period_s = 1 s
+
+
+def test_wander_vector_turns_like_the_behaviour_not_like_noise() -> None:
+    """Straight wander -> straight ahead; a left turn -> a vector to the left, never behind the robot."""
+    assert wander_vector(WanderState(turn=0.0), 0.4, 0.3).y == 0.0
+    left = wander_vector(WanderState(turn=0.2), 0.4, 0.3)
+    assert left.y > 0 and left.x > 0 and math.degrees(math.atan2(left.y, left.x)) == pytest.approx(45.0)

@@ -44,8 +44,10 @@ class NxtSceneParams(TaskParams):
     light_stop: float = Field(default=700.0, ge=0.0, le=1024.0)  # stop releaser: candle "very near", raw counts
     gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid
     gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek
-    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor schema: gain of the noise (wander) schema
-    noise_persistence_s: float = Field(default=4.0, gt=0.0, le=600.0)  # motor schema: the noise schema holds its
+    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor schema: gain of the wander vector
+    noise_persistence_s: float = Field(
+        default=4.0, gt=0.0, le=600.0
+    )  # `wander: noise` only: the noise schema holds its
     #   random world-frame direction this long (Arkin 1989); about the time to turn to it and go one body width, s
     schema_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # motor schema: turn command at >= 90 deg error
     sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
@@ -84,6 +86,10 @@ class NxtSceneParams(TaskParams):
 
 class ReachTargetParams(NxtSceneParams):
     """Knobs of the reach-target task; defaults are plausible values where the paper is silent (see the report)."""
+
+    wander: Literal["subsumption", "noise"] = "subsumption"  # motor schema's wander contribution: subsumption's
+    #   own wander as a vector (001 lines 88, 119, 129: the same behaviours, mixed), or `noise`, a labelled variant
+    #   that is NOT the paper's: Arkin's (1989) noise schema (behaviors/noise.py), used by no paper experiment
 
 
 class ActionSpec(BaseModel):
