@@ -15,9 +15,18 @@ params:
   learn: avoid
   arena: simple
   home: home_centre         # faces the obstacle head-on, 0.44 m before its near face
+  start_ahead_m: [0.10, 0.22]   # each trial starts in front of the obstacle (issue 30, the paper's early bumps):
+                            # the axle 0.10-0.22 m ahead of home (uniform), so the ultrasonic sensors are 0.17-0.29
+                            # m from the near face: "near" (< 30 cm) at once, outside "very near" (15 cm), and a
+                            # forward action (10 cm per iteration) reaches very near within its first 1-2 iterations
+  start_lateral_m: 0.10     # ... uniform +/- 0.10 m sideways (the face is 0.40 m wide: both cones still on it)
+  start_yaw_rad: 0.26       # ... heading uniform +/- 15 deg
   alpha: 0.7                # section 4.4
   gamma: 0.7                # section 4.4
-  policy: greedy            # section 4.4 ("greedy method"), random tie-break
+  policy: greedy            # section 4.4 ("greedy method")
+  tie_break: first          # ties to the first action in the list's order (forward first): what the paper's NXC
+                            # program implies (sec. 3.2; an argmax loop `if (Q[s][i] > best)` keeps the first
+                            # maximum; a random tie-break needs extra code the text never mentions)
   q_init: 0.0               # "initialize Q arbitrarily": zeros, the NXC array default
   n_trials: 10              # paper silent; enough for the first-vs-last comparison
   goal: line

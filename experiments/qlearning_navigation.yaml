@@ -17,6 +17,8 @@ params:
   alpha: 0.7                # the section 4.4 learner
   gamma: 0.7
   policy: greedy
+  tie_break: first          # greedy ties to the first action in the list's order: the paper's NXC program implies
+                            # it (an argmax loop with a strict `>` keeps the first maximum; see qlearning_fixed_alpha)
   q_init: 0.0
   n_trials: 5               # paper silent: "after some learning time"
   goal: candle

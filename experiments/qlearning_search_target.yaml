@@ -19,6 +19,8 @@ params:
   alpha: 0.7                # section 4.6 "fixed learning rate": the section 4.4 value
   gamma: 0.7
   policy: greedy
+  tie_break: first          # greedy ties to the first action in the list's order: the paper's NXC program implies
+                            # it (an argmax loop with a strict `>` keeps the first maximum; see qlearning_fixed_alpha)
   q_init: 0.0
   n_trials: 10              # paper silent
   goal: candle

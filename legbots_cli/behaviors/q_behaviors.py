@@ -115,6 +115,8 @@ class QBehavior:
     epsilon: float = 0.1  # for epsilon-greedy
     beta: float = 1.0  # for softmax (1 / temperature)
     everywhere: bool = False  # released in all four states (not the paper's) rather than in states 1-3 (Fig. 7)
+    tie_break: str = "random"  # greedy ties: "random" (uniform, a draw) or "first" (the first action in the
+    #   program's order, no draw: an NXC argmax loop `if (Q[s][i] > best)` keeps the first maximum)
     pending: tuple[int, int] | None = field(default=None, init=False)
     t: int = field(default=0, init=False)  # updates applied so far (UCB's t)
 
@@ -130,6 +132,7 @@ class QBehavior:
         epsilon: float = 0.1,
         beta: float = 1.0,
         everywhere: bool = False,
+        tie_break: str = "random",
     ) -> QBehavior:
         """A behaviour with a fresh Q-table (all entries q_init)."""
         if not actions:
@@ -142,6 +145,7 @@ class QBehavior:
             epsilon,
             beta,
             everywhere,
+            tie_break,
         )
 
     def released(self, state: int) -> bool:
@@ -173,6 +177,10 @@ class QBehavior:
         if not self.released(state):
             return -1, INACTIVE
         values = self.learner.q[state]
+        if self.policy == "greedy" and self.tie_break == "first":
+            a = int(np.argmax(values))  # the first maximum in the actions' order; no draw
+            act = self.actions[a]
+            return a, Response(v=act.v, omega=act.omega, activation=1.0)
         a = select_action(
             self.policy,
             values,

@@ -27,6 +27,7 @@ QUICK_DIR = "quick"  # reports of any other profile go to reports/quick/, never 
 README_BEGIN, README_END = "<!-- results:begin -->", "<!-- results:end -->"
 README_ORDER = (
     "table1_coordination",
+    "table1_coordination_simple",
     "target_vs_obstacle",
     "qlearning_fixed_alpha",
     "table2_learning_rate",

@@ -118,13 +118,16 @@ def _paper_time(home: str, coord: str) -> float | None:
     return None if v is None else float(v)
 
 
-def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], paper_arena: bool) -> Finding:
+def finding_motor_schema_faster(
+    eps: pd.DataFrame, fnd: dict, homes: list[str], paper_arena: bool, paper_homes: bool = True
+) -> Finding:
     """Table 1: motor schema reaches the candle sooner than subsumption from every home (MWU per home, both ways;
-    power against Table 1's difference at that home)."""
+    power against Table 1's difference at that home, or the observed effect where the homes are not Table 1's)."""
     parts, verdicts, figs = [], [], []
     for h in homes:
         ms, sa = _by(eps, "time", "motor_schema", h), _by(eps, "time", "subsumption", h)
-        p_ms, p_sa = _paper_time(h, "motor_schema"), _paper_time(h, "subsumption")
+        p_ms = _paper_time(h, "motor_schema") if paper_homes else None
+        p_sa = _paper_time(h, "subsumption") if paper_homes else None
         shift = None if p_ms is None or p_sa is None else p_sa - p_ms
         t, v = two_sample(
             rt.less,
@@ -148,9 +151,8 @@ def finding_motor_schema_faster(eps: pd.DataFrame, fnd: dict, homes: list[str], 
                 f"ending a median {e['final_distance_m'].median():.2f} m from it after "
                 f"{e['path_length_m'].median():.1f} m of path, the candle in sight (a light sensor above the search "
                 f"threshold) in a median {e['target_seen_frac'].median():.1%} of its control steps: with no goal "
-                "vector it moves by the noise schema alone, a random walk (a new random direction each persistence "
-                "window) that the avoid vectors of the walls and boxes round its home hold near it (see the "
-                "trajectories)"
+                "vector it moves by its wander vector alone (gain-scaled, slower than the subsumption robot's "
+                "wander), which the avoid vectors of the walls and obstacles turn away (see the trajectories)"
             )
     n = len(eps) // max(1, 2 * len(homes))
     return Finding.judged(
@@ -235,6 +237,38 @@ def finding_leaves_target(eps: pd.DataFrame, fnd: dict) -> Finding:
     )
 
 
+FIG9_FIG10: str = (
+    "The text is inconsistent about the Table 1 arena: sec. 3.2 (001 lines 202-204) places the three home "
+    "positions in Fig. 9, the complete arena ('some obstacles and one candle ... It has three different home "
+    "positions'), while sec. 4.1 (line 224) says the Table 1 runs started from 'three different home positions "
+    "(see Figure 10.)', the simple arena (one obstacle, one candle). Both figures are images missing from the text. "
+    "experiments/table1_coordination.yaml takes the first reading (the complete arena, reconstructed from the text "
+    "alone: legbots_cli/tasks/nxt_arena_family.py, with five more layouts complete_family_1..5 for the multiverse); "
+    "experiments/table1_coordination_simple.yaml the second (the simple arena with its three homes, whose mapping "
+    "to Table 1's positions 1-3 the text does not give, so per-home comparisons with the paper's times are not made "
+    "there)."
+)
+
+
+def _wander_text(g: Any) -> str:
+    """The motor-schema wander contribution of this run (issue 30: subsumption's own wander; noise a variant)."""
+    if g("wander", "subsumption") == "noise":
+        return (
+            "- a labelled variant, NOT the paper's (it never mentions noise) - Arkin's (1989) noise schema as the "
+            f"wander contribution: a vector of gain {g('gain_wander', 0.3)} in a world-frame direction drawn "
+            f"uniformly over 0-360 deg and held {g('noise_persistence_s', 4.0)} s before the next draw."
+        )
+    return (
+        "the subsumption robot's own wander as a vector (001 line 88: one set of behaviours for both "
+        "architectures; line 119: 'similar with Subsumption Architecture, except the way to mix'; line 129: "
+        f"'Compute wandering behavior contribution'): length {g('gain_wander', 0.3)}, direction the heading error at "
+        "which the steering above commands the wander's own random turn, so wander alone turns both robots alike "
+        f"and the motor-schema robot wanders at cruise x {g('gain_wander', 0.3)} x cos(phi) forward (the same "
+        "seeded turn sequence; the gain is ours, the paper gives none; alternative: `wander: noise`, Arkin's noise "
+        "schema)."
+    )
+
+
 def _assumptions(run: RunData, arena: Arena) -> list[str]:
     """Every value the paper does not give, as used by this run (from its resolved parameters)."""
     resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
@@ -244,6 +278,7 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         return p.get(key, default)
 
     return [
+        FIG9_FIG10,
         f"Arena `{arena.name}` is a reconstruction (the paper's figure is an image): {arena.description}; "
         f"{arena.size_x_m} m x {arena.size_y_m} m, walls {arena.wall_height_m} m, "
         f"{len(arena.boxes)} boxes and {len(arena.cylinders)} cylinders, homes "
@@ -272,16 +307,8 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         f"Motor schema (Arkin 1987): planar vectors summed, then steered along (forward = cruise x min(|V|, 1) x "
         f"cos(phi), turn = {g('schema_turn_gain', 0.4)} x phi / 90 deg); gains avoid {g('gain_avoid', 1.0)} (zero "
         "beyond the near range, rising linearly to the very-near range, unbounded and dominant inside it), search "
-        f"{g('gain_seek', 0.7)} towards the light bearing, and Arkin's (1989) noise schema as the wander "
-        f"contribution: a vector of gain {g('gain_wander', 0.3)} in a world-frame direction drawn uniformly over "
-        f"0-360 deg and held {g('noise_persistence_s', 4.0)} s before the next draw (heading from odometry, "
-        "drift-free in the simulation); the released stop schema brakes the sum. The papers give no noise "
-        "numbers. The gain is small against move-to-goal (at most 25 deg of deflection from the candle "
-        "bearing, never a reversal; sum length 0.4-1.0 while the candle is seen) so that it matters only where "
-        "goal and avoid balance. The persistence is the time to turn to the new direction (steering time constant "
-        "about 0.5 s) and then go one robot width (0.24 m) at the speed the noise vector alone commands (0.075 "
-        "m/s): long enough for one draw to move the robot somewhere rather than jitter it in place (chosen "
-        "from the definition before the runs, not fitted to Table 1).",
+        f"{g('gain_seek', 0.7)} towards the light bearing, and " + _wander_text(g) + " The released stop schema "
+        "brakes the sum.",
         f"Timing: physics step {g('dt_s', 1 / 240):.5f} s, control period {g('control_period_s', 0.05)} s, "
         f"timeout {g('timeout_s', 120.0)} s, start-pose jitter {g('pose_jitter_xy_m', 0.01)} m / "
         f"{g('pose_jitter_yaw_rad', 0.035)} rad (std).",
@@ -297,7 +324,8 @@ def _table1(
     paper = paper_values()
     t1 = paper["table1"]
     fnd = paper["findings"]
-    is_paper_arena = arena.name == "complete"
+    is_paper_arena = arena.name == "complete" or arena.name.startswith("complete_") or arena.name == "simple"
+    paper_homes = arena.name != "simple"  # line 224's reading (Fig. 10): its homes are not Table 1's positions 1-3
     homes = [h for h in arena.homes if h in set(eps["home"])]
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
     rows: list[dict[str, Any]] = []
@@ -308,7 +336,7 @@ def _table1(
             if g.empty:
                 continue
             t = median_interval(_times(g))
-            pv = t1["time_to_target_s"].get(home, {}).get(coord) if is_paper_arena else None
+            pv = t1["time_to_target_s"].get(home, {}).get(coord) if is_paper_arena and paper_homes else None
             ok = f"{int(g['success'].sum())}/{len(g)}"
             short.setdefault(home, {"home": home})
             short[home][f"paper {LABELS[coord]} (s)"] = "n/a" if pv is None else f"{pv}"
@@ -338,8 +366,8 @@ def _table1(
     ]
     findings: list[Finding] = []
     if len(coords) == 2:
-        findings.append(finding_motor_schema_faster(eps, fnd, homes, is_paper_arena))
-        if is_paper_arena and "home2" in homes:
+        findings.append(finding_motor_schema_faster(eps, fnd, homes, is_paper_arena, paper_homes))
+        if is_paper_arena and paper_homes and "home2" in homes:
             findings.append(finding_home2_slowest(eps, fnd, homes))
         findings.append(
             finding_lower(

@@ -108,9 +108,9 @@ def gaps_m(grid: Grid) -> dict[tuple[int, int], float]:
 def component_names(arena: Arena, grid: Grid) -> dict[int, str]:
     """Component label -> the solids in it ('walls' for the wall ring), for messages."""
     names: dict[int, list[str]] = {int(grid.labels[0, 0]): ["walls"]}
-    for o in (*arena.boxes, *arena.cylinders):
-        lab = int(grid.labels[grid.index(o.x_m, o.y_m)])
-        names.setdefault(lab, []).append(o.name)
+    placed = [(b.name, b.x_m, b.y_m) for b in arena.boxes] + [(c.name, c.x_m, c.y_m) for c in arena.cylinders]
+    for name, x, y in placed:
+        names.setdefault(int(grid.labels[grid.index(x, y)]), []).append(name)
     return {k: "+".join(v) for k, v in names.items()}
 
 

@@ -26,8 +26,9 @@ ultrasonic sensors through a RangeLatch: an echo lost right after a near reading
 
 Structure: a trial is `reset_trial` (a `TrialState`), then `step(state, rng)` once per control step until it
 returns True, then `finish_trial` (its rows); the physical half of a step (`nxt_scene.sense` / `drive`) is what
-`legbots/NxtCandle-v0` steps.  Draws from the unit's generator, per trial: the start jitter (3), then per control
-step the sensors, wander's redraw (when due) and the policies of the iterations opened at that step.
+`legbots/NxtCandle-v0` steps.  Draws from the unit's generator, per trial: the start offset (3, only with
+`start_ahead_m`), the start jitter (3), then per control step the sensors, wander's redraw (when due) and the
+policies of the iterations opened at that step (none for greedy with `tie_break: first`).
 """
 
 from __future__ import annotations
@@ -92,6 +93,7 @@ def make_learners(params: Params) -> dict[str, QBehavior]:
             params.epsilon,
             params.softmax_beta,
             everywhere=params.scope == "alone",
+            tie_break=params.tie_break,
         )
     return out
 
@@ -209,9 +211,10 @@ def reset_trial(
     tally: Tally,
     rng: np.random.Generator,
 ) -> TrialState:
-    """Start trial `trial`: the robot placed at its jittered home in a fresh scene (3 draws from rng)."""
+    """Start trial `trial`: the robot placed at its jittered home in a fresh scene (3 draws from rng), or, with
+    `start_ahead_m`, at a start drawn in front of the home first (3 more draws before those: `trial_start`)."""
     home = arena.homes[p.home]
-    body = place_nxt(world, arena, p, rng)
+    body = place_nxt(world, trial_start(arena, p, rng), p, rng)
     return TrialState(
         trial,
         p,
@@ -226,6 +229,24 @@ def reset_trial(
         trial_reward={k: 0.0 for k in learners},
         collided_since={k: False for k in learners},
     )
+
+
+def trial_start(arena: Arena, p: Params, rng: np.random.Generator) -> Arena:
+    """The arena with this trial's start as its home: `p.home` moved ahead along its heading by U[start_ahead_m],
+    to its left by U[-start_lateral_m, start_lateral_m] and turned by U[-start_yaw_rad, start_yaw_rad] (3 draws in
+    that order); unchanged (no draw) when start_ahead_m is None."""
+    if p.start_ahead_m is None:
+        return arena
+    home = arena.homes[p.home]
+    ahead = float(rng.uniform(*p.start_ahead_m))
+    left = float(rng.uniform(-p.start_lateral_m, p.start_lateral_m))
+    turn = float(rng.uniform(-p.start_yaw_rad, p.start_yaw_rad))
+    c, s = math.cos(home.heading_rad), math.sin(home.heading_rad)
+    moved = home.model_copy(
+        update={"x_m": home.x_m + ahead * c - left * s, "y_m": home.y_m + ahead * s + left * c,
+                "heading_rad": home.heading_rad + turn}
+    )  # fmt: skip
+    return arena.model_copy(update={"homes": {**arena.homes, p.home: moved}})
 
 
 def step(st: TrialState, rng: np.random.Generator, on_step: StepHook | None = None) -> bool:

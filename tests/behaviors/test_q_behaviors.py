@@ -138,3 +138,16 @@ def test_greedy_prefers_the_rewarded_action_and_avoids_the_punished_one() -> Non
     qb.commit(3, 1)
     qb.observe(0, 2.0)
     assert {qb.propose(3, rng)[0] for _ in range(20)} == {1}
+
+
+def test_first_tie_break_takes_the_first_maximum_without_a_draw() -> None:
+    """tie_break first (the NXC argmax loop): all-zero Q -> action 0; after punishing it, action 1; no rng draw."""
+    acts = [QAction("forward", 0.4, 0.0), QAction("left", 0.1, 0.3), QAction("right", 0.1, -0.3)]
+    qb = QBehavior.create("avoid", acts, 1.0, 0.0, tie_break="first")
+    rng = np.random.default_rng(1)
+    before = rng.bit_generator.state
+    assert qb.propose(3, rng)[0] == 0
+    qb.commit(3, 0)
+    qb.observe(3, -2.0)
+    assert {qb.propose(3, rng)[0] for _ in range(20)} == {1}  # the first of the tied untried actions, every time
+    assert rng.bit_generator.state == before  # greedy with a first-max tie-break draws nothing

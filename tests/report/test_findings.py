@@ -288,3 +288,29 @@ def test_where_trials_ended_and_what_the_stalled_ones_met() -> None:
     text = Q.why_search_unfinished(eps, (1.5, 1.5), [box], steps)
     assert "1 ended nearer the obstacle box than a wall and 2 nearer a wall" in text
     assert "driven by wander in 2, seek in 1" in text
+
+
+def test_fig16_counts_only_the_learners_iterations() -> None:
+    """Issue 30: hand-offs (action -1, state 0, certain +2) late in the run would make the curve 'improve'; the
+    finding leaves them out, renumbers the learner's iterations and reports the negative shares of the tenths."""
+    rows = []
+    for u in range(N):
+        it = 0
+        for i in range(40):
+            it += 1
+            rows.append({"unit_id": f"u{u}", "unit_index": u, "iteration": it, "behavior": "avoid",
+                         "action": i % 3, "reward": -1.0 - 0.01 * u, "alpha": 0.5})  # fmt: skip
+            if i >= 20:  # the hand-offs of the lower layers, all +2, in the second half only
+                it += 1
+                rows.append({"unit_id": f"u{u}", "unit_index": u, "iteration": it, "behavior": "avoid",
+                             "action": -1, "reward": 2.0, "alpha": 0.5})  # fmt: skip
+    df = pd.DataFrame(rows)
+    df["cumulative_reward"] = df.groupby("unit_id")["reward"].cumsum()
+    own = Q.learner_rows(df, "avoid")
+    assert len(own) == 40 * N and own.groupby("unit_id")["learner_iteration"].max().eq(40).all()
+    assert own.groupby("unit_id")["learner_cumulative"].last().lt(0).all()
+    assert Q.avoid_reward_improves(df, QF).held is not True
+    assert Q.avoid_total_grows(df, QF).held is False  # the learner's own total is negative
+    first, last, n = Q.negative_shares(df, "avoid")
+    assert n == N and (first == 1.0).all() and (last == 1.0).all()
+    assert "negative share" in Q.early_late_md(df, "avoid") and "Hand-offs" in Q.early_late_md(df, "avoid")

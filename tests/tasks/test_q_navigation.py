@@ -198,3 +198,39 @@ def test_a_trial_is_reset_then_one_step_per_control_step_as_run_does() -> None:
     out = qn.run(Unit("t", "u", 0, 0, 12, {}, p), UnitContext(rng=np.random.default_rng(12)))
     assert out.tables["episodes"].equals(pd.DataFrame([ep]))
     assert out.tables["steps"].equals(pd.DataFrame(steps)) and out.tables["learning"].equals(pd.DataFrame(learning))
+
+
+def test_trial_start_is_drawn_in_front_of_the_home_from_the_generator() -> None:
+    """start_ahead_m: each trial's start is ahead of the home within the stated bounds (3 draws); None: no draw."""
+    arena = load_arena("simple")
+    home = arena.homes["home_centre"]  # faces +y
+    p = qn.Params(start_ahead_m=(0.10, 0.22), start_lateral_m=0.10, start_yaw_rad=0.26)
+    rng = np.random.default_rng(4)
+    starts = [qn.trial_start(arena, p, rng).homes["home_centre"] for _ in range(200)]
+    ahead = np.array([s.y_m - home.y_m for s in starts])
+    side = np.array([s.x_m - home.x_m for s in starts])
+    turn = np.array([s.heading_rad - home.heading_rad for s in starts])
+    assert ahead.min() >= 0.10 and ahead.max() <= 0.22 and ahead.max() - ahead.min() > 0.1
+    assert np.abs(side).max() <= 0.10 + 1e-12 and np.abs(turn).max() <= 0.26 and turn.std() > 0.1
+    assert arena.homes["home_centre"] == home  # the shared arena is not changed
+    rng2 = np.random.default_rng(4)
+    state = rng2.bit_generator.state
+    assert qn.trial_start(arena, qn.Params(), rng2) is arena and rng2.bit_generator.state == state
+
+
+def test_front_starts_reach_very_near_with_first_tie_break() -> None:
+    """Issue 30: started in front of the obstacle with the NXC tie-break, trial 1's first learner actions bump."""
+    out = _run(
+        5,
+        n_trials=1,
+        timeout_s=6.0,
+        lower_layers="wander",
+        start_ahead_m=(0.10, 0.22),
+        start_lateral_m=0.10,
+        start_yaw_rad=0.26,
+        tie_break="first",
+    )
+    lr = out.tables["learning"]
+    own = lr[lr["action"] >= 0]
+    assert own["action"].iloc[0] == 0  # forward: the first action of the list, all Q equal
+    assert (own["reward"].head(5) < 0).any()  # its first actions reach very near

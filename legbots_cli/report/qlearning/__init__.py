@@ -110,7 +110,8 @@ def table2(eps: pd.DataFrame, learning: pd.DataFrame, paper: dict) -> tuple[str,
 def _rewards_md(names: list[str], figs: str, iteration_s: object = None) -> str:
     return (
         f"## Rewards ({figs})\n\nA learning iteration is one action held until the state changes or "
-        f"{iteration_s} s. Every robot is a thin line. The thick line is, per iteration (or per block of "
+        f"{iteration_s} s; only the learner's own iterations are counted (the hand-offs, where it is not "
+        "released and the layers below drive, are shown apart below). Every robot is a thin line. The thick line is, per iteration (or per block of "
         f"{F.BIN} iterations), the median over the robots still learning at that iteration, with its "
         "interquartile band; the accumulated curve adds up those per-iteration medians (a robot that has "
         "finished its trials drops out instead of holding its last total). The median stops where fewer than "
@@ -184,9 +185,10 @@ def avoid_section(
         )
     else:
         md.append(trial_table(eps, None))
-    av = learning[learning["behavior"] == "avoid"]
+    av = F.learner_rows(learning, "avoid")
     names = reward_curves(av, group, out, "avoid", "Obstacle-avoidance learning", run.provenance())
     md.append(_rewards_md(names, "Figs. 16 and 17" if not multi else "Fig. 16 style and Fig. 19", p.get("iteration_s")))
+    md.append(F.early_late_md(learning, "avoid"))
     md.append(F.why_unfinished(eps, learning, p.get("goal_distance_m") if p.get("goal") == "line" else None))
     fnd = paper["findings"]
     findings.extend(
@@ -239,9 +241,10 @@ def search_section(
         f"the largest count of any trial, {cap} iterations (dotted line).\n\n"
         "![iterations](iterations.png)\n"
     )
-    seek = learning[learning["behavior"] == "seek"]
+    seek = F.learner_rows(learning, "seek")
     names = reward_curves(seek, group, out, "search", "Search-target learning", run.provenance())
     md.append(_rewards_md(names, "search-target learning", p.get("iteration_s")))
+    md.append(F.early_late_md(learning, "seek"))
     arena = load_arena(p.get("arena", "simple"))
     md.append(
         F.why_search_unfinished(eps, (arena.size_x_m, arena.size_y_m), [b.model_dump() for b in arena.boxes], steps)
@@ -295,7 +298,7 @@ def navigation_section(
     findings = _keep(F.navigation_succeeds(eps, fnd))
     if learning is not None and len(learning):
         names = reward_curves(
-            learning[learning["behavior"] == "avoid"],
+            F.learner_rows(learning, "avoid"),
             "home",
             out,
             "navigation",

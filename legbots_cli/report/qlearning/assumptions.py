@@ -45,7 +45,7 @@ def assumptions(run: RunData) -> list[str]:
         "dithering in front of an obstacle that sat in the blind gap between the two ultrasonic cones.",
         f"Learning: Watkins Q-learning, alpha "
         f"{run.config.get('grid', {}).get('alpha') or p.get('alpha')}, gamma {p.get('gamma')}, "
-        f"policy {p.get('policy')} with random tie-break, Q initialised to {p.get('q_init')}; one update per learning "
+        f"policy {p.get('policy')} with {_tie_break(p)}, Q initialised to {p.get('q_init')}; one update per learning "
         f"iteration, an action held until the state changes or {p.get('iteration_s')} s (sensing every "
         f"{p.get('control_period_s')} s, the NXC loop pinging both ultrasonic sensors in turn); scope "
         f"{p.get('scope')}: "
@@ -65,8 +65,7 @@ def assumptions(run: RunData) -> list[str]:
             "Fig. 7 pseudo-code releases it only in states 1-3)"
         )
         + "; a transition ending at the candle (the stop reading) is terminal.",
-        f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; the robot is put back at its home "
-        f"pose (jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std) for each trial. "
+        f"Trials: {p.get('n_trials')} per robot, the Q-table kept between them; {_start(p)} "
         + (
             "Finishing the obstacle task = the axle crosses a goal line "
             f"{p.get('goal_distance_m')} m ahead of home along the home heading"
@@ -95,3 +94,31 @@ def assumptions(run: RunData) -> list[str]:
             f"+/-{p.get('wander_turn_max')} every {p.get('wander_period_s')} s."
         ),
     ]
+
+
+def _tie_break(p: dict[str, Any]) -> str:
+    """The greedy tie-break of this run, with why (issue 30)."""
+    if p.get("tie_break", "random") == "first":
+        return (
+            "ties broken to the first action in the action list's order (forward first; the order is ours): what "
+            "the paper's NXC program implies (sec. 3.2: the behaviour is written in NXC, whose natural greedy "
+            "choice is an argmax loop `if (Q[s][i] > best)` that keeps the first maximum; a random tie-break "
+            "needs code the text never mentions). With all Q entries 0 at the start, the first action in a new "
+            "state is forward (alternative: tie_break random)"
+        )
+    return "ties broken uniformly at random (alternative: tie_break first, the NXC argmax's first maximum)"
+
+
+def _start(p: dict[str, Any]) -> str:
+    """Where a trial starts (issue 30: in front of the obstacle, so the first actions can reach very near)."""
+    jitter = f"(jitter {p.get('pose_jitter_xy_m')} m / {p.get('pose_jitter_yaw_rad')} rad std)"
+    ahead = p.get("start_ahead_m")
+    if ahead is None:
+        return f"the robot is put back at its home pose {jitter} for each trial."
+    return (
+        f"each trial starts at a pose drawn from the unit's generator: {ahead[0]}-{ahead[1]} m ahead of the home "
+        f"along its heading (uniform), +/-{p.get('start_lateral_m')} m sideways and +/-{p.get('start_yaw_rad')} "
+        f"rad of heading (uniform), then {jitter}: in front of the obstacle, already 'near', so the learner's "
+        "first actions can reach 'very near' (the paper's robots bump before they learn: 'Before robot learns, it "
+        "will bump to the obstacles sometime', sec. 4.5). The goal line stays measured from the home."
+    )

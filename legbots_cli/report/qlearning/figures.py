@@ -67,7 +67,7 @@ def reward_curves(
         )
     for ax, ylab in ((ax1, f"average reward over {BIN} iterations"), (ax2, "accumulated reward")):
         ax.axhline(0.0, color="0.5", lw=0.8)
-        ax.set_xlabel("learning iteration")
+        ax.set_xlabel("learner iteration (hand-offs left out)")
         ax.set_ylabel(ylab)
         ax.legend(fontsize=7)
     ax1.set_title(f"{title}: reward per {BIN} iterations (thin: each robot; band: 25-75 %)", fontsize=9)

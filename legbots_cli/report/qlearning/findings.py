@@ -11,6 +11,7 @@ import pandas as pd
 from legbots_cli.report import rank_tests as rt
 from legbots_cli.report.base import Finding
 from legbots_cli.report.stats import fmt_ci, median_ci
+from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import (
     ALPHA,
     CONTRADICTED,
@@ -85,41 +86,96 @@ def units(df: pd.DataFrame) -> list[pd.DataFrame]:
     return [g for _, g in df.sort_values([order, "iteration"]).groupby(order, sort=True)]
 
 
+def learner_rows(learning: pd.DataFrame, behavior: str | None = None) -> pd.DataFrame:
+    """The iterations in which the learner itself acts (action >= 0; issue 30): the hand-offs (action -1, state 0,
+    the lower layers drive) left out, each unit's rows numbered again (`learner_iteration`, from 1) and its reward
+    accumulated over them (`learner_cumulative`). A table without an `action` column is all learner rows."""
+    lr = learning if behavior is None else learning[learning["behavior"] == behavior]
+    if "action" in lr.columns:
+        lr = lr[lr["action"] >= 0]
+    order = [c for c in ("unit_index", "unit_id") if c in lr.columns]
+    lr = lr.sort_values([*order, "iteration"], kind="stable")
+    by = lr.groupby("unit_id" if "unit_id" in lr.columns else order[0], sort=False)
+    return lr.assign(learner_iteration=by.cumcount() + 1, learner_cumulative=by["reward"].cumsum())
+
+
+def hand_off_rows(learning: pd.DataFrame, behavior: str) -> pd.DataFrame:
+    """The hand-off iterations (action -1: the learner not released, the lower layers drive)."""
+    lr = learning[learning["behavior"] == behavior]
+    return lr[lr["action"] < 0] if "action" in lr.columns else lr.iloc[0:0]
+
+
+def tenths(r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The first and the last tenth of a sequence (at least one element each)."""
+    k = max(1, r.size // 10)
+    return r[:k], r[-k:]
+
+
+def negative_shares(learning: pd.DataFrame, behavior: str) -> tuple[np.ndarray, np.ndarray, int]:
+    """Per unit, the share of its learner iterations with a negative reward in the first and the last tenth of its
+    run (all its trials in order, one Q-table); units with fewer than 2 * BIN learner iterations are left out."""
+    first, last = [], []
+    for u in units_of(learner_rows(learning, behavior)):
+        r = u["reward"].to_numpy(float)
+        if r.size >= 2 * BIN:
+            a, b = tenths(r)
+            first.append(float((a < 0).mean()))
+            last.append(float((b < 0).mean()))
+    return np.array(first), np.array(last), len(first)
+
+
+def units_of(lr: pd.DataFrame) -> list[pd.DataFrame]:
+    """One frame per unit of learner rows, in unit order, rows in learner order."""
+    order = [c for c in ("unit_index", "unit_id") if c in lr.columns]
+    key = "learner_iteration" if "learner_iteration" in lr.columns else "iteration"
+    return [g for _, g in lr.sort_values([*order, key]).groupby(order, sort=True)]
+
+
 def _f(fnd: dict[str, Any], key: str, verdict: Verdict, evidence: str, figure: str = "") -> Finding:
     return Finding.judged(fnd[key]["claim"], fnd[key]["source"], verdict, evidence, figure)
 
 
 def avoid_reward_improves(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Fig. 16: a robot's reward per ten iterations is higher at the end than at the start (paired Wilcoxon)."""
+    """Fig. 16 over the learner's own iterations (hand-offs left out): a robot's mean reward in the last tenth of its
+    run is higher than in the first tenth (paired Wilcoxon, both ways); the shares of negative rewards in the two
+    tenths are shown beside it (sec. 4.4: "In the learning phase robot still receive many negative rewards")."""
     first, last = [], []
-    for u in units(learning[learning["behavior"] == "avoid"]):
+    for u in units_of(learner_rows(learning, "avoid")):
         r = u["reward"].to_numpy(float)
         if r.size >= 2 * BIN:
-            first.append(r[:BIN].mean())
-            last.append(r[-BIN:].mean())
+            a, b = tenths(r)
+            first.append(a.mean())
+            last.append(b.mean())
     f0, f1 = median_ci(np.array(first)), median_ci(np.array(last))
+    n0, n1, _ = negative_shares(learning, "avoid")
+    s0, s1 = median_ci(n0), median_ci(n1)
     t, v = paired(rt.paired_less, np.array(first), np.array(last), direction_ok=bool(f1[0] > f0[0]))
     return _f(
         fnd,
         "avoid_reward_improves",
         v,
-        f"mean reward of a robot's first {BIN} learning iterations {fmt_ci(*f0)}, of its last {BIN} "
-        f"{fmt_ci(*f1)} (median over {len(first)} robots); {t.text()} (and the reverse test)",
-        f"reward per {BIN} iterations {fmt_ci(*f0)} -> {fmt_ci(*f1)}; {t.short()}",
+        f"over the learner's own iterations only (hand-offs in state 0 left out): mean reward of the first tenth "
+        f"of a robot's run {fmt_ci(*f0)}, of its last tenth {fmt_ci(*f1)} (median over {len(first)} robots with "
+        f"at least {2 * BIN} learner iterations); share of negative rewards, first tenth {fmt_ci(*s0)}, last "
+        f"tenth {fmt_ci(*s1)}; {t.text()} (and the reverse test)",
+        f"learner reward, first -> last tenth {fmt_ci(*f0)} -> {fmt_ci(*f1)}; negative share "
+        f"{fmt_ci(*s0, digits=2)} -> {fmt_ci(*s1, digits=2)}; {t.short()}",
     )
 
 
 def avoid_total_grows(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Fig. 17: the accumulated reward at the end of the run is above zero (interval of the median above 0)."""
-    finals = np.array([u["cumulative_reward"].iloc[-1] for u in units(learning[learning["behavior"] == "avoid"])])
+    """Fig. 17 over the learner's own iterations: the reward they accumulate by the end of the run is above zero
+    (interval of the median above 0)."""
+    finals = np.array([u["learner_cumulative"].iloc[-1] for u in units_of(learner_rows(learning, "avoid"))])
     fin = median_ci(finals)
     return _f(
         fnd,
         "avoid_total_grows",
         interval(finals, above=0.0),
-        f"accumulated reward at the end of the run {fmt_ci(*fin, digits=1)} over {len(finals)} robots "
-        "(held if the interval of the median lies above 0, contradicted if it lies at or below 0)",
-        f"final accumulated reward {fmt_ci(*fin, digits=1)}, n = {len(finals)}",
+        f"reward accumulated over the learner's own iterations (hand-offs left out) at the end of the run "
+        f"{fmt_ci(*fin, digits=1)} over {len(finals)} robots (held if the interval of the median lies above 0, "
+        "contradicted if it lies at or below 0)",
+        f"final accumulated learner reward {fmt_ci(*fin, digits=1)}, n = {len(finals)}",
     )
 
 
@@ -257,27 +313,31 @@ def higher_alpha_faster(eps: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
 
 def higher_alpha_more_reward(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
     """Fig. 19: total reward per robot rises with alpha (one-sided Spearman both ways)."""
-    tot = learning.groupby("unit_id").agg(alpha=("alpha", "first"), total=("cumulative_reward", "last"))
+    lr = learner_rows(learning, "avoid") if "behavior" in learning.columns else learner_rows(learning)
+    tot = lr.groupby("unit_id").agg(alpha=("alpha", "first"), total=("learner_cumulative", "last"))
     rho, t, v = trend(tot["alpha"].astype(float).to_numpy(), tot["total"].to_numpy(float), +1)
     return _f(
         fnd,
         "higher_alpha_more_reward",
         v,
-        f"total reward per robot vs alpha: Spearman rho = {rho:.2f}, {t.text()} (and the reverse test)",
+        f"total reward over the learner's own iterations per robot vs alpha: Spearman rho = {rho:.2f}, "
+        f"{t.text()} (and the reverse test)",
         f"rho = {rho:.2f}, {t.short()}",
     )
 
 
 def search_negative(learning: pd.DataFrame, fnd: dict[str, Any]) -> Finding:
-    """Sec. 4.6: most search-target rewards are negative (per-robot share; interval of the median above 1/2)."""
-    seek = learning[learning["behavior"] == "seek"]
+    """Sec. 4.6: most of the learner's own search-target rewards are negative (per-robot share; interval of the
+    median above 1/2)."""
+    seek = learner_rows(learning, "seek")
     share = seek.assign(neg=seek["reward"] < 0).groupby("unit_id")["neg"].mean().to_numpy(float)
     m = median_ci(share)
     return _f(
         fnd,
         "search_negative",
         interval(share, above=0.5),
-        f"share of a robot's search-target learning iterations rewarded negatively: {fmt_ci(*m)} (median over "
+        f"share of a robot's own search-target iterations (hand-offs left out) rewarded negatively: {fmt_ci(*m)} "
+        "(median over "
         f"{share.size} robots, {len(seek)} iterations; held if the interval of the median lies above 0.5, "
         "contradicted if at or below it)",
         f"negative share {fmt_ci(*m)}, n = {share.size}",
@@ -432,3 +492,69 @@ def why_search_unfinished(
         f"position).{drove} No fixed avoid drives in this single-behaviour set-up (lower_layers wander), so the "
         "robot pushes against whatever it meets until the experimenter lifts it.\n"
     )
+
+
+def _share_cell(values: list[float]) -> str:
+    """Median [95 % interval] of per-robot shares or means, 'n/a' for none."""
+    return fmt_ci(*median_ci(np.array(values)), digits=2) if values else "n/a"
+
+
+def early_late_md(learning: pd.DataFrame, behavior: str) -> str:
+    """Early vs late learner iterations within one continuous run (Figs. 14-15: one learning run per robot) and
+    the hand-offs shown apart: a Markdown section."""
+    lr = learner_rows(learning, behavior)
+    rows: list[dict[str, str]] = []
+    spans = {
+        "whole run (all trials in order, one Q-table): first vs last tenth": lambda u: (
+            tenths(u["reward"].to_numpy(float)) if len(u) >= 2 * BIN else None
+        ),
+        "trial 1 alone (one continuous trial): first vs second half": lambda u: _halves(u, trial=1),
+    }
+    for label, cut in spans.items():
+        neg0, neg1, m0, m1 = [], [], [], []
+        for u in units_of(lr):
+            parts = cut(u)
+            if parts is None:
+                continue
+            a, b = parts
+            neg0.append(float((a < 0).mean()))
+            neg1.append(float((b < 0).mean()))
+            m0.append(float(a.mean()))
+            m1.append(float(b.mean()))
+        rows.append(
+            {
+                "span": label,
+                "robots": str(len(neg0)),
+                "negative share, early": _share_cell(neg0),
+                "negative share, late": _share_cell(neg1),
+                "mean reward, early": _share_cell(m0),
+                "mean reward, late": _share_cell(m1),
+            }
+        )
+    hand = hand_off_rows(learning, behavior)
+    n_all = len(lr) + len(hand)
+    hand_txt = (
+        f"Hand-offs (state 0: the learner is not released and the layers below drive; each still updates Q(0, .)) "
+        f"are left out of the figures and findings above: {len(hand)} of {n_all} iterations "
+        f"({len(hand) / max(n_all, 1):.0%}), mean reward {hand['reward'].mean():.2f}; the learner's own "
+        f"{len(lr)} iterations have mean reward {lr['reward'].mean():.2f}."
+        if len(hand)
+        else "No hand-off iterations in this run."
+    )
+    return (
+        "## Early vs late learner iterations within one run (Figs. 14-15)\n\n"
+        "Per robot, the rewards of the learner's own iterations (action chosen by the Q-table), medians over robots "
+        "with a 95 % interval; a robot's run is its trials in order (the Q-table carries over).\n\n"
+        + md_table(pd.DataFrame(rows))
+        + "\n\n"
+        + hand_txt
+        + "\n"
+    )
+
+
+def _halves(u: pd.DataFrame, trial: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """First and second half of a unit's learner rewards in one trial (None below 2 iterations)."""
+    r = u.loc[u["trial"] == trial, "reward"].to_numpy(float) if "trial" in u.columns else np.array([])
+    if r.size < 2:
+        return None
+    return r[: r.size // 2], r[r.size // 2 :]

@@ -157,6 +157,12 @@ class QNavigationParams(NxtSceneParams):
     gamma: float = Field(default=0.7, ge=0.0, lt=1.0)  # discount factor (sec. 4.4)
     q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial Q entries ("arbitrarily", sec. 2.2)
     policy: str = "greedy"  # action selection (sec. 4.4: greedy); one of learning.policies.POLICIES
+    tie_break: Literal["random", "first"] = "random"  # greedy ties: uniform draw, or the first action in the action
+    #   list's order (what an NXC argmax loop with a strict `>` does: the paper's program, 001 sec. 3.2)
+    start_ahead_m: tuple[float, float] | None = None  # a trial starts this far (uniform in [lo, hi]) ahead of the
+    #   home along its heading, m; None: at the home (with pose jitter only)
+    start_lateral_m: float = Field(default=0.0, ge=0.0, le=1.0)  # ... and uniform in +/- this to its left, m
+    start_yaw_rad: float = Field(default=0.0, ge=0.0, le=math.pi)  # ... heading uniform in +/- this, rad
     epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # for policy egreedy
     softmax_beta: float = Field(default=1.0, gt=0.0, le=100.0)  # for policy softmax (1 / temperature)
     avoid_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_AVOID_ACTIONS, min_length=1, max_length=16)  # Q avoid
@@ -172,6 +178,10 @@ class QNavigationParams(NxtSceneParams):
             raise ValueError("learn: both needs scope: layer (two learners cannot both act in every state)")
         if self.lower_layers == "wander" and self.learn not in ("avoid", "search"):
             raise ValueError("lower_layers: wander is the single-behaviour set-up: needs learn avoid or search")
+        if self.start_ahead_m is not None and not 0.0 <= self.start_ahead_m[0] <= self.start_ahead_m[1] <= 5.0:
+            raise ValueError("start_ahead_m must be [lo, hi] with 0 <= lo <= hi <= 5")
+        if self.tie_break == "first" and self.policy != "greedy":
+            raise ValueError("tie_break: first applies to policy greedy only")
         if self.iteration_s < self.control_period_s:
             raise ValueError("iteration_s must be at least control_period_s")
         if not self.light_near < self.light_very_near < self.light_stop:
