@@ -44,8 +44,10 @@ class NxtSceneParams(TaskParams):
     light_stop: float = Field(default=700.0, ge=0.0, le=1024.0)  # stop releaser: candle "very near", raw counts
     gain_avoid: float = Field(default=1.0, ge=0.0, le=10.0)  # motor-schema gain of avoid
     gain_seek: float = Field(default=0.7, ge=0.0, le=10.0)  # motor-schema gain of seek
-    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor schema: gain of the noise (wander) schema
-    noise_persistence_s: float = Field(default=4.0, gt=0.0, le=600.0)  # motor schema: the noise schema holds its
+    gain_wander: float = Field(default=0.3, ge=0.0, le=10.0)  # motor schema: gain of the wander vector
+    noise_persistence_s: float = Field(
+        default=4.0, gt=0.0, le=600.0
+    )  # `wander: noise` only: the noise schema holds its
     #   random world-frame direction this long (Arkin 1989); about the time to turn to it and go one body width, s
     schema_turn_gain: float = Field(default=0.4, ge=0.0, le=1.0)  # motor schema: turn command at >= 90 deg error
     sharp_turn_rad_s: float = Field(default=2.0, gt=0.0, le=50.0)  # a yaw rate above this counts as a sharp turn
@@ -84,6 +86,10 @@ class NxtSceneParams(TaskParams):
 
 class ReachTargetParams(NxtSceneParams):
     """Knobs of the reach-target task; defaults are plausible values where the paper is silent (see the report)."""
+
+    wander: Literal["subsumption", "noise"] = "subsumption"  # motor schema's wander contribution: subsumption's
+    #   own wander as a vector (001 lines 88, 119, 129: the same behaviours, mixed), or `noise`, a labelled variant
+    #   that is NOT the paper's: Arkin's (1989) noise schema (behaviors/noise.py), used by no paper experiment
 
 
 class ActionSpec(BaseModel):
@@ -151,6 +157,12 @@ class QNavigationParams(NxtSceneParams):
     gamma: float = Field(default=0.7, ge=0.0, lt=1.0)  # discount factor (sec. 4.4)
     q_init: float = Field(default=0.0, ge=-100.0, le=100.0)  # initial Q entries ("arbitrarily", sec. 2.2)
     policy: str = "greedy"  # action selection (sec. 4.4: greedy); one of learning.policies.POLICIES
+    tie_break: Literal["random", "first"] = "random"  # greedy ties: uniform draw, or the first action in the action
+    #   list's order (what an NXC argmax loop with a strict `>` does: the paper's program, 001 sec. 3.2)
+    start_ahead_m: tuple[float, float] | None = None  # a trial starts this far (uniform in [lo, hi]) ahead of the
+    #   home along its heading, m; None: at the home (with pose jitter only)
+    start_lateral_m: float = Field(default=0.0, ge=0.0, le=1.0)  # ... and uniform in +/- this to its left, m
+    start_yaw_rad: float = Field(default=0.0, ge=0.0, le=math.pi)  # ... heading uniform in +/- this, rad
     epsilon: float = Field(default=0.1, ge=0.0, le=1.0)  # for policy egreedy
     softmax_beta: float = Field(default=1.0, gt=0.0, le=100.0)  # for policy softmax (1 / temperature)
     avoid_actions: tuple[ActionSpec, ...] = Field(default=DEFAULT_AVOID_ACTIONS, min_length=1, max_length=16)  # Q avoid
@@ -166,6 +178,10 @@ class QNavigationParams(NxtSceneParams):
             raise ValueError("learn: both needs scope: layer (two learners cannot both act in every state)")
         if self.lower_layers == "wander" and self.learn not in ("avoid", "search"):
             raise ValueError("lower_layers: wander is the single-behaviour set-up: needs learn avoid or search")
+        if self.start_ahead_m is not None and not 0.0 <= self.start_ahead_m[0] <= self.start_ahead_m[1] <= 5.0:
+            raise ValueError("start_ahead_m must be [lo, hi] with 0 <= lo <= hi <= 5")
+        if self.tie_break == "first" and self.policy != "greedy":
+            raise ValueError("tie_break: first applies to policy greedy only")
         if self.iteration_s < self.control_period_s:
             raise ValueError("iteration_s must be at least control_period_s")
         if not self.light_near < self.light_very_near < self.light_stop:
