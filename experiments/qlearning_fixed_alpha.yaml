@@ -101,7 +101,21 @@ assumptions:
       optimistic starts of the size of the section 3.1 rewards (+-2 for obstacle avoidance; search target pays up to
       +4). Larger magnitudes take the robot many trials just to unlearn, which no figure shows.
     source: "001 line 60 (Initialize Q arbitrarily); rewards 001 lines 173-177 and 188-192, signs 002 section 3.1"
-  # Not varied (no parameter exists; listed for issue 34):
-  # - greedy tie-break: learning/policies.greedy breaks ties uniformly at random (ctx.rng); the NXC reading, the first
-  #   index of the maximum (Q starts all-zero, so every first choice is a tie), needs a tie-break parameter in
-  #   learning/policies.py and QNavigationParams.
+  - name: tie_break
+    parameter: tie_break
+    chosen: first
+    alternatives: [random]
+    why: >-
+      Greedy selection's ties (every first visit of a state, Q all zero) are not discussed. First, the list's first
+      action (forward), is what an NXC argmax loop with a strict > does (issue 30's choice); random is the textbook
+      tie-break, which the program would need extra code for. Nothing else is a tie-break a reader would propose.
+    source: "001 line 257 (greedy method), sec. 3.2 (NXC program, not shown)"
+  - name: trial_start
+    parameter: [start_ahead_m, start_lateral_m, start_yaw_rad]
+    chosen: [[0.10, 0.22], 0.10, 0.26]
+    alternatives: [[null, 0.0, 0.0]]
+    why: >-
+      Where each learning trial starts is not given. Ours (issue 30): in front of the obstacle, 0.10-0.22 m ahead of
+      home, +-0.10 m sideways, +-15 deg, so the early trials bump as the paper's do; the alternative is the home
+      itself every trial (0.44 m before the obstacle, pose jitter only), the earlier reading.
+    source: "001 lines 257-259 (trials of the simple obstacle structure; no start)"

@@ -82,7 +82,23 @@ assumptions:
       optimistic starts of the size of the section 3.1 rewards (+-2 for obstacle avoidance; search target pays up to
       +4). Larger magnitudes take the robot many trials just to unlearn, which no figure shows.
     source: "001 line 60 (Initialize Q arbitrarily); rewards 001 lines 173-177 and 188-192, signs 002 section 3.1"
-  # Not varied (no parameter exists; listed for issue 34):
-  # - greedy tie-break: learning/policies.greedy breaks ties uniformly at random (ctx.rng); the NXC reading, the first
-  #   index of the maximum (Q starts all-zero, so every first choice is a tie), needs a tie-break parameter in
-  #   learning/policies.py and QNavigationParams.
+  - name: tie_break
+    parameter: tie_break
+    chosen: first
+    alternatives: [random]
+    why: >-
+      Greedy selection's ties (every first visit of a state, Q all zero) are not discussed. First, the list's first
+      action (forward), is what an NXC argmax loop with a strict > does (issue 30's choice); random is the textbook
+      tie-break, which the program would need extra code for. Nothing else is a tie-break a reader would propose.
+    source: "001 line 257 (greedy method), sec. 3.2 (NXC program, not shown)"
+  - name: arena
+    parameter: arena
+    chosen: complete
+    alternatives: [complete_family_1, complete_family_2, complete_family_3, complete_family_4, complete_family_5]
+    why: >-
+      Fig. 9, the complete arena, is an image missing from the text. Ours is layout 0 of a seeded family drawn from
+      the text's constraints alone (walls, some obstacles, one candle, three homes, passages the robot can pass:
+      tasks/nxt_arena_family.py, issue 30); the alternatives are layouts 1-5 of the same generator, none fitted to
+      Table 1. The simple arena (the "see Figure 10" reading) has other homes, so it is its own experiment
+      (table1_coordination_simple), not a universe here.
+    source: "001 lines 202-204 (some obstacles, one candle, three homes; Fig. 9 not in the text), line 224"

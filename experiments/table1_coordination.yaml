@@ -54,6 +54,16 @@ assumptions:
       The robot is put at a home by hand; the paper gives no placement error. 1 cm / 2 deg is careful placement,
       3 cm / 6 deg a casual one. No jitter at all is not offered: replicates would then differ by sensor noise alone.
     source: "001 lines 202-204 (three home positions, no poses)"
+  - name: schema_wander
+    parameter: wander
+    chosen: subsumption
+    alternatives: [noise]
+    why: >-
+      Motor schema sums a "wandering behavior contribution" of the same four behaviours subsumption has; ours is
+      subsumption's own wander as a vector (issue 30). A reader who knows Arkin's (1989) motor schemas could read it
+      as his noise schema (a random world-frame direction held for a while): behaviors/noise.py, the alternative.
+      Issue 34 measured motor schema's wander alone changing Table 1 from 10/10 to 5/10 (homes 1-2).
+    source: "001 lines 88, 119, 129 (same behaviours, mixed; wandering contribution); Arkin 1989 (noise schema)"
   - name: schema_wander_gain
     parameter: gain_wander
     chosen: 0.3
@@ -63,3 +73,14 @@ assumptions:
       is ours; half and double of it. Above seek's 0.7 wander would outweigh the target, which the paper's motor
       schema (reaching the candle faster) rules out.
     source: "001 line 129 (wandering contribution summed, no gain)"
+  - name: arena
+    parameter: arena
+    chosen: complete
+    alternatives: [complete_family_1, complete_family_2, complete_family_3, complete_family_4, complete_family_5]
+    why: >-
+      Fig. 9, the complete arena, is an image missing from the text. Ours is layout 0 of a seeded family drawn from
+      the text's constraints alone (walls, some obstacles, one candle, three homes, passages the robot can pass:
+      tasks/nxt_arena_family.py, issue 30); the alternatives are layouts 1-5 of the same generator, none fitted to
+      Table 1. The simple arena (the "see Figure 10" reading) has other homes, so it is its own experiment
+      (table1_coordination_simple), not a universe here.
+    source: "001 lines 202-204 (some obstacles, one candle, three homes; Fig. 9 not in the text), line 224"

@@ -53,6 +53,16 @@ assumptions:
       The robot is put at a home by hand; the paper gives no placement error. 1 cm / 2 deg is careful placement,
       3 cm / 6 deg a casual one. No jitter at all is not offered: replicates would then differ by sensor noise alone.
     source: "001 lines 202-204 (three home positions, no poses)"
+  - name: schema_wander
+    parameter: wander
+    chosen: subsumption
+    alternatives: [noise]
+    why: >-
+      Motor schema sums a "wandering behavior contribution" of the same four behaviours subsumption has; ours is
+      subsumption's own wander as a vector (issue 30). A reader who knows Arkin's (1989) motor schemas could read it
+      as his noise schema (a random world-frame direction held for a while): behaviors/noise.py, the alternative.
+      Issue 34 measured motor schema's wander alone changing Table 1 from 10/10 to 5/10 (homes 1-2).
+    source: "001 lines 88, 119, 129 (same behaviours, mixed; wandering contribution); Arkin 1989 (noise schema)"
   - name: schema_wander_gain
     parameter: gain_wander
     chosen: 0.3
