@@ -45,8 +45,8 @@ assumptions:
     alternatives: [[155.0, 180.0], [160.0, 300.0]]
     why: >-
       TS's activation shape is not given. Ours: 0 below the 150 ambient + 5 sd (160), full at ambient + 25 sd (200).
-      The alternatives saturate sooner (180) or only at eq. (9)'s lower threshold (300), the level where the reward
-      starts to pay for facing the light.
+      The alternatives saturate sooner (180) or only at eq. (9)'s lower threshold (300), below which eq. (9)
+      punishes.
     source: "000 line 118 and eq. (9) (light sensors 0-1024, thresholds; no activation shape)"
   - name: ts_action_set
     parameter: ts_actions
@@ -81,8 +81,8 @@ assumptions:
     why: >-
       OA's activation "is proportional to the distance": a ramp, its ends not given. Ours starts at eq. (8)'s d_k
       (300 counts, ~0.17 m) and is full at 600 (~0.06 m, the feet touch); the alternatives start earlier (200) or
-      saturate only near a collision (900; 1024 is "collided"). A ramp starting beyond d_k was not offered: eq. (8)
-      already punishes the robot there.
+      saturate only near a collision (900; eq. (8) counts a collision above 1000). A ramp starting beyond d_k was not
+      offered: eq. (8) withholds its reward there already (0 above d_k), so OA would act only after its reward fell.
     source: "000 line 116 (activation proportional to the distance); eq. (8) (d_k, collision at 1024)"
   - name: node_exponent
     parameter: k
