@@ -45,8 +45,9 @@ assumptions:
     why: >-
       Avoid is released when an obstacle is "near" and reverses when "very near"; the paper gives no distances.
       25 / 10 cm is ours; 30 / 15 cm is what the obstacle-learning experiments use (a reader would ask why the robots
-      differ); 20 / 8 cm is a shorter warning with very near kept above the sensor's 6 cm dead zone. Farther than
-      30 cm was not offered: the candle itself (an ultrasonic target) then releases avoid before stop fires.
+      differ); 20 / 8 cm is a shorter warning with very near kept above the sensor's 6 cm dead zone. Farther was not
+      offered: from about 30 cm the candle itself (an ultrasonic target) releases avoid before stop fires
+      (qlearning_navigation's note).
     source: "001 lines 104-110 (near / very near, no numbers)"
   - name: wander_turn
     parameter: wander_turn_max

@@ -26,8 +26,9 @@ assumptions:
     why: >-
       Avoid is released when an obstacle is "near" and reverses when "very near"; the paper gives no distances.
       25 / 10 cm is ours; 30 / 15 cm is what the obstacle-learning experiments use (a reader would ask why the robots
-      differ); 20 / 8 cm is a shorter warning with very near kept above the sensor's 6 cm dead zone. Farther than
-      30 cm was not offered: the candle itself (an ultrasonic target) then releases avoid before stop fires.
+      differ); 20 / 8 cm is a shorter warning with very near kept above the sensor's 6 cm dead zone. Farther was not
+      offered: from about 30 cm the candle itself (an ultrasonic target) releases avoid before stop fires
+      (qlearning_navigation's note).
     source: "001 lines 104-110 (near / very near, no numbers)"
   - name: wander_turn
     parameter: wander_turn_max
@@ -70,9 +71,9 @@ assumptions:
     alternatives: [0.15, 0.6]
     why: >-
       Motor schema sums a "wandering behavior contribution" with no weight given. 0.3 (against avoid 1.0, seek 0.7)
-      is ours; half and double of it. Above seek's 0.7 wander would outweigh the target, which the paper's motor
-      schema (reaching the candle faster) rules out.
-    source: "001 line 129 (wandering contribution summed, no gain)"
+      is ours; half and double of it. From seek's 0.7 up, wander would weigh as much as the target, no longer the
+      least important behaviour (line 100).
+    source: "001 line 129 (wandering contribution summed, no gain), line 100 (wandering the least important)"
   - name: arena
     parameter: arena
     chosen: complete
