@@ -378,7 +378,7 @@ def multiverse_for(run: RunData, final: Path) -> MultiverseNote | None:
         if src.is_file():
             mv = load_result(src)
             if mv.profile != run.manifest.get("profile") or CHOSEN not in {u.id for u in mv.universes}:
-                return None
+                continue
             units = [u["unit_id"] for u in run.manifest.get("units", [])]
             theirs = next(u.commit for u in mv.universes if u.id == CHOSEN)
             other = theirs if theirs and theirs != run.manifest.get("git_commit") else None
