@@ -21,6 +21,7 @@ from legbots_cli.commands import (
     reproduce,
     run,
     runs,
+    show,
     style,
     validate,
 )
@@ -116,6 +117,7 @@ app.command("describe", cls=style.Command)(describe.describe)
 app.command("runs", cls=style.Command)(runs.runs)
 app.command("render", cls=style.Command)(render.render)
 app.command("multiverse", cls=style.Command)(multiverse.multiverse)
+app.command("show", cls=style.Command)(show.show)
 
 if __name__ == "__main__":
     app()
