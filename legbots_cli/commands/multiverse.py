@@ -49,7 +49,7 @@ def do_multiverse(
         mvx.run(p, out, exe or runner.Execution(), lambda u: RichProgress(f"{p.name} {u.id}", not quiet), console.note)
     mv = mvr.collect(manifest, console.note)
     print_table(mv)
-    folder = _report_folder(reports_root, profile) / p.name
+    folder = report_folder(mv, out, reports_root)
     if rebuild:
         _rebuild_report(mv, out, reports_root, folder)
     path = mvr.write_report(mv, folder)
@@ -61,10 +61,19 @@ def do_multiverse(
     return path
 
 
-def _report_folder(reports_root: Path, profile: str) -> Path:
-    from legbots_cli.report.builder import default_out
+def report_folder(mv: mvr.Multiverse, out: Path, reports_root: Path) -> Path:
+    """Where multiverse.md goes: beside the experiment's report when the chosen universe is its profile as filed
+    (reports/<experiment>/ for the paper profile, reports/quick/<experiment>/ for the quick one), else where that
+    run's own report would go, reports/local/<experiment>/<run-id>/ (e.g. a multiverse at a smaller n)."""
+    from legbots_cli.report.builder import LOCAL_DIR, default_out
+    from legbots_cli.report.filed import departures
+    from legbots_cli.results.run import RunData
 
-    return default_out(profile, reports_root)
+    chosen = next(u for u in mv.universes if u.id == mvr.CHOSEN)
+    run = RunData(out / chosen.run) if chosen.run and chosen.status == "complete" else None
+    if run is None or departures(run):
+        return reports_root / LOCAL_DIR / mv.experiment / (run.run_id if run else "multiverse")
+    return default_out(mv.profile, reports_root) / mv.experiment
 
 
 def _rebuild_report(mv: mvr.Multiverse, out: Path, reports_root: Path, folder: Path) -> None:

@@ -192,3 +192,19 @@ def test_failed_universe_is_exit_3_and_the_next_call_resumes_it(toy: Path, monke
     assert again.code == ExitStatus.OK, again.err
     second = {u["id"]: u for u in json.loads(manifest.read_text())["universes"]}
     assert second["u03"]["status"] == "complete" and second["u03"]["run"] == first["u03"]["run"]  # resumed
+
+
+def test_a_multiverse_at_another_n_is_reported_locally_and_states_its_n(toy: Path) -> None:
+    from legbots_cli.commands.report import do_report
+    from legbots_cli.execution.runner import run_experiment
+
+    root = toy.parent
+    filed = run_experiment(toy, root / "runs").path  # the experiment as filed (n = 2)
+    r = _mv(toy, "--replicates", "1")
+    assert r.code == ExitStatus.OK, r.err
+    assert not (root / "reports" / "toy" / "multiverse.md").exists()  # not beside the as-filed report
+    local = list((root / "reports" / "local" / "toy").glob("*/multiverse.md"))
+    assert len(local) == 1 and "n = 1 replicate(s) per condition in every universe" in local[0].read_text()
+    do_report([filed], root / "runs", None, reports_root=root / "reports")
+    summary = (root / "reports" / "toy" / "summary.md").read_text()
+    assert f"{SHIFTED}: **held** (at n = 1: " in summary  # the n=2 report names the multiverse's own n
