@@ -5,8 +5,8 @@ description: >
   One robot per replicate learns obstacle avoidance online (section 4.4: Q learning applied in the
   obstacle-avoidance behaviour only) as the top layer of the Fig. 7 subsumption robot: it acts only where an
   obstacle is near (states 1-3); in state 0 only wander drives (the learned behaviour alone, no fixed stop or
-  search target). Simple arena, a sequence of trials from the same home; the Q-table carries over from trial to
-  trial. A trial is finished when the robot has passed the obstacle: its axle crosses a goal line 0.75 m ahead of
+  search target). Simple arena, a sequence of trials, each from a start drawn in front of the obstacle
+  (start_ahead_m below); the Q-table carries over from trial to trial. A trial is finished when the robot has passed the obstacle: its axle crosses a goal line 0.75 m ahead of
   home (0.19 m past the obstacle's far face); otherwise it ends unfinished at the timeout or when stuck. Table 2: time to
   finish in the first trial (before learning) and in the last trial (after learning).
 task: q_avoid

@@ -250,6 +250,30 @@ FIG9_FIG10: str = (
 )
 
 
+def _passage_text(p: dict[str, Any], arena: Arena) -> str:
+    """The arena's passages against both robots' needed widths (tasks.nxt_passages: a grid analysis, no physics)."""
+    from legbots_cli.tasks.nxt_passages import needed_width_m, passages, stop_distance_m
+    from legbots_cli.tasks.params.nxt import ReachTargetParams
+
+    known = set(ReachTargetParams.model_fields)
+    params = ReachTargetParams.model_validate({k: v for k, v in p.items() if k in known and k != "home"})
+    parts = []
+    for c in COORDINATORS:
+        w = needed_width_m(params, c)
+        rep = passages(arena, w, stop_distance_m(arena, params.light_stop))
+        narrow = "; ".join(f"{a}-{b} {g:.2f} m" for a, b, g in rep.narrow) or "none"
+        parts.append(
+            f"{LABELS[c]} needs {w:.2f} m: gaps narrower {narrow}; candle unreachable from "
+            f"{', '.join(rep.unreachable) or 'no home'}"
+        )
+        seen = ", ".join(f"{h} {'yes' if v else 'no'}" for h, v in rep.candle_visible.items())
+    return (
+        "Passages (tasks/nxt_passages.py, a 1 cm grid; needed width = robot width 0.14 m + twice the range at which "
+        "the avoid behaviour stops the robot going on: motor schema where its avoid vector equals the wander gain, "
+        "subsumption its reversing range): " + "; ".join(parts) + f". Flame in a straight line of sight from: {seen}."
+    )
+
+
 def _wander_text(g: Any) -> str:
     """The motor-schema wander contribution of this run (issue 30: subsumption's own wander; noise a variant)."""
     if g("wander", "subsumption") == "noise":
@@ -279,6 +303,7 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
 
     return [
         FIG9_FIG10,
+        _passage_text(p, arena),
         f"Arena `{arena.name}` is a reconstruction (the paper's figure is an image): {arena.description}; "
         f"{arena.size_x_m} m x {arena.size_y_m} m, walls {arena.wall_height_m} m, "
         f"{len(arena.boxes)} boxes and {len(arena.cylinders)} cylinders, homes "

@@ -127,3 +127,19 @@ def test_an_episode_is_reset_then_one_step_per_control_step_as_run_does(coordina
     out = rt.run(Unit("t", "u", 0, 0, 5, {}, p), UnitContext(rng=np.random.default_rng(5)))
     assert out.tables["episodes"].equals(table([episode], rt.EpisodeRow))
     assert out.tables["steps"].equals(table(st.rows, rt.StepRow))
+
+
+def test_no_paper_experiment_uses_the_noise_schema_and_the_variant_still_runs() -> None:
+    """Issue 30: motor schema's wander is subsumption's wander in every paper file; `wander: noise` is a labelled
+    variant that still runs (and draws its own directions, so it moves differently)."""
+    import yaml
+
+    from legbots_cli.config.paths import data_dir
+
+    for f in sorted(data_dir("experiments").glob("*.yaml")):
+        doc = yaml.safe_load(f.read_text())
+        values = [(doc.get("params") or {}).get("wander")] + list((doc.get("grid") or {}).get("wander") or [])
+        assert "noise" not in values, f"{f.name} uses the noise schema"
+    a = _run(3, arena="simple", home="home_left", coordinator="motor_schema", timeout_s=3.0)
+    b = _run(3, arena="simple", home="home_left", coordinator="motor_schema", timeout_s=3.0, wander="noise")
+    assert not a.tables["steps"][["x_m", "y_m"]].equals(b.tables["steps"][["x_m", "y_m"]])

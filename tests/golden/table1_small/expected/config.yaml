@@ -17,7 +17,7 @@ grid:
 params:
   arena: complete
   timeout_s: 30
-file: /work/main/tests/golden/table1_small/experiment.yaml
+file: /work/wt/i30/tests/golden/table1_small/experiment.yaml
 resolved_params:
 - arena: complete
   home: home1
@@ -50,6 +50,7 @@ resolved_params:
   noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
+  wander: subsumption
 - arena: complete
   home: home1
   coordinator: motor_schema
@@ -81,6 +82,7 @@ resolved_params:
   noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
+  wander: subsumption
 - arena: complete
   home: home2
   coordinator: subsumption
@@ -112,6 +114,7 @@ resolved_params:
   noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
+  wander: subsumption
 - arena: complete
   home: home2
   coordinator: motor_schema
@@ -143,6 +146,7 @@ resolved_params:
   noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
+  wander: subsumption
 - arena: complete
   home: home3
   coordinator: subsumption
@@ -174,6 +178,7 @@ resolved_params:
   noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
+  wander: subsumption
 - arena: complete
   home: home3
   coordinator: motor_schema
@@ -205,3 +210,4 @@ resolved_params:
   noise_persistence_s: 4.0
   schema_turn_gain: 0.4
   sharp_turn_rad_s: 2.0
+  wander: subsumption
