@@ -165,7 +165,15 @@ def finding_motor_schema_faster(
     )
 
 
-def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Finding:
+HOME2_DRAWN: str = (
+    "not testable on a reconstruction: the text does not say where Table 1's position 2 is (Fig. 9 is missing), "
+    "and this arena's home2 is simply the second home its seeded generator drew (tasks/nxt_arena_family.py), so "
+    "which home is slowest is a property of the drawn layout, not a test of the claim (the multiverse varies the "
+    "layout); the comparisons, for the record: "
+)
+
+
+def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str], drawn_homes: bool = False) -> Finding:
     """Table 1: home 2 is the slowest start for both coordinators (MWU of home 2 against each other home, both ways;
     power against Table 1's differences)."""
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
@@ -191,8 +199,9 @@ def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Fin
     return Finding.judged(
         fnd["home2_slowest"]["claim"],
         fnd["home2_slowest"]["source"],
-        combine(verdicts),
-        "slowest median start: "
+        Verdict(NOT_TESTABLE) if drawn_homes else combine(verdicts),
+        (HOME2_DRAWN if drawn_homes else "")
+        + "slowest median start: "
         + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items())
         + "; home 2 against each other home (one-sided Mann-Whitney, times of the other home smaller): "
         + "; ".join(parts),
@@ -393,7 +402,7 @@ def _table1(
     if len(coords) == 2:
         findings.append(finding_motor_schema_faster(eps, fnd, homes, is_paper_arena, paper_homes))
         if is_paper_arena and paper_homes and "home2" in homes:
-            findings.append(finding_home2_slowest(eps, fnd, homes))
+            findings.append(finding_home2_slowest(eps, fnd, homes, drawn_homes=arena.name.startswith("complete")))
         findings.append(
             finding_lower(
                 eps, fnd, "subsumption_moves_faster", "mean_speed_m_s", "mean speed over all episodes", "m/s", 3

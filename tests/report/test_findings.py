@@ -162,6 +162,8 @@ def test_coordination_findings() -> None:
     assert C.finding_motor_schema_faster(no, CF, homes, True).held is False
     assert C.finding_motor_schema_faster(_coord(True, n=3), CF, homes, True).held is None  # 3 vs 3
     assert C.finding_home2_slowest(ok, CF, homes).held is True
+    drawn = C.finding_home2_slowest(ok, CF, homes, drawn_homes=True)  # issue 30: home2 of a drawn layout is a label
+    assert drawn.held is None and "second home its seeded generator drew" in drawn.evidence
     assert (
         C.finding_home2_slowest(
             ok.assign(time_to_target_s=ok["time_to_target_s"] - 30 * (ok["home"] == "home2")), CF, homes

@@ -3,7 +3,7 @@
 seed_file: 001_35fba935060f4212.txt
 table1:
   source: "001_35fba935060f4212.txt, Table 1, section 4.1"
-  note: "Home positions 'Position 1/2/3' of Table 1 are the arena's home1/home2/home3; one run per cell (no spread given)."
+  note: "Home positions 'Position 1/2/3' of Table 1 are shown beside the arena's home1/home2/home3, a label only: the text does not place them (Fig. 9 is missing) and the reconstruction's homes are drawn in order by its generator; one run per cell (no spread given)."
   unit: s
   time_to_target_s:
     home1: {subsumption: 25, motor_schema: 20}
