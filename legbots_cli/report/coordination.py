@@ -165,7 +165,15 @@ def finding_motor_schema_faster(
     )
 
 
-def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Finding:
+HOME2_DRAWN: str = (
+    "not testable on a reconstruction: the text does not say where Table 1's position 2 is (Fig. 9 is missing), "
+    "and this arena's home2 is simply the second home its seeded generator drew (tasks/nxt_arena_family.py), so "
+    "which home is slowest is a property of the drawn layout, not a test of the claim (the multiverse varies the "
+    "layout); the comparisons, for the record: "
+)
+
+
+def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str], drawn_homes: bool = False) -> Finding:
     """Table 1: home 2 is the slowest start for both coordinators (MWU of home 2 against each other home, both ways;
     power against Table 1's differences)."""
     coords = [c for c in COORDINATORS if c in set(eps["coordinator"])]
@@ -191,8 +199,9 @@ def finding_home2_slowest(eps: pd.DataFrame, fnd: dict, homes: list[str]) -> Fin
     return Finding.judged(
         fnd["home2_slowest"]["claim"],
         fnd["home2_slowest"]["source"],
-        combine(verdicts),
-        "slowest median start: "
+        Verdict(NOT_TESTABLE) if drawn_homes else combine(verdicts),
+        (HOME2_DRAWN if drawn_homes else "")
+        + "slowest median start: "
         + ", ".join(f"{LABELS[c]} {h}" for c, h in slowest.items())
         + "; home 2 against each other home (one-sided Mann-Whitney, times of the other home smaller): "
         + "; ".join(parts),
@@ -250,6 +259,30 @@ FIG9_FIG10: str = (
 )
 
 
+def _passage_text(p: dict[str, Any], arena: Arena) -> str:
+    """The arena's passages against both robots' needed widths (tasks.nxt_passages: a grid analysis, no physics)."""
+    from legbots_cli.tasks.nxt_passages import needed_width_m, passages, stop_distance_m
+    from legbots_cli.tasks.params.nxt import ReachTargetParams
+
+    known = set(ReachTargetParams.model_fields)
+    params = ReachTargetParams.model_validate({k: v for k, v in p.items() if k in known and k != "home"})
+    parts = []
+    for c in COORDINATORS:
+        w = needed_width_m(params, c)
+        rep = passages(arena, w, stop_distance_m(arena, params.light_stop))
+        narrow = "; ".join(f"{a}-{b} {g:.2f} m" for a, b, g in rep.narrow) or "none"
+        parts.append(
+            f"{LABELS[c]} needs {w:.2f} m: gaps narrower {narrow}; candle unreachable from "
+            f"{', '.join(rep.unreachable) or 'no home'}"
+        )
+        seen = ", ".join(f"{h} {'yes' if v else 'no'}" for h, v in rep.candle_visible.items())
+    return (
+        "Passages (tasks/nxt_passages.py, a 1 cm grid; needed width = robot width 0.14 m + twice the range at which "
+        "the avoid behaviour stops the robot going on: motor schema where its avoid vector equals the wander gain, "
+        "subsumption its reversing range): " + "; ".join(parts) + f". Flame in a straight line of sight from: {seen}."
+    )
+
+
 def _wander_text(g: Any) -> str:
     """The motor-schema wander contribution of this run (issue 30: subsumption's own wander; noise a variant)."""
     if g("wander", "subsumption") == "noise":
@@ -279,6 +312,7 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
 
     return [
         FIG9_FIG10,
+        _passage_text(p, arena),
         f"Arena `{arena.name}` is a reconstruction (the paper's figure is an image): {arena.description}; "
         f"{arena.size_x_m} m x {arena.size_y_m} m, walls {arena.wall_height_m} m, "
         f"{len(arena.boxes)} boxes and {len(arena.cylinders)} cylinders, homes "
@@ -368,7 +402,7 @@ def _table1(
     if len(coords) == 2:
         findings.append(finding_motor_schema_faster(eps, fnd, homes, is_paper_arena, paper_homes))
         if is_paper_arena and paper_homes and "home2" in homes:
-            findings.append(finding_home2_slowest(eps, fnd, homes))
+            findings.append(finding_home2_slowest(eps, fnd, homes, drawn_homes=arena.name.startswith("complete")))
         findings.append(
             finding_lower(
                 eps, fnd, "subsumption_moves_faster", "mean_speed_m_s", "mean speed over all episodes", "m/s", 3
