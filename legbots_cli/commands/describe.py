@@ -117,6 +117,7 @@ def describe(
     if quick.replicates != paper.replicates:
         out.print(f"quick profile: replicates {paper.replicates} -> {quick.replicates}")
     _timeout_line(paper, quick)
+    print_assumptions(paper)
 
 
 def _timeout_line(paper: Experiment, quick: Experiment) -> None:
@@ -242,3 +243,23 @@ def _wrapped(text: str, first: str, rest: str) -> str:
         text, WIDTH, initial_indent=first, subsequent_indent=rest, break_on_hyphens=False, break_long_words=False
     )
     return "\n".join(lines) or first
+
+
+def print_assumptions(exp: Experiment) -> None:
+    """The file's `assumptions:` block (config/assumptions.py): each choice, its alternatives, why, the paper line."""
+    if not exp.assumptions:
+        return
+    console.out.print(
+        _wrapped(
+            f"assumptions (choices the paper leaves open; `legbots multiverse` varies them): {len(exp.assumptions)}",
+            "",
+            "",
+        ),
+        markup=False,
+    )
+    for a in exp.assumptions:
+        names = ", ".join(a.parameters)
+        alts = "; ".join(_show(v) for v in a.alternatives)
+        console.out.print(_wrapped(f"{a.label} ({names}) = {_show(a.chosen)}", "  ", "      "), markup=False)
+        for line in (f"alternatives: {alts}", a.why, *([f"paper: {a.source}"] if a.source else [])):
+            console.out.print(_wrapped(line, "      ", "      "), markup=False, highlight=False)
