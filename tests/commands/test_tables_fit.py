@@ -111,8 +111,9 @@ def test_dry_run_table_keeps_ids_seeds_and_conditions_whole(width: int, screen: 
     c = screen["use"](width)
     sets = ["timeout_s=[30,60]"]
     from legbots_cli.commands.run import dry_run_units
+    from legbots_cli.execution.runner import Invocation
 
-    dry_run_units("table1_coordination", "quick", None, None, sets, None)
+    dry_run_units(Invocation("table1_coordination", "quick", tuple(sets)), None)
     text = _text(c)
     assert max(len(line.rstrip()) for line in text.splitlines()) <= width, text
     words = _words(text)
