@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import typer
@@ -14,6 +15,7 @@ from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.commands.run import MAX_MEMORY, RichProgress
 from legbots_cli.config.assumptions import MAX_FULL_UNIVERSES
+from legbots_cli.config.choices import ExecutorChoice, Profile, ProfileChoice
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import multiverse as mvx
@@ -21,15 +23,23 @@ from legbots_cli.execution import runner
 from legbots_cli.report import multiverse as mvr
 
 
+@dataclass(frozen=True)
+class Ask:
+    """What a multiverse is asked for: the experiment, its profile, the n of every universe (None: the file's) and
+    whether every combination of the assumptions is run (`--full`) or one change at a time."""
+
+    experiment: str
+    profile: Profile = "paper"
+    replicates: int | None = None
+    full: bool = False
+
+
 def do_multiverse(
-    experiment: str,
+    ask: Ask,
     out: Path,
     reports_root: Path,
-    *,
-    profile: str = "paper",
-    replicates: int | None = None,
-    full: bool = False,
     exe: runner.Execution | None = None,
+    *,
     report_only: bool = False,
     quiet: bool = False,
     rebuild: bool = True,
@@ -37,7 +47,8 @@ def do_multiverse(
     """Run (or with `report_only`, only read) an experiment's multiverse, print its verdict table and write its
     report; returns multiverse.md. The experiment's own report is rebuilt when its run is the chosen universe's
     design (so its verdicts show their robustness), unless `rebuild` is False (reproduce builds it after)."""
-    p = mvx.plan(experiment, out, profile=profile, replicates=replicates, full=full)  # type: ignore[arg-type]
+    profile = ask.profile
+    p = mvx.plan(ask.experiment, out, profile=profile, replicates=ask.replicates, full=ask.full)
     manifest = mvx.folder(out, p.name) / mvx.MANIFEST
     if report_only:
         if not manifest.is_file():
@@ -108,9 +119,10 @@ def print_table(mv: mvr.Multiverse) -> None:
         console.note(f"{u.id}: {u.label} ({u.status})")
 
 
-def dry_run(experiment: str, out: Path, profile: str, replicates: int | None, full: bool) -> None:
+def dry_run(ask: Ask, out: Path) -> None:
     """The universes it would run, what each changes, and whether its run exists; writes nothing."""
-    p = mvx.plan(experiment, out, profile=profile, replicates=replicates, full=full)  # type: ignore[arg-type]
+    profile = ask.profile
+    p = mvx.plan(ask.experiment, out, profile=profile, replicates=ask.replicates, full=ask.full)
     table = Table(box=None)
     for col in ("universe", "changes", "units", "run"):
         table.add_column(col, overflow="fold")
@@ -134,13 +146,15 @@ def multiverse(
     replicates: int | None = typer.Option(
         None, "--replicates", min=1, help="n per condition in every universe, the chosen one included."
     ),
-    profile: str = typer.Option("paper", "--profile", help="paper or quick."),
+    profile: ProfileChoice = typer.Option(ProfileChoice.paper, "--profile", help="paper or quick."),
     out: Path = typer.Option(Path("runs"), "--out", help="Folder of run directories (universes: OUT/multiverse/)."),
     reports: Path = typer.Option(
         Path("reports"), "--reports", help="Report root: paper profile REPORTS/<experiment>/, else REPORTS/quick/."
     ),
     workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes (1: in-process)."),
-    executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
+    executor: ExecutorChoice = typer.Option(
+        ExecutorChoice.auto, "--executor", help="auto, process (in-process), pool or ray."
+    ),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
     max_memory: float | None = MAX_MEMORY,
     dry_run_: bool = typer.Option(False, "--dry-run", help="Print the universes and their runs; write nothing."),
@@ -150,22 +164,10 @@ def multiverse(
     """Run an experiment in every universe of its `assumptions:` (one changed at a time, or --full), print the
     claim x universe verdicts and write multiverse.md with a specification curve (Steegen et al. 2016; Simonsohn
     et al. 2020)."""
-    if profile not in ("paper", "quick"):
-        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
-    if executor not in ("auto", "process", "pool", "ray"):
-        raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
     if dry_run_:
-        dry_run(experiment, out, profile, replicates, full)
+        dry_run(Ask(experiment, profile.literal(), replicates, full), out)
         return
-    exe = runner.Execution(workers, executor, ray_address, None, max_memory)  # type: ignore[arg-type]
+    exe = runner.Execution(workers, executor.literal(), ray_address, None, max_memory)
     do_multiverse(
-        experiment,
-        out,
-        reports,
-        profile=profile,
-        replicates=replicates,
-        full=full,
-        exe=exe,
-        report_only=report_only,
-        quiet=quiet,
+        Ask(experiment, profile.literal(), replicates, full), out, reports, exe, report_only=report_only, quiet=quiet
     )

@@ -180,12 +180,12 @@ def _multiverses(
 ) -> dict[Path, Path]:
     """The NXT experiments' multiverses (issue 34), each universe at the experiment's own n; the chosen universe is
     the run just made (same units, same commit). Their reports are left to do_report, to show the robustness."""
-    from legbots_cli.commands.multiverse import do_multiverse
+    from legbots_cli.commands.multiverse import Ask, do_multiverse
     from legbots_cli.plugins import NXT
 
     nxt = [f for f in files if load_experiment(f).task in NXT.tasks and load_experiment(f).assumptions]
     for f in nxt:
         console.note(f"== multiverse of {f.stem}")
-        do_multiverse(str(f), out, reports, profile="paper", exe=exe, quiet=True, rebuild=False)
+        do_multiverse(Ask(str(f), "paper"), out, reports, exe, quiet=True, rebuild=False)
     names = {f.stem for f in nxt}
     return {run: rep for run, rep in built.items() if run.parent.name not in names}

@@ -15,7 +15,7 @@ def test_nxt_multiverses_run_and_their_reports_are_rebuilt(monkeypatch: pytest.M
     ran: list[str] = []
     import legbots_cli.commands.multiverse as mv
 
-    monkeypatch.setattr(mv, "do_multiverse", lambda f, *a, **k: ran.append(Path(f).stem) or tmp_path)
+    monkeypatch.setattr(mv, "do_multiverse", lambda ask, *a, **k: ran.append(Path(ask.experiment).stem) or tmp_path)
     files = sorted(data_dir("experiments").glob("*.yaml"))
     built = {tmp_path / "table1_coordination" / "r1": Path("a"), tmp_path / "hexapod_gaits" / "r2": Path("b")}
     left = reproduce._multiverses(files, tmp_path, tmp_path, runner.Execution(), built)

@@ -13,6 +13,7 @@ import pytest
 
 from legbots_cli.behaviors.seastar import OA_ACTIONS, TS_ACTIONS
 from legbots_cli.report import seastar_nav
+from legbots_cli.tasks.params.seastar import SeastarNavParams
 
 
 class _Run:
@@ -46,7 +47,9 @@ def test_rule_heatmaps_are_readable_and_do_not_saturate(tmp_path: Path, monkeypa
         return path.name
 
     monkeypatch.setattr(seastar_nav, "save_png", keep)
-    p = {"oa_actions": [{"name": a.name} for a in OA_ACTIONS], "ts_actions": [{"name": a.name} for a in TS_ACTIONS]}
+    p = SeastarNavParams()  # the default action sets (OA_ACTIONS, TS_ACTIONS)
+    assert [a.name for a in p.oa_actions] == [a.name for a in OA_ACTIONS]
+    assert [a.name for a in p.ts_actions] == [a.name for a in TS_ACTIONS]
     names = seastar_nav.rule_heatmaps(_Run(tmp_path / "blobs"), eps, "coordinator", p, tmp_path)
     assert names == ["rules_avoid.png", "rules_search.png"]
     for name, n_rules in (("rules_avoid.png", 27), ("rules_search.png", 9)):
