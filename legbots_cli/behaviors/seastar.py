@@ -95,48 +95,68 @@ def ramp(x: float, lo: float, hi: float) -> float:
 
 @dataclass(frozen=True)
 class StopSettings:
-    """Stop: the target counts as reached when the body centre is within arrive_radius_m of the lamp (m)."""
+    """Stop's two cues (behaviors.seastar_stop chooses one): the light 'very near' (the largest light reading at or
+    above `very_near`, counts) or registration 1's floor disc (the body centre within arrive_radius_m, m)."""
 
     arrive_radius_m: float = 0.3
+    very_near: float = LIGHT_HIGH
 
 
 def on_target_mat(body_xy: tuple[float, float], lamp_xy: tuple[float, float], s: StopSettings) -> bool:
-    """The floor cue of stop (ours, issue 20; an assumption): the lamp stands in a painted disc of radius
+    """Registration 1's floor cue of stop (ours, issue 20; an assumption): the lamp stands in a painted disc of radius
     arrive_radius_m, and a downward-looking reflectance sensor under the body centre sees the paint once the centre
     is inside it (as the 30 cm candle circle of the Trinity College fire-fighting robot contest)."""
     return math.hypot(body_xy[0] - lamp_xy[0], body_xy[1] - lamp_xy[1]) <= s.arrive_radius_m
 
 
-def stop(on_mat: bool) -> SeaResponse:
-    """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once the floor sensor
-    sees the lamp's disc (on_target_mat), otherwise inactive.  The light alone cannot mark a 0.3 m arrival: over
-    0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale between eq. (9)'s thresholds allows."""
-    return SeaResponse((0.0, 0.0, 0.0), 1.0 if on_mat else 0.0)
+def light_very_near(light: np.ndarray, s: StopSettings) -> bool:
+    """Stop's light cue (issue 33): the largest light reading is 'very near' the light, at or above eq. (9)'s
+    upper threshold, the band in which (9) rewards (+1).  NXT paper 001's stop: "IF light sensors is very near with
+    candle light THEN robot is stop"; 000 (line 23): stop has the highest priority."""
+    return float(np.max(light)) >= s.very_near
+
+
+def stop(on_target: bool) -> SeaResponse:
+    """Stop (highest priority; seed 000: "stop" = target reached): zero command, fully active once its cue fires
+    (light_very_near, or registration 1's on_target_mat), otherwise inactive."""
+    return SeaResponse((0.0, 0.0, 0.0), 1.0 if on_target else 0.0)
+
+
+IR_NOISE_FLOOR: float = (
+    24.0  # 3 x the IR noise sd (sim/ir.py IRModel.noise_counts, 8 counts): nothing seen below, counts
+)
+LIGHT_SEEN: float = 160.0  # the cluttered arena's ambient 150 + 5 noise sd (2 counts): the light not seen below, counts
 
 
 @dataclass(frozen=True)
 class OASettings:
-    """Activation ramp of obstacle avoidance over the largest IR reading (counts)."""
+    """Activation of obstacle avoidance over the largest IR reading (counts): 0 up to `ir_on`, then proportional
+    to the reading above it, 1 at `ir_full`."""
 
-    ir_on: float = D_K  # below this (eq. 8's 'far') activation 0
-    ir_full: float = 600.0  # at and above this fully active (the sea-star's feet touch at about 570 counts)
+    ir_on: float = IR_NOISE_FLOOR  # the sensor's noise floor: below it nothing is seen
+    ir_full: float = SENSOR_MAX  # "the 1024 value means that the robot has collided the object" (000)
 
 
 def oa_activation(ir: np.ndarray, s: OASettings) -> float:
-    """Grows as the obstacle gets nearer (seed 000: proportional to the range reading): ramp of max(ir)."""
+    """Seed 000 (after eq. 8): "The value of activation parameter is proportional to the distance between the
+    sensors and the obstacle" - read as proportional to the nearness reading (the IR count grows as the obstacle
+    nears): a linear ramp of max(ir) from the noise floor to full scale (issue 33; was a 300-600 count step)."""
     return ramp(float(np.max(ir)), s.ir_on, s.ir_full)
 
 
 @dataclass(frozen=True)
 class TSSettings:
-    """Activation ramp of target search over the largest light reading (counts)."""
+    """Activation of target search over the largest light reading (counts): 0 up to `light_on`, then linear in
+    the reading, 1 at `light_full`."""
 
-    light_on: float = 160.0  # the light is not seen below this (ambient 150 + 5 noise sd): activation 0
-    light_full: float = 200.0  # fully active above this (ambient + 25 sd: the light clearly in view; 9c, was 300)
+    light_on: float = LIGHT_SEEN  # the light is not seen below this
+    light_full: float = SENSOR_MAX  # the sensor's full scale
 
 
 def ts_activation(light: np.ndarray, s: TSSettings) -> float:
-    """Rises with the brightest light reading: the target is in view."""
+    """Graded with the brightest light reading (issue 33, by analogy with OA's "proportional" activation; the paper
+    states no TS activation): a linear ramp of max(light) from 'not seen' to full scale (was a 160-200 count step,
+    1 whenever the lamp was in view)."""
     return ramp(float(np.max(light)), s.light_on, s.light_full)
 
 
@@ -210,13 +230,16 @@ class FQLBehavior:
         self.pending = proposal
         self.pending_weight = min(1.0, max(0.0, float(weight)))
 
-    def observe(self, reward: float, x_next: Sequence[float] | np.ndarray, terminal: bool = False) -> float | None:
-        """One FQL update of the pending transition; returns the TD error, None when nothing was pending."""
+    def observe(
+        self, reward: float, x_next: Sequence[float] | np.ndarray, terminal: bool = False, terminal_value: float = 0.0
+    ) -> float | None:
+        """One FQL update of the pending transition; returns the TD error, None when nothing was pending.  At a
+        terminal state the update bootstraps on `terminal_value` (behaviors.seastar_stop.terminal_value)."""
         if self.pending is None:
             return None
         p, self.pending = self.pending, None
         return self.system.learner.update(
-            p.phi, p.chosen, reward, self.system.firing(x_next), terminal, weight=self.pending_weight
+            p.phi, p.chosen, reward, self.system.firing(x_next), terminal, self.pending_weight, terminal_value
         )
 
     def drop(self) -> None:

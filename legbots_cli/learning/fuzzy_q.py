@@ -10,7 +10,7 @@ candidate action j.  For an input vector x (Jouffe 1998, sec. III; Glorennec & J
     A(x)       = sum_i phi_i(x) a[j_i]                        inferred (continuous) action
     Q(x, A)    = sum_i phi_i(x) q[i, j_i]                     its quality
     V(x)       = sum_i phi_i(x) max_j q[i, j]                 value of the state (greedy conclusions)
-    dQ         = r + gamma V(x') - Q(x, A)                    TD error (V(x') = 0 at a terminal state)
+    dQ         = r + gamma V(x') - Q(x, A)                    TD error (V(x') = 0, or a given value, at a terminal)
     q[i, j_i] += alpha dQ phi_i(x)                            each chosen q moves in proportion to its rule's strength
 
 With eligibility traces (Jouffe 1998, eq. 13; off by default, lambda = 0 gives the update above):
@@ -142,12 +142,17 @@ class FuzzyQ:
         phi_next: np.ndarray | None,
         terminal: bool = False,
         weight: float = 1.0,
+        terminal_value: float = 0.0,
     ) -> float:
         """One TD update of the q's chosen at x (firing phi) after reward r and next firing phi_next; returns dQ.
 
         `weight` in [0, 1] scales the step (alpha * weight): the share of the executed command that this system's
-        action made up when a coordinator blended it with others (1: it acted alone)."""
-        bootstrap = 0.0 if terminal or phi_next is None else self.value(phi_next)
+        action made up when a coordinator blended it with others (1: it acted alone).  At a terminal state the
+        bootstrap is `terminal_value` (0 by default; the sea-star's held stop, behaviors.seastar_stop)."""
+        if terminal:
+            bootstrap = float(terminal_value)
+        else:
+            bootstrap = 0.0 if phi_next is None else self.value(phi_next)
         td = float(reward) + self.gamma * bootstrap - self.q_value(phi, chosen)
         idx = np.flatnonzero(chosen >= 0)
         step = self.alpha * float(weight)

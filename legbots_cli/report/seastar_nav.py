@@ -20,6 +20,16 @@ from legbots_cli.learning.fuzzy_q import FQLSystem
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.figures import draw_arena, save_png
 from legbots_cli.report.rank_tests import paired_less
+from legbots_cli.report.seastar_ladder import (
+    NO_LEARNING,
+    arrivals_figure,
+    gate_text,
+    gates_pass,
+    has_ladder,
+    ladder_table,
+    learning_gates,
+    rungs,
+)
 from legbots_cli.report.seastar_learning import (
     WINDOW,
     Claim,
@@ -29,7 +39,7 @@ from legbots_cli.report.seastar_learning import (
     learning_claim,
 )
 from legbots_cli.report.stats import fmt_ci, median_ci
-from legbots_cli.report.verdicts import decide
+from legbots_cli.report.verdicts import NOT_TESTABLE, Verdict, decide
 
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
 CLAIM_SOURCE = (
@@ -40,6 +50,7 @@ COLOURS = {
     "hybrid": "tab:blue",
     "competitive": "tab:orange",
     "monolithic": "tab:red",
+    "hand": "black",
     "static": "tab:green",
     "moving": "tab:purple",
     "none": "tab:gray",
@@ -62,6 +73,8 @@ CLAIM_FIG10 = "Under hybrid coordination the robot learns to find the light whil
 CLAIM_FIG10_SOURCE = "seed 000, Results b (Fig. 10) and Conclusion (\"enables the robot to learn the right policy\")"
 PREREG = "experiments/preregistration/seastar_learning.md"
 PREREG_COMMIT = "bfc9116"  # the commit that added the pre-registration, before the confirmatory run started
+PREREG_2 = "experiments/preregistration/seastar_learning_2.md"  # registration 2 (issue 33): the ladder design
+PREREG_2_COMMIT = "(not yet committed)"  # the commit that adds registration 2, before its confirmatory run
 ASSEMBLED: dict[str, str] = {  # runs assembled from another run's units (pre-registration Amendment 1)
     "20261218-100045-54fde9": (
         " Confirmatory data (pre-registration Amendment 1): units 0-39 (hybrid, competitive) of run "
@@ -88,32 +101,49 @@ def _band(ax: plt.Axes, x: np.ndarray, per_unit: np.ndarray, colour: str, label:
     return bool(ok.any())
 
 
+def _share_band(ax: plt.Axes, g: pd.DataFrame, colour: str, label: str) -> None:
+    """Share of robots that arrive at each episode, with a 95 % Wilson band (issue 29 item 7: arrivals, not a
+    time that sits at the timeout)."""
+    by = g.groupby("episode")["success"].agg(["sum", "count"])
+    x, k, n = by.index.to_numpy(int), by["sum"].to_numpy(float), by["count"].to_numpy(float)
+    y = k / n
+    z = 1.96
+    c = (y + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * np.sqrt(y * (1 - y) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    ax.plot(x, y, color=colour, lw=1.8, label=f"{label} (share, n = {g['unit_id'].nunique()})")
+    ax.fill_between(x, c - h, c + h, color=colour, alpha=0.2, lw=0)
+
+
 def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path, light: bool = True) -> str:
-    """Collisions, time to target (timeout when not reached; only with a light) and reward per episode."""
+    """Collisions, arrivals (share of robots per episode; only with a light) and reward per episode."""
     cols = [("collisions", "collisions per episode")]
     if light:
         cols += [
-            ("time_plot", "time to target (s; timeout if not reached)"),
+            ("success", f"arrivals per episode (share of robots; timeout {timeout:g} s)"),
             ("reward", "reward per episode, eqs. (8) + (9)"),
         ]
     else:
         cols += [("reward", "reward per episode, eq. (8)")]
-    e = eps.assign(time_plot=np.where(eps["success"].astype(bool), eps["time_s"], timeout))
     fig, axes = plt.subplots(1, len(cols), figsize=(4.5 * len(cols), 3.8), squeeze=False)
     banded = False
     n_ep = int(eps["episode"].max())
     for ax, (col, lab) in zip(axes[0], cols, strict=True):
-        for key, g in e.groupby(group, sort=True):
+        for key, g in eps.groupby(group, sort=True):
+            colour = COLOURS.get(str(key), "tab:red")
+            if col == "success":
+                _share_band(ax, g, colour, f"{group} = {key}")
+                ax.set_ylim(-0.02, 1.02)
+                continue
             mat = g.pivot_table(index="unit_id", columns="episode", values=col, aggfunc="first").to_numpy(float)
             x = np.arange(1, mat.shape[1] + 1)
-            banded = _band(ax, x, mat, COLOURS.get(str(key), "tab:red"), f"{group} = {key}") or banded
+            banded = _band(ax, x, mat, colour, f"{group} = {key}") or banded
         ax.set_xlabel("episode")
         ax.set_xticks(range(1, n_ep + 1, max(1, n_ep // 10)))
         ax.set_ylabel(lab)
         ax.legend(fontsize=7)
-    title = "Learning curves: median over robots"
+    title = "Learning curves: median over robots (arrivals: share of robots, 95 % Wilson band)"
     if banded:
-        title += " with 95 % distribution-free intervals of the median"
+        title += "; 95 % distribution-free intervals of the median"
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     save_png(fig, out / "learning_curves.png")
@@ -256,8 +286,8 @@ def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float, light: 
     )
 
 
-def _arrival_table(eps: pd.DataFrame, group: str | None, radius: float) -> str:
-    """Where stop fired: the body centre's distance to the lamp at arrival (issue 20: arrival defined physically)."""
+def _arrival_table(eps: pd.DataFrame, group: str | None, radius: float, cue: str = "floor") -> str:
+    """Where stop fired: the body centre's distance to the lamp at arrival."""
     rows = []
     for key, g in eps.groupby(group, sort=True) if group else [("all", eps)]:
         hit = g[g["success"].astype(bool)]
@@ -270,10 +300,12 @@ def _arrival_table(eps: pd.DataFrame, group: str | None, radius: float) -> str:
                 "max (m)": f"{d.max():.3f}" if d.size else "n/a",
             }
         )
-    return (
-        f"Arrival = the body centre within {radius:g} m of the lamp (stop's floor cue, checked at every sensor "
-        "sample):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    what = (
+        "the largest light reading at or above eq. (9)'s upper threshold (stop's light cue, 'very near')"
+        if cue == "light"
+        else f"the body centre within {radius:g} m of the lamp (stop's floor cue)"
     )
+    return f"Arrival = {what}, checked at every sensor sample:\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
 
 
 def _share_table(steps: pd.DataFrame, group: str | None) -> str:
@@ -339,6 +371,69 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
     )
 
 
+def _stop_assumptions(p: dict[str, Any]) -> list[str]:
+    """Stop's cue and value: registration 2's light cue and held stop (issue 33), or registration 1's floor disc."""
+    if p.get("stop_on") != "light":
+        return [
+            f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
+            "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
+            "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
+            "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
+            "circle of the Trinity College fire-fighting robot contest). Checked at every sensor sample; reachable from "
+            "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
+        ]
+    gamma = float(p.get("gamma", 0.9))
+    return [
+        f"Stop (issue 33; 000 line 23: \"Stop behavior has highest priority\"; the paper does not say what fires "
+        f"it): stop fires when the largest light reading at a sensor sample reaches {p.get('light_high')}, eq. (9)'s "
+        "upper threshold, the band in which (9) pays +1 - the light 'very near', as NXT paper 001's pseudo-code has "
+        "its stop (\"IF light sensors is very near with candle light THEN robot is stop\"). With this lamp that is "
+        "about 0.85 m from the lamp facing it (the arrival table). Every iteration short of arrival then has eq. (9) "
+        "<= 0: there is no +1 band to hover in (registration 1's 0.3 m floor disc lay inside the +1 band, and its "
+        "robots learned to hover about 0.93 m out).",
+        f"Stop's value (issue 33, ours): stop is a behaviour that holds the robot at the light, where eqs. (8)-(9) "
+        f"would go on paying what they pay at the stop pose; the simulation ends the episode there, so each learner's "
+        f"last transition bootstraps on r_stop / (1 - gamma) (stop_value: {p.get('stop_value')}; gamma {gamma:g}). "
+        "Known answer (tests/behaviors/test_seastar_stop.py, behaviors/seastar_stop.arrival_worth): arriving is "
+        f"worth {1 + gamma / (1 - gamma):g} to TS-FQL against at most 0 for staying in any band short of it, and "
+        f"{2 + 2 * gamma / (1 - gamma):g} to the monolithic learner (reward (8) + (9)) against at most "
+        f"{1 / (1 - gamma):g}; with V = 0 at stop the monolithic learner would prefer wandering clear (10 > 2). "
+        "OA-FQL is indifferent (10 either way): eq. (8) pays for clearance, not for the light. Alternatives: V = 0 "
+        "(stop_value: zero), the floor disc (stop_on: floor).",
+        "Timeout, start (what the issue allows to change, issue 33): the start is `"
+        + str(p.get("home"))
+        + f"` and the timeout {p.get('timeout_s')} s (registration 2: chosen from the pilot, 2-3 times the hand "
+        "controller's arrival times there and shorter than most untrained arrivals there; the ladder shows this "
+        "run's).",
+    ]
+
+
+def _activation_assumption(p: dict[str, Any]) -> str:
+    """The activation functions: registration 2's graded ramps (issue 33) or registration 1's steps."""
+    if p.get("stop_on") != "light":
+        return (
+            f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
+            f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
+            f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
+            f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
+            f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
+            "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
+            "share table)."
+        )
+    return (
+        f"Activations (issue 33): a_stop = 1 when stop fires, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
+        f"{p.get('ir_full')}): 0 up to the IR noise floor (3 sd), then linear in the reading to full scale, where "
+        "\"1024 ... means that the robot has collided\" (000, after eq. (8): \"The value of activation parameter is "
+        "proportional to the distance between the sensors and the obstacle\", read as proportional to the nearness "
+        f"the reading measures); a_TS = ramp(max light; {p.get('light_on')}, {p.get('light_full')}): 0 while the "
+        "lamp is not seen (ambient + 5 sd), then linear in the reading to full scale (the paper states no TS "
+        "activation; graded like OA's, issue 33); a_wander = 1, forward "
+        f"{p.get('wander_speed')} with a random turn within +/-{p.get('wander_turn_max')} redrawn every "
+        f"{p.get('wander_period_s')} s. Registration 1 had steps (a_OA 300-600, a_TS 160-200 counts). The share "
+        "table gives how often the other coordinator would have sent a different command."
+    )
+
+
 def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
     def acts(key: str) -> str:
         return ", ".join(f"{a['name']} ({a['forward']}, {a['lateral']}, {a['turn']})" for a in p.get(key, []))
@@ -357,12 +452,7 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
         "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
-        f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
-        "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
-        "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
-        "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
-        "circle of the Trinity College fire-fighting robot contest). Checked at every sensor sample; reachable from "
-        "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
+        *_stop_assumptions(p),
         "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
         "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
         "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
@@ -386,13 +476,7 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.get('d_k')}, collision = a new contact with a "
         f"wall or obstacle or a reading above {p.get('d_collide')}; eq. (9) with d_s = the largest light reading, "
         f"thresholds {p.get('light_low')} and {p.get('light_high')}.",
-        f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
-        f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
-        f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
-        f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
-        f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
-        "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
-        "share table).",
+        _activation_assumption(p),
         f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
         f"sampled {p.get('samples_per_iteration')} times during it.",
         f"Credit rule (ours, an ASSUMPTION; credit: {p.get('credit', 'share')}): with `share` a behaviour learns from "
@@ -401,9 +485,16 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "Neither paper states a rule; experiments/seastar_learning_credit.yaml runs the comparison without it.",
         f"FQL: alpha {p.get('alpha')}, gamma {p.get('gamma')}, per-rule epsilon-greedy {p.get('epsilon')}, q "
         f"initialised to {p.get('q_init')}, eligibility traces lambda {p.get('trace_lambda')} (0 = off); the "
-        "q-tables are kept across the episodes of a robot; reaching the target is terminal.",
+        "q-tables are kept across the episodes of a robot; reaching the target is terminal"
+        + (
+            ", its bootstrap the held stop's value (see stop above)."
+            if p.get("stop_value") == "held"
+            else " (V = 0 there)."
+        ),
         f"Stall rule (ours; the paper does not say its robot gets stuck): when the body moved less than "
-        f"{p.get('stall_min_m')} m over {p.get('stall_iterations')} iterations while OA was active or the robot "
+        f"{p.get('stall_min_m')} m over {p.get('stall_iterations')} iterations while "
+        + ("an IR reading was above d_k" if p.get("stop_on") else "OA was active")
+        + " or the robot "
         f"touched a wall or obstacle, a scripted escape runs for {p.get('escape_iterations')} iterations (forward "
         f"{p.get('escape_forward')}, turn {p.get('escape_turn')} away from the side whose IR reads more); no behaviour "
         "learns from an escape iteration (behavior `escape` in the steps table); episodes count escapes.",
@@ -412,13 +503,17 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
     ]
 
 
-def _learning_findings(eps: pd.DataFrame, confirmatory: bool = True) -> tuple[list[Finding], str]:
+def _learning_findings(
+    eps: pd.DataFrame, confirmatory: bool = True, registration: int = 1, learned: bool = True
+) -> tuple[list[Finding], str]:
     """The pre-registered claims C1, C2, F10 (report.seastar_learning), Holm over them; and the Fig. 10 table per
-    arm. A run of another experiment (e.g. the credit sensitivity run) gets the same analysis, labelled exploratory."""
+    arm. A run of another experiment (e.g. the credit sensitivity run) gets the same analysis, labelled exploratory.
+    `learned` False (registration 2's learning gate failed): every verdict is not testable: no learning."""
+    prereg, commit = (PREREG, PREREG_COMMIT) if registration == 1 else (PREREG_2, PREREG_2_COMMIT)
     status = (
-        f"pre-registered: {PREREG} at commit {PREREG_COMMIT}"
+        f"pre-registered: {prereg} at commit {commit}"
         if confirmatory
-        else f"exploratory: outside the pre-registered family, analysed as {PREREG} states"
+        else f"exploratory: outside the pre-registered family, analysed as {prereg} states"
     )
     n_ep = int(eps["episode"].max())
     etc = etc_by_arm(eps)
@@ -441,15 +536,13 @@ def _learning_findings(eps: pd.DataFrame, confirmatory: bool = True) -> tuple[li
         tail = f"; Holm-adjusted two-sided p = {q:.3f} over the {FAMILY_SIZE} pre-registered claims (C1, C2, F10)"
         if np.isfinite(power):
             tail += f"; power of the forward test at this n against the observed effect {power:.0%}"
-        findings.append(
-            Finding(
-                f"{c.key}: {claim}",
-                source,
-                v.label == "held",
-                c.evidence + tail + f" ({status})",
-                verdict=v,
+        evidence = c.evidence + tail + f" ({status})"
+        if not learned:  # registration 2: no learning to speed up, whatever the tests say
+            v, evidence = (
+                Verdict(NOT_TESTABLE, n=v.n),
+                f"**{NO_LEARNING}** (the learning gate failed; see the ladder). " + evidence,
             )
-        )
+        findings.append(Finding(f"{c.key}: {claim}", source, v.label == "held", evidence, verdict=v))
     rows = []
     for key, g in eps.groupby("coordinator", sort=True):
         first = g[g["episode"] <= max(1, n_ep // 3)]
@@ -472,7 +565,7 @@ def _learning_findings(eps: pd.DataFrame, confirmatory: bool = True) -> tuple[li
         "reach the light; a robot that never meets it is censored at its last episode (one-sided log-rank). Fig. 10 "
         "per arm (not pooled):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
     )
-    if "monolithic" not in etc:
+    if "monolithic" not in etc and registration == 1:
         table += (
             "\nC2 (hybrid vs monolithic) is not tested: this run has no monolithic arm (pre-registration, Amendment "
             "1); it enters Holm with p = 1, so the correction is the pre-registered one over 3 claims.\n"
@@ -574,13 +667,17 @@ def build(run: RunData, out: Path) -> Section:
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
     has_light = p.get("light") != "none" or group == "light"
     radius = float(p.get("arrive_radius_m", 0.3))
+    everything, ladder = eps, group == "coordinator" and has_ladder(eps, p)
+    if ladder:  # the tables and claims below are the learners'; the ladder has the floor and the ceiling
+        eps = eps[rungs(eps, p) == "learner"]
+        steps = steps[steps["unit_id"].isin(set(eps["unit_id"]))] if not steps.empty else steps
     md = [
         f"Reproduced from {run.provenance()}.{_wall_time(run)}{ASSEMBLED.get(run.run_id, '')}\n",
-        "## Episodes\n",
+        "## Episodes" + (" (learners)" if ladder else "") + "\n",
         _episode_table(eps, group, timeout, light=has_light),
     ]
     if has_light:
-        md.append(_arrival_table(eps, group, radius))
+        md.append(_arrival_table(eps, group, radius, str(p.get("stop_on", "floor"))))
     md += [_share_table(steps, group), _feet_table(steps, group)]
     findings: list[Finding] = []
     if not steps.empty:
@@ -602,7 +699,17 @@ def build(run: RunData, out: Path) -> Section:
             + f"[learning curves]({learning_curves(eps, group or 'light', timeout, out, light=has_light)})\n"
         )
     if group == "coordinator":
-        f, table = _learning_findings(eps, confirmatory=run.experiment == "seastar_learning")
+        gates = learning_gates(everything, p) if ladder else []
+        if ladder:
+            md.append(ladder_table(everything, p))
+            md.append(f"![arrivals per episode]({arrivals_figure(everything, p, COLOURS, out)})\n")
+            md.append(gate_text(gates))
+        f, table = _learning_findings(
+            eps,
+            confirmatory=run.experiment == "seastar_learning",
+            registration=2 if p.get("stop_on") == "light" else 1,
+            learned=gates_pass(gates),
+        )
         findings += f
         md.append(table)
     elif has_light:

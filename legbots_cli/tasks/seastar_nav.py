@@ -61,6 +61,7 @@ from legbots_cli.behaviors.seastar import (
     StopSettings,
     TSSettings,
     coordinate,
+    light_very_near,
     monolithic_actions,
     monolithic_activation,
     monolithic_partitions,
@@ -75,6 +76,8 @@ from legbots_cli.behaviors.seastar import (
     ts_reward,
     wander,
 )
+from legbots_cli.behaviors.seastar_hand import HandSettings, hand_action
+from legbots_cli.behaviors.seastar_stop import terminal_value
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_update
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, npy_blob
@@ -89,6 +92,7 @@ if TYPE_CHECKING:
     from legbots_cli.robots.seastar.robot import SeaStar
 
 MONOLITHIC: str = "fql"  # the monolithic learner's name (coordinator: monolithic)
+HAND: str = "hand"  # the ladder's ceiling (coordinator: hand): behaviors.seastar_hand drives, nothing learns
 
 
 def episodes(params: Params) -> int:
@@ -98,7 +102,10 @@ def episodes(params: Params) -> int:
 
 def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
     """Fresh OA-FQL (27 rules x its actions) and TS-FQL (9 rules x its actions) systems, all q at q_init; for the
-    monolithic coordinator one FQL over all five inputs (243 rules x the union of both action sets) instead."""
+    monolithic coordinator one FQL over all five inputs (243 rules x the union of both action sets) instead; none
+    for the hand controller."""
+    if p.coordinator == HAND:
+        return {}
     if p.coordinator == "monolithic":
         acts = monolithic_actions([a.action() for a in p.oa_actions], [a.action() for a in p.ts_actions])
         return {
@@ -256,10 +263,16 @@ class Outcome:
 
 
 def arrived(ep: NavEpisode) -> bool:
-    """Stop's floor cue (behaviors.seastar.on_target_mat): the body centre within arrive_radius_m of the lamp."""
+    """Stop's cue at the last sensor sample: the light very near (behaviors.seastar.light_very_near: the largest
+    light reading at or above eq. (9)'s upper threshold) or, with `stop_on: floor`, registration 1's floor disc
+    (on_target_mat: the body centre within arrive_radius_m of the lamp)."""
+    if not ep.use_light:
+        return False
+    s = StopSettings(ep.params.arrive_radius_m, ep.params.light_high)
+    if ep.params.stop_on == "light":
+        return light_very_near(ep.light, s)
     q = ep.robot.pose2d()
-    s = StopSettings(ep.params.arrive_radius_m)
-    return ep.use_light and on_target_mat((q.x_m, q.y_m), (ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]), s)
+    return on_target_mat((q.x_m, q.y_m), (ep.cur.flame_xyz[0], ep.cur.flame_xyz[1]), s)
 
 
 def sense(ep: NavEpisode, t: float) -> None:
@@ -301,6 +314,15 @@ def _responses(
     response, highest priority first: stop > OA-FQL > TS-FQL (or the one learner) > wander."""
     fql, p = ep.fql, ep.params
     wander_r = wander(ep.wstate, SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s))  # no draw
+    if p.coordinator == HAND:  # stop > the hand controller (always active) > wander
+        act = hand_action(
+            ep.ir,
+            ep.light,
+            [a.action() for a in p.oa_actions],
+            [a.action() for a in p.ts_actions],
+            HandSettings(p.d_k, p.light_on),
+        )
+        return {}, [("stop", stop_r), (HAND, SeaResponse(act.vector, 1.0)), ("wander", wander_r)]
     if MONOLITHIC in fql:  # stop > the one learner > wander, the same node hierarchy (issue 20: like-for-like)
         act = monolithic_activation(a_oa, a_ts)
         props = {MONOLITHIC: fql[MONOLITHIC].propose(np.concatenate([ep.ir, ep.light]), act, ep.rng)}
@@ -321,7 +343,7 @@ def _coordinate(ep: NavEpisode, ordered: list[tuple[str, SeaResponse]]) -> tuple
     """The coordinator's output and the other coordinator's (competitive for hybrid and monolithic, hybrid for
     competitive) from the same responses (Carreras hierarchy with exponent k, or the winner alone)."""
     p = ep.params
-    if MONOLITHIC in ep.fql:
+    if MONOLITHIC in ep.fql or p.coordinator == HAND:
         return coordinate("hybrid", ordered, p.k), coordinate("competitive", ordered)
     other = "competitive" if p.coordinator == "hybrid" else "hybrid"
     return coordinate(p.coordinator, ordered, p.k), coordinate(other, ordered, p.k)
@@ -416,12 +438,19 @@ def learn(ep: NavEpisode, o: Outcome) -> dict[str, float | None]:
     eq. (8) on the IR, TS: eq. (9) on the light, monolithic: (8) + (9) on all five); the TD errors (None: nothing
     was pending)."""
     td: dict[str, float | None] = {}
+    p = ep.params
+    held = {  # the rewards (8)-(9) at the stop pose: what the robot standing at the light would be paid
+        "avoid": oa_reward(float(ep.ir.max()), False, p.d_k, p.d_collide),
+        "search": ts_reward(float(ep.light.max()), p.light_low, p.light_high),
+    }
+    held[MONOLITHIC] = monolithic_reward(held["avoid"], held["search"])
     for name, b in ep.fql.items():
         if name == MONOLITHIC:
             x_next, r = np.concatenate([ep.ir, ep.light]), monolithic_reward(o.r_oa, o.r_ts)
         else:
             x_next, r = (ep.ir, o.r_oa) if name == "avoid" else (ep.light, o.r_ts)
-        td[name] = b.observe(r, x_next, terminal=o.reached)
+        v_end = terminal_value(held[name], p.gamma, p.stop_value) if o.reached else 0.0
+        td[name] = b.observe(r, x_next, terminal=o.reached, terminal_value=v_end)
         ep.updates[name] += td[name] is not None
     return td
 
@@ -475,14 +504,14 @@ def _step_row(ep: NavEpisode, d: Decision, o: Outcome, td: dict[str, float | Non
 
 
 def _stall_rule(ep: NavEpisode, leader: str) -> None:
-    """Stall rule (ours, 9c): moved less than stall_min_m over stall_iterations iterations while OA was active or a
-    wall/obstacle touched the robot: a scripted escape for escape_iterations, away from the side reading more IR."""
+    """Stall rule (ours, 9c): moved less than stall_min_m over stall_iterations iterations while an IR read above
+    eq. (8)'s d_k or a wall/obstacle touched the robot: a scripted escape for escape_iterations, away from the side reading more IR."""
     p = ep.params
     ep.history.append((ep.pose.x_m, ep.pose.y_m))
     n = p.stall_iterations
     if n > 0 and ep.escape_left == 0 and leader != "escape" and len(ep.history) > n:
         moved = math.dist(ep.history[-1], ep.history[-1 - n])
-        pressed = oa_activation(ep.ir, OASettings(p.ir_on, p.ir_full)) > 0.0 or bool(ep.contacts.touching)
+        pressed = float(ep.ir.max()) > p.d_k or bool(ep.contacts.touching)  # near by eq. (8), or touching
         if moved < p.stall_min_m and pressed:
             ep.escape_left, ep.escapes = p.escape_iterations, ep.escapes + 1
             ep.escape_turn = -p.escape_turn if ep.ir[0] >= ep.ir[2] else p.escape_turn  # away from the nearer side

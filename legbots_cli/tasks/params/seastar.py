@@ -55,7 +55,8 @@ class SeastarNavParams(TaskParams):
     light: Literal["none", "static", "moving"] = "static"  # none: wander only (Fig. 9); moving: arena.light_path
     # hybrid: stop > OA-FQL > TS-FQL > wander through Carreras nodes; competitive: the highest active one drives;
     # monolithic: stop > one FQL over all five inputs (3 IR + 2 light; the union of both action sets, reward (8) + (9))
-    coordinator: Literal["hybrid", "competitive", "monolithic"] = "hybrid"
+    # hand: the ladder's ceiling, the hand-written controller of behaviors.seastar_hand (no FQL; stop still first)
+    coordinator: Literal["hybrid", "competitive", "monolithic", "hand"] = "hybrid"
     k: int = Field(default=1, ge=1, le=20)  # Carreras node exponent (hybrid only)
     learn: bool = True  # FQL updates on (off: the q-tables stay at q_init)
     n_episodes: int = Field(default=10, ge=1, le=10_000)  # per unit; the q-tables carry over
@@ -71,16 +72,20 @@ class SeastarNavParams(TaskParams):
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
-    arrive_radius_m: float = Field(default=0.3, gt=0.0, le=1.0)  # stop: the body centre within this of the lamp
-    # (the floor cue of behaviors.seastar.on_target_mat; issue 20), m
+    # stop's cue (issue 33): light = the largest light reading at or above light_high, eq. (9)'s +1 band (001's "very
+    # near"); floor = registration 1's disc, the body centre within arrive_radius_m of the lamp (on_target_mat)
+    stop_on: Literal["light", "floor"] = "light"
+    arrive_radius_m: float = Field(default=0.3, gt=0.0, le=1.0)  # the floor cue's disc radius, m
+    # the learners' bootstrap at stop (behaviors.seastar_stop): held = the value of standing at the light for ever
+    # under eqs. (8)-(9), r_stop / (1 - gamma); zero = 0 (registration 1)
+    stop_value: Literal["held", "zero"] = "held"
     credit: Literal["share", "full"] = "share"  # share: a behaviour learns at alpha x its share of the executed
     # command (ours); full: at alpha whenever its share is > 0 (Jouffe's FQL step unchanged)
-    ir_on: float = Field(default=300.0, ge=0.0, le=1024.0)  # OA activation 0 below this: eq. (8)'s d_k (~0.17 m)
-    ir_full: float = Field(default=600.0, ge=0.0, le=1024.0)  # OA activation 1 at this reading (~0.06 m: feet touch)
-    light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 below this (ambient 150 + 5 sd)
-    light_full: float = Field(
-        default=200.0, ge=0.0, le=1024.0
-    )  # TS activation 1 at this light reading (ambient + 25 sd)
+    # activations (issue 33): linear in the reading from on to full (000: OA's "proportional to the distance")
+    ir_on: float = Field(default=24.0, ge=0.0, le=1024.0)  # OA activation 0 up to this: 3 IR noise sd (~0.65 m)
+    ir_full: float = Field(default=1024.0, ge=0.0, le=1024.0)  # OA activation 1 at full scale ("collided", 000)
+    light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 up to this (ambient 150 + 5 sd)
+    light_full: float = Field(default=1024.0, ge=0.0, le=1024.0)  # TS activation 1 at the light sensors' full scale
     stall_iterations: int = Field(default=4, ge=0, le=100)  # stall window, FQL iterations (0: no stall rule)
     stall_min_m: float = Field(
         default=0.04, ge=0.0, le=1.0
@@ -121,8 +126,8 @@ class SeastarNavParams(TaskParams):
 
     @model_validator(mode="after")
     def _consistent(self) -> SeastarNavParams:
-        if self.coordinator == "monolithic" and self.light == "none":
-            raise ValueError("coordinator: monolithic needs a light (its FQL reads the light sensors too)")
+        if self.coordinator in ("monolithic", "hand") and self.light == "none":
+            raise ValueError(f"coordinator: {self.coordinator} needs a light (it reads the light sensors too)")
         if self.light == "moving" and load_arena(self.arena).light_path is None:
             raise ValueError(f"light: moving needs an arena with a light_path; {self.arena!r} has none")
         if not self.ir_on < self.ir_full:
