@@ -315,14 +315,14 @@ def _responses(
     fql, p = ep.fql, ep.params
     wander_r = wander(ep.wstate, SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s))  # no draw
     if p.coordinator == HAND:  # stop > the hand controller (always active) > wander
-        act = hand_action(
+        hand = hand_action(
             ep.ir,
             ep.light,
             [a.action() for a in p.oa_actions],
             [a.action() for a in p.ts_actions],
             HandSettings(p.d_k, p.light_on),
         )
-        return {}, [("stop", stop_r), (HAND, SeaResponse(act.vector, 1.0)), ("wander", wander_r)]
+        return {}, [("stop", stop_r), (HAND, SeaResponse(hand.vector, 1.0)), ("wander", wander_r)]
     if MONOLITHIC in fql:  # stop > the one learner > wander, the same node hierarchy (issue 20: like-for-like)
         act = monolithic_activation(a_oa, a_ts)
         props = {MONOLITHIC: fql[MONOLITHIC].propose(np.concatenate([ep.ir, ep.light]), act, ep.rng)}

@@ -17,6 +17,7 @@ from legbots_cli.behaviors.seastar import (
     StopSettings,
     TSSettings,
     coordinate,
+    light_very_near,
     oa_activation,
     oa_partitions,
     oa_reward,
@@ -82,6 +83,12 @@ def test_activations_grow_with_nearness_and_light() -> None:
     assert stop(False).activation == 0.0
     halt = stop(on_target_mat((1.6, 1.45), (1.9, 1.45), mat))
     assert halt.activation == 1.0 and halt.command == (0.0, 0.0, 0.0)
+    assert light_very_near(np.array([200.0, 800.0]), mat) and not light_very_near(np.array([799.0, 799.0]), mat)
+    # the defaults (issue 33): graded from the noise floor / 'not seen' to full scale, not steps
+    assert oa_activation(np.array([0.0, 24.0, 0.0]), OASettings()) == 0.0
+    assert oa_activation(np.array([0.0, 524.0, 0.0]), OASettings()) == pytest.approx(500 / 1000)
+    assert ts_activation(np.array([320.0, 300.0]), TSSettings()) == pytest.approx(160 / 864)
+    assert ts_activation(np.array([1024.0, 0.0]), TSSettings()) == 1.0
 
 
 def test_wander_response() -> None:

@@ -77,7 +77,7 @@ def test_render_rgb_array_frame() -> None:
 
 def test_arrival_terminates_with_the_tasks_floor_cue() -> None:
     """From 0.36 m before the lamp, facing it, walking forward: terminated once the body is within 0.3 m."""
-    env = gym.make(ID, reward="search", pose_jitter_xy_m=0.0).unwrapped
+    env = gym.make(ID, reward="search", pose_jitter_xy_m=0.0, stop_on="floor").unwrapped
     arena = load_arena("cluttered")
     c = arena.candle
     near = arena.homes["home2"].model_copy(update={"x_m": c.x_m - 0.36, "y_m": c.y_m, "heading_rad": 0.0})

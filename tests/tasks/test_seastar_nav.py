@@ -101,8 +101,8 @@ def test_bad_params_are_rejected() -> None:
 
 def test_stall_rule_runs_a_scripted_escape_nobody_learns_from() -> None:
     """Home3 faces box_mid; with a window of one iteration and 1 m as 'little displacement' the robot counts as
-    stuck as soon as OA is active, backs off at full speed for escape_iterations, and no FQL update follows."""
-    kw = {"home": "home3", "timeout_s": 9.6, "stall_iterations": 1, "stall_min_m": 1.0, "ir_on": 100.0}
+    stuck as soon as an IR reads above d_k, backs off at full speed for escape_iterations, and no FQL update follows."""
+    kw = {"home": "home3", "timeout_s": 9.6, "stall_iterations": 1, "stall_min_m": 1.0, "d_k": 100.0}
     eps, steps, _ = _run(**kw)
     esc = steps[steps["behavior"] == "escape"]
     n_esc = int(eps.iloc[0]["escapes"])
@@ -114,13 +114,22 @@ def test_stall_rule_runs_a_scripted_escape_nobody_learns_from() -> None:
 
 
 def test_arrival_is_the_body_within_the_stated_radius_and_per_step_feet() -> None:
-    """Stop fires with the body centre within arrive_radius_m of the lamp (checked at every sensor sample); from a
-    home 0.36 m from the lamp, facing it, the robot walks in and stops inside 0.3 m; feet are the per-step minimum."""
+    """Registration 1's floor cue (stop_on: floor): stop fires with the body centre within arrive_radius_m of the
+    lamp (checked at every sensor sample); from a home 0.36 m from the lamp, facing it, the robot walks in and stops
+    inside 0.3 m; feet are the per-step minimum."""
     arena = load_arena("cluttered")
     c = arena.candle
     near = arena.homes["home2"].model_copy(update={"x_m": c.x_m - 0.36, "y_m": c.y_m, "heading_rad": 0.0})
     arena = arena.model_copy(update={"homes": {**arena.homes, "home2": near}})
-    p = nav.Params(home="home2", n_episodes=1, timeout_s=30.0, epsilon=0.0, pose_jitter_xy_m=0.0)
+    p = nav.Params(
+        home="home2",
+        n_episodes=1,
+        timeout_s=30.0,
+        epsilon=0.0,
+        pose_jitter_xy_m=0.0,
+        stop_on="floor",
+        stop_value="zero",
+    )
     unit = Unit("seastar_test", "u0", 0, 0, 5, {}, p)
     from legbots_cli.sim.world import World, WorldSettings
 
@@ -131,3 +140,26 @@ def test_arrival_is_the_body_within_the_stated_radius_and_per_step_feet() -> Non
     s = steps[-1]
     assert s["min_feet_on_ground"] <= s["feet_on_ground"] and row["min_feet_on_ground"] >= 3
     assert all(x["below3_s"] == 0.0 for x in steps)
+
+
+def test_light_cue_stops_at_the_first_very_near_reading_and_bootstraps_on_the_held_stop() -> None:
+    """Stop's light cue (issue 33): the episode ends at the first sample whose largest light reading reaches
+    light_high, no earlier iteration read that much, and TS-FQL's last update used r + gamma r_stop / (1 - gamma)."""
+    arena = load_arena("cluttered")
+    c = arena.candle
+    near = arena.homes["home2"].model_copy(update={"x_m": c.x_m - 1.0, "y_m": c.y_m, "heading_rad": 0.0})
+    arena = arena.model_copy(update={"homes": {**arena.homes, "home2": near}})
+    p = nav.Params(home="home2", n_episodes=1, timeout_s=30.0, epsilon=0.0, pose_jitter_xy_m=0.0, alpha=1.0)
+    unit = Unit("seastar_test", "u0", 0, 0, 5, {}, p)
+    from legbots_cli.sim.world import World, WorldSettings
+
+    fql = nav.make_behaviors(p)
+    with World(WorldSettings(dt_s=p.dt_s)) as w:
+        row, steps = nav.run_episode(unit, 1, p, arena, w, fql, np.random.default_rng(3))
+    assert row["success"] and row["finish"] == "target"
+    assert steps[-1]["d_s_light"] >= p.light_high > max(s["d_s_light"] for s in steps[:-1])
+    assert 0.6 < row["final_distance_m"] < 1.0  # 'very near' is about 0.85 m from this lamp, facing it
+    last = steps[-1]
+    assert last["learned_search"] and last["reward_search"] == 1.0
+    # alpha 1, share c: q moved by c (r + gamma V_stop - Q); V_stop = 1 / (1 - 0.9) = 10, so some q rose above 1
+    assert fql["search"].system.learner.q.max() > 1.0
