@@ -169,9 +169,10 @@ class SeaWanderSettings:
     period_s: float = 4.0
 
 
-def wander(state: WanderState, s: SeaWanderSettings) -> SeaResponse:
-    """Lowest priority, always fully active (state from behaviors.wander.wander_update)."""
-    return SeaResponse((s.speed, 0.0, state.turn), 1.0)
+def wander(state: WanderState, s: SeaWanderSettings, idle: bool = True) -> SeaResponse:
+    """Lowest priority (state from behaviors.wander.wander_update): fully active while `idle` (issue 33: no other
+    behaviour responds, so it fills in only where none does; registration 1: always, idle=True every iteration)."""
+    return SeaResponse((s.speed, 0.0, state.turn), 1.0 if idle else 0.0)
 
 
 @dataclass(frozen=True)

@@ -313,7 +313,8 @@ def _responses(
     """The FQL proposals (epsilon-greedy draws: OA then TS, or the monolithic learner's) and every behaviour's
     response, highest priority first: stop > OA-FQL > TS-FQL (or the one learner) > wander."""
     fql, p = ep.fql, ep.params
-    wander_r = wander(ep.wstate, SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s))  # no draw
+    idle = p.wander_when == "always" or max(a_oa, a_ts) <= 0.0  # idle: no other behaviour responds (issue 33)
+    wander_r = wander(ep.wstate, SeaWanderSettings(p.wander_speed, p.wander_turn_max, p.wander_period_s), idle)
     if p.coordinator == HAND:  # stop > the hand controller (always active) > wander
         hand = hand_action(
             ep.ir,

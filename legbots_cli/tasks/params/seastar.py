@@ -93,6 +93,9 @@ class SeastarNavParams(TaskParams):
     escape_iterations: int = Field(default=3, ge=1, le=20)  # a stuck robot backs off and turns this many iterations
     escape_forward: float = Field(default=-1.0, ge=-1.0, le=1.0)  # escape command: full speed backward
     escape_turn: float = Field(default=1.0, ge=0.0, le=1.0)  # ... turning away from the brighter IR side
+    # wander's activation (issue 33): idle = 1 only where neither OA nor TS (nor the monolithic learner) responds, so
+    # the lowest priority fills in and does not dilute a partly active TS; always = 1 every iteration (registration 1)
+    wander_when: Literal["idle", "always"] = "idle"
     wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)  # wander's forward command
     wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)  # wander's random turn bound
     wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)  # wander redraws its turn this often, s
