@@ -22,6 +22,12 @@ params:
   n_episodes: 5             # as seastar_learning
   timeout_s: 50             # as seastar_learning
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
+  stop_on: floor            # registration 1's design, kept for this exploratory record (issue 33 did not rerun it)
+  stop_value: zero
+  wander_when: always
+  ir_on: 300                # registration 1's step activations
+  ir_full: 600
+  light_full: 200
   arrive_radius_m: 0.3      # stop: the body centre within this of the lamp (issue 20)
   credit: full              # every behaviour with a share > 0 learns at the full alpha (exploratory, issue 20)
 quick:

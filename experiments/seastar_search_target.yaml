@@ -5,7 +5,8 @@ description: >
   The full hierarchy stop > OA-FQL > TS-FQL > wander of hybrid coordination nodes, both FQL behaviours learning
   online and keeping their q-tables across a robot's episodes. The light is static (the candle of the arena) or
   moving along the arena's scripted light_path ("a moving light source, displaced manually"). Success = the stop
-  behaviour fires: the body centre within 0.3 m of the lamp (issue 20; a floor cue, see behaviors.seastar.stop).
+  behaviour fires: the light very near, the largest light reading at or above eq. (9)'s 800 (issue 33; see
+  behaviors.seastar.light_very_near), the learners bootstrapping on the held stop's value.
 task: seastar_nav
 seed: 9002
 replicates: 5
@@ -19,9 +20,11 @@ params:
   coordinator: hybrid
   k: 1
   n_episodes: 5
-  timeout_s: 90             # issue 20: with the 0.3 m arrival the learning pilot's arrivals took 27-59 s (was 150 s
-                            # when stop fired 0.6-0.8 m out); 90 s keeps the run inside the shared 2-core budget
-  arrive_radius_m: 0.3      # stop: the body centre within this of the lamp (issue 20)
+  timeout_s: 90             # issue 20 (90 s inside the shared 2-core budget); the moving light leaves slower
+                            # arrivals than seastar_learning's static-light 40 s (issue 33)
+  stop_on: light            # stop: the light very near, eq. (9)'s +1 band (issue 33; was a 0.3 m floor disc)
+  stop_value: held          # the learners' bootstrap at stop: the held stop's value under (8)-(9) (issue 33)
+  wander_when: idle         # wander fills in only where neither FQL behaviour responds (issue 33)
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1

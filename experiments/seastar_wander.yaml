@@ -17,6 +17,8 @@ params:
   k: 1
   n_episodes: 3
   timeout_s: 120            # each episode walks this long, s
+  wander_when: idle         # issue 33: wander drives where OA does not respond; OA's activation is graded with the
+                            # IR reading from its noise floor (the sea-star task's defaults)
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1

@@ -88,3 +88,30 @@ def test_build_on_a_tiny_run(tmp_path: Path) -> None:
     assert claim[0].verdict.label == "not testable at this n"  # 1 vs 1 robots
     assert all(f.verdict is not None for f in section.findings)
     assert any("turn_left" in a for a in section.assumptions)
+
+
+TINY_LADDER = """name: seastar_tiny_ladder
+task: seastar_nav
+seed: 3
+replicates: 1
+grid:
+  coordinator: [hybrid, hand]
+  learn: [true, false]
+params: {arena: cluttered, home: home2, n_episodes: 2, timeout_s: 2.4}
+"""
+
+
+def test_build_on_a_tiny_ladder_run(tmp_path: Path) -> None:
+    """Registration 2's design (issue 33): the ladder table and figure, the learners' tables, the gate's text."""
+    exp = tmp_path / "seastar_tiny_ladder.yaml"
+    exp.write_text(TINY_LADDER)
+    out = run_experiment(exp, tmp_path / "runs", workers=1)
+    assert out.status == "complete"
+    section = build(RunData(out.path), tmp_path / "report")
+    assert (tmp_path / "report" / "ladder.png").is_file()
+    md = section.markdown
+    assert "## The ladder (issue 33)" in md and "| ceiling " in md and "| floor " in md
+    assert "Learning gate" in md and "Episodes (learners)" in md
+    assert any("very near" in a for a in section.assumptions)
+    f10 = [f for f in section.findings if f.claim.startswith("F10")]
+    assert len(f10) == 1 and f10[0].verdict is not None

@@ -43,7 +43,7 @@ def test_competitive_gives_one_behaviour_everything() -> None:
 
 
 def test_monolithic_is_one_learner_over_five_inputs_rewarded_with_both_equations() -> None:
-    eps, steps, blobs = _run(coordinator="monolithic", home="home2")
+    eps, steps, blobs = _run(coordinator="monolithic", home="home2", wander_when="always")
     assert set(blobs) == {"q_final_fql.npy"}
     q = np.load(io.BytesIO(blobs["q_final_fql.npy"]), allow_pickle=False)
     assert q.shape == (3**5, 14)  # 243 rules x the union of the 5 OA and 10 TS actions (move_forward once)
@@ -52,6 +52,9 @@ def test_monolithic_is_one_learner_over_five_inputs_rewarded_with_both_equations
     act = np.maximum(steps["a_avoid"], steps["a_search"])
     assert np.allclose(steps["w_fql"], act) and (act > 0).any()
     assert np.allclose(steps["w_wander"], 1.0 - act) and set(steps["behavior"]) <= {"fql", "wander", "escape"}
+    idle = _run(coordinator="monolithic", home="home2")[1]  # wander_when: idle, only where the learner is inactive
+    act = np.maximum(idle["a_avoid"], idle["a_search"])
+    assert (act > 0).all() and (idle["w_wander"] == 0.0).all() and np.allclose(idle["w_fql"], 1.0)
     e = eps.iloc[0]
     assert int(e["updates_fql"]) == int(steps["learned_fql"].sum()) > 0
     assert int(e["updates_avoid"]) == 0 and int(e["updates_search"]) == 0
