@@ -74,7 +74,7 @@ CLAIM_FIG10_SOURCE = "seed 000, Results b (Fig. 10) and Conclusion (\"enables th
 PREREG = "experiments/preregistration/seastar_learning.md"
 PREREG_COMMIT = "bfc9116"  # the commit that added the pre-registration, before the confirmatory run started
 PREREG_2 = "experiments/preregistration/seastar_learning_2.md"  # registration 2 (issue 33): the ladder design
-PREREG_2_COMMIT = "(not yet committed)"  # the commit that adds registration 2, before its confirmatory run
+PREREG_2_COMMIT = "f2f3470"  # the commit that adds registration 2, before any confirmatory run of it
 ASSEMBLED: dict[str, str] = {  # runs assembled from another run's units (pre-registration Amendment 1)
     "20261218-100045-54fde9": (
         " Confirmatory data (pre-registration Amendment 1): units 0-39 (hybrid, competitive) of run "
@@ -119,7 +119,7 @@ def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path, li
     cols = [("collisions", "collisions per episode")]
     if light:
         cols += [
-            ("success", f"arrivals per episode (share of robots; timeout {timeout:g} s)"),
+            ("success", f"arrivals (share of robots; {timeout:g} s timeout)"),
             ("reward", "reward per episode, eqs. (8) + (9)"),
         ]
     else:
@@ -427,8 +427,14 @@ def _activation_assumption(p: dict[str, Any]) -> str:
         "proportional to the distance between the sensors and the obstacle\", read as proportional to the nearness "
         f"the reading measures); a_TS = ramp(max light; {p.get('light_on')}, {p.get('light_full')}): 0 while the "
         "lamp is not seen (ambient + 5 sd), then linear in the reading to full scale (the paper states no TS "
-        "activation; graded like OA's, issue 33); a_wander = 1, forward "
-        f"{p.get('wander_speed')} with a random turn within +/-{p.get('wander_turn_max')} redrawn every "
+        "activation; graded like OA's, issue 33); a_wander = 1 "
+        + (
+            "only where neither OA nor TS responds (wander_when: idle: the lowest priority fills in; always active "
+            "it took ~80 % of a hybrid command wherever TS was partly active)"
+            if p.get("wander_when", "idle") == "idle"
+            else "at every iteration (wander_when: always)"
+        )
+        + f", forward {p.get('wander_speed')} with a random turn within +/-{p.get('wander_turn_max')} redrawn every "
         f"{p.get('wander_period_s')} s. Registration 1 had steps (a_OA 300-600, a_TS 160-200 counts). The share "
         "table gives how often the other coordinator would have sent a different command."
     )

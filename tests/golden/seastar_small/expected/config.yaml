@@ -17,7 +17,7 @@ params:
   n_episodes: 3
   timeout_s: 6
   iteration_s: 1.2
-file: /work/main/tests/golden/seastar_small/experiment.yaml
+file: /work/wt/i33/tests/golden/seastar_small/experiment.yaml
 resolved_params:
 - arena: cluttered
   home: home1
@@ -38,17 +38,20 @@ resolved_params:
   d_collide: 1000.0
   light_low: 300.0
   light_high: 800.0
+  stop_on: light
   arrive_radius_m: 0.3
+  stop_value: held
   credit: share
-  ir_on: 300.0
-  ir_full: 600.0
+  ir_on: 24.0
+  ir_full: 1024.0
   light_on: 160.0
-  light_full: 200.0
+  light_full: 1024.0
   stall_iterations: 4
   stall_min_m: 0.04
   escape_iterations: 3
   escape_forward: -1.0
   escape_turn: 1.0
+  wander_when: idle
   wander_speed: 0.8
   wander_turn_max: 0.5
   wander_period_s: 4.0
@@ -137,17 +140,20 @@ resolved_params:
   d_collide: 1000.0
   light_low: 300.0
   light_high: 800.0
+  stop_on: light
   arrive_radius_m: 0.3
+  stop_value: held
   credit: share
-  ir_on: 300.0
-  ir_full: 600.0
+  ir_on: 24.0
+  ir_full: 1024.0
   light_on: 160.0
-  light_full: 200.0
+  light_full: 1024.0
   stall_iterations: 4
   stall_min_m: 0.04
   escape_iterations: 3
   escape_forward: -1.0
   escape_turn: 1.0
+  wander_when: idle
   wander_speed: 0.8
   wander_turn_max: 0.5
   wander_period_s: 4.0
