@@ -30,8 +30,9 @@ candle:                     # the light stands 0.45-0.55 m from the walls: the r
   light_at_1m: 360.0         # counts added on axis at 1 m, times the sea-star cells' cos^4 gain and baffle share, over 1/d^2
                             # (issue 20, chosen from the geometry before any pilot run): facing the lamp from home2 (cells
                             # 1.46 m from it) the larger reading is ~320 (eq. 9: 0), turned 25 deg away < 300 (-1); >= 800
-                            # (+1) facing within ~0.85 m of the body centre, saturated (1023) within ~0.75 m. Arrival is
-                            # not read from the light (see seastar_nav's arrive_radius_m). (9c had 100 with a bare cos
+                            # (+1) facing within ~0.85 m of the body centre, saturated (1023) within ~0.75 m. Arrival
+                            # (issue 33): stop fires at >= 800 (seastar_nav's stop_on: light; registration 1 read a
+                            # 0.3 m floor disc, arrive_radius_m). (9c had 100 with a bare cos
                             # gain, 9d 200, then 450 with the old splayed cells.)
 homes:
   home1: {x_m: 0.35, y_m: 0.35, heading_rad: 0.6}    # bottom left, facing the arena's centre (about 1.9 m from the light)

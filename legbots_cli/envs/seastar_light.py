@@ -16,8 +16,9 @@ task sends); or `"avoid"` / `"search"` / `"union"`: Discrete over the reconstruc
 action sets or their union (14, the monolithic learner's), each as the FQL behaviour uses it (bounded to length 1).
 Reward: `reward="avoid"`: eq. (8) (-1 on a collision or the largest IR reading over the step above d_collide, 0
 above d_k, else +1); `"search"`: eq. (9) (-1 below light_low, 0 below light_high, else +1 on the largest light
-reading); `"both"`: (8) + (9), the monolithic learner's.  Terminated when the task's episode ends: stop's floor cue
-(the body centre within `arrive_radius_m` of the lamp, at any sample) or a fall; a collision is punished by eq.
+reading); `"both"`: (8) + (9), the monolithic learner's.  Terminated when the task's episode ends: stop's cue
+(`stop_on`: the largest light reading at or above `light_high`, or the floor disc of `arrive_radius_m`; at any sample)
+or a fall; a collision is punished by eq.
 (8), it does not end the episode (nor does it in the task).  Truncation: the registered `max_episode_steps` (100
 steps = the task's default 120 s timeout at 1.2 s per iteration); the task's `timeout_s` and stall rule are not
 used.  Every other knob of the task (`SeastarNavParams`: arena, home - default home2, the learning experiments'

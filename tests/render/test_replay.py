@@ -19,7 +19,7 @@ CASES = {
         ["gait=tripod", "step_length_m=0.08", "period_s=2.0", "faults=none", "n_cycles=1", "settle_s=0.2"],
     ),
     "seastar_walk": ("seastar_gait", ["motion=arc_left", "magnitude=1.0", "n_cycles=1", "settle_s=0.2"]),
-    "seastar_nav": ("seastar_learning", ["coordinator=hybrid", "n_episodes=2", "timeout_s=5"]),
+    "seastar_nav": ("seastar_learning", ["coordinator=hybrid", "learn=true", "n_episodes=2", "timeout_s=5"]),
     "gait_learning": (
         "hexapod_gait_learning",
         ["selection=egreedy_0.2", "iterations=40", "rollout_steps=3", "precompute=lazy", "control_walks=1"],

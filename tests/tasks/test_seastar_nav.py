@@ -152,7 +152,10 @@ def test_light_cue_stops_at_the_first_very_near_reading_and_bootstraps_on_the_he
     c = arena.candle
     near = arena.homes["home2"].model_copy(update={"x_m": c.x_m - 1.0, "y_m": c.y_m, "heading_rad": 0.0})
     arena = arena.model_copy(update={"homes": {**arena.homes, "home2": near}})
-    p = nav.Params(home="home2", n_episodes=1, timeout_s=30.0, epsilon=0.0, pose_jitter_xy_m=0.0, alpha=1.0)
+    fwd = [{"name": "move_forward", "forward": 1.0, "lateral": 0.0, "turn": 0.0}]  # one action each: walk ahead
+    p = nav.Params(
+        home="home2", n_episodes=1, timeout_s=30.0, pose_jitter_xy_m=0.0, alpha=1.0, oa_actions=fwd, ts_actions=fwd
+    )
     unit = Unit("seastar_test", "u0", 0, 0, 5, {}, p)
     from legbots_cli.sim.world import World, WorldSettings
 
@@ -164,5 +167,6 @@ def test_light_cue_stops_at_the_first_very_near_reading_and_bootstraps_on_the_he
     assert 0.6 < row["final_distance_m"] < 1.0  # 'very near' is about 0.85 m from this lamp, facing it
     last = steps[-1]
     assert last["learned_search"] and last["reward_search"] == 1.0
-    # alpha 1, share c: q moved by c (r + gamma V_stop - Q); V_stop = 1 / (1 - 0.9) = 10, so some q rose above 1
+    # alpha 1, share c: q moved by c phi (r + gamma V_stop - Q), V_stop = 1 / (1 - 0.9) = 10: above 1 only because
+    # of the held stop (with stop_value: zero the target would be r + 0 = 1)
     assert fql["search"].system.learner.q.max() > 1.0
