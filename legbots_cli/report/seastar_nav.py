@@ -405,6 +405,11 @@ def _stop_assumptions(p: dict[str, Any]) -> list[str]:
         + f"` and the timeout {p.get('timeout_s')} s (registration 2: chosen from the pilot, 2-3 times the hand "
         "controller's arrival times there and shorter than most untrained arrivals there; the ladder shows this "
         "run's).",
+        "The ladder (issue 33, ours): the floor is each arm with learn: false - q stays 0, so every firing rule's "
+        "greedy choice is a tie broken uniformly at random (learning/policies.greedy): a random action per rule and "
+        "iteration through the same coordinator; the ceiling is behaviors/seastar_hand.py (coordinator: hand) below "
+        "the same stop, with the OA and TS action sets above; the learning gate and its consequence for the verdicts "
+        "are registration 2's.",
     ]
 
 
