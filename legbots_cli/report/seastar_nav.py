@@ -371,8 +371,10 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
     )
 
 
-def _stop_assumptions(p: dict[str, Any]) -> list[str]:
+def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
     """Stop's cue and value: registration 2's light cue and held stop (issue 33), or registration 1's floor disc."""
+    if p.get("light") == "none" and p.get("stop_on"):
+        return ["No light (Fig. 9, wandering): stop and target search take no part."]
     if p.get("stop_on") != "light":
         return [
             f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
@@ -383,7 +385,7 @@ def _stop_assumptions(p: dict[str, Any]) -> list[str]:
             "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
         ]
     gamma = float(p.get("gamma", 0.9))
-    return [
+    out = [
         f"Stop (issue 33; 000 line 23: \"Stop behavior has highest priority\"; the paper does not say what fires "
         f"it): stop fires when the largest light reading at a sensor sample reaches {p.get('light_high')}, eq. (9)'s "
         "upper threshold, the band in which (9) pays +1 - the light 'very near', as NXT paper 001's pseudo-code has "
@@ -400,6 +402,10 @@ def _stop_assumptions(p: dict[str, Any]) -> list[str]:
         f"{1 / (1 - gamma):g}; with V = 0 at stop the monolithic learner would prefer wandering clear (10 > 2). "
         "OA-FQL is indifferent (10 either way): eq. (8) pays for clearance, not for the light. Alternatives: V = 0 "
         "(stop_value: zero), the floor disc (stop_on: floor).",
+    ]
+    if not ladder:
+        return out
+    return out + [
         "Timeout, start (what the issue allows to change, issue 33): the start is `"
         + str(p.get("home"))
         + f"` and the timeout {p.get('timeout_s')} s (registration 2: chosen from the pilot, 2-3 times the hand "
@@ -445,7 +451,7 @@ def _activation_assumption(p: dict[str, Any]) -> str:
     )
 
 
-def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
+def _assumptions(p: dict[str, Any], arena_desc: str, ladder: bool = False) -> list[str]:
     def acts(key: str) -> str:
         return ", ".join(f"{a['name']} ({a['forward']}, {a['lateral']}, {a['turn']})" for a in p.get(key, []))
 
@@ -463,7 +469,7 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
         "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
-        *_stop_assumptions(p),
+        *_stop_assumptions(p, ladder),
         "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
         "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
         "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
@@ -736,5 +742,5 @@ def build(run: RunData, out: Path) -> Section:
             + "\n"
         )
     return Section(
-        title=title, markdown="\n".join(md), assumptions=_assumptions(p, arena.description), findings=findings
+        title=title, markdown="\n".join(md), assumptions=_assumptions(p, arena.description, ladder), findings=findings
     )
