@@ -16,7 +16,7 @@ import pandas as pd
 
 from legbots_cli.behaviors.seastar import oa_partitions, ts_partitions
 from legbots_cli.config.arena import load_arena
-from legbots_cli.learning.fuzzy_q import FQLSystem
+from legbots_cli.learning.fuzzy_q import FQLSettings, FQLSystem
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.figures import draw_arena, save_png
 from legbots_cli.report.rank_tests import paired_less
@@ -39,7 +39,9 @@ from legbots_cli.report.seastar_learning import (
     learning_claim,
 )
 from legbots_cli.report.stats import fmt_ci, median_ci
-from legbots_cli.report.verdicts import NOT_TESTABLE, Verdict, decide
+from legbots_cli.report.verdicts import NOT_TESTABLE, Verdict, decide, resample_pairs, simulated_power
+from legbots_cli.tasks.params.seastar import ActionSpec
+from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
 CLAIM_SOURCE = (
@@ -57,7 +59,13 @@ COLOURS = {
 }
 
 
-def _params(run: RunData) -> dict[str, Any]:
+def _params(run: RunData) -> Params:
+    """The first condition's resolved parameters, typed (the task's Params: its values and defaults)."""
+    return run.params(Params)
+
+
+def _raw_params(run: RunData) -> dict[str, Any]:
+    """The first condition's resolved parameters as the run wrote them (a registration 1 run has no stop_on)."""
     resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
     return dict(resolved[0])
 
@@ -201,17 +209,20 @@ def trajectories(
     save_png(fig, out / name)
 
 
-def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[str, Any], out: Path) -> list[str]:
+def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: Params, out: Path) -> list[str]:
     """Median final q-table over robots per condition, for OA-FQL (27 rules) and TS-FQL (9 rules), with the greedy
-    conclusion of each rule marked."""
+    conclusion of each rule marked. Readable at print size: row labels 8 pt under an axis title naming the inputs,
+    one colour scale for all panels of a behaviour, symmetric about 0 at the largest |q| shown (so no cell
+    saturates), its limit stated on the colour bar."""
     names = []
     specs = [
-        ("avoid", oa_partitions(), [a["name"] for a in p.get("oa_actions", [])]),
-        ("search", ts_partitions(), [a["name"] for a in p.get("ts_actions", [])]),
+        ("avoid", oa_partitions(), [a.name for a in p.oa_actions]),
+        ("search", ts_partitions(), [a.name for a in p.ts_actions]),
     ]
     groups = (
         [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
     )
+    label_pt, row_in = 8.0, 0.2  # row label size, pt, and row pitch, inches (8 pt text is 0.11 in tall)
     for beh, parts, actions in specs:
         tables = []
         for lab, g in groups:
@@ -224,28 +235,41 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
                 tables.append((lab, np.median(np.stack(qs), axis=0), len(qs)))
         if not tables:
             continue
-        labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), 0.5, 0.5).rule_labels()
-        lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)
+        labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), FQLSettings(0.5, 0.5)).rule_labels()
+        lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)  # the largest |q|: nothing saturates
+        n_rows = len(labels)
         fig, axes = plt.subplots(
-            1, len(tables), figsize=(0.55 * len(actions) * len(tables) + 2.6, 0.22 * len(labels) + 1.6), squeeze=False
+            1,
+            len(tables),
+            figsize=(0.6 * len(actions) * len(tables) + 3.6, row_in * n_rows + 2.4),
+            squeeze=False,
+            layout="constrained",
         )
-        for ax, (lab, q, n) in zip(axes[0], tables, strict=True):
+        im = None
+        for k, (ax, (lab, q, n)) in enumerate(zip(axes[0], tables, strict=True)):
             im = ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
-            fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02, label="q")
             best = np.argmax(q, axis=1)
             for i, j in enumerate(best):
                 if np.ptp(q[i]) > 0.0:  # a rule whose q's never moved has no learned conclusion
-                    ax.text(j, i, "*", ha="center", va="center", fontsize=8)
-            ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=45, ha="right", fontsize=6)
-            ax.set_yticks(range(q.shape[0]), labels[: q.shape[0]], fontsize=5 if len(labels) > 12 else 7)
-            ax.set_title(f"{lab} (median of {n})", fontsize=8)
+                    ax.text(j, i, "*", ha="center", va="center", fontsize=label_pt)
+            ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=45, ha="right", fontsize=label_pt)
+            ax.set_xlabel("action", fontsize=label_pt + 1)
+            if k == 0:
+                ax.set_yticks(range(q.shape[0]), labels[: q.shape[0]], fontsize=label_pt)
+                ax.set_ylabel(f"rule: fuzzy set of {' / '.join(pt.name for pt in parts)}", fontsize=label_pt + 1)
+            else:  # the same rules on every panel: labelled once
+                ax.set_yticks(range(q.shape[0]), [""] * q.shape[0])
+            ax.set_title(f"{lab} (median of {n})", fontsize=label_pt + 1)
+        if im is not None:
+            bar = fig.colorbar(im, ax=list(axes[0]), shrink=0.8, pad=0.02)
+            bar.set_label(f"q (scale symmetric about 0 at the largest |q| = {lim:.3g})", fontsize=label_pt)
+            bar.ax.tick_params(labelsize=label_pt)
         fig.suptitle(
             f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table "
             "(q; * = greedy conclusion of a rule that learned)",
-            fontsize=9,
+            fontsize=label_pt + 2,
         )
         name = f"rules_{beh}.png"
-        fig.tight_layout()
         save_png(fig, out / name)
         names.append(name)
     return names
@@ -451,12 +475,16 @@ def _activation_assumption(p: dict[str, Any]) -> str:
     )
 
 
-def _assumptions(p: dict[str, Any], arena_desc: str, ladder: bool = False) -> list[str]:
-    def acts(key: str) -> str:
-        return ", ".join(f"{a['name']} ({a['forward']}, {a['lateral']}, {a['turn']})" for a in p.get(key, []))
+def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, ladder: bool = False) -> list[str]:
+    """The report's assumptions; `raw` the run's resolved parameters as written (a registration 1 run has no
+    stop_on), for the lines that differ between the two registrations."""
+    r = raw or {}
+
+    def acts(specs: tuple[ActionSpec, ...]) -> str:
+        return ", ".join(f"{a.name} ({a.forward}, {a.lateral}, {a.turn})" for a in specs)
 
     return [
-        f"Arena `{p.get('arena')}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
+        f"Arena `{p.arena}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
         "moving light follows a scripted path at a constant speed (the paper: \"displaced manually\"); the carried "
         "light collides with nothing.",
         "Light cells (the paper: two, \"on different sides of the robot\", 0..1024; issue 20): both at the front of "
@@ -468,8 +496,8 @@ def _assumptions(p: dict[str, Any], arena_desc: str, ladder: bool = False) -> li
         "when it is faced toward the light source\" requires. Before: cells at +-60 deg on the rim with axes splayed "
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
-        "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
-        *_stop_assumptions(p, ladder),
+        "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.home) + "`.",
+        *_stop_assumptions(r, ladder),
         "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
         "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
         "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
@@ -481,41 +509,41 @@ def _assumptions(p: dict[str, Any], arena_desc: str, ladder: bool = False) -> li
         "two arms different commands even at a_d = 1. Bounded, both send the same command whenever the dominant "
         "behaviour is fully active.",
         "OA-FQL actions (forward, lateral, turn) before bounding, fifth reconstructed as turn_left by mirror "
-        f"symmetry of the printed four: {acts('oa_actions')}.",
+        f"symmetry of the printed four: {acts(p.oa_actions)}.",
         "TS-FQL actions before bounding, ten reconstructed from the seven printed (the repeated little turn-right "
         "read as little turn-left; turn-left, move-forward and a second rotate direction added; forward/backward "
-        f"plus four mirrored pairs): {acts('ts_actions')}.",
+        f"plus four mirrored pairs): {acts(p.ts_actions)}.",
         "Fuzzy partitions (the paper gives none): three triangular sets per sensor, centred at the reward "
-        f"thresholds: IR 0 / {p.get('d_k')} / {p.get('d_collide')} (far / near / very near; 27 OA rules), light "
-        f"150 (the ambient) / {p.get('light_low')} / {p.get('light_high')} (dark / dim / bright; 9 TS rules); "
+        f"thresholds: IR 0 / {p.d_k} / {p.d_collide} (far / near / very near; 27 OA rules), light "
+        f"150 (the ambient) / {p.light_low} / {p.light_high} (dark / dim / bright; 9 TS rules); "
         "product t-norm.",
         f"Rewards as printed: eq. (8) with d_s = the largest IR reading over the iteration (the text's \"shortest "
-        f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.get('d_k')}, collision = a new contact with a "
-        f"wall or obstacle or a reading above {p.get('d_collide')}; eq. (9) with d_s = the largest light reading, "
-        f"thresholds {p.get('light_low')} and {p.get('light_high')}.",
-        _activation_assumption(p),
-        f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
-        f"sampled {p.get('samples_per_iteration')} times during it.",
-        f"Credit rule (ours, an ASSUMPTION; credit: {p.get('credit', 'share')}): with `share` a behaviour learns from "
+        f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.d_k}, collision = a new contact with a "
+        f"wall or obstacle or a reading above {p.d_collide}; eq. (9) with d_s = the largest light reading, "
+        f"thresholds {p.light_low} and {p.light_high}.",
+        _activation_assumption(r),
+        f"One FQL iteration = one coordinated command held for {p.iteration_s} s (one gait cycle), sensors "
+        f"sampled {p.samples_per_iteration} times during it.",
+        f"Credit rule (ours, an ASSUMPTION; credit: {p.credit}): with `share` a behaviour learns from "
         "an iteration at alpha x c, c its coefficient in the executed command (competitive: 1 for the winner, 0 "
         "otherwise; hybrid: its node weight); with `full` at alpha whenever c > 0 (Jouffe's FQL step unchanged). "
         "Neither paper states a rule; experiments/seastar_learning_credit.yaml runs the comparison without it.",
-        f"FQL: alpha {p.get('alpha')}, gamma {p.get('gamma')}, per-rule epsilon-greedy {p.get('epsilon')}, q "
-        f"initialised to {p.get('q_init')}, eligibility traces lambda {p.get('trace_lambda')} (0 = off); the "
+        f"FQL: alpha {p.alpha}, gamma {p.gamma}, per-rule epsilon-greedy {p.epsilon}, q "
+        f"initialised to {p.q_init}, eligibility traces lambda {p.trace_lambda} (0 = off); the "
         "q-tables are kept across the episodes of a robot; reaching the target is terminal"
         + (
             ", its bootstrap the held stop's value (see stop above)."
-            if p.get("stop_value") == "held"
+            if r.get("stop_value") == "held"
             else " (V = 0 there)."
         ),
         f"Stall rule (ours; the paper does not say its robot gets stuck): when the body moved less than "
-        f"{p.get('stall_min_m')} m over {p.get('stall_iterations')} iterations while "
-        + ("an IR reading was above d_k" if p.get("stop_on") else "OA was active")
+        f"{p.stall_min_m} m over {p.stall_iterations} iterations while "
+        + ("an IR reading was above d_k" if r.get("stop_on") else "OA was active")
         + " or the robot "
-        f"touched a wall or obstacle, a scripted escape runs for {p.get('escape_iterations')} iterations (forward "
-        f"{p.get('escape_forward')}, turn {p.get('escape_turn')} away from the side whose IR reads more); no behaviour "
+        f"touched a wall or obstacle, a scripted escape runs for {p.escape_iterations} iterations (forward "
+        f"{p.escape_forward}, turn {p.escape_turn} away from the side whose IR reads more); no behaviour "
         "learns from an escape iteration (behavior `escape` in the steps table); episodes count escapes.",
-        f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.get('k')}; competitive: "
+        f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.k}; competitive: "
         "the highest-priority behaviour with activation above 0 drives alone.",
     ]
 
@@ -618,7 +646,7 @@ def _fig10_by_light(eps: pd.DataFrame) -> list[Finding]:
     return out
 
 
-def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
+def _fig9_finding(eps: pd.DataFrame, p: Params) -> Finding:
     """seastar_wander: OA-FQL learns to avoid obstacles while wandering: fewer collisions in the last episode than in
     the first (paired, one-sided Wilcoxon)."""
     n_ep = int(eps["episode"].max())
@@ -628,12 +656,8 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
     pre = decide(fwd, rev if n_ep > 1 else None)
     power = None
     if pre.label == "inconclusive":  # resample robots (pairs kept) at this n, against the observed effect
-        rng, hits = np.random.default_rng(20), 0
-        for _ in range(2000):
-            i = rng.integers(0, first.size, first.size)
-            q = paired_less(last[i], first[i]).p_value
-            hits += bool(np.isfinite(q) and q < 0.05)
-        power = hits / 2000
+        draw = resample_pairs(last, first)
+        power = simulated_power(paired_less, last, first, np.random.default_rng(20), n_sim=2000, alpha=0.05, draw=draw)
     v = decide(fwd, rev if n_ep > 1 else None, power=power, effect="the observed effect")
     cov = median_ci(eps["coverage"])
     return Finding(
@@ -642,7 +666,7 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
         v.label == "held",
         f"collisions in episode 1: mean {first.mean():.1f}, in episode {n_ep}: mean {last.mean():.1f} "
         f"({first.size} robots); {fwd.text()}, reverse p = {rev.p_value:.3f}; coverage "
-        f"{fmt_ci(*cov, digits=3)} of the arena's {p.get('coverage_cell_m')} m cells (the paper gives no number)",
+        f"{fmt_ci(*cov, digits=3)} of the arena's {p.coverage_cell_m} m cells (the paper gives no number)",
         verdict=v,
     )
 
@@ -675,18 +699,19 @@ def build(run: RunData, out: Path) -> Section:
     steps = run.table("steps") if run.has_table("steps") else pd.DataFrame()
     p = _params(run)
     arena = load_arena(str(eps["arena"].iloc[0]))
-    timeout = float(p.get("timeout_s", 120.0))
+    timeout = p.timeout_s
     grid = run.config.get("grid", {}) or {}
     group = (
         "coordinator" if len(grid.get("coordinator", [])) > 1 else ("light" if len(grid.get("light", [])) > 1 else None)
     )
     if group and not steps.empty and group not in steps.columns:  # the run writer adds grid knobs to every table
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
-    has_light = p.get("light") != "none" or group == "light"
-    radius = float(p.get("arrive_radius_m", 0.3))
-    everything, ladder = eps, group == "coordinator" and has_ladder(eps, p)
+    has_light = p.light != "none" or group == "light"
+    radius = p.arrive_radius_m
+    raw = _raw_params(run)
+    everything, ladder = eps, group == "coordinator" and has_ladder(eps, raw)
     if ladder:  # the tables and claims below are the learners'; the ladder has the floor and the ceiling
-        eps = eps[rungs(eps, p) == "learner"]
+        eps = eps[rungs(eps, raw) == "learner"]
         steps = steps[steps["unit_id"].isin(set(eps["unit_id"]))] if not steps.empty else steps
     md = [
         f"Reproduced from {run.provenance()}.{_wall_time(run)}{ASSEMBLED.get(run.run_id, '')}\n",
@@ -694,7 +719,7 @@ def build(run: RunData, out: Path) -> Section:
         _episode_table(eps, group, timeout, light=has_light),
     ]
     if has_light:
-        md.append(_arrival_table(eps, group, radius, str(p.get("stop_on", "floor"))))
+        md.append(_arrival_table(eps, group, radius, str(raw.get("stop_on", "floor"))))
     md += [_share_table(steps, group), _feet_table(steps, group)]
     findings: list[Finding] = []
     if not steps.empty:
@@ -716,15 +741,15 @@ def build(run: RunData, out: Path) -> Section:
             + f"[learning curves]({learning_curves(eps, group or 'light', timeout, out, light=has_light)})\n"
         )
     if group == "coordinator":
-        gates = learning_gates(everything, p) if ladder else []
+        gates = learning_gates(everything, raw) if ladder else []
         if ladder:
-            md.append(ladder_table(everything, p))
-            md.append(f"![arrivals per episode]({arrivals_figure(everything, p, COLOURS, out)})\n")
+            md.append(ladder_table(everything, raw))
+            md.append(f"![arrivals per episode]({arrivals_figure(everything, raw, COLOURS, out)})\n")
             md.append(gate_text(gates))
         f, table = _learning_findings(
             eps,
             confirmatory=run.experiment == "seastar_learning",
-            registration=2 if p.get("stop_on") == "light" else 1,
+            registration=2 if raw.get("stop_on") == "light" else 1,
             learned=gates_pass(gates),
         )
         findings += f
@@ -742,5 +767,8 @@ def build(run: RunData, out: Path) -> Section:
             + "\n"
         )
     return Section(
-        title=title, markdown="\n".join(md), assumptions=_assumptions(p, arena.description, ladder), findings=findings
+        title=title,
+        markdown="\n".join(md),
+        assumptions=_assumptions(p, arena.description, raw, ladder),
+        findings=findings,
     )

@@ -81,6 +81,7 @@ from legbots_cli.behaviors.seastar_stop import terminal_value
 from legbots_cli.behaviors.wander import WanderSettings, WanderState, wander_update
 from legbots_cli.config.arena import Arena, load_arena
 from legbots_cli.contracts import StepHook, Unit, UnitContext, UnitOutput, npy_blob
+from legbots_cli.learning.fuzzy_q import FQLSettings
 from legbots_cli.sim.arena import BuiltArena, build_arena
 from legbots_cli.sim.geometry import Pose2D
 from legbots_cli.sim.light_path import light_position, make_light_carried, place_light
@@ -93,6 +94,8 @@ if TYPE_CHECKING:
 
 MONOLITHIC: str = "fql"  # the monolithic learner's name (coordinator: monolithic)
 HAND: str = "hand"  # the ladder's ceiling (coordinator: hand): behaviors.seastar_hand drives, nothing learns
+SECONDS_PER_COST: float = 10.0  # s per unit of cost, an upper bound: execution/timeouts.py
+# measured: an episode: quick up to 6.8 s, paper up to 7.9 s on average
 
 
 def episodes(params: Params) -> int:
@@ -106,36 +109,13 @@ def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
     for the hand controller."""
     if p.coordinator == HAND:
         return {}
+    s = FQLSettings.of(p)  # alpha, gamma, epsilon, q_init, trace_lambda: one object, checked once
     if p.coordinator == "monolithic":
         acts = monolithic_actions([a.action() for a in p.oa_actions], [a.action() for a in p.ts_actions])
-        return {
-            MONOLITHIC: FQLBehavior.create(
-                MONOLITHIC, monolithic_partitions(), acts, p.alpha, p.gamma, p.epsilon, p.q_init, p.trace_lambda
-            )
-        }
-    out = {
-        "avoid": FQLBehavior.create(
-            "avoid",
-            oa_partitions(),
-            [a.action() for a in p.oa_actions],
-            p.alpha,
-            p.gamma,
-            p.epsilon,
-            p.q_init,
-            p.trace_lambda,
-        )
-    }
+        return {MONOLITHIC: FQLBehavior.create(MONOLITHIC, monolithic_partitions(), acts, s)}
+    out = {"avoid": FQLBehavior.create("avoid", oa_partitions(), [a.action() for a in p.oa_actions], s)}
     if p.light != "none":
-        out["search"] = FQLBehavior.create(
-            "search",
-            ts_partitions(),
-            [a.action() for a in p.ts_actions],
-            p.alpha,
-            p.gamma,
-            p.epsilon,
-            p.q_init,
-            p.trace_lambda,
-        )
+        out["search"] = FQLBehavior.create("search", ts_partitions(), [a.action() for a in p.ts_actions], s)
     return out
 
 
