@@ -1,6 +1,6 @@
 """Registration 2's sizing (issue 33): log-rank power of C1 / C2 from a pilot run, and the learning gate's power.
 
-    python experiments/preregistration/seastar_power_2.py <pilot run dir> [n ...]
+    python -m legbots_cli.report.seastar_power_2 <pilot run dir> [n ...]
 
 For each n robots per arm: (a) bootstrap the pilot's robots (their episodes to criterion), one-sided log-rank at the
 level the report uses for power, alpha / (2 m) with m = 3 claims (C1, C2, F10); (b) a stated minimal effect: each
