@@ -1,55 +1,67 @@
 name: seastar_learning
-title: "Does hybrid coordination speed up fuzzy Q-learning? OA-FQL and TS-FQL under HHCN vs competitive, and one monolithic FQL"
+title: "Does hybrid coordination speed up fuzzy Q-learning? OA-FQL and TS-FQL under HHCN vs competitive and one monolithic FQL, between an untrained floor and a hand-written ceiling"
 source: "000_c9ea17c6a866ab49.txt (Prihastono et al. 2012), Conclusion (the claim), Figs. 5-8 (the architecture)"
 description: >
-  The same two FQL behaviours (OA-FQL, TS-FQL) with the same stop and wander behaviours, learned from empty q-tables
-  under the hybrid coordination hierarchy (Carreras nodes, k = 1) or under competitive coordination (the
-  highest-priority active behaviour drives alone), and against one monolithic FQL over all five inputs (243 rules,
-  both action sets, reward (8) + (9)). One robot per replicate runs many episodes from the same home to the static
-  light, its q-tables kept. Criterion, test, alpha and n are pre-registered in
-  experiments/preregistration/seastar_learning.md (issue 20).
+  Registration 2 (issue 33; experiments/preregistration/seastar_learning_2.md). The same two FQL behaviours
+  (OA-FQL, TS-FQL) with the same stop and wander behaviours, learned from empty q-tables under the hybrid
+  coordination hierarchy (Carreras nodes, k = 1) or under competitive coordination (the highest-priority active
+  behaviour drives alone), and one monolithic FQL over all five inputs (243 rules, both action sets, reward (8) +
+  (9)). Stop fires on the light "very near" (eq. (9)'s +1 band) and a learner's last transition bootstraps on the
+  value of the held stop. The ladder in the same run, same arena, start, timeout and seeds: each arm untrained
+  (learn: false, q = 0: the floor) and the hand-written controller (coordinator: hand, behaviors/seastar_hand.py:
+  the ceiling; `learn` does nothing for it, its two cells are two samples of the same controller). One robot per
+  replicate runs many episodes from the same home to the static light, its q-tables kept.
 task: seastar_nav
-seed: 9020                  # the confirmatory run's root seed (issue 20); the pilot used 77001 (other unit seeds)
-replicates: 20              # robots per arm: pre-registered in experiments/preregistration/seastar_learning.md (the
-                            # largest n the 2-core budget allows; its power is stated there)
+seed: 9033                  # the confirmatory run's root seed (registration 2); the pilot used 77033
+replicates: 20              # robots per cell: registration 2 (sized from the pilot, see there)
 grid:
-  coordinator: [hybrid, competitive]   # Amendment 1 (pre-registration): the monolithic arm (the third arm, units 40-59 of the
-                            # 3-arm grid) dropped for compute; add `monolithic` back to run it
+  coordinator: [hybrid, competitive, monolithic, hand]
+  learn: [true, false]      # false: the ladder's floor (the same behaviours, q = 0, no update)
 params:
   arena: cluttered
-  home: home2               # 1.56 m from the light, in view past box_mid's top corner (from home3, box_mid hides the
-                            # light and stands 0.35 m ahead); the paper's Fig. 10 start is an image we do not have
+  home: home2               # 1.56 m from the light, in view past box_mid's top corner
   light: static
   k: 1
-  n_episodes: 5             # per robot (pre-registered; chosen from the pilot's cost, see the pre-registration)
-  timeout_s: 50             # the straight line home2 -> the 0.3 m arrival disc is 1.26 m, 20 s at the 0.064 m/s top
-                            # speed: 50 s leaves 2.5x that; the pilot's arrivals took 27-59 s (at 60 s)
+  n_episodes: 15            # per robot (registration 2, from the pilot)
+  timeout_s: 40             # registration 2: 2.2-3x the hand controller's 13-18 s, and below the untrained
+                            # robots' arrivals (21-58 s at 60 s in the probe), so the floor sits clearly below the ceiling
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
-  arrive_radius_m: 0.3      # stop: the body centre within this of the lamp (issue 20)
+  stop_on: light            # stop: the largest light reading at or above eq. (9)'s 800 (issue 33)
+  stop_value: held          # the learners' bootstrap at stop: the held stop's value under (8)-(9) (issue 33)
   credit: share             # ours (an assumption); experiments/seastar_learning_credit.yaml runs credit: full
 quick:
   replicates: 1
-  params: {n_episodes: 1, timeout_s: 40}   # timing and plumbing only: too short to reach the light
+  grid: {coordinator: [hybrid, hand], learn: [true]}
+  params: {n_episodes: 1, timeout_s: 20}   # timing and plumbing only
 
 assumptions:
-  - name: stop_radius
-    parameter: arrive_radius_m
-    chosen: 0.3
-    alternatives: [0.2, 0.45]
+  - name: stop_cue
+    parameter: stop_on
+    chosen: light
+    alternatives: [floor]
     why: >-
-      Stop has the highest priority but what fires it is not given. Ours: the body centre within 0.3 m of the lamp
-      (the feet, reaching ~0.17 m from the centre, then ~0.1 m from its 0.03 m base). At 0.2 m the feet touch the
-      base; 0.45 m stops two plate diameters out. The 0.6-0.8 m stop of an earlier version was judged not "reaching"
-      the light (issue 20).
-    source: "000 line 23 (stop has highest priority; no trigger)"
+      Stop has the highest priority but what fires it is not given. Ours (issue 33): the largest light reading at
+      eq. (9)'s upper threshold (800), the band where (9) pays +1 - the light "very near", as NXT paper 001's stop.
+      The alternative is registration 1's 0.3 m floor disc, which lay inside the +1 band (hovering paid more than
+      arriving).
+    source: "000 line 23 (stop has highest priority; no trigger); 001 (stop on the light 'very near')"
+  - name: stop_value
+    parameter: stop_value
+    chosen: held
+    alternatives: [zero]
+    why: >-
+      The episode ends at stop, but stop is a behaviour that holds the robot at the light: ours bootstraps a
+      learner's last transition on the held stop's value r_stop / (1 - gamma); zero is V = 0 (registration 1), under
+      which the monolithic learner ((8) + (9)) prefers wandering clear to arriving.
+    source: "000 line 23 (stop is a behaviour); eqs. (8)-(9)"
   - name: ts_activation
     parameter: [light_on, light_full]
-    chosen: [160.0, 200.0]
-    alternatives: [[155.0, 180.0], [160.0, 300.0]]
+    chosen: [160.0, 1024.0]
+    alternatives: [[160.0, 800.0], [160.0, 200.0]]
     why: >-
-      TS's activation shape is not given. Ours: 0 below the 150 ambient + 5 sd (160), full at ambient + 25 sd (200).
-      The alternatives saturate sooner (180) or only at eq. (9)'s lower threshold (300), below which eq. (9)
-      punishes.
+      TS's activation shape is not given. Ours (issue 33): graded like OA's, 0 until the lamp is seen (ambient 150 +
+      5 sd), linear in the reading to full scale. The alternatives: full at eq. (9)'s upper threshold (800, where stop
+      fires), or registration 1's step (full at 200, 1 whenever the lamp is in view).
     source: "000 line 118 and eq. (9) (light sensors 0-1024, thresholds; no activation shape)"
   - name: ts_action_set
     parameter: ts_actions
@@ -79,14 +91,22 @@ assumptions:
     source: "000 line 118 (ten actions, seven printed)"
   - name: oa_activation
     parameter: [ir_on, ir_full]
-    chosen: [300.0, 600.0]
-    alternatives: [[200.0, 600.0], [300.0, 900.0]]
+    chosen: [24.0, 1024.0]
+    alternatives: [[300.0, 1024.0], [300.0, 600.0]]
     why: >-
-      OA's activation "is proportional to the distance": a ramp, its ends not given. Ours starts at eq. (8)'s d_k
-      (300 counts, ~0.17 m) and is full at 600 (~0.06 m, the feet touch); the alternatives start earlier (200) or
-      saturate only near a collision (900; eq. (8) counts a collision above 1000). A ramp starting beyond d_k was not
-      offered: eq. (8) withholds its reward there already (0 above d_k), so OA would act only after its reward fell.
+      OA's activation "is proportional to the distance". Ours (issue 33): 0 up to the IR noise floor (3 sd, 24
+      counts), then linear in the nearness reading to the "collided" full scale. The alternatives start at eq. (8)'s
+      d_k (300: OA silent where (8) pays +1), full at 1024 or at 600 (registration 1: the feet touch).
     source: "000 line 116 (activation proportional to the distance); eq. (8) (d_k, collision at 1024)"
+  - name: wander_activation
+    parameter: wander_when
+    chosen: idle
+    alternatives: [always]
+    why: >-
+      Wander has the lowest priority; its activation is not given. Ours: fully active only where no other behaviour
+      responds (it fills in). Always fully active (registration 1), it takes (1 - a_TS) of every hybrid command and
+      dilutes a partly active TS (pilot 77033: ~80 % wander far from the lamp).
+    source: "000 line 23 (wandering has the lowest priority); Fig. 8 (OA-FQL and TS-FQL in one node)"
   - name: node_exponent
     parameter: k
     chosen: 1
@@ -135,4 +155,5 @@ assumptions:
   # - the light cells' gain exponent (cos^4) and placement (both at the front, on the fore-aft axis): they are
   #   robots/seastar/geometry.yaml values (sensors.light_cos_power, light_angles_deg, light_axes_deg), not task
   #   parameters; varying them needs SeastarNavParams fields read by the robot's sensor set-up.
-  # multiverse (issue 34, its own command, not in reproduce): legbots multiverse seastar_learning --replicates 3: 12 universes x 6 units, ~1150 unit-s at the bench's 16 unit-s per unit.
+  # multiverse (issue 34, its own command, not in reproduce): legbots multiverse seastar_learning --replicates 3 (issue 33's
+  # design: 8 cells per universe; its cost is not measured).

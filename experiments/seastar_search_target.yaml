@@ -5,7 +5,8 @@ description: >
   The full hierarchy stop > OA-FQL > TS-FQL > wander of hybrid coordination nodes, both FQL behaviours learning
   online and keeping their q-tables across a robot's episodes. The light is static (the candle of the arena) or
   moving along the arena's scripted light_path ("a moving light source, displaced manually"). Success = the stop
-  behaviour fires: the body centre within 0.3 m of the lamp (issue 20; a floor cue, see behaviors.seastar.stop).
+  behaviour fires: the light very near, the largest light reading at or above eq. (9)'s 800 (issue 33; see
+  behaviors.seastar.light_very_near), the learners bootstrapping on the held stop's value.
 task: seastar_nav
 seed: 9002
 replicates: 5
@@ -19,33 +20,44 @@ params:
   coordinator: hybrid
   k: 1
   n_episodes: 5
-  timeout_s: 90             # issue 20: with the 0.3 m arrival the learning pilot's arrivals took 27-59 s (was 150 s
-                            # when stop fired 0.6-0.8 m out); 90 s keeps the run inside the shared 2-core budget
-  arrive_radius_m: 0.3      # stop: the body centre within this of the lamp (issue 20)
+  timeout_s: 90             # issue 20 (90 s inside the shared 2-core budget); the moving light leaves slower
+                            # arrivals than seastar_learning's static-light 40 s (issue 33)
+  stop_on: light            # stop: the light very near, eq. (9)'s +1 band (issue 33; was a 0.3 m floor disc)
+  stop_value: held          # the learners' bootstrap at stop: the held stop's value under (8)-(9) (issue 33)
+  wander_when: idle         # wander fills in only where neither FQL behaviour responds (issue 33)
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1
   params: {n_episodes: 1, timeout_s: 30}
 
 assumptions:
-  - name: stop_radius
-    parameter: arrive_radius_m
-    chosen: 0.3
-    alternatives: [0.2, 0.45]
+  - name: stop_cue
+    parameter: stop_on
+    chosen: light
+    alternatives: [floor]
     why: >-
-      Stop has the highest priority but what fires it is not given. Ours: the body centre within 0.3 m of the lamp
-      (the feet, reaching ~0.17 m from the centre, then ~0.1 m from its 0.03 m base). At 0.2 m the feet touch the
-      base; 0.45 m stops two plate diameters out. The 0.6-0.8 m stop of an earlier version was judged not "reaching"
-      the light (issue 20).
-    source: "000 line 23 (stop has highest priority; no trigger)"
+      Stop has the highest priority but what fires it is not given. Ours (issue 33): the largest light reading at
+      eq. (9)'s upper threshold (800), the band where (9) pays +1 - the light "very near", as NXT paper 001's stop.
+      The alternative is registration 1's 0.3 m floor disc, which lay inside the +1 band (hovering paid more than
+      arriving).
+    source: "000 line 23 (stop has highest priority; no trigger); 001 (stop on the light 'very near')"
+  - name: stop_value
+    parameter: stop_value
+    chosen: held
+    alternatives: [zero]
+    why: >-
+      The episode ends at stop, but stop is a behaviour that holds the robot at the light: ours bootstraps a
+      learner's last transition on the held stop's value r_stop / (1 - gamma); zero is V = 0 (registration 1), under
+      which the monolithic learner ((8) + (9)) prefers wandering clear to arriving.
+    source: "000 line 23 (stop is a behaviour); eqs. (8)-(9)"
   - name: ts_activation
     parameter: [light_on, light_full]
-    chosen: [160.0, 200.0]
-    alternatives: [[155.0, 180.0], [160.0, 300.0]]
+    chosen: [160.0, 1024.0]
+    alternatives: [[160.0, 800.0], [160.0, 200.0]]
     why: >-
-      TS's activation shape is not given. Ours: 0 below the 150 ambient + 5 sd (160), full at ambient + 25 sd (200).
-      The alternatives saturate sooner (180) or only at eq. (9)'s lower threshold (300), below which eq. (9)
-      punishes.
+      TS's activation shape is not given. Ours (issue 33): graded like OA's, 0 until the lamp is seen (ambient 150 +
+      5 sd), linear in the reading to full scale. The alternatives: full at eq. (9)'s upper threshold (800, where stop
+      fires), or registration 1's step (full at 200, 1 whenever the lamp is in view).
     source: "000 line 118 and eq. (9) (light sensors 0-1024, thresholds; no activation shape)"
   - name: ts_action_set
     parameter: ts_actions
@@ -75,14 +87,22 @@ assumptions:
     source: "000 line 118 (ten actions, seven printed)"
   - name: oa_activation
     parameter: [ir_on, ir_full]
-    chosen: [300.0, 600.0]
-    alternatives: [[200.0, 600.0], [300.0, 900.0]]
+    chosen: [24.0, 1024.0]
+    alternatives: [[300.0, 1024.0], [300.0, 600.0]]
     why: >-
-      OA's activation "is proportional to the distance": a ramp, its ends not given. Ours starts at eq. (8)'s d_k
-      (300 counts, ~0.17 m) and is full at 600 (~0.06 m, the feet touch); the alternatives start earlier (200) or
-      saturate only near a collision (900; eq. (8) counts a collision above 1000). A ramp starting beyond d_k was not
-      offered: eq. (8) withholds its reward there already (0 above d_k), so OA would act only after its reward fell.
+      OA's activation "is proportional to the distance". Ours (issue 33): 0 up to the IR noise floor (3 sd, 24
+      counts), then linear in the nearness reading to the "collided" full scale. The alternatives start at eq. (8)'s
+      d_k (300: OA silent where (8) pays +1), full at 1024 or at 600 (registration 1: the feet touch).
     source: "000 line 116 (activation proportional to the distance); eq. (8) (d_k, collision at 1024)"
+  - name: wander_activation
+    parameter: wander_when
+    chosen: idle
+    alternatives: [always]
+    why: >-
+      Wander has the lowest priority; its activation is not given. Ours: fully active only where no other behaviour
+      responds (it fills in). Always fully active (registration 1), it takes (1 - a_TS) of every hybrid command and
+      dilutes a partly active TS (pilot 77033: ~80 % wander far from the lamp).
+    source: "000 line 23 (wandering has the lowest priority); Fig. 8 (OA-FQL and TS-FQL in one node)"
   - name: node_exponent
     parameter: k
     chosen: 1

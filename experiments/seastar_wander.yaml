@@ -17,6 +17,8 @@ params:
   k: 1
   n_episodes: 3
   timeout_s: 120            # each episode walks this long, s
+  wander_when: idle         # issue 33: wander drives where OA does not respond; OA's activation is graded with the
+                            # IR reading from its noise floor (the sea-star task's defaults)
   iteration_s: 1.2          # one FQL iteration = one gait cycle (robots/seastar/geometry.yaml gait.period_s), s
 quick:
   replicates: 1
@@ -25,14 +27,22 @@ quick:
 assumptions:
   - name: oa_activation
     parameter: [ir_on, ir_full]
-    chosen: [300.0, 600.0]
-    alternatives: [[200.0, 600.0], [300.0, 900.0]]
+    chosen: [24.0, 1024.0]
+    alternatives: [[300.0, 1024.0], [300.0, 600.0]]
     why: >-
-      OA's activation "is proportional to the distance": a ramp, its ends not given. Ours starts at eq. (8)'s d_k
-      (300 counts, ~0.17 m) and is full at 600 (~0.06 m, the feet touch); the alternatives start earlier (200) or
-      saturate only near a collision (900; eq. (8) counts a collision above 1000). A ramp starting beyond d_k was not
-      offered: eq. (8) withholds its reward there already (0 above d_k), so OA would act only after its reward fell.
+      OA's activation "is proportional to the distance". Ours (issue 33): 0 up to the IR noise floor (3 sd, 24
+      counts), then linear in the nearness reading to the "collided" full scale. The alternatives start at eq. (8)'s
+      d_k (300: OA silent where (8) pays +1), full at 1024 or at 600 (registration 1: the feet touch).
     source: "000 line 116 (activation proportional to the distance); eq. (8) (d_k, collision at 1024)"
+  - name: wander_activation
+    parameter: wander_when
+    chosen: idle
+    alternatives: [always]
+    why: >-
+      Wander has the lowest priority; its activation is not given. Ours: fully active only where no other behaviour
+      responds (it fills in). Always fully active (registration 1), it takes (1 - a_TS) of every hybrid command and
+      dilutes a partly active TS (pilot 77033: ~80 % wander far from the lamp).
+    source: "000 line 23 (wandering has the lowest priority); Fig. 8 (OA-FQL and TS-FQL in one node)"
   - name: node_exponent
     parameter: k
     chosen: 1
