@@ -23,7 +23,7 @@ import pandas as pd
 
 from legbots_cli.report.rank_tests import TestResult, paired_less
 from legbots_cli.report.survival import logrank_sooner
-from legbots_cli.report.verdicts import ALPHA, Verdict, decide, simulated_power
+from legbots_cli.report.verdicts import ALPHA, Verdict, decide, resample_pairs, simulated_power
 from legbots_cli.results.multiplicity import holm
 
 WINDOW: int = 2  # criterion: this many consecutive episodes that reach the light (pre-registered)
@@ -109,12 +109,8 @@ def learning_claim(key: str, eps: pd.DataFrame) -> Claim:
 
     def power(level: float) -> float:  # resample robots (pairs kept), at this n
         rng = np.random.default_rng(POWER_SEED)
-        hits = 0
-        for _ in range(N_SIM):
-            i = rng.integers(0, first.size, first.size)
-            p = paired_less(first[i], last[i]).p_value
-            hits += bool(np.isfinite(p) and p < level)
-        return hits / N_SIM
+        draw = resample_pairs(first, last)
+        return simulated_power(paired_less, first, last, rng, n_sim=N_SIM, alpha=level, draw=draw)
 
     k = max(1, int(eps["episode"].max()) // 3)
     ev = (

@@ -53,13 +53,14 @@ def hazard(etc: np.ndarray, n_ep: int) -> float:
 def model_power(h_b: float, hr: float, n: int, n_ep: int, rng: np.random.Generator) -> float:
     """Power of the one-sided log-rank at LEVEL with n robots per arm under the geometric model."""
     h_a = 1.0 - (1.0 - h_b) ** hr
-    test, hits = sooner(n_ep), 0
-    for _ in range(N_SIM):
+
+    def draw(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:  # one study: n robots per arm, censored
         a = rng.geometric(h_a, n) if h_a > 0 else np.full(n, n_ep + 1)
         b = rng.geometric(h_b, n) if h_b > 0 else np.full(n, n_ep + 1)
-        p = test(np.minimum(a, n_ep + 1), np.minimum(b, n_ep + 1)).p_value
-        hits += bool(np.isfinite(p) and p < LEVEL)
-    return hits / N_SIM
+        return np.minimum(a, n_ep + 1), np.minimum(b, n_ep + 1)
+
+    none = np.empty(0)
+    return simulated_power(sooner(n_ep), none, none, rng, n_sim=N_SIM, alpha=LEVEL, draw=draw)
 
 
 def main(run_dir: str, ns: list[int]) -> None:
