@@ -17,6 +17,8 @@ params:
   alpha: 0.7                # the section 4.4 learner
   gamma: 0.7
   policy: greedy
+  tie_break: first          # greedy ties to the first action in the list's order: the paper's NXC program implies
+                            # it (an argmax loop with a strict `>` keeps the first maximum; see qlearning_fixed_alpha)
   q_init: 0.0
   n_trials: 5               # paper silent: "after some learning time"
   goal: candle
@@ -34,3 +36,70 @@ quick:
   replicates: 1
   grid: {home: [home1]}
   params: {n_trials: 3, timeout_s: 90}
+
+assumptions:
+  - name: us_thresholds
+    parameter: [us_near_cm, us_very_near_cm]
+    chosen: [25.0, 10.0]
+    alternatives: [[20.0, 8.0], [30.0, 15.0]]
+    why: >-
+      Avoid is released when an obstacle is "near" and reverses when "very near"; the paper gives no distances.
+      25 / 10 cm is ours; 30 / 15 cm is what the obstacle-learning experiments use (a reader would ask why the robots
+      differ); 20 / 8 cm is a shorter warning with very near kept above the sensor's 6 cm dead zone. Farther was not
+      offered: from about 30 cm the candle itself (an ultrasonic target) releases avoid before stop fires
+      (qlearning_navigation's note).
+    source: "001 lines 104-110 (near / very near, no numbers)"
+  - name: wander_turn
+    parameter: wander_turn_max
+    chosen: 0.2
+    alternatives: [0.1, 0.4]
+    why: >-
+      Wander has no numbers in the paper ("Robot is wandering everywhere"). 0.2 of full turn is ours; half and double
+      bracket a near-straight drift and a meander; above 0.4 wander would turn as hard as avoid (avoid_turn 0.4) and
+      no longer be the weakest behaviour.
+    source: "001 lines 113, 160 (wandering, no turn range)"
+  - name: wander_period
+    parameter: wander_period_s
+    chosen: 1.0
+    alternatives: [0.5, 2.0]
+    why: >-
+      How often wander draws a new turn is not given. 1 s is ours; half and double of it. Much shorter is sensor-rate
+      jitter (the control period is 0.05-0.1 s), much longer crosses the arena on one draw.
+    source: "001 lines 113, 160 (wandering, no period)"
+  - name: start_pose
+    parameter: [pose_jitter_xy_m, pose_jitter_yaw_rad]
+    chosen: [0.01, 0.035]
+    alternatives: [[0.03, 0.1]]
+    why: >-
+      The robot is put at a home by hand; the paper gives no placement error. 1 cm / 2 deg is careful placement,
+      3 cm / 6 deg a casual one. No jitter at all is not offered: replicates would then differ by sensor noise alone.
+    source: "001 lines 202-204 (three home positions, no poses)"
+  - name: q_init
+    parameter: q_init
+    chosen: 0.0
+    alternatives: [-2.0, 2.0]
+    why: >-
+      "Initialize Q(s, a) arbitrarily". Zeros are the NXC array default (ours); -2 and +2 are pessimistic and
+      optimistic starts of the size of the section 3.1 rewards (+-2 for obstacle avoidance; search target pays up to
+      +4). Larger magnitudes take the robot many trials just to unlearn, which no figure shows.
+    source: "001 line 60 (Initialize Q arbitrarily); rewards 001 lines 173-177 and 188-192, signs 002 section 3.1"
+  - name: tie_break
+    parameter: tie_break
+    chosen: first
+    alternatives: [random]
+    why: >-
+      Greedy selection's ties (every first visit of a state, Q all zero) are not discussed. First, the list's first
+      action (forward), is what an NXC argmax loop with a strict > does (issue 30's choice); random is the textbook
+      tie-break, which the program would need extra code for. Nothing else is a tie-break a reader would propose.
+    source: "001 line 257 (greedy method), sec. 3.2 (NXC program, not shown)"
+  - name: arena
+    parameter: arena
+    chosen: complete
+    alternatives: [complete_family_1, complete_family_2, complete_family_3, complete_family_4, complete_family_5]
+    why: >-
+      Fig. 9, the complete arena, is an image missing from the text. Ours is layout 0 of a seeded family drawn from
+      the text's constraints alone (walls, some obstacles, one candle, three homes, passages the robot can pass:
+      tasks/nxt_arena_family.py, issue 30); the alternatives are layouts 1-5 of the same generator, none fitted to
+      Table 1. The simple arena (the "see Figure 10" reading) has other homes, so it is its own experiment
+      (table1_coordination_simple), not a universe here.
+    source: "001 lines 202-204 (some obstacles, one candle, three homes; Fig. 9 not in the text), line 224"

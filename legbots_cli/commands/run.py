@@ -13,6 +13,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.commands.tables import Col, fitted, left_out_line
+from legbots_cli.config.choices import ExecutorChoice, ProfileChoice
 from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import runner
 from legbots_cli.execution.memory import ENV_CAP
@@ -87,45 +89,28 @@ MAX_MEMORY = typer.Option(
 )
 
 
+UNIT_TIMEOUT = typer.Option(
+    None,
+    "--unit-timeout",
+    metavar="S",
+    help="Seconds a unit in a worker process may run before its worker is killed and the unit retried once "
+    "(default: from each task's cost estimate, see `legbots describe`; 0: no limit).",
+)
+
+
 def terminate_as_interrupt(signum: int, frame: object) -> None:
     """SIGTERM (a scheduler or `kill`) ends a run like Ctrl-C: finished units are kept, the run is resumable."""
     raise KeyboardInterrupt
 
 
-def do_run(
-    experiment: str,
-    out: Path,
-    profile: str,
-    seed: int | None,
-    replicates: int | None,
-    sets: list[str],
-    workers: int,
-    executor: str,
-    ray_address: str | None,
-    resume: Path | None,
-    quiet: bool,
-    pool: runner.WorkerPool | None = None,
-    max_memory: float | None = None,
-) -> Path:
-    """Run one experiment (on `pool` if given) and print its run directory; exit 3 if a unit failed."""
-    label = Path(experiment).stem if experiment else (resume.parent.name if resume else "run")
+def do_run(inv: runner.Invocation, exe: runner.Execution, out: Path, resume: Path | None, quiet: bool) -> Path:
+    """Run one experiment (`inv`: what, `exe`: how, on `exe.pool` if given) and print its run directory; exit 3 if
+    a unit failed."""
+    label = Path(inv.path).stem if inv.path else (resume.parent.name if resume else "run")
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, terminate_as_interrupt)
-    outcome = runner.run_experiment(
-        experiment,
-        out,
-        profile=profile,  # type: ignore[arg-type]
-        overrides=sets,
-        seed=seed,
-        replicates=replicates,
-        workers=workers,
-        executor=executor,  # type: ignore[arg-type]
-        ray_address=ray_address,
-        resume=resume,
-        progress=RichProgress(label, enabled=not quiet),
-        pool=pool,
-        max_memory_mb=max_memory,
-    )
+    progress = RichProgress(label, enabled=not quiet)
+    outcome = runner.execute(inv, exe, out, resume=resume, progress=progress)
     if outcome.status != "complete":
         console.error(failed_line(outcome))
         console.out.print(str(outcome.path))
@@ -149,14 +134,20 @@ def run(
         show_default="one per core",
         help="Worker processes (1 runs in-process).",
     ),
-    profile: str = typer.Option("paper", "--profile", help="paper or quick."),
-    executor: str = typer.Option("auto", "--executor", help="auto, process (in-process), pool or ray."),
+    profile: ProfileChoice = typer.Option(ProfileChoice.paper, "--profile", help="paper or quick."),
+    executor: ExecutorChoice = typer.Option(
+        ExecutorChoice.auto,
+        "--executor",
+        metavar="auto|process|pool|ray",
+        help="auto, process (in-process), pool or ray.",
+    ),
     ray_address: str | None = typer.Option(None, "--ray-address", help="Ray cluster address for --executor ray."),
     resume: Path | None = typer.Option(
         None, "--resume", help="Run only the missing units of this run directory (or run id)."
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
     max_memory: float | None = MAX_MEMORY,
+    unit_timeout: float | None = UNIT_TIMEOUT,
     dry_run: bool = typer.Option(False, "--dry-run", help="Print the units it would run and exit; write nothing."),
     gui: bool = typer.Option(
         False, "--gui", help="Watch the first unit in PyBullet's window (needs a display); writes nothing."
@@ -165,10 +156,6 @@ def run(
     """Simulate an experiment; write Parquet results under runs/<experiment>/<run-id>/."""
     from legbots_cli.config.errors import ConfigError
 
-    if profile not in ("paper", "quick"):
-        raise ConfigError(f"unknown profile {profile!r}; use paper or quick", field="--profile")
-    if executor not in ("auto", "process", "pool", "ray"):
-        raise ConfigError(f"unknown executor {executor!r}; use auto, process, pool or ray", field="--executor")
     if not experiment and resume is None:
         raise ConfigError("give an experiment file or --resume RUN_DIR", field="EXPERIMENT")
     if resume is not None and (experiment or sets or seed is not None or replicates is not None):
@@ -179,40 +166,32 @@ def run(
     if resume is None:  # what the profile changes in the file, one line each (issue 29)
         from legbots_cli.config.experiment import profile_changes
 
-        for line in profile_changes(experiment, profile):
+        for line in profile_changes(experiment, profile.literal()):
             console.note(line)
+    inv = runner.Invocation(experiment, profile.literal(), tuple(sets), seed, replicates)
     if dry_run:
-        dry_run_units(experiment, profile, seed, replicates, sets, resume)
+        dry_run_units(inv, resume)
         return
     if gui:
         from legbots_cli.render.gui import watch
 
-        watch(experiment, profile, seed, replicates, sets)
+        watch(inv)
         return
-    do_run(
-        experiment,
-        out,
-        profile,
-        seed,
-        replicates,
-        sets,
-        workers,
-        executor,
-        ray_address,
-        resume,
-        quiet,
-        None,
-        max_memory,
-    )
+    exe = runner.Execution(workers, executor.literal(), ray_address, None, max_memory, unit_timeout)
+    do_run(inv, exe, out, resume, quiet)
 
 
-def dry_run_units(
-    experiment: str, profile: str, seed: int | None, replicates: int | None, sets: list[str], resume: Path | None
-) -> None:
+DRY_RUN_COLUMNS: tuple[Col, ...] = (
+    Col("index", justify="right", wrap=False, short="#"),
+    Col("unit_id", wrap=False),
+    Col("replicate", justify="right", wrap=False, short="rep"),
+    Col("seed", justify="right", wrap=False, drop=1),  # the unit's seed; at a narrow terminal left out
+    Col("condition", breaks="="),  # "k=v, k=v": wraps between entries, at a pinch after an "="
+)
+
+
+def dry_run_units(inv: runner.Invocation, resume: Path | None) -> None:
     """Print the units a run would execute (with --resume: the ones not yet complete); writes nothing."""
-    from rich.table import Table
-
-    from legbots_cli.config.experiment import load_experiment
     from legbots_cli.execution.units import expand_units
 
     if resume is not None:
@@ -222,21 +201,16 @@ def dry_run_units(
         exp, rd = stored_experiment(resume), RunDir(resume)  # read only: a dry run takes no lock
         units = [u for u in expand_units(exp) if not rd.is_done(u.unit_id)]
     else:
-        exp = load_experiment(
-            experiment,
-            profile=profile,  # type: ignore[arg-type]
-            overrides=sets,
-            seed=seed,
-            replicates=replicates,
-        )
+        exp = inv.experiment()
         units = expand_units(exp)
-    table = Table(show_header=True, box=None)
-    for col in ("index", "unit_id", "replicate", "seed", "condition"):
-        table.add_column(col)
-    for u in units:
-        cond = ", ".join(f"{k}={v}" for k, v in u.condition.items())
-        table.add_row(str(u.index), u.unit_id, str(u.replicate), str(u.seed), cond)
+    rows = [
+        [str(u.index), u.unit_id, str(u.replicate), str(u.seed), ", ".join(f"{k}={v}" for k, v in u.condition.items())]
+        for u in units
+    ]
+    table, left_out = fitted(DRY_RUN_COLUMNS, rows, console.out.width)
     console.out.print(table)
+    if left_out:
+        console.out.print(left_out_line(left_out, console.out.width))
     console.note(
         f"{exp.name}: {len(units)} units would run (profile {exp.profile}, root seed {exp.seed}); "
         "dry run, nothing written"

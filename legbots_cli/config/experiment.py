@@ -7,20 +7,20 @@ import difflib
 import itertools
 import types
 from pathlib import Path
-from typing import Any, Literal, Union, get_args, get_origin
+from typing import Any, Union, get_args, get_origin
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from legbots_cli import console
 from legbots_cli.config import strict_yaml
+from legbots_cli.config.assumptions import Assumption, check_assumptions
+from legbots_cli.config.choices import Profile
 from legbots_cli.config.confine import confined
 from legbots_cli.config.errors import ConfigError, raise_all
 from legbots_cli.config.paths import data_dir
 from legbots_cli.config.yamlio import Located, load_yaml, validation_errors
 from legbots_cli.contracts import TaskParams
 from legbots_cli.registry import load_params, tasks
-
-Profile = Literal["paper", "quick"]
 
 
 class QuickProfile(BaseModel):
@@ -48,6 +48,7 @@ class ExperimentFile(BaseModel):
     quick: QuickProfile = Field(default_factory=QuickProfile)
     pin: list[str] = Field(default_factory=list)  # values no profile may change: `replicates`, a param or grid knob
     paper: dict[str, Any] = Field(default_factory=dict)  # free-form paper values with provenance
+    assumptions: list[Assumption] = Field(default_factory=list)  # choices the paper leaves open (config/assumptions)
 
     @field_validator("task")
     @classmethod
@@ -83,6 +84,7 @@ class Experiment(BaseModel):
     conditions: list[dict[str, Any]]  # one dict of grid values per condition, grid order
     condition_params: list[TaskParams]  # validated task parameters per condition
     seed_keys: tuple[str, ...] = ()  # the parameters that name a cell: the file's grid knobs and any added, sorted
+    assumptions: tuple[Assumption, ...] = ()  # the file's `assumptions:` block (the multiverse's axes)
     profile_changes: tuple[str, ...] = ()  # one line per value of the file the profile changes or is pinned from
 
     def resolved_dict(self) -> dict[str, Any]:
@@ -246,6 +248,8 @@ def load_experiment(
             for err in _param_errors(e, doc, path, cond, set_keys, profile, valid_keys(params_model)):
                 problems.setdefault(str(err), err)
     raise_all(list(problems.values()))
+    shortened = set(ef.quick.params) - set(ef.pin) if profile == "quick" else set()  # the quick profile's values
+    raise_all(check_assumptions(ef.assumptions, doc, path, params_model, ef2.params, ef2.grid, set_keys, shortened))
     return Experiment(
         name=ef2.name or path.stem,
         title=ef2.title,
@@ -260,6 +264,7 @@ def load_experiment(
         conditions=conditions,
         condition_params=condition_params,
         seed_keys=tuple(sorted(set(ef.grid) | set(ef.quick.grid) | set(ef2.grid))),
+        assumptions=tuple(ef.assumptions),
         profile_changes=tuple(profile_lines(ef, doc, path, profile)),
     )
 
@@ -322,7 +327,7 @@ def profile_lines(ef: ExperimentFile, doc: Located, path: Path, profile: Profile
     return out
 
 
-def profile_changes(path: str | Path, profile: str) -> list[str]:
+def profile_changes(path: str | Path, profile: Profile) -> list[str]:
     """`profile_lines` of an experiment file read as is (no validation; [] if it does not read: the run's own
     load then reports the problem)."""
     try:
@@ -331,7 +336,7 @@ def profile_changes(path: str | Path, profile: str) -> list[str]:
         ef = ExperimentFile.model_validate(doc.data)
     except (ConfigError, ValidationError, OSError):
         return []
-    return profile_lines(ef, doc, p, profile)  # type: ignore[arg-type]
+    return profile_lines(ef, doc, p, profile)
 
 
 _WARNED: set[str] = set()  # warnings already printed by this process (validate loads a file once per profile)

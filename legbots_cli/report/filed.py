@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 from typing import Any
 
+from legbots_cli.config.choices import ProfileChoice
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.experiment import load_experiment
 from legbots_cli.config.paths import data_dir
@@ -33,7 +34,7 @@ def departures(run: RunData, require_project: bool = False) -> list[str]:
     `require_project`: a run of no project experiment departs (its report does not belong in the project's
     reports/)."""
     m = run.manifest
-    profile = str(m.get("profile") or "paper")
+    profile = ProfileChoice(str(m.get("profile") or "paper")).literal()  # the manifest checked it (paper/quick)
     inv = m.get("invocation") or {}
     out: list[str] = []
     if inv.get("overrides"):
@@ -47,7 +48,7 @@ def departures(run: RunData, require_project: bool = False) -> list[str]:
         if not ref.is_file():
             return [*out, "the run has no saved experiment.yaml", *tail]
     try:
-        filed = load_experiment(ref, profile=profile, check_name=False)  # type: ignore[arg-type]
+        filed = load_experiment(ref, profile=profile, check_name=False)
     except ConfigError as e:
         return [*out, f"{ref} no longer loads ({e})", *tail]
     for flag in ("replicates", "seed"):

@@ -16,10 +16,20 @@ import pandas as pd
 
 from legbots_cli.behaviors.seastar import oa_partitions, ts_partitions
 from legbots_cli.config.arena import load_arena
-from legbots_cli.learning.fuzzy_q import FQLSystem
+from legbots_cli.learning.fuzzy_q import FQLSettings, FQLSystem
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.figures import draw_arena, save_png
 from legbots_cli.report.rank_tests import paired_less
+from legbots_cli.report.seastar_ladder import (
+    NO_LEARNING,
+    arrivals_figure,
+    gate_text,
+    gates_pass,
+    has_ladder,
+    ladder_table,
+    learning_gates,
+    rungs,
+)
 from legbots_cli.report.seastar_learning import (
     WINDOW,
     Claim,
@@ -29,7 +39,9 @@ from legbots_cli.report.seastar_learning import (
     learning_claim,
 )
 from legbots_cli.report.stats import fmt_ci, median_ci
-from legbots_cli.report.verdicts import decide
+from legbots_cli.report.verdicts import NOT_TESTABLE, Verdict, decide, resample_pairs, simulated_power
+from legbots_cli.tasks.params.seastar import ActionSpec
+from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
 CLAIM = "Hybrid coordination (HHCN) speeds up the learning of the fuzzy Q-learning behaviours"
 CLAIM_SOURCE = (
@@ -40,13 +52,20 @@ COLOURS = {
     "hybrid": "tab:blue",
     "competitive": "tab:orange",
     "monolithic": "tab:red",
+    "hand": "black",
     "static": "tab:green",
     "moving": "tab:purple",
     "none": "tab:gray",
 }
 
 
-def _params(run: RunData) -> dict[str, Any]:
+def _params(run: RunData) -> Params:
+    """The first condition's resolved parameters, typed (the task's Params: its values and defaults)."""
+    return run.params(Params)
+
+
+def _raw_params(run: RunData) -> dict[str, Any]:
+    """The first condition's resolved parameters as the run wrote them (a registration 1 run has no stop_on)."""
     resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
     return dict(resolved[0])
 
@@ -62,6 +81,8 @@ CLAIM_FIG10 = "Under hybrid coordination the robot learns to find the light whil
 CLAIM_FIG10_SOURCE = "seed 000, Results b (Fig. 10) and Conclusion (\"enables the robot to learn the right policy\")"
 PREREG = "experiments/preregistration/seastar_learning.md"
 PREREG_COMMIT = "bfc9116"  # the commit that added the pre-registration, before the confirmatory run started
+PREREG_2 = "experiments/preregistration/seastar_learning_2.md"  # registration 2 (issue 33): the ladder design
+PREREG_2_COMMIT = "f2f3470"  # the commit that adds registration 2, before any confirmatory run of it
 ASSEMBLED: dict[str, str] = {  # runs assembled from another run's units (pre-registration Amendment 1)
     "20261218-100045-54fde9": (
         " Confirmatory data (pre-registration Amendment 1): units 0-39 (hybrid, competitive) of run "
@@ -88,32 +109,49 @@ def _band(ax: plt.Axes, x: np.ndarray, per_unit: np.ndarray, colour: str, label:
     return bool(ok.any())
 
 
+def _share_band(ax: plt.Axes, g: pd.DataFrame, colour: str, label: str) -> None:
+    """Share of robots that arrive at each episode, with a 95 % Wilson band (issue 29 item 7: arrivals, not a
+    time that sits at the timeout)."""
+    by = g.groupby("episode")["success"].agg(["sum", "count"])
+    x, k, n = by.index.to_numpy(int), by["sum"].to_numpy(float), by["count"].to_numpy(float)
+    y = k / n
+    z = 1.96
+    c = (y + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * np.sqrt(y * (1 - y) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    ax.plot(x, y, color=colour, lw=1.8, label=f"{label} (share, n = {g['unit_id'].nunique()})")
+    ax.fill_between(x, c - h, c + h, color=colour, alpha=0.2, lw=0)
+
+
 def learning_curves(eps: pd.DataFrame, group: str, timeout: float, out: Path, light: bool = True) -> str:
-    """Collisions, time to target (timeout when not reached; only with a light) and reward per episode."""
+    """Collisions, arrivals (share of robots per episode; only with a light) and reward per episode."""
     cols = [("collisions", "collisions per episode")]
     if light:
         cols += [
-            ("time_plot", "time to target (s; timeout if not reached)"),
+            ("success", f"arrivals (share of robots; {timeout:g} s timeout)"),
             ("reward", "reward per episode, eqs. (8) + (9)"),
         ]
     else:
         cols += [("reward", "reward per episode, eq. (8)")]
-    e = eps.assign(time_plot=np.where(eps["success"].astype(bool), eps["time_s"], timeout))
     fig, axes = plt.subplots(1, len(cols), figsize=(4.5 * len(cols), 3.8), squeeze=False)
     banded = False
     n_ep = int(eps["episode"].max())
     for ax, (col, lab) in zip(axes[0], cols, strict=True):
-        for key, g in e.groupby(group, sort=True):
+        for key, g in eps.groupby(group, sort=True):
+            colour = COLOURS.get(str(key), "tab:red")
+            if col == "success":
+                _share_band(ax, g, colour, f"{group} = {key}")
+                ax.set_ylim(-0.02, 1.02)
+                continue
             mat = g.pivot_table(index="unit_id", columns="episode", values=col, aggfunc="first").to_numpy(float)
             x = np.arange(1, mat.shape[1] + 1)
-            banded = _band(ax, x, mat, COLOURS.get(str(key), "tab:red"), f"{group} = {key}") or banded
+            banded = _band(ax, x, mat, colour, f"{group} = {key}") or banded
         ax.set_xlabel("episode")
         ax.set_xticks(range(1, n_ep + 1, max(1, n_ep // 10)))
         ax.set_ylabel(lab)
         ax.legend(fontsize=7)
-    title = "Learning curves: median over robots"
+    title = "Learning curves: median over robots (arrivals: share of robots, 95 % Wilson band)"
     if banded:
-        title += " with 95 % distribution-free intervals of the median"
+        title += "; 95 % distribution-free intervals of the median"
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     save_png(fig, out / "learning_curves.png")
@@ -171,17 +209,20 @@ def trajectories(
     save_png(fig, out / name)
 
 
-def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[str, Any], out: Path) -> list[str]:
+def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: Params, out: Path) -> list[str]:
     """Median final q-table over robots per condition, for OA-FQL (27 rules) and TS-FQL (9 rules), with the greedy
-    conclusion of each rule marked."""
+    conclusion of each rule marked. Readable at print size: row labels 8 pt under an axis title naming the inputs,
+    one colour scale for all panels of a behaviour, symmetric about 0 at the largest |q| shown (so no cell
+    saturates), its limit stated on the colour bar."""
     names = []
     specs = [
-        ("avoid", oa_partitions(), [a["name"] for a in p.get("oa_actions", [])]),
-        ("search", ts_partitions(), [a["name"] for a in p.get("ts_actions", [])]),
+        ("avoid", oa_partitions(), [a.name for a in p.oa_actions]),
+        ("search", ts_partitions(), [a.name for a in p.ts_actions]),
     ]
     groups = (
         [("all robots", eps)] if group is None else [(f"{group} = {k}", g) for k, g in eps.groupby(group, sort=True)]
     )
+    label_pt, row_in = 8.0, 0.2  # row label size, pt, and row pitch, inches (8 pt text is 0.11 in tall)
     for beh, parts, actions in specs:
         tables = []
         for lab, g in groups:
@@ -194,28 +235,41 @@ def rule_heatmaps(run: RunData, eps: pd.DataFrame, group: str | None, p: dict[st
                 tables.append((lab, np.median(np.stack(qs), axis=0), len(qs)))
         if not tables:
             continue
-        labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), 0.5, 0.5).rule_labels()
-        lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)
+        labels = FQLSystem.create(parts, np.zeros((max(1, len(actions)), 3)), FQLSettings(0.5, 0.5)).rule_labels()
+        lim = max(float(max(np.abs(q).max() for _, q, _ in tables)), 1e-9)  # the largest |q|: nothing saturates
+        n_rows = len(labels)
         fig, axes = plt.subplots(
-            1, len(tables), figsize=(0.55 * len(actions) * len(tables) + 2.6, 0.22 * len(labels) + 1.6), squeeze=False
+            1,
+            len(tables),
+            figsize=(0.6 * len(actions) * len(tables) + 3.6, row_in * n_rows + 2.4),
+            squeeze=False,
+            layout="constrained",
         )
-        for ax, (lab, q, n) in zip(axes[0], tables, strict=True):
+        im = None
+        for k, (ax, (lab, q, n)) in enumerate(zip(axes[0], tables, strict=True)):
             im = ax.imshow(q, cmap="RdBu", vmin=-lim, vmax=lim, aspect="auto")
-            fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02, label="q")
             best = np.argmax(q, axis=1)
             for i, j in enumerate(best):
                 if np.ptp(q[i]) > 0.0:  # a rule whose q's never moved has no learned conclusion
-                    ax.text(j, i, "*", ha="center", va="center", fontsize=8)
-            ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=45, ha="right", fontsize=6)
-            ax.set_yticks(range(q.shape[0]), labels[: q.shape[0]], fontsize=5 if len(labels) > 12 else 7)
-            ax.set_title(f"{lab} (median of {n})", fontsize=8)
+                    ax.text(j, i, "*", ha="center", va="center", fontsize=label_pt)
+            ax.set_xticks(range(q.shape[1]), actions[: q.shape[1]], rotation=45, ha="right", fontsize=label_pt)
+            ax.set_xlabel("action", fontsize=label_pt + 1)
+            if k == 0:
+                ax.set_yticks(range(q.shape[0]), labels[: q.shape[0]], fontsize=label_pt)
+                ax.set_ylabel(f"rule: fuzzy set of {' / '.join(pt.name for pt in parts)}", fontsize=label_pt + 1)
+            else:  # the same rules on every panel: labelled once
+                ax.set_yticks(range(q.shape[0]), [""] * q.shape[0])
+            ax.set_title(f"{lab} (median of {n})", fontsize=label_pt + 1)
+        if im is not None:
+            bar = fig.colorbar(im, ax=list(axes[0]), shrink=0.8, pad=0.02)
+            bar.set_label(f"q (scale symmetric about 0 at the largest |q| = {lim:.3g})", fontsize=label_pt)
+            bar.ax.tick_params(labelsize=label_pt)
         fig.suptitle(
             f"Learned {'OA' if beh == 'avoid' else 'TS'}-FQL rule table "
             "(q; * = greedy conclusion of a rule that learned)",
-            fontsize=9,
+            fontsize=label_pt + 2,
         )
         name = f"rules_{beh}.png"
-        fig.tight_layout()
         save_png(fig, out / name)
         names.append(name)
     return names
@@ -256,8 +310,8 @@ def _episode_table(eps: pd.DataFrame, group: str | None, timeout: float, light: 
     )
 
 
-def _arrival_table(eps: pd.DataFrame, group: str | None, radius: float) -> str:
-    """Where stop fired: the body centre's distance to the lamp at arrival (issue 20: arrival defined physically)."""
+def _arrival_table(eps: pd.DataFrame, group: str | None, radius: float, cue: str = "floor") -> str:
+    """Where stop fired: the body centre's distance to the lamp at arrival."""
     rows = []
     for key, g in eps.groupby(group, sort=True) if group else [("all", eps)]:
         hit = g[g["success"].astype(bool)]
@@ -270,10 +324,12 @@ def _arrival_table(eps: pd.DataFrame, group: str | None, radius: float) -> str:
                 "max (m)": f"{d.max():.3f}" if d.size else "n/a",
             }
         )
-    return (
-        f"Arrival = the body centre within {radius:g} m of the lamp (stop's floor cue, checked at every sensor "
-        "sample):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
+    what = (
+        "the largest light reading at or above eq. (9)'s upper threshold (stop's light cue, 'very near')"
+        if cue == "light"
+        else f"the body centre within {radius:g} m of the lamp (stop's floor cue)"
     )
+    return f"Arrival = {what}, checked at every sensor sample:\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
 
 
 def _share_table(steps: pd.DataFrame, group: str | None) -> str:
@@ -339,12 +395,96 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
     )
 
 
-def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
-    def acts(key: str) -> str:
-        return ", ".join(f"{a['name']} ({a['forward']}, {a['lateral']}, {a['turn']})" for a in p.get(key, []))
+def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
+    """Stop's cue and value: registration 2's light cue and held stop (issue 33), or registration 1's floor disc."""
+    if p.get("light") == "none" and p.get("stop_on"):
+        return ["No light (Fig. 9, wandering): stop and target search take no part."]
+    if p.get("stop_on") != "light":
+        return [
+            f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
+            "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
+            "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
+            "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
+            "circle of the Trinity College fire-fighting robot contest). Checked at every sensor sample; reachable from "
+            "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
+        ]
+    gamma = float(p.get("gamma", 0.9))
+    out = [
+        f"Stop (issue 33; 000 line 23: \"Stop behavior has highest priority\"; the paper does not say what fires "
+        f"it): stop fires when the largest light reading at a sensor sample reaches {p.get('light_high')}, eq. (9)'s "
+        "upper threshold, the band in which (9) pays +1 - the light 'very near', as NXT paper 001's pseudo-code has "
+        "its stop (\"IF light sensors is very near with candle light THEN robot is stop\"). With this lamp that is "
+        "about 0.85 m from the lamp facing it (the arrival table). Every iteration short of arrival then has eq. (9) "
+        "<= 0: there is no +1 band to hover in (registration 1's 0.3 m floor disc lay inside the +1 band, and its "
+        "robots learned to hover about 0.93 m out).",
+        f"Stop's value (issue 33, ours): stop is a behaviour that holds the robot at the light, where eqs. (8)-(9) "
+        f"would go on paying what they pay at the stop pose; the simulation ends the episode there, so each learner's "
+        f"last transition bootstraps on r_stop / (1 - gamma) (stop_value: {p.get('stop_value')}; gamma {gamma:g}). "
+        "Known answer (tests/behaviors/test_seastar_stop.py, behaviors/seastar_stop.arrival_worth): arriving is "
+        f"worth {1 + gamma / (1 - gamma):g} to TS-FQL against at most 0 for staying in any band short of it, and "
+        f"{2 + 2 * gamma / (1 - gamma):g} to the monolithic learner (reward (8) + (9)) against at most "
+        f"{1 / (1 - gamma):g}; with V = 0 at stop the monolithic learner would prefer wandering clear (10 > 2). "
+        "OA-FQL is indifferent (10 either way): eq. (8) pays for clearance, not for the light. Alternatives: V = 0 "
+        "(stop_value: zero), the floor disc (stop_on: floor).",
+    ]
+    if not ladder:
+        return out
+    return out + [
+        "Timeout, start (what the issue allows to change, issue 33): the start is `"
+        + str(p.get("home"))
+        + f"` and the timeout {p.get('timeout_s')} s (registration 2: chosen from the pilot, 2-3 times the hand "
+        "controller's arrival times there and shorter than most untrained arrivals there; the ladder shows this "
+        "run's).",
+        "The ladder (issue 33, ours): the floor is each arm with learn: false - q stays 0, so every firing rule's "
+        "greedy choice is a tie broken uniformly at random (learning/policies.greedy): a random action per rule and "
+        "iteration through the same coordinator; the ceiling is behaviors/seastar_hand.py (coordinator: hand) below "
+        "the same stop, with the OA and TS action sets above; the learning gate and its consequence for the verdicts "
+        "are registration 2's.",
+    ]
+
+
+def _activation_assumption(p: dict[str, Any]) -> str:
+    """The activation functions: registration 2's graded ramps (issue 33) or registration 1's steps."""
+    if p.get("stop_on") != "light":
+        return (
+            f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
+            f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
+            f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
+            f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
+            f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
+            "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
+            "share table)."
+        )
+    return (
+        f"Activations (issue 33): a_stop = 1 when stop fires, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
+        f"{p.get('ir_full')}): 0 up to the IR noise floor (3 sd), then linear in the reading to full scale, where "
+        "\"1024 ... means that the robot has collided\" (000, after eq. (8): \"The value of activation parameter is "
+        "proportional to the distance between the sensors and the obstacle\", read as proportional to the nearness "
+        f"the reading measures); a_TS = ramp(max light; {p.get('light_on')}, {p.get('light_full')}): 0 while the "
+        "lamp is not seen (ambient + 5 sd), then linear in the reading to full scale (the paper states no TS "
+        "activation; graded like OA's, issue 33); a_wander = 1 "
+        + (
+            "only where neither OA nor TS responds (wander_when: idle: the lowest priority fills in; always active "
+            "it took ~80 % of a hybrid command wherever TS was partly active)"
+            if p.get("wander_when", "idle") == "idle"
+            else "at every iteration (wander_when: always)"
+        )
+        + f", forward {p.get('wander_speed')} with a random turn within +/-{p.get('wander_turn_max')} redrawn every "
+        f"{p.get('wander_period_s')} s. Registration 1 had steps (a_OA 300-600, a_TS 160-200 counts). The share "
+        "table gives how often the other coordinator would have sent a different command."
+    )
+
+
+def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, ladder: bool = False) -> list[str]:
+    """The report's assumptions; `raw` the run's resolved parameters as written (a registration 1 run has no
+    stop_on), for the lines that differ between the two registrations."""
+    r = raw or {}
+
+    def acts(specs: tuple[ActionSpec, ...]) -> str:
+        return ", ".join(f"{a.name} ({a.forward}, {a.lateral}, {a.turn})" for a in specs)
 
     return [
-        f"Arena `{p.get('arena')}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
+        f"Arena `{p.arena}` is a reconstruction (the paper's Figs. 9-10 are images): {arena_desc}. The "
         "moving light follows a scripted path at a constant speed (the paper: \"displaced manually\"); the carried "
         "light collides with nothing.",
         "Light cells (the paper: two, \"on different sides of the robot\", 0..1024; issue 20): both at the front of "
@@ -356,13 +496,8 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "when it is faced toward the light source\" requires. Before: cells at +-60 deg on the rim with axes splayed "
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
-        "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.get("home")) + "`.",
-        f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
-        "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
-        "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
-        "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
-        "circle of the Trinity College fire-fighting robot contest). Checked at every sensor sample; reachable from "
-        "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
+        "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.home) + "`.",
+        *_stop_assumptions(r, ladder),
         "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
         "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
         "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
@@ -374,51 +509,56 @@ def _assumptions(p: dict[str, Any], arena_desc: str) -> list[str]:
         "two arms different commands even at a_d = 1. Bounded, both send the same command whenever the dominant "
         "behaviour is fully active.",
         "OA-FQL actions (forward, lateral, turn) before bounding, fifth reconstructed as turn_left by mirror "
-        f"symmetry of the printed four: {acts('oa_actions')}.",
+        f"symmetry of the printed four: {acts(p.oa_actions)}.",
         "TS-FQL actions before bounding, ten reconstructed from the seven printed (the repeated little turn-right "
         "read as little turn-left; turn-left, move-forward and a second rotate direction added; forward/backward "
-        f"plus four mirrored pairs): {acts('ts_actions')}.",
+        f"plus four mirrored pairs): {acts(p.ts_actions)}.",
         "Fuzzy partitions (the paper gives none): three triangular sets per sensor, centred at the reward "
-        f"thresholds: IR 0 / {p.get('d_k')} / {p.get('d_collide')} (far / near / very near; 27 OA rules), light "
-        f"150 (the ambient) / {p.get('light_low')} / {p.get('light_high')} (dark / dim / bright; 9 TS rules); "
+        f"thresholds: IR 0 / {p.d_k} / {p.d_collide} (far / near / very near; 27 OA rules), light "
+        f"150 (the ambient) / {p.light_low} / {p.light_high} (dark / dim / bright; 9 TS rules); "
         "product t-norm.",
         f"Rewards as printed: eq. (8) with d_s = the largest IR reading over the iteration (the text's \"shortest "
-        f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.get('d_k')}, collision = a new contact with a "
-        f"wall or obstacle or a reading above {p.get('d_collide')}; eq. (9) with d_s = the largest light reading, "
-        f"thresholds {p.get('light_low')} and {p.get('light_high')}.",
-        f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
-        f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
-        f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
-        f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
-        f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
-        "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
-        "share table).",
-        f"One FQL iteration = one coordinated command held for {p.get('iteration_s')} s (one gait cycle), sensors "
-        f"sampled {p.get('samples_per_iteration')} times during it.",
-        f"Credit rule (ours, an ASSUMPTION; credit: {p.get('credit', 'share')}): with `share` a behaviour learns from "
+        f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.d_k}, collision = a new contact with a "
+        f"wall or obstacle or a reading above {p.d_collide}; eq. (9) with d_s = the largest light reading, "
+        f"thresholds {p.light_low} and {p.light_high}.",
+        _activation_assumption(r),
+        f"One FQL iteration = one coordinated command held for {p.iteration_s} s (one gait cycle), sensors "
+        f"sampled {p.samples_per_iteration} times during it.",
+        f"Credit rule (ours, an ASSUMPTION; credit: {p.credit}): with `share` a behaviour learns from "
         "an iteration at alpha x c, c its coefficient in the executed command (competitive: 1 for the winner, 0 "
         "otherwise; hybrid: its node weight); with `full` at alpha whenever c > 0 (Jouffe's FQL step unchanged). "
         "Neither paper states a rule; experiments/seastar_learning_credit.yaml runs the comparison without it.",
-        f"FQL: alpha {p.get('alpha')}, gamma {p.get('gamma')}, per-rule epsilon-greedy {p.get('epsilon')}, q "
-        f"initialised to {p.get('q_init')}, eligibility traces lambda {p.get('trace_lambda')} (0 = off); the "
-        "q-tables are kept across the episodes of a robot; reaching the target is terminal.",
+        f"FQL: alpha {p.alpha}, gamma {p.gamma}, per-rule epsilon-greedy {p.epsilon}, q "
+        f"initialised to {p.q_init}, eligibility traces lambda {p.trace_lambda} (0 = off); the "
+        "q-tables are kept across the episodes of a robot; reaching the target is terminal"
+        + (
+            ", its bootstrap the held stop's value (see stop above)."
+            if r.get("stop_value") == "held"
+            else " (V = 0 there)."
+        ),
         f"Stall rule (ours; the paper does not say its robot gets stuck): when the body moved less than "
-        f"{p.get('stall_min_m')} m over {p.get('stall_iterations')} iterations while OA was active or the robot "
-        f"touched a wall or obstacle, a scripted escape runs for {p.get('escape_iterations')} iterations (forward "
-        f"{p.get('escape_forward')}, turn {p.get('escape_turn')} away from the side whose IR reads more); no behaviour "
+        f"{p.stall_min_m} m over {p.stall_iterations} iterations while "
+        + ("an IR reading was above d_k" if r.get("stop_on") else "OA was active")
+        + " or the robot "
+        f"touched a wall or obstacle, a scripted escape runs for {p.escape_iterations} iterations (forward "
+        f"{p.escape_forward}, turn {p.escape_turn} away from the side whose IR reads more); no behaviour "
         "learns from an escape iteration (behavior `escape` in the steps table); episodes count escapes.",
-        f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.get('k')}; competitive: "
+        f"Hybrid coordination: Carreras node hierarchy stop > OA > TS > wander with k = {p.k}; competitive: "
         "the highest-priority behaviour with activation above 0 drives alone.",
     ]
 
 
-def _learning_findings(eps: pd.DataFrame, confirmatory: bool = True) -> tuple[list[Finding], str]:
+def _learning_findings(
+    eps: pd.DataFrame, confirmatory: bool = True, registration: int = 1, learned: bool = True
+) -> tuple[list[Finding], str]:
     """The pre-registered claims C1, C2, F10 (report.seastar_learning), Holm over them; and the Fig. 10 table per
-    arm. A run of another experiment (e.g. the credit sensitivity run) gets the same analysis, labelled exploratory."""
+    arm. A run of another experiment (e.g. the credit sensitivity run) gets the same analysis, labelled exploratory.
+    `learned` False (registration 2's learning gate failed): every verdict is not testable: no learning."""
+    prereg, commit = (PREREG, PREREG_COMMIT) if registration == 1 else (PREREG_2, PREREG_2_COMMIT)
     status = (
-        f"pre-registered: {PREREG} at commit {PREREG_COMMIT}"
+        f"pre-registered: {prereg} at commit {commit}"
         if confirmatory
-        else f"exploratory: outside the pre-registered family, analysed as {PREREG} states"
+        else f"exploratory: outside the pre-registered family, analysed as {prereg} states"
     )
     n_ep = int(eps["episode"].max())
     etc = etc_by_arm(eps)
@@ -441,15 +581,13 @@ def _learning_findings(eps: pd.DataFrame, confirmatory: bool = True) -> tuple[li
         tail = f"; Holm-adjusted two-sided p = {q:.3f} over the {FAMILY_SIZE} pre-registered claims (C1, C2, F10)"
         if np.isfinite(power):
             tail += f"; power of the forward test at this n against the observed effect {power:.0%}"
-        findings.append(
-            Finding(
-                f"{c.key}: {claim}",
-                source,
-                v.label == "held",
-                c.evidence + tail + f" ({status})",
-                verdict=v,
+        evidence = c.evidence + tail + f" ({status})"
+        if not learned:  # registration 2: no learning to speed up, whatever the tests say
+            v, evidence = (
+                Verdict(NOT_TESTABLE, n=v.n),
+                f"**{NO_LEARNING}** (the learning gate failed; see the ladder). " + evidence,
             )
-        )
+        findings.append(Finding(f"{c.key}: {claim}", source, v.label == "held", evidence, verdict=v))
     rows = []
     for key, g in eps.groupby("coordinator", sort=True):
         first = g[g["episode"] <= max(1, n_ep // 3)]
@@ -472,7 +610,7 @@ def _learning_findings(eps: pd.DataFrame, confirmatory: bool = True) -> tuple[li
         "reach the light; a robot that never meets it is censored at its last episode (one-sided log-rank). Fig. 10 "
         "per arm (not pooled):\n\n" + pd.DataFrame(rows).to_markdown(index=False) + "\n"
     )
-    if "monolithic" not in etc:
+    if "monolithic" not in etc and registration == 1:
         table += (
             "\nC2 (hybrid vs monolithic) is not tested: this run has no monolithic arm (pre-registration, Amendment "
             "1); it enters Holm with p = 1, so the correction is the pre-registered one over 3 claims.\n"
@@ -508,7 +646,7 @@ def _fig10_by_light(eps: pd.DataFrame) -> list[Finding]:
     return out
 
 
-def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
+def _fig9_finding(eps: pd.DataFrame, p: Params) -> Finding:
     """seastar_wander: OA-FQL learns to avoid obstacles while wandering: fewer collisions in the last episode than in
     the first (paired, one-sided Wilcoxon)."""
     n_ep = int(eps["episode"].max())
@@ -518,12 +656,8 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
     pre = decide(fwd, rev if n_ep > 1 else None)
     power = None
     if pre.label == "inconclusive":  # resample robots (pairs kept) at this n, against the observed effect
-        rng, hits = np.random.default_rng(20), 0
-        for _ in range(2000):
-            i = rng.integers(0, first.size, first.size)
-            q = paired_less(last[i], first[i]).p_value
-            hits += bool(np.isfinite(q) and q < 0.05)
-        power = hits / 2000
+        draw = resample_pairs(last, first)
+        power = simulated_power(paired_less, last, first, np.random.default_rng(20), n_sim=2000, alpha=0.05, draw=draw)
     v = decide(fwd, rev if n_ep > 1 else None, power=power, effect="the observed effect")
     cov = median_ci(eps["coverage"])
     return Finding(
@@ -532,7 +666,7 @@ def _fig9_finding(eps: pd.DataFrame, p: dict[str, Any]) -> Finding:
         v.label == "held",
         f"collisions in episode 1: mean {first.mean():.1f}, in episode {n_ep}: mean {last.mean():.1f} "
         f"({first.size} robots); {fwd.text()}, reverse p = {rev.p_value:.3f}; coverage "
-        f"{fmt_ci(*cov, digits=3)} of the arena's {p.get('coverage_cell_m')} m cells (the paper gives no number)",
+        f"{fmt_ci(*cov, digits=3)} of the arena's {p.coverage_cell_m} m cells (the paper gives no number)",
         verdict=v,
     )
 
@@ -565,22 +699,27 @@ def build(run: RunData, out: Path) -> Section:
     steps = run.table("steps") if run.has_table("steps") else pd.DataFrame()
     p = _params(run)
     arena = load_arena(str(eps["arena"].iloc[0]))
-    timeout = float(p.get("timeout_s", 120.0))
+    timeout = p.timeout_s
     grid = run.config.get("grid", {}) or {}
     group = (
         "coordinator" if len(grid.get("coordinator", [])) > 1 else ("light" if len(grid.get("light", [])) > 1 else None)
     )
     if group and not steps.empty and group not in steps.columns:  # the run writer adds grid knobs to every table
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
-    has_light = p.get("light") != "none" or group == "light"
-    radius = float(p.get("arrive_radius_m", 0.3))
+    has_light = p.light != "none" or group == "light"
+    radius = p.arrive_radius_m
+    raw = _raw_params(run)
+    everything, ladder = eps, group == "coordinator" and has_ladder(eps, raw)
+    if ladder:  # the tables and claims below are the learners'; the ladder has the floor and the ceiling
+        eps = eps[rungs(eps, raw) == "learner"]
+        steps = steps[steps["unit_id"].isin(set(eps["unit_id"]))] if not steps.empty else steps
     md = [
         f"Reproduced from {run.provenance()}.{_wall_time(run)}{ASSEMBLED.get(run.run_id, '')}\n",
-        "## Episodes\n",
+        "## Episodes" + (" (learners)" if ladder else "") + "\n",
         _episode_table(eps, group, timeout, light=has_light),
     ]
     if has_light:
-        md.append(_arrival_table(eps, group, radius))
+        md.append(_arrival_table(eps, group, radius, str(raw.get("stop_on", "floor"))))
     md += [_share_table(steps, group), _feet_table(steps, group)]
     findings: list[Finding] = []
     if not steps.empty:
@@ -602,7 +741,17 @@ def build(run: RunData, out: Path) -> Section:
             + f"[learning curves]({learning_curves(eps, group or 'light', timeout, out, light=has_light)})\n"
         )
     if group == "coordinator":
-        f, table = _learning_findings(eps, confirmatory=run.experiment == "seastar_learning")
+        gates = learning_gates(everything, raw) if ladder else []
+        if ladder:
+            md.append(ladder_table(everything, raw))
+            md.append(f"![arrivals per episode]({arrivals_figure(everything, raw, COLOURS, out)})\n")
+            md.append(gate_text(gates))
+        f, table = _learning_findings(
+            eps,
+            confirmatory=run.experiment == "seastar_learning",
+            registration=2 if raw.get("stop_on") == "light" else 1,
+            learned=gates_pass(gates),
+        )
         findings += f
         md.append(table)
     elif has_light:
@@ -618,5 +767,8 @@ def build(run: RunData, out: Path) -> Section:
             + "\n"
         )
     return Section(
-        title=title, markdown="\n".join(md), assumptions=_assumptions(p, arena.description), findings=findings
+        title=title,
+        markdown="\n".join(md),
+        assumptions=_assumptions(p, arena.description, raw, ladder),
+        findings=findings,
     )

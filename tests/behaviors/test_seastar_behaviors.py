@@ -17,6 +17,7 @@ from legbots_cli.behaviors.seastar import (
     StopSettings,
     TSSettings,
     coordinate,
+    light_very_near,
     oa_activation,
     oa_partitions,
     oa_reward,
@@ -30,6 +31,7 @@ from legbots_cli.behaviors.seastar import (
 from legbots_cli.behaviors.wander import WanderState
 from legbots_cli.coordination.hybrid import hierarchy, hierarchy_vector, hybrid_node_vector
 from legbots_cli.coordination.types import Response
+from legbots_cli.learning.fuzzy_q import FQLSettings
 
 
 @pytest.mark.parametrize(
@@ -82,6 +84,12 @@ def test_activations_grow_with_nearness_and_light() -> None:
     assert stop(False).activation == 0.0
     halt = stop(on_target_mat((1.6, 1.45), (1.9, 1.45), mat))
     assert halt.activation == 1.0 and halt.command == (0.0, 0.0, 0.0)
+    assert light_very_near(np.array([200.0, 800.0]), mat) and not light_very_near(np.array([799.0, 799.0]), mat)
+    # the defaults (issue 33): graded from the noise floor / 'not seen' to full scale, not steps
+    assert oa_activation(np.array([0.0, 24.0, 0.0]), OASettings()) == 0.0
+    assert oa_activation(np.array([0.0, 524.0, 0.0]), OASettings()) == pytest.approx(500 / 1000)
+    assert ts_activation(np.array([320.0, 300.0]), TSSettings()) == pytest.approx(160 / 864)
+    assert ts_activation(np.array([1024.0, 0.0]), TSSettings()) == 1.0
 
 
 def test_wander_response() -> None:
@@ -137,7 +145,7 @@ def test_hybrid_blends_by_hand_computation() -> None:
 
 def test_fql_behaviour_propose_commit_observe() -> None:
     """An active OA behaviour picks per-rule actions; an inactive one draws nothing; observe applies one update."""
-    b = FQLBehavior.create("avoid", oa_partitions(), OA_ACTIONS, alpha=0.5, gamma=0.9, epsilon=0.0)
+    b = FQLBehavior.create("avoid", oa_partitions(), OA_ACTIONS, FQLSettings(alpha=0.5, gamma=0.9, epsilon=0.0))
     rng = np.random.default_rng(1)
     state = rng.bit_generator.state
     idle = b.propose([0.0, 0.0, 0.0], 0.0, rng)
@@ -156,7 +164,7 @@ def test_fql_behaviour_propose_commit_observe() -> None:
     assert td == pytest.approx(-1.0 + 0.9 * 1.0 - 1.0)
     assert b.system.learner.q[p.chosen >= 0, 0] == pytest.approx(1.0 + 0.5 * td * 0.5)
     assert b.dominant_action(p) == 0
-    ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, 0.5, 0.9, 0.1)
+    ts = FQLBehavior.create("search", ts_partitions(), TS_ACTIONS, FQLSettings(0.5, 0.9, 0.1))
     assert ts.system.learner.q.shape == (9, 10)
 
 

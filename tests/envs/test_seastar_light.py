@@ -34,7 +34,8 @@ def test_seastar_light_passes_check_env(kwargs: dict) -> None:
 
 
 def test_spaces_registration_and_bad_arguments() -> None:
-    assert gym.spec(ID).max_episode_steps == 100  # truncation by TimeLimit, not by the env
+    assert gym.spec(ID).max_episode_steps is None  # the TimeLimit follows timeout_s (below)
+    assert gym.make(ID).spec.max_episode_steps == 100  # 120 s at 1.2 s per FQL iteration
     env = gym.make(ID, actions="union").unwrapped
     assert env.action_space == gym.spaces.Discrete(14) and env.observation_space.shape == (5,)
     union = monolithic_actions(OA_ACTIONS, TS_ACTIONS)
@@ -66,6 +67,16 @@ def test_reset_is_the_tasks_episode_start_and_truncation_is_the_time_limit() -> 
     env.close()
 
 
+def test_truncation_follows_timeout_s() -> None:
+    """timeout_s=0.8 at 0.4 s per iteration: truncated after 2 iterations, at the task's own max_iters."""
+    env = gym.make(ID, **FAST, timeout_s=0.8)
+    assert env.spec.max_episode_steps == 2 == env.unwrapped.max_episode_steps
+    env.reset(seed=5)
+    stand = np.zeros(3, dtype=np.float32)
+    assert [env.step(stand)[3] for _ in range(2)] == [False, True]
+    env.close()
+
+
 def test_render_rgb_array_frame() -> None:
     env = gym.make(ID, render_mode="rgb_array", **FAST)
     env.reset(seed=0)
@@ -77,7 +88,7 @@ def test_render_rgb_array_frame() -> None:
 
 def test_arrival_terminates_with_the_tasks_floor_cue() -> None:
     """From 0.36 m before the lamp, facing it, walking forward: terminated once the body is within 0.3 m."""
-    env = gym.make(ID, reward="search", pose_jitter_xy_m=0.0).unwrapped
+    env = gym.make(ID, reward="search", pose_jitter_xy_m=0.0, stop_on="floor").unwrapped
     arena = load_arena("cluttered")
     c = arena.candle
     near = arena.homes["home2"].model_copy(update={"x_m": c.x_m - 0.36, "y_m": c.y_m, "heading_rad": 0.0})

@@ -19,7 +19,7 @@ CASES = {
         ["gait=tripod", "step_length_m=0.08", "period_s=2.0", "faults=none", "n_cycles=1", "settle_s=0.2"],
     ),
     "seastar_walk": ("seastar_gait", ["motion=arc_left", "magnitude=1.0", "n_cycles=1", "settle_s=0.2"]),
-    "seastar_nav": ("seastar_learning", ["coordinator=hybrid", "n_episodes=2", "timeout_s=5"]),
+    "seastar_nav": ("seastar_learning", ["coordinator=hybrid", "learn=true", "n_episodes=2", "timeout_s=5"]),
     "gait_learning": (
         "hexapod_gait_learning",
         ["selection=egreedy_0.2", "iterations=40", "rollout_steps=3", "precompute=lazy", "control_walks=1"],
@@ -90,7 +90,7 @@ def test_render_writes_gif_and_mp4_headless(runs: dict[str, Path], tmp_path: Pat
     assert r.code == 0, r.err
     assert r.out.strip().splitlines()[-1] == str(gif)
     img = Image.open(gif)
-    assert img.size == (160, 120) and img.n_frames == 11  # 2 s walk at 5 frames per simulated second
+    assert img.size == (160, 120) and img.n_frames == 11 + 1  # 2 s walk at 5 fps, then the outcome frame (held)
     assert f"{img.n_frames} frames in the file" in r.err  # the printed count is the file's
     mp4 = tmp_path / "nxt.mp4"
     r = cli(
