@@ -142,7 +142,7 @@ def test_a_failed_unit_fails_its_run_only(tmp_path: Path) -> None:
 def _reproduce(home: Path, *extra: str) -> subprocess.Popen:
     env = {**os.environ, "PYTHONPATH": str(ROOT), "LEGBOTS_HOME": str(home)}
     cmd = [sys.executable, "-m", "legbots_cli", "reproduce", "--no-bench", "--workers", "2", *extra]
-    cmd += ["--out", str(home / "runs"), "--reports", str(home / "reports")]
+    cmd += ["--out", str(home / "runs"), "--reports", str(home / "quick_reports")]  # home/reports: the committed root
     return subprocess.Popen(
         cmd, cwd=home, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
     )
@@ -158,7 +158,7 @@ def test_reproduce_streams_every_experiment_and_reports(tmp_path: Path) -> None:
     runs = sorted(Path(line).parent.name for line in out.split() if "/runs/" in line)
     assert runs == ["toy_a", "toy_b", "toy_c"]
     for name in runs:
-        assert (tmp_path / "reports" / name).is_dir()
+        assert (tmp_path / "quick_reports" / name).is_dir()
 
 
 def test_reproduce_killed_marks_unsealed_runs_interrupted_and_reaps_its_workers(tmp_path: Path) -> None:

@@ -74,17 +74,18 @@ class SeastarNavParams(TaskParams):
     d_collide: float = Field(default=1000.0, ge=0.0, le=1024.0)  # eq. (8) "collision" reading, IR counts
     light_low: float = Field(default=300.0, ge=0.0, le=1024.0)  # eq. (9) lower threshold, light counts
     light_high: float = Field(default=800.0, ge=0.0, le=1024.0)  # eq. (9) upper threshold, light counts
-    # stop's cue (issue 33): light = the largest light reading at or above light_high, eq. (9)'s +1 band (001's "very
-    #   near"); floor = registration 1's disc, the body centre within arrive_radius_m of the lamp (on_target_mat)
-    stop_on: Literal["light", "floor"] = "light"
+    stop_on: Literal["light", "floor"] = "light"  # stop's cue (issue 33): light = the largest light reading at or
+    #   above light_high, eq. (9)'s +1 band (001's "very near"); floor = registration 1's disc, the body centre within
+    #   arrive_radius_m of the lamp (on_target_mat)
     arrive_radius_m: float = Field(default=0.3, gt=0.0, le=1.0)  # the floor cue's disc radius, m
-    # the learners' bootstrap at stop (behaviors.seastar_stop): held = the value of standing at the light for ever
-    #   under eqs. (8)-(9), r_stop / (1 - gamma); zero = 0 (registration 1)
-    stop_value: Literal["held", "zero"] = "held"
+    stop_value: Literal["held", "zero"] = "held"  # the learners' bootstrap at stop (behaviors.seastar_stop): held =
+    #   the value of standing at the light for ever under eqs. (8)-(9), r_stop / (1 - gamma), reward units; zero = 0
+    #   (registration 1)
     credit: Literal["share", "full"] = "share"  # share: a behaviour learns at alpha x its share of the executed
     #   command (ours); full: at alpha whenever its share is > 0 (Jouffe's FQL step unchanged)
-    # activations (issue 33): linear in the reading from on to full (000: OA's "proportional to the distance")
-    ir_on: float = Field(default=24.0, ge=0.0, le=1024.0)  # OA activation 0 up to this: 3 IR noise sd, IR counts
+    ir_on: float = Field(default=24.0, ge=0.0, le=1024.0)  # OA activation 0 up to this (3 IR noise sd); the
+    #   activations (issue 33) are linear in the reading from on to full (000: OA's "proportional to the distance"),
+    #   IR counts
     ir_full: float = Field(default=1024.0, ge=0.0, le=1024.0)  # OA activation 1 at full scale ("collided"), IR counts
     light_on: float = Field(default=160.0, ge=0.0, le=1024.0)  # TS activation 0 up to this (ambient + 5 sd), light
     #   counts
@@ -100,9 +101,9 @@ class SeastarNavParams(TaskParams):
     #   top speed
     escape_turn: float = Field(default=1.0, ge=0.0, le=1.0)  # ... turning away from the brighter IR side, fraction of
     #   top turn rate
-    # wander's activation (issue 33): idle = 1 only where neither OA nor TS (nor the monolithic learner) responds, so
-    #   the lowest priority fills in and does not dilute a partly active TS; always = 1 every iteration (registration 1)
-    wander_when: Literal["idle", "always"] = "idle"
+    wander_when: Literal["idle", "always"] = "idle"  # wander's activation (issue 33): idle = 1 only where neither OA
+    #   nor TS (nor the monolithic learner) responds, so the lowest priority fills in and does not dilute a partly
+    #   active TS; always = 1 every iteration (registration 1)
     wander_speed: float = Field(default=0.8, ge=0.0, le=1.0)  # wander's forward command, fraction of top speed
     wander_turn_max: float = Field(default=0.5, ge=0.0, le=1.0)  # wander's random turn bound, fraction of top turn rate
     wander_period_s: float = Field(default=4.0, gt=0.0, le=600.0)  # wander redraws its turn this often, s
