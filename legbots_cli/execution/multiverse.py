@@ -30,6 +30,7 @@ from legbots_cli.results.provenance import git_commit
 MULTIVERSE_DIR = "multiverse"  # runs/multiverse/<experiment>/: the universes' run directories and the manifest
 MANIFEST = "multiverse.json"
 Profile = Literal["paper", "quick"]
+SlotState = Literal["complete", "resume", "new"]  # a universe's run: reused as is, resumed, or made new
 
 
 @dataclass(frozen=True)
@@ -39,7 +40,7 @@ class Slot:
     universe: Universe
     exp: Experiment
     units_hash: str  # hash of its unit ids: the same design is the same hash (results/manifest units)
-    state: Literal["complete", "resume", "new"]
+    state: SlotState
     run: Path | None  # the run directory reused or resumed
 
 
@@ -65,10 +66,11 @@ def units_hash(unit_ids: list[str]) -> str:
 
 
 def _commit() -> str | None:
-    return git_commit(project_root()).get("git_commit")  # type: ignore[return-value]
+    sha = git_commit(project_root()).get("git_commit")  # provenance's dict: a str, or None outside a checkout
+    return sha if isinstance(sha, str) else None
 
 
-def _existing(runs_root: Path, name: str, digest: str, commit: str | None) -> tuple[str, Path | None]:
+def _existing(runs_root: Path, name: str, digest: str, commit: str | None) -> tuple[SlotState, Path | None]:
     """A run of exactly these units: complete and made at this commit (in runs/<experiment>/ or the multiverse
     folder) is reused; an unfinished one in the multiverse folder is resumed; else a new run."""
     resumable = None
@@ -100,7 +102,7 @@ def plan(
         exp = load_experiment(path, profile=profile, overrides=list(u.overrides), replicates=replicates)
         digest = units_hash([x.unit_id for x in expand_units(exp)])
         state, run = _existing(runs_root, exp.name, digest, commit)
-        slots.append(Slot(u, exp, digest, state, run))  # type: ignore[arg-type]
+        slots.append(Slot(u, exp, digest, state, run))
     return Plan(chosen.name, chosen.path, profile, chosen.replicates, full, slots)
 
 

@@ -19,6 +19,7 @@ from legbots_cli.report.stats import CI_TEXT, fmt_ci
 from legbots_cli.report.stats import median_ci as median_interval
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import ALPHA, NOT_TESTABLE, Verdict, combine, two_sample
+from legbots_cli.tasks.params.nxt import ReachTargetParams
 
 COORDINATORS = ("subsumption", "motor_schema")
 LABELS = {"subsumption": "Subsumption", "motor_schema": "Motor schema"}
@@ -259,13 +260,10 @@ FIG9_FIG10: str = (
 )
 
 
-def _passage_text(p: dict[str, Any], arena: Arena) -> str:
+def _passage_text(params: ReachTargetParams, arena: Arena) -> str:
     """The arena's passages against both robots' needed widths (tasks.nxt_passages: a grid analysis, no physics)."""
     from legbots_cli.tasks.nxt_passages import needed_width_m, passages, stop_distance_m
-    from legbots_cli.tasks.params.nxt import ReachTargetParams
 
-    known = set(ReachTargetParams.model_fields)
-    params = ReachTargetParams.model_validate({k: v for k, v in p.items() if k in known and k != "home"})
     parts = []
     for c in COORDINATORS:
         w = needed_width_m(params, c)
@@ -283,20 +281,20 @@ def _passage_text(p: dict[str, Any], arena: Arena) -> str:
     )
 
 
-def _wander_text(g: Any) -> str:
+def _wander_text(p: ReachTargetParams) -> str:
     """The motor-schema wander contribution of this run (issue 30: subsumption's own wander; noise a variant)."""
-    if g("wander", "subsumption") == "noise":
+    if p.wander == "noise":
         return (
             "- a labelled variant, NOT the paper's (it never mentions noise) - Arkin's (1989) noise schema as the "
-            f"wander contribution: a vector of gain {g('gain_wander', 0.3)} in a world-frame direction drawn "
-            f"uniformly over 0-360 deg and held {g('noise_persistence_s', 4.0)} s before the next draw."
+            f"wander contribution: a vector of gain {p.gain_wander} in a world-frame direction drawn "
+            f"uniformly over 0-360 deg and held {p.noise_persistence_s} s before the next draw."
         )
     return (
         "the subsumption robot's own wander as a vector (001 line 88: one set of behaviours for both "
         "architectures; line 119: 'similar with Subsumption Architecture, except the way to mix'; line 129: "
-        f"'Compute wandering behavior contribution'): length {g('gain_wander', 0.3)}, direction the heading error at "
+        f"'Compute wandering behavior contribution'): length {p.gain_wander}, direction the heading error at "
         "which the steering above commands the wander's own random turn, so wander alone turns both robots alike "
-        f"and the motor-schema robot wanders at cruise x {g('gain_wander', 0.3)} x cos(phi) forward (the same "
+        f"and the motor-schema robot wanders at cruise x {p.gain_wander} x cos(phi) forward (the same "
         "seeded turn sequence; the gain is ours, the paper gives none; alternative: `wander: noise`, Arkin's noise "
         "schema)."
     )
@@ -304,12 +302,7 @@ def _wander_text(g: Any) -> str:
 
 def _assumptions(run: RunData, arena: Arena) -> list[str]:
     """Every value the paper does not give, as used by this run (from its resolved parameters)."""
-    resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
-    p = resolved[0]
-
-    def g(key: str, default: Any = "default") -> Any:
-        return p.get(key, default)
-
+    p = run.params(ReachTargetParams)
     return [
         FIG9_FIG10,
         _passage_text(p, arena),
@@ -325,29 +318,29 @@ def _assumptions(run: RunData, arena: Arena) -> list[str]:
         "sphere, 0.63 kg total; motor 170 rpm no-load (17.8 rad/s, a wheel command of 1), velocity control "
         "limited to 0.3 N*m (60 % of the 0.5 N*m stall torque).",
         "Sensor mounts: ultrasonic at 0.10 m height, +/-20 deg outwards; light sensors at 0.04 m, +/-30 deg outwards.",
-        f"Ultrasonic model: {g('us_rays', 7)} horizontal rays over a {math.degrees(g('us_cone_rad', math.radians(30))):.0f} "
-        f"deg cone, nearest echo in whole cm, 255 = no echo, Gaussian noise {g('us_noise_cm', 1.0)} cm; no echo from "
-        f"a surface nearer than {g('us_min_range_cm', 6.0)} cm (NXT 9846 minimum range), read by the robot as 0 cm "
+        f"Ultrasonic model: {p.us_rays} horizontal rays over a {math.degrees(p.us_cone_rad):.0f} "
+        f"deg cone, nearest echo in whole cm, 255 = no echo, Gaussian noise {p.us_noise_cm} cm; no echo from "
+        f"a surface nearer than {p.us_min_range_cm} cm (NXT 9846 minimum range), read by the robot as 0 cm "
         "when the echo was near just before or the front touches a solid.",
-        f"Light model: ambient + I1 cos(theta)^{g('light_cos_power', 1.0)} / d^2, zero candle term when a ray to the "
-        f"flame is blocked, Gaussian noise {g('light_noise', 2.0)} counts, clipped to 1023.",
-        f"Thresholds: obstacle near < {g('us_near_cm', 25.0)} cm (avoid fully active and reversing at "
-        f"{g('us_very_near_cm', 10.0)} cm); candle near > {g('light_near', 230.0)} counts (search target); "
-        f"candle very near >= {g('light_stop', 700.0)} counts (stop = success, about 0.3 m from the flame).",
-        f"Motor vectors (fractions of the top wheel speed 0.50 m/s): cruise {g('cruise_speed', 0.5)} for search "
-        f"and wander; avoid forward {g('avoid_speed', 0.2)} and turn {g('avoid_turn', 0.4)}; search turn "
-        f"{g('seek_turn_gain', 0.4)} at full left/right imbalance; wander turn uniform in +/-"
-        f"{g('wander_turn_max', 0.2)}, redrawn every {g('wander_period_s', 1.0)} s.",
+        f"Light model: ambient + I1 cos(theta)^{p.light_cos_power} / d^2, zero candle term when a ray to the "
+        f"flame is blocked, Gaussian noise {p.light_noise} counts, clipped to 1023.",
+        f"Thresholds: obstacle near < {p.us_near_cm} cm (avoid fully active and reversing at "
+        f"{p.us_very_near_cm} cm); candle near > {p.light_near} counts (search target); "
+        f"candle very near >= {p.light_stop} counts (stop = success, about 0.3 m from the flame).",
+        f"Motor vectors (fractions of the top wheel speed 0.50 m/s): cruise {p.cruise_speed} for search "
+        f"and wander; avoid forward {p.avoid_speed} and turn {p.avoid_turn}; search turn "
+        f"{p.seek_turn_gain} at full left/right imbalance; wander turn uniform in +/-"
+        f"{p.wander_turn_max}, redrawn every {p.wander_period_s} s.",
         f"Motor schema (Arkin 1987): planar vectors summed, then steered along (forward = cruise x min(|V|, 1) x "
-        f"cos(phi), turn = {g('schema_turn_gain', 0.4)} x phi / 90 deg); gains avoid {g('gain_avoid', 1.0)} (zero "
+        f"cos(phi), turn = {p.schema_turn_gain} x phi / 90 deg); gains avoid {p.gain_avoid} (zero "
         "beyond the near range, rising linearly to the very-near range, unbounded and dominant inside it), search "
-        f"{g('gain_seek', 0.7)} towards the light bearing, and " + _wander_text(g) + " The released stop schema "
+        f"{p.gain_seek} towards the light bearing, and " + _wander_text(p) + " The released stop schema "
         "brakes the sum.",
-        f"Timing: physics step {g('dt_s', 1 / 240):.5f} s, control period {g('control_period_s', 0.05)} s, "
-        f"timeout {g('timeout_s', 120.0)} s, start-pose jitter {g('pose_jitter_xy_m', 0.01)} m / "
-        f"{g('pose_jitter_yaw_rad', 0.035)} rad (std).",
+        f"Timing: physics step {p.dt_s:.5f} s, control period {p.control_period_s} s, "
+        f"timeout {p.timeout_s} s, start-pose jitter {p.pose_jitter_xy_m} m / "
+        f"{p.pose_jitter_yaw_rad} rad (std).",
         f"Smoothness: mean absolute yaw rate over control steps; a sharp turn is an onset of a yaw rate above "
-        f"{g('sharp_turn_rad_s', 2.0)} rad/s. Clearance is capped at 0.5 m. Collisions are contact onsets with "
+        f"{p.sharp_turn_rad_s} rad/s. Clearance is capped at 0.5 m. Collisions are contact onsets with "
         "walls or obstacles (the candle excluded).",
     ]
 

@@ -395,23 +395,24 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
     )
 
 
-def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
-    """Stop's cue and value: registration 2's light cue and held stop (issue 33), or registration 1's floor disc."""
-    if p.get("light") == "none" and p.get("stop_on"):
+def _stop_assumptions(p: Params, stop_on: str | None, ladder: bool = True) -> list[str]:
+    """Stop's cue and value: registration 2's light cue and held stop (issue 33), or registration 1's floor disc;
+    `stop_on` the cue as the run wrote it (None: a registration 1 run, which had no such field)."""
+    if p.light == "none" and stop_on:
         return ["No light (Fig. 9, wandering): stop and target search take no part."]
-    if p.get("stop_on") != "light":
+    if stop_on != "light":
         return [
-            f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
+            f"Arrival (issue 20): stop fires when the body centre is within {p.arrive_radius_m} m of the lamp. "
             "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
             "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
             "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
             "circle of the Trinity College fire-fighting robot contest). Checked at every sensor sample; reachable from "
             "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
         ]
-    gamma = float(p.get("gamma", 0.9))
+    gamma = p.gamma
     out = [
         f"Stop (issue 33; 000 line 23: \"Stop behavior has highest priority\"; the paper does not say what fires "
-        f"it): stop fires when the largest light reading at a sensor sample reaches {p.get('light_high')}, eq. (9)'s "
+        f"it): stop fires when the largest light reading at a sensor sample reaches {p.light_high}, eq. (9)'s "
         "upper threshold, the band in which (9) pays +1 - the light 'very near', as NXT paper 001's pseudo-code has "
         "its stop (\"IF light sensors is very near with candle light THEN robot is stop\"). With this lamp that is "
         "about 0.85 m from the lamp facing it (the arrival table). Every iteration short of arrival then has eq. (9) "
@@ -419,7 +420,7 @@ def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
         "robots learned to hover about 0.93 m out).",
         f"Stop's value (issue 33, ours): stop is a behaviour that holds the robot at the light, where eqs. (8)-(9) "
         f"would go on paying what they pay at the stop pose; the simulation ends the episode there, so each learner's "
-        f"last transition bootstraps on r_stop / (1 - gamma) (stop_value: {p.get('stop_value')}; gamma {gamma:g}). "
+        f"last transition bootstraps on r_stop / (1 - gamma) (stop_value: {p.stop_value}; gamma {gamma:g}). "
         "Known answer (tests/behaviors/test_seastar_stop.py, behaviors/seastar_stop.arrival_worth): arriving is "
         f"worth {1 + gamma / (1 - gamma):g} to TS-FQL against at most 0 for staying in any band short of it, and "
         f"{2 + 2 * gamma / (1 - gamma):g} to the monolithic learner (reward (8) + (9)) against at most "
@@ -431,8 +432,8 @@ def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
         return out
     return out + [
         "Timeout, start (what the issue allows to change, issue 33): the start is `"
-        + str(p.get("home"))
-        + f"` and the timeout {p.get('timeout_s')} s (registration 2: chosen from the pilot, 2-3 times the hand "
+        + str(p.home)
+        + f"` and the timeout {p.timeout_s} s (registration 2: chosen from the pilot, 2-3 times the hand "
         "controller's arrival times there and shorter than most untrained arrivals there; the ladder shows this "
         "run's).",
         "The ladder (issue 33, ours): the floor is each arm with learn: false - q stays 0, so every firing rule's "
@@ -443,34 +444,35 @@ def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
     ]
 
 
-def _activation_assumption(p: dict[str, Any]) -> str:
-    """The activation functions: registration 2's graded ramps (issue 33) or registration 1's steps."""
-    if p.get("stop_on") != "light":
+def _activation_assumption(p: Params, stop_on: str | None) -> str:
+    """The activation functions: registration 2's graded ramps (issue 33) or registration 1's steps;
+    `stop_on` as in _stop_assumptions."""
+    if stop_on != "light":
         return (
-            f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
-            f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
+            f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.ir_on}, "
+            f"{p.ir_full}) (0 at or below {p.ir_on}, 1 at or above {p.ir_full}, linear between: "
             f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
-            f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
-            f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
+            f"{p.light_on}, {p.light_full}); a_wander = 1, forward {p.wander_speed} with a random "
+            f"turn within +/-{p.wander_turn_max} redrawn every {p.wander_period_s} s. TS is fully active "
             "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
             "share table)."
         )
     return (
-        f"Activations (issue 33): a_stop = 1 when stop fires, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
-        f"{p.get('ir_full')}): 0 up to the IR noise floor (3 sd), then linear in the reading to full scale, where "
+        f"Activations (issue 33): a_stop = 1 when stop fires, else 0; a_OA = ramp(max IR; {p.ir_on}, "
+        f"{p.ir_full}): 0 up to the IR noise floor (3 sd), then linear in the reading to full scale, where "
         "\"1024 ... means that the robot has collided\" (000, after eq. (8): \"The value of activation parameter is "
         "proportional to the distance between the sensors and the obstacle\", read as proportional to the nearness "
-        f"the reading measures); a_TS = ramp(max light; {p.get('light_on')}, {p.get('light_full')}): 0 while the "
+        f"the reading measures); a_TS = ramp(max light; {p.light_on}, {p.light_full}): 0 while the "
         "lamp is not seen (ambient + 5 sd), then linear in the reading to full scale (the paper states no TS "
         "activation; graded like OA's, issue 33); a_wander = 1 "
         + (
             "only where neither OA nor TS responds (wander_when: idle: the lowest priority fills in; always active "
             "it took ~80 % of a hybrid command wherever TS was partly active)"
-            if p.get("wander_when", "idle") == "idle"
+            if p.wander_when == "idle"
             else "at every iteration (wander_when: always)"
         )
-        + f", forward {p.get('wander_speed')} with a random turn within +/-{p.get('wander_turn_max')} redrawn every "
-        f"{p.get('wander_period_s')} s. Registration 1 had steps (a_OA 300-600, a_TS 160-200 counts). The share "
+        + f", forward {p.wander_speed} with a random turn within +/-{p.wander_turn_max} redrawn every "
+        f"{p.wander_period_s} s. Registration 1 had steps (a_OA 300-600, a_TS 160-200 counts). The share "
         "table gives how often the other coordinator would have sent a different command."
     )
 
@@ -497,7 +499,7 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
         "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.home) + "`.",
-        *_stop_assumptions(r, ladder),
+        *_stop_assumptions(p, r.get("stop_on"), ladder),
         "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
         "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
         "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
@@ -521,7 +523,7 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.d_k}, collision = a new contact with a "
         f"wall or obstacle or a reading above {p.d_collide}; eq. (9) with d_s = the largest light reading, "
         f"thresholds {p.light_low} and {p.light_high}.",
-        _activation_assumption(r),
+        _activation_assumption(p, r.get("stop_on")),
         f"One FQL iteration = one coordinated command held for {p.iteration_s} s (one gait cycle), sensors "
         f"sampled {p.samples_per_iteration} times during it.",
         f"Credit rule (ours, an ASSUMPTION; credit: {p.credit}): with `share` a behaviour learns from "

@@ -71,7 +71,7 @@ def _matches(cond: dict[str, Any], values: dict[str, Any]) -> bool:
 class SliceRun(RunData):
     """A run seen through one slice: its units, tables, grid and resolved parameters restricted to the slice."""
 
-    parent: RunData = field(default=None)  # type: ignore[assignment]
+    parent: RunData = field(kw_only=True)  # required, by keyword (RunData.path comes first)
     values: dict[str, Any] = field(default_factory=dict)
 
     @cached_property
@@ -172,10 +172,10 @@ def varying_values(run: RunData) -> list[str]:
     resolved = run.config.get("resolved_params") or []
     if len(resolved) < 2:
         return []
-    keys = list(dict.fromkeys(k for p in resolved for k in p))
+    keys = list(dict.fromkeys(k for cond in resolved for k in cond))
     parts = []
     for k in keys:
-        values = list(dict.fromkeys(_text(p.get(k)) for p in resolved))
+        values = list(dict.fromkeys(_text(cond.get(k)) for cond in resolved))
         if len(values) > 1:
             parts.append(f"`{k}` {', '.join(values)}")
     return [f"Parameters that differ across this run's conditions: {'; '.join(parts)}."] if parts else []

@@ -49,12 +49,12 @@ class Drawn:
     visible: dict[str, bool]
 
 
-def _obstacle(rng: np.random.Generator, k: int, width_m: float) -> dict[str, object]:
+def _obstacle(rng: np.random.Generator, k: int, width_m: float) -> dict[str, str | float]:
     """One obstacle (box or cylinder): against a wall (a wall drawn uniformly, a place along it) or free-standing
     at least width_m from every wall, with equal odds."""
     if rng.uniform() < 0.5:
         hx, hy = float(rng.uniform(0.10, 0.45)) / 2, float(rng.uniform(0.10, 0.45)) / 2
-        shape: dict[str, object] = {"kind": "box", "name": f"box_{k}", "size_x_m": 2 * hx, "size_y_m": 2 * hy}
+        shape: dict[str, str | float] = {"kind": "box", "name": f"box_{k}", "size_x_m": 2 * hx, "size_y_m": 2 * hy}
     else:
         r = float(rng.uniform(0.06, 0.12))
         hx = hy = r
@@ -70,11 +70,11 @@ def _obstacle(rng: np.random.Generator, k: int, width_m: float) -> dict[str, obj
     return {**shape, "x_m": x, "y_m": y}
 
 
-def _arena_dict(name: str, obstacles: list[dict[str, object]], candle: tuple[float, float], homes: list) -> dict:
+def _arena_dict(name: str, obstacles: list[dict[str, str | float]], candle: tuple[float, float], homes: list) -> dict:
     """The arena file's data (rounded to the millimetre)."""
 
-    def r3(v: object) -> float:
-        return round(float(v), 3)  # type: ignore[arg-type]
+    def r3(v: str | float) -> float:
+        return round(float(v), 3)
 
     boxes = [
         {"name": o["name"], "x_m": r3(o["x_m"]), "y_m": r3(o["y_m"]), "size_x_m": r3(o["size_x_m"]),

@@ -187,9 +187,9 @@ def avoid_section(
         md.append(trial_table(eps, None))
     av = F.learner_rows(learning, "avoid")
     names = reward_curves(av, group, out, "avoid", "Obstacle-avoidance learning", run.provenance())
-    md.append(_rewards_md(names, "Figs. 16 and 17" if not multi else "Fig. 16 style and Fig. 19", p.get("iteration_s")))
+    md.append(_rewards_md(names, "Figs. 16 and 17" if not multi else "Fig. 16 style and Fig. 19", p.iteration_s))
     md.append(F.early_late_md(learning, "avoid"))
-    md.append(F.why_unfinished(eps, learning, p.get("goal_distance_m") if p.get("goal") == "line" else None))
+    md.append(F.why_unfinished(eps, learning, p.goal_distance_m if p.goal == "line" else None))
     fnd = paper["findings"]
     findings.extend(
         [
@@ -205,7 +205,7 @@ def avoid_section(
             eps,
             steps,
             group,
-            [a["name"] for a in p.get("avoid_actions", [])],
+            [a.name for a in p.avoid_actions],
             "q_final_avoid.npy",
             out,
             "Learned obstacle-avoidance Q-table",
@@ -243,12 +243,12 @@ def search_section(
     )
     seek = F.learner_rows(learning, "seek")
     names = reward_curves(seek, group, out, "search", "Search-target learning", run.provenance())
-    md.append(_rewards_md(names, "search-target learning", p.get("iteration_s")))
+    md.append(_rewards_md(names, "search-target learning", p.iteration_s))
     md.append(F.early_late_md(learning, "seek"))
-    arena = load_arena(p.get("arena", "simple"))
+    arena = load_arena(p.arena)
     md.append(
         F.why_search_unfinished(eps, (arena.size_x_m, arena.size_y_m), [b.model_dump() for b in arena.boxes], steps)
-        if p.get("lower_layers", "hierarchy") == "wander"
+        if p.lower_layers == "wander"
         else F.where_ended(eps) + "\n"
     )
     findings = [F.search_negative(learning, fnd), F.search_faster_later(eps, fnd)]
@@ -258,7 +258,7 @@ def search_section(
             eps,
             steps,
             group,
-            [x["name"] for x in p.get("search_actions", [])],
+            [x.name for x in p.search_actions],
             "q_final_seek.npy",
             out,
             "Learned search-target Q-table",
@@ -305,7 +305,7 @@ def navigation_section(
             "Learned avoidance on the complete arena",
             run.provenance(),
         )
-        md.append(_rewards_md(names, "learned avoid layer", p.get("iteration_s")))
+        md.append(_rewards_md(names, "learned avoid layer", p.iteration_s))
         md.append(F.why_navigation(eps, learning))
     baseline = eps[eps["learn"] == "none"]
     md.append(
@@ -314,7 +314,7 @@ def navigation_section(
             lr if len(lr) else eps,
             steps,
             "home",
-            [x["name"] for x in p.get("avoid_actions", [])],
+            [x.name for x in p.avoid_actions],
             "q_final_avoid.npy",
             out,
             "Learned obstacle-avoidance Q-table (complete arena)",

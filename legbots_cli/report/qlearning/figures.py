@@ -14,6 +14,7 @@ from legbots_cli.config.arena import load_arena
 from legbots_cli.report.base import RunData
 from legbots_cli.report.figures import draw_arena, save_png, stop_radius_m
 from legbots_cli.report.qlearning.findings import BIN, units
+from legbots_cli.tasks.params.nxt import QNavigationParams
 
 COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
 MIN_RUNNING: int = 3  # the median line stops where fewer robots than this are still learning
@@ -165,7 +166,7 @@ def trajectories(
     eps: pd.DataFrame,
     steps: pd.DataFrame,
     group: str | None,
-    params: dict,
+    params: QNavigationParams,
     out: Path,
     name: str,
     title: str,
@@ -181,8 +182,8 @@ def trajectories(
     )
     fig, axes = plt.subplots(1, len(groups), figsize=(4.4 * len(groups), 5.2), squeeze=False)
     last = int(eps["trial"].max())
-    radius = stop_radius_m(arena, float(params.get("light_stop", 700.0)))
-    finish = float(params["goal_distance_m"]) if params.get("goal") == "line" and "goal_distance_m" in params else None
+    radius = stop_radius_m(arena, params.light_stop)
+    finish = params.goal_distance_m if params.goal == "line" else None
 
     def path(uid: str, trial: int) -> pd.DataFrame:
         return steps[(steps["unit_id"] == uid) & (steps["trial"] == trial)].sort_values("time_s")
