@@ -7,7 +7,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -15,20 +14,21 @@ import pandas as pd
 
 from legbots_cli.report.figures import save_png
 from legbots_cli.report.rank_tests import TestResult, less
+from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
 HAND: str = "hand"  # tasks.seastar_nav.HAND: the ceiling's coordinator
 GATE_ALPHA: float = 0.05  # the learning gate: one-sided, every arm (an intersection-union test: no correction)
 NO_LEARNING: str = "not testable: no learning"
 
 
-def rungs(eps: pd.DataFrame, p: dict[str, Any]) -> pd.Series:
+def rungs(eps: pd.DataFrame, p: Params) -> pd.Series:
     """Per episode row: 'ceiling' (the hand controller), 'floor' (learn: false) or 'learner'."""
-    learn = eps["learn"].astype(bool) if "learn" in eps.columns else pd.Series(bool(p.get("learn", True)), eps.index)
+    learn = eps["learn"].astype(bool) if "learn" in eps.columns else pd.Series(p.learn, eps.index)
     hand = eps["coordinator"] == HAND
     return pd.Series(np.where(hand, "ceiling", np.where(learn, "learner", "floor")), index=eps.index)
 
 
-def has_ladder(eps: pd.DataFrame, p: dict[str, Any]) -> bool:
+def has_ladder(eps: pd.DataFrame, p: Params) -> bool:
     """Whether the run holds any rung besides learners."""
     return bool((rungs(eps, p) != "learner").any())
 
@@ -58,7 +58,7 @@ class Gate:
         return bool(np.isfinite(self.test.p_value) and self.test.p_value < GATE_ALPHA)
 
 
-def learning_gates(eps: pd.DataFrame, p: dict[str, Any]) -> list[Gate]:
+def learning_gates(eps: pd.DataFrame, p: Params) -> list[Gate]:
     """Per learning arm: one-sided Mann-Whitney over robots, floor rate (all its episodes: untrained episodes are
     exchangeable) < the learners' last-third rate.  Arms without a floor are not gated."""
     r = rungs(eps, p)
@@ -79,7 +79,7 @@ def _median_time(g: pd.DataFrame) -> str:
     return f"{np.median(t):.1f}" if t.size else "n/a"
 
 
-def ladder_table(eps: pd.DataFrame, p: dict[str, Any]) -> str:
+def ladder_table(eps: pd.DataFrame, p: Params) -> str:
     """Arrivals per rung and arm: floor, learners (first and last third), ceiling; median time of the arrivals."""
     r = rungs(eps, p)
     n_ep = int(eps["episode"].max())
@@ -141,7 +141,7 @@ def _wilson(k: float, n: int, z: float = 1.96) -> tuple[float, float]:
     return c - h, c + h
 
 
-def arrivals_figure(eps: pd.DataFrame, p: dict[str, Any], colours: dict[str, str], out: Path) -> str:
+def arrivals_figure(eps: pd.DataFrame, p: Params, colours: dict[str, str], out: Path) -> str:
     """Arrivals per episode (share of robots, 95 % Wilson band): learners solid, floors dashed, ceiling black."""
     r = rungs(eps, p)
     fig, ax = plt.subplots(figsize=(7.0, 4.0))

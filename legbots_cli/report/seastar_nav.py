@@ -8,7 +8,6 @@ tables."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -64,10 +63,13 @@ def _params(run: RunData) -> Params:
     return run.params(Params)
 
 
-def _raw_params(run: RunData) -> dict[str, Any]:
-    """The first condition's resolved parameters as the run wrote them (a registration 1 run has no stop_on)."""
+def _written_stop_on(run: RunData) -> str | None:
+    """Stop's cue as the run wrote it: None for a registration 1 run, made before the stop_on knob existed (the
+    typed Params would fill in today's default, light; stop_value came in the same commit, so it too is
+    registration 2's only where stop_on is written)."""
     resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
-    return dict(resolved[0])
+    cue = dict(resolved[0]).get("stop_on")
+    return None if cue is None else str(cue)
 
 
 CLAIM_MONOLITHIC = (
@@ -477,10 +479,9 @@ def _activation_assumption(p: Params, stop_on: str | None) -> str:
     )
 
 
-def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, ladder: bool = False) -> list[str]:
-    """The report's assumptions; `raw` the run's resolved parameters as written (a registration 1 run has no
-    stop_on), for the lines that differ between the two registrations."""
-    r = raw or {}
+def _assumptions(p: Params, arena_desc: str, stop_on: str | None = None, ladder: bool = False) -> list[str]:
+    """The report's assumptions; `stop_on` the cue as the run wrote it (None: registration 1, see
+    _written_stop_on), for the lines that differ between the two registrations."""
 
     def acts(specs: tuple[ActionSpec, ...]) -> str:
         return ", ".join(f"{a.name} ({a.forward}, {a.lateral}, {a.turn})" for a in specs)
@@ -499,7 +500,7 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
         "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.home) + "`.",
-        *_stop_assumptions(p, r.get("stop_on"), ladder),
+        *_stop_assumptions(p, stop_on, ladder),
         "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
         "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
         "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
@@ -523,7 +524,7 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.d_k}, collision = a new contact with a "
         f"wall or obstacle or a reading above {p.d_collide}; eq. (9) with d_s = the largest light reading, "
         f"thresholds {p.light_low} and {p.light_high}.",
-        _activation_assumption(p, r.get("stop_on")),
+        _activation_assumption(p, stop_on),
         f"One FQL iteration = one coordinated command held for {p.iteration_s} s (one gait cycle), sensors "
         f"sampled {p.samples_per_iteration} times during it.",
         f"Credit rule (ours, an ASSUMPTION; credit: {p.credit}): with `share` a behaviour learns from "
@@ -535,12 +536,12 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         "q-tables are kept across the episodes of a robot; reaching the target is terminal"
         + (
             ", its bootstrap the held stop's value (see stop above)."
-            if r.get("stop_value") == "held"
+            if stop_on is not None and p.stop_value == "held"  # registration 1 had no held stop (V = 0)
             else " (V = 0 there)."
         ),
         f"Stall rule (ours; the paper does not say its robot gets stuck): when the body moved less than "
         f"{p.stall_min_m} m over {p.stall_iterations} iterations while "
-        + ("an IR reading was above d_k" if r.get("stop_on") else "OA was active")
+        + ("an IR reading was above d_k" if stop_on is not None else "OA was active")
         + " or the robot "
         f"touched a wall or obstacle, a scripted escape runs for {p.escape_iterations} iterations (forward "
         f"{p.escape_forward}, turn {p.escape_turn} away from the side whose IR reads more); no behaviour "
@@ -710,10 +711,10 @@ def build(run: RunData, out: Path) -> Section:
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
     has_light = p.light != "none" or group == "light"
     radius = p.arrive_radius_m
-    raw = _raw_params(run)
-    everything, ladder = eps, group == "coordinator" and has_ladder(eps, raw)
+    stop_on = _written_stop_on(run)
+    everything, ladder = eps, group == "coordinator" and has_ladder(eps, p)
     if ladder:  # the tables and claims below are the learners'; the ladder has the floor and the ceiling
-        eps = eps[rungs(eps, raw) == "learner"]
+        eps = eps[rungs(eps, p) == "learner"]
         steps = steps[steps["unit_id"].isin(set(eps["unit_id"]))] if not steps.empty else steps
     md = [
         f"Reproduced from {run.provenance()}.{_wall_time(run)}{ASSEMBLED.get(run.run_id, '')}\n",
@@ -721,7 +722,7 @@ def build(run: RunData, out: Path) -> Section:
         _episode_table(eps, group, timeout, light=has_light),
     ]
     if has_light:
-        md.append(_arrival_table(eps, group, radius, str(raw.get("stop_on", "floor"))))
+        md.append(_arrival_table(eps, group, radius, stop_on or "floor"))
     md += [_share_table(steps, group), _feet_table(steps, group)]
     findings: list[Finding] = []
     if not steps.empty:
@@ -743,15 +744,15 @@ def build(run: RunData, out: Path) -> Section:
             + f"[learning curves]({learning_curves(eps, group or 'light', timeout, out, light=has_light)})\n"
         )
     if group == "coordinator":
-        gates = learning_gates(everything, raw) if ladder else []
+        gates = learning_gates(everything, p) if ladder else []
         if ladder:
-            md.append(ladder_table(everything, raw))
-            md.append(f"![arrivals per episode]({arrivals_figure(everything, raw, COLOURS, out)})\n")
+            md.append(ladder_table(everything, p))
+            md.append(f"![arrivals per episode]({arrivals_figure(everything, p, COLOURS, out)})\n")
             md.append(gate_text(gates))
         f, table = _learning_findings(
             eps,
             confirmatory=run.experiment == "seastar_learning",
-            registration=2 if raw.get("stop_on") == "light" else 1,
+            registration=2 if stop_on == "light" else 1,
             learned=gates_pass(gates),
         )
         findings += f
@@ -771,6 +772,6 @@ def build(run: RunData, out: Path) -> Section:
     return Section(
         title=title,
         markdown="\n".join(md),
-        assumptions=_assumptions(p, arena.description, raw, ladder),
+        assumptions=_assumptions(p, arena.description, stop_on, ladder),
         findings=findings,
     )

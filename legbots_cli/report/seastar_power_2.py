@@ -20,6 +20,7 @@ from legbots_cli.report.seastar_ladder import rungs
 from legbots_cli.report.seastar_learning import N_SIM, POWER_SEED, etc_by_arm, sooner
 from legbots_cli.report.verdicts import ALPHA, simulated_power
 from legbots_cli.results.run import RunData
+from legbots_cli.tasks.params.seastar import SeastarNavParams
 
 LEVEL = ALPHA / (2 * 3)
 HR_MIN = 2.0  # the stated minimal effect: hybrid meets the criterion at twice the per-episode hazard
@@ -66,7 +67,7 @@ def model_power(h_b: float, hr: float, n: int, n_ep: int, rng: np.random.Generat
 def main(run_dir: str, ns: list[int]) -> None:
     run = RunData(Path(run_dir))
     eps = run.table("episodes")
-    params = dict((run.config.get("resolved_params") or [{}])[0])
+    params = run.params(SeastarNavParams)
     n_ep = int(eps["episode"].max())
     r = rungs(eps, params)
     for (rung, arm), g in eps.assign(rung=r).groupby(["rung", "coordinator"], sort=True):

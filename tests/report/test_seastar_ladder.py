@@ -17,6 +17,7 @@ from legbots_cli.report.seastar_ladder import (
     rungs,
 )
 from legbots_cli.report.seastar_nav import COLOURS, _learning_findings
+from legbots_cli.tasks.params.seastar import SeastarNavParams as Params
 
 
 def _eps(arms: dict[tuple[str, bool], np.ndarray]) -> pd.DataFrame:
@@ -55,16 +56,16 @@ def test_rungs_and_a_passing_gate(tmp_path: Path) -> None:
             ("hand", True): np.ones((2, n_ep), bool),
         }
     )
-    r = rungs(eps, {})
+    r = rungs(eps, Params())
     assert set(r[eps["coordinator"] == "hand"]) == {"ceiling"}
     assert set(r[(eps["coordinator"] == "hybrid") & ~eps["learn"]]) == {"floor"}
-    gates = learning_gates(eps, {})
+    gates = learning_gates(eps, Params())
     assert [g.arm for g in gates] == ["competitive", "hybrid"] and gates_pass(gates)
     assert all(g.floor_rate == 0.0 and g.learner_last == 1.0 for g in gates)
-    table = ladder_table(eps, {})
+    table = ladder_table(eps, Params())
     assert "ceiling" in table and "floor" in table and "18/18 (100%)" in table
     assert "testable" in gate_text(gates) and NO_LEARNING not in gate_text(gates)
-    assert (tmp_path / arrivals_figure(eps, {}, COLOURS, tmp_path)).is_file()
+    assert (tmp_path / arrivals_figure(eps, Params(), COLOURS, tmp_path)).is_file()
 
 
 def test_a_failed_gate_makes_every_hybrid_verdict_not_testable_no_learning() -> None:
@@ -80,7 +81,7 @@ def test_a_failed_gate_makes_every_hybrid_verdict_not_testable_no_learning() -> 
             ("competitive", False): some,
         }
     )
-    gates = learning_gates(eps, {})
+    gates = learning_gates(eps, Params())
     assert {g.arm: g.passed for g in gates} == {"competitive": False, "hybrid": True}
     assert NO_LEARNING in gate_text(gates)
     learners = eps[eps["learn"]]
