@@ -8,7 +8,6 @@ tables."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -64,10 +63,13 @@ def _params(run: RunData) -> Params:
     return run.params(Params)
 
 
-def _raw_params(run: RunData) -> dict[str, Any]:
-    """The first condition's resolved parameters as the run wrote them (a registration 1 run has no stop_on)."""
+def _written_stop_on(run: RunData) -> str | None:
+    """Stop's cue as the run wrote it: None for a registration 1 run, made before the stop_on knob existed (the
+    typed Params would fill in today's default, light; stop_value came in the same commit, so it too is
+    registration 2's only where stop_on is written)."""
     resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
-    return dict(resolved[0])
+    cue = dict(resolved[0]).get("stop_on")
+    return None if cue is None else str(cue)
 
 
 CLAIM_MONOLITHIC = (
@@ -395,23 +397,24 @@ def _feet_table(steps: pd.DataFrame, group: str | None) -> str:
     )
 
 
-def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
-    """Stop's cue and value: registration 2's light cue and held stop (issue 33), or registration 1's floor disc."""
-    if p.get("light") == "none" and p.get("stop_on"):
+def _stop_assumptions(p: Params, stop_on: str | None, ladder: bool = True) -> list[str]:
+    """Stop's cue and value: registration 2's light cue and held stop (issue 33), or registration 1's floor disc;
+    `stop_on` the cue as the run wrote it (None: a registration 1 run, which had no such field)."""
+    if p.light == "none" and stop_on:
         return ["No light (Fig. 9, wandering): stop and target search take no part."]
-    if p.get("stop_on") != "light":
+    if stop_on != "light":
         return [
-            f"Arrival (issue 20): stop fires when the body centre is within {p.get('arrive_radius_m')} m of the lamp. "
+            f"Arrival (issue 20): stop fires when the body centre is within {p.arrive_radius_m} m of the lamp. "
             "The light alone cannot mark that (over 0.3-1.5 m the inverse-square lamp spans more than the 0..1024 scale "
             "between eq. (9)'s thresholds), so stop reads a floor cue, an ASSUMPTION: the lamp stands in a painted disc "
             "of that radius and a downward-looking reflectance sensor under the body centre sees it (as the 30 cm candle "
             "circle of the Trinity College fire-fighting robot contest). Checked at every sensor sample; reachable from "
             "the start (tests/tasks/test_seastar_nav.py walks a robot in from 0.36 m).",
         ]
-    gamma = float(p.get("gamma", 0.9))
+    gamma = p.gamma
     out = [
         f"Stop (issue 33; 000 line 23: \"Stop behavior has highest priority\"; the paper does not say what fires "
-        f"it): stop fires when the largest light reading at a sensor sample reaches {p.get('light_high')}, eq. (9)'s "
+        f"it): stop fires when the largest light reading at a sensor sample reaches {p.light_high}, eq. (9)'s "
         "upper threshold, the band in which (9) pays +1 - the light 'very near', as NXT paper 001's pseudo-code has "
         "its stop (\"IF light sensors is very near with candle light THEN robot is stop\"). With this lamp that is "
         "about 0.85 m from the lamp facing it (the arrival table). Every iteration short of arrival then has eq. (9) "
@@ -419,7 +422,7 @@ def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
         "robots learned to hover about 0.93 m out).",
         f"Stop's value (issue 33, ours): stop is a behaviour that holds the robot at the light, where eqs. (8)-(9) "
         f"would go on paying what they pay at the stop pose; the simulation ends the episode there, so each learner's "
-        f"last transition bootstraps on r_stop / (1 - gamma) (stop_value: {p.get('stop_value')}; gamma {gamma:g}). "
+        f"last transition bootstraps on r_stop / (1 - gamma) (stop_value: {p.stop_value}; gamma {gamma:g}). "
         "Known answer (tests/behaviors/test_seastar_stop.py, behaviors/seastar_stop.arrival_worth): arriving is "
         f"worth {1 + gamma / (1 - gamma):g} to TS-FQL against at most 0 for staying in any band short of it, and "
         f"{2 + 2 * gamma / (1 - gamma):g} to the monolithic learner (reward (8) + (9)) against at most "
@@ -431,8 +434,8 @@ def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
         return out
     return out + [
         "Timeout, start (what the issue allows to change, issue 33): the start is `"
-        + str(p.get("home"))
-        + f"` and the timeout {p.get('timeout_s')} s (registration 2: chosen from the pilot, 2-3 times the hand "
+        + str(p.home)
+        + f"` and the timeout {p.timeout_s} s (registration 2: chosen from the pilot, 2-3 times the hand "
         "controller's arrival times there and shorter than most untrained arrivals there; the ladder shows this "
         "run's).",
         "The ladder (issue 33, ours): the floor is each arm with learn: false - q stays 0, so every firing rule's "
@@ -443,42 +446,42 @@ def _stop_assumptions(p: dict[str, Any], ladder: bool = True) -> list[str]:
     ]
 
 
-def _activation_assumption(p: dict[str, Any]) -> str:
-    """The activation functions: registration 2's graded ramps (issue 33) or registration 1's steps."""
-    if p.get("stop_on") != "light":
+def _activation_assumption(p: Params, stop_on: str | None) -> str:
+    """The activation functions: registration 2's graded ramps (issue 33) or registration 1's steps;
+    `stop_on` as in _stop_assumptions."""
+    if stop_on != "light":
         return (
-            f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
-            f"{p.get('ir_full')}) (0 at or below {p.get('ir_on')}, 1 at or above {p.get('ir_full')}, linear between: "
+            f"Activation functions (issue 20): a_stop = 1 on arrival, else 0; a_OA = ramp(max IR; {p.ir_on}, "
+            f"{p.ir_full}) (0 at or below {p.ir_on}, 1 at or above {p.ir_full}, linear between: "
             f"\"proportional to the distance\" read as growing with nearness); a_TS = ramp(max light; "
-            f"{p.get('light_on')}, {p.get('light_full')}); a_wander = 1, forward {p.get('wander_speed')} with a random "
-            f"turn within +/-{p.get('wander_turn_max')} redrawn every {p.get('wander_period_s')} s. TS is fully active "
+            f"{p.light_on}, {p.light_full}); a_wander = 1, forward {p.wander_speed} with a random "
+            f"turn within +/-{p.wander_turn_max} redrawn every {p.wander_period_s} s. TS is fully active "
             "wherever the lamp is in view, so hybrid and competitive differ only where OA is partly active (see the "
             "share table)."
         )
     return (
-        f"Activations (issue 33): a_stop = 1 when stop fires, else 0; a_OA = ramp(max IR; {p.get('ir_on')}, "
-        f"{p.get('ir_full')}): 0 up to the IR noise floor (3 sd), then linear in the reading to full scale, where "
+        f"Activations (issue 33): a_stop = 1 when stop fires, else 0; a_OA = ramp(max IR; {p.ir_on}, "
+        f"{p.ir_full}): 0 up to the IR noise floor (3 sd), then linear in the reading to full scale, where "
         "\"1024 ... means that the robot has collided\" (000, after eq. (8): \"The value of activation parameter is "
         "proportional to the distance between the sensors and the obstacle\", read as proportional to the nearness "
-        f"the reading measures); a_TS = ramp(max light; {p.get('light_on')}, {p.get('light_full')}): 0 while the "
+        f"the reading measures); a_TS = ramp(max light; {p.light_on}, {p.light_full}): 0 while the "
         "lamp is not seen (ambient + 5 sd), then linear in the reading to full scale (the paper states no TS "
         "activation; graded like OA's, issue 33); a_wander = 1 "
         + (
             "only where neither OA nor TS responds (wander_when: idle: the lowest priority fills in; always active "
             "it took ~80 % of a hybrid command wherever TS was partly active)"
-            if p.get("wander_when", "idle") == "idle"
+            if p.wander_when == "idle"
             else "at every iteration (wander_when: always)"
         )
-        + f", forward {p.get('wander_speed')} with a random turn within +/-{p.get('wander_turn_max')} redrawn every "
-        f"{p.get('wander_period_s')} s. Registration 1 had steps (a_OA 300-600, a_TS 160-200 counts). The share "
+        + f", forward {p.wander_speed} with a random turn within +/-{p.wander_turn_max} redrawn every "
+        f"{p.wander_period_s} s. Registration 1 had steps (a_OA 300-600, a_TS 160-200 counts). The share "
         "table gives how often the other coordinator would have sent a different command."
     )
 
 
-def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, ladder: bool = False) -> list[str]:
-    """The report's assumptions; `raw` the run's resolved parameters as written (a registration 1 run has no
-    stop_on), for the lines that differ between the two registrations."""
-    r = raw or {}
+def _assumptions(p: Params, arena_desc: str, stop_on: str | None = None, ladder: bool = False) -> list[str]:
+    """The report's assumptions; `stop_on` the cue as the run wrote it (None: registration 1, see
+    _written_stop_on), for the lines that differ between the two registrations."""
 
     def acts(specs: tuple[ActionSpec, ...]) -> str:
         return ", ".join(f"{a.name} ({a.forward}, {a.lateral}, {a.turn})" for a in specs)
@@ -497,7 +500,7 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         "+-20 deg, whose larger reading peaked 24-26 deg off the lamp. Lamp: 360 counts at 1 m over an ambient 150 "
         "(arenas/cluttered.yaml): facing it from 1.56 m the larger reading is ~320 (eq. 9: 0), turned 25 deg away "
         "below 300 (-1), >= 800 (+1) within ~0.85 m. Start pose: the arena's `" + str(p.home) + "`.",
-        *_stop_assumptions(r, ladder),
+        *_stop_assumptions(p, stop_on, ladder),
         "Monolithic arm (coordinator: monolithic; like-for-like, issue 20): one FQL over all five inputs (the same "
         "3 + 2 partitions: 243 rules), offered the union of the two action sets (OA's 5 and TS's 10, move_forward "
         "once: 14), between the same stop and wander in the same hybrid node hierarchy, with the same sensors, "
@@ -521,7 +524,7 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         f"distance\" on the 0 = far, 1024 = touching scale), d_k = {p.d_k}, collision = a new contact with a "
         f"wall or obstacle or a reading above {p.d_collide}; eq. (9) with d_s = the largest light reading, "
         f"thresholds {p.light_low} and {p.light_high}.",
-        _activation_assumption(r),
+        _activation_assumption(p, stop_on),
         f"One FQL iteration = one coordinated command held for {p.iteration_s} s (one gait cycle), sensors "
         f"sampled {p.samples_per_iteration} times during it.",
         f"Credit rule (ours, an ASSUMPTION; credit: {p.credit}): with `share` a behaviour learns from "
@@ -533,12 +536,12 @@ def _assumptions(p: Params, arena_desc: str, raw: dict[str, Any] | None = None, 
         "q-tables are kept across the episodes of a robot; reaching the target is terminal"
         + (
             ", its bootstrap the held stop's value (see stop above)."
-            if r.get("stop_value") == "held"
+            if stop_on is not None and p.stop_value == "held"  # registration 1 had no held stop (V = 0)
             else " (V = 0 there)."
         ),
         f"Stall rule (ours; the paper does not say its robot gets stuck): when the body moved less than "
         f"{p.stall_min_m} m over {p.stall_iterations} iterations while "
-        + ("an IR reading was above d_k" if r.get("stop_on") else "OA was active")
+        + ("an IR reading was above d_k" if stop_on is not None else "OA was active")
         + " or the robot "
         f"touched a wall or obstacle, a scripted escape runs for {p.escape_iterations} iterations (forward "
         f"{p.escape_forward}, turn {p.escape_turn} away from the side whose IR reads more); no behaviour "
@@ -708,10 +711,10 @@ def build(run: RunData, out: Path) -> Section:
         steps = steps.merge(eps[["unit_id", "episode", group]], on=["unit_id", "episode"], how="left")
     has_light = p.light != "none" or group == "light"
     radius = p.arrive_radius_m
-    raw = _raw_params(run)
-    everything, ladder = eps, group == "coordinator" and has_ladder(eps, raw)
+    stop_on = _written_stop_on(run)
+    everything, ladder = eps, group == "coordinator" and has_ladder(eps, p)
     if ladder:  # the tables and claims below are the learners'; the ladder has the floor and the ceiling
-        eps = eps[rungs(eps, raw) == "learner"]
+        eps = eps[rungs(eps, p) == "learner"]
         steps = steps[steps["unit_id"].isin(set(eps["unit_id"]))] if not steps.empty else steps
     md = [
         f"Reproduced from {run.provenance()}.{_wall_time(run)}{ASSEMBLED.get(run.run_id, '')}\n",
@@ -719,7 +722,7 @@ def build(run: RunData, out: Path) -> Section:
         _episode_table(eps, group, timeout, light=has_light),
     ]
     if has_light:
-        md.append(_arrival_table(eps, group, radius, str(raw.get("stop_on", "floor"))))
+        md.append(_arrival_table(eps, group, radius, stop_on or "floor"))
     md += [_share_table(steps, group), _feet_table(steps, group)]
     findings: list[Finding] = []
     if not steps.empty:
@@ -741,15 +744,15 @@ def build(run: RunData, out: Path) -> Section:
             + f"[learning curves]({learning_curves(eps, group or 'light', timeout, out, light=has_light)})\n"
         )
     if group == "coordinator":
-        gates = learning_gates(everything, raw) if ladder else []
+        gates = learning_gates(everything, p) if ladder else []
         if ladder:
-            md.append(ladder_table(everything, raw))
-            md.append(f"![arrivals per episode]({arrivals_figure(everything, raw, COLOURS, out)})\n")
+            md.append(ladder_table(everything, p))
+            md.append(f"![arrivals per episode]({arrivals_figure(everything, p, COLOURS, out)})\n")
             md.append(gate_text(gates))
         f, table = _learning_findings(
             eps,
             confirmatory=run.experiment == "seastar_learning",
-            registration=2 if raw.get("stop_on") == "light" else 1,
+            registration=2 if stop_on == "light" else 1,
             learned=gates_pass(gates),
         )
         findings += f
@@ -769,6 +772,6 @@ def build(run: RunData, out: Path) -> Section:
     return Section(
         title=title,
         markdown="\n".join(md),
-        assumptions=_assumptions(p, arena.description, raw, ladder),
+        assumptions=_assumptions(p, arena.description, stop_on, ladder),
         findings=findings,
     )
