@@ -20,6 +20,7 @@ from legbots_cli.report.paper import paper_values as _paper_values
 from legbots_cli.report.stats import CI_TEXT, fmt_ci, median_ci
 from legbots_cli.report.tables import md_table
 from legbots_cli.report.verdicts import combine, exact, share, trend, two_sample
+from legbots_cli.tasks.params.hexapod import GaitLearningParams
 
 SEED = "003_0efb416e21d204ad.txt"
 SNAPSHOTS = (0, 10, 100, 1000, 10000, 150000)
@@ -224,15 +225,10 @@ def _bench_table(out: Path) -> tuple[pd.DataFrame, str] | None:
     return None
 
 
-def _params(run: RunData) -> dict[str, Any]:
-    resolved = run.config.get("resolved_params") or [run.config.get("params", {})]
-    return dict(resolved[0])
-
-
 def _assumptions(run: RunData) -> list[str]:
-    p = _params(run)
+    p = run.params(GaitLearningParams)
     grid = run.config.get("grid", {}) or {}
-    ucb_r = p.get("ucb_reward_bound")
+    ucb_r = p.ucb_reward_bound
     ucb_txt = (
         f"R = {ucb_r} (set in the experiment)"
         if ucb_r is not None
@@ -250,24 +246,22 @@ def _assumptions(run: RunData) -> list[str]:
         "squared, with 1e-3 added in quadrature so a motionless move is finite.",
         "Update (5.12) bootstraps max_a' Q(s', a') over the feasible actions of s' only; Q starts at 0 (thesis).",
         f"This run's learning values (from its resolved configuration; the thesis gives none): alpha = "
-        f"{grid.get('alpha') or p.get('alpha')}, gamma (the thesis's lambda) = {grid.get('gamma') or p.get('gamma')}, "
-        f"reward {grid.get('reward') or p.get('reward')}, iterations {p.get('iterations')}, softmax beta = "
-        f"{p.get('softmax_beta')}, epsilon (plain egreedy) = {p.get('epsilon')}.",
+        f"{grid.get('alpha') or p.alpha}, gamma (the thesis's lambda) = {grid.get('gamma') or p.gamma}, "
+        f"reward {grid.get('reward') or p.reward}, iterations {p.iterations}, softmax beta = "
+        f"{p.softmax_beta}, epsilon (plain egreedy) = {p.epsilon}.",
         f"UCB as eq. (5.9): U(s, a) = mean reward of the pair + R sqrt(2 ln t / n(s, a)), t the global iteration "
         f"count, untried feasible actions first; {ucb_txt}.",
-        f"Sim(s, a): the robot is placed level in s's Table 5.1 configuration and settled {p.get('settle_s')} s (once "
-        "per s, reused with saveState/restoreState), then "
-        + _drive_text(p.get("drive", "step"))
-        + " under the servos' "
-        f"torque and speed limits, then held {p.get('margin_s')} s; physics step {p.get('dt_s')} s.",
+        f"Sim(s, a): the robot is placed level in s's Table 5.1 configuration and settled {p.settle_s} s (once "
+        "per s, reused with saveState/restoreState), then " + _drive_text(p.drive) + " under the servos' "
+        f"torque and speed limits, then held {p.margin_s} s; physics step {p.dt_s} s.",
         "dx, dy are measured in the start heading; tilts are the roll/pitch/yaw of the rotation from start to end "
         "of the move; s' classifies each leg's measured joints to the nearest of its three states.",
         "A faulty leg is limp (motors off, gearbox damping only); `fault` leg2_limp in gait_learning_fault.yaml.",
         "Runs of >= 20000 iterations simulate the whole feasible set once up front (shared between parallel units "
         "through the transition cache); shorter runs simulate only the pairs they visit. Both give identical "
         "transitions (Sim is a pure function of the pair; checked bit for bit).",
-        f"Walks: {p.get('rollout_steps')} actions from s0 in one continuous PyBullet run each: the greedy learned "
-        f"policy, the tripod baseline ({_tripod_text(p.get('drive', 'step'))}) and {p.get('control_walks')} random feasible policies per unit (for every state one feasible "
+        f"Walks: {p.rollout_steps} actions from s0 in one continuous PyBullet run each: the greedy learned "
+        f"policy, the tripod baseline ({_tripod_text(p.drive)}) and {p.control_walks} random feasible policies per unit (for every state one feasible "
         "action drawn uniformly from the unit's generator), the control: every feasible action pushes the body "
         "forward, so distance alone shows nothing learned.",
         "The thesis's walk claim (sec. 5.6.3, Fig. 5.17: +x, no number): " + MAINLY_X_TEXT + "; tested on the "
@@ -540,7 +534,7 @@ def _trend_section(page: _Page, run: RunData, learning: pd.DataFrame, paper: dic
 
 
 def _moves(run: RunData) -> int:
-    return int(_params(run).get("rollout_steps") or 60)
+    return run.params(GaitLearningParams).rollout_steps
 
 
 def summary_table(eps: pd.DataFrame, moves: int) -> pd.DataFrame:
@@ -615,14 +609,14 @@ def _optimal_section(page: _Page, run: RunData, eps: pd.DataFrame, out: Path, mo
     if not run.has_table("optimal") or not len(eps):
         return
     optimal, straight = run.table("optimal"), (lambda w: walks_straight(w, moves))
-    p = _params(run)
-    kind = str(p.get("reward") or "fuzzy_lambda")
+    p = run.params(GaitLearningParams)
+    kind = str(p.reward)
     page.md += [
         "## The optimal policy pi*, exactly (value iteration on the cached model)",
         "",
         "Every feasible pair being simulated, the model the learner samples is known: R(s, a) and s'(s, a) of all "
         f"{feasible_count()} pairs. Iterating (TQ)(s, a) = R(s, a) + gamma max_a' Q(s', a') from Q = 0 to "
-        f"max |Q_k+1 - Q_k| < 1e-12 at the run's gamma = {p.get('gamma')} gives Q*, the fixed point eq. (5.12) "
+        f"max |Q_k+1 - Q_k| < 1e-12 at the run's gamma = {p.gamma} gives Q*, the fixed point eq. (5.12) "
         "learns toward, and pi*(s) = argmax Q*(s, .) (eq. 5.13; actions within 1e-9 of the best tie, pi* takes the "
         "lowest action index). Per reward of sec. 5.3 (the run learns with "
         f"{kind}); pi* is walked on the legs like the learned gaits.",
@@ -637,7 +631,7 @@ def _optimal_section(page: _Page, run: RunData, eps: pd.DataFrame, out: Path, mo
         page.md += [
             "## The learning against pi* (the convergence the stop rule |Q| < q_max stands for)",
             "",
-            f"At checkpoints (every {p.get('checkpoint_every')} iterations, and 10, 100, 1000): the share of states "
+            f"At checkpoints (every {p.checkpoint_every} iterations, and 10, 100, 1000): the share of states "
             "whose greedy actions (the argmax set of the learned Q, over which eq. 5.13 breaks ties at random) are "
             f"all optimal under Q* of the run's reward ({kind}), on the states pi*'s model path from s0 visits and "
             "over all 729; the Bellman residual max |Q - TQ| over the feasible pairs (0 at Q*); max |Q - Q*|; and "
