@@ -2,19 +2,18 @@
 
 from __future__ import annotations
 
-import importlib
 import json
 import re
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import pandas as pd
 
 from legbots_cli.config.confine import confined
-from legbots_cli.registry import reporter_module
 from legbots_cli.report.base import Finding, Section
 from legbots_cli.report.filed import departures
-from legbots_cli.report.generic import build as generic_build
+from legbots_cli.report.generic import reporter_for
 from legbots_cli.report.multiverse import MultiverseNote, multiverse_for
 from legbots_cli.report.paper import SEED_RE, references_md, sources
 from legbots_cli.report.slices import added_knobs, build_sliced, varying_values
@@ -226,16 +225,8 @@ def _flip(twin: Twin | None, f: Finding) -> str:
     return f" ({note} under a last-digit perturbation)" if note.startswith("flips") else ""
 
 
-def _builder(run: RunData):
-    task = run.config["task"]
-    mod_name = reporter_module(task)
-    if mod_name:
-        try:
-            return importlib.import_module(mod_name).build
-        except ModuleNotFoundError as e:
-            if e.name != mod_name:
-                raise
-    return generic_build
+def _builder(run: RunData) -> Callable[[RunData, Path], Section]:
+    return reporter_for(run.config["task"])
 
 
 def _section(run: RunData, out: Path) -> tuple[Section, Twin | None]:

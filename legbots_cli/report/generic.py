@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import importlib
+from collections.abc import Callable
 from pathlib import Path
 
+from legbots_cli.registry import reporter_module
 from legbots_cli.report.base import RunData, Section
 from legbots_cli.report.stats import summarise
 
@@ -20,3 +23,16 @@ def build(run: RunData, out: Path) -> Section:
     table = summarise(df, keys, metrics)
     md = "## Results (median [95 % interval] over replicates)\n\n" + table.to_markdown(index=False) + "\n"
     return Section(title=run.config.get("title") or run.experiment, markdown=md)
+
+
+def reporter_for(task: str) -> Callable[[RunData, Path], Section]:
+    """The `build` of a task's registered reporter module; this generic one when the task has none (or its module
+    is not installed)."""
+    name = reporter_module(task)
+    if name:
+        try:
+            return importlib.import_module(name).build
+        except ModuleNotFoundError as e:
+            if e.name != name:
+                raise
+    return build

@@ -11,7 +11,6 @@ Simmons and Nelson (2020), "Specification curve analysis", Nature Human Behaviou
 
 from __future__ import annotations
 
-import importlib
 import json
 import math
 import re
@@ -23,9 +22,7 @@ from typing import Any
 
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.execution import multiverse as mvx
-from legbots_cli.registry import reporter_module
-from legbots_cli.report.base import Section
-from legbots_cli.report.generic import build as generic_build
+from legbots_cli.report.generic import reporter_for
 from legbots_cli.report.robustness import Robustness, robustness, verdict_label
 from legbots_cli.report.verdicts import CONTRADICTED, HELD, INCONCLUSIVE, NOT_TESTABLE
 from legbots_cli.results.atomic import write_text
@@ -122,22 +119,11 @@ class Multiverse:
         )  # fmt: skip
 
 
-def _reporter(task: str) -> Callable[[RunData, Path], Section]:
-    name = reporter_module(task)
-    if name:
-        try:
-            return importlib.import_module(name).build
-        except ModuleNotFoundError as e:
-            if e.name != name:
-                raise
-    return generic_build
-
-
 def universe_findings(run_dir: Path) -> list[dict[str, str]]:
     """A run's findings from its reporter (its figures go to a scratch folder)."""
     run = RunData(run_dir)
     with tempfile.TemporaryDirectory() as tmp:
-        section = _reporter(run.config["task"])(run, Path(tmp))
+        section = reporter_for(run.config["task"])(run, Path(tmp))
     return [{"claim": f.claim, "verdict": f.text(), "figure": f.figure} for f in section.findings]
 
 
