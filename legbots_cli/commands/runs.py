@@ -11,7 +11,7 @@ import typer
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
-from legbots_cli.commands.tables import Col, fitted, left_out_line
+from legbots_cli.commands.tables import Col, fitted, left_out_line, wrap
 from legbots_cli.results.rundir import UNIT_DONE, find_runs
 
 
@@ -92,7 +92,7 @@ def runs(
         console.note(f"no {'incomplete ' if incomplete else ''}runs under {out}")
         return
     table, left_out = fitted(COLUMNS, [_cells(r, out) for r in rows], console.out.width)
-    console.out.print(f"runs under {out}/")
+    console.out.print(wrap(f"runs under {out}/", console.out.width, breaks="/"), markup=False, highlight=False)
     console.out.print("units: finished / all; commit *: with uncommitted changes")
     console.out.print(table)
     if left_out:

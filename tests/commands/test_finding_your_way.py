@@ -75,17 +75,16 @@ def test_runs_lists_status_units_profile_seed_and_incomplete(tmp_path: Path) -> 
     assert r.code == 3
     listing = cli("runs", "--out", str(tmp_path))
     assert listing.code == 0, listing.err
-    rows = [line.split() for line in listing.out.splitlines()[3:] if line.strip()]  # after the legend and header
-    rows.sort(key=lambda row: row[1])  # two runs started in the same second are ordered by their random suffix
-    assert [tuple(row[1:6]) for row in rows] == [
-        ("complete", "4/4", "quick", "7", rows[0][5]),
-        ("failed", "4/6", "(2", "failed)", "paper"),
-    ]
+    words = listing.out.split()  # the table's layout follows the terminal's width: read its words, not its rows
+    for word in ("complete", "4/4", "quick", "7", "failed", "4/6", "(2", "failed)", "paper"):
+        assert word in words, (word, listing.out)
+    manifests = {m.parent: json.loads(m.read_text())["status"] for m in tmp_path.glob("toy/*/manifest.json")}
+    (failed_dir,) = [d for d, status in manifests.items() if status == "failed"]
+    (complete_dir,) = [d for d, status in manifests.items() if status == "complete"]
+    assert failed_dir.name in listing.out and complete_dir.name in listing.out
     incomplete = cli("runs", "toy", "--out", str(tmp_path), "--incomplete")
-    assert incomplete.code == 0 and len([x for x in incomplete.out.splitlines()[3:] if x.strip()]) == 1
-    failed_dir = tmp_path / rows[1][0]  # runs are listed as experiment/run-id under --out
-    assert json.loads((failed_dir / "manifest.json").read_text())["status"] == "failed"
-    assert rows[1][0] in incomplete.out
+    assert incomplete.code == 0
+    assert failed_dir.name in incomplete.out and complete_dir.name not in incomplete.out
 
 
 def test_help_texts_have_no_type_noise_and_workers_reads_one_per_core() -> None:
