@@ -9,11 +9,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import typer
-from rich.table import Table
+from rich import box
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
 from legbots_cli.commands.run import MAX_MEMORY, RichProgress
+from legbots_cli.commands.tables import Col, fitted, left_out_line, wrap
 from legbots_cli.config.assumptions import MAX_FULL_UNIVERSES
 from legbots_cli.config.choices import ExecutorChoice, Profile, ProfileChoice
 from legbots_cli.config.errors import ConfigError
@@ -21,6 +22,7 @@ from legbots_cli.contracts import ExitStatus
 from legbots_cli.execution import multiverse as mvx
 from legbots_cli.execution import runner
 from legbots_cli.report import multiverse as mvr
+from legbots_cli.report.verdicts import NOT_TESTABLE
 
 
 @dataclass(frozen=True)
@@ -104,35 +106,58 @@ def _rebuild_report(mv: mvr.Multiverse, out: Path, reports_root: Path, folder: P
         do_report([run_dir], out, None, reports_root=reports_root)
 
 
+VERDICT_COLUMNS = (Col("claim"), Col("robustness"), Col("verdicts", wrap=False))
+LETTER = {**mvr.SHORT, NOT_TESTABLE: "N"}  # one letter per universe in the terminal (the report spells NT)
+GROUP = 5  # universes per group of letters in a verdicts cell
+
+
+def verdict_letters(labels: dict[str, str], ids: list[str]) -> str:
+    """One letter per universe in `ids` order (H, C, I, N; '-' not run), in groups of `GROUP` split by spaces."""
+    letters = "".join(LETTER.get(labels[k], "?") if k in labels else "-" for k in ids)
+    return " ".join(letters[i : i + GROUP] for i in range(0, len(letters), GROUP))
+
+
 def print_table(mv: mvr.Multiverse) -> None:
-    """The claim x universe verdicts on stdout (H held, C contradicted, I inconclusive, NT not testable)."""
+    """The claim x universe verdicts on stdout, laid out for the terminal's width (commands/tables.fitted): per
+    claim its robustness and one verdict letter per universe, then the universes it names."""
     ids = [u.id for u in mv.universes]
-    table = Table(title=f"{mv.experiment}: verdicts at n = {mv.replicates} per condition", box=None)
-    table.add_column("claim", overflow="fold", max_width=48)
-    table.add_column("robustness", overflow="fold", max_width=30)
-    for k in ids:
-        table.add_column(k)
-    for claim, rob, labels in mvr.table_rows(mv):
-        table.add_row(claim, rob.text(), *(mvr.SHORT.get(labels[k], labels[k]) if k in labels else "-" for k in ids))
+    rows = [(claim, rob.text(), verdict_letters(labels, ids)) for claim, rob, labels in mvr.table_rows(mv)]
+    width = console.out.width
+    console.out.print(f"{mv.experiment}: verdicts at n = {mv.replicates} per condition")
+    table, left_out = fitted(VERDICT_COLUMNS, rows, width, box=box.SIMPLE_HEAD)
     console.out.print(table)
+    console.out.print(
+        wrap(
+            f"verdicts: one letter per universe, {ids[0]} to {ids[-1]} in order, in groups of {GROUP}: H held, "
+            "C contradicted, I inconclusive, N not testable, - no verdict",
+            width,
+        )
+        if ids
+        else "no universes"
+    )
+    if left_out:
+        console.out.print(left_out_line(left_out, width))
     for u in mv.universes:
         console.note(f"{u.id}: {u.label} ({u.status})")
+
+
+DRY_RUN_COLUMNS = (Col("universe", wrap=False), Col("changes"), Col("units", justify="right", wrap=False), Col("run"))
 
 
 def dry_run(ask: Ask, out: Path) -> None:
     """The universes it would run, what each changes, and whether its run exists; writes nothing."""
     profile = ask.profile
     p = mvx.plan(ask.experiment, out, profile=profile, replicates=ask.replicates, full=ask.full)
-    table = Table(box=None)
-    for col in ("universe", "changes", "units", "run"):
-        table.add_column(col, overflow="fold")
-    n_units = 0
+    rows, n_units = [], 0
     for s in p.slots:
         units = len(s.exp.conditions) * s.exp.replicates
         n_units += units if s.state != "complete" else 0
         where = {"complete": f"reuse {s.run}", "resume": f"resume {s.run}", "new": "new run"}[s.state]
-        table.add_row(s.universe.id, s.universe.label(), str(units), where)
+        rows.append((s.universe.id, s.universe.label(), str(units), where))
+    table, left_out = fitted(DRY_RUN_COLUMNS, rows, console.out.width, box=box.SIMPLE_HEAD)
     console.out.print(table)
+    if left_out:
+        console.out.print(left_out_line(left_out, console.out.width))
     console.note(
         f"{p.name}: {len(p.slots)} universes at n = {p.replicates} per condition ({profile} profile), {n_units} "
         "units to run; dry run, nothing written"

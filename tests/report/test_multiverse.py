@@ -65,7 +65,10 @@ def test_flipping_assumption_is_named_and_unflipped_finding_is_robust(toy: Path)
     assert "depends on: shift (held 2 of 3)" in row[SHIFTED]
     assert "held in 3 of 3 universes" in row[COUNTED]
     assert (toy.parent / "reports" / "toy" / "multiverse_curve.png").is_file()
-    assert "depends on: shift" in r.out  # the printed claim x universe table
+    assert "depends on: shift" in " ".join(r.out.split())  # the printed claim x universe table
+    assert all(len(ln) <= 80 for ln in r.out.splitlines()), r.out  # laid out for the terminal (tables.fitted)
+    letters = {ln.split()[-1] for ln in r.out.splitlines() if ln.strip()[-3:] in ("HHH", "HCH", "HIH", "HNH")}
+    assert "HHH" in letters and letters & {"HCH", "HIH", "HNH"}, r.out  # one letter per universe, u00 to u02
     # common random numbers: the blob universe's values equal the chosen universe's, unit for unit
     import pandas as pd
 
