@@ -33,6 +33,7 @@ NXT = Plugin(
         "table2": BenchEntry(
             "legbots_cli.bench.experiments:bench_experiment", {"name": "table2_learning_rate", "replicates": 10}
         ),
+        "multiverse": BenchEntry("legbots_cli.bench.multiverse:bench_multiverse"),
     },
 )
 

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pandas as pd
 import typer
-from rich.table import Table
 
 from legbots_cli import console
 from legbots_cli.commands.common import guarded
+from legbots_cli.commands.tables import Col, fitted, left_out_line
 from legbots_cli.config.choices import ProfileChoice
 from legbots_cli.config.errors import ConfigError
 from legbots_cli.config.paths import data_dir, project_root
@@ -59,6 +59,9 @@ def bench(
     keep: Path | None = typer.Option(
         None, "--keep", help="reproduce: a new folder to keep the runs (KEEP/runs) and reports in (default: none kept)."
     ),
+    runs: Path | None = typer.Option(
+        None, "--runs", help="multiverse: the folder of run directories whose multiverses are costed (default: runs)."
+    ),
 ) -> None:
     """Measure speed: physics steps/s, real-time factor, Q-updates/s, IK solves/s, reward evaluation times."""
     known = benches()
@@ -70,6 +73,8 @@ def bench(
     for flag, given in (("--profile", profile is not None), ("--only", bool(only)), ("--keep", keep is not None)):
         if given and not set(chosen) & takes_profile:
             raise ConfigError(f"{flag} is for the reproduce benchmark", field=flag)
+    if runs is not None and "multiverse" not in chosen:
+        raise ConfigError("--runs is for the multiverse benchmark", field="--runs")
     if keep is not None and keep.exists():
         raise ConfigError(
             f"{keep} exists; --keep takes a new folder (the reproduction starts from nothing)", field="--keep"
@@ -86,15 +91,18 @@ def bench(
                 **({"only": tuple(only)} if only else {}),
                 **({"keep": str(keep)} if keep is not None else {}),
             }
+        if n == "multiverse" and runs is not None:
+            kwargs = {"runs": str(runs)}
         df = run_bench(n, out, **kwargs)
-        t = Table(title=f"bench {n} -> {out / csv_name(n)}")
         cols = [
             c
             for c in df.columns
             if c not in ("benchmark", "cpus", "cpu_model", "date_utc", "commit", "dirty", "pybullet")
         ]
-        for c in cols:
-            t.add_column(c)
-        for r in df[cols].itertuples(index=False):
-            t.add_row(*[f"{x:.4g}" if isinstance(x, float) else str(x) for x in r])
-        console.out.print(t)
+        rows = [[f"{x:.4g}" if isinstance(x, float) else str(x) for x in r] for r in df[cols].itertuples(index=False)]
+        width = console.out.width
+        table, left_out = fitted([Col(c, wrap=False, drop=i) for i, c in enumerate(cols)], rows, width)
+        console.out.print(f"bench {n} -> {out / csv_name(n)}")
+        console.out.print(table)
+        if left_out:
+            console.out.print(left_out_line(left_out, width))

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from rich.box import Box
+from rich.markup import escape
 from rich.table import Table
 
 GAP: int = 2  # spaces between two columns (rich's padding (0, 1) without edges), characters
@@ -118,12 +119,16 @@ def fitted(
     table = Table(box=box, show_edge=False, pad_edge=False, padding=pad, show_header=True, **table_kwargs)
     for i, w in widths.items():
         c = cols[i]
-        table.add_column(wrap(_header(c, w), w), justify=c.justify, width=w, no_wrap=True, overflow="ellipsis")
-    for r in rows:
-        table.add_row(*(wrap(str(r[i]), w, cols[i].breaks) if cols[i].wrap else str(r[i]) for i, w in widths.items()))
+        header = escape(wrap(_header(c, w), w))
+        table.add_column(header, justify=c.justify, width=w, no_wrap=True, overflow="ellipsis")
+    for r in rows:  # text, not markup: a unit such as "[s]" is printed as it is
+        table.add_row(
+            *(escape(wrap(str(r[i]), w, cols[i].breaks) if cols[i].wrap else str(r[i])) for i, w in widths.items())
+        )
     return table, [c.name for i, c in enumerate(cols) if i not in widths]
 
 
 def left_out_line(names: list[str], width: int = 80) -> str:
     """The note under a table whose columns did not all fit, wrapped to `width` ('' when all did)."""
-    return wrap(f"not shown at this width: {', '.join(names)} (a wider terminal shows them)", width) if names else ""
+    text = f"not shown at this width: {', '.join(names)} (a wider terminal shows them)"
+    return escape(wrap(text, width)) if names else ""
