@@ -14,6 +14,7 @@ from legbots_cli.config.confine import confined
 from legbots_cli.report.base import Finding, Section
 from legbots_cli.report.filed import departures
 from legbots_cli.report.generic import reporter_for
+from legbots_cli.report.multiverse import DATA_NAME as MV_DATA
 from legbots_cli.report.multiverse import MultiverseNote, multiverse_for
 from legbots_cli.report.paper import SEED_RE, references_md, sources
 from legbots_cli.report.slices import added_knobs, build_sliced, varying_values
@@ -427,6 +428,12 @@ def bench_table(df: pd.DataFrame) -> pd.DataFrame:
 _IMG = re.compile(r"(!\[[^\]]*\]\()([^)/:]+\.png)\)")
 
 
+NO_MULTIVERSE = (
+    "Robustness not measured: no multiverse of this experiment in the committed reports (`legbots multiverse "
+    "{name}`; what each multiverse run so far cost: reports/bench/multiverse.csv)."
+)
+
+
 def readme_results(reports_root: Path) -> str:
     """The README's results block: every paper-profile report's summary.md, figures re-pointed into reports/."""
     rel = reports_root.name
@@ -439,6 +446,8 @@ def readme_results(reports_root: Path) -> str:
             continue
         text = (reports_root / n / "summary.md").read_text().rstrip()
         text = _IMG.sub(f"\\1{rel}/{n}/\\2)", text)
+        if not (reports_root / n / MV_DATA).is_file():  # no line of it can say what it depends on
+            text += f"\n\n_{NO_MULTIVERSE.format(name=n)}_"
         if REPORT_LINK in text:  # the summary links its report on every line
             parts.append(text.replace("](index.md)", f"]({rel}/{n}/index.md)") + "\n")
         else:  # a summary written before issue 21
