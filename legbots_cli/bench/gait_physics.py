@@ -8,7 +8,7 @@ setting: the share of pairs whose s' (and fall flag) equals the reference's, the
 the roll, pitch, yaw changes (mrad), ms per move and per settling, and the estimated time of the whole feasible
 set from an empty cache (729 settlings + 45927 moves, one process). A setting passes when s' agrees on at least
 AGREE_MIN of the sample and the 99th percentile of |dx - dx_ref| is at most DX_TOL_M (the sample is small, so the
-percentile is almost the maximum; the maximum is reported too). Every setting drives its moves the way the
+percentile is almost the maximum; the maximum is reported too; the criterion is gait/agreement.py's). Every setting drives its moves the way the
 settings in use do (`drive`, the cosine joint-space trajectory since issue 19). The machine's 1-minute load
 average at the start and the end is recorded (`load_start`, `load_end`): ms figures taken under load are high.
 """
@@ -23,12 +23,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from legbots_cli.gait.feasible import feasible_actions, feasible_count
+from legbots_cli.gait.agreement import CRITERION, compare, passes, sample_pairs
+from legbots_cli.gait.feasible import feasible_count
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
 
 REFERENCE = SimSettings(dt_s=1.0 / 480.0, solver_iterations=100, settle_s=2.0, margin_s=0.3)  # the fine reference
-AGREE_MIN: float = 0.99  # share of pairs whose s' must equal the reference's
-DX_TOL_M: float = 0.001  # 99th percentile of |dx - dx_ref| allowed, m
 # candidate values of each knob, finest first (the reference's value is not repeated)
 KNOBS: dict[str, tuple[float, ...]] = {
     "dt_s": (1.0 / 240.0, 1.0 / 120.0, 1.0 / 90.0, 1.0 / 60.0),
@@ -38,17 +37,6 @@ KNOBS: dict[str, tuple[float, ...]] = {
 }
 N_STATES: int = 40  # start states in the sample
 ACTIONS_PER_STATE: int = 5  # feasible actions per start state
-
-
-def sample_pairs(seed: int = 14, n_states: int = N_STATES, per_state: int = ACTIONS_PER_STATE) -> list[tuple[int, int]]:
-    """A fixed, seeded sample of feasible (s, a) pairs, grouped by start state."""
-    rng = np.random.default_rng(seed)
-    states = [s for s in range(729) if len(feasible_actions(s))]
-    pairs = []
-    for s in sorted(int(x) for x in rng.choice(states, n_states, replace=False)):
-        fa = feasible_actions(s)
-        pairs += [(s, int(a)) for a in sorted(rng.choice(fa, min(per_state, len(fa)), replace=False))]
-    return pairs
 
 
 def simulate_sample(settings: SimSettings, pairs: list[tuple[int, int]]) -> tuple[pd.DataFrame, float, float]:
@@ -71,35 +59,6 @@ def simulate_sample(settings: SimSettings, pairs: list[tuple[int, int]]) -> tupl
     return pd.DataFrame(rows), 1e3 * settle_s / max(n_settle, 1), 1e3 * move_s / len(pairs)
 
 
-def compare(ref: pd.DataFrame, got: pd.DataFrame) -> dict[str, float]:
-    """Agreement of `got` with the reference: s' and fall shares, mm / mrad error quantiles."""
-    out: dict[str, float] = {
-        "s_next_agree": float((ref.s_next == got.s_next).mean()),
-        "fell_agree": float((ref.fell == got.fell).mean()),
-        "dx_within_tol": float((np.abs(got.dx_m - ref.dx_m) <= DX_TOL_M).mean()),
-    }
-    for c, scale, unit in (
-        ("dx_m", 1e3, "mm"),
-        ("dy_m", 1e3, "mm"),
-        ("dz_m", 1e3, "mm"),
-        ("tx_rad", 1e3, "mrad"),
-        ("ty_rad", 1e3, "mrad"),
-        ("tz_rad", 1e3, "mrad"),
-    ):
-        err = np.abs(got[c].to_numpy() - ref[c].to_numpy()) * scale
-        name = c.rsplit("_", 1)[0]
-        out[f"{name}_err_mean_{unit}"] = float(err.mean())
-        out[f"{name}_err_median_{unit}"] = float(np.median(err))
-        out[f"{name}_err_p99_{unit}"] = float(np.quantile(err, 0.99))
-        out[f"{name}_err_max_{unit}"] = float(err.max())
-    return out
-
-
-def passes(row: dict[str, float]) -> bool:
-    """The study's criterion: s' identical on >= AGREE_MIN of the sample, dx within DX_TOL_M (99th percentile)."""
-    return row["s_next_agree"] >= AGREE_MIN and row["dx_err_p99_mm"] <= DX_TOL_M * 1e3
-
-
 def bench_gait_physics(seed: int = 14, current: SimSettings | None = None, n_states: int = N_STATES) -> pd.DataFrame:
     """Run the study; one row per setting tried (role: reference; floor = the reference with half its time step,
     i.e. how well the reference itself is converged; current = the settings in use; sweep; combined; chosen).
@@ -107,7 +66,7 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None, n_sta
     current = current or SimSettings()
     load_start = os.getloadavg()[0]
     reference = replace(REFERENCE, drive=current.drive)
-    pairs = sample_pairs(seed, n_states)
+    pairs = sample_pairs(seed, n_states, ACTIONS_PER_STATE)
     ref, ref_settle_ms, ref_move_ms = simulate_sample(reference, pairs)
     n_states = len({s for s, _ in pairs})
     rows: list[dict] = []
@@ -172,7 +131,7 @@ def bench_gait_physics(seed: int = 14, current: SimSettings | None = None, n_sta
     final = results.get(chosen) or measure(chosen, "combined")
     rows.append({**final, "role": "chosen", "knob": ""})
     df = pd.DataFrame(rows)
-    df["criterion"] = f"s_next_agree >= {AGREE_MIN} and dx_err_p99_mm <= {DX_TOL_M * 1e3:g}"
+    df["criterion"] = CRITERION
     df["chosen_is_current"] = chosen == current
     df["load_start"], df["load_end"] = load_start, os.getloadavg()[0]
     return df

@@ -58,6 +58,11 @@ class Transition:
 COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(Transition))
 CLAIM_POLL_S: float = 0.002  # how often a process waiting for a claimed pair looks for its result, s
 CLAIM_STALE_S: float = 600.0  # a claim this old from another host is taken over, s
+STATES_PER_CHUNK: int = 9  # start states per chunk of a whole-feasible-set fill (81 chunks)
+
+
+def _n_chunks(states_per_chunk: int) -> int:
+    return -(-729 // states_per_chunk)
 
 
 def _pack(t: Transition) -> bytes:
@@ -164,14 +169,24 @@ class TransitionCache:
             if f.name in self._read:
                 continue
             self._read.add(f.name)
-            df = pd.read_parquet(f)
-            cols = [df[c].to_numpy() for c in ("s", "a", *COLUMNS)]
-            for s, a, dx, dy, dz, tx, ty, tz, sn, fell in zip(*cols, strict=True):
-                k = (int(s), int(a))
-                if k not in self._data:
-                    self._data[k] = Transition(
-                        float(dx), float(dy), float(dz), float(tx), float(ty), float(tz), int(sn), bool(fell)
-                    )
+            self.absorb(pd.read_parquet(f))
+
+    def absorb(self, df: pd.DataFrame) -> None:
+        """Hold the transitions of a table with columns s, a and COLUMNS (a part file, or the committed table of
+        gait/table.py) in memory; pairs already held keep theirs. Nothing is written to the folder."""
+        cols = [df[c].to_numpy() for c in ("s", "a", *COLUMNS)]
+        for s, a, dx, dy, dz, tx, ty, tz, sn, fell in zip(*cols, strict=True):
+            k = (int(s), int(a))
+            if k not in self._data:
+                self._data[k] = Transition(
+                    float(dx), float(dy), float(dz), float(tx), float(ty), float(tz), int(sn), bool(fell)
+                )
+
+    def filled(self, states_per_chunk: int = STATES_PER_CHUNK) -> bool:
+        """Whether a whole-feasible-set fill (`fill_all`) has written every chunk of this key's folder."""
+        if self.folder is None:
+            return False
+        return all((self.folder / f"chunk-{c:03d}.parquet").is_file() for c in range(_n_chunks(states_per_chunk)))
 
     def __len__(self) -> int:
         return len(self._data)
@@ -258,7 +273,7 @@ class TransitionCache:
         self,
         feasible: Callable[[int], np.ndarray],
         simulate: Callable[[int, int], Transition],
-        states_per_chunk: int = 9,
+        states_per_chunk: int = STATES_PER_CHUNK,
         poll_s: float = 0.5,
         stale_s: float = 900.0,
         on_pairs: Callable[[int], None] = lambda n: None,

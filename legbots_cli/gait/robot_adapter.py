@@ -39,9 +39,10 @@ class RobotAdapter:
         """Start of a transition (set-up only): level at the origin in configuration q (6, 3), at rest."""
         self.robot.place(q)
 
-    def set_joint_targets(self, q: np.ndarray) -> None:
-        """Servo targets, thesis angles (6, 3); limp legs ignore them."""
-        self.robot.set_joint_targets(q)
+    def set_joint_targets(self, q: np.ndarray, only: np.ndarray | None = None) -> None:
+        """Servo targets, thesis angles (6, 3); limp legs ignore them; `only` (6, 3) bool: these joints alone
+        (the others keep their last command)."""
+        self.robot.set_joint_targets(q, only)
 
     def joint_angles(self) -> np.ndarray:
         """Measured joint angles in the thesis convention, (6, 3) rad."""

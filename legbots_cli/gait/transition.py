@@ -9,7 +9,8 @@ Thesis 003 §5.5 / Algorithm 1 line 8. For a pair (s, a):
    q(t) = q_s + (q_a - q_s) (1 - cos(pi t / T)) / 2, the thesis's swing profile (3.21)-(3.23) (zero speed at both
    ends, "a smooth actuation signal"), all joints arriving together at T = (pi / 2) max|q_a - q_s| / servo speed
    (the shortest such move whose peak joint rate the GWS 03T can follow); then the set-points hold a for the
-   margin. It is joint space because §5 assigns "the joint angles of the state and action ... from table 5.1"
+   margin (after the first step only the joints that turn are commanded again: the others' set-points do not
+   change). It is joint space because §5 assigns "the joint angles of the state and action ... from table 5.1"
    (a table look-up "instead of solving inverse kinematic"); the 120 Hz set-points are finer than the thesis's
    10 ms joint samples (ch. 3.3.2). `drive="step"` is the earlier model (all targets set at once, each servo
    slewing at its own speed), kept for comparison only; `linear` is the constant-rate interpolation;
@@ -139,10 +140,14 @@ class TransitionSimulator:
         step_drive = self.settings.drive == "step"
         if step_drive:
             self.robot.set_joint_targets(q1)
+        # after the first set-points, only the joints the move turns get new ones: a joint with q_a = q_s has the
+        # set-point q_s + f * 0 = q_s at every step, so its command would be the same (bit for bit) again
+        turning = q1 != q0
         k = 0
         while k < total:
             if not step_drive and k < n_move:
-                self.robot.set_joint_targets(q0 + move_fraction((k + 1) / n_move, self.settings.drive) * (q1 - q0))
+                q = q0 + move_fraction((k + 1) / n_move, self.settings.drive) * (q1 - q0)
+                self.robot.set_joint_targets(q, None if k == 0 else turning)
                 n = 1
             else:
                 n = total - k

@@ -269,6 +269,31 @@ class World:
             velocityGains=velocity_gains,
         )
 
+    def position_servos_capped(
+        self,
+        body: int,
+        joints: list[int],
+        targets_rad: list[float],
+        force_n_m: float,
+        position_gain: float,
+        velocity_gain: float,
+        max_velocity_rad_s: float,
+    ) -> None:
+        """Position servos on several joints with one torque limit (N*m), PD gains and speed limit (rad/s): the same
+        command as `position_servo` per joint (setJointMotorControlArray has no speed limit), in one Python loop."""
+        control, mode = self.client.setJointMotorControl2, self.client.POSITION_CONTROL
+        for joint, target in zip(joints, targets_rad, strict=True):
+            control(
+                body,
+                joint,
+                mode,
+                targetPosition=target,
+                force=force_n_m,
+                positionGain=position_gain,
+                velocityGain=velocity_gain,
+                maxVelocity=max_velocity_rad_s,
+            )
+
     def joint_torques(self, body: int, joints: list[int]) -> list[float]:
         """Motor torque (N*m) each of the given joints applied in the last step."""
         return [float(s[3]) for s in self.client.getJointStates(body, joints)]

@@ -66,6 +66,7 @@ class Hexapod(LeggedBody):
         self.mount = self.geom.mount_angles_rad
         self._init_body()  # COM offset in the trunk frame, link masses
         self.faults: dict[int, str] = {i + 1: "ok" for i in range(N_LEGS)}
+        self._healthy = np.ones((N_LEGS, 3), dtype=bool)  # joints of the legs whose fault is 'ok'
         self._locked_q: dict[int, np.ndarray] = {}
         self._target = self.joint_positions()
         self.set_joint_targets(self._target)
@@ -84,39 +85,40 @@ class Hexapod(LeggedBody):
         return q
 
     # ---- commands ----------------------------------------------------------------------------------------------
-    def set_joint_targets(self, q: np.ndarray) -> None:
-        """Servo set-points, thesis angles (6, 3); faulty legs ignore them (locked hold, limp stay free)."""
+    def set_joint_targets(self, q: np.ndarray, only: np.ndarray | None = None) -> None:
+        """Servo set-points, thesis angles (6, 3); faulty legs ignore them (locked hold, limp stay free).
+
+        `only` (6, 3) bool: command these joints alone; every other joint keeps the command it was last given
+        (a servo command is a set of values, so leaving out a joint whose set-point has not changed since its last
+        command changes nothing; the transition simulator leaves out the joints a move does not turn)."""
         q = np.asarray(q, dtype=float)
         if q.shape != (N_LEGS, 3):
             raise ValueError(f"joint targets must have shape (6, 3), got {q.shape}")
         self._target = q.copy()
         u = self.to_urdf(q)
         w, sv = self.world, self.geom.servo
+        send = self._healthy if only is None else self._healthy & only
+        w.position_servos_capped(  # one command per joint, leg by leg
+            self.body,
+            self.joint_ids[send].tolist(),
+            u[send].tolist(),
+            sv.torque_n_m,
+            sv.position_gain,
+            sv.velocity_gain,
+            sv.speed_rad_s,
+        )
         for i in range(N_LEGS):
-            mode = self.faults[i + 1]
-            if mode == "limp":
+            if self.faults[i + 1] != "locked" or only is not None:  # a locked leg's command never changes
                 continue
             for j in range(3):
-                jid = int(self.joint_ids[i, j])
-                if mode == "locked":
-                    w.position_servo(
-                        self.body,
-                        jid,
-                        float(self._locked_q[i + 1][j]),
-                        LOCK_TORQUE_N_M,
-                        sv.position_gain,
-                        sv.velocity_gain,
-                    )
-                else:
-                    w.position_servo(
-                        self.body,
-                        jid,
-                        float(u[i, j]),
-                        sv.torque_n_m,
-                        sv.position_gain,
-                        sv.velocity_gain,
-                        max_velocity_rad_s=sv.speed_rad_s,
-                    )
+                w.position_servo(
+                    self.body,
+                    int(self.joint_ids[i, j]),
+                    float(self._locked_q[i + 1][j]),
+                    LOCK_TORQUE_N_M,
+                    sv.position_gain,
+                    sv.velocity_gain,
+                )
 
     def set_fault(self, leg: int, mode: str) -> None:
         """Leg `leg` (1..6): 'locked' = seized at its current angles, 'limp' = zero motor force, 'ok' = healthy."""
@@ -125,6 +127,7 @@ class Hexapod(LeggedBody):
         if mode not in FAULT_MODES:
             raise ValueError(f"fault mode must be one of {FAULT_MODES}, got {mode!r}")
         self.faults[leg] = mode
+        self._healthy[leg - 1] = mode == "ok"
         jids = [int(j) for j in self.joint_ids[leg - 1]]
         if mode == "locked":
             self._locked_q[leg] = np.array(self.world.joint_states(self.body, jids)[0])
