@@ -13,7 +13,9 @@ DATA_FOLDERS = ("experiments", "arenas", "robots")
 
 packages = find_packages(include=["legbots_cli", "legbots_cli.*"])
 package_dir: dict[str, str] = {}
-package_data: dict[str, list[str]] = {"legbots_cli": ["report/*.yaml", "report/paper/*.yaml"]}
+package_data: dict[str, list[str]] = {
+    "legbots_cli": ["report/*.yaml", "report/paper/*.yaml", "gait/tables/*.parquet"]  # + the committed gait grids
+}
 exclude_package_data: dict[str, list[str]] = {}
 for folder in DATA_FOLDERS:
     for d in sorted([HERE / folder, *(p for p in (HERE / folder).rglob("*") if p.is_dir())]):

@@ -176,6 +176,9 @@ class UnitOutput:
 
     tables: dict[str, pd.DataFrame] = field(default_factory=dict)
     blobs: dict[str, bytes] = field(default_factory=dict)  # small binary artefacts (e.g. .npy Q-tables)
+    # how the unit came by what it did not simulate itself (e.g. the gait grid from a verified committed table):
+    # recorded in the manifest's entry of the unit and in its unit.json
+    provenance: dict[str, Any] = field(default_factory=dict)
 
 
 def table(rows: Sequence[Any], row_type: type) -> pd.DataFrame:

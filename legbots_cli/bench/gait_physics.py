@@ -20,7 +20,6 @@ import time
 from dataclasses import asdict, replace
 from typing import Any
 
-import numpy as np
 import pandas as pd
 
 from legbots_cli.gait.agreement import CRITERION, compare, passes, sample_pairs

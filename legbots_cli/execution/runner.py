@@ -334,7 +334,8 @@ def _record(a: _Active, rec: dict[str, Any], progress: Progress) -> None:
     entry = a.by_id[rec["unit_id"]]
     entry["status"] = rec["status"]
     entry["wall_s"] = rec.get("wall_s")
-    for key in ("peak_rss_mb", "worker_deaths"):  # provenance: the worker's peak memory, the signals it survived
+    for key in ("peak_rss_mb", "worker_deaths", "provenance"):  # the worker's peak memory, the signals it survived,
+        # what the unit did not compute itself (contracts.UnitOutput.provenance)
         if rec.get(key) is not None:
             entry[key] = rec[key]
     if rec["status"] != "complete":

@@ -41,6 +41,8 @@ def execute_unit(
             "status": "complete",
             "rows": {k: int(len(v)) for k, v in out.tables.items()},
         }
+        if out.provenance:
+            meta["provenance"] = out.provenance
         try:
             RunDir(Path(run_path)).write_unit(
                 unit,

@@ -140,12 +140,15 @@ def frame_of(items: list[tuple[tuple[int, int], Transition]]) -> pd.DataFrame:
 def verify(
     table: TransitionTable,
     simulate: Callable[[int, int], Transition],
-    seed: int = VERIFY_SEED,
-    n_states: int = VERIFY_STATES,
-    per_state: int = VERIFY_PER_STATE,
+    seed: int | None = None,
+    n_states: int | None = None,
+    per_state: int | None = None,
 ) -> Check:
-    """Recompute the seeded sample with `simulate` (this machine's Sim(s, a)) and judge the table's rows of the
-    same pairs by the gait-physics study's criterion."""
+    """Recompute the seeded sample (default: VERIFY_SEED, VERIFY_STATES x VERIFY_PER_STATE) with `simulate` (this
+    machine's Sim(s, a)) and judge the table's rows of the same pairs by the gait-physics study's criterion."""
+    seed = VERIFY_SEED if seed is None else seed
+    n_states = VERIFY_STATES if n_states is None else n_states
+    per_state = VERIFY_PER_STATE if per_state is None else per_state
     pairs = sample_pairs(seed, n_states, per_state)
     t0 = time.process_time()
     got = frame_of([(p, simulate(*p)) for p in pairs])

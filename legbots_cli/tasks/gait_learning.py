@@ -17,11 +17,12 @@ import hashlib
 import os
 import sys
 from collections.abc import Callable
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
 
+from legbots_cli.console import warn
 from legbots_cli.contracts import Unit, UnitContext, UnitOutput, npy_blob
 from legbots_cli.gait.against_optimal import Optima, Recorder, checkpoints, compute_optima, model_cycle
 from legbots_cli.gait.cache import Transition, TransitionCache, cache_key
@@ -29,6 +30,7 @@ from legbots_cli.gait.feasible import feasible_actions, feasible_count
 from legbots_cli.gait.learning_loop import LoopSettings, greedy_policy, run_learning
 from legbots_cli.gait.rollout import random_feasible_policy, summarise, tripod_policy, walk
 from legbots_cli.gait.states import label
+from legbots_cli.gait.table import checked, read_table
 from legbots_cli.gait.transition import SimSettings, TransitionSimulator
 from legbots_cli.tasks.params.hexapod import GaitLearningParams as Params
 
@@ -137,6 +139,40 @@ def helper_pool(n: int) -> Pool:
 
     ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
     return ctx.Pool(n, initializer=die_with_parent, initargs=(os.getpid(),))
+
+
+def _whole_grid(
+    cache: TransitionCache,
+    params: Params,
+    settings: SimSettings,
+    simulate: Callable[[int, int], Transition],
+    ctx: UnitContext,
+) -> dict[str, Any]:
+    """Make every feasible pair available and say how (the unit's provenance in the manifest): a cache folder
+    already filled on this machine; else the committed table of the key (gait/table.py) once a seeded sample
+    recomputed here agrees within the gait-physics study's criterion; else (no table, `recompute`, or a sample that
+    disagrees: said on stderr) simulated, sharing the fill with other units (`_fill`)."""
+    base: dict[str, Any] = {"transition_key": cache.key}
+    if cache.filled():  # every part already read (TransitionCache reads the folder)
+        ctx.progress(feasible_count())
+        return {**base, "transitions": "simulated (cache filled earlier on this machine)"}
+    table = None if params.recompute else read_table(cache.key)
+    if table is None:
+        _fill(cache, params, settings, simulate, ctx.progress, ctx.workers)
+        why = "--set recompute=true" if params.recompute else "no committed table for this key"
+        return {**base, "transitions": f"simulated ({why})", "simulated_here": cache.simulated}
+    check = checked(cache.folder, table, simulate)
+    if check.passed:
+        cache.absorb(table.frame)
+        ctx.progress(feasible_count())
+        return {**base, "transitions": "committed table, verified", "table_check": check.record()}
+    warn(
+        f"gait transition table {cache.key}: this machine's sample of {check.n_pairs} moves disagrees with it "
+        f"(s' agree {check.s_next_agree:.3f}, dx p99 {check.dx_err_p99_mm:.2f} mm; {check.criterion}): "
+        "simulating the whole grid here instead"
+    )
+    _fill(cache, params, settings, simulate, ctx.progress, ctx.workers)
+    return {**base, "transitions": "simulated (the table's sample disagreed)", "table_check": check.record()}
 
 
 def _fill(
@@ -256,9 +292,10 @@ def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     )
     optima: Optima | None = None
     recorder: Recorder | None = None
+    provenance: dict[str, Any] = {}
     try:
         if _precomputes(params):
-            _fill(cache, params, settings, simulate, ctx.progress, ctx.workers)
+            provenance = _whole_grid(cache, params, settings, simulate, ctx)
             optima = compute_optima(sim, params.gamma, params.reward_scales)
             recorder = Recorder(
                 optima.models[params.reward], optima.optima[params.reward], params.gamma, optima.paths[params.reward]
@@ -320,7 +357,7 @@ def run(unit: Unit[Params], ctx: UnitContext) -> UnitOutput:
     blobs = {f"q_{it}.npy": npy_blob(q) for it, q in res.snapshots.items()}
     blobs.update({f"explored_{it}.npy": npy_blob(m) for it, m in res.explored.items()})
     blobs["rewards.npy"] = npy_blob(res.rewards.astype(np.float32))
-    return UnitOutput(tables=tables, blobs=blobs)
+    return UnitOutput(tables=tables, blobs=blobs, provenance=provenance)
 
 
 def _optimal_table(optima: Optima, params: Params) -> pd.DataFrame:

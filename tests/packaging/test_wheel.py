@@ -53,6 +53,10 @@ def test_wheel_carries_the_data_list_needs(wheel: Path) -> None:
         if f.is_file():
             assert f"legbots_cli/_data/{f.relative_to(ROOT).as_posix()}" in names
     assert "legbots_cli/report/paper/coordination.yaml" in names
+    tables = sorted((ROOT / "legbots_cli" / "gait" / "tables").glob("*.parquet"))
+    assert tables  # the committed gait transition grids (gait/table.py)
+    for f in tables:
+        assert f"legbots_cli/gait/tables/{f.name}" in names
 
 
 def test_installed_wheel_lists_and_runs_from_any_folder(wheel: Path, tmp_path: Path) -> None:

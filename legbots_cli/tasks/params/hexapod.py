@@ -87,6 +87,10 @@ class GaitLearningParams(TaskParams):
     # simulate the whole feasible set up front, shared between parallel units (auto: when iterations >= 20000,
     # where learning visits most pairs anyway) or only the pairs learning visits (lazy)
     precompute: Literal["auto", "all", "lazy"] = "auto"
+    # a whole-grid unit simulates every pair (--set recompute=true) instead of using the committed transition table
+    # of its key after a sample recomputed here agrees (gait/table.py); how, not what: left out of the unit's
+    # identity (model_dump), stated in the invocation and in the manifest's provenance of each unit
+    recompute: bool = Field(False, exclude=True)
 
     @field_validator("faults")
     @classmethod
