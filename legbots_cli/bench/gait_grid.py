@@ -1,12 +1,15 @@
-"""The hexapod's whole transition grid from an empty cache (issue 23): every feasible (s, a) pair of thesis 5.2
-simulated once with the current move driving (`SimSettings.drive`), as the paper profile's first gait unit pays it."""
+"""The hexapod's whole transition grid from an empty cache (issues 23, 32): every feasible (s, a) pair of thesis 5.2
+as the paper profile's first gait unit gets it, both ways: from the committed table after its verification sample
+is recomputed here (gait/table.py), and simulated pair by pair (`recompute: true`, the current move driving)."""
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -14,28 +17,57 @@ from legbots_cli.bench.scaling import _timed
 from legbots_cli.config.paths import data_dir
 from legbots_cli.gait.feasible import feasible_count
 
+WAYS: dict[str, str] = {  # row -> the run's extra --set
+    "committed table, verified by a recomputed sample (one gait_learning unit, precompute: all)": "",
+    "whole feasible grid recomputed from an empty cache (one gait_learning unit, precompute: all, recompute)": (
+        "recompute=true"
+    ),
+}
+
+
+def _provenance(runs: Path) -> dict[str, Any]:
+    """The one unit's provenance as its run's manifest records it."""
+    (manifest,) = runs.glob("*/*/manifest.json")
+    (unit,) = json.loads(manifest.read_text(encoding="utf-8"))["units"]
+    return dict(unit.get("provenance") or {})
+
 
 def bench_gait_grid(workers: int = 2) -> pd.DataFrame:
-    """Wall and CPU time of one `gait_learning` unit that fills the whole feasible set (`precompute: all`) into an
-    empty cache with `workers` processes, and the CPU milliseconds per simulated move."""
-    with tempfile.TemporaryDirectory(prefix="legbots-gait-grid-") as tmp:
-        sets = ["precompute=all", "iterations=100", "selection=random", "rollout_steps=4", "control_walks=1"]
-        cmd = [sys.executable, "-m", "legbots_cli", "run", str(data_dir("experiments") / "hexapod_gait_learning.yaml")]
-        cmd += ["--replicates", "1", "--workers", str(workers), "--out", str(Path(tmp) / "runs"), "-q"]
-        for s in sets:
-            cmd += ["--set", s]
-        wall, cpu = _timed(cmd)
-    pairs = feasible_count()
-    return pd.DataFrame(
-        [
+    """Wall and CPU time of one `gait_learning` unit that needs the whole feasible set (`precompute: all`) with an
+    empty cache and `workers` processes, once from the committed table and once recomputed; the moves simulated
+    (the verification sample, or every pair) and the CPU milliseconds per simulated move."""
+    rows = []
+    for what, extra in WAYS.items():
+        with tempfile.TemporaryDirectory(prefix="legbots-gait-grid-") as tmp:
+            sets = ["precompute=all", "iterations=100", "selection=random", "rollout_steps=4", "control_walks=1"]
+            sets += [extra] if extra else []
+            exp = data_dir("experiments") / "hexapod_gait_learning.yaml"
+            cmd = [sys.executable, "-m", "legbots_cli", "run", str(exp), "--replicates", "1"]
+            cmd += ["--workers", str(workers), "--out", str(Path(tmp) / "runs"), "-q"]
+            for s in sets:
+                cmd += ["--set", s]
+            wall, cpu = _timed(cmd)
+            prov = _provenance(Path(tmp) / "runs")
+        check = prov.get("table_check") or {}
+        from_table = str(prov.get("transitions", "")).startswith("committed")
+        if not from_table:
+            check = {}
+        moves = int(check["n_pairs"]) if from_table else feasible_count()
+        rows.append(
             {
-                "what": "whole feasible grid from an empty cache (one gait_learning unit, precompute: all)",
+                "what": what,
+                "transitions": prov.get("transitions", ""),
                 "workers": workers,
                 "machine_cpus": os.cpu_count(),
-                "pairs": pairs,
+                "pairs": feasible_count(),
+                "moves_simulated": moves,
+                "sample_identical": check.get("identical"),
                 "wall_s": round(wall, 1),
                 "cpu_s": round(cpu, 1),
-                "cpu_ms_per_move": round(1000 * cpu / pairs, 2),
+                # the table's: its sample's moves alone (the check's CPU time); the recompute's: the whole unit
+                "cpu_ms_per_move": round(
+                    1000 * float(check["cpu_s"]) / moves if "cpu_s" in check else 1000 * cpu / moves, 2
+                ),
             }
-        ]
-    )
+        )
+    return pd.DataFrame(rows)

@@ -26,6 +26,19 @@ def test_run_writes_manifest_config_and_tables(tmp_path: Path) -> None:
     assert (run_dir / "config.yaml").is_file()
 
 
+def test_a_units_provenance_reaches_the_manifest_and_its_unit_json(tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.setenv("TOY_PROVENANCE", "grid from a verified table")
+    for workers in (1, 2):  # in this process, and through the pool's workers
+        run = run_experiment(TOY, tmp_path / str(workers), workers=workers)
+        m = json.loads((run.path / "manifest.json").read_text())
+        assert [u["provenance"] for u in m["units"]] == [{"note": "grid from a verified table"}] * 6
+        unit = json.loads(next((run.path / "units").glob("*/unit.json")).read_text())
+        assert unit["provenance"] == {"note": "grid from a verified table"}
+    monkeypatch.delenv("TOY_PROVENANCE")
+    m = json.loads((run_experiment(TOY, tmp_path / "none", workers=1).path / "manifest.json").read_text())
+    assert all("provenance" not in u for u in m["units"])
+
+
 def test_same_tables_with_one_or_two_workers(tmp_path: Path) -> None:
     one = run_experiment(TOY, tmp_path / "a", workers=1)
     two = run_experiment(TOY, tmp_path / "b", workers=2)
