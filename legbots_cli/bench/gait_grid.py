@@ -17,10 +17,11 @@ from legbots_cli.bench.scaling import _timed
 from legbots_cli.config.paths import data_dir
 from legbots_cli.gait.feasible import feasible_count
 
-WAYS: dict[str, str] = {  # row -> the run's extra --set
-    "committed table, verified by a recomputed sample (one gait_learning unit, precompute: all)": "",
-    "whole feasible grid recomputed from an empty cache (one gait_learning unit, precompute: all, recompute)": (
-        "recompute=true"
+WAYS: dict[str, tuple[str, str]] = {  # way -> (the row's `what`, the run's extra --set)
+    "table": ("committed table, verified by a recomputed sample (one gait_learning unit, precompute: all)", ""),
+    "recompute": (
+        "whole feasible grid recomputed from an empty cache (one gait_learning unit, precompute: all, recompute)",
+        "recompute=true",
     ),
 }
 
@@ -32,12 +33,13 @@ def _provenance(runs: Path) -> dict[str, Any]:
     return dict(unit.get("provenance") or {})
 
 
-def bench_gait_grid(workers: int = 2) -> pd.DataFrame:
+def bench_gait_grid(workers: int = 2, ways: tuple[str, ...] = tuple(WAYS)) -> pd.DataFrame:
     """Wall and CPU time of one `gait_learning` unit that needs the whole feasible set (`precompute: all`) with an
-    empty cache and `workers` processes, once from the committed table and once recomputed; the moves simulated
+    empty cache and `workers` processes, from the committed table and recomputed (`ways`); the moves simulated
     (the verification sample, or every pair) and the CPU milliseconds per simulated move."""
     rows = []
-    for what, extra in WAYS.items():
+    for way in ways:
+        what, extra = WAYS[way]
         with tempfile.TemporaryDirectory(prefix="legbots-gait-grid-") as tmp:
             sets = ["precompute=all", "iterations=100", "selection=random", "rollout_steps=4", "control_walks=1"]
             sets += [extra] if extra else []
