@@ -66,7 +66,7 @@ def bench_gait_grid(workers: int = 2, ways: tuple[str, ...] = tuple(WAYS)) -> pd
                 "sample_identical": check.get("identical"),
                 "wall_s": round(wall, 1),
                 "cpu_s": round(cpu, 1),
-                # the table's: its sample's moves alone (the check's CPU time); the recompute's: the whole unit
+                # the table's: its sample's moves (the check's CPU time, its 50 settlings in it); the recompute's: the unit
                 "cpu_ms_per_move": round(
                     1000 * float(check["cpu_s"]) / moves if "cpu_s" in check else 1000 * cpu / moves, 2
                 ),
