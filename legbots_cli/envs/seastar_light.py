@@ -185,10 +185,10 @@ class SeaStarLightEnv(TopView, gym.Env):
         """The task's episode start (nav.reset): the arena rebuilt, the robot at its jittered home, first sample
         (draws from the env's generator)."""
         super().reset(seed=seed)
-        from legbots_cli.sim.world import World, WorldSettings
+        from legbots_cli.sim.world import World
 
         if self._world is None:
-            self._world = World(WorldSettings(dt_s=self.params.dt_s))
+            self._world = World(nav.world_settings(self.params))
         self._episodes += 1
         self._ep = nav.reset(self._episodes, self.params, self.arena, self._world, {}, self.np_random)
         return self._obs(self._ep), self._info(self._ep)

@@ -103,6 +103,11 @@ def episodes(params: Params) -> int:
     return params.n_episodes
 
 
+def world_settings(p: Params) -> WorldSettings:
+    """The physics settings of the task's World: its time step and solver iterations (bench/seastar_physics.py)."""
+    return WorldSettings(dt_s=p.dt_s, solver_iterations=p.solver_iterations)
+
+
 def make_behaviors(p: Params) -> dict[str, FQLBehavior]:
     """Fresh OA-FQL (27 rules x its actions) and TS-FQL (9 rules x its actions) systems, all q at q_init; for the
     monolithic coordinator one FQL over all five inputs (243 rules x the union of both action sets) instead; none
@@ -597,7 +602,7 @@ def run(unit: Unit[Params], ctx: UnitContext, timer: Timer = _no_timer) -> UnitO
     fql = make_behaviors(p)
     eps: list[dict[str, Any]] = []
     steps: list[dict[str, Any]] = []
-    world = World(WorldSettings(dt_s=p.dt_s), connection=ctx.connection)
+    world = World(world_settings(p), connection=ctx.connection)
     try:
         for e in range(1, p.n_episodes + 1):
             row, s = run_episode(unit, e, p, arena, world, fql, ctx.rng, timer, ctx.on_step)

@@ -111,6 +111,8 @@ class SeastarNavParams(TaskParams):
     pose_jitter_yaw_rad: float = Field(default=0.05, ge=0.0, le=1.0)  # std, rad
     coverage_cell_m: float = Field(default=0.1, gt=0.0, le=2.0)  # grid cell of the coverage measure, m
     dt_s: float = Field(default=1.0 / 240.0, gt=0.0, le=0.05)  # physics step, s
+    solver_iterations: int = Field(default=50, ge=1, le=500)  # PyBullet constraint-solver iterations per step
+    #   (bench/seastar_physics.py: the study of both settings), solver iterations
     oa_actions: tuple[ActionSpec, ...] = Field(default=_specs(OA_ACTIONS), min_length=1, max_length=20)  # OA-FQL
     ts_actions: tuple[ActionSpec, ...] = Field(default=_specs(TS_ACTIONS), min_length=1, max_length=20)  # TS-FQL
 
