@@ -12,6 +12,7 @@ import pandas as pd
 
 from legbots_cli.report.base import Finding, RunData, Section
 from legbots_cli.report.figures import save_png
+from legbots_cli.report.seastar_physics import kept_setting, physics_setting
 from legbots_cli.report.stats import fmt_ci, median_ci
 from legbots_cli.report.verdicts import CONTRADICTED, HELD, Verdict
 from legbots_cli.robots.seastar.gait import (
@@ -301,13 +302,14 @@ def build(run: RunData, out: Path) -> Section:
         ),
         (
             "Servos: PyBullet POSITION_CONTROL, force = HS-422 stall torque at 4.8 V, set-points slewed at the no-load "
-            "speed, updated at 60 Hz (hobby-servo PWM is 50 Hz)."
+            "speed, updated every 4 physics steps (60 Hz at 1/240 s; hobby-servo PWM is 50 Hz)."
         ),
         (
             f"Replicates differ by a start jitter of ±{p.jitter_xy_m} m and ±{p.jitter_yaw_rad} "
             "rad heading; flat floor, friction 0.9 x 1.0 (plane)."
         ),
         "A walk 'fell' when the body tilted beyond 45° or its belly came within 2 mm of the floor.",
+        physics_setting(p.dt_s, p.solver_iterations, kept_setting()),
     ]
     return Section(
         title="Sea-star walking: ripple gait, >= 3 feet on the ground, speed vs command",

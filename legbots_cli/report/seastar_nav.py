@@ -37,6 +37,7 @@ from legbots_cli.report.seastar_learning import (
     etc_by_arm,
     learning_claim,
 )
+from legbots_cli.report.seastar_physics import kept_setting, physics_setting
 from legbots_cli.report.stats import fmt_ci, median_ci
 from legbots_cli.report.verdicts import NOT_TESTABLE, Verdict, decide, resample_pairs, simulated_power
 from legbots_cli.tasks.params.seastar import ActionSpec
@@ -772,6 +773,9 @@ def build(run: RunData, out: Path) -> Section:
     return Section(
         title=title,
         markdown="\n".join(md),
-        assumptions=_assumptions(p, arena.description, stop_on, ladder),
+        assumptions=[
+            *_assumptions(p, arena.description, stop_on, ladder),
+            physics_setting(p.dt_s, p.solver_iterations, kept_setting()),
+        ],
         findings=findings,
     )

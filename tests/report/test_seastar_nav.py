@@ -88,6 +88,8 @@ def test_build_on_a_tiny_run(tmp_path: Path) -> None:
     assert claim[0].verdict.label == "not testable at this n"  # 1 vs 1 robots
     assert all(f.verdict is not None for f in section.findings)
     assert any("turn_left" in a for a in section.assumptions)
+    physics = [a for a in section.assumptions if a.startswith("Physics: PyBullet time step 1/240 s, 50 ")]
+    assert len(physics) == 1 and "reports/bench/seastar_physics.csv" in physics[0]  # issue 32
 
 
 TINY_LADDER = """name: seastar_tiny_ladder

@@ -79,3 +79,5 @@ def test_gait_report_from_a_tiny_run(tmp_path: Path):
     assert sec.findings[0].held is True  # >= 3 feet on the ground at every servo update
     assert all(f.held is not None for f in sec.findings)
     assert len(geometry_assumptions()) >= 20 and set(geometry_assumptions()) <= set(sec.assumptions)
+    physics = [a for a in sec.assumptions if a.startswith("Physics: PyBullet time step 1/240 s, 50 ")]
+    assert len(physics) == 1 and "reports/bench/seastar_physics.csv" in physics[0]  # issue 32
