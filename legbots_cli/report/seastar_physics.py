@@ -9,6 +9,7 @@ put it among their assumptions.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -28,9 +29,18 @@ def fmt_dt(dt_s: float) -> str:
     return f"{1000.0 * dt_s:.3g} ms"
 
 
-def kept_setting(csv: Path | None = None) -> tuple[float, int] | None:
-    """The study's kept (dt_s, solver_iterations), or None when the table is missing or has no kept setting (e.g.
-    the criteria committed before the study ran)."""
+@dataclass(frozen=True)
+class Kept:
+    """The study's kept setting and its role there (reference: no candidate passed every criterion)."""
+
+    dt_s: float
+    solver_iterations: int
+    role: str
+
+
+def kept_setting(csv: Path | None = None) -> Kept | None:
+    """The study's kept setting, or None when the table is missing or has no kept setting (e.g. the criteria
+    committed before the study ran)."""
     path = csv if csv is not None else project_root() / STUDY_CSV
     if not path.is_file():
         return None
@@ -40,19 +50,25 @@ def kept_setting(csv: Path | None = None) -> tuple[float, int] | None:
     kept = df[df["kept"].astype(str) == "True"]
     if kept.empty:
         return None
-    return float(kept["dt_s"].iloc[0]), int(kept["solver_iterations"].iloc[0])
+    first = kept.iloc[0]
+    return Kept(float(first["dt_s"]), int(first["solver_iterations"]), str(first["role"]))
 
 
-def physics_setting(dt_s: float, solver_iterations: int, kept: tuple[float, int] | None) -> str:
+def physics_setting(dt_s: float, solver_iterations: int, kept: Kept | None) -> str:
     """The report's sentence: the run's physics setting, its servo rate, and the study's kept setting."""
     servo_hz = 1.0 / (CONTROL_STEPS * dt_s)
     ran = (
         f"Physics: PyBullet time step {fmt_dt(dt_s)}, {solver_iterations} constraint-solver iterations per step, "
         f"servo set-points every {CONTROL_STEPS} steps ({servo_hz:.3g} Hz)."
     )
-    study = f"The setting is chosen by the convergence study {STUDY_CSV} (`{STUDY_COMMAND}`)"
+    study = f"The setting is judged by the convergence study {STUDY_CSV} (`{STUDY_COMMAND}`)"
     if kept is None:
         return f"{ran} {study}; its table has no kept setting here."
-    same = math.isclose(kept[0], dt_s, rel_tol=1e-9) and kept[1] == solver_iterations
+    same = math.isclose(kept.dt_s, dt_s, rel_tol=1e-9) and kept.solver_iterations == solver_iterations
     which = "this run's setting" if same else "not this run's setting"
-    return f"{ran} {study}, which kept {fmt_dt(kept[0])} and {kept[1]} iterations ({which})."
+    setting = f"{fmt_dt(kept.dt_s)} and {kept.solver_iterations} iterations"
+    if kept.role == "reference":
+        return (
+            f"{ran} {study}: no coarser setting passed all its criteria, so it kept its reference, {setting} ({which})."
+        )
+    return f"{ran} {study}, which kept {setting} ({which})."

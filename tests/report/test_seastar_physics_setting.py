@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from legbots_cli.report.seastar_physics import CONTROL_STEPS, fmt_dt, kept_setting, physics_setting
+from legbots_cli.report.seastar_physics import CONTROL_STEPS, Kept, fmt_dt, kept_setting, physics_setting
 
 
 def test_the_servo_rate_it_states_is_the_robots() -> None:
@@ -32,18 +32,23 @@ def test_kept_setting_is_read_from_the_study_table(tmp_path: Path) -> None:
         {"role": "candidate", "dt_s": 1 / 120, "solver_iterations": 20, "criterion": "falls", "kept": True},
         {"role": "diagnosis", "dt_s": 1 / 120, "solver_iterations": 10, "criterion": "walk", "kept": None},
     ]
-    assert kept_setting(_csv(tmp_path, rows)) == (1 / 120, 20)
+    assert kept_setting(_csv(tmp_path, rows)) == Kept(1 / 120, 20, "candidate")
     criteria_only = [{k: v for k, v in r.items() if k != "kept"} for r in rows]  # committed before the study ran
     assert kept_setting(_csv(tmp_path, criteria_only)) is None
     assert kept_setting(tmp_path / "absent.csv") is None
 
 
 def test_the_sentence_states_the_runs_setting_and_the_studys() -> None:
-    same = physics_setting(1 / 240, 50, (1 / 240, 50))
+    same = physics_setting(1 / 240, 50, Kept(1 / 240, 50, "current"))
     assert same.startswith("Physics: PyBullet time step 1/240 s, 50 constraint-solver iterations per step")
     assert "every 4 steps (60 Hz)" in same and "reports/bench/seastar_physics.csv" in same
     assert same.endswith("which kept 1/240 s and 50 iterations (this run's setting).")
-    other = physics_setting(1 / 240, 50, (1 / 120, 20))
+    other = physics_setting(1 / 240, 50, Kept(1 / 120, 20, "candidate"))
     assert other.endswith("which kept 1/120 s and 20 iterations (not this run's setting).")
     assert "every 4 steps (30 Hz)" in physics_setting(1 / 120, 20, None)
     assert physics_setting(1 / 240, 50, None).endswith("its table has no kept setting here.")
+    ref = physics_setting(1 / 240, 50, Kept(1 / 480, 100, "reference"))
+    assert ref.endswith(
+        "no coarser setting passed all its criteria, so it kept its reference, 1/480 s and 100 "
+        "iterations (not this run's setting)."
+    )
