@@ -138,39 +138,56 @@ class RippleGait:
 
     def step(self, dt_s: float, twist: Twist) -> tuple[np.ndarray, np.ndarray]:
         """Advance the gait by dt_s under `twist`: foot targets in the body frame (5, 3) and swing flags (5,)."""
+        feet, swing = self.steps(dt_s, twist, 1)
+        return feet[0], swing[0]
+
+    def steps(self, dt_s: float, twist: Twist, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """Advance the gait n times by dt_s under one `twist`: foot targets in the body frame (n, 5, 3) and swing
+        flags (n, 5), the numbers of n calls of `step` (what does not depend on the previous foot positions - the
+        phases, the schedule, the swing profile - computed for all n at once, elementwise; the feet step by step)."""
         g = self.geom
         xi = twist.as_array()
-        self.phase = (self.phase + dt_s / g.gait.period_s) % 1.0
-        self.t_s += dt_s
-        swing, progress = schedule(np.array(self.phase), g, self._offsets)
-        self.waiting &= swing
-        swing = swing & ~self.waiting
-        feet = self.feet.copy()
-        stance_now = ~swing
-        # stance feet: carried by the body's motion (they stay put on the ground)
-        if np.any(stance_now):
-            xy = carry(feet[stance_now, :2], xi, dt_s)
-            off = xy - self.rest[stance_now, :2]
-            r = np.hypot(off[:, 0], off[:, 1])
-            lim = STANCE_CLIP_FACTOR * g.stance.max_stride_m
+        phases = np.empty(n)
+        for k in range(n):
+            self.phase = (self.phase + dt_s / g.gait.period_s) % 1.0
+            self.t_s += dt_s
+            phases[k] = self.phase
+        scheduled, progress = schedule(phases, g, self._offsets)
+        waiting = np.logical_and.accumulate(scheduled, axis=0) & self.waiting  # a waiting leg waits out its swing
+        swing = scheduled & ~waiting
+        if n:
+            self.waiting = waiting[-1].copy()
+        u = (1.0 - np.cos(np.pi * progress)) / 2.0  # horizontal swing profile, (n, 5)
+        lift = g.stance.swing_height_m * (1.0 - np.cos(2.0 * np.pi * progress)) / 2.0  # swing height, (n, 5)
+        out = np.empty((n, N_LEGS, 3))
+        td = self.touchdown(xi)
+        d, th = se2_step(xi, dt_s)  # the stance feet's motion per step (carry's), the same at every step
+        c, s = math.cos(th), math.sin(th)
+        lim = STANCE_CLIP_FACTOR * g.stance.max_stride_m
+        rest_x, rest_y, rest_z = self.rest[:, 0], self.rest[:, 1], self.rest[:, 2]
+        feet = self.feet
+        for k in range(n):
+            sw = swing[k]
+            # stance feet: carried by the body's motion (they stay put on the ground), at most lim from rest
+            rel_x, rel_y = feet[:, 0] - d[0], feet[:, 1] - d[1]
+            off_x = c * rel_x + s * rel_y - rest_x
+            off_y = -s * rel_x + c * rel_y - rest_y
+            r = np.hypot(off_x, off_y)
             scale = np.where(r > lim, lim / np.maximum(r, 1e-12), 1.0)
-            feet[stance_now, :2] = self.rest[stance_now, :2] + off * scale[:, None]
-            feet[stance_now, 2] = self.rest[stance_now, 2]
-        lifting = swing & ~self.swing
-        self.liftoff[lifting] = self.feet[lifting, :2]
-        if np.any(swing):
-            td = self.touchdown(xi)
-            s = progress[swing]
-            u = (1.0 - np.cos(np.pi * s)) / 2.0
-            feet[swing, :2] = self.liftoff[swing] + (td[swing] - self.liftoff[swing]) * u[:, None]
-            feet[swing, 2] = self.rest[swing, 2] + g.stance.swing_height_m * (1.0 - np.cos(2.0 * np.pi * s)) / 2.0
-        landing = ~swing & self.swing  # swing just ended: land exactly on the touchdown point
-        if np.any(landing):
-            feet[landing, :2] = self.touchdown(xi)[landing]
-            feet[landing, 2] = self.rest[landing, 2]
-        self.swing = swing
-        self.feet = feet
-        return feet.copy(), swing.copy()
+            lifting = sw & ~self.swing
+            self.liftoff[lifting] = feet[lifting, :2]
+            landing = ~sw & self.swing  # swing just ended: land exactly on the touchdown point
+            swing_x = self.liftoff[:, 0] + (td[:, 0] - self.liftoff[:, 0]) * u[k]
+            swing_y = self.liftoff[:, 1] + (td[:, 1] - self.liftoff[:, 1]) * u[k]
+            new = out[k]
+            new[:, 0] = np.where(sw, swing_x, np.where(landing, td[:, 0], rest_x + off_x * scale))
+            new[:, 1] = np.where(sw, swing_y, np.where(landing, td[:, 1], rest_y + off_y * scale))
+            new[:, 2] = np.where(sw, rest_z + lift[k], rest_z)
+            self.swing = sw
+            feet = new
+        if n:
+            self.feet = feet.copy()
+        return out, swing
 
 
 def plan(

@@ -138,23 +138,31 @@ class SeaStar(LeggedBody):
         self.cmd = cmd
         self.twist = command_twist(cmd.forward, cmd.lateral, cmd.turn, self.geom)
 
-    def _servo_update(self) -> None:
-        feet, _ = self.gait.step(self.control_dt_s, self.twist)
+    def _setpoints(self, n: int) -> list[list[float]]:
+        """The servo set-points of the next n updates under the current command, one list of 15 per update: the gait
+        (gait.RippleGait.steps) and the IK for all n at once, clipped to the joint limits, then each servo's
+        set-point moved towards its target by at most its slew per update, update by update."""
+        feet, _ = self.gait.steps(self.control_dt_s, self.twist, n)
         q = body_ik(feet, self.geom, check=False, frames=self._frames)
-        q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(-1)
+        q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(n, -1)
         step = self.geom.servo.speed_rad_s * self.control_dt_s  # the servo's slew per update
-        self._q_set = self._q_set + np.clip(q - self._q_set, -step, step)
-        self._send(self._q_set)
+        out = np.empty_like(q)
+        q_set = self._q_set
+        for k in range(n):
+            q_set = out[k] = q_set + np.clip(q[k] - q_set, -step, step)
+        self._q_set = q_set.copy()
+        return out.tolist()
 
     def advance(self, duration_s: float) -> AdvanceStats:
         """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s)."""
         n = max(0, round(duration_s / self.control_dt_s))
         fewest, below = N_LEGS, 0
         fell = False
-        for _ in range(n):
-            self._servo_update()
+        w, body, joints = self.world, self.body, self.joint_ids
+        for q in self._setpoints(n):
+            w.position_servos(body, joints, q, self._forces, self._kp, self._kd)
             for _ in range(CONTROL_STEPS):  # feet counted at every physics step (issue 20), not once per update
-                self.world.step(1)
+                w.step(1)
                 feet = self.feet_on_ground()
                 fewest = min(fewest, feet)
                 below += feet < 3
@@ -188,7 +196,10 @@ class SeaStar(LeggedBody):
 
     def belly_height_m(self) -> float:
         """Height of the body's lowest plate above the floor, m."""
-        origin, r = self._frame()
+        return self._belly(*self._frame())
+
+    def _belly(self, origin: np.ndarray, r: np.ndarray) -> float:
+        """belly_height_m from the body frame (origin, rotation)."""
         return float(
             origin[2]
             + r[2, 2] * self.geom.body.bottom_z_m
@@ -197,8 +208,12 @@ class SeaStar(LeggedBody):
         )
 
     def fallen(self) -> bool:
-        """Tilted beyond 45 deg, or the belly on the floor (legs collapsed)."""
-        return self.tilt_rad() > FALL_TILT_RAD or self.belly_height_m() < BELLY_TOL_M
+        """Tilted beyond 45 deg, or the belly on the floor (legs collapsed): tilt_rad and belly_height_m from one
+        read of the body frame (it runs at every servo update)."""
+        origin, r = self._frame()
+        if math.acos(max(-1.0, min(1.0, r[2, 2]))) > FALL_TILT_RAD:
+            return True
+        return self._belly(origin, r) < BELLY_TOL_M
 
     def joint_positions(self) -> np.ndarray:
         """Measured joint angles (5 legs, 3 joints: hip yaw, femur, knee), rad."""
