@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -58,10 +59,12 @@ def ir_distance_m(counts: np.ndarray | float, model: IRModel | None = None) -> n
         return np.where(c > 0.0, 1.0 / (c * (1.0 / m.offset_m - far) + far) - m.offset_m, np.inf)
 
 
-def _offsets(model: IRModel) -> np.ndarray:
+@lru_cache(maxsize=16)
+def _offsets(model: IRModel) -> tuple[float, ...]:
+    """Each ray's heading relative to the sensor's axis, rad (computed once per model)."""
     if model.n_rays == 1:
-        return np.zeros(1)
-    return np.linspace(-model.cone_rad / 2, model.cone_rad / 2, model.n_rays)
+        return (0.0,)
+    return tuple(np.linspace(-model.cone_rad / 2, model.cone_rad / 2, model.n_rays).tolist())
 
 
 def ir_distances(world: World, pose: Pose2D, mounts: Sequence[Mount], model: IRModel) -> np.ndarray:

@@ -111,12 +111,28 @@ def schedule(phase: np.ndarray, geom: Geometry, offsets: np.ndarray | None = Non
     return swing, progress
 
 
+def _stance_step(
+    rel_x: float, rel_y: float, c: float, s: float, rest_x: float, rest_y: float, lim: float
+) -> tuple[float, float]:
+    """One stance foot carried by one step of the body's motion (carry's rotation of the point relative to the
+    step's translation, `rel`), then pulled back to at most `lim` from its rest point: the arithmetic of `carry` and
+    of RippleGait's clip, in floats. The distance from rest is numpy's hypot whenever it may reach `lim`."""
+    off_x = c * rel_x + s * rel_y - rest_x
+    off_y = -s * rel_x + c * rel_y - rest_y
+    if off_x * off_x + off_y * off_y < (lim * (1.0 - 1e-9)) ** 2:  # surely within lim: the scale is 1
+        return rest_x + off_x, rest_y + off_y
+    r = float(np.hypot(off_x, off_y))
+    scale = lim / max(r, 1e-12) if r > lim else 1.0
+    return rest_x + off_x * scale, rest_y + off_y * scale
+
+
 class RippleGait:
     """Stateful ripple gait: call step(dt, twist) every control period; it returns the foot targets (body frame)."""
 
     def __init__(self, geom: Geometry, phase: float = 0.0) -> None:
         self.geom = geom
         self.rest = geom.rest_feet.copy()
+        self._rest: list[list[float]] = self.rest.tolist()
         self._offsets = geom.swing_offsets
         self._touchdown: tuple[tuple[float, float, float], np.ndarray] | None = None  # (twist, its touchdown points)
         self.phase = float(phase) % 1.0
@@ -159,34 +175,35 @@ class RippleGait:
             self.waiting = waiting[-1].copy()
         u = (1.0 - np.cos(np.pi * progress)) / 2.0  # horizontal swing profile, (n, 5)
         lift = g.stance.swing_height_m * (1.0 - np.cos(2.0 * np.pi * progress)) / 2.0  # swing height, (n, 5)
-        out = np.empty((n, N_LEGS, 3))
-        td = self.touchdown(xi)
+        td = self.touchdown(xi).tolist()
         d, th = se2_step(xi, dt_s)  # the stance feet's motion per step (carry's), the same at every step
+        dx, dy = float(d[0]), float(d[1])
         c, s = math.cos(th), math.sin(th)
         lim = STANCE_CLIP_FACTOR * g.stance.max_stride_m
-        rest_x, rest_y, rest_z = self.rest[:, 0], self.rest[:, 1], self.rest[:, 2]
-        feet = self.feet
-        for k in range(n):
-            sw = swing[k]
-            # stance feet: carried by the body's motion (they stay put on the ground), at most lim from rest
-            rel_x, rel_y = feet[:, 0] - d[0], feet[:, 1] - d[1]
-            off_x = c * rel_x + s * rel_y - rest_x
-            off_y = -s * rel_x + c * rel_y - rest_y
-            r = np.hypot(off_x, off_y)
-            scale = np.where(r > lim, lim / np.maximum(r, 1e-12), 1.0)
-            lifting = sw & ~self.swing
-            self.liftoff[lifting] = feet[lifting, :2]
-            landing = ~sw & self.swing  # swing just ended: land exactly on the touchdown point
-            swing_x = self.liftoff[:, 0] + (td[:, 0] - self.liftoff[:, 0]) * u[k]
-            swing_y = self.liftoff[:, 1] + (td[:, 1] - self.liftoff[:, 1]) * u[k]
-            new = out[k]
-            new[:, 0] = np.where(sw, swing_x, np.where(landing, td[:, 0], rest_x + off_x * scale))
-            new[:, 1] = np.where(sw, swing_y, np.where(landing, td[:, 1], rest_y + off_y * scale))
-            new[:, 2] = np.where(sw, rest_z + lift[k], rest_z)
-            self.swing = sw
-            feet = new
+        feet = self.feet.tolist()
+        prev, liftoff = self.swing.tolist(), self.liftoff.tolist()
+        rows = []
+        for sw, uk, hk in zip(swing.tolist(), u.tolist(), lift.tolist(), strict=True):
+            new = []
+            for leg in range(N_LEGS):
+                (fx, fy, _), (rx, ry, rz) = feet[leg], self._rest[leg]
+                if sw[leg]:
+                    if not prev[leg]:  # lifting off where it stood
+                        liftoff[leg] = [fx, fy]
+                    lx, ly = liftoff[leg]
+                    (tx, ty), uu = td[leg], uk[leg]
+                    new.append([lx + (tx - lx) * uu, ly + (ty - ly) * uu, rz + hk[leg]])
+                elif prev[leg]:  # swing just ended: land exactly on the touchdown point
+                    new.append([*td[leg], rz])
+                else:  # stance: carried by the body's motion (it stays put on the ground), at most lim from rest
+                    new.append([*_stance_step(fx - dx, fy - dy, c, s, rx, ry, lim), rz])
+            rows.append(new)
+            feet, prev = new, sw
+        self.swing[:] = prev
+        self.liftoff[:] = liftoff
+        out = np.array(rows, dtype=float).reshape(n, N_LEGS, 3)
         if n:
-            self.feet = feet.copy()
+            self.feet = out[-1].copy()
         return out, swing
 
 

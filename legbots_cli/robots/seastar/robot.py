@@ -146,12 +146,12 @@ class SeaStar(LeggedBody):
         q = body_ik(feet, self.geom, check=False, frames=self._frames)
         q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(n, -1)
         step = self.geom.servo.speed_rad_s * self.control_dt_s  # the servo's slew per update
-        out = np.empty_like(q)
-        q_set = self._q_set
-        for k in range(n):
-            q_set = out[k] = q_set + np.clip(q[k] - q_set, -step, step)
-        self._q_set = q_set.copy()
-        return out.tolist()
+        lo, out, q_set = -step, [], self._q_set.tolist()
+        for target in q.tolist():  # set-point + np.clip(target - set-point, -step, step), in floats
+            q_set = [a + (lo if (m := b - a) < lo else step if m > step else m) for a, b in zip(q_set, target)]
+            out.append(q_set)
+        self._q_set = np.array(q_set)
+        return out
 
     def advance(self, duration_s: float) -> AdvanceStats:
         """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s)."""
@@ -184,9 +184,11 @@ class SeaStar(LeggedBody):
 
     def feet_on_ground(self) -> int:
         """Number of feet on the floor now (foot_contacts' test in plain floats: it runs at every physics step)."""
-        r = self.geom.links.foot_radius_m
-        states = self.world.link_states(self.body, self.foot_links)
-        return sum(1 for s in states if s[4][2] - r <= FOOT_CONTACT_TOL_M)
+        r, n = self.geom.links.foot_radius_m, 0
+        for s in self.world.link_states(self.body, self.foot_links):
+            if s[4][2] - r <= FOOT_CONTACT_TOL_M:
+                n += 1
+        return n
 
     def com_in_support(self) -> bool:
         """Whether the COM's floor projection lies inside the support polygon of the feet on the ground."""
