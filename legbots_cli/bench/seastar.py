@@ -1,4 +1,5 @@
-"""Benchmark of the sea-star walking by its legs: physics steps/s and real-time factor (wall clock and CPU time)."""
+"""Benchmark of the sea-star walking by its legs: physics steps/s and real-time factor (wall clock and CPU time), and
+of its navigation episodes per physics setting (bench/seastar_nav.py)."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import time
 
 import pandas as pd
 
+from legbots_cli.bench.seastar_nav import NAV_EPISODES, nav_rows
 from legbots_cli.robots.seastar.mounts import Pose2D
 from legbots_cli.robots.seastar.robot import CONTROL_STEPS, SeaStar, SeaStarCommand
 from legbots_cli.sim.world import World, WorldSettings
@@ -114,6 +116,7 @@ def walking_rows(sim_s: float = 12.0) -> list[dict]:
     return rows
 
 
-def bench_seastar(sim_s: float = 12.0) -> pd.DataFrame:
-    """Rows (metric, value, unit) of walking physics (FQL updates/s: `legbots bench seastar_fql`)."""
-    return pd.DataFrame(walking_rows(sim_s))
+def bench_seastar(sim_s: float = 12.0, nav_episodes: int = NAV_EPISODES) -> pd.DataFrame:
+    """Rows (metric, value, unit) of walking physics and of navigation episodes per physics setting (FQL
+    updates/s: `legbots bench seastar_fql`)."""
+    return pd.DataFrame(walking_rows(sim_s) + nav_rows(nav_episodes))
