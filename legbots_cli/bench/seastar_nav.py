@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -61,8 +62,9 @@ def nav_units(dt_s: float, n_episodes: int = NAV_EPISODES, timeout_s: float = NA
     return expand_units(exp)
 
 
-def run_nav_unit(unit: Unit[nav.Params], solver_iterations: int) -> NavCost:
-    """Run a navigation unit's episodes in a world of its dt_s and `solver_iterations`; what they cost."""
+def run_nav_unit(unit: Unit[nav.Params], solver_iterations: int) -> tuple[list[dict[str, Any]], NavCost]:
+    """Run a navigation unit's episodes in a world of its dt_s and `solver_iterations`: their rows of the episodes
+    table and what they cost."""
     p = unit.params
     arena, fql, rng = load_arena(p.arena), nav.make_behaviors(p), np.random.default_rng(unit.seed)
     c0, t0 = time.process_time(), time.perf_counter()
@@ -72,7 +74,7 @@ def run_nav_unit(unit: Unit[nav.Params], solver_iterations: int) -> NavCost:
     finally:
         world.close()
     cpu, wall = time.process_time() - c0, time.perf_counter() - t0
-    return NavCost(cpu, wall, float(sum(r["duration_s"] for r in rows)))
+    return rows, NavCost(cpu, wall, float(sum(r["duration_s"] for r in rows)))
 
 
 def _rows(name: str, costs: list[NavCost]) -> list[dict]:
@@ -92,7 +94,7 @@ def nav_rows(n_episodes: int = NAV_EPISODES, timeout_s: float = NAV_TIMEOUT_S) -
     rows: list[dict] = []
     for tag, dt_s, iterations in NAV_SETTINGS:
         units = nav_units(dt_s, n_episodes, timeout_s)
-        costs = [run_nav_unit(u, iterations) for u in units]
+        costs = [run_nav_unit(u, iterations)[1] for u in units]
         rows += _rows(tag, costs)
         for u, c in zip(units, costs, strict=True):
             rows += _rows(f"{tag}_{u.params.coordinator}", [c])

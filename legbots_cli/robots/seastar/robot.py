@@ -142,6 +142,8 @@ class SeaStar(LeggedBody):
         """The servo set-points of the next n updates under the current command, one list of 15 per update: the gait
         (gait.RippleGait.steps) and the IK for all n at once, clipped to the joint limits, then each servo's
         set-point moved towards its target by at most its slew per update, update by update."""
+        if n == 0:
+            return []
         feet, _ = self.gait.steps(self.control_dt_s, self.twist, n)
         q = body_ik(feet, self.geom, check=False, frames=self._frames)
         q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(n, -1)
