@@ -5,9 +5,10 @@ setting: today's 1/240 s with 50 solver iterations and the candidates of the iss
 Each unit's world is opened here with the setting's time step and solver iterations (the unit's `dt_s`; the
 iterations given by the bench), and its episodes are `tasks.seastar_nav.run_episode`, the function the task's `run`
 loops over: the same episodes, seeds and tables as `legbots run` at that setting. Costs are this process's CPU time
-(what one core pays, whatever else runs on the machine) and wall time, over everything a unit does: the world, each
-episode's arena, robot and settling, the walk, the sensing and the learning. The simulated time is the episodes'
-`duration_s` (the settling before each episode is not counted as simulated time, its cost is)."""
+(what one core pays, whatever else runs on the machine) and wall time of the episodes: each episode's arena, robot
+and settling, the walk, the sensing and the learning. The simulated time is the episodes' `duration_s` (the settling
+before each episode is not counted as simulated time, its cost is). Opening the unit's world (a PyBullet client,
+once per unit of 15 episodes in seastar_learning) is reported on its own row."""
 
 from __future__ import annotations
 
@@ -38,11 +39,13 @@ NAV_TIMEOUT_S: float = 40.0  # the registered timeout of seastar_learning, s
 
 @dataclass(frozen=True)
 class NavCost:
-    """What one unit's episodes cost: CPU and wall seconds, and the simulated seconds they covered."""
+    """What one unit's episodes cost: CPU and wall seconds, the simulated seconds they covered, and the CPU seconds
+    of opening the unit's world (once per unit, whatever its episodes: not an episode's cost)."""
 
     cpu_s: float
     wall_s: float
     sim_s: float
+    open_cpu_s: float = 0.0
 
 
 def nav_units(dt_s: float, n_episodes: int = NAV_EPISODES, timeout_s: float = NAV_TIMEOUT_S) -> list[Unit]:
@@ -67,14 +70,16 @@ def run_nav_unit(unit: Unit[nav.Params], solver_iterations: int) -> tuple[list[d
     table and what they cost."""
     p = unit.params
     arena, fql, rng = load_arena(p.arena), nav.make_behaviors(p), np.random.default_rng(unit.seed)
-    c0, t0 = time.process_time(), time.perf_counter()
+    c0 = time.process_time()
     world = World(WorldSettings(dt_s=p.dt_s, solver_iterations=solver_iterations))
+    opened = time.process_time() - c0
     try:
+        c0, t0 = time.process_time(), time.perf_counter()
         rows = [nav.run_episode(unit, e, p, arena, world, fql, rng)[0] for e in range(1, p.n_episodes + 1)]
+        cpu, wall = time.process_time() - c0, time.perf_counter() - t0
     finally:
         world.close()
-    cpu, wall = time.process_time() - c0, time.perf_counter() - t0
-    return rows, NavCost(cpu, wall, float(sum(r["duration_s"] for r in rows)))
+    return rows, NavCost(cpu, wall, float(sum(r["duration_s"] for r in rows)), opened)
 
 
 def _rows(name: str, costs: list[NavCost]) -> list[dict]:
@@ -96,6 +101,8 @@ def nav_rows(n_episodes: int = NAV_EPISODES, timeout_s: float = NAV_TIMEOUT_S) -
         units = nav_units(dt_s, n_episodes, timeout_s)
         costs = [run_nav_unit(u, iterations)[1] for u in units]
         rows += _rows(tag, costs)
+        opened = sum(c.open_cpu_s for c in costs) / len(costs)
+        rows.append({"metric": f"seastar_nav_world_open_cpu_s_{tag}", "value": round(opened, 4), "unit": "s"})
         for u, c in zip(units, costs, strict=True):
             rows += _rows(f"{tag}_{u.params.coordinator}", [c])
     return rows

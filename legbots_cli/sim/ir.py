@@ -70,14 +70,15 @@ def _offsets(model: IRModel) -> tuple[float, ...]:
 def ir_distances(world: World, pose: Pose2D, mounts: Sequence[Mount], model: IRModel) -> np.ndarray:
     """Nearest hit (m, inf when nothing within range) of each IR sensor's cone, one batched ray cast."""
     starts, ends = [], []
+    reach, offsets = model.max_range_m, _offsets(model)
     for mount in mounts:
         origin, yaw = mount_in_world(pose, mount)
-        for off in _offsets(model):
+        start = origin.tolist()
+        x, y, z = start
+        for off in offsets:
             a = yaw + off
-            starts.append(origin.tolist())
-            ends.append(
-                [origin[0] + model.max_range_m * math.cos(a), origin[1] + model.max_range_m * math.sin(a), origin[2]]
-            )
+            starts.append(start)
+            ends.append([x + reach * math.cos(a), y + reach * math.sin(a), z])
     hits = world.ray_batch(starts, ends, collision_mask=RAY_MASK)
     n = model.n_rays
     out = np.full(len(mounts), np.inf)

@@ -104,6 +104,18 @@ class World:
         self.steps += n
         self.t_s = self.steps * self.settings.dt_s
 
+    def step_link_heights(self, body: int, links: list[int], n: int) -> list[list[float]]:
+        """Advance the world by n fixed time steps; after each, the height (z, m) of each of `links`' frame origins
+        (pybullet's worldLinkFramePosition): `step(1)` and `link_states` n times, in one call."""
+        p = self.client
+        out = []
+        for _ in range(n):
+            p.stepSimulation()
+            out.append([s[4][2] for s in p.getLinkStates(body, links)])
+        self.steps += n
+        self.t_s = self.steps * self.settings.dt_s
+        return out
+
     # ---- bodies -------------------------------------------------------------------------------------------------
     def load_urdf(
         self,

@@ -160,14 +160,18 @@ class SeaStar(LeggedBody):
         n = max(0, round(duration_s / self.control_dt_s))
         fewest, below = N_LEGS, 0
         fell = False
-        w, body, joints = self.world, self.body, self.joint_ids
+        w, body, joints, feet = self.world, self.body, self.joint_ids, self.foot_links
+        r = self.geom.links.foot_radius_m
         for q in self._setpoints(n):
             w.position_servos(body, joints, q, self._forces, self._kp, self._kd)
-            for _ in range(CONTROL_STEPS):  # feet counted at every physics step (issue 20), not once per update
-                w.step(1)
-                feet = self.feet_on_ground()
-                fewest = min(fewest, feet)
-                below += feet < 3
+            # feet counted at every physics step (issue 20), not once per update: feet_on_ground's test
+            for heights in w.step_link_heights(body, feet, CONTROL_STEPS):
+                down = 0
+                for z in heights:
+                    if z - r <= FOOT_CONTACT_TOL_M:
+                        down += 1
+                fewest = min(fewest, down)
+                below += down < 3
             fell = fell or self.fallen()
         return AdvanceStats(fewest, fell, n, below)
 
