@@ -150,7 +150,8 @@ class SeaStar(LeggedBody):
         step = self.geom.servo.speed_rad_s * self.control_dt_s  # the servo's slew per update
         lo, out, q_set = -step, [], self._q_set.tolist()
         for target in q.tolist():  # set-point + np.clip(target - set-point, -step, step), in floats
-            q_set = [a + (lo if (m := b - a) < lo else step if m > step else m) for a, b in zip(q_set, target)]
+            moves = [b - a for a, b in zip(q_set, target, strict=True)]
+            q_set = [a + (lo if m < lo else step if m > step else m) for a, m in zip(q_set, moves, strict=True)]
             out.append(q_set)
         self._q_set = np.array(q_set)
         return out
