@@ -43,7 +43,7 @@ def test_the_batched_gait_equals_the_step_by_step_one(monkeypatch: pytest.Monkey
         rng = np.random.default_rng(int(1000 * phase + 1 / dt_s))
         ref, new = StepGait(G, phase), RippleGait(G, phase)
         for cmd, n in _commands(rng, 40) + _alternating(6):
-            tw = command_twist(*cmd, G)
+            tw = command_twist(float(cmd[0]), float(cmd[1]), float(cmd[2]), G)
             expect = [ref.step(dt_s, tw) for _ in range(n)]
             feet, swing = new.steps(dt_s, tw, n)
             assert feet.shape == (n, 5, 3) and swing.shape == (n, 5)
@@ -62,7 +62,7 @@ def test_the_robots_setpoints_equal_one_servo_update_at_a_time() -> None:
         robot = SeaStar(w, settle_s=0.0)
         ref, q_set = StepGait(G), robot._q_set.copy()
         for cmd, n in _commands(rng, 30):
-            robot.twist = command_twist(*cmd, G)
+            robot.twist = command_twist(float(cmd[0]), float(cmd[1]), float(cmd[2]), G)
             got = robot._setpoints(n)
             assert len(got) == n
             for k in range(n):
