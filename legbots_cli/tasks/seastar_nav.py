@@ -378,7 +378,7 @@ def act(ep: NavEpisode, command: np.ndarray, on_step: StepHook | None = None, la
     robot.command(SeaStarCommand(forward=float(command[0]), lateral=float(command[1]), turn=float(command[2])))
     max_ir, max_light, collided, it_feet, it_below3, reached = 0.0, 0.0, False, 5, 0, False
     for _ in range(p.samples_per_iteration):
-        adv = robot.advance(p.iteration_s / p.samples_per_iteration)
+        adv = robot.advance(p.iteration_s / p.samples_per_iteration, watch_fall=False)  # falls: _ended
         it_feet, it_below3 = min(it_feet, adv.min_feet_on_ground), it_below3 + adv.steps_below_3
         collided = ep.contacts.update(ep.world, robot.body) > 0 or collided
         sense(ep, ep.t_s)

@@ -64,10 +64,11 @@ class SeaStarCommand:
 @dataclass(frozen=True)
 class AdvanceStats:
     """What one advance() saw: fewest feet on the ground at any physics step, how many physics steps had fewer than
-    3, whether the robot fell (checked at its servo updates), and the servo updates run."""
+    3, whether the robot fell (checked at its servo updates; None when the caller did not ask), and the servo
+    updates run."""
 
     min_feet_on_ground: int
-    fallen: bool
+    fallen: bool | None
     n_updates: int
     steps_below_3: int = 0  # physics steps (dt_s each) with fewer than 3 feet on the ground
 
@@ -156,11 +157,13 @@ class SeaStar(LeggedBody):
         self._q_set = np.array(q_set)
         return out
 
-    def advance(self, duration_s: float) -> AdvanceStats:
-        """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s)."""
+    def advance(self, duration_s: float, watch_fall: bool = True) -> AdvanceStats:
+        """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s); watch_fall:
+        check `fallen()` at every servo update (a caller that reads falls itself, e.g. seastar_nav at the end of each
+        iteration, passes False: AdvanceStats.fallen is then None)."""
         n = max(0, round(duration_s / self.control_dt_s))
         fewest, below = N_LEGS, 0
-        fell = False
+        fell = False if watch_fall else None
         w, body, joints, feet = self.world, self.body, self.joint_ids, self.foot_links
         r = self.geom.links.foot_radius_m
         for q in self._setpoints(n):
@@ -173,7 +176,8 @@ class SeaStar(LeggedBody):
                         down += 1
                 fewest = min(fewest, down)
                 below += down < 3
-            fell = fell or self.fallen()
+            if watch_fall:
+                fell = fell or self.fallen()
         return AdvanceStats(fewest, fell, n, below)
 
     # ---- state ----------------------------------------------------------------------------------------------------
