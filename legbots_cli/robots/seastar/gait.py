@@ -111,12 +111,28 @@ def schedule(phase: np.ndarray, geom: Geometry, offsets: np.ndarray | None = Non
     return swing, progress
 
 
+def _stance_step(
+    rel_x: float, rel_y: float, c: float, s: float, rest_x: float, rest_y: float, lim: float
+) -> tuple[float, float]:
+    """One stance foot carried by one step of the body's motion (carry's rotation of the point relative to the
+    step's translation, `rel`), then pulled back to at most `lim` from its rest point: the arithmetic of `carry` and
+    of RippleGait's clip, in floats. The distance from rest is numpy's hypot whenever it may reach `lim`."""
+    off_x = c * rel_x + s * rel_y - rest_x
+    off_y = -s * rel_x + c * rel_y - rest_y
+    if off_x * off_x + off_y * off_y < (lim * (1.0 - 1e-9)) ** 2:  # surely within lim: the scale is 1
+        return rest_x + off_x, rest_y + off_y
+    r = float(np.hypot(off_x, off_y))
+    scale = lim / max(r, 1e-12) if r > lim else 1.0
+    return rest_x + off_x * scale, rest_y + off_y * scale
+
+
 class RippleGait:
     """Stateful ripple gait: call step(dt, twist) every control period; it returns the foot targets (body frame)."""
 
     def __init__(self, geom: Geometry, phase: float = 0.0) -> None:
         self.geom = geom
         self.rest = geom.rest_feet.copy()
+        self._rest: list[list[float]] = self.rest.tolist()
         self._offsets = geom.swing_offsets
         self._touchdown: tuple[tuple[float, float, float], np.ndarray] | None = None  # (twist, its touchdown points)
         self.phase = float(phase) % 1.0
@@ -138,39 +154,57 @@ class RippleGait:
 
     def step(self, dt_s: float, twist: Twist) -> tuple[np.ndarray, np.ndarray]:
         """Advance the gait by dt_s under `twist`: foot targets in the body frame (5, 3) and swing flags (5,)."""
+        feet, swing = self.steps(dt_s, twist, 1)
+        return feet[0], swing[0]
+
+    def steps(self, dt_s: float, twist: Twist, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """Advance the gait n times by dt_s under one `twist`: foot targets in the body frame (n, 5, 3) and swing
+        flags (n, 5), the numbers of n calls of `step` (what does not depend on the previous foot positions - the
+        phases, the schedule, the swing profile - computed for all n at once, elementwise; the feet step by step)."""
         g = self.geom
         xi = twist.as_array()
-        self.phase = (self.phase + dt_s / g.gait.period_s) % 1.0
-        self.t_s += dt_s
-        swing, progress = schedule(np.array(self.phase), g, self._offsets)
-        self.waiting &= swing
-        swing = swing & ~self.waiting
-        feet = self.feet.copy()
-        stance_now = ~swing
-        # stance feet: carried by the body's motion (they stay put on the ground)
-        if np.any(stance_now):
-            xy = carry(feet[stance_now, :2], xi, dt_s)
-            off = xy - self.rest[stance_now, :2]
-            r = np.hypot(off[:, 0], off[:, 1])
-            lim = STANCE_CLIP_FACTOR * g.stance.max_stride_m
-            scale = np.where(r > lim, lim / np.maximum(r, 1e-12), 1.0)
-            feet[stance_now, :2] = self.rest[stance_now, :2] + off * scale[:, None]
-            feet[stance_now, 2] = self.rest[stance_now, 2]
-        lifting = swing & ~self.swing
-        self.liftoff[lifting] = self.feet[lifting, :2]
-        if np.any(swing):
-            td = self.touchdown(xi)
-            s = progress[swing]
-            u = (1.0 - np.cos(np.pi * s)) / 2.0
-            feet[swing, :2] = self.liftoff[swing] + (td[swing] - self.liftoff[swing]) * u[:, None]
-            feet[swing, 2] = self.rest[swing, 2] + g.stance.swing_height_m * (1.0 - np.cos(2.0 * np.pi * s)) / 2.0
-        landing = ~swing & self.swing  # swing just ended: land exactly on the touchdown point
-        if np.any(landing):
-            feet[landing, :2] = self.touchdown(xi)[landing]
-            feet[landing, 2] = self.rest[landing, 2]
-        self.swing = swing
-        self.feet = feet
-        return feet.copy(), swing.copy()
+        phases = np.empty(n)
+        for k in range(n):
+            self.phase = (self.phase + dt_s / g.gait.period_s) % 1.0
+            self.t_s += dt_s
+            phases[k] = self.phase
+        scheduled, progress = schedule(phases, g, self._offsets)
+        waiting = np.logical_and.accumulate(scheduled, axis=0) & self.waiting  # a waiting leg waits out its swing
+        swing = scheduled & ~waiting
+        if n:
+            self.waiting = waiting[-1].copy()
+        u = (1.0 - np.cos(np.pi * progress)) / 2.0  # horizontal swing profile, (n, 5)
+        lift = g.stance.swing_height_m * (1.0 - np.cos(2.0 * np.pi * progress)) / 2.0  # swing height, (n, 5)
+        td = self.touchdown(xi).tolist()
+        d, th = se2_step(xi, dt_s)  # the stance feet's motion per step (carry's), the same at every step
+        dx, dy = float(d[0]), float(d[1])
+        c, s = math.cos(th), math.sin(th)
+        lim = STANCE_CLIP_FACTOR * g.stance.max_stride_m
+        feet = self.feet.tolist()
+        prev, liftoff = self.swing.tolist(), self.liftoff.tolist()
+        rows = []
+        for sw, uk, hk in zip(swing.tolist(), u.tolist(), lift.tolist(), strict=True):
+            new = []
+            for leg in range(N_LEGS):
+                (fx, fy, _), (rx, ry, rz) = feet[leg], self._rest[leg]
+                if sw[leg]:
+                    if not prev[leg]:  # lifting off where it stood
+                        liftoff[leg] = [fx, fy]
+                    lx, ly = liftoff[leg]
+                    (tx, ty), uu = td[leg], uk[leg]
+                    new.append([lx + (tx - lx) * uu, ly + (ty - ly) * uu, rz + hk[leg]])
+                elif prev[leg]:  # swing just ended: land exactly on the touchdown point
+                    new.append([*td[leg], rz])
+                else:  # stance: carried by the body's motion (it stays put on the ground), at most lim from rest
+                    new.append([*_stance_step(fx - dx, fy - dy, c, s, rx, ry, lim), rz])
+            rows.append(new)
+            feet, prev = new, sw
+        self.swing[:] = prev
+        self.liftoff[:] = liftoff
+        out = np.array(rows, dtype=float).reshape(n, N_LEGS, 3)
+        if n:
+            self.feet = out[-1].copy()
+        return out, swing
 
 
 def plan(

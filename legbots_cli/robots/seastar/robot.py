@@ -64,10 +64,11 @@ class SeaStarCommand:
 @dataclass(frozen=True)
 class AdvanceStats:
     """What one advance() saw: fewest feet on the ground at any physics step, how many physics steps had fewer than
-    3, whether the robot fell (checked at its servo updates), and the servo updates run."""
+    3, whether the robot fell (checked at its servo updates; None when the caller did not ask), and the servo
+    updates run."""
 
     min_feet_on_ground: int
-    fallen: bool
+    fallen: bool | None
     n_updates: int
     steps_below_3: int = 0  # physics steps (dt_s each) with fewer than 3 feet on the ground
 
@@ -138,27 +139,45 @@ class SeaStar(LeggedBody):
         self.cmd = cmd
         self.twist = command_twist(cmd.forward, cmd.lateral, cmd.turn, self.geom)
 
-    def _servo_update(self) -> None:
-        feet, _ = self.gait.step(self.control_dt_s, self.twist)
+    def _setpoints(self, n: int) -> list[list[float]]:
+        """The servo set-points of the next n updates under the current command, one list of 15 per update: the gait
+        (gait.RippleGait.steps) and the IK for all n at once, clipped to the joint limits, then each servo's
+        set-point moved towards its target by at most its slew per update, update by update."""
+        if n == 0:
+            return []
+        feet, _ = self.gait.steps(self.control_dt_s, self.twist, n)
         q = body_ik(feet, self.geom, check=False, frames=self._frames)
-        q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(-1)
+        q = np.clip(q, self._lim[:, 0], self._lim[:, 1]).reshape(n, -1)
         step = self.geom.servo.speed_rad_s * self.control_dt_s  # the servo's slew per update
-        self._q_set = self._q_set + np.clip(q - self._q_set, -step, step)
-        self._send(self._q_set)
+        lo, out, q_set = -step, [], self._q_set.tolist()
+        for target in q.tolist():  # set-point + np.clip(target - set-point, -step, step), in floats
+            moves = [b - a for a, b in zip(q_set, target, strict=True)]
+            q_set = [a + (lo if m < lo else step if m > step else m) for a, m in zip(q_set, moves, strict=True)]
+            out.append(q_set)
+        self._q_set = np.array(q_set)
+        return out
 
-    def advance(self, duration_s: float) -> AdvanceStats:
-        """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s)."""
+    def advance(self, duration_s: float, watch_fall: bool = True) -> AdvanceStats:
+        """Walk the current command for duration_s (rounded to whole servo updates of control_dt_s); watch_fall:
+        check `fallen()` at every servo update (a caller that reads falls itself, e.g. seastar_nav at the end of each
+        iteration, passes False: AdvanceStats.fallen is then None)."""
         n = max(0, round(duration_s / self.control_dt_s))
         fewest, below = N_LEGS, 0
-        fell = False
-        for _ in range(n):
-            self._servo_update()
-            for _ in range(CONTROL_STEPS):  # feet counted at every physics step (issue 20), not once per update
-                self.world.step(1)
-                feet = self.feet_on_ground()
-                fewest = min(fewest, feet)
-                below += feet < 3
-            fell = fell or self.fallen()
+        fell = False if watch_fall else None
+        w, body, joints, feet = self.world, self.body, self.joint_ids, self.foot_links
+        r = self.geom.links.foot_radius_m
+        for q in self._setpoints(n):
+            w.position_servos(body, joints, q, self._forces, self._kp, self._kd)
+            # feet counted at every physics step (issue 20), not once per update: feet_on_ground's test
+            for heights in w.step_link_heights(body, feet, CONTROL_STEPS):
+                down = 0
+                for z in heights:
+                    if z - r <= FOOT_CONTACT_TOL_M:
+                        down += 1
+                fewest = min(fewest, down)
+                below += down < 3
+            if watch_fall:
+                fell = fell or self.fallen()
         return AdvanceStats(fewest, fell, n, below)
 
     # ---- state ----------------------------------------------------------------------------------------------------
@@ -176,9 +195,11 @@ class SeaStar(LeggedBody):
 
     def feet_on_ground(self) -> int:
         """Number of feet on the floor now (foot_contacts' test in plain floats: it runs at every physics step)."""
-        r = self.geom.links.foot_radius_m
-        states = self.world.link_states(self.body, self.foot_links)
-        return sum(1 for s in states if s[4][2] - r <= FOOT_CONTACT_TOL_M)
+        r, n = self.geom.links.foot_radius_m, 0
+        for s in self.world.link_states(self.body, self.foot_links):
+            if s[4][2] - r <= FOOT_CONTACT_TOL_M:
+                n += 1
+        return n
 
     def com_in_support(self) -> bool:
         """Whether the COM's floor projection lies inside the support polygon of the feet on the ground."""
@@ -188,7 +209,10 @@ class SeaStar(LeggedBody):
 
     def belly_height_m(self) -> float:
         """Height of the body's lowest plate above the floor, m."""
-        origin, r = self._frame()
+        return self._belly(*self._frame())
+
+    def _belly(self, origin: np.ndarray, r: np.ndarray) -> float:
+        """belly_height_m from the body frame (origin, rotation)."""
         return float(
             origin[2]
             + r[2, 2] * self.geom.body.bottom_z_m
@@ -197,8 +221,12 @@ class SeaStar(LeggedBody):
         )
 
     def fallen(self) -> bool:
-        """Tilted beyond 45 deg, or the belly on the floor (legs collapsed)."""
-        return self.tilt_rad() > FALL_TILT_RAD or self.belly_height_m() < BELLY_TOL_M
+        """Tilted beyond 45 deg, or the belly on the floor (legs collapsed): tilt_rad and belly_height_m from one
+        read of the body frame (it runs at every servo update)."""
+        origin, r = self._frame()
+        if math.acos(max(-1.0, min(1.0, r[2, 2]))) > FALL_TILT_RAD:
+            return True
+        return self._belly(origin, r) < BELLY_TOL_M
 
     def joint_positions(self) -> np.ndarray:
         """Measured joint angles (5 legs, 3 joints: hip yaw, femur, knee), rad."""
