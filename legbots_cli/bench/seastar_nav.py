@@ -26,8 +26,10 @@ from legbots_cli.execution.units import expand_units
 from legbots_cli.sim.world import World, WorldSettings
 from legbots_cli.tasks import seastar_nav as nav
 
-# (tag, dt_s, solver iterations): today's setting, then the candidates the convergence study weighs (issue 32)
+# (tag, dt_s, solver iterations): today's setting, then the candidates the convergence study weighs (issue 32), and
+# its reference (1/480 s, 100 iterations), the only setting that passed every outcome criterion (seastar_physics.csv)
 NAV_SETTINGS: tuple[tuple[str, float, int], ...] = (
+    ("dt480_it100", 1.0 / 480.0, 100),
     ("dt240_it50", 1.0 / 240.0, 50),
     ("dt120_it50", 1.0 / 120.0, 50),
     ("dt120_it20", 1.0 / 120.0, 20),

@@ -68,9 +68,10 @@ class SeaStarLightEnv(TopView, gym.Env):
 
     ## Episode End
 
-    Terminated when the task's episode ends: stop's floor cue (the body centre within `arrive_radius_m`, 0.3 m,
-    of the lamp at any sample) or a fall; a collision is punished by eq. (8), it does not end the episode (nor
-    does it in the task). Truncated by gymnasium's TimeLimit (the env never truncates itself) at the task's own
+    Terminated when the task's episode ends: stop fires (`stop_on="light"`, the default: the largest light
+    reading at or above `light_high`, 800 counts, eq. (9)'s +1 band, at any sample; `stop_on="floor"`: the body
+    centre within `arrive_radius_m`, 0.3 m, of the lamp) or a fall; a collision is punished by eq. (8), it does
+    not end the episode (nor does it in the task). Truncated by gymnasium's TimeLimit (the env never truncates itself) at the task's own
     timeout: `max_episode_steps` = ceil(`timeout_s` / `iteration_s`), 100 steps with the defaults (120 s at 1.2 s
     per iteration); `gymnasium.make(..., timeout_s=60)` truncates at 60 s (50 steps). `max_episode_steps=` given
     to `gymnasium.make` adds a shorter limit. The task's stall rule is not used.
