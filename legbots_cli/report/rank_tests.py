@@ -87,8 +87,31 @@ def less(a: np.ndarray, b: np.ndarray) -> TestResult:
     return TestResult(float(mannwhitneyu(ra, rb, alternative="less").pvalue), p_min, "one-sided Mann-Whitney", n)
 
 
+EXACT_TIED_MAX_N = 13  # scipy.stats.wilcoxon enumerates every sign flip of tied differences up to this n
+
+
+def signed_rank_less_tied(d: np.ndarray) -> float:
+    """Exact one-sided p of Wilcoxon's signed-rank statistic R+ (sum of the midranks of |d| where d > 0) being this
+    small, over all 2^n sign flips of n non-zero differences with ties: the p `scipy.stats.wilcoxon(d,
+    alternative="less")` gives for n <= 13 with ties (its permutation test enumerates the same 2^n flips), without
+    its per-flip Python loop (seconds a call at n = 12; a power estimate calls it thousands of times). The midranks
+    are halves of integers and n <= 13, so every R+ is exact in floating point and the count is the same."""
+    from scipy.stats import rankdata
+
+    d = np.asarray(d, float)
+    n = d.size
+    if n == 0 or n > EXACT_TIED_MAX_N or np.any(d == 0):
+        raise ValueError(f"signed_rank_less_tied: needs 1..{EXACT_TIED_MAX_N} non-zero differences, got {d}")
+    r = rankdata(np.abs(d))  # midranks
+    observed = float(r[d > 0].sum())
+    flips = (np.arange(2**n)[:, None] >> np.arange(n)) & 1  # every sign assignment, 1 = positive
+    null = flips @ r
+    return float(np.count_nonzero(null <= observed) / 2**n)
+
+
 def paired_less(a: np.ndarray, b: np.ndarray) -> TestResult:
-    """Paired one-sided Wilcoxon signed-rank test of 'a < b' (zero differences dropped, +inf allowed)."""
+    """Paired one-sided Wilcoxon signed-rank test of 'a < b' (zero differences dropped, +inf allowed); tied
+    differences at n <= 13 by `signed_rank_less_tied`, the same p as scipy's permutation test, faster."""
     from scipy.stats import wilcoxon
 
     a, b = np.asarray(a, float), np.asarray(b, float)
@@ -102,7 +125,10 @@ def paired_less(a: np.ndarray, b: np.ndarray) -> TestResult:
         return TestResult(math.nan, p_min, name, n)
     if nz == 0:
         return TestResult(1.0, min_p_wilcoxon(d.size), name, n)
-    return TestResult(float(wilcoxon(d[d != 0], alternative="less").pvalue), p_min, name, n)
+    d = d[d != 0]
+    if d.size <= EXACT_TIED_MAX_N and np.unique(np.abs(d)).size < d.size:
+        return TestResult(signed_rank_less_tied(d), p_min, name, n)
+    return TestResult(float(wilcoxon(d, alternative="less").pvalue), p_min, name, n)
 
 
 def more_often(hits_a: np.ndarray, hits_b: np.ndarray) -> TestResult:

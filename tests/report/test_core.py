@@ -27,6 +27,24 @@ def test_smallest_achievable_p_is_exact() -> None:
     assert t.p_value == pytest.approx(0.05) and by_test(t) is None and label(by_test(t)) == NOT_TESTABLE
 
 
+def test_tied_signed_rank_p_is_scipys_permutation_p() -> None:
+    """The exact tied path of paired_less gives scipy.stats.wilcoxon's p (its enumerated permutation test) bit for
+    bit on tied differences of mixed signs, sizes 2 to 8; and by hand: 12 equal negative differences give R+ = 0,
+    which 1 of the 2^12 sign flips reaches."""
+    from scipy.stats import wilcoxon
+
+    rng = np.random.default_rng(7)
+    cases = [rng.choice([-3.0, -2, -1.5, -1, -0.5, 0.5, 1, 1.5, 2, 3], int(rng.integers(2, 9))) for _ in range(40)]
+    cases = [d for d in cases if np.unique(np.abs(d)).size < d.size]
+    assert len(cases) >= 20
+    for d in cases:
+        assert rt.signed_rank_less_tied(d) == float(wilcoxon(d, alternative="less").pvalue), d
+    assert rt.signed_rank_less_tied(np.full(12, -2.0)) == 0.5**12 and rt.signed_rank_less_tied(np.full(12, 2.0)) == 1
+    assert rt.paired_less(np.zeros(12), np.full(12, 2.0)).p_value == 0.5**12  # tied: the exact path
+    with pytest.raises(ValueError):
+        rt.signed_rank_less_tied(np.array([1.0, 0.0, 1.0]))
+
+
 def test_verdicts_held_not_reproduced_untestable() -> None:
     fast, slow = np.arange(6.0), np.arange(6.0) + 10
     assert by_test(rt.less(fast, slow)) is True
