@@ -30,6 +30,21 @@ REGRESSIONS = [
 ]
 
 
+def _case_out(case: str, factory: pytest.TempPathFactory) -> Path:
+    """The output folder of a case's unperturbed runs (the plain rerun, then its regression), one per case and test
+    process: the regression reuses the gait transitions the plain rerun simulated (a transition is a pure function
+    of (s, a) and its cache key, which holds every sim setting and the perturbation but no reward scale:
+    gait/cache.py). The plain rerun goes first in collection order, on a cold cache."""
+    out = factory.getbasetemp() / f"golden-{case}"
+    out.mkdir(exist_ok=True)
+    return out
+
+
+def _together(case: str) -> pytest.MarkDecorator:
+    """Runs a case's plain rerun and its regression in one xdist process, so they share `_case_out`."""
+    return pytest.mark.xdist_group(f"golden-{case}")
+
+
 def _rerun(case: str, out: Path, overrides: list[str] | None = None) -> pd.DataFrame:
     run = run_experiment(HERE / case / "experiment.yaml", out, workers=2, overrides=overrides)
     assert run.status == "complete"
@@ -41,10 +56,10 @@ def _failures(df: pd.DataFrame) -> str:
     return df.loc[~df["ok"], [c for c in cols if c in df]].to_string()
 
 
-@pytest.mark.parametrize("case", CASES)
-def test_golden(case: str, tmp_path: Path) -> None:
+@pytest.mark.parametrize("case", [pytest.param(c, marks=_together(c)) for c in CASES])
+def test_golden(case: str, tmp_path_factory: pytest.TempPathFactory) -> None:
     """The rerun agrees with the committed tables by the case's design, and every shift test can fail at this n."""
-    df = _rerun(case, tmp_path)
+    df = _rerun(case, _case_out(case, tmp_path_factory))
     assert len(df) > 0
     assert df["ok"].all(), _failures(df)
     assert untestable_shift_checks(df, load_spec(HERE / case / "golden.yaml").alpha) == []
@@ -71,10 +86,16 @@ def test_golden_survives_a_last_digit_perturbation(case: str, tmp_path: Path, mo
     assert changed, "the perturbation changed nothing: this case does not show that its check survives noise"
 
 
-@pytest.mark.parametrize(("case", "overrides", "what"), REGRESSIONS, ids=[r[0] for r in REGRESSIONS])
-def test_golden_catches_a_regression(case: str, overrides: list[str], what: str, tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    ("case", "overrides", "what"),
+    [pytest.param(*r, marks=_together(r[0])) for r in REGRESSIONS],
+    ids=[r[0] for r in REGRESSIONS],
+)
+def test_golden_catches_a_regression(
+    case: str, overrides: list[str], what: str, tmp_path_factory: pytest.TempPathFactory
+) -> None:
     """A deliberate change of mechanism fails the same check that the perturbation passes."""
-    df = _rerun(case, tmp_path, overrides)
+    df = _rerun(case, _case_out(case, tmp_path_factory), overrides)
     assert not df["ok"].all(), f"{what}: not caught\n{df.to_string()}"
 
 

@@ -24,10 +24,13 @@ def _unit(params: G.Params, seed: int = 5) -> Unit:
     )
 
 
+N_ITER = 120  # learning iterations of the shared run: past the 0, 10 and 100 snapshots; each new (s, a) is a move
+
+
 @pytest.fixture(scope="module")
 def outputs(tmp_path_factory):
     cache = tmp_path_factory.mktemp("cache")
-    p = G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6, control_walks=2)
+    p = G.Params(iterations=N_ITER, selection="egreedy_0.2", rollout_steps=6, control_walks=2)
     a = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(cache)))
     b = G.run(_unit(p), UnitContext(rng=np.random.default_rng(5), cache_dir=str(cache)))
     return a, b, cache
@@ -43,9 +46,9 @@ def test_short_run_is_deterministic(outputs) -> None:
 
 def test_tables_and_blobs(outputs) -> None:
     a, _, _ = outputs
-    a = written(_unit(G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)), a, G.CONDITION_COLUMNS)
+    a = written(_unit(G.Params(iterations=N_ITER, selection="egreedy_0.2", rollout_steps=6)), a, G.CONDITION_COLUMNS)
     learn = a.tables["learning"]
-    assert len(learn) == 300 and learn["iteration"].iloc[-1] == 300
+    assert len(learn) == N_ITER and learn["iteration"].iloc[-1] == N_ITER
     for col in (
         "experiment",
         "iteration",
@@ -69,8 +72,8 @@ def test_tables_and_blobs(outputs) -> None:
     rollout = a.tables["gait_rollout"]
     r1, r2 = (rollout[(rollout["gait"] == "random") & (rollout["walk"] == k)]["action"].tolist() for k in (1, 2))
     assert r1 != r2
-    assert {"q_0.npy", "q_10.npy", "q_100.npy", "q_300.npy", "explored_300.npy"} <= set(a.blobs)
-    q = np.load(io.BytesIO(a.blobs["q_300.npy"]))
+    assert {"q_0.npy", "q_10.npy", "q_100.npy", f"q_{N_ITER}.npy", f"explored_{N_ITER}.npy"} <= set(a.blobs)
+    q = np.load(io.BytesIO(a.blobs[f"q_{N_ITER}.npy"]))
     assert q.shape == (729, 729) and q.dtype == np.float32
 
 
@@ -94,7 +97,7 @@ def test_learned_tables_do_not_depend_on_cache_fill_order(outputs, tmp_path: Pat
 
     a, _, cache = outputs
     rows = pd.concat([pd.read_parquet(f) for f in Path(cache, "gait_transitions").glob("*/*.parquet")])
-    p = G.Params(iterations=300, selection="egreedy_0.2", rollout_steps=6)
+    p = G.Params(iterations=N_ITER, selection="egreedy_0.2", rollout_steps=6)
     other = TransitionCache(tmp_path, G.transition_key(p))
     sim = TransitionSimulator(G.sim_settings(p))
     try:
