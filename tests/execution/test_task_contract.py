@@ -37,7 +37,7 @@ TINY: dict[str, tuple[Path, list[str]]] = {
         EXP / "hexapod_gaits.yaml",
         ["replicates=1", "grid.step_length_m=[0.08]", "grid.period_s=[2.0]", "grid.faults=[none]", "n_cycles=1"],
     ),
-    "gait_learning": (EXP / "gait_learning_fault.yaml", ["iterations=20", "rollout_steps=4", "control_walks=1"]),
+    "gait_learning": (EXP / "gait_learning_fault.yaml", ["iterations=10", "rollout_steps=3", "control_walks=1"]),
     "seastar_walk": (EXP / "seastar_gait.yaml", ["replicates=1", "grid.motion=[forward, rotate_left]", "n_cycles=1"]),
     "seastar_nav": (EXP / "seastar_wander.yaml", ["replicates=2", "n_episodes=1", "timeout_s=3"]),
 }

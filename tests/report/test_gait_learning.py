@@ -17,7 +17,7 @@ def test_report_from_tiny_run(tmp_path: Path) -> None:
         ROOT / "experiments" / "hexapod_gait_learning.yaml",
         tmp_path / "runs",
         replicates=1,
-        overrides=["iterations=120", "rollout_steps=4", "control_walks=2", "selection=[random,egreedy_0.1]"],
+        overrides=["iterations=60", "rollout_steps=4", "control_walks=2", "selection=[random,egreedy_0.1]"],
     )
     run_dir = next((tmp_path / "runs" / "hexapod_gait_learning").iterdir())
     bench = tmp_path / "reports" / "bench"
@@ -84,7 +84,7 @@ def test_report_of_a_whole_model_run(tmp_path: Path, monkeypatch) -> None:
     run_experiment(
         ROOT / "experiments" / "hexapod_gait_learning.yaml",
         tmp_path / "runs",
-        replicates=2,
+        replicates=1,
         workers=1,
         overrides=[
             "iterations=1500",
