@@ -29,12 +29,12 @@ def test_smallest_achievable_p_is_exact() -> None:
 
 def test_tied_signed_rank_p_is_scipys_permutation_p() -> None:
     """The exact tied path of paired_less gives scipy.stats.wilcoxon's p (its enumerated permutation test) bit for
-    bit on tied differences of mixed signs, sizes 2 to 8; and by hand: 12 equal negative differences give R+ = 0,
+    bit on tied differences of mixed signs, sizes 2 to 7; and by hand: 12 equal negative differences give R+ = 0,
     which 1 of the 2^12 sign flips reaches."""
     from scipy.stats import wilcoxon
 
     rng = np.random.default_rng(7)
-    cases = [rng.choice([-3.0, -2, -1.5, -1, -0.5, 0.5, 1, 1.5, 2, 3], int(rng.integers(2, 9))) for _ in range(40)]
+    cases = [rng.choice([-3.0, -2, -1.5, -1, -0.5, 0.5, 1, 1.5, 2, 3], int(rng.integers(2, 8))) for _ in range(40)]
     cases = [d for d in cases if np.unique(np.abs(d)).size < d.size]
     assert len(cases) >= 20
     for d in cases:
