@@ -86,6 +86,13 @@ PREREG = "experiments/preregistration/seastar_learning.md"
 PREREG_COMMIT = "bfc9116"  # the commit that added the pre-registration, before the confirmatory run started
 PREREG_2 = "experiments/preregistration/seastar_learning_2.md"  # registration 2 (issue 33): the ladder design
 PREREG_2_COMMIT = "f2f3470"  # the commit that adds registration 2, before any confirmatory run of it
+# registration 2's stated power at its n = 20 robots per arm (its "Power" section), given with a gated verdict
+REGISTERED_POWER_2: dict[str, str] = {
+    "C1": "83 % against the stated minimal hazard ratio of 4 (99 % at the pilot's own effect)",
+    "C2": "83 % against a hazard ratio of 4 (100 % at the pilot's own effect)",
+    "F10": "82 % (bootstrap of the pilot's hybrid robots)",
+}
+GATE_POWER_2 = "98-100 % per arm"  # registration 2's power of the learning gate at n = 20
 ASSEMBLED: dict[str, str] = {  # runs assembled from another run's units (pre-registration Amendment 1)
     "20261218-100045-54fde9": (
         " Confirmatory data (pre-registration Amendment 1): units 0-39 (hybrid, competitive) of run "
@@ -587,9 +594,11 @@ def _learning_findings(
             tail += f"; power of the forward test at this n against the observed effect {power:.0%}"
         evidence = c.evidence + tail + f" ({status})"
         if not learned:  # registration 2: no learning to speed up, whatever the tests say
+            power_2 = REGISTERED_POWER_2.get(c.key, "not stated")
             v, evidence = (
                 Verdict(NOT_TESTABLE, n=v.n),
-                f"**{NO_LEARNING}** (the learning gate failed; see the ladder). " + evidence,
+                f"**{NO_LEARNING}** (the learning gate failed, registered power {GATE_POWER_2}; see the ladder; "
+                f"registered power of this claim at n = 20: {power_2}). " + evidence,
             )
         findings.append(Finding(f"{c.key}: {claim}", source, v.label == "held", evidence, verdict=v))
     rows = []
