@@ -23,7 +23,6 @@ from legbots_cli.report.seastar_ladder import (
     NO_LEARNING,
     arrivals_figure,
     gate_text,
-    gates_pass,
     has_ladder,
     ladder_table,
     learning_gates,
@@ -560,11 +559,12 @@ def _assumptions(p: Params, arena_desc: str, stop_on: str | None = None, ladder:
 
 
 def _learning_findings(
-    eps: pd.DataFrame, confirmatory: bool = True, registration: int = 1, learned: bool = True
+    eps: pd.DataFrame, confirmatory: bool = True, registration: int = 1, not_learned: tuple[str, ...] = ()
 ) -> tuple[list[Finding], str]:
     """The pre-registered claims C1, C2, F10 (report.seastar_learning), Holm over them; and the Fig. 10 table per
     arm. A run of another experiment (e.g. the credit sensitivity run) gets the same analysis, labelled exploratory.
-    `learned` False (registration 2's learning gate failed): every verdict is not testable: no learning."""
+    `not_learned`: the arms whose learning gate failed (registration 2): then every verdict is not testable: no
+    learning, naming them."""
     prereg, commit = (PREREG, PREREG_COMMIT) if registration == 1 else (PREREG_2, PREREG_2_COMMIT)
     status = (
         f"pre-registered: {prereg} at commit {commit}"
@@ -593,10 +593,11 @@ def _learning_findings(
         if np.isfinite(power):
             tail += f"; power of the forward test at this n against the observed effect {power:.0%}"
         evidence = c.evidence + tail + f" ({status})"
-        if not learned:  # registration 2: no learning to speed up, whatever the tests say
+        if not_learned:  # registration 2: no learning to speed up, whatever the tests say
             power_2 = REGISTERED_POWER_2.get(c.key, "not stated")
+            arms = ", ".join(not_learned)
             v, evidence = (
-                Verdict(NOT_TESTABLE, n=v.n),
+                Verdict(NOT_TESTABLE, n=v.n, reason=f"no learning: {arms} not above its untrained floor"),
                 f"**{NO_LEARNING}** (the learning gate failed, registered power {GATE_POWER_2}; see the ladder; "
                 f"registered power of this claim at n = 20: {power_2}). " + evidence,
             )
@@ -763,7 +764,7 @@ def build(run: RunData, out: Path) -> Section:
             eps,
             confirmatory=run.experiment == "seastar_learning",
             registration=2 if stop_on == "light" else 1,
-            learned=gates_pass(gates),
+            not_learned=tuple(g.arm for g in gates if not g.passed),
         )
         findings += f
         md.append(table)

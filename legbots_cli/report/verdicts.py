@@ -42,13 +42,17 @@ class Verdict:
     power: float | None = None  # P(test reaches p < alpha) at this n against `effect` (inconclusive verdicts)
     effect: str = ""  # what the power is computed against: "the observed effect", "the paper's effect", ...
     n: str = ""  # the sample sizes, as the test printed them
+    reason: str = ""  # why a claim is not testable when it is not the n (e.g. a failed learning gate), printed
 
     def __post_init__(self) -> None:
         if self.label not in VERDICTS:
             raise ValueError(f"unknown verdict {self.label!r}; one of {', '.join(VERDICTS)}")
 
     def text(self) -> str:
-        """The verdict as printed: 'inconclusive (power 46 % at n = 10 vs 10 against the observed effect)'."""
+        """The verdict as printed: 'inconclusive (power 46 % at n = 10 vs 10 against the observed effect)', or the
+        label with its reason ('not testable at this n (no learning: ...)')."""
+        if self.reason:
+            return f"{self.label} ({self.reason})"
         if self.label != INCONCLUSIVE or self.power is None or not np.isfinite(self.power):
             return self.label
         against = f" against {self.effect}" if self.effect else ""

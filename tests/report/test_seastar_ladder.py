@@ -85,10 +85,13 @@ def test_a_failed_gate_makes_every_hybrid_verdict_not_testable_no_learning() -> 
     assert {g.arm: g.passed for g in gates} == {"competitive": False, "hybrid": True}
     assert NO_LEARNING in gate_text(gates)
     learners = eps[eps["learn"]]
-    findings, _ = _learning_findings(learners, registration=2, learned=gates_pass(gates))
+    failed = tuple(g.arm for g in gates if not g.passed)
+    assert not gates_pass(gates)
+    findings, _ = _learning_findings(learners, registration=2, not_learned=failed)
     assert {f.claim.split(":")[0] for f in findings} == {"C1", "F10"}
     for f in findings:
         assert f.verdict is not None and f.verdict.label == "not testable at this n"
-        assert f.evidence.startswith(f"**{NO_LEARNING}**")
-    held, _ = _learning_findings(learners, registration=2, learned=True)
+        assert f.verdict.text() == "not testable at this n (no learning: competitive not above its untrained floor)"
+        assert f.evidence.startswith(f"**{NO_LEARNING}**") and "registered power" in f.evidence
+    held, _ = _learning_findings(learners, registration=2)
     assert any(f.verdict is not None and f.verdict.label != "not testable at this n" for f in held)
